@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digImageBridge.h
+ * @brief The one place where the DIG algorithms' plain data meets VTK data objects.
+ *
+ * Image layout (DESIGN.md section 5): the cells of a vtkImageData are the voxels. Cell (i, j, k)
+ * of the structured extent is lattice voxel (i, j, k): origin = -1/(2 xi) on every axis, spacing
+ * 1/xi, so the cell's centre is the world point (i, j, k) / xi and the lattice is anchored at the
+ * world origin whatever the mesh.
+ */
+#ifndef digImageBridge_h
+#define digImageBridge_h
+
+#include "digTriangleSoup.h"
+#include "digVoxelSet.h"
+
+#include <vtkType.h>
+
+#include <array>
+#include <string>
+
+class vtkDataObject;
+class vtkImageData;
+class vtkPolyData;
+
+namespace dig
+{
+
+/// Names of the arrays the suite reads and writes.
+namespace names
+{
+constexpr const char* VoxelLabel = "VoxelLabel";
+constexpr const char* TriangleId = "TriangleId";
+constexpr const char* FunctionalAxis = "FunctionalAxis";
+constexpr const char* GeodesicDistance = "GeodesicDistance";
+constexpr const char* ScaleFactor = "ScaleFactor";
+}
+
+/// Bytes of cell arrays per cell of a voxel image (VoxelLabel, TriangleId, FunctionalAxis).
+constexpr double VoxelImageBytesPerCell = 1.0 + 4.0 + 1.0;
+
+/// What BuildTriangleSoup found besides triangles.
+struct SoupReport
+{
+  vtkIdType Polygons = 0;
+  vtkIdType Strips = 0;
+  vtkIdType Lines = 0;
+  vtkIdType Vertices = 0;
+  vtkIdType NonFinitePoints = 0;
+};
+
+/// Triangulates the polygons (ear clipping beyond triangles) and strips of `mesh` and scales
+/// its points by `xi`. Triangle ids follow the order polygons then strips.
+DIGFILTERS_EXPORT void BuildTriangleSoup(
+  vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupReport& report);
+
+/// Lattice cell bounds {xmin, xmax, ymin, ymax, zmin, zmax} of any voxel a triangle of the
+/// mesh can produce, naive or Steiner, plus `padding`: every such voxel rounds a point of a
+/// triangle to the lattice, so the rounded scaled bounds hold them all.
+DIGFILTERS_EXPORT std::array<std::int64_t, 6> LatticeBoundsOfMesh(
+  const double worldBounds[6], double xi, int padding);
+
+/// Sets extent, origin and spacing of `image` so that its cells are exactly the lattice voxels
+/// `cellBounds` (inclusive).
+DIGFILTERS_EXPORT void SetUpLatticeImage(
+  vtkImageData* image, const std::array<std::int64_t, 6>& cellBounds, double xi);
+/// The point extent of SetUpLatticeImage, for pipeline information.
+DIGFILTERS_EXPORT std::array<int, 6> PointExtentOfCells(const std::array<std::int64_t, 6>& cellBounds);
+DIGFILTERS_EXPORT double NumberOfCells(const std::array<std::int64_t, 6>& cellBounds);
+
+/// Writes VoxelLabel, TriangleId and FunctionalAxis of `voxels` into the cells of `image`
+/// (already set up; every voxel must lie in its extent).
+DIGFILTERS_EXPORT void WriteVoxelArrays(const VoxelSet& voxels, vtkImageData* image);
+
+/// Reads the voxels of a suite image (non-zero VoxelLabel). On failure returns false with the
+/// reason in `error`. `xi` receives the ScaleFactor field value.
+DIGFILTERS_EXPORT bool ReadVoxelSet(
+  vtkImageData* image, VoxelSet& voxels, double& xi, std::string& error);
+
+/// One-tuple field-data values.
+DIGFILTERS_EXPORT void SetFieldValue(vtkDataObject* data, const char* name, double value);
+DIGFILTERS_EXPORT void SetFieldCount(vtkDataObject* data, const char* name, vtkIdType value);
+/// The value of a one-tuple numeric field array, or `fallback` when absent.
+DIGFILTERS_EXPORT double GetFieldValue(vtkDataObject* data, const char* name, double fallback);
+
+} // namespace dig
+
+#endif

@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digTriangleRaster.h
+ * @brief Lattice columns of a triangle in scaled space: the one raster both NaiveVoxelizer and
+ * GracefulRepairer use.
+ *
+ * Rules (DESIGN.md section 2), fixed here once:
+ * - The triangle's vertices are put in lexicographic (x, y, z) order before anything is
+ *   computed, so the voxels of a triangle do not depend on its vertex order or orientation, and
+ *   two triangles sharing an edge evaluate that edge with bit-identical arithmetic.
+ * - Functional axis: the axis of the largest |component| of the normal; ties go to the lowest
+ *   axis index.
+ * - Column test: a lattice point (u, v) of the coordinate plane orthogonal to an axis is in the
+ *   triangle's projection when all three edge functions are >= 0 (closed test: points on an
+ *   edge or a vertex belong to every triangle that has that edge or vertex).
+ * - Height rounding: the voxel of a column is floor(w + 1/2), w the height of the triangle's
+ *   plane over the column; a height exactly half-way between two lattice points goes to the
+ *   upper one.
+ */
+#ifndef digTriangleRaster_h
+#define digTriangleRaster_h
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace dig
+{
+
+using Point3 = std::array<double, 3>;
+
+/// The rounding rule of the naive model: nearest lattice coordinate, half-way goes up.
+inline std::int32_t RoundToLattice(double w)
+{
+  return std::int32_t(std::floor(w + 0.5));
+}
+
+/// The two coordinate axes of the plane orthogonal to `axis`, lower index first.
+inline std::array<int, 2> PlaneAxes(int axis)
+{
+  return axis == 0 ? std::array<int, 2>{ { 1, 2 } }
+                   : (axis == 1 ? std::array<int, 2>{ { 0, 2 } } : std::array<int, 2>{ { 0, 1 } });
+}
+
+/// A triangle of scaled space in canonical vertex order.
+struct CanonicalTriangle
+{
+  std::array<Point3, 3> P;
+  Point3 Normal{ { 0, 0, 0 } }; ///< (P1 - P0) x (P2 - P0), in canonical order.
+  int FunctionalAxis = 0;
+  bool Degenerate = true; ///< zero area (or not finite)
+
+  CanonicalTriangle() = default;
+  CanonicalTriangle(const Point3& a, const Point3& b, const Point3& c)
+  {
+    this->P = { a, b, c };
+    std::sort(this->P.begin(), this->P.end());
+    const Point3 e1{ { P[1][0] - P[0][0], P[1][1] - P[0][1], P[1][2] - P[0][2] } };
+    const Point3 e2{ { P[2][0] - P[0][0], P[2][1] - P[0][1], P[2][2] - P[0][2] } };
+    this->Normal = { { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+      e1[0] * e2[1] - e1[1] * e2[0] } };
+    const double ax = std::fabs(Normal[0]), ay = std::fabs(Normal[1]), az = std::fabs(Normal[2]);
+    this->FunctionalAxis = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+    const double largest = std::max(ax, std::max(ay, az));
+    this->Degenerate = !(largest > 0.0) || !std::isfinite(largest);
+  }
+
+  /// Edge function of the canonical edge (Pa, Pb), a < b, at (u, v) in the plane of `axes`.
+  double Edge(int a, int b, const std::array<int, 2>& axes, double u, double v) const
+  {
+    const int i = axes[0], j = axes[1];
+    return (P[b][i] - P[a][i]) * (v - P[a][j]) - (P[b][j] - P[a][j]) * (u - P[a][i]);
+  }
+
+  /**
+   * Calls visit(u, v, height) for every lattice point (u, v) of the plane orthogonal to `axis`
+   * (u along PlaneAxes(axis)[0], v along [1]) inside the closed projection of the triangle,
+   * with the height of the triangle's plane over it along `axis`. Nothing is visited when the
+   * projection on that plane has zero area.
+   */
+  template <typename Visitor>
+  void ForEachColumn(int axis, Visitor&& visit) const
+  {
+    if (this->Degenerate)
+    {
+      return;
+    }
+    const std::array<int, 2> axes = PlaneAxes(axis);
+    const int iu = axes[0], iv = axes[1];
+    // Orientation of the projected triangle; the edge (P0, P2) runs against the cycle.
+    const double orientation = this->Edge(0, 1, axes, P[2][iu], P[2][iv]);
+    if (orientation == 0.0 || this->Normal[axis] == 0.0)
+    {
+      return;
+    }
+    const double s = orientation > 0.0 ? 1.0 : -1.0;
+    const double minW = std::min(P[0][axis], std::min(P[1][axis], P[2][axis]));
+    const double maxW = std::max(P[0][axis], std::max(P[1][axis], P[2][axis]));
+    const double minU = std::min(P[0][iu], std::min(P[1][iu], P[2][iu]));
+    const double maxU = std::max(P[0][iu], std::max(P[1][iu], P[2][iu]));
+    const double minV = std::min(P[0][iv], std::min(P[1][iv], P[2][iv]));
+    const double maxV = std::max(P[0][iv], std::max(P[1][iv], P[2][iv]));
+    const std::int64_t firstU = std::int64_t(std::ceil(minU));
+    const std::int64_t lastU = std::int64_t(std::floor(maxU));
+    const std::int64_t firstV = std::int64_t(std::ceil(minV));
+    const std::int64_t lastV = std::int64_t(std::floor(maxV));
+    static const int edges[3][2] = { { 0, 1 }, { 1, 2 }, { 0, 2 } };
+    for (std::int64_t u = firstU; u <= lastU; ++u)
+    {
+      // Span of the row from the edges it crosses; widened by one on each side and then decided
+      // by the exact closed test, so rounding in the span never drops or adds a column.
+      double lo = maxV, hi = minV;
+      for (const auto& e : edges)
+      {
+        const Point3& a = P[e[0]];
+        const Point3& b = P[e[1]];
+        const double ua = a[iu], ub = b[iu];
+        if (double(u) < std::min(ua, ub) || double(u) > std::max(ua, ub))
+        {
+          continue;
+        }
+        if (ua == ub)
+        {
+          lo = std::min(lo, std::min(a[iv], b[iv]));
+          hi = std::max(hi, std::max(a[iv], b[iv]));
+        }
+        else
+        {
+          const double t = (double(u) - ua) / (ub - ua);
+          const double v = a[iv] + t * (b[iv] - a[iv]);
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+      }
+      if (lo > hi)
+      {
+        continue;
+      }
+      const std::int64_t vBegin = std::max(firstV, std::int64_t(std::ceil(lo)) - 1);
+      const std::int64_t vEnd = std::min(lastV, std::int64_t(std::floor(hi)) + 1);
+      for (std::int64_t v = vBegin; v <= vEnd; ++v)
+      {
+        const double du = double(u), dv = double(v);
+        if (s * this->Edge(0, 1, axes, du, dv) >= 0.0 && s * this->Edge(1, 2, axes, du, dv) >= 0.0 &&
+          -s * this->Edge(0, 2, axes, du, dv) >= 0.0)
+        {
+          // Inside the projection the true height lies within the triangle's range along the
+          // axis; clamping keeps nearly parallel projections (tiny Normal[axis]) in it too.
+          const double height = std::min(maxW, std::max(minW, this->PlaneHeight(axis, du, dv)));
+          visit(u, v, height);
+        }
+      }
+    }
+  }
+
+  /// Calls visit(x, y, z) for every voxel of the naive triangle N(t).
+  template <typename Visitor>
+  void ForEachNaiveVoxel(Visitor&& visit) const
+  {
+    const int w = this->FunctionalAxis;
+    const std::array<int, 2> axes = PlaneAxes(w);
+    this->ForEachColumn(w, [&](std::int64_t u, std::int64_t v, double height) {
+      std::array<std::int64_t, 3> c;
+      c[axes[0]] = u;
+      c[axes[1]] = v;
+      c[w] = RoundToLattice(height);
+      visit(c);
+    });
+  }
+
+  /// Height along `axis` of the triangle's plane over (u, v) of the plane orthogonal to it.
+  /// Requires Normal[axis] != 0.
+  double PlaneHeight(int axis, double u, double v) const
+  {
+    const std::array<int, 2> axes = PlaneAxes(axis);
+    return P[0][axis] -
+      (Normal[axes[0]] * (u - P[0][axes[0]]) + Normal[axes[1]] * (v - P[0][axes[1]])) /
+      Normal[axis];
+  }
+};
+
+} // namespace dig
+
+#endif

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digTriangleSoup.h
+ * @brief Triangles in scaled space and the parallel, deterministic voxel collection over them.
+ *
+ * CollectVoxels runs a per-triangle producer in parallel (vtkSMPTools) in chunks, so that
+ * progress is reported and abort is checked from the calling thread between chunks, then sorts
+ * what the producers emitted by (key, label, triangle id) and keeps the first entry per key. The
+ * result is therefore identical for any number of threads and any triangle order that keeps the
+ * ids: a voxel gets the lowest label (naive before Steiner) and, for that label, the lowest
+ * triangle id that produced it.
+ */
+#ifndef digTriangleSoup_h
+#define digTriangleSoup_h
+
+#include "digTriangleRaster.h"
+#include "digVoxelSet.h"
+
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
+
+#include <functional>
+#include <vector>
+
+namespace dig
+{
+
+/// A triangle mesh already multiplied by the scale factor xi (one voxel = one unit).
+struct TriangleSoup
+{
+  std::vector<Point3> Points;
+  std::vector<std::array<std::int64_t, 3>> Triangles;
+
+  std::size_t Size() const { return this->Triangles.size(); }
+  CanonicalTriangle Triangle(std::size_t t) const
+  {
+    const auto& ids = this->Triangles[t];
+    return CanonicalTriangle(this->Points[ids[0]], this->Points[ids[1]], this->Points[ids[2]]);
+  }
+  /// Number of zero-area triangles (they produce no voxels).
+  std::size_t CountDegenerate() const;
+};
+
+/// One voxel emitted by a producer. Label values above SteinerLabel name Steiner causes; they
+/// are folded to SteinerLabel in the VoxelSet, lower values winning.
+struct VoxelEntry
+{
+  VoxelKey Key;
+  std::int32_t TriangleId;
+  std::uint8_t Label;
+  std::uint8_t Axis;
+};
+
+inline bool operator<(const VoxelEntry& a, const VoxelEntry& b)
+{
+  if (a.Key != b.Key)
+  {
+    return a.Key < b.Key;
+  }
+  if (a.Label != b.Label)
+  {
+    return a.Label < b.Label;
+  }
+  return a.TriangleId < b.TriangleId;
+}
+
+/// What one thread's producer calls write into.
+struct VoxelSink
+{
+  std::vector<VoxelEntry> Entries;
+  std::size_t Events = 0;               ///< a count the producer may keep (e.g. jumps found)
+  std::vector<std::int32_t> Scratch;    ///< reusable per-thread buffer for the producer
+
+  void Emit(const std::array<std::int64_t, 3>& c, std::int32_t triangleId, std::uint8_t label,
+    std::uint8_t axis)
+  {
+    this->Entries.push_back({ PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])),
+      triangleId, label, axis });
+  }
+};
+
+/// Progress and abort, called from the thread that runs the algorithm.
+struct ProgressHooks
+{
+  std::function<void(double)> Report;
+  std::function<bool()> Abort;
+
+  void Progress(double p) const
+  {
+    if (this->Report)
+    {
+      this->Report(p);
+    }
+  }
+  bool Aborted() const { return this->Abort && this->Abort(); }
+};
+
+/**
+ * Runs produce(triangleId, triangle, sink) for every non-degenerate triangle, in parallel, and
+ * merges the entries into `output`. Progress goes from `progressBegin` to `progressEnd`.
+ * Returns false (output cleared) when aborted. `extraLabels[l]` receives how many voxels were
+ * kept with entry label l (size it to the largest label + 1), and `events` the producers' sum.
+ */
+template <typename Producer>
+bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressHooks& hooks,
+  VoxelSet& output, std::vector<std::size_t>* labelCounts = nullptr, std::size_t* events = nullptr,
+  double progressBegin = 0.0, double progressEnd = 1.0)
+{
+  output.Clear();
+  vtkSMPThreadLocal<VoxelSink> sinks;
+  const std::size_t n = soup.Size();
+  const std::size_t chunks = n < 20000 ? 1 : 20;
+  const double span = progressEnd - progressBegin;
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk)
+  {
+    if (hooks.Aborted())
+    {
+      return false;
+    }
+    const vtkIdType begin = vtkIdType(n * chunk / chunks);
+    const vtkIdType end = vtkIdType(n * (chunk + 1) / chunks);
+    vtkSMPTools::For(begin, end, 256, [&](vtkIdType first, vtkIdType last) {
+      VoxelSink& sink = sinks.Local();
+      for (vtkIdType t = first; t < last; ++t)
+      {
+        const CanonicalTriangle triangle = soup.Triangle(std::size_t(t));
+        if (!triangle.Degenerate)
+        {
+          produce(std::int32_t(t), triangle, sink);
+        }
+      }
+    });
+    hooks.Progress(progressBegin + span * 0.8 * double(chunk + 1) / double(chunks));
+  }
+
+  std::size_t total = 0;
+  std::size_t eventSum = 0;
+  for (auto& sink : sinks)
+  {
+    total += sink.Entries.size();
+    eventSum += sink.Events;
+  }
+  std::vector<VoxelEntry> entries;
+  entries.reserve(total);
+  for (auto& sink : sinks)
+  {
+    entries.insert(entries.end(), sink.Entries.begin(), sink.Entries.end());
+    std::vector<VoxelEntry>().swap(sink.Entries);
+  }
+  if (hooks.Aborted())
+  {
+    return false;
+  }
+  vtkSMPTools::Sort(entries.begin(), entries.end());
+  hooks.Progress(progressBegin + span * 0.95);
+
+  output.Reserve(entries.size());
+  for (std::size_t i = 0; i < entries.size(); ++i)
+  {
+    const VoxelEntry& e = entries[i];
+    if (i > 0 && entries[i - 1].Key == e.Key)
+    {
+      continue;
+    }
+    output.PushBack(e.Key, e.Label > SteinerLabel ? std::uint8_t(SteinerLabel) : e.Label,
+      e.TriangleId, e.Axis);
+    if (labelCounts && e.Label < labelCounts->size())
+    {
+      ++(*labelCounts)[e.Label];
+    }
+  }
+  if (events)
+  {
+    *events = eventSum;
+  }
+  hooks.Progress(progressEnd);
+  return true;
+}
+
+/// N(S): the naive voxelization of every triangle of the soup (DESIGN.md section 2).
+class DIGFILTERS_EXPORT NaiveVoxelizer
+{
+public:
+  /// Fills `output` with N(S), labels NaiveLabel. Returns false when aborted.
+  bool Execute(const TriangleSoup& soup, VoxelSet& output, const ProgressHooks& hooks = {}) const;
+};
+
+} // namespace dig
+
+#endif

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "digVoxelSet.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace dig
+{
+
+void VoxelSet::Clear()
+{
+  this->Keys.clear();
+  this->Labels.clear();
+  this->TriangleIds.clear();
+  this->Axes.clear();
+}
+
+void VoxelSet::Reserve(std::size_t n)
+{
+  this->Keys.reserve(n);
+  this->Labels.reserve(n);
+  this->TriangleIds.reserve(n);
+  this->Axes.reserve(n);
+}
+
+void VoxelSet::PushBack(VoxelKey key, std::uint8_t label, std::int32_t triangleId, std::uint8_t axis)
+{
+  this->Keys.push_back(key);
+  this->Labels.push_back(label);
+  this->TriangleIds.push_back(triangleId);
+  this->Axes.push_back(axis);
+}
+
+bool VoxelSet::GetBounds(std::array<std::int32_t, 6>& bounds) const
+{
+  if (this->Keys.empty())
+  {
+    return false;
+  }
+  // z is the most significant part of the key, so the first and last keys bound z.
+  const auto first = UnpackVoxel(this->Keys.front());
+  const auto last = UnpackVoxel(this->Keys.back());
+  bounds = { first[0], first[0], first[1], first[1], first[2], last[2] };
+  for (VoxelKey key : this->Keys)
+  {
+    const auto c = UnpackVoxel(key);
+    bounds[0] = std::min(bounds[0], c[0]);
+    bounds[1] = std::max(bounds[1], c[0]);
+    bounds[2] = std::min(bounds[2], c[1]);
+    bounds[3] = std::max(bounds[3], c[1]);
+  }
+  return true;
+}
+
+std::size_t VoxelSet::CountLabel(std::uint8_t label) const
+{
+  return std::size_t(std::count(this->Labels.begin(), this->Labels.end(), label));
+}
+
+VoxelSet VoxelSet::Select(bool naiveOnly) const
+{
+  VoxelSet result;
+  if (!naiveOnly)
+  {
+    result = *this;
+    return result;
+  }
+  result.Reserve(this->Size());
+  for (std::size_t i = 0; i < this->Size(); ++i)
+  {
+    if (this->Labels[i] == NaiveLabel)
+    {
+      result.PushBack(this->Keys[i], this->Labels[i], this->TriangleIds[i], this->Axes[i]);
+    }
+  }
+  return result;
+}
+
+void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
+{
+  margin = std::max(margin, 1);
+  this->Bits.clear();
+  this->Ranks.clear();
+  this->Positions.clear();
+  if (keys.empty())
+  {
+    this->Origin = { 0, 0, 0 };
+    this->Dimensions = { 1, 1, 1 };
+    this->Bits.assign(1, 0);
+    this->Ranks.assign(1, 0);
+    return;
+  }
+  std::array<std::int32_t, 3> lo = UnpackVoxel(keys.front());
+  std::array<std::int32_t, 3> hi = lo;
+  for (VoxelKey key : keys)
+  {
+    const auto c = UnpackVoxel(key);
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a]);
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Origin[a] = lo[a] - margin;
+    this->Dimensions[a] = std::int64_t(hi[a]) - lo[a] + 1 + 2 * margin;
+  }
+  const std::int64_t cells = this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2];
+  const std::size_t words = std::size_t((cells + 63) / 64);
+  this->Bits.assign(words, 0);
+  this->Ranks.assign(words, 0);
+  this->Positions.resize(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    const auto c = UnpackVoxel(keys[i]);
+    const std::int64_t linear = this->Linear(c[0], c[1], c[2]);
+    this->Positions[i] = linear;
+    this->Bits[std::size_t(linear >> 6)] |= std::uint64_t(1) << (linear & 63);
+  }
+  std::uint32_t running = 0;
+  for (std::size_t w = 0; w < words; ++w)
+  {
+    this->Ranks[w] = running;
+    running += std::uint32_t(__builtin_popcountll(this->Bits[w]));
+  }
+}
+
+std::vector<std::int64_t> VoxelIndex::NeighbourOffsets(int connectivity) const
+{
+  std::vector<std::int64_t> result;
+  for (const auto& d : NeighbourhoodOffsets(connectivity))
+  {
+    result.push_back((std::int64_t(d[2]) * this->Dimensions[1] + d[1]) * this->Dimensions[0] + d[0]);
+  }
+  return result;
+}
+
+std::vector<std::array<int, 3>> NeighbourhoodOffsets(int connectivity)
+{
+  std::vector<std::array<int, 3>> result;
+  if (connectivity != 6 && connectivity != 18 && connectivity != 26)
+  {
+    return result;
+  }
+  for (int order = 1; order <= 3; ++order)
+  {
+    for (int dz = -1; dz <= 1; ++dz)
+    {
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const int nonZero = (dx != 0) + (dy != 0) + (dz != 0);
+          const int allowed = connectivity == 6 ? 1 : (connectivity == 18 ? 2 : 3);
+          if (nonZero == order && order <= allowed)
+          {
+            result.push_back({ dx, dy, dz });
+          }
+        }
+      }
+    }
+  }
+  return result;
+}
+
+std::string FormatBytes(double bytes)
+{
+  const char* units[] = { "B", "KiB", "MiB", "GiB", "TiB", "PiB" };
+  int unit = 0;
+  while (bytes >= 1024.0 && unit < 5)
+  {
+    bytes /= 1024.0;
+    ++unit;
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.1f %s", bytes, units[unit]);
+  return buffer;
+}
+
+} // namespace dig

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digVoxelSet.h
+ * @brief The compact voxel list every DIG algorithm works on, and a bit-mask index over it.
+ *
+ * Voxels live on the integer lattice of scaled space (DESIGN.md section 2): voxel (x, y, z) is
+ * the closed unit cube centred at (x, y, z). A VoxelSet keeps them as a sorted list of packed
+ * keys plus per-voxel attributes (struct of arrays). The key order is z-major, then y, then x,
+ * which is the cell order of vtkImageData, so building an image or a bit mask from the list is
+ * a single forward pass.
+ *
+ * VoxelIndex answers "is (x, y, z) in the set, and at which position of the list" in O(1) with
+ * one bit per cell of the bounding box plus one 32-bit prefix count per 64 cells, instead of a
+ * dense int32 grid (DESIGN.md section 7: first-touch memory is the bottleneck here).
+ */
+#ifndef digVoxelSet_h
+#define digVoxelSet_h
+
+#include "DIGFiltersModule.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dig
+{
+
+using VoxelKey = std::uint64_t;
+
+/// Lattice coordinates must lie in [MinimumCoordinate, MaximumCoordinate] to pack into a key.
+constexpr int CoordinateBits = 21;
+constexpr std::int32_t MinimumCoordinate = -(1 << (CoordinateBits - 1));
+constexpr std::int32_t MaximumCoordinate = (1 << (CoordinateBits - 1)) - 1;
+
+/// Voxel labels, as stored in the `VoxelLabel` cell array.
+enum VoxelLabelValue : std::uint8_t
+{
+  EmptyLabel = 0,
+  NaiveLabel = 1,
+  SteinerLabel = 2
+};
+
+inline VoxelKey PackVoxel(std::int32_t x, std::int32_t y, std::int32_t z)
+{
+  const VoxelKey mask = (VoxelKey(1) << CoordinateBits) - 1;
+  return ((VoxelKey(z - MinimumCoordinate) & mask) << (2 * CoordinateBits)) |
+    ((VoxelKey(y - MinimumCoordinate) & mask) << CoordinateBits) |
+    (VoxelKey(x - MinimumCoordinate) & mask);
+}
+
+inline std::array<std::int32_t, 3> UnpackVoxel(VoxelKey key)
+{
+  const VoxelKey mask = (VoxelKey(1) << CoordinateBits) - 1;
+  return { std::int32_t(key & mask) + MinimumCoordinate,
+    std::int32_t((key >> CoordinateBits) & mask) + MinimumCoordinate,
+    std::int32_t((key >> (2 * CoordinateBits)) & mask) + MinimumCoordinate };
+}
+
+inline bool CoordinateFits(double c)
+{
+  return c >= MinimumCoordinate && c <= MaximumCoordinate;
+}
+
+/**
+ * A set of voxels with their attributes, sorted by key, keys unique.
+ * TriangleIds holds, per voxel, the lowest id of the triangles that produced it with that label;
+ * Axes the functional axis (0, 1, 2) of that triangle.
+ */
+class DIGFILTERS_EXPORT VoxelSet
+{
+public:
+  std::vector<VoxelKey> Keys;
+  std::vector<std::uint8_t> Labels;
+  std::vector<std::int32_t> TriangleIds;
+  std::vector<std::uint8_t> Axes;
+
+  std::size_t Size() const { return this->Keys.size(); }
+  bool Empty() const { return this->Keys.empty(); }
+  void Clear();
+  void Reserve(std::size_t n);
+  void PushBack(VoxelKey key, std::uint8_t label, std::int32_t triangleId, std::uint8_t axis);
+
+  /// Inclusive bounding box of the voxel coordinates: {xmin, xmax, ymin, ymax, zmin, zmax}.
+  /// Returns false for an empty set.
+  bool GetBounds(std::array<std::int32_t, 6>& bounds) const;
+
+  /// Number of voxels with the given label.
+  std::size_t CountLabel(std::uint8_t label) const;
+
+  /// The subset whose label passes `keep` (labels in {1, 2} by default: all non-empty voxels).
+  VoxelSet Select(bool naiveOnly) const;
+};
+
+/**
+ * Bit-mask membership and rank over the bounding box of a VoxelSet, grown by a margin so that
+ * every 26-neighbour of a member has a valid linear position (no bounds checks in hot loops).
+ */
+class DIGFILTERS_EXPORT VoxelIndex
+{
+public:
+  /// Builds the index of `keys` (sorted, unique). `margin` >= 1 cells are added on every side.
+  void Build(const std::vector<VoxelKey>& keys, int margin = 1);
+
+  /// Linear position of (x, y, z) in the box; the point must be inside the box.
+  std::int64_t Linear(std::int32_t x, std::int32_t y, std::int32_t z) const
+  {
+    return (std::int64_t(z - this->Origin[2]) * this->Dimensions[1] + (y - this->Origin[1])) *
+      this->Dimensions[0] +
+      (x - this->Origin[0]);
+  }
+  bool InBox(std::int32_t x, std::int32_t y, std::int32_t z) const
+  {
+    return x >= this->Origin[0] && y >= this->Origin[1] && z >= this->Origin[2] &&
+      x < this->Origin[0] + this->Dimensions[0] && y < this->Origin[1] + this->Dimensions[1] &&
+      z < this->Origin[2] + this->Dimensions[2];
+  }
+  bool ContainsLinear(std::int64_t linear) const
+  {
+    return (this->Bits[std::size_t(linear >> 6)] >> (linear & 63)) & 1u;
+  }
+  /// Position of the voxel in the VoxelSet's list, or -1 when absent.
+  std::int64_t FindLinear(std::int64_t linear) const
+  {
+    const std::uint64_t word = this->Bits[std::size_t(linear >> 6)];
+    const std::uint64_t bit = std::uint64_t(1) << (linear & 63);
+    if (!(word & bit))
+    {
+      return -1;
+    }
+    return std::int64_t(this->Ranks[std::size_t(linear >> 6)]) +
+      __builtin_popcountll(word & (bit - 1));
+  }
+  /// Position of (x, y, z) in the list, or -1 when absent or outside the box.
+  std::int64_t Find(std::int32_t x, std::int32_t y, std::int32_t z) const
+  {
+    return this->InBox(x, y, z) ? this->FindLinear(this->Linear(x, y, z)) : -1;
+  }
+  /// Linear position of every list entry, in list order.
+  const std::vector<std::int64_t>& GetLinearPositions() const { return this->Positions; }
+  /// The linear offsets of the 26 (or 18, 6) neighbours, in a fixed order.
+  std::vector<std::int64_t> NeighbourOffsets(int connectivity) const;
+
+  std::array<std::int32_t, 3> Origin{ { 0, 0, 0 } };
+  std::array<std::int64_t, 3> Dimensions{ { 0, 0, 0 } };
+
+private:
+  std::vector<std::uint64_t> Bits;
+  std::vector<std::uint32_t> Ranks;
+  std::vector<std::int64_t> Positions;
+};
+
+/// The lattice offsets of the 6-, 18- or 26-neighbourhood (faces first, then edges, then
+/// corners), or an empty list for any other connectivity.
+DIGFILTERS_EXPORT std::vector<std::array<int, 3>> NeighbourhoodOffsets(int connectivity);
+
+/// Memory, in bytes, that a dense image of `cells` cells with `bytesPerCell` bytes of cell arrays
+/// needs; and a human-readable form ("3.2 GiB") for error messages.
+DIGFILTERS_EXPORT std::string FormatBytes(double bytes);
+
+} // namespace dig
+
+#endif

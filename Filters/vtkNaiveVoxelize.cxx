@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkNaiveVoxelize.h"
+
+#include "digImageBridge.h"
+#include "digTriangleSoup.h"
+
+#include <vtkAlgorithmOutput.h>
+#include <vtkCellData.h>
+#include <vtkDemandDrivenPipeline.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkNaiveVoxelize);
+
+vtkNaiveVoxelize::vtkNaiveVoxelize() = default;
+
+int vtkNaiveVoxelize::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+bool vtkNaiveVoxelize::ComputeLattice(
+  vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells)
+{
+  if (!mesh || mesh->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("NaiveVoxelize: the input mesh is empty (no points).");
+    return false;
+  }
+  if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+  {
+    vtkErrorMacro("NaiveVoxelize: the input has no polygons or triangle strips to voxelize ("
+      << mesh->GetNumberOfLines() << " lines, " << mesh->GetNumberOfVerts() << " vertices).");
+    return false;
+  }
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  for (double b : bounds)
+  {
+    if (!std::isfinite(b))
+    {
+      vtkErrorMacro("NaiveVoxelize: the input has NaN or infinite point coordinates.");
+      return false;
+    }
+  }
+  const double longest =
+    std::max(bounds[1] - bounds[0], std::max(bounds[3] - bounds[2], bounds[5] - bounds[4]));
+  if (this->SizingMode == RESOLUTION)
+  {
+    if (!(longest > 0.0))
+    {
+      vtkErrorMacro("NaiveVoxelize: the input's bounding box has zero size; Resolution mode "
+                    "cannot choose a scale factor (use ScaleFactor mode).");
+      return false;
+    }
+    xi = double(this->Resolution) / longest;
+  }
+  else
+  {
+    xi = this->ScaleFactor;
+  }
+  if (!(xi > 0.0) || !std::isfinite(xi))
+  {
+    vtkErrorMacro("NaiveVoxelize: the scale factor must be positive and finite (got " << xi << ").");
+    return false;
+  }
+  cells = dig::LatticeBoundsOfMesh(bounds, xi, this->Padding);
+  for (std::int64_t c : cells)
+  {
+    if (c < dig::MinimumCoordinate || c > dig::MaximumCoordinate)
+    {
+      vtkErrorMacro("NaiveVoxelize: at scale factor "
+        << xi << " the mesh spans lattice coordinates [" << cells[0] << ", " << cells[1] << "] x ["
+        << cells[2] << ", " << cells[3] << "] x [" << cells[4] << ", " << cells[5]
+        << "], beyond the supported range [" << dig::MinimumCoordinate << ", "
+        << dig::MaximumCoordinate
+        << "] (huge coordinates or scale factor; the lattice is anchored at the world origin).");
+      return false;
+    }
+  }
+  const double needed = dig::NumberOfCells(cells) * dig::VoxelImageBytesPerCell;
+  if (needed > this->MemoryLimit * 1024.0 * 1024.0)
+  {
+    vtkErrorMacro("NaiveVoxelize: the output grid of "
+      << (cells[1] - cells[0] + 1) << " x " << (cells[3] - cells[2] + 1) << " x "
+      << (cells[5] - cells[4] + 1) << " voxels would need " << dig::FormatBytes(needed)
+      << " of cell arrays, more than MemoryLimit ("
+      << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
+      << "). Lower the Resolution or ScaleFactor, or raise MemoryLimit.");
+    return false;
+  }
+  return true;
+}
+
+int vtkNaiveVoxelize::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // The extent depends on the mesh's bounds: bring the input up to date first.
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0))
+  {
+    producer->Update(this->GetInputConnection(0, 0)->GetIndex());
+  }
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  double xi = 0.0;
+  std::array<std::int64_t, 6> cells;
+  if (!this->ComputeLattice(mesh, xi, cells))
+  {
+    const int empty[6] = { 0, -1, 0, -1, 0, -1 };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), empty, 6);
+    if (vtkImageData* output = vtkImageData::GetData(outInfo))
+    {
+      output->Initialize();
+    }
+    return 1;
+  }
+  const std::array<int, 6> extent = dig::PointExtentOfCells(cells);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent.data(), 6);
+  const double spacing[3] = { 1.0 / xi, 1.0 / xi, 1.0 / xi };
+  const double origin[3] = { -0.5 / xi, -0.5 / xi, -0.5 / xi };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(CAN_PRODUCE_SUB_EXTENT(), 0);
+  return 1;
+}
+
+int vtkNaiveVoxelize::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole mesh is needed for any part of the lattice.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  return 1;
+}
+
+int vtkNaiveVoxelize::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->Initialize();
+  this->UsedScaleFactor = 0.0;
+
+  double xi = 0.0;
+  std::array<std::int64_t, 6> cells;
+  if (!this->ComputeLattice(mesh, xi, cells))
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.0);
+
+  dig::TriangleSoup soup;
+  dig::SoupReport report;
+  dig::BuildTriangleSoup(mesh, xi, soup, report);
+  if (report.NonFinitePoints > 0)
+  {
+    vtkErrorMacro("NaiveVoxelize: " << report.NonFinitePoints
+                                    << " input points have NaN or infinite coordinates.");
+    return 1;
+  }
+  if (report.Lines + report.Vertices > 0)
+  {
+    vtkWarningMacro("NaiveVoxelize: ignored " << report.Lines << " lines and " << report.Vertices
+                                              << " vertices; only polygons and strips are voxelized.");
+  }
+
+  dig::ProgressHooks hooks;
+  hooks.Report = [this](double p) { this->UpdateProgress(0.9 * p); };
+  hooks.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  dig::VoxelSet voxels;
+  if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks))
+  {
+    vtkWarningMacro("NaiveVoxelize: aborted.");
+    return 1;
+  }
+  const std::size_t degenerate = soup.CountDegenerate();
+
+  dig::SetUpLatticeImage(output, cells, xi);
+  dig::WriteVoxelArrays(voxels, output);
+  dig::SetFieldCount(output, "NumberOfVoxels", vtkIdType(voxels.Size()));
+  dig::SetFieldCount(output, "NumberOfTriangles", vtkIdType(soup.Size()));
+  dig::SetFieldCount(output, "NumberOfDegenerateTriangles", vtkIdType(degenerate));
+  this->UsedScaleFactor = xi;
+  if (degenerate > 0)
+  {
+    vtkWarningMacro("NaiveVoxelize: skipped " << degenerate << " zero-area triangles of "
+                                              << soup.Size() << ".");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkNaiveVoxelize::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SizingMode: " << (this->SizingMode == RESOLUTION ? "Resolution" : "ScaleFactor")
+     << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "ScaleFactor: " << this->ScaleFactor << "\n";
+  os << indent << "Padding: " << this->Padding << "\n";
+  os << indent << "MemoryLimit (MiB): " << this->MemoryLimit << "\n";
+  os << indent << "UsedScaleFactor: " << this->UsedScaleFactor << "\n";
+}

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkNaiveVoxelize
+ * @brief Naive voxelization N(S, xi) of a triangle mesh (DIG paper, section 2).
+ *
+ * Every triangle t is digitized in the naive model on its functional plane F(t): for each
+ * lattice column of F(t) in the closed projection of t, the one voxel whose functional
+ * coordinate is floor(w + 1/2), w the height of t's plane over the column. The output is a
+ * vtkImageData whose cells are the voxels; cell (i, j, k) is lattice voxel (i, j, k), centred at
+ * the world point (i, j, k) / xi, so the same triangle gives the same voxels wherever it stands.
+ *
+ * Rules that make the result unique:
+ * - Vertices are sorted lexicographically before any arithmetic: the voxels do not depend on
+ *   vertex order, orientation, or the order triangles are processed (nor on the thread count).
+ * - Functional axis: largest |normal component|; ties go to the lowest axis (x before y before z).
+ * - A lattice point on a projected edge or vertex belongs to the projection (closed test).
+ * - A height exactly half-way between two lattice coordinates rounds up (towards +infinity).
+ * - A voxel made by several triangles keeps the lowest triangle id in `TriangleId`.
+ *
+ * Input: vtkPolyData. Polygons are triangulated (ear clipping), strips split; lines and vertices
+ * are ignored with a warning; zero-area triangles are skipped and counted.
+ * `TriangleId` counts triangles in that order (polygons, then strips): for a triangle mesh it is
+ * the polygon's index.
+ *
+ * Output cell arrays: `VoxelLabel` (uint8, 1 on N(S), 0 elsewhere), `TriangleId` (int32, -1 on
+ * empty cells), `FunctionalAxis` (int8: 0, 1, 2; -1 on empty cells). Field data: `ScaleFactor`,
+ * `NumberOfVoxels`, `NumberOfTriangles`, `NumberOfDegenerateTriangles`.
+ *
+ * Sizing: `SizingMode` Resolution (xi = Resolution / longest bounding-box side) or ScaleFactor
+ * (xi given). `Padding` empty voxels surround the surface. An output whose cell arrays would
+ * exceed `MemoryLimit` (MiB) is refused with the size it would need.
+ *
+ * The lattice extent depends on the mesh bounds, which the pipeline only knows once the input
+ * has executed; RequestInformation therefore updates the input before it reports the extent.
+ */
+#ifndef vtkNaiveVoxelize_h
+#define vtkNaiveVoxelize_h
+
+#include "DIGFiltersModule.h"
+
+#include <vtkImageAlgorithm.h>
+
+#include <array>
+#include <cstdint>
+
+class vtkPolyData;
+
+class DIGFILTERS_EXPORT vtkNaiveVoxelize : public vtkImageAlgorithm
+{
+public:
+  static vtkNaiveVoxelize* New();
+  vtkTypeMacro(vtkNaiveVoxelize, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SizingModes
+  {
+    RESOLUTION = 0,
+    SCALE_FACTOR = 1
+  };
+
+  ///@{
+  /// How xi is chosen: RESOLUTION (default) or SCALE_FACTOR.
+  vtkSetClampMacro(SizingMode, int, RESOLUTION, SCALE_FACTOR);
+  vtkGetMacro(SizingMode, int);
+  void SetSizingModeToResolution() { this->SetSizingMode(RESOLUTION); }
+  void SetSizingModeToScaleFactor() { this->SetSizingMode(SCALE_FACTOR); }
+  ///@}
+
+  ///@{
+  /// Voxels along the longest bounding-box side (RESOLUTION mode). Default 128.
+  vtkSetClampMacro(Resolution, int, 1, 65536);
+  vtkGetMacro(Resolution, int);
+  ///@}
+
+  ///@{
+  /// xi, voxels per world unit (SCALE_FACTOR mode). Default 1. Must be positive and finite.
+  vtkSetMacro(ScaleFactor, double);
+  vtkGetMacro(ScaleFactor, double);
+  ///@}
+
+  ///@{
+  /// Empty voxels around the surface on every side. Default 2.
+  vtkSetClampMacro(Padding, int, 0, 1024);
+  vtkGetMacro(Padding, int);
+  ///@}
+
+  ///@{
+  /// Largest output, in MiB of cell arrays, the filter will allocate. Default 4096 (4 GiB).
+  vtkSetClampMacro(MemoryLimit, double, 1.0, 1.0e9);
+  vtkGetMacro(MemoryLimit, double);
+  ///@}
+
+  /// The scale factor used by the last execution (0 before any).
+  vtkGetMacro(UsedScaleFactor, double);
+
+protected:
+  vtkNaiveVoxelize();
+  ~vtkNaiveVoxelize() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SizingMode = RESOLUTION;
+  int Resolution = 128;
+  double ScaleFactor = 1.0;
+  int Padding = 2;
+  double MemoryLimit = 4096.0;
+  double UsedScaleFactor = 0.0;
+
+private:
+  vtkNaiveVoxelize(const vtkNaiveVoxelize&) = delete;
+  void operator=(const vtkNaiveVoxelize&) = delete;
+
+  /// Computes xi and the cell bounds from the mesh; false with an error message when the
+  /// mesh or the settings cannot be voxelized.
+  bool ComputeLattice(vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells);
+};
+
+#endif

@@ -1,0 +1,5 @@
+paraview_add_plugin(DIG
+  VERSION "${PROJECT_VERSION}"
+  MODULES DIG::Filters
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+  SERVER_MANAGER_XML DIGFilters.xml)

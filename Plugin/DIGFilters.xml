@@ -1,0 +1,76 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+
+    <SourceProxy name="NaiveVoxelize" class="vtkNaiveVoxelize" label="NaiveVoxelize">
+      <Documentation
+        long_help="Naive voxelization N(S, xi) of a triangle mesh: one voxel per lattice column of each triangle's functional plane."
+        short_help="Naive voxelization of a triangle mesh.">
+        Digitizes every triangle in the naive model on its functional plane (the coordinate
+        plane orthogonal to the largest normal component, ties to the lowest axis): for each
+        lattice column inside the closed projection of the triangle, the voxel at
+        floor(w + 1/2), w the height of the triangle's plane (half-way heights round up). The
+        output is an image whose cells are the voxels, centred on the lattice points (i, j, k)/xi
+        of the world, with cell arrays VoxelLabel (1 on the naive set, 0 elsewhere), TriangleId
+        (lowest triangle id of the voxel, -1 elsewhere) and FunctionalAxis (0, 1, 2; -1
+        elsewhere). Polygons are triangulated, strips split, lines and vertices ignored,
+        zero-area triangles skipped and counted (field data NumberOfDegenerateTriangles).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The surface mesh to voxelize (polygons or triangle strips).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SizingMode" command="SetSizingMode" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Resolution" />
+          <Entry value="1" text="ScaleFactor" />
+        </EnumerationDomain>
+        <Documentation>
+          Resolution: the scale factor xi is chosen so that the longest side of the bounding box
+          spans Resolution voxels. ScaleFactor: xi is given (voxels per world unit).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
+        default_values="128">
+        <IntRangeDomain name="range" min="1" max="2048" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SizingMode" value="0" />
+        </Hints>
+        <Documentation>Voxels along the longest bounding-box side (Resolution mode).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ScaleFactor" command="SetScaleFactor" number_of_elements="1"
+        default_values="1.0">
+        <DoubleRangeDomain name="range" min="1e-12" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SizingMode" value="1" />
+        </Hints>
+        <Documentation>The scale factor xi: voxels per world unit (ScaleFactor mode).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1"
+        default_values="2">
+        <IntRangeDomain name="range" min="0" max="64" />
+        <Documentation>Empty voxels around the surface on every side of the grid.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MemoryLimit" command="SetMemoryLimit" number_of_elements="1"
+        default_values="4096" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" />
+        <Documentation>
+          Largest output the filter will allocate, in MiB of cell arrays (6 bytes per grid cell).
+          A larger grid is refused with the size it would need.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="DIG" />
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+</ServerManagerConfiguration>

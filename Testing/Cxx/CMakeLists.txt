@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+
+# Helpers shared by the tests: generated meshes with known topology and independent oracles.
+add_library(DIGTestSupport STATIC digTestMeshes.cxx)
+target_include_directories(DIGTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(DIGTestSupport PUBLIC DIG::Filters VTK::CommonCore VTK::CommonDataModel
+  VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::ImagingCore VTK::CommonTransforms)
+target_compile_definitions(DIGTestSupport PUBLIC "DIG_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+
+# dig_add_test(<name> <source>... [LABELS <label>...]): one GoogleTest executable, one ctest test.
+function (dig_add_test name)
+  cmake_parse_arguments(arg "" "" "LABELS;LIBRARIES" ${ARGN})
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE DIGTestSupport GTest::gtest_main ${arg_LIBRARIES})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${arg_LABELS}"
+    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
+endfunction ()
+
+dig_add_test(TestNaiveVoxelize TestNaiveVoxelize.cxx)

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digTestMeshes.h
+ * @brief Test support: closed meshes of known topology, random rotations, and oracles that are
+ * independent of the filters under test (mesh Euler characteristic, triangle/box overlap).
+ */
+#ifndef digTestMeshes_h
+#define digTestMeshes_h
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+namespace digtest
+{
+
+/// Closed triangulated sphere of radius 1 at the origin with about `triangles` triangles.
+vtkSmartPointer<vtkPolyData> MakeSphere(int triangles = 5000);
+/// Closed parametric torus (major radius R, minor r) with nu x nv quads split into triangles.
+vtkSmartPointer<vtkPolyData> MakeTorus(double R = 1.0, double r = 0.4, int nu = 64, int nv = 32);
+/// Closed surface of genus `genus` (1..4): a row of fused tori, extracted from an implicit
+/// function on a `samples`^3 grid (isosurface), cleaned, triangles only.
+vtkSmartPointer<vtkPolyData> MakeMultiTorus(int genus, int samples = 96);
+/// Closed axis-aligned cube [-1, 1]^3, each face split into n x n squares, two triangles each.
+vtkSmartPointer<vtkPolyData> MakeCube(int n = 4);
+/// Regular icosahedron (20 equilateral triangles) with circumradius 1.
+vtkSmartPointer<vtkPolyData> MakeIcosahedron();
+/// The shipped mug (Data/mug.vtp): a closed cup with one handle, genus 1.
+vtkSmartPointer<vtkPolyData> MakeMug();
+
+/// A copy of `mesh` under a random rotation about the origin drawn from `seed` (deterministic).
+vtkSmartPointer<vtkPolyData> Rotate(vtkPolyData* mesh, unsigned seed);
+/// A copy with every triangle's vertex order reversed.
+vtkSmartPointer<vtkPolyData> ReverseOrientation(vtkPolyData* mesh);
+/// A copy with the triangles in a random order drawn from `seed`; `permutation[new] = old`.
+vtkSmartPointer<vtkPolyData> ShuffleTriangles(
+  vtkPolyData* mesh, unsigned seed, std::vector<vtkIdType>* permutation = nullptr);
+
+/// Reads .vtp, .stl, .ply or .obj.
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
+std::string DataPath(const std::string& file);
+
+/// Topology of a triangle mesh after welding coincident points.
+struct MeshTopology
+{
+  long long Vertices = 0, Edges = 0, Faces = 0;
+  long long EulerCharacteristic = 0;
+  int Components = 0;
+  int BoundaryEdges = 0;
+  int NonManifoldEdges = 0;
+  /// (2 * Components - EulerCharacteristic) / 2 for a closed orientable mesh, -1 otherwise.
+  int Genus = -1;
+};
+MeshTopology ComputeMeshTopology(vtkPolyData* mesh);
+
+/// Exact-enough triangle / axis-aligned box overlap (separating axis test), independent of the
+/// filters' own geometry code: does the closed cube of half size `half` centred at `centre`
+/// meet the closed triangle (a, b, c)? `tolerance` widens the box slightly.
+bool TriangleBoxOverlap(const double a[3], const double b[3], const double c[3],
+  const double centre[3], double half = 0.5, double tolerance = 1e-9);
+
+/// The meshes of known genus the topology tests run on.
+struct KnownMesh
+{
+  std::string Name;
+  vtkSmartPointer<vtkPolyData> Mesh;
+  int Genus;
+};
+std::vector<KnownMesh> KnownGenusMeshes();
+
+} // namespace digtest
+
+#endif
