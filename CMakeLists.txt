@@ -42,6 +42,8 @@ paraview_plugin_build(
   INSTALL_EXPORT DIGPlugins
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/DIG")
 
+add_subdirectory(Applications)
+
 if (BUILD_TESTING)
   include(CTest)
   enable_testing()

@@ -1,19 +1,29 @@
 # The VTK module of the suite: plain C++ algorithms (dig*) and the VTK filters (vtk*) that call them.
 set(classes
-  vtkNaiveVoxelize)
+  vtkGeodesicBFS
+  vtkGracefulRepair
+  vtkNaiveVoxelize
+  vtkVoxelTopology)
 
 set(sources
+  digGeodesicBFS.cxx
+  digGracefulRepair.cxx
   digImageBridge.cxx
   digTriangleSoup.cxx
-  digVoxelSet.cxx)
+  digVoxelSet.cxx
+  digVoxelTopology.cxx)
 
+# Plain C++ headers: installed, not wrapped for ParaView's client-server layer.
 set(headers
+  digGeodesicBFS.h
+  digGracefulRepair.h
   digImageBridge.h
   digTriangleRaster.h
   digTriangleSoup.h
-  digVoxelSet.h)
+  digVoxelSet.h
+  digVoxelTopology.h)
 
 vtk_module_add_module(DIG::Filters
   CLASSES ${classes}
   SOURCES ${sources}
-  HEADERS ${headers})
+  NOWRAP_HEADERS ${headers})

@@ -10,12 +10,16 @@
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolygon.h>
 #include <vtkSignedCharArray.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
@@ -133,13 +137,47 @@ void SetUpLatticeImage(vtkImageData* image, const std::array<std::int64_t, 6>& c
   SetFieldValue(image, names::ScaleFactor, xi);
 }
 
+namespace
+{
+/// Maps lattice voxels to the cell ids of an image set up by SetUpLatticeImage.
+struct CellLocator
+{
+  int Extent[6];
+  std::int64_t Nx, Ny;
+  explicit CellLocator(vtkImageData* image)
+  {
+    image->GetExtent(this->Extent);
+    this->Nx = this->Extent[1] - this->Extent[0];
+    this->Ny = this->Extent[3] - this->Extent[2];
+  }
+  std::int64_t operator()(VoxelKey key) const
+  {
+    const auto c = UnpackVoxel(key);
+    return (std::int64_t(c[2] - this->Extent[4]) * this->Ny + (c[1] - this->Extent[2])) * this->Nx +
+      (c[0] - this->Extent[0]);
+  }
+};
+} // namespace
+
+void ScatterToCells(const std::vector<VoxelKey>& keys, const std::vector<std::int32_t>& values,
+  std::int32_t fill, vtkImageData* image, vtkIntArray* array)
+{
+  const vtkIdType cells = image->GetNumberOfCells();
+  array->SetNumberOfComponents(1);
+  array->SetNumberOfValues(cells);
+  int* out = array->GetPointer(0);
+  vtkSMPTools::Fill(out, out + cells, fill);
+  const CellLocator cellOf(image);
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    out[cellOf(keys[i])] = values[i];
+  }
+}
+
 void WriteVoxelArrays(const VoxelSet& voxels, vtkImageData* image)
 {
   const vtkIdType cells = image->GetNumberOfCells();
-  int extent[6];
-  image->GetExtent(extent);
-  const std::int64_t nx = extent[1] - extent[0];
-  const std::int64_t ny = extent[3] - extent[2];
+  const CellLocator cellOf(image);
 
   vtkNew<vtkUnsignedCharArray> labels;
   labels->SetName(names::VoxelLabel);
@@ -158,9 +196,7 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkImageData* image)
   vtkSMPTools::Fill(axis, axis + cells, static_cast<signed char>(-1));
   for (std::size_t i = 0; i < voxels.Size(); ++i)
   {
-    const auto c = UnpackVoxel(voxels.Keys[i]);
-    const std::int64_t cell =
-      (std::int64_t(c[2] - extent[4]) * ny + (c[1] - extent[2])) * nx + (c[0] - extent[0]);
+    const std::int64_t cell = cellOf(voxels.Keys[i]);
     label[cell] = voxels.Labels[i];
     triangle[cell] = voxels.TriangleIds[i];
     axis[cell] = static_cast<signed char>(voxels.Axes[i]);
@@ -221,6 +257,55 @@ bool ReadVoxelSet(vtkImageData* image, VoxelSet& voxels, double& xi, std::string
     }
   }
   return true;
+}
+
+namespace
+{
+template <typename ArrayType, typename Value>
+void SetColumnValue(vtkTable* table, const std::string& name, Value value)
+{
+  auto* column = ArrayType::SafeDownCast(table->GetColumnByName(name.c_str()));
+  if (!column)
+  {
+    vtkNew<ArrayType> created;
+    created->SetName(name.c_str());
+    created->SetNumberOfValues(std::max<vtkIdType>(1, table->GetNumberOfRows()));
+    table->AddColumn(created);
+    column = created;
+  }
+  column->SetValue(0, value);
+}
+} // namespace
+
+void AppendTopologyRow(vtkTable* table, const VoxelTopologyResult& result, const std::string& prefix)
+{
+  SetColumnValue<vtkIdTypeArray>(table, prefix + "NumberOfVoxels", vtkIdType(result.NumberOfVoxels));
+  SetColumnValue<vtkIdTypeArray>(table, prefix + "EulerCharacteristic", vtkIdType(result.EulerCharacteristic));
+  SetColumnValue<vtkIdTypeArray>(table, prefix + "B0", vtkIdType(result.B0));
+  SetColumnValue<vtkIdTypeArray>(table, prefix + "B1", vtkIdType(result.B1));
+  SetColumnValue<vtkIdTypeArray>(table, prefix + "B2", vtkIdType(result.B2));
+  SetColumnValue<vtkIdTypeArray>(table, prefix + "Genus", vtkIdType(result.Genus));
+  SetColumnValue<vtkStringArray>(table, prefix + "GenusNote", vtkStdString(result.GenusNote));
+  SetColumnValue<vtkIntArray>(table, prefix + "IsSeparating", result.IsSeparating ? 1 : 0);
+  SetColumnValue<vtkIdTypeArray>(
+    table, prefix + "ComplementComponents", vtkIdType(result.ComplementComponents));
+}
+
+void RequestWholeInput(vtkInformation* info)
+{
+  if (!info)
+  {
+    return;
+  }
+  if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int extent[6];
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  }
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
 }
 
 void SetFieldValue(vtkDataObject* data, const char* name, double value)

@@ -12,6 +12,7 @@
 #define digImageBridge_h
 
 #include "digTriangleSoup.h"
+#include "digVoxelTopology.h"
 #include "digVoxelSet.h"
 
 #include <vtkType.h>
@@ -21,7 +22,10 @@
 
 class vtkDataObject;
 class vtkImageData;
+class vtkInformation;
+class vtkIntArray;
 class vtkPolyData;
+class vtkTable;
 
 namespace dig
 {
@@ -72,10 +76,25 @@ DIGFILTERS_EXPORT double NumberOfCells(const std::array<std::int64_t, 6>& cellBo
 /// (already set up; every voxel must lie in its extent).
 DIGFILTERS_EXPORT void WriteVoxelArrays(const VoxelSet& voxels, vtkImageData* image);
 
+/// Writes `values` (one per key) into the cells of those voxels in `array` (resized to the
+/// image's cells, `fill` elsewhere).
+DIGFILTERS_EXPORT void ScatterToCells(const std::vector<VoxelKey>& keys,
+  const std::vector<std::int32_t>& values, std::int32_t fill, vtkImageData* image, vtkIntArray* array);
+
 /// Reads the voxels of a suite image (non-zero VoxelLabel). On failure returns false with the
 /// reason in `error`. `xi` receives the ScaleFactor field value.
 DIGFILTERS_EXPORT bool ReadVoxelSet(
   vtkImageData* image, VoxelSet& voxels, double& xi, std::string& error);
+
+/// Asks the upstream for all of its data on this input (whole extent, piece 0 of 1): the
+/// algorithms of the suite need the whole surface.
+DIGFILTERS_EXPORT void RequestWholeInput(vtkInformation* inputInformation);
+
+/// Sets the topology columns (NumberOfVoxels, EulerCharacteristic, B0, B1, B2, Genus,
+/// GenusNote, IsSeparating, ComplementComponents, each name prefixed by `prefix`) of the first
+/// row of `table`, adding the row and the columns when missing.
+DIGFILTERS_EXPORT void AppendTopologyRow(
+  vtkTable* table, const VoxelTopologyResult& result, const std::string& prefix);
 
 /// One-tuple field-data values.
 DIGFILTERS_EXPORT void SetFieldValue(vtkDataObject* data, const char* name, double value);

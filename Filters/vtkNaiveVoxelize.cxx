@@ -28,17 +28,21 @@ int vtkNaiveVoxelize::FillInputPortInformation(int, vtkInformation* info)
 }
 
 bool vtkNaiveVoxelize::ComputeLattice(
-  vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells)
+  vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells, std::string& error)
 {
+  std::ostringstream message;
+  message << "NaiveVoxelize: ";
   if (!mesh || mesh->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("NaiveVoxelize: the input mesh is empty (no points).");
+    message << "the input mesh is empty (no points).";
+    error = message.str();
     return false;
   }
   if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
   {
-    vtkErrorMacro("NaiveVoxelize: the input has no polygons or triangle strips to voxelize ("
-      << mesh->GetNumberOfLines() << " lines, " << mesh->GetNumberOfVerts() << " vertices).");
+    message << "the input has no polygons or triangle strips to voxelize ("
+      << mesh->GetNumberOfLines() << " lines, " << mesh->GetNumberOfVerts() << " vertices).";
+    error = message.str();
     return false;
   }
   double bounds[6];
@@ -47,7 +51,8 @@ bool vtkNaiveVoxelize::ComputeLattice(
   {
     if (!std::isfinite(b))
     {
-      vtkErrorMacro("NaiveVoxelize: the input has NaN or infinite point coordinates.");
+      message << "the input has NaN or infinite point coordinates.";
+      error = message.str();
       return false;
     }
   }
@@ -57,8 +62,9 @@ bool vtkNaiveVoxelize::ComputeLattice(
   {
     if (!(longest > 0.0))
     {
-      vtkErrorMacro("NaiveVoxelize: the input's bounding box has zero size; Resolution mode "
-                    "cannot choose a scale factor (use ScaleFactor mode).");
+      message << "the input's bounding box has zero size; Resolution mode "
+                    "cannot choose a scale factor (use ScaleFactor mode).";
+      error = message.str();
       return false;
     }
     xi = double(this->Resolution) / longest;
@@ -69,7 +75,8 @@ bool vtkNaiveVoxelize::ComputeLattice(
   }
   if (!(xi > 0.0) || !std::isfinite(xi))
   {
-    vtkErrorMacro("NaiveVoxelize: the scale factor must be positive and finite (got " << xi << ").");
+    message << "the scale factor must be positive and finite (got " << xi << ").";
+    error = message.str();
     return false;
   }
   cells = dig::LatticeBoundsOfMesh(bounds, xi, this->Padding);
@@ -77,24 +84,26 @@ bool vtkNaiveVoxelize::ComputeLattice(
   {
     if (c < dig::MinimumCoordinate || c > dig::MaximumCoordinate)
     {
-      vtkErrorMacro("NaiveVoxelize: at scale factor "
+      message << "at scale factor "
         << xi << " the mesh spans lattice coordinates [" << cells[0] << ", " << cells[1] << "] x ["
         << cells[2] << ", " << cells[3] << "] x [" << cells[4] << ", " << cells[5]
         << "], beyond the supported range [" << dig::MinimumCoordinate << ", "
         << dig::MaximumCoordinate
-        << "] (huge coordinates or scale factor; the lattice is anchored at the world origin).");
+        << "] (huge coordinates or scale factor; the lattice is anchored at the world origin).";
+      error = message.str();
       return false;
     }
   }
   const double needed = dig::NumberOfCells(cells) * dig::VoxelImageBytesPerCell;
   if (needed > this->MemoryLimit * 1024.0 * 1024.0)
   {
-    vtkErrorMacro("NaiveVoxelize: the output grid of "
+    message << "the output grid of "
       << (cells[1] - cells[0] + 1) << " x " << (cells[3] - cells[2] + 1) << " x "
       << (cells[5] - cells[4] + 1) << " voxels would need " << dig::FormatBytes(needed)
       << " of cell arrays, more than MemoryLimit ("
       << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
-      << "). Lower the Resolution or ScaleFactor, or raise MemoryLimit.");
+      << "). Lower the Resolution or ScaleFactor, or raise MemoryLimit.";
+    error = message.str();
     return false;
   }
   return true;
@@ -112,8 +121,10 @@ int vtkNaiveVoxelize::RequestInformation(
   vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
   double xi = 0.0;
   std::array<std::int64_t, 6> cells;
-  if (!this->ComputeLattice(mesh, xi, cells))
+  this->LatticeError.clear();
+  if (!this->ComputeLattice(mesh, xi, cells, this->LatticeError))
   {
+    vtkErrorMacro(<< this->LatticeError);
     const int empty[6] = { 0, -1, 0, -1, 0, -1 };
     outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), empty, 6);
     if (vtkImageData* output = vtkImageData::GetData(outInfo))
@@ -136,10 +147,7 @@ int vtkNaiveVoxelize::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // The whole mesh is needed for any part of the lattice.
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 
@@ -153,8 +161,13 @@ int vtkNaiveVoxelize::RequestData(
 
   double xi = 0.0;
   std::array<std::int64_t, 6> cells;
-  if (!this->ComputeLattice(mesh, xi, cells))
+  std::string error;
+  if (!this->ComputeLattice(mesh, xi, cells, error))
   {
+    if (error != this->LatticeError) // RequestInformation reported it already
+    {
+      vtkErrorMacro(<< error);
+    }
     return 1;
   }
   this->UpdateProgress(0.0);

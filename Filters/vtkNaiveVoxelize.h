@@ -42,6 +42,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 
 class vtkPolyData;
 
@@ -114,8 +115,10 @@ private:
   void operator=(const vtkNaiveVoxelize&) = delete;
 
   /// Computes xi and the cell bounds from the mesh; false with an error message when the
-  /// mesh or the settings cannot be voxelized.
-  bool ComputeLattice(vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells);
+  /// mesh or the settings cannot be voxelized, the reason in `error`.
+  bool ComputeLattice(
+    vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells, std::string& error);
+  std::string LatticeError; ///< what RequestInformation reported, so RequestData does not repeat it
 };
 
 #endif

@@ -72,5 +72,92 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="GracefulRepair" class="vtkGracefulRepair" label="GracefulRepair">
+      <Documentation
+        long_help="Adds Steiner voxels to a naive voxelization so that it is a well-formed, separating surface."
+        short_help="Steiner voxels for a naive voxel set.">
+        Works on the lattice of a NaiveVoxelize image and the mesh it came from (Source). Adds
+        Steiner voxels (VoxelLabel 2), each inside the supercover of the triangle that caused it
+        (its TriangleId): RepairJumps adds, for every jump of a naive triangle (diagonal columns
+        whose voxels are two apart), the middle voxel on the column nearer the plane;
+        CloseTunnels adds the voxels whose axis-parallel unit segments through the centre meet a
+        triangle, which closes the 6-tunnels the naive union leaves where triangles of
+        different functional axes meet. Field data: NumberOfJumps, NumberOfSteinerVoxels,
+        NumberOfJumpSteinerVoxels, NumberOfTunnelSteinerVoxels. An image and a mesh that do not
+        belong together are refused.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" />
+        <Documentation>The NaiveVoxelize output.</Documentation>
+      </InputProperty>
+      <InputProperty name="Source" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The surface mesh the image was voxelized from.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="RepairJumps" command="SetRepairJumps" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Add one Steiner voxel per jump inside each naive triangle.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CloseTunnels" command="SetCloseTunnels" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Add the crosshair voxels that make the union of all triangles 6-separating.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="DIG" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="VoxelTopology" class="vtkVoxelTopology" label="VoxelTopology">
+      <Documentation
+        long_help="Euler characteristic and Betti numbers of a voxel set (union of closed unit cubes)."
+        short_help="Euler characteristic and Betti numbers of a voxel image.">
+        Reads the voxels of a suite image (VoxelLabel != 0, or only the naive ones) as a union of
+        closed unit cubes and reports, in a one-row table: NumberOfVoxels, EulerCharacteristic
+        (V - E + F - C), B0 (26-connected components), B1 (B0 + B2 - chi), B2 (bounded
+        6-components of the complement), Genus (B1/2 for closed shells, -1 otherwise, with
+        GenusNote), IsSeparating (the complement is not 6-connected) and ComplementComponents.
+        Linear in the number of voxels.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>A voxel image of the suite.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Labels" command="SetLabels" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="All voxels" />
+          <Entry value="1" text="Naive only" />
+        </EnumerationDomain>
+        <Documentation>Which voxels make the set: naive and Steiner, or naive only.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="DIG" />
+        <View type="SpreadSheetView" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -18,3 +18,15 @@ function (dig_add_test name)
 endfunction ()
 
 dig_add_test(TestNaiveVoxelize TestNaiveVoxelize.cxx)
+dig_add_test(TestGracefulRepair TestGracefulRepair.cxx)
+dig_add_test(TestVoxelTopology TestVoxelTopology.cxx)
+
+# Readers and writers the test-support meshes need (ReadMesh, MakeDataMeshes, TestMeshes).
+target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY)
+
+# Regenerates Data/mug.vtp, Data/icosahedron.vtp and Data/torus.stl; run by hand, not by ctest.
+add_executable(MakeDataMeshes MakeDataMeshes.cxx)
+target_link_libraries(MakeDataMeshes PRIVATE DIGTestSupport)
+
+dig_add_test(TestMeshes TestMeshes.cxx)
+dig_add_test(TestPipeline TestPipeline.cxx LIBRARIES VTK::IOXML VTK::IOGeometry)

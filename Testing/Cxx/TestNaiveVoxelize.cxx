@@ -1,9 +1,532 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// NaiveVoxelize: hand-worked cases, per-triangle properties on generated closed meshes,
+// invariance (orientation, order, threads), and bad input.
+#include "digImageBridge.h"
+#include "digTestErrors.h"
+#include "digTestMeshes.h"
 #include "digTriangleSoup.h"
+#include "vtkNaiveVoxelize.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+
 #include <gtest/gtest.h>
-TEST(Naive, Diagonal) {
-  dig::TriangleSoup soup;
-  soup.Points = {{{5,0,0}},{{0,5,0}},{{0,0,5}}};
-  soup.Triangles = {{{0,1,2}}};
-  dig::VoxelSet v; dig::NaiveVoxelizer().Execute(soup, v);
-  EXPECT_EQ(v.Size(), 21u);
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <tuple>
+
+namespace
+{
+using Voxel = std::tuple<int, int, int>;
+
+vtkSmartPointer<vtkPolyData> MakeTriangles(
+  const std::vector<std::array<double, 3>>& points, const std::vector<std::array<vtkIdType, 3>>& tris)
+{
+  vtkNew<vtkPoints> pts;
+  for (const auto& p : points)
+  {
+    pts->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkCellArray> cells;
+  for (const auto& t : tris)
+  {
+    cells->InsertNextCell(3, t.data());
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(pts);
+  mesh->SetPolys(cells);
+  return mesh;
+}
+
+struct Voxelized
+{
+  vtkSmartPointer<vtkImageData> Image;
+  dig::VoxelSet Voxels;
+  double ScaleFactor = 0;
+};
+
+Voxelized Voxelize(vtkPolyData* mesh, double scaleFactor, int resolution = 0, int padding = 2)
+{
+  vtkNew<vtkNaiveVoxelize> filter;
+  filter->SetInputData(mesh);
+  if (resolution > 0)
+  {
+    filter->SetSizingModeToResolution();
+    filter->SetResolution(resolution);
+  }
+  else
+  {
+    filter->SetSizingModeToScaleFactor();
+    filter->SetScaleFactor(scaleFactor);
+  }
+  filter->SetPadding(padding);
+  filter->Update();
+  Voxelized result;
+  result.Image = filter->GetOutput();
+  std::string error;
+  EXPECT_TRUE(dig::ReadVoxelSet(result.Image, result.Voxels, result.ScaleFactor, error)) << error;
+  return result;
+}
+
+std::set<Voxel> VoxelsOf(const dig::VoxelSet& set)
+{
+  std::set<Voxel> result;
+  for (auto key : set.Keys)
+  {
+    const auto c = dig::UnpackVoxel(key);
+    result.insert({ c[0], c[1], c[2] });
+  }
+  return result;
+}
+
+// Independent of the raster: barycentric inside test with a tolerance, on lattice points.
+// `slack` > 0 also accepts points that far outside (in barycentric units), < 0 requires them
+// that far inside.
+bool InsideProjection(const dig::Point3& a, const dig::Point3& b, const dig::Point3& c, int axis,
+  double u, double v, long double slack)
+{
+  // Edge functions in long double: exact for small dyadic coordinates (the exact cases).
+  const auto ax = dig::PlaneAxes(axis);
+  auto cross = [&](const dig::Point3& p, const dig::Point3& q, long double x, long double y) {
+    return ((long double)q[ax[0]] - p[ax[0]]) * (y - p[ax[1]]) -
+      ((long double)q[ax[1]] - p[ax[1]]) * (x - p[ax[0]]);
+  };
+  const long double area = cross(a, b, c[ax[0]], c[ax[1]]);
+  const long double sign = area > 0 ? 1 : -1;
+  const long double margin = -slack * std::fabs(area);
+  return sign * cross(a, b, u, v) >= margin && sign * cross(b, c, u, v) >= margin &&
+    sign * cross(c, a, u, v) >= margin;
+}
+} // namespace
+
+TEST(NaiveVoxelize, DiagonalTriangleGivesTheTwentyOneVoxelsOfItsPlane)
+{
+  auto mesh = MakeTriangles({ { 5, 0, 0 }, { 0, 5, 0 }, { 0, 0, 5 } }, { { 0, 1, 2 } });
+  const Voxelized v = Voxelize(mesh, 1.0);
+  std::set<Voxel> expected;
+  for (int y = 0; y <= 5; ++y)
+  {
+    for (int z = 0; y + z <= 5; ++z)
+    {
+      expected.insert({ 5 - y - z, y, z });
+    }
+  }
+  EXPECT_EQ(expected.size(), 21u);
+  EXPECT_EQ(VoxelsOf(v.Voxels), expected);
+  for (std::size_t i = 0; i < v.Voxels.Size(); ++i)
+  {
+    EXPECT_EQ(v.Voxels.Axes[i], 0) << "normal (1,1,1): the tie goes to the lowest axis, x";
+    EXPECT_EQ(v.Voxels.TriangleIds[i], 0);
+    EXPECT_EQ(v.Voxels.Labels[i], dig::NaiveLabel);
+  }
+  EXPECT_EQ(dig::GetFieldValue(v.Image, "NumberOfVoxels", -1), 21);
+  EXPECT_EQ(dig::GetFieldValue(v.Image, "NumberOfTriangles", -1), 1);
+  EXPECT_EQ(dig::GetFieldValue(v.Image, "ScaleFactor", -1), 1.0);
+}
+
+TEST(NaiveVoxelize, AxisAlignedSquareGivesItsLatticePoints)
+{
+  // [0.3, 4.7] x [-1.2, 2.5] at z = 1.4: lattice x 1..4, y -1..2, voxels at z = 1.
+  auto mesh = MakeTriangles({ { 0.3, -1.2, 1.4 }, { 4.7, -1.2, 1.4 }, { 4.7, 2.5, 1.4 },
+                              { 0.3, 2.5, 1.4 } },
+    { { 0, 1, 2 }, { 0, 2, 3 } });
+  const Voxelized v = Voxelize(mesh, 1.0);
+  std::set<Voxel> expected;
+  for (int x = 1; x <= 4; ++x)
+  {
+    for (int y = -1; y <= 2; ++y)
+    {
+      expected.insert({ x, y, 1 });
+    }
+  }
+  EXPECT_EQ(VoxelsOf(v.Voxels), expected);
+  // The image cell of lattice voxel (i, j, k) is centred at (i, j, k) / xi.
+  int extent[6];
+  v.Image->GetExtent(extent);
+  double bounds[6];
+  v.Image->GetBounds(bounds);
+  EXPECT_DOUBLE_EQ(bounds[0], extent[0] - 0.5);
+  EXPECT_EQ(extent[0], 0 - 2); // padding 2 below the lowest rounded x, round(0.3) = 0
+}
+
+TEST(NaiveVoxelize, ClosedProjectionIncludesLatticePointsOnEdges)
+{
+  auto mesh = MakeTriangles({ { 0, 0, 0 }, { 2, 0, 0 }, { 0, 2, 0 } }, { { 0, 1, 2 } });
+  const Voxelized v = Voxelize(mesh, 1.0);
+  const std::set<Voxel> expected = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 0, 1, 0 },
+    { 1, 1, 0 }, { 0, 2, 0 } };
+  EXPECT_EQ(VoxelsOf(v.Voxels), expected);
+}
+
+TEST(NaiveVoxelize, HalfIntegerHeightsRoundUp)
+{
+  // Plane z = x / 2 (functional axis z): at x = 1 and x = 3 the height is 0.5 and 1.5.
+  auto tilted = MakeTriangles({ { 0, 0, 0 }, { 4, 0, 2 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
+  const Voxelized v = Voxelize(tilted, 1.0);
+  std::set<Voxel> expected;
+  for (int x = 0; x <= 4; ++x)
+  {
+    for (int y = 0; x + y <= 4; ++y)
+    {
+      expected.insert({ x, y, int(std::floor(x / 2.0 + 0.5)) });
+    }
+  }
+  EXPECT_EQ(VoxelsOf(v.Voxels), expected);
+  EXPECT_TRUE(expected.count({ 1, 0, 1 }) && expected.count({ 3, 0, 2 }));
+
+  // A horizontal plane at height 0.5 goes to the voxels at z = 1; at -0.5 to z = 0.
+  auto flat = MakeTriangles({ { 0, 0, 0.5 }, { 1, 0, 0.5 }, { 0, 1, 0.5 } }, { { 0, 1, 2 } });
+  EXPECT_EQ(VoxelsOf(Voxelize(flat, 1.0).Voxels), (std::set<Voxel>{ { 0, 0, 1 }, { 1, 0, 1 }, { 0, 1, 1 } }));
+  auto below = MakeTriangles({ { 0, 0, -0.5 }, { 1, 0, -0.5 }, { 0, 1, -0.5 } }, { { 0, 1, 2 } });
+  EXPECT_EQ(VoxelsOf(Voxelize(below, 1.0).Voxels), (std::set<Voxel>{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
+}
+
+TEST(NaiveVoxelize, VertexOrderDoesNotChangeTheVoxels)
+{
+  const std::vector<std::array<double, 3>> p = { { 0.13, 0.71, 0.2 }, { 7.9, 1.3, 3.3 },
+    { 2.2, 6.4, -1.7 } };
+  const int orders[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
+  std::set<Voxel> first;
+  for (const auto& o : orders)
+  {
+    auto mesh = MakeTriangles(p, { { o[0], o[1], o[2] } });
+    const auto voxels = VoxelsOf(Voxelize(mesh, 1.7).Voxels);
+    if (first.empty())
+    {
+      first = voxels;
+    }
+    EXPECT_EQ(voxels, first);
+  }
+  EXPECT_GT(first.size(), 10u);
+}
+
+namespace
+{
+struct PropertyCase
+{
+  std::string Name;
+  vtkSmartPointer<vtkPolyData> Mesh;
+  bool Exact = false; ///< coordinates (scaled) are exact: lattice points on edges are exact too
+  double ScaleFactor = 0; ///< 0: the resolutions of the test
+};
+
+std::vector<PropertyCase> PropertyCases()
+{
+  std::vector<PropertyCase> cases;
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> base = {
+    { "sphere", digtest::MakeSphere(3000) }, { "torus", digtest::MakeTorus(1.0, 0.4, 40, 20) },
+    { "cube", digtest::MakeCube(3) }, { "icosahedron", digtest::MakeIcosahedron() }
+  };
+  for (const auto& b : base)
+  {
+    cases.push_back({ b.first, b.second });
+    for (unsigned seed = 1; seed <= 3; ++seed)
+    {
+      cases.push_back({ b.first + "-rot" + std::to_string(seed), digtest::Rotate(b.second, seed) });
+    }
+  }
+  // Cube [-1, 1]^3 in 2 x 2 squares at xi = 1.5 (and 4.5 for the finer pass): exact vertex
+  // coordinates, and the diagonal edges pass exactly through lattice points.
+  cases.push_back({ "cube-exact", digtest::MakeCube(2), true, 1.5 });
+  return cases;
+}
+} // namespace
+
+TEST(NaiveVoxelize, EachTriangleHasOneVoxelPerProjectedLatticePointWithinHalfAVoxel)
+{
+  for (const auto& c : PropertyCases())
+  {
+    for (int resolution : { 32, 96 })
+    {
+      SCOPED_TRACE(c.Name + " at resolution " + std::to_string(resolution));
+      const Voxelized v = c.ScaleFactor > 0 ? Voxelize(c.Mesh, c.ScaleFactor * resolution / 32.0)
+                                             : Voxelize(c.Mesh, 0, resolution);
+      dig::TriangleSoup soup;
+      dig::SoupReport report;
+      dig::BuildTriangleSoup(c.Mesh, v.ScaleFactor, soup, report);
+      std::map<dig::VoxelKey, std::int32_t> lowestTriangle;
+      std::size_t failures = 0;
+      for (std::size_t t = 0; t < soup.Size(); ++t)
+      {
+        const dig::CanonicalTriangle tri = soup.Triangle(t);
+        const auto& ids = soup.Triangles[t];
+        const dig::Point3 &a = soup.Points[ids[0]], &b = soup.Points[ids[1]], &d = soup.Points[ids[2]];
+        const int w = tri.FunctionalAxis;
+        const auto ax = dig::PlaneAxes(w);
+        // Brute-force count of lattice points in the closed projection: where a lattice point
+        // lies on an edge up to rounding, either count is right, so the raster must lie between
+        // the strict and the lenient count (equal on exactly representable meshes).
+        std::size_t strict = 0, lenient = 0;
+        const double lo0 = std::min({ a[ax[0]], b[ax[0]], d[ax[0]] }), hi0 = std::max({ a[ax[0]], b[ax[0]], d[ax[0]] });
+        const double lo1 = std::min({ a[ax[1]], b[ax[1]], d[ax[1]] }), hi1 = std::max({ a[ax[1]], b[ax[1]], d[ax[1]] });
+        for (double uu = std::ceil(lo0); uu <= hi0; ++uu)
+        {
+          for (double vv = std::ceil(lo1); vv <= hi1; ++vv)
+          {
+            strict += InsideProjection(a, b, d, w, uu, vv, c.Exact ? 0.0L : -1e-9L) ? 1 : 0;
+            lenient += InsideProjection(a, b, d, w, uu, vv, c.Exact ? 0.0L : 1e-9L) ? 1 : 0;
+          }
+        }
+        std::set<std::pair<std::int64_t, std::int64_t>> columns;
+        std::size_t count = 0;
+        tri.ForEachNaiveVoxel([&](const std::array<std::int64_t, 3>& voxel) {
+          ++count;
+          columns.insert({ voxel[ax[0]], voxel[ax[1]] });
+          // Isothetic distance to the plane along the functional axis.
+          const double nw = tri.Normal[w];
+          const double height = a[w] -
+            (tri.Normal[ax[0]] * (voxel[ax[0]] - a[ax[0]]) + tri.Normal[ax[1]] * (voxel[ax[1]] - a[ax[1]])) / nw;
+          if (std::fabs(height - double(voxel[w])) > 0.5 + 1e-9)
+          {
+            ++failures;
+            ADD_FAILURE() << "triangle " << t << ": voxel farther than 1/2 from its plane";
+          }
+          const dig::VoxelKey key = dig::PackVoxel(std::int32_t(voxel[0]), std::int32_t(voxel[1]), std::int32_t(voxel[2]));
+          auto it = lowestTriangle.find(key);
+          if (it == lowestTriangle.end() || it->second > std::int32_t(t))
+          {
+            lowestTriangle[key] = std::int32_t(t);
+          }
+        });
+        if (count < strict || count > lenient || columns.size() != count)
+        {
+          ++failures;
+          ADD_FAILURE() << "triangle " << t << ": " << count << " voxels on " << columns.size()
+                        << " columns, " << strict << " to " << lenient
+                        << " lattice points in its projection";
+        }
+      }
+      // The filter's output is exactly the union, labelled with the lowest triangle id.
+      ASSERT_EQ(v.Voxels.Size(), lowestTriangle.size());
+      std::size_t i = 0;
+      for (const auto& entry : lowestTriangle)
+      {
+        ASSERT_EQ(v.Voxels.Keys[i], entry.first);
+        ASSERT_EQ(v.Voxels.TriangleIds[i], entry.second);
+        ASSERT_EQ(v.Voxels.Axes[i], soup.Triangle(std::size_t(entry.second)).FunctionalAxis);
+        ++i;
+      }
+    }
+  }
+}
+
+TEST(NaiveVoxelize, OrientationTriangleOrderAndThreadsDoNotChangeTheResult)
+{
+  for (const auto& c : PropertyCases())
+  {
+    for (int resolution : { 32, 96 })
+    {
+      SCOPED_TRACE(c.Name + " at resolution " + std::to_string(resolution));
+      const Voxelized reference = Voxelize(c.Mesh, 0, resolution);
+      const Voxelized reversed = Voxelize(digtest::ReverseOrientation(c.Mesh), 0, resolution);
+      EXPECT_EQ(reversed.Voxels.Keys, reference.Voxels.Keys);
+      EXPECT_EQ(reversed.Voxels.TriangleIds, reference.Voxels.TriangleIds);
+
+      std::vector<vtkIdType> permutation;
+      auto shuffledMesh = digtest::ShuffleTriangles(c.Mesh, 7, &permutation);
+      const Voxelized shuffled = Voxelize(shuffledMesh, 0, resolution);
+      EXPECT_EQ(shuffled.Voxels.Keys, reference.Voxels.Keys);
+      // The lowest shuffled id maps to a triangle that holds the voxel.
+      dig::TriangleSoup soup;
+      dig::SoupReport report;
+      dig::BuildTriangleSoup(c.Mesh, reference.ScaleFactor, soup, report);
+      for (std::size_t i = 0; i < shuffled.Voxels.Size(); i += 97)
+      {
+        const auto original = std::size_t(permutation[std::size_t(shuffled.Voxels.TriangleIds[i])]);
+        bool holds = false;
+        soup.Triangle(original).ForEachNaiveVoxel([&](const std::array<std::int64_t, 3>& voxel) {
+          holds = holds || dig::PackVoxel(std::int32_t(voxel[0]), std::int32_t(voxel[1]), std::int32_t(voxel[2])) == shuffled.Voxels.Keys[i];
+        });
+        EXPECT_TRUE(holds) << "voxel " << i;
+      }
+    }
+  }
+}
+
+TEST(NaiveVoxelize, OneAndTwoThreadsGiveIdenticalImages)
+{
+  vtkSMPTools::SetBackend("STDThread");
+  auto mesh = digtest::Rotate(digtest::MakeSphere(20000), 11);
+  vtkSMPTools::Initialize(1);
+  const Voxelized one = Voxelize(mesh, 0, 128);
+  vtkSMPTools::Initialize(2);
+  const Voxelized two = Voxelize(mesh, 0, 128);
+  EXPECT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), 2);
+  EXPECT_GT(one.Voxels.Size(), 10000u);
+  EXPECT_EQ(one.Voxels.Keys, two.Voxels.Keys);
+  EXPECT_EQ(one.Voxels.TriangleIds, two.Voxels.TriangleIds);
+  EXPECT_EQ(one.Voxels.Axes, two.Voxels.Axes);
+}
+
+TEST(NaiveVoxelize, ResolutionModeSpansTheLongestSide)
+{
+  auto mesh = digtest::MakeTorus(1.0, 0.4, 40, 20); // longest side 2.8
+  const Voxelized v = Voxelize(mesh, 0, 56);
+  EXPECT_DOUBLE_EQ(v.ScaleFactor, 56 / 2.8);
+  std::array<std::int32_t, 6> b;
+  ASSERT_TRUE(v.Voxels.GetBounds(b));
+  EXPECT_NEAR(b[1] - b[0], 56, 1);
+  int extent[6];
+  v.Image->GetExtent(extent);
+  EXPECT_EQ(extent[0], b[0] - 2);
+}
+
+// ---- bad input: a clear error, an empty output, no crash --------------------------------
+namespace
+{
+struct BadRun
+{
+  std::string Errors, Warnings;
+  vtkIdType Cells = -1;
+  double Degenerate = -1;
+};
+BadRun RunBad(vtkPolyData* mesh, const std::function<void(vtkNaiveVoxelize*)>& configure = {})
+{
+  vtkNew<vtkNaiveVoxelize> filter;
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(filter);
+  filter->SetInputData(mesh);
+  if (configure)
+  {
+    configure(filter);
+  }
+  filter->Update();
+  BadRun run;
+  run.Errors = capture->Errors;
+  run.Warnings = capture->Warnings;
+  run.Cells = filter->GetOutput()->GetNumberOfCells();
+  run.Degenerate = dig::GetFieldValue(filter->GetOutput(), "NumberOfDegenerateTriangles", -1);
+  return run;
+}
+} // namespace
+
+TEST(NaiveVoxelizeBadInput, EmptyMesh)
+{
+  vtkNew<vtkPolyData> empty;
+  const BadRun run = RunBad(empty);
+  EXPECT_NE(run.Errors.find("empty"), std::string::npos) << run.Errors;
+  EXPECT_EQ(run.Cells, 0);
+}
+
+TEST(NaiveVoxelizeBadInput, NoPolygons)
+{
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType ids[2] = { 0, 1 };
+  lines->InsertNextCell(2, ids);
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetLines(lines);
+  const BadRun run = RunBad(mesh);
+  EXPECT_NE(run.Errors.find("no polygons"), std::string::npos) << run.Errors;
+  EXPECT_EQ(run.Cells, 0);
+}
+
+TEST(NaiveVoxelizeBadInput, LinesBesidePolygonsAreIgnoredWithAWarning)
+{
+  auto mesh = MakeTriangles({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType ids[2] = { 0, 1 };
+  lines->InsertNextCell(2, ids);
+  mesh->SetLines(lines);
+  const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
+    f->SetSizingModeToScaleFactor();
+    f->SetScaleFactor(1.0);
+  });
+  EXPECT_TRUE(run.Errors.empty()) << run.Errors;
+  EXPECT_NE(run.Warnings.find("ignored 1 lines"), std::string::npos) << run.Warnings;
+  EXPECT_GT(run.Cells, 0);
+}
+
+TEST(NaiveVoxelizeBadInput, NaNAndInfiniteCoordinates)
+{
+  for (double bad : { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  {
+    auto mesh = MakeTriangles({ { 0, 0, 0 }, { bad, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
+    const BadRun run = RunBad(mesh);
+    EXPECT_NE(run.Errors.find("NaN or infinite"), std::string::npos) << run.Errors;
+    EXPECT_EQ(run.Cells, 0);
+  }
+}
+
+TEST(NaiveVoxelizeBadInput, ZeroAreaTrianglesAreSkippedAndCounted)
+{
+  // One good triangle, one with a repeated vertex, one with collinear vertices.
+  auto mesh = MakeTriangles({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, { 1, 1, 1 }, { 2, 2, 2 } },
+    { { 0, 1, 2 }, { 0, 0, 1 }, { 0, 3, 4 } });
+  const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
+    f->SetSizingModeToScaleFactor();
+    f->SetScaleFactor(1.0);
+  });
+  EXPECT_EQ(run.Degenerate, 2);
+  EXPECT_NE(run.Warnings.find("skipped 2 zero-area"), std::string::npos) << run.Warnings;
+  const Voxelized v = Voxelize(mesh, 1.0);
+  EXPECT_EQ(v.Voxels.Size(), 15u); // only the good triangle: x + y <= 4
+}
+
+TEST(NaiveVoxelizeBadInput, ScaleFactorOutOfRange)
+{
+  auto mesh = MakeTriangles({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
+  for (double xi : { 0.0, -2.0, std::numeric_limits<double>::quiet_NaN() })
+  {
+    const BadRun run = RunBad(mesh, [xi](vtkNaiveVoxelize* f) {
+      f->SetSizingModeToScaleFactor();
+      f->SetScaleFactor(xi);
+    });
+    EXPECT_NE(run.Errors.find("positive and finite"), std::string::npos) << run.Errors;
+    EXPECT_EQ(run.Cells, 0);
+  }
+}
+
+TEST(NaiveVoxelizeBadInput, ResolutionIsClampedToItsRange)
+{
+  vtkNew<vtkNaiveVoxelize> filter;
+  filter->SetResolution(0);
+  EXPECT_EQ(filter->GetResolution(), 1);
+  filter->SetResolution(1 << 30);
+  EXPECT_EQ(filter->GetResolution(), 65536);
+  filter->SetPadding(-3);
+  EXPECT_EQ(filter->GetPadding(), 0);
+}
+
+TEST(NaiveVoxelizeBadInput, FlatMeshInResolutionModeNeedsAScaleFactor)
+{
+  auto mesh = MakeTriangles({ { 1, 1, 1 }, { 1, 1, 1 }, { 1, 1, 1 } }, { { 0, 1, 2 } });
+  const BadRun run = RunBad(mesh);
+  EXPECT_NE(run.Errors.find("zero size"), std::string::npos) << run.Errors;
+  EXPECT_EQ(run.Cells, 0);
+}
+
+TEST(NaiveVoxelizeBadInput, HugeCoordinatesAreRefused)
+{
+  auto mesh = MakeTriangles({ { 1e12, 0, 0 }, { 1e12 + 1, 0, 0 }, { 1e12, 1, 0 } }, { { 0, 1, 2 } });
+  const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
+    f->SetSizingModeToScaleFactor();
+    f->SetScaleFactor(4.0);
+  });
+  EXPECT_NE(run.Errors.find("beyond the supported range"), std::string::npos) << run.Errors;
+  EXPECT_EQ(run.Cells, 0);
+}
+
+TEST(NaiveVoxelizeBadInput, GridTooBigForTheMemoryLimitIsRefusedWithItsSize)
+{
+  auto mesh = digtest::MakeCube(1);
+  const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
+    f->SetResolution(2000); // 2005^3 cells * 6 bytes = 45.0 GiB
+    f->SetMemoryLimit(4096);
+  });
+  EXPECT_NE(run.Errors.find("would need 45.0 GiB"), std::string::npos) << run.Errors;
+  EXPECT_EQ(run.Cells, 0);
 }

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "digGeodesicBFS.h"
+
+#include <cmath>
+
+namespace dig
+{
+
+bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
+  const std::vector<std::int64_t>& seeds, GeodesicBFSResult& result, const ProgressHooks& hooks) const
+{
+  result = GeodesicBFSResult();
+  const std::vector<std::int64_t> offsets = index.NeighbourOffsets(this->Connectivity);
+  if (offsets.empty())
+  {
+    return false;
+  }
+  result.Distances.assign(numberOfVoxels, -1);
+  std::int32_t* distance = result.Distances.data();
+  const std::int64_t* linear = index.GetLinearPositions().data();
+  // Every voxel enters the queue at most once: the queue is the visiting order.
+  std::vector<std::int32_t> queue(numberOfVoxels);
+  std::size_t head = 0, tail = 0;
+  for (std::int64_t seed : seeds)
+  {
+    if (seed >= 0 && std::size_t(seed) < numberOfVoxels && distance[seed] < 0)
+    {
+      distance[seed] = 0;
+      queue[tail++] = std::int32_t(seed);
+    }
+  }
+  const std::size_t reportEvery = std::max<std::size_t>(numberOfVoxels / 20, 65536);
+  std::size_t nextReport = reportEvery;
+  const std::int32_t cutOff = this->CutOff;
+  while (head < tail)
+  {
+    const std::int32_t current = queue[head++];
+    const std::int32_t next = distance[current] + 1;
+    if (cutOff >= 0 && next > cutOff)
+    {
+      break; // FIFO order: every voxel still queued is at the cut-off already
+    }
+    const std::int64_t position = linear[current];
+    for (std::int64_t offset : offsets)
+    {
+      const std::int64_t neighbour = index.FindLinear(position + offset);
+      if (neighbour >= 0 && distance[neighbour] < 0)
+      {
+        distance[neighbour] = next;
+        queue[tail++] = std::int32_t(neighbour);
+      }
+    }
+    if (head >= nextReport)
+    {
+      nextReport += reportEvery;
+      hooks.Progress(double(head) / double(numberOfVoxels));
+      if (hooks.Aborted())
+      {
+        return false;
+      }
+    }
+  }
+  result.Reached = tail;
+  result.MaximumDistance = tail > 0 ? distance[queue[tail - 1]] : -1;
+  return true;
+}
+
+std::int64_t GeodesicBFS::NearestVoxel(
+  const VoxelIndex& index, const std::vector<VoxelKey>& keys, const Point3& point, double tolerance)
+{
+  if (!(tolerance >= 0.0) || !std::isfinite(point[0]) || !std::isfinite(point[1]) ||
+    !std::isfinite(point[2]))
+  {
+    return -1;
+  }
+  const int radius = int(std::ceil(tolerance)) + 1;
+  std::int64_t best = -1;
+  double bestDistance = tolerance * tolerance;
+  const std::int64_t cx = std::int64_t(std::floor(point[0] + 0.5));
+  const std::int64_t cy = std::int64_t(std::floor(point[1] + 0.5));
+  const std::int64_t cz = std::int64_t(std::floor(point[2] + 0.5));
+  for (std::int64_t z = cz - radius; z <= cz + radius; ++z)
+  {
+    for (std::int64_t y = cy - radius; y <= cy + radius; ++y)
+    {
+      for (std::int64_t x = cx - radius; x <= cx + radius; ++x)
+      {
+        if (!CoordinateFits(double(x)) || !CoordinateFits(double(y)) || !CoordinateFits(double(z)))
+        {
+          continue;
+        }
+        const std::int64_t at = index.Find(std::int32_t(x), std::int32_t(y), std::int32_t(z));
+        if (at < 0)
+        {
+          continue;
+        }
+        const double d2 = (x - point[0]) * (x - point[0]) + (y - point[1]) * (y - point[1]) +
+          (z - point[2]) * (z - point[2]);
+        if (d2 < bestDistance || (d2 == bestDistance && (best < 0 || keys[at] < keys[best])))
+        {
+          bestDistance = d2;
+          best = at;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+} // namespace dig

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digGeodesicBFS.h
+ * @brief Geodesic distance d_g(s, v) on a voxel set: the length of the shortest k-path (k = 26,
+ * 18 or 6 neighbours; the paper uses 26) from the nearest seed to v inside the set.
+ *
+ * Breadth-first search over the list of a VoxelSet, with neighbours found through VoxelIndex
+ * (bit mask and rank, no hashing) and one flat queue: linear time and memory, no allocation
+ * per voxel.
+ */
+#ifndef digGeodesicBFS_h
+#define digGeodesicBFS_h
+
+#include "digTriangleSoup.h"
+#include "digVoxelSet.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace dig
+{
+
+struct GeodesicBFSResult
+{
+  std::vector<std::int32_t> Distances; ///< per voxel of the list; -1 where unreached
+  std::int32_t MaximumDistance = -1;   ///< largest distance reached (-1 when nothing was)
+  std::size_t Reached = 0;
+};
+
+class DIGFILTERS_EXPORT GeodesicBFS
+{
+public:
+  int Connectivity = 26;        ///< 6, 18 or 26
+  std::int32_t CutOff = -1;     ///< stop after this distance; negative: no cut-off
+
+  /// Distances from `seeds` (positions in the voxel list; all at distance 0). `index` must have
+  /// been built from exactly these keys. Returns false when aborted or the connectivity is not
+  /// 6, 18 or 26.
+  bool Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
+    const std::vector<std::int64_t>& seeds, GeodesicBFSResult& result,
+    const ProgressHooks& hooks = {}) const;
+
+  /// The list position of the voxel nearest (Euclidean, lattice units) to `point` (scaled
+  /// coordinates) among those within `tolerance`, ties to the lower key; -1 when none is.
+  static std::int64_t NearestVoxel(
+    const VoxelIndex& index, const std::vector<VoxelKey>& keys, const Point3& point, double tolerance);
+};
+
+} // namespace dig
+
+#endif

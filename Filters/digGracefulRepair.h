@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digGracefulRepair.h
+ * @brief N(S) plus the Steiner voxels that make it a well-formed surface (DESIGN.md section 3).
+ *
+ * Two kinds of Steiner voxel, both inside the supercover of the triangle that causes them:
+ * - Jump repair (paper, section 3): inside one naive triangle N(t), two voxels p, q whose
+ *   columns on F(t) are diagonal neighbours but whose functional coordinates differ by 2 form a
+ *   jump. One Steiner voxel at the middle height is added on the column of p (a tandem with p,
+ *   0-adjacent to q) or on the column of q; the one whose centre is nearer the triangle's plane
+ *   along the functional axis wins, ties going to the column of p, p being the voxel with the
+ *   lower first plane coordinate. Both candidates always meet the triangle: the triangle's point
+ *   over the shared column corner lies in both cubes.
+ * - Tunnel closing (the "crosshair" target): a voxel is also taken for t when one of the two
+ *   non-functional axis-parallel unit segments through its centre meets t, i.e. for every
+ *   lattice point of t's projection on another coordinate plane, the voxel rounding t's height
+ *   over it (same rounding rule as the naive model). Inside a triangle these are naive voxels
+ *   already; near edges where triangles of different functional axes meet they close the
+ *   6-tunnels that the union of naive triangles leaves.
+ */
+#ifndef digGracefulRepair_h
+#define digGracefulRepair_h
+
+#include "digTriangleSoup.h"
+
+#include <limits>
+
+namespace dig
+{
+
+struct GracefulRepairStatistics
+{
+  std::size_t NaiveVoxels = 0;
+  std::size_t Jumps = 0;               ///< jumps found, summed over triangles
+  std::size_t JumpSteinerVoxels = 0;   ///< Steiner voxels first caused by a jump
+  std::size_t TunnelSteinerVoxels = 0; ///< Steiner voxels caused only by tunnel closing
+  std::size_t SteinerVoxels() const { return this->JumpSteinerVoxels + this->TunnelSteinerVoxels; }
+};
+
+class DIGFILTERS_EXPORT GracefulRepairer
+{
+public:
+  bool RepairJumps = true;
+  bool CloseTunnels = true;
+
+  /// Entry labels: naive first, then the Steiner causes in order of precedence.
+  enum EntryLabel : std::uint8_t
+  {
+    Naive = NaiveLabel,
+    JumpSteiner = SteinerLabel,
+    TunnelSteiner = SteinerLabel + 1
+  };
+
+  /// Fills `output` with N(S) and the Steiner voxels (label SteinerLabel); TriangleId of a
+  /// Steiner voxel is the lowest id of the triangles that caused it. False when aborted.
+  bool Execute(const TriangleSoup& soup, VoxelSet& output, GracefulRepairStatistics& statistics,
+    const ProgressHooks& hooks = {}) const;
+
+  /**
+   * Calls visit(steinerVoxel, p, q) for every jump (p, q) of the naive triangle, with the
+   * Steiner voxel the rule above picks. `scratch` is reused between calls.
+   */
+  template <typename Visitor>
+  static void ForEachJump(
+    const CanonicalTriangle& triangle, std::vector<std::int32_t>& scratch, Visitor&& visit);
+};
+
+template <typename Visitor>
+void GracefulRepairer::ForEachJump(
+  const CanonicalTriangle& triangle, std::vector<std::int32_t>& scratch, Visitor&& visit)
+{
+  const int w = triangle.FunctionalAxis;
+  const std::array<int, 2> axes = PlaneAxes(w);
+  double lo[2], hi[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    lo[k] = std::min(triangle.P[0][axes[k]], std::min(triangle.P[1][axes[k]], triangle.P[2][axes[k]]));
+    hi[k] = std::max(triangle.P[0][axes[k]], std::max(triangle.P[1][axes[k]], triangle.P[2][axes[k]]));
+  }
+  const std::int64_t u0 = std::int64_t(std::ceil(lo[0])), v0 = std::int64_t(std::ceil(lo[1]));
+  const std::int64_t nu = std::int64_t(std::floor(hi[0])) - u0 + 1;
+  const std::int64_t nv = std::int64_t(std::floor(hi[1])) - v0 + 1;
+  if (nu <= 0 || nv <= 0)
+  {
+    return;
+  }
+  // Heights of the naive voxels per column of the triangle's bounding box.
+  constexpr std::int32_t none = std::numeric_limits<std::int32_t>::min();
+  scratch.assign(std::size_t(nu * nv), none);
+  triangle.ForEachColumn(w, [&](std::int64_t u, std::int64_t v, double height) {
+    scratch[std::size_t((u - u0) * nv + (v - v0))] = RoundToLattice(height);
+  });
+  for (std::int64_t iu = 0; iu + 1 < nu; ++iu)
+  {
+    for (std::int64_t iv = 0; iv < nv; ++iv)
+    {
+      const std::int32_t hp = scratch[std::size_t(iu * nv + iv)];
+      if (hp == none)
+      {
+        continue;
+      }
+      for (int dv = -1; dv <= 1; dv += 2)
+      {
+        if (iv + dv < 0 || iv + dv >= nv)
+        {
+          continue;
+        }
+        const std::int32_t hq = scratch[std::size_t((iu + 1) * nv + iv + dv)];
+        if (hq == none || (hq - hp != 2 && hp - hq != 2))
+        {
+          continue;
+        }
+        const std::int32_t middle = (hp + hq) / 2;
+        std::array<std::int64_t, 3> p, q;
+        p[axes[0]] = u0 + iu;
+        p[axes[1]] = v0 + iv;
+        p[w] = hp;
+        q[axes[0]] = u0 + iu + 1;
+        q[axes[1]] = v0 + iv + dv;
+        q[w] = hq;
+        const double offP =
+          std::fabs(triangle.PlaneHeight(w, double(p[axes[0]]), double(p[axes[1]])) - middle);
+        const double offQ =
+          std::fabs(triangle.PlaneHeight(w, double(q[axes[0]]), double(q[axes[1]])) - middle);
+        std::array<std::int64_t, 3> steiner = offP <= offQ ? p : q;
+        steiner[w] = middle;
+        visit(steiner, p, q);
+      }
+    }
+  }
+}
+
+} // namespace dig
+
+#endif

@@ -1,0 +1,569 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "digVoxelTopology.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace dig
+{
+namespace
+{
+
+/// The 26-neighbours that come before a voxel in key order: x-1, the y-1 row of its own layer,
+/// and the whole z-1 layer. Bit k of a neighbourhood mask stands for EarlierOffsets()[k]. The
+/// nearest come first so that x-1, the previous entry of the list, is the usual representative
+/// (see NeighbourhoodTable) and needs no rank look-up.
+constexpr int EarlierCount = 13;
+constexpr int MaskCount = 1 << EarlierCount;
+
+std::array<std::array<int, 3>, EarlierCount> EarlierOffsets()
+{
+  std::array<std::array<int, 3>, EarlierCount> offsets{};
+  int k = 0;
+  for (int dz = 0; dz >= -1; --dz)
+  {
+    for (int dy = (dz == 0 ? 0 : 1); dy >= -1; --dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const bool earlier = dz < 0 || dy < 0 || dx < 0;
+        if (earlier)
+        {
+          offsets[k++] = { dx, dy, dz };
+        }
+      }
+    }
+  }
+  return offsets;
+}
+
+/// What a voxel contributes, as a function of which earlier neighbours are present.
+struct NeighbourhoodTable
+{
+  /// Signed count of the cube elements the voxel owns: (-1)^dim over the corners, edges, faces
+  /// and the cube itself that no earlier present voxel shares.
+  std::array<std::int8_t, MaskCount> Euler;
+  /// One neighbour (lowest bit) per group of present earlier neighbours that are 26-adjacent to
+  /// each other: such neighbours were joined when the later of them was scanned, so joining the
+  /// voxel to one of each group is enough.
+  std::array<std::uint16_t, MaskCount> Representatives;
+};
+
+NeighbourhoodTable BuildNeighbourhoodTable()
+{
+  const auto offsets = EarlierOffsets();
+  auto bitOf = [&](int dx, int dy, int dz) {
+    for (int k = 0; k < EarlierCount; ++k)
+    {
+      if (offsets[k][0] == dx && offsets[k][1] == dy && offsets[k][2] == dz)
+      {
+        return k;
+      }
+    }
+    return -1;
+  };
+
+  // For each element of the cube (offset d in doubled coordinates from its centre), the earlier
+  // neighbours that share it: the voxels e != 0 with e_a in {0, d_a} on every axis.
+  std::array<std::uint16_t, 27> sharers{};
+  std::array<int, 27> sign{};
+  for (int dz = -1, element = 0; dz <= 1; ++dz)
+  {
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx, ++element)
+      {
+        const int dimension = (dx == 0) + (dy == 0) + (dz == 0);
+        sign[element] = (dimension % 2 == 0) ? 1 : -1;
+        std::uint16_t mask = 0;
+        for (int ez = std::min(0, dz); ez <= std::max(0, dz); ++ez)
+        {
+          for (int ey = std::min(0, dy); ey <= std::max(0, dy); ++ey)
+          {
+            for (int ex = std::min(0, dx); ex <= std::max(0, dx); ++ex)
+            {
+              const int k = bitOf(ex, ey, ez);
+              if (k >= 0)
+              {
+                mask |= std::uint16_t(1u << k);
+              }
+            }
+          }
+        }
+        sharers[element] = mask;
+      }
+    }
+  }
+
+  std::array<std::uint16_t, EarlierCount> adjacent{};
+  for (int a = 0; a < EarlierCount; ++a)
+  {
+    for (int b = 0; b < EarlierCount; ++b)
+    {
+      const bool touching = a != b && std::abs(offsets[a][0] - offsets[b][0]) <= 1 &&
+        std::abs(offsets[a][1] - offsets[b][1]) <= 1 &&
+        std::abs(offsets[a][2] - offsets[b][2]) <= 1;
+      if (touching)
+      {
+        adjacent[a] |= std::uint16_t(1u << b);
+      }
+    }
+  }
+
+  NeighbourhoodTable table;
+  for (int mask = 0; mask < MaskCount; ++mask)
+  {
+    int euler = 0;
+    for (int element = 0; element < 27; ++element)
+    {
+      if ((sharers[element] & mask) == 0)
+      {
+        euler += sign[element];
+      }
+    }
+    table.Euler[mask] = std::int8_t(euler);
+
+    std::uint16_t representatives = 0;
+    std::uint16_t unvisited = std::uint16_t(mask);
+    while (unvisited)
+    {
+      const int seed = __builtin_ctz(unvisited);
+      representatives |= std::uint16_t(1u << seed);
+      // Flood the group of `seed` among the present neighbours.
+      std::uint16_t group = std::uint16_t(1u << seed);
+      std::uint16_t frontier = group;
+      while (frontier)
+      {
+        const int k = __builtin_ctz(frontier);
+        frontier &= std::uint16_t(frontier - 1);
+        const std::uint16_t added = std::uint16_t(adjacent[k] & mask & ~group);
+        group |= added;
+        frontier |= added;
+      }
+      unvisited &= std::uint16_t(~group);
+    }
+    table.Representatives[mask] = representatives;
+  }
+  return table;
+}
+
+const NeighbourhoodTable& GetNeighbourhoodTable()
+{
+  static const NeighbourhoodTable table = BuildNeighbourhoodTable();
+  return table;
+}
+
+/// Union-find whose root is always the lowest index of its set (larger roots link to smaller),
+/// so scanning in order meets every root before the rest of its set.
+class DisjointSets
+{
+public:
+  explicit DisjointSets(std::size_t n) { this->Reset(n); }
+  /// n singletons 0 .. n - 1.
+  void Reset(std::size_t n)
+  {
+    this->Parents.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      this->Parents[i] = std::uint32_t(i);
+    }
+  }
+  /// A new singleton; returns its index.
+  std::uint32_t Add()
+  {
+    const std::uint32_t node = std::uint32_t(this->Parents.size());
+    this->Parents.push_back(node);
+    return node;
+  }
+  std::size_t Size() const { return this->Parents.size(); }
+  std::uint32_t Find(std::uint32_t x)
+  {
+    while (this->Parents[x] != x)
+    {
+      this->Parents[x] = this->Parents[this->Parents[x]]; // path halving
+      x = this->Parents[x];
+    }
+    return x;
+  }
+  /// Joins the sets of a and b; true when they were different sets.
+  bool Unite(std::uint32_t a, std::uint32_t b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a == b)
+    {
+      return false;
+    }
+    this->Parents[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+  bool IsRoot(std::uint32_t x) const { return this->Parents[x] == x; }
+
+private:
+  std::vector<std::uint32_t> Parents;
+};
+
+void CheckIndexable(std::size_t count, const char* what)
+{
+  if (count >= std::numeric_limits<std::uint32_t>::max())
+  {
+    throw std::length_error(std::string("dig::VoxelTopology: too many ") + what);
+  }
+}
+
+/// Joins every voxel to its earlier neighbours in one union-find over the whole list: needed
+/// when the caller wants a component id per voxel.
+class ListComponents
+{
+public:
+  explicit ListComponents(std::size_t n)
+    : Sets(n)
+  {
+  }
+  void StartVoxel(std::size_t, VoxelKey) {}
+  void Join(std::size_t voxel, std::size_t earlier)
+  {
+    this->Sets.Unite(std::uint32_t(voxel), std::uint32_t(earlier));
+  }
+  DisjointSets Sets;
+};
+
+/// The same joins, with a union-find that holds only two z-layers: the earlier neighbours of a
+/// voxel lie in its own layer or the one below, so each finished layer is renumbered by set and
+/// the rest forgotten. Memory follows the largest layer rather than the list, which avoids
+/// faulting in a list-sized array (DESIGN.md section 7). Components = voxels - unions.
+class LayeredComponents
+{
+public:
+  void StartVoxel(std::size_t voxel, VoxelKey key)
+  {
+    const VoxelKey z = key >> (2 * CoordinateBits);
+    if (voxel == 0 || z != this->LayerZ)
+    {
+      this->EndLayer(voxel);
+      this->LayerZ = z;
+    }
+    this->Sets.Add();
+  }
+  void Join(std::size_t voxel, std::size_t earlier)
+  {
+    this->Unions += this->Sets.Unite(this->NodeOf(voxel), this->NodeOf(earlier));
+  }
+  /// Number of components of the first `count` voxels once all of them were visited.
+  long long Components(std::size_t count) const { return (long long)count - this->Unions; }
+
+private:
+  std::uint32_t NodeOf(std::size_t voxel) const
+  {
+    return voxel >= this->LayerFirst ? this->OpenSets + std::uint32_t(voxel - this->LayerFirst)
+                                     : this->BelowIds[voxel - this->BelowFirst];
+  }
+  /// Renumbers the sets of the layer that ends before `next`; they become nodes
+  /// 0 .. OpenSets - 1 of the next layer's union-find.
+  void EndLayer(std::size_t next)
+  {
+    const std::uint32_t unset = std::numeric_limits<std::uint32_t>::max();
+    this->CompactIds.assign(this->Sets.Size(), unset);
+    this->BelowIds.resize(next - this->LayerFirst);
+    std::uint32_t sets = 0;
+    for (std::size_t v = this->LayerFirst; v < next; ++v)
+    {
+      std::uint32_t& id = this->CompactIds[this->Sets.Find(this->NodeOf(v))];
+      if (id == unset)
+      {
+        id = sets++;
+      }
+      this->BelowIds[v - this->LayerFirst] = id;
+    }
+    this->BelowFirst = this->LayerFirst;
+    this->LayerFirst = next;
+    this->OpenSets = sets;
+    this->Sets.Reset(sets);
+  }
+
+  DisjointSets Sets{ 0 };
+  std::vector<std::uint32_t> BelowIds;   // set id of each voxel of the layer below
+  std::vector<std::uint32_t> CompactIds; // scratch for the renumbering
+  std::size_t BelowFirst = 0;
+  std::size_t LayerFirst = 0;
+  std::uint32_t OpenSets = 0;
+  VoxelKey LayerZ = 0;
+  long long Unions = 0;
+};
+
+/// Counts nothing: for chi alone.
+struct NoComponents
+{
+  void StartVoxel(std::size_t, VoxelKey) {}
+  void Join(std::size_t, std::size_t) {}
+};
+
+/// One pass over the list for chi and the 26-components: each voxel's earlier-neighbour mask is
+/// built once and serves both.
+template <typename Components>
+long long ScanNeighbourhoods(
+  const std::vector<VoxelKey>& keys, const VoxelIndex& index, Components& components)
+{
+  constexpr bool joining = !std::is_same<Components, NoComponents>::value;
+  const NeighbourhoodTable& table = GetNeighbourhoodTable();
+  const auto offsets = EarlierOffsets();
+  static_assert(EarlierCount == 13, "bit 0 is x-1, the previous entry of the list");
+  std::array<std::int64_t, EarlierCount> linearOffsets;
+  for (int k = 0; k < EarlierCount; ++k)
+  {
+    linearOffsets[k] =
+      (std::int64_t(offsets[k][2]) * index.Dimensions[1] + offsets[k][1]) * index.Dimensions[0] +
+      offsets[k][0];
+  }
+  const std::vector<std::int64_t>& positions = index.GetLinearPositions();
+  long long euler = 0;
+  const std::size_t n = keys.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::int64_t linear = positions[i];
+    unsigned mask = 0;
+    for (int k = 0; k < EarlierCount; ++k)
+    {
+      mask |= unsigned(index.ContainsLinear(linear + linearOffsets[k])) << k;
+    }
+    euler += table.Euler[mask];
+    if (joining)
+    {
+      components.StartVoxel(i, keys[i]);
+      unsigned representatives = table.Representatives[mask];
+      while (representatives)
+      {
+        const int k = __builtin_ctz(representatives);
+        representatives &= representatives - 1;
+        components.Join(
+          i, k == 0 ? i - 1 : std::size_t(index.FindLinear(linear + linearOffsets[k])));
+      }
+    }
+  }
+  return euler;
+}
+
+bool IsStrictlySorted(const std::vector<VoxelKey>& keys)
+{
+  return std::adjacent_find(
+           keys.begin(), keys.end(), [](VoxelKey a, VoxelKey b) { return a >= b; }) == keys.end();
+}
+
+} // namespace
+
+long long VoxelTopology::EulerCharacteristic(
+  const std::vector<VoxelKey>& keys, const VoxelIndex& index)
+{
+  NoComponents none;
+  return ScanNeighbourhoods(keys, index, none);
+}
+
+long long VoxelTopology::CountComponents(const std::vector<VoxelKey>& keys, const VoxelIndex& index,
+  std::vector<std::int32_t>* componentIds)
+{
+  CheckIndexable(keys.size(), "voxels");
+  if (!componentIds)
+  {
+    LayeredComponents components;
+    ScanNeighbourhoods(keys, index, components);
+    return components.Components(keys.size());
+  }
+  ListComponents components(keys.size());
+  ScanNeighbourhoods(keys, index, components);
+  // Roots are the lowest index of their set, so each is met before the rest of its component.
+  componentIds->assign(keys.size(), -1);
+  std::int32_t next = 0;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    (*componentIds)[i] = components.Sets.IsRoot(std::uint32_t(i))
+      ? next++
+      : (*componentIds)[components.Sets.Find(std::uint32_t(i))];
+  }
+  return next;
+}
+
+long long VoxelTopology::CountComplementComponents(
+  const std::vector<VoxelKey>& keys, const VoxelIndex& index)
+{
+  const std::int64_t dx = index.Dimensions[0];
+  const std::int64_t dy = index.Dimensions[1];
+  const std::int64_t dz = index.Dimensions[2];
+  const std::vector<std::int64_t>& positions = index.GetLinearPositions();
+
+  // The empty runs of one z-layer. Runs only meet runs of the same layer (row y-1) and of the
+  // layer below (row y), so two layers are kept, and the union-find holds only the sets still
+  // open below plus this layer's runs: memory follows one layer, not the box. Components are
+  // counted as runs minus successful unions, so sets that close off need no bookkeeping.
+  struct RunLayer
+  {
+    std::vector<std::int32_t> Start;
+    std::vector<std::int32_t> End;       // inclusive
+    std::vector<std::uint32_t> Node;     // union-find node while building, set id afterwards
+    std::vector<std::uint32_t> RowBegin; // dy + 1 entries
+    void Clear()
+    {
+      this->Start.clear();
+      this->End.clear();
+      this->Node.clear();
+      this->RowBegin.clear();
+    }
+  };
+  RunLayer below;
+  RunLayer layer;
+  DisjointSets sets(0);
+  std::vector<std::uint32_t> compactIds;
+  std::uint32_t openSets = 0; // sets of the layer below, numbered 0 .. openSets - 1
+  long long runCount = 0;
+  long long unions = 0;
+
+  // Joins the runs a..aEnd and b..bEnd of two rows that share an x: a merge of two sorted
+  // interval lists.
+  auto joinRows = [&](const RunLayer& first, std::uint32_t a, std::uint32_t aEnd, std::uint32_t b,
+                    std::uint32_t bEnd) {
+    while (a < aEnd && b < bEnd)
+    {
+      if (first.Start[a] <= layer.End[b] && layer.Start[b] <= first.End[a])
+      {
+        unions += sets.Unite(first.Node[a], layer.Node[b]);
+      }
+      if (first.End[a] < layer.End[b])
+      {
+        ++a;
+      }
+      else
+      {
+        ++b;
+      }
+    }
+  };
+
+  std::size_t voxel = 0;
+  std::int64_t rowLinear = 0;
+  for (std::int64_t z = 0; z < dz; ++z)
+  {
+    layer.Clear();
+    sets.Reset(openSets);
+    for (std::int64_t y = 0; y < dy; ++y, rowLinear += dx)
+    {
+      const std::uint32_t begin = std::uint32_t(layer.Start.size());
+      layer.RowBegin.push_back(begin);
+      auto addRun = [&](std::int32_t start, std::int32_t end) {
+        layer.Start.push_back(start);
+        layer.End.push_back(end);
+        layer.Node.push_back(sets.Add());
+      };
+      std::int32_t cursor = 0;
+      const std::int64_t rowEnd = rowLinear + dx;
+      for (; voxel < keys.size() && positions[voxel] < rowEnd; ++voxel)
+      {
+        const std::int32_t x = std::int32_t(positions[voxel] - rowLinear);
+        if (x > cursor)
+        {
+          addRun(cursor, x - 1);
+        }
+        cursor = x + 1;
+      }
+      if (cursor < dx)
+      {
+        addRun(cursor, std::int32_t(dx - 1));
+      }
+      const std::uint32_t end = std::uint32_t(layer.Start.size());
+      if (y > 0)
+      {
+        joinRows(layer, layer.RowBegin[std::size_t(y - 1)], begin, begin, end);
+      }
+      if (z > 0)
+      {
+        joinRows(
+          below, below.RowBegin[std::size_t(y)], below.RowBegin[std::size_t(y + 1)], begin, end);
+      }
+    }
+    layer.RowBegin.push_back(std::uint32_t(layer.Start.size()));
+    runCount += std::int64_t(layer.Start.size());
+
+    // Renumber this layer's runs by set, 0 .. openSets - 1, for the next layer.
+    compactIds.assign(sets.Size(), std::numeric_limits<std::uint32_t>::max());
+    openSets = 0;
+    for (std::uint32_t& node : layer.Node)
+    {
+      std::uint32_t& id = compactIds[sets.Find(node)];
+      if (id == std::numeric_limits<std::uint32_t>::max())
+      {
+        id = openSets++;
+      }
+      node = id;
+    }
+    std::swap(below, layer);
+  }
+  return runCount - unions;
+}
+
+void VoxelTopology::ClassifyGenus(VoxelTopologyResult& result)
+{
+  result.Genus = -1;
+  if (result.B0 == 0)
+  {
+    result.GenusNote = "empty voxel set";
+  }
+  else if (result.B2 != result.B0)
+  {
+    result.GenusNote = "B2 != B0: not a set of closed shells";
+  }
+  else if (result.B1 < 0 || result.B1 % 2 != 0)
+  {
+    result.GenusNote = "B1 odd: not a set of closed orientable shells";
+  }
+  else
+  {
+    result.Genus = result.B1 / 2;
+    result.GenusNote =
+      result.B0 == 1 ? "closed shell" : "sum over " + std::to_string(result.B0) + " closed shells";
+  }
+}
+
+VoxelTopologyResult VoxelTopology::Compute(
+  const std::vector<VoxelKey>& keys, const VoxelIndex& index) const
+{
+  VoxelTopologyResult result;
+  result.NumberOfVoxels = keys.size();
+  if (!keys.empty())
+  {
+    CheckIndexable(keys.size(), "voxels");
+    LayeredComponents components;
+    result.EulerCharacteristic = ScanNeighbourhoods(keys, index, components);
+    result.B0 = components.Components(keys.size());
+    result.ComplementComponents = CountComplementComponents(keys, index);
+  }
+  result.B2 = result.ComplementComponents - 1;
+  result.B1 = result.B0 + result.B2 - result.EulerCharacteristic;
+  result.IsSeparating = result.B2 >= 1;
+  ClassifyGenus(result);
+  return result;
+}
+
+VoxelTopologyResult VoxelTopology::Compute(const std::vector<VoxelKey>& keys) const
+{
+  if (!IsStrictlySorted(keys))
+  {
+    std::vector<VoxelKey> sorted(keys);
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    return this->Compute(sorted);
+  }
+  VoxelIndex index;
+  index.Build(keys, 1);
+  return this->Compute(keys, index);
+}
+
+VoxelTopologyResult VoxelTopology::Compute(const VoxelSet& voxels) const
+{
+  return this->Compute(voxels.Keys);
+}
+
+} // namespace dig

@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGeodesicBFS.h"
+
+#include "digGeodesicBFS.h"
+#include "digImageBridge.h"
+
+#include <vtkAlgorithmOutput.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointSet.h>
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkGeodesicBFS);
+
+vtkGeodesicBFS::vtkGeodesicBFS()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+void vtkGeodesicBFS::SetSeedsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkGeodesicBFS::SetSeedsData(vtkDataObject* seeds)
+{
+  this->SetInputData(1, seeds);
+}
+
+int vtkGeodesicBFS::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkGeodesicBFS::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  {
+    dig::RequestWholeInput(inputVector[1]->GetInformationObject(0));
+  }
+  return 1;
+}
+
+int vtkGeodesicBFS::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkPointSet* seedPoints = inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkPointSet::GetData(inputVector[1])
+    : nullptr;
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->Initialize();
+
+  if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
+  {
+    vtkErrorMacro("GeodesicBFS: Connectivity must be 6, 18 or 26 (got " << this->Connectivity << ").");
+    return 1;
+  }
+  dig::VoxelSet all;
+  double xi = 0.0;
+  std::string error;
+  if (!dig::ReadVoxelSet(image, all, xi, error))
+  {
+    vtkErrorMacro("GeodesicBFS: " << error << ".");
+    return 1;
+  }
+  const dig::VoxelSet domain = all.Select(this->Domain == NAIVE_ONLY);
+  if (domain.Empty())
+  {
+    vtkErrorMacro("GeodesicBFS: the input has no voxels in the domain.");
+    return 1;
+  }
+  dig::VoxelIndex index;
+  index.Build(domain.Keys);
+  this->UpdateProgress(0.1);
+
+  // Seeds, as positions in the domain list.
+  std::vector<std::int64_t> seeds;
+  auto seedFromWorld = [&](const double world[3]) -> bool {
+    const dig::Point3 scaled{ { world[0] * xi, world[1] * xi, world[2] * xi } };
+    const std::int64_t at = dig::GeodesicBFS::NearestVoxel(index, domain.Keys, scaled, this->SeedTolerance);
+    if (at < 0)
+    {
+      vtkErrorMacro("GeodesicBFS: the seed (" << world[0] << ", " << world[1] << ", " << world[2]
+        << ") is farther than SeedTolerance (" << this->SeedTolerance
+        << " voxels) from every domain voxel: place it on the surface.");
+      return false;
+    }
+    seeds.push_back(at);
+    return true;
+  };
+  if (seedPoints && seedPoints->GetNumberOfPoints() > 0)
+  {
+    for (vtkIdType i = 0; i < seedPoints->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      seedPoints->GetPoint(i, p);
+      if (!seedFromWorld(p))
+      {
+        return 1;
+      }
+    }
+  }
+  else if (this->SeedMode == POINT)
+  {
+    if (!seedFromWorld(this->SeedPoint))
+    {
+      return 1;
+    }
+  }
+  else if (this->SeedMode == VOXEL)
+  {
+    const std::int64_t at = index.Find(this->SeedVoxel[0], this->SeedVoxel[1], this->SeedVoxel[2]);
+    if (at < 0)
+    {
+      vtkErrorMacro("GeodesicBFS: SeedVoxel (" << this->SeedVoxel[0] << ", " << this->SeedVoxel[1]
+        << ", " << this->SeedVoxel[2] << ") is not a domain voxel.");
+      return 1;
+    }
+    seeds.push_back(at);
+  }
+  else
+  {
+    seeds.push_back(0);
+  }
+
+  dig::GeodesicBFS bfs;
+  bfs.Connectivity = this->Connectivity;
+  bfs.CutOff = this->MaximumDistance;
+  dig::ProgressHooks hooks;
+  hooks.Report = [this](double p) { this->UpdateProgress(0.1 + 0.8 * p); };
+  hooks.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  dig::GeodesicBFSResult result;
+  if (!bfs.Execute(index, domain.Size(), seeds, result, hooks))
+  {
+    vtkWarningMacro("GeodesicBFS: aborted.");
+    return 1;
+  }
+
+  output->ShallowCopy(image);
+  vtkNew<vtkIntArray> distances;
+  distances->SetName(dig::names::GeodesicDistance);
+  dig::ScatterToCells(domain.Keys, result.Distances, -1, output, distances);
+  output->GetCellData()->AddArray(distances);
+
+  vtkNew<vtkIntArray> seedVoxels;
+  seedVoxels->SetName("SeedVoxels");
+  seedVoxels->SetNumberOfComponents(3);
+  for (std::int64_t seed : seeds)
+  {
+    const auto c = dig::UnpackVoxel(domain.Keys[std::size_t(seed)]);
+    seedVoxels->InsertNextTypedTuple(c.data());
+  }
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->ShallowCopy(image->GetFieldData());
+  output->SetFieldData(fieldData);
+  output->GetFieldData()->AddArray(seedVoxels);
+  dig::SetFieldCount(output, "MaximumGeodesicDistance", result.MaximumDistance);
+  dig::SetFieldCount(output, "NumberOfReachedVoxels", vtkIdType(result.Reached));
+  dig::SetFieldCount(output, "NumberOfUnreachedVoxels", vtkIdType(domain.Size() - result.Reached));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkGeodesicBFS::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* modes[] = { "Automatic", "Point", "Voxel" };
+  os << indent << "SeedMode: " << modes[this->SeedMode] << "\n";
+  os << indent << "SeedPoint: (" << this->SeedPoint[0] << ", " << this->SeedPoint[1] << ", "
+     << this->SeedPoint[2] << ")\n";
+  os << indent << "SeedVoxel: (" << this->SeedVoxel[0] << ", " << this->SeedVoxel[1] << ", "
+     << this->SeedVoxel[2] << ")\n";
+  os << indent << "SeedTolerance: " << this->SeedTolerance << "\n";
+  os << indent << "Domain: " << (this->Domain == NAIVE_ONLY ? "naive only" : "all voxels") << "\n";
+  os << indent << "Connectivity: " << this->Connectivity << "\n";
+  os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
+}

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGracefulRepair.h"
+
+#include "digGracefulRepair.h"
+#include "digImageBridge.h"
+
+#include <vtkAlgorithmOutput.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkGracefulRepair);
+
+vtkGracefulRepair::vtkGracefulRepair()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+void vtkGracefulRepair::SetSourceConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkGracefulRepair::SetSourceData(vtkDataObject* mesh)
+{
+  this->SetInputData(1, mesh);
+}
+
+int vtkGracefulRepair::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkImageData" : "vtkPolyData");
+  return 1;
+}
+
+int vtkGracefulRepair::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+  dig::RequestWholeInput(inputVector[1]->GetInformationObject(0));
+  return 1;
+}
+
+int vtkGracefulRepair::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[1]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->Initialize();
+
+  dig::VoxelSet naive;
+  double xi = 0.0;
+  std::string error;
+  if (!dig::ReadVoxelSet(image, naive, xi, error))
+  {
+    vtkErrorMacro("GracefulRepair: " << error << ".");
+    return 1;
+  }
+  if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+  {
+    vtkErrorMacro("GracefulRepair: the Source input (the mesh the image was voxelized from) is "
+                  "missing or has no polygons.");
+    return 1;
+  }
+  dig::TriangleSoup soup;
+  dig::SoupReport report;
+  dig::BuildTriangleSoup(mesh, xi, soup, report);
+  if (report.NonFinitePoints > 0)
+  {
+    vtkErrorMacro("GracefulRepair: the Source mesh has " << report.NonFinitePoints
+                                                         << " points with NaN or infinite coordinates.");
+    return 1;
+  }
+
+  dig::GracefulRepairer repairer;
+  repairer.RepairJumps = this->RepairJumps;
+  repairer.CloseTunnels = this->CloseTunnels;
+  dig::ProgressHooks hooks;
+  hooks.Report = [this](double p) { this->UpdateProgress(0.9 * p); };
+  hooks.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  dig::VoxelSet repaired;
+  dig::GracefulRepairStatistics statistics;
+  if (!repairer.Execute(soup, repaired, statistics, hooks))
+  {
+    vtkWarningMacro("GracefulRepair: aborted.");
+    return 1;
+  }
+
+  // The image and the mesh belong together when the mesh's naive voxels are the image's.
+  const dig::VoxelSet recomputedNaive = repaired.Select(true);
+  if (recomputedNaive.Keys != naive.Select(true).Keys)
+  {
+    vtkErrorMacro("GracefulRepair: the image and the Source mesh do not belong together: at the "
+                  "image's scale factor "
+      << xi << " the mesh gives " << recomputedNaive.Size() << " naive voxels, the image holds "
+      << naive.CountLabel(dig::NaiveLabel)
+      << " (different voxels). Connect the mesh that NaiveVoxelize voxelized.");
+    return 1;
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  std::array<std::int32_t, 6> bounds;
+  if (repaired.GetBounds(bounds) &&
+    (bounds[0] < extent[0] || bounds[1] >= extent[1] || bounds[2] < extent[2] ||
+      bounds[3] >= extent[3] || bounds[4] < extent[4] || bounds[5] >= extent[5]))
+  {
+    vtkErrorMacro("GracefulRepair: Steiner voxels fall outside the input grid; the image was "
+                  "cropped after voxelization.");
+    return 1;
+  }
+
+  output->CopyStructure(image);
+  output->GetFieldData()->ShallowCopy(image->GetFieldData());
+  dig::WriteVoxelArrays(repaired, output);
+  dig::SetFieldCount(output, "NumberOfVoxels", vtkIdType(repaired.Size()));
+  dig::SetFieldCount(output, "NumberOfJumps", vtkIdType(statistics.Jumps));
+  dig::SetFieldCount(output, "NumberOfSteinerVoxels", vtkIdType(statistics.SteinerVoxels()));
+  dig::SetFieldCount(output, "NumberOfJumpSteinerVoxels", vtkIdType(statistics.JumpSteinerVoxels));
+  dig::SetFieldCount(
+    output, "NumberOfTunnelSteinerVoxels", vtkIdType(statistics.TunnelSteinerVoxels));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkGracefulRepair::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RepairJumps: " << this->RepairJumps << "\n";
+  os << indent << "CloseTunnels: " << this->CloseTunnels << "\n";
+}

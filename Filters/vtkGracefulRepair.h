@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkGracefulRepair
+ * @brief Adds Steiner voxels to a naive voxelization so that it is a well-formed surface.
+ *
+ * Input port 0: a vtkNaiveVoxelize output image. Input port 1 (`Source`): the mesh it was
+ * voxelized from. The filter works on the image's lattice (its ScaleFactor field value) and
+ * refuses an image and a mesh that do not belong together (the mesh's naive voxels at that
+ * scale factor must be exactly the image's VoxelLabel = 1 cells).
+ *
+ * Steiner voxels get `VoxelLabel` = 2, `TriangleId`/`FunctionalAxis` of the triangle that
+ * caused them (the lowest id when several did). Each lies in the supercover of that triangle.
+ * - RepairJumps (default on): one Steiner voxel per jump of every naive triangle (a tandem with
+ *   one jump voxel, 0-adjacent to the other; the candidate nearer the plane wins).
+ * - CloseTunnels (default on): the crosshair voxels that make the union of all triangles
+ *   6-separating where triangles of different functional axes meet.
+ * See dig::GracefulRepairer for the exact rules.
+ *
+ * Field data added: `NumberOfJumps`, `NumberOfSteinerVoxels`, `NumberOfJumpSteinerVoxels`,
+ * `NumberOfTunnelSteinerVoxels`; `NumberOfVoxels` counts naive and Steiner voxels.
+ */
+#ifndef vtkGracefulRepair_h
+#define vtkGracefulRepair_h
+
+#include "DIGFiltersModule.h"
+
+#include <vtkImageAlgorithm.h>
+
+class vtkAlgorithmOutput;
+class vtkDataObject;
+
+class DIGFILTERS_EXPORT vtkGracefulRepair : public vtkImageAlgorithm
+{
+public:
+  static vtkGracefulRepair* New();
+  vtkTypeMacro(vtkGracefulRepair, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Repair the jumps inside each naive triangle. Default on.
+  vtkSetMacro(RepairJumps, bool);
+  vtkGetMacro(RepairJumps, bool);
+  vtkBooleanMacro(RepairJumps, bool);
+  ///@}
+
+  ///@{
+  /// Close the 6-tunnels between triangles of different functional axes. Default on.
+  vtkSetMacro(CloseTunnels, bool);
+  vtkGetMacro(CloseTunnels, bool);
+  vtkBooleanMacro(CloseTunnels, bool);
+  ///@}
+
+  /// The surface mesh the image was voxelized from (input port 1).
+  void SetSourceConnection(vtkAlgorithmOutput* output);
+  void SetSourceData(vtkDataObject* mesh);
+
+protected:
+  vtkGracefulRepair();
+  ~vtkGracefulRepair() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool RepairJumps = true;
+  bool CloseTunnels = true;
+
+private:
+  vtkGracefulRepair(const vtkGracefulRepair&) = delete;
+  void operator=(const vtkGracefulRepair&) = delete;
+};
+
+#endif

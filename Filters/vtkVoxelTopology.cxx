@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkVoxelTopology.h"
+
+#include "digImageBridge.h"
+#include "digVoxelTopology.h"
+
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkTable.h>
+
+vtkStandardNewMacro(vtkVoxelTopology);
+
+int vtkVoxelTopology::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkVoxelTopology::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+  return 1;
+}
+
+int vtkVoxelTopology::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkTable* output = vtkTable::GetData(outputVector);
+  output->Initialize();
+  dig::VoxelSet voxels;
+  double xi = 0.0;
+  std::string error;
+  if (!dig::ReadVoxelSet(image, voxels, xi, error))
+  {
+    vtkErrorMacro("VoxelTopology: " << error << ".");
+    return 1;
+  }
+  this->UpdateProgress(0.2);
+  const dig::VoxelSet selected = voxels.Select(this->Labels == NAIVE_ONLY);
+  const dig::VoxelTopologyResult result = dig::VoxelTopology().Compute(selected);
+  dig::AppendTopologyRow(output, result, "");
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkVoxelTopology::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Labels: " << (this->Labels == NAIVE_ONLY ? "naive only" : "all voxels") << "\n";
+}

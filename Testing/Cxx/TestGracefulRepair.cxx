@@ -1,0 +1,324 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// GracefulRepair: the repaired voxel set of a closed mesh is separating and has the mesh's
+// topology (checked by VoxelTopology), Steiner voxels meet their triangles, jumps are joined.
+#include "digGracefulRepair.h"
+#include "digImageBridge.h"
+#include "digTestErrors.h"
+#include "digTestMeshes.h"
+#include "digVoxelTopology.h"
+#include "vtkGracefulRepair.h"
+#include "vtkNaiveVoxelize.h"
+#include "vtkVoxelTopology.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+namespace
+{
+struct Chain
+{
+  vtkSmartPointer<vtkImageData> Naive;
+  vtkSmartPointer<vtkImageData> Repaired;
+  dig::VoxelSet NaiveVoxels, RepairedVoxels;
+  double ScaleFactor = 0;
+};
+
+Chain RunChain(vtkPolyData* mesh, int resolution, bool repairJumps = true, bool closeTunnels = true)
+{
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  voxelize->SetInputData(mesh);
+  voxelize->SetResolution(resolution);
+  vtkNew<vtkGracefulRepair> repair;
+  repair->SetInputConnection(voxelize->GetOutputPort());
+  repair->SetSourceData(mesh);
+  repair->SetRepairJumps(repairJumps);
+  repair->SetCloseTunnels(closeTunnels);
+  repair->Update();
+  Chain chain;
+  chain.Naive = voxelize->GetOutput();
+  chain.Repaired = repair->GetOutput();
+  std::string error;
+  EXPECT_TRUE(dig::ReadVoxelSet(chain.Naive, chain.NaiveVoxels, chain.ScaleFactor, error)) << error;
+  EXPECT_TRUE(dig::ReadVoxelSet(chain.Repaired, chain.RepairedVoxels, chain.ScaleFactor, error))
+    << error;
+  return chain;
+}
+
+bool Adjacent26(const std::array<std::int64_t, 3>& a, const std::array<std::int64_t, 3>& b)
+{
+  return std::abs(a[0] - b[0]) <= 1 && std::abs(a[1] - b[1]) <= 1 && std::abs(a[2] - b[2]) <= 1;
+}
+
+dig::VoxelKey Key(const std::array<std::int64_t, 3>& c)
+{
+  return dig::PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2]));
+}
+} // namespace
+
+TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
+{
+  std::printf("%-18s %4s | %8s %6s %6s %6s | %8s %7s %7s %6s %4s %4s %4s\n", "mesh", "res",
+    "naive", "chi", "B1", "leaks", "steiner", "%jump", "%tunnel", "chi", "B0", "B1", "B2");
+  double worstTunnelShare = 0.0;
+  for (const auto& known : digtest::KnownGenusMeshes())
+  {
+    const digtest::MeshTopology meshTopology = digtest::ComputeMeshTopology(known.Mesh);
+    ASSERT_EQ(meshTopology.Genus, known.Genus) << known.Name;
+    for (unsigned rotation = 0; rotation <= 3; ++rotation)
+    {
+      vtkSmartPointer<vtkPolyData> mesh =
+        rotation == 0 ? known.Mesh : digtest::Rotate(known.Mesh, 100 + rotation);
+      for (int resolution : { 64, 128 })
+      {
+        const std::string name = known.Name + (rotation ? "-rot" + std::to_string(rotation) : "");
+        SCOPED_TRACE(name + " at resolution " + std::to_string(resolution));
+        const Chain chain = RunChain(mesh, resolution);
+        const dig::VoxelTopologyResult naive = dig::VoxelTopology().Compute(chain.NaiveVoxels);
+        const dig::VoxelTopologyResult repaired =
+          dig::VoxelTopology().Compute(chain.RepairedVoxels);
+        const double naiveCount = double(chain.NaiveVoxels.Size());
+        const double jumpShare =
+          dig::GetFieldValue(chain.Repaired, "NumberOfJumpSteinerVoxels", -1) / naiveCount;
+        const double tunnelShare =
+          dig::GetFieldValue(chain.Repaired, "NumberOfTunnelSteinerVoxels", -1) / naiveCount;
+        worstTunnelShare = std::max(worstTunnelShare, tunnelShare);
+        std::printf("%-18s %4d | %8zu %6lld %6lld %6s | %8zu %6.2f%% %6.2f%% %6lld %4lld %4lld %4lld\n",
+          name.c_str(), resolution, chain.NaiveVoxels.Size(), naive.EulerCharacteristic, naive.B1,
+          naive.IsSeparating ? "no" : "yes", chain.RepairedVoxels.Size() - chain.NaiveVoxels.Size(),
+          100 * jumpShare, 100 * tunnelShare, repaired.EulerCharacteristic, repaired.B0,
+          repaired.B1, repaired.B2);
+
+        // Separating: one closed surface leaves exactly two 6-components of the complement.
+        EXPECT_EQ(repaired.ComplementComponents, meshTopology.Components + 1);
+        EXPECT_EQ(repaired.B0, meshTopology.Components);
+        EXPECT_EQ(repaired.EulerCharacteristic, 2 - 2 * known.Genus);
+        EXPECT_EQ(repaired.B1, 2 * known.Genus);
+        EXPECT_EQ(repaired.Genus, known.Genus);
+        // The repair keeps every naive voxel and adds Steiner voxels only.
+        EXPECT_EQ(chain.RepairedVoxels.Select(true).Keys, chain.NaiveVoxels.Keys);
+        EXPECT_EQ(dig::GetFieldValue(chain.Repaired, "NumberOfSteinerVoxels", -1),
+          double(chain.RepairedVoxels.CountLabel(dig::SteinerLabel)));
+        // Tunnel closing adds few voxels (DESIGN.md section 3 measured 1-3 %).
+        EXPECT_LE(tunnelShare, 0.05);
+      }
+    }
+  }
+  std::printf("largest tunnel-closing share: %.2f%% of the naive voxels\n", 100 * worstTunnelShare);
+}
+
+TEST(GracefulRepair, EverySteinerVoxelMeetsTheTriangleThatCausedIt)
+{
+  for (const auto& known : digtest::KnownGenusMeshes())
+  {
+    auto mesh = digtest::Rotate(known.Mesh, 7);
+    const Chain chain = RunChain(mesh, 96);
+    dig::TriangleSoup soup;
+    dig::SoupReport report;
+    dig::BuildTriangleSoup(mesh, chain.ScaleFactor, soup, report);
+    std::size_t steiner = 0;
+    for (std::size_t i = 0; i < chain.RepairedVoxels.Size(); ++i)
+    {
+      if (chain.RepairedVoxels.Labels[i] != dig::SteinerLabel)
+      {
+        continue;
+      }
+      ++steiner;
+      const auto c = dig::UnpackVoxel(chain.RepairedVoxels.Keys[i]);
+      const double centre[3] = { double(c[0]), double(c[1]), double(c[2]) };
+      const auto& ids = soup.Triangles[std::size_t(chain.RepairedVoxels.TriangleIds[i])];
+      ASSERT_TRUE(digtest::TriangleBoxOverlap(soup.Points[ids[0]].data(),
+        soup.Points[ids[1]].data(), soup.Points[ids[2]].data(), centre, 0.5, 1e-9))
+        << known.Name << ": Steiner voxel (" << c[0] << ", " << c[1] << ", " << c[2]
+        << ") does not meet triangle " << chain.RepairedVoxels.TriangleIds[i];
+    }
+    EXPECT_GT(steiner, 0u) << known.Name;
+  }
+}
+
+TEST(GracefulRepair, DiagonalNeighboursInsideATriangleAreJoined)
+{
+  for (const auto& known : digtest::KnownGenusMeshes())
+  {
+    for (unsigned seed : { 3u, 5u })
+    {
+      auto mesh = digtest::Rotate(known.Mesh, seed);
+      const Chain chain = RunChain(mesh, 128);
+      dig::VoxelIndex index;
+      index.Build(chain.RepairedVoxels.Keys);
+      dig::TriangleSoup soup;
+      dig::SoupReport report;
+      dig::BuildTriangleSoup(mesh, chain.ScaleFactor, soup, report);
+      std::size_t pairs = 0, joinedBySteiner = 0, joinedByNaive = 0;
+      std::vector<std::int32_t> scratch;
+      for (std::size_t t = 0; t < soup.Size(); ++t)
+      {
+        const dig::CanonicalTriangle triangle = soup.Triangle(t);
+        const int w = triangle.FunctionalAxis;
+        const auto axes = dig::PlaneAxes(w);
+        std::map<std::pair<std::int64_t, std::int64_t>, std::array<std::int64_t, 3>> columns;
+        triangle.ForEachNaiveVoxel([&](const std::array<std::int64_t, 3>& c) {
+          columns[{ c[axes[0]], c[axes[1]] }] = c;
+        });
+        for (const auto& entry : columns)
+        {
+          for (int dv : { -1, 1 })
+          {
+            auto other = columns.find({ entry.first.first + 1, entry.first.second + dv });
+            if (other == columns.end())
+            {
+              continue;
+            }
+            ++pairs;
+            const auto& p = entry.second;
+            const auto& q = other->second;
+            if (Adjacent26(p, q))
+            {
+              continue;
+            }
+            // A jump: the voxel the rule picks joins p and q in the output. It is a Steiner
+            // voxel unless a neighbouring triangle has a naive voxel at that very place.
+            bool found = false;
+            std::array<std::int64_t, 3> picked{};
+            dig::GracefulRepairer::ForEachJump(triangle, scratch,
+              [&](const std::array<std::int64_t, 3>& s, const std::array<std::int64_t, 3>& a,
+                const std::array<std::int64_t, 3>& b) {
+                if (a == p && b == q)
+                {
+                  found = true;
+                  picked = s;
+                }
+              });
+            ASSERT_TRUE(found) << known.Name << " triangle " << t << ": jump not found by the repair";
+            ASSERT_TRUE(Adjacent26(picked, p) && Adjacent26(picked, q));
+            const std::int64_t at =
+              index.Find(std::int32_t(picked[0]), std::int32_t(picked[1]), std::int32_t(picked[2]));
+            ASSERT_GE(at, 0) << known.Name << " triangle " << t << ": jump not joined";
+            if (chain.RepairedVoxels.Labels[std::size_t(at)] == dig::SteinerLabel)
+            {
+              ++joinedBySteiner;
+            }
+            else
+            {
+              ++joinedByNaive;
+              ASSERT_NE(chain.RepairedVoxels.TriangleIds[std::size_t(at)], std::int32_t(t));
+            }
+          }
+        }
+      }
+      EXPECT_GT(pairs, 0u);
+      std::printf("%-12s seed %u: %zu diagonal pairs; jumps joined by a Steiner voxel %zu, by a "
+                  "naive voxel of another triangle %zu\n",
+        known.Name.c_str(), seed, pairs, joinedBySteiner, joinedByNaive);
+    }
+  }
+}
+
+TEST(GracefulRepair, OptionsSelectTheCauses)
+{
+  auto mesh = digtest::Rotate(digtest::MakeIcosahedron(), 2);
+  const Chain none = RunChain(mesh, 64, false, false);
+  EXPECT_EQ(none.RepairedVoxels.Keys, none.NaiveVoxels.Keys);
+  EXPECT_EQ(dig::GetFieldValue(none.Repaired, "NumberOfSteinerVoxels", -1), 0);
+  const Chain jumps = RunChain(mesh, 64, true, false);
+  EXPECT_GT(dig::GetFieldValue(jumps.Repaired, "NumberOfJumps", -1), 0);
+  EXPECT_EQ(dig::GetFieldValue(jumps.Repaired, "NumberOfTunnelSteinerVoxels", -1), 0);
+  EXPECT_GT(dig::GetFieldValue(jumps.Repaired, "NumberOfJumpSteinerVoxels", -1), 0);
+  const Chain tunnels = RunChain(mesh, 64, false, true);
+  EXPECT_EQ(dig::GetFieldValue(tunnels.Repaired, "NumberOfJumpSteinerVoxels", -1), 0);
+  EXPECT_GT(dig::GetFieldValue(tunnels.Repaired, "NumberOfTunnelSteinerVoxels", -1), 0);
+}
+
+TEST(GracefulRepair, JumpOfAHandWorkedTriangleGetsTheSteinerVoxelNearerThePlane)
+{
+  // Plane x + y + z = 6 (functional axis x by the tie rule). Columns (y, z) and (y+1, z+1)
+  // have x = 6 - y - z and 4 - y - z: every such diagonal pair is a jump whose Steiner voxel
+  // sits at the middle height on one of the two columns; both are exactly 1 from the plane,
+  // so the tie rule picks the column of p (lower y).
+  dig::TriangleSoup soup;
+  soup.Points = { { { 6, 0, 0 } }, { { 0, 6, 0 } }, { { 0, 0, 6 } } };
+  soup.Triangles = { { { 0, 1, 2 } } };
+  dig::GracefulRepairer repairer;
+  repairer.CloseTunnels = false;
+  dig::VoxelSet voxels;
+  dig::GracefulRepairStatistics statistics;
+  ASSERT_TRUE(repairer.Execute(soup, voxels, statistics));
+  // 28 columns; diagonal (+1, +1) pairs inside y + z <= 6: y + z <= 4 -> 15 jumps.
+  EXPECT_EQ(statistics.NaiveVoxels, 28u);
+  EXPECT_EQ(statistics.Jumps, 15u);
+  EXPECT_EQ(statistics.JumpSteinerVoxels, 15u);
+  dig::VoxelIndex index;
+  index.Build(voxels.Keys);
+  for (int y = 0; y <= 6; ++y)
+  {
+    for (int z = 0; y + z <= 4; ++z)
+    {
+      const std::int64_t at = index.Find(6 - y - z - 1, y, z);
+      ASSERT_GE(at, 0) << "Steiner voxel on column (" << y << ", " << z << ")";
+      EXPECT_EQ(voxels.Labels[std::size_t(at)], dig::SteinerLabel);
+    }
+  }
+}
+
+TEST(GracefulRepairBadInput, MeshThatDoesNotBelongToTheImage)
+{
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  voxelize->SetInputData(digtest::MakeSphere(2000));
+  vtkNew<vtkGracefulRepair> repair;
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(repair);
+  repair->SetInputConnection(voxelize->GetOutputPort());
+  repair->SetSourceData(digtest::MakeTorus());
+  repair->Update();
+  EXPECT_NE(capture->Errors.find("do not belong together"), std::string::npos) << capture->Errors;
+  EXPECT_EQ(repair->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(GracefulRepairBadInput, ImageThatIsNotAVoxelImage)
+{
+  vtkNew<vtkImageData> plain;
+  plain->SetDimensions(4, 4, 4);
+  vtkNew<vtkGracefulRepair> repair;
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(repair);
+  repair->SetInputData(plain);
+  repair->SetSourceData(digtest::MakeSphere(500));
+  repair->Update();
+  EXPECT_NE(capture->Errors.find("ScaleFactor"), std::string::npos) << capture->Errors;
+  EXPECT_EQ(repair->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(VoxelTopologyFilter, TableOfARepairedTorus)
+{
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  auto torus = digtest::MakeTorus();
+  voxelize->SetInputData(torus);
+  voxelize->SetResolution(64);
+  vtkNew<vtkGracefulRepair> repair;
+  repair->SetInputConnection(voxelize->GetOutputPort());
+  repair->SetSourceData(torus);
+  vtkNew<vtkVoxelTopology> topology;
+  topology->SetInputConnection(repair->GetOutputPort());
+  topology->Update();
+  vtkTable* table = topology->GetOutput();
+  ASSERT_EQ(table->GetNumberOfRows(), 1);
+  EXPECT_EQ(table->GetValueByName(0, "EulerCharacteristic").ToInt(), 0);
+  EXPECT_EQ(table->GetValueByName(0, "B0").ToInt(), 1);
+  EXPECT_EQ(table->GetValueByName(0, "B1").ToInt(), 2);
+  EXPECT_EQ(table->GetValueByName(0, "B2").ToInt(), 1);
+  EXPECT_EQ(table->GetValueByName(0, "Genus").ToInt(), 1);
+  EXPECT_EQ(table->GetValueByName(0, "IsSeparating").ToInt(), 1);
+  // Naive only: the same image read with Labels = naive leaks.
+  topology->SetLabels(vtkVoxelTopology::NAIVE_ONLY);
+  topology->Update();
+  EXPECT_LT(table->GetValueByName(0, "NumberOfVoxels").ToInt(),
+    int(dig::GetFieldValue(repair->GetOutput(), "NumberOfVoxels", 0)));
+}

@@ -1,0 +1,857 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "digTestMeshes.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkIdList.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkReverseSense.h>
+#include <vtkSTLReader.h>
+#include <vtkSphereSource.h>
+#include <vtkTriangleFilter.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace digtest
+{
+namespace
+{
+using Vec3 = std::array<double, 3>;
+
+Vec3 Sub(const double a[3], const double b[3])
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/// A uniform double in [0, 1) from the raw 32-bit engine output. std::uniform_real_distribution
+/// is implementation-defined, and the meshes must be the same with every standard library.
+double UnitUniform(std::mt19937& engine)
+{
+  return static_cast<double>(engine()) / 4294967296.0;
+}
+
+/// Signed volume enclosed by the polygons (fan-triangulated); positive when they face outward.
+double SignedVolume(vtkPolyData* mesh)
+{
+  double volume = 0.0;
+  auto polygons = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (polygons->GoToFirstCell(); !polygons->IsDoneWithTraversal(); polygons->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    polygons->GetCurrentCell(size, ids);
+    double p0[3], p1[3], p2[3];
+    mesh->GetPoint(ids[0], p0);
+    for (vtkIdType i = 1; i + 1 < size; ++i)
+    {
+      mesh->GetPoint(ids[i], p1);
+      mesh->GetPoint(ids[i + 1], p2);
+      volume += Dot(Vec3{ p0[0], p0[1], p0[2] }, Cross({ p1[0], p1[1], p1[2] }, { p2[0], p2[1], p2[2] }));
+    }
+  }
+  return volume / 6.0;
+}
+
+/// The mesh with only its points (double precision) and polygons: no normals or other arrays,
+/// so every generator returns the same kind of data.
+vtkSmartPointer<vtkPolyData> PointsAndPolygons(vtkPolyData* mesh)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, mesh->GetPoint(i));
+  }
+  vtkNew<vtkCellArray> polygons;
+  polygons->DeepCopy(mesh->GetPolys());
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(points);
+  result->SetPolys(polygons);
+  return result;
+}
+
+/// Reverses the mesh in place if its polygons face inward, so every generated mesh faces out.
+void OrientOutward(vtkSmartPointer<vtkPolyData>& mesh)
+{
+  if (SignedVolume(mesh) < 0.0)
+  {
+    mesh = PointsAndPolygons(ReverseOrientation(mesh));
+  }
+}
+
+/// Drops triangles that repeat a vertex or have zero area; returns how many were dropped.
+vtkIdType RemoveDegenerateTriangles(vtkPolyData* mesh)
+{
+  vtkNew<vtkCellArray> kept;
+  vtkIdType dropped = 0;
+  auto polygons = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (polygons->GoToFirstCell(); !polygons->IsDoneWithTraversal(); polygons->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    polygons->GetCurrentCell(size, ids);
+    bool degenerate = size != 3 || ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0];
+    if (!degenerate)
+    {
+      double a[3], b[3], c[3];
+      mesh->GetPoint(ids[0], a);
+      mesh->GetPoint(ids[1], b);
+      mesh->GetPoint(ids[2], c);
+      const Vec3 normal = Cross(Sub(b, a), Sub(c, a));
+      degenerate = Dot(normal, normal) == 0.0;
+    }
+    if (degenerate)
+    {
+      ++dropped;
+    }
+    else
+    {
+      kept->InsertNextCell(size, ids);
+    }
+  }
+  if (dropped > 0)
+  {
+    mesh->SetPolys(kept);
+  }
+  return dropped;
+}
+
+using SignedFunction = std::function<double(double x, double y, double z)>;
+
+/// Closed triangle mesh of the zero set of `inside` (negative inside) sampled with spacing
+/// `spacing` over `bounds`, which must leave the surface strictly inside.
+vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
+  const SignedFunction& inside, const double bounds[6], double spacing)
+{
+  int dims[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    dims[axis] =
+      static_cast<int>(std::ceil((bounds[2 * axis + 1] - bounds[2 * axis]) / spacing)) + 1;
+  }
+  vtkNew<vtkImageData> grid;
+  grid->SetOrigin(bounds[0], bounds[2], bounds[4]);
+  grid->SetSpacing(spacing, spacing, spacing);
+  grid->SetDimensions(dims);
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("SignedFunction");
+  values->SetNumberOfValues(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+
+  // Samples are kept at least `nudge` away from the iso value: a sample on (or within rounding of)
+  // the surface makes marching cubes put several vertices at one grid point, which gives
+  // zero-area triangles and pinched, non-manifold vertices.
+  const double nudge = 1e-3 * spacing;
+  vtkIdType index = 0;
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i, ++index)
+      {
+        double value = inside(
+          bounds[0] + i * spacing, bounds[2] + j * spacing, bounds[4] + k * spacing);
+        if (std::abs(value) < nudge)
+        {
+          value = value < 0.0 ? -nudge : nudge;
+        }
+        const bool onGridBoundary = i == 0 || j == 0 || k == 0 || i == dims[0] - 1 ||
+          j == dims[1] - 1 || k == dims[2] - 1;
+        if (onGridBoundary && value < 0.0)
+        {
+          throw std::logic_error("isosurface: the sample box cuts the surface open");
+        }
+        values->SetValue(index, value);
+      }
+    }
+  }
+  grid->GetPointData()->SetScalars(values);
+
+  vtkNew<vtkFlyingEdges3D> isosurface;
+  isosurface->SetInputData(grid);
+  isosurface->SetValue(0, 0.0);
+  isosurface->ComputeNormalsOff();
+  isosurface->ComputeGradientsOff();
+  isosurface->ComputeScalarsOff();
+
+  // Exact merging only (tolerance 0); collapsed polygons are deleted, not turned into lines.
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(isosurface->GetOutputPort());
+  clean->SetTolerance(0.0);
+  clean->PointMergingOn();
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertLinesToPointsOff();
+  clean->ConvertStripsToPolysOff();
+  clean->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(clean->GetOutputPort());
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+
+  auto mesh = PointsAndPolygons(triangles->GetOutput());
+  RemoveDegenerateTriangles(mesh);
+  OrientOutward(mesh);
+  return mesh;
+}
+
+/// Signed distance to the torus of major radius R, minor r, centred at (cx, 0, 0), axis z.
+double TorusDistance(double x, double y, double z, double cx, double R, double r)
+{
+  const double ring = std::hypot(x - cx, y) - R;
+  return std::hypot(ring, z) - r;
+}
+
+/// Union-find with path compression; `parity` (relative to the parent) supports the orientability
+/// check, where each face carries a flip bit.
+struct DisjointSets
+{
+  std::vector<vtkIdType> Parent;
+  std::vector<unsigned char> Parity;
+
+  explicit DisjointSets(vtkIdType n)
+    : Parent(n)
+    , Parity(n, 0)
+  {
+    std::iota(Parent.begin(), Parent.end(), vtkIdType(0));
+  }
+  /// Root of x; `parityToRoot` receives x's flip bit relative to the root.
+  vtkIdType Find(vtkIdType x, unsigned char& parityToRoot)
+  {
+    unsigned char parity = 0;
+    vtkIdType root = x;
+    while (Parent[root] != root)
+    {
+      parity ^= Parity[root];
+      root = Parent[root];
+    }
+    // Compress: point every node on the path straight at the root with its accumulated parity.
+    unsigned char remaining = parity;
+    while (Parent[x] != x)
+    {
+      const vtkIdType next = Parent[x];
+      const unsigned char own = Parity[x];
+      Parent[x] = root;
+      Parity[x] = remaining;
+      remaining ^= own;
+      x = next;
+    }
+    parityToRoot = parity;
+    return root;
+  }
+  vtkIdType Find(vtkIdType x)
+  {
+    unsigned char ignored;
+    return Find(x, ignored);
+  }
+  /// Joins the sets of a and b requiring parity(a) ^ parity(b) == relation; false on conflict.
+  bool Union(vtkIdType a, vtkIdType b, unsigned char relation = 0)
+  {
+    unsigned char pa, pb;
+    const vtkIdType ra = Find(a, pa), rb = Find(b, pb);
+    if (ra == rb)
+    {
+      return (pa ^ pb) == relation;
+    }
+    Parent[ra] = rb;
+    Parity[ra] = pa ^ pb ^ relation;
+    return true;
+  }
+};
+} // namespace
+
+vtkSmartPointer<vtkPolyData> MakeSphere(int triangles)
+{
+  // vtkSphereSource gives 2 * theta * (phi - 2) triangles; phi ~ theta / 2 keeps them squat.
+  const int theta = std::max(3, static_cast<int>(std::lround(std::sqrt(triangles))));
+  const int phi = std::max(3, static_cast<int>(std::lround(triangles / (2.0 * theta))) + 2);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(phi);
+  sphere->LatLongTessellationOff();
+  sphere->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+
+  // Welds any seam or pole duplicates, so the sphere is closed without relying on the source.
+  vtkNew<vtkCleanPolyData> weld;
+  weld->SetInputConnection(sphere->GetOutputPort());
+  weld->SetTolerance(0.0);
+  weld->ConvertPolysToLinesOff();
+  weld->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  weld->Update();
+  auto mesh = PointsAndPolygons(weld->GetOutput());
+  OrientOutward(mesh);
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> MakeTorus(double R, double r, int nu, int nv)
+{
+  if (nu < 3 || nv < 3 || !(r > 0.0) || !(R > r))
+  {
+    throw std::invalid_argument("MakeTorus: need nu, nv >= 3 and R > r > 0");
+  }
+  const double twoPi = 2.0 * std::acos(-1.0);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int i = 0; i < nu; ++i)
+  {
+    const double u = twoPi * i / nu;
+    for (int j = 0; j < nv; ++j)
+    {
+      const double v = twoPi * j / nv;
+      const double ring = R + r * std::cos(v);
+      points->InsertNextPoint(ring * std::cos(u), ring * std::sin(u), r * std::sin(v));
+    }
+  }
+  auto id = [nu, nv](int i, int j) { return static_cast<vtkIdType>((i % nu) * nv + (j % nv)); };
+  vtkNew<vtkCellArray> triangles;
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      // d/du x d/dv points outward, so (u, u+1, then v+1) is counter-clockwise seen from outside.
+      const vtkIdType lower[3] = { id(i, j), id(i + 1, j), id(i + 1, j + 1) };
+      const vtkIdType upper[3] = { id(i, j), id(i + 1, j + 1), id(i, j + 1) };
+      triangles->InsertNextCell(3, lower);
+      triangles->InsertNextCell(3, upper);
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(triangles);
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> MakeMultiTorus(int genus, int samples)
+{
+  if (genus < 1 || samples < 16)
+  {
+    throw std::invalid_argument("MakeMultiTorus: need genus >= 1 and samples >= 16");
+  }
+  // Each torus spans [-1, 1] in x and y and [-0.3, 0.3] in z; a pitch of 1.8 overlaps
+  // neighbours' tubes in one lens-shaped region, so the union is a row of g handles.
+  const double R = 0.7, r = 0.3, pitch = 1.8;
+  const double halfRow = 0.5 * (genus - 1) * pitch;
+  const double halfX = halfRow + R + r, halfY = R + r, halfZ = r;
+  const int marginCells = 2;
+  const double spacing = 2.0 * std::max(halfX, halfY) / (samples - 1 - 2 * marginCells);
+  const double margin = marginCells * spacing;
+  const double bounds[6] = { -halfX - margin, halfX + margin, -halfY - margin, halfY + margin,
+    -halfZ - margin, halfZ + margin };
+
+  auto rowOfTori = [=](double x, double y, double z) {
+    double distance = std::numeric_limits<double>::infinity();
+    for (int t = 0; t < genus; ++t)
+    {
+      distance = std::min(distance, TorusDistance(x, y, z, -halfRow + t * pitch, R, r));
+    }
+    return distance;
+  };
+  return ExtractClosedIsosurface(rowOfTori, bounds, spacing);
+}
+
+vtkSmartPointer<vtkPolyData> MakeCube(int n)
+{
+  if (n < 1)
+  {
+    throw std::invalid_argument("MakeCube: need n >= 1");
+  }
+  // Vertices are keyed by integer lattice coordinates, so faces share their edge vertices.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  std::map<std::array<int, 3>, vtkIdType> lattice;
+  auto vertex = [&](const std::array<int, 3>& ijk) {
+    const auto found = lattice.find(ijk);
+    if (found != lattice.end())
+    {
+      return found->second;
+    }
+    const vtkIdType id = points->InsertNextPoint(
+      -1.0 + 2.0 * ijk[0] / n, -1.0 + 2.0 * ijk[1] / n, -1.0 + 2.0 * ijk[2] / n);
+    lattice.emplace(ijk, id);
+    return id;
+  };
+
+  vtkNew<vtkCellArray> triangles;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    // (axis, b, c) is cyclic, so e_b x e_c = e_axis: b-then-c order faces +axis.
+    const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+    for (int side = 0; side <= n; side += n)
+    {
+      for (int s = 0; s < n; ++s)
+      {
+        for (int t = 0; t < n; ++t)
+        {
+          auto corner = [&](int ds, int dt) {
+            std::array<int, 3> ijk;
+            ijk[axis] = side;
+            ijk[b] = s + ds;
+            ijk[c] = t + dt;
+            return vertex(ijk);
+          };
+          vtkIdType quad[4] = { corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1) };
+          if (side == 0)
+          {
+            std::reverse(quad, quad + 4);
+          }
+          const vtkIdType first[3] = { quad[0], quad[1], quad[2] };
+          const vtkIdType second[3] = { quad[0], quad[2], quad[3] };
+          triangles->InsertNextCell(3, first);
+          triangles->InsertNextCell(3, second);
+        }
+      }
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(triangles);
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> MakeIcosahedron()
+{
+  // Built here rather than with vtkPlatonicSolidSource, whose table has 7 digits: the vertices
+  // are the cyclic permutations of (0, +-1, +-phi), scaled onto the unit sphere.
+  const double phi = 0.5 * (1.0 + std::sqrt(5.0));
+  const double scale = 1.0 / std::sqrt(1.0 + phi * phi);
+  std::vector<Vec3> corners;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (double one : { -1.0, 1.0 })
+    {
+      for (double golden : { -phi, phi })
+      {
+        Vec3 p = { 0.0, 0.0, 0.0 };
+        p[(axis + 1) % 3] = one * scale;
+        p[(axis + 2) % 3] = golden * scale;
+        corners.push_back(p);
+      }
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const Vec3& p : corners)
+  {
+    points->InsertNextPoint(p.data());
+  }
+
+  // The faces are the triples of mutually nearest neighbours (edge 2 before scaling; the next
+  // distance is 2 phi). Convex and centred: a face faces outward when its normal meets its centre.
+  auto adjacent = [&](int i, int j) {
+    const Vec3 d = Sub(corners[i].data(), corners[j].data());
+    return Dot(d, d) < 6.0 * scale * scale; // 4 for neighbours, 4 phi^2 ~ 10.5 otherwise
+  };
+  vtkNew<vtkCellArray> faces;
+  for (int i = 0; i < 12; ++i)
+  {
+    for (int j = i + 1; j < 12; ++j)
+    {
+      for (int k = j + 1; k < 12; ++k)
+      {
+        if (!adjacent(i, j) || !adjacent(j, k) || !adjacent(i, k))
+        {
+          continue;
+        }
+        const Vec3 normal = Cross(
+          Sub(corners[j].data(), corners[i].data()), Sub(corners[k].data(), corners[i].data()));
+        const Vec3 centre = { corners[i][0] + corners[j][0] + corners[k][0],
+          corners[i][1] + corners[j][1] + corners[k][1],
+          corners[i][2] + corners[j][2] + corners[k][2] };
+        const vtkIdType outward[3] = { i, j, k }, inward[3] = { i, k, j };
+        faces->InsertNextCell(3, Dot(normal, centre) > 0.0 ? outward : inward);
+      }
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(faces);
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> MakeMug()
+{
+  return ReadMesh(DataPath("mug.vtp"));
+}
+
+vtkSmartPointer<vtkPolyData> Rotate(vtkPolyData* mesh, unsigned seed)
+{
+  // Shoemake's uniform random unit quaternion (w, x, y, z).
+  std::mt19937 engine(seed);
+  const double u1 = UnitUniform(engine), u2 = UnitUniform(engine), u3 = UnitUniform(engine);
+  const double twoPi = 2.0 * std::acos(-1.0);
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const double x = a * std::sin(twoPi * u2), y = a * std::cos(twoPi * u2);
+  const double z = b * std::sin(twoPi * u3), w = b * std::cos(twoPi * u3);
+  const double m[3][3] = {
+    { 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y) },
+    { 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x) },
+    { 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y) },
+  };
+  auto rotate = [&m](const double p[3], double out[3]) {
+    for (int row = 0; row < 3; ++row)
+    {
+      out[row] = m[row][0] * p[0] + m[row][1] * p[1] + m[row][2] * p[2];
+    }
+  };
+
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(mesh);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double rotated[3];
+    rotate(mesh->GetPoint(i), rotated);
+    points->SetPoint(i, rotated);
+  }
+  result->SetPoints(points);
+
+  // Normals are directions: they turn with the mesh.
+  for (vtkDataArray* normals :
+    { result->GetPointData()->GetNormals(), result->GetCellData()->GetNormals() })
+  {
+    if (normals == nullptr)
+    {
+      continue;
+    }
+    for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); ++i)
+    {
+      double rotated[3];
+      rotate(normals->GetTuple3(i), rotated);
+      normals->SetTuple(i, rotated);
+    }
+  }
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> ReverseOrientation(vtkPolyData* mesh)
+{
+  vtkNew<vtkReverseSense> reverse;
+  reverse->SetInputData(mesh);
+  reverse->ReverseCellsOn();
+  reverse->ReverseNormalsOn();
+  reverse->Update();
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(reverse->GetOutput());
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> ShuffleTriangles(
+  vtkPolyData* mesh, unsigned seed, std::vector<vtkIdType>* permutation)
+{
+  const vtkIdType polygonCount = mesh->GetNumberOfPolys();
+  std::vector<vtkIdType> order(polygonCount);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  // Fisher-Yates by hand: std::shuffle's sequence differs between standard libraries.
+  std::mt19937 engine(seed);
+  for (vtkIdType i = polygonCount - 1; i > 0; --i)
+  {
+    const vtkIdType j = static_cast<vtkIdType>(engine() % static_cast<std::uint32_t>(i + 1));
+    std::swap(order[i], order[j]);
+  }
+
+  vtkCellArray* polygons = mesh->GetPolys();
+  vtkNew<vtkIdList> ids;
+  vtkNew<vtkCellArray> shuffled;
+  shuffled->AllocateExact(polygonCount, polygons->GetNumberOfConnectivityIds());
+  for (vtkIdType newId = 0; newId < polygonCount; ++newId)
+  {
+    polygons->GetCellAtId(order[newId], ids);
+    shuffled->InsertNextCell(ids);
+  }
+
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(mesh);
+  result->SetPolys(shuffled);
+
+  // Cell ids run verts, lines, polys, strips: only the polygon block moves.
+  vtkCellData* oldData = mesh->GetCellData();
+  if (oldData->GetNumberOfArrays() > 0)
+  {
+    const vtkIdType firstPolygon = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+    const vtkIdType cellCount = mesh->GetNumberOfCells();
+    vtkNew<vtkCellData> newData;
+    newData->CopyAllocate(oldData, cellCount);
+    for (vtkIdType cell = 0; cell < cellCount; ++cell)
+    {
+      const bool isPolygon = cell >= firstPolygon && cell < firstPolygon + polygonCount;
+      newData->CopyData(oldData, isPolygon ? firstPolygon + order[cell - firstPolygon] : cell, cell);
+    }
+    result->GetCellData()->ShallowCopy(newData);
+  }
+
+  if (permutation != nullptr)
+  {
+    *permutation = std::move(order);
+  }
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  if (!std::ifstream(path).good())
+  {
+    throw std::runtime_error("ReadMesh: cannot open " + path);
+  }
+  std::string extension = path.substr(path.find_last_of('.') + 1);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+
+  vtkSmartPointer<vtkAlgorithm> reader; // the XML reader is no vtkPolyDataAlgorithm
+  if (extension == "vtp")
+  {
+    auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    xml->SetFileName(path.c_str());
+    reader = xml;
+  }
+  else if (extension == "stl")
+  {
+    auto stl = vtkSmartPointer<vtkSTLReader>::New();
+    stl->SetFileName(path.c_str());
+    reader = stl;
+  }
+  else if (extension == "ply")
+  {
+    auto ply = vtkSmartPointer<vtkPLYReader>::New();
+    ply->SetFileName(path.c_str());
+    reader = ply;
+  }
+  else if (extension == "obj")
+  {
+    auto obj = vtkSmartPointer<vtkOBJReader>::New();
+    obj->SetFileName(path.c_str());
+    reader = obj;
+  }
+  else
+  {
+    throw std::runtime_error("ReadMesh: unknown extension in " + path);
+  }
+  reader->Update();
+  vtkPolyData* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (output == nullptr || output->GetNumberOfPoints() == 0 || output->GetNumberOfCells() == 0)
+  {
+    throw std::runtime_error("ReadMesh: no mesh could be read from " + path);
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(output);
+  return mesh;
+}
+
+std::string DataPath(const std::string& file)
+{
+  return std::string(DIG_DATA_DIR) + "/" + file;
+}
+
+MeshTopology ComputeMeshTopology(vtkPolyData* mesh)
+{
+  MeshTopology topology;
+  // Weld on exact coordinates, independently of any VTK locator. (-0.0 and 0.0 compare equal.)
+  std::map<Vec3, vtkIdType> welded;
+  std::vector<vtkIdType> weldedId(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    weldedId[i] =
+      welded.emplace(Vec3{ p[0], p[1], p[2] }, static_cast<vtkIdType>(welded.size())).first->second;
+  }
+  const vtkIdType weldedCount = static_cast<vtkIdType>(welded.size());
+
+  // Faces are the polygons and the triangles of the strips, each as a loop of welded ids.
+  std::vector<std::vector<vtkIdType>> faces;
+  auto polygons = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (polygons->GoToFirstCell(); !polygons->IsDoneWithTraversal(); polygons->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    polygons->GetCurrentCell(size, ids);
+    std::vector<vtkIdType> face(size);
+    std::transform(ids, ids + size, face.begin(), [&](vtkIdType id) { return weldedId[id]; });
+    faces.push_back(std::move(face));
+  }
+  auto strips = vtk::TakeSmartPointer(mesh->GetStrips()->NewIterator());
+  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    strips->GetCurrentCell(size, ids);
+    for (vtkIdType i = 0; i + 2 < size; ++i)
+    {
+      // Odd strip triangles swap two vertices to keep one orientation.
+      const bool odd = i % 2 == 1;
+      faces.push_back({ weldedId[ids[i + (odd ? 1 : 0)]], weldedId[ids[i + (odd ? 0 : 1)]],
+        weldedId[ids[i + 2]] });
+    }
+  }
+
+  struct EdgeUse
+  {
+    int Count = 0;
+    vtkIdType Face[2] = { -1, -1 };
+    bool Forward[2] = { false, false }; // traversed from the lower to the higher id
+  };
+  std::unordered_map<std::uint64_t, EdgeUse> edges;
+  std::vector<bool> used(weldedCount, false);
+  DisjointSets vertexSets(weldedCount);
+  for (vtkIdType f = 0; f < static_cast<vtkIdType>(faces.size()); ++f)
+  {
+    const auto& face = faces[f];
+    for (std::size_t i = 0; i < face.size(); ++i)
+    {
+      const vtkIdType from = face[i], to = face[(i + 1) % face.size()];
+      used[from] = true;
+      vertexSets.Union(from, to);
+      if (from == to)
+      {
+        continue; // a collapsed side of a degenerate face is no edge
+      }
+      const vtkIdType low = std::min(from, to), high = std::max(from, to);
+      EdgeUse& edge = edges[static_cast<std::uint64_t>(low) * weldedCount + high];
+      if (edge.Count < 2)
+      {
+        edge.Face[edge.Count] = f;
+        edge.Forward[edge.Count] = from == low;
+      }
+      ++edge.Count;
+    }
+  }
+
+  topology.Faces = static_cast<long long>(faces.size());
+  topology.Edges = static_cast<long long>(edges.size());
+  for (vtkIdType v = 0; v < weldedCount; ++v)
+  {
+    if (used[v])
+    {
+      ++topology.Vertices;
+      if (vertexSets.Find(v) == v)
+      {
+        ++topology.Components;
+      }
+    }
+  }
+  topology.EulerCharacteristic = topology.Vertices - topology.Edges + topology.Faces;
+
+  // Orientable when the faces can be flipped so that every edge's two faces run it oppositely.
+  DisjointSets faceFlips(static_cast<vtkIdType>(faces.size()));
+  bool orientable = true;
+  for (const auto& entry : edges)
+  {
+    const EdgeUse& edge = entry.second;
+    if (edge.Count == 1)
+    {
+      ++topology.BoundaryEdges;
+    }
+    else if (edge.Count > 2)
+    {
+      ++topology.NonManifoldEdges;
+    }
+    else
+    {
+      const unsigned char mustFlip = edge.Forward[0] == edge.Forward[1] ? 1 : 0;
+      orientable = faceFlips.Union(edge.Face[0], edge.Face[1], mustFlip) && orientable;
+    }
+  }
+
+  const long long twiceGenus = 2LL * topology.Components - topology.EulerCharacteristic;
+  if (topology.BoundaryEdges == 0 && topology.NonManifoldEdges == 0 && orientable &&
+    twiceGenus >= 0 && twiceGenus % 2 == 0)
+  {
+    topology.Genus = static_cast<int>(twiceGenus / 2);
+  }
+  return topology;
+}
+
+bool TriangleBoxOverlap(const double a[3], const double b[3], const double c[3],
+  const double centre[3], double half, double tolerance)
+{
+  const double h = half + tolerance;
+  if (h < 0.0)
+  {
+    return false;
+  }
+  // Work in box coordinates. Any axis on which the projections of box and triangle are disjoint
+  // separates them; for a box and a triangle the 13 candidates below are enough. Projections that
+  // only touch do not separate (closed sets).
+  const Vec3 v[3] = { Sub(a, centre), Sub(b, centre), Sub(c, centre) };
+  auto separates = [&](const Vec3& axis) {
+    const double p0 = Dot(axis, v[0]), p1 = Dot(axis, v[1]), p2 = Dot(axis, v[2]);
+    const double boxRadius = h * (std::abs(axis[0]) + std::abs(axis[1]) + std::abs(axis[2]));
+    return std::min({ p0, p1, p2 }) > boxRadius || std::max({ p0, p1, p2 }) < -boxRadius;
+  };
+
+  static const Vec3 boxAxes[3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  for (const Vec3& axis : boxAxes)
+  {
+    if (separates(axis))
+    {
+      return false;
+    }
+  }
+  const Vec3 sides[3] = { { v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2] },
+    { v[2][0] - v[1][0], v[2][1] - v[1][1], v[2][2] - v[1][2] },
+    { v[0][0] - v[2][0], v[0][1] - v[2][1], v[0][2] - v[2][2] } };
+  if (separates(Cross(sides[0], sides[1])))
+  {
+    return false;
+  }
+  for (const Vec3& side : sides)
+  {
+    for (const Vec3& axis : boxAxes)
+    {
+      // A zero cross product (side parallel to the axis) projects everything to 0: no separation.
+      if (separates(Cross(axis, side)))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::vector<KnownMesh> KnownGenusMeshes()
+{
+  return {
+    { "sphere", MakeSphere(), 0 },
+    { "torus", MakeTorus(), 1 },
+    { "genus2", MakeMultiTorus(2), 2 },
+    { "genus3", MakeMultiTorus(3), 3 },
+    { "cube", MakeCube(4), 0 },
+    { "icosahedron", MakeIcosahedron(), 0 },
+  };
+}
+
+} // namespace digtest

@@ -1,0 +1,30 @@
+"""pvpython: NaiveVoxelize -> GracefulRepair -> VoxelTopology on the shipped torus and mug."""
+import dig_test_support as support
+from paraview.simple import *  # noqa: F401,F403
+
+support.load()
+for name, genus in (("torus.stl", 1), ("mug.vtp", 1)):
+    mesh = OpenDataFile(support.data(name))
+    naive = NaiveVoxelize(Input=mesh, Resolution=96)
+    repaired = GracefulRepair(Input=naive, Source=mesh)
+    topology = VoxelTopology(Input=repaired)
+    naive_topology = VoxelTopology(Input=repaired, Labels="Naive only")
+    table = support.fetch(topology)
+    naive_table = support.fetch(naive_topology)
+
+    def value(t, column):
+        return t.GetColumnByName(column).GetValue(0)
+
+    image = support.fetch(repaired)
+    steiner = int(support.field(image, "NumberOfSteinerVoxels"))
+    print("%s: naive chi %d B2 %d | repaired chi %d B0 %d B1 %d B2 %d genus %d, Steiner %d" % (
+        name, value(naive_table, "EulerCharacteristic"), value(naive_table, "B2"),
+        value(table, "EulerCharacteristic"), value(table, "B0"), value(table, "B1"),
+        value(table, "B2"), value(table, "Genus"), steiner))
+    support.check(value(table, "Genus") == genus, "%s: repaired genus %d" % (name, genus))
+    support.check(value(table, "B0") == 1 and value(table, "B2") == 1,
+                  "%s: one shell enclosing one cavity" % name)
+    support.check(value(table, "IsSeparating") == 1, "%s: separating" % name)
+    support.check(steiner > 0 and value(table, "NumberOfVoxels") ==
+                  value(naive_table, "NumberOfVoxels") + steiner,
+                  "%s: Steiner voxels are the difference of the two sets" % name)

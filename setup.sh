@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Set up a Debian 12 machine for the DIG suite, build it, and run it.
+#   ./setup.sh demo   install what is missing, build, run the main job on Data/mug.vtp
+#   ./setup.sh test   install what is missing, build, run the whole test suite (ctest)
+# Run as root (apt-get). Idempotent: installed packages are not fetched again.
+# DIG_BUILD_DIR overrides the build folder (default: ./build).
+set -euo pipefail
+
+mode="${1:-demo}"
+case "$mode" in
+  demo|test) ;;
+  *) echo "usage: $0 demo|test" >&2; exit 2 ;;
+esac
+source_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+build_dir="${DIG_BUILD_DIR:-$source_dir/build}"
+
+# ParaView 5.11's SDK and what find_package(ParaView) needs beyond paraview-dev's own
+# dependencies (DESIGN.md section 6), the test tools, and Xvfb for the GUI test.
+packages=(
+  build-essential cmake ninja-build pkg-config
+  paraview paraview-dev python3-paraview
+  qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev qtxmlpatterns5-dev-tools
+  libutfcpp-dev libxt-dev libhdf5-dev libogg-dev libtheora-dev libtiff-dev libpng-dev
+  libjpeg-dev zlib1g-dev liblzma-dev liblz4-dev libxml2-dev libnetcdf-dev libglew-dev
+  libgl2ps-dev libgdal-dev libfreetype-dev libavcodec-dev libavformat-dev libswscale-dev
+  libavutil-dev libeigen3-dev libexpat1-dev libboost-dev mpi-default-dev python3-mpi4py
+  libdouble-conversion-dev libx11-dev libgl-dev libpython3-dev
+  libgtest-dev
+  xvfb xauth
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "setup.sh: missing Debian packages (${missing[*]}); run as root to install them." >&2
+    exit 1
+  fi
+  echo "setup.sh: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# ParaView's vtkSMPTools defaults to the sequential backend; OpenMPI refuses root without these.
+export VTK_SMP_BACKEND_IN_USE="${VTK_SMP_BACKEND_IN_USE:-STDThread}"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+cmake -S "$source_dir" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build_dir" --parallel "$(nproc)"
+
+if [ "$mode" = demo ]; then
+  output_dir="$source_dir/output"
+  mkdir -p "$output_dir"
+  "$build_dir/bin/dig" "$source_dir/Data/mug.vtp" --output "$output_dir"
+else
+  cd "$build_dir"
+  ctest --output-on-failure --parallel 2 --label-exclude benchmark
+fi
