@@ -1,11 +1,13 @@
 # The VTK module of the suite: plain C++ algorithms (dig*) and the VTK filters (vtk*) that call them.
 set(classes
+  vtkDIGExtract
   vtkGeodesicBFS
   vtkGracefulRepair
   vtkNaiveVoxelize
   vtkVoxelTopology)
 
 set(sources
+  digDIGExtract.cxx
   digGeodesicBFS.cxx
   digGracefulRepair.cxx
   digImageBridge.cxx
@@ -15,6 +17,8 @@ set(sources
 
 # Plain C++ headers: installed, not wrapped for ParaView's client-server layer.
 set(headers
+  digDIGExtract.h
+  digDisjointSets.h
   digGeodesicBFS.h
   digGracefulRepair.h
   digImageBridge.h

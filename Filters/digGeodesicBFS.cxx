@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digGeodesicBFS.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace dig
@@ -73,22 +75,31 @@ std::int64_t GeodesicBFS::NearestVoxel(
   {
     return -1;
   }
-  const int radius = int(std::ceil(tolerance)) + 1;
+  // The search window: lattice points within the tolerance, clamped to the index box (only it
+  // can hold voxels), so that a large tolerance or a far point costs at most one sweep of the
+  // box instead of (2 tolerance)^3 look-ups. Computed in double: no integer overflow.
+  const double radius = std::ceil(tolerance) + 1.0;
+  std::array<std::int64_t, 3> lo, hi;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double c = std::floor(point[a] + 0.5);
+    const double first = double(index.Origin[a]);
+    const double last = first + double(index.Dimensions[a]) - 1.0;
+    if (c + radius < first || c - radius > last)
+    {
+      return -1;
+    }
+    lo[a] = std::int64_t(std::max(c - radius, first));
+    hi[a] = std::int64_t(std::min(c + radius, last));
+  }
   std::int64_t best = -1;
   double bestDistance = tolerance * tolerance;
-  const std::int64_t cx = std::int64_t(std::floor(point[0] + 0.5));
-  const std::int64_t cy = std::int64_t(std::floor(point[1] + 0.5));
-  const std::int64_t cz = std::int64_t(std::floor(point[2] + 0.5));
-  for (std::int64_t z = cz - radius; z <= cz + radius; ++z)
+  for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
   {
-    for (std::int64_t y = cy - radius; y <= cy + radius; ++y)
+    for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
     {
-      for (std::int64_t x = cx - radius; x <= cx + radius; ++x)
+      for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
       {
-        if (!CoordinateFits(double(x)) || !CoordinateFits(double(y)) || !CoordinateFits(double(z)))
-        {
-          continue;
-        }
         const std::int64_t at = index.Find(std::int32_t(x), std::int32_t(y), std::int32_t(z));
         if (at < 0)
         {

@@ -174,6 +174,24 @@ void ScatterToCells(const std::vector<VoxelKey>& keys, const std::vector<std::in
   }
 }
 
+bool GatherFromCells(vtkImageData* image, const char* name, const std::vector<VoxelKey>& keys,
+  std::vector<std::int32_t>& values)
+{
+  auto* array = vtkIntArray::SafeDownCast(image->GetCellData()->GetArray(name));
+  if (!array || array->GetNumberOfTuples() != image->GetNumberOfCells())
+  {
+    return false;
+  }
+  const int* in = array->GetPointer(0);
+  const CellLocator cellOf(image);
+  values.resize(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    values[i] = in[cellOf(keys[i])];
+  }
+  return true;
+}
+
 void WriteVoxelArrays(const VoxelSet& voxels, vtkImageData* image)
 {
   const vtkIdType cells = image->GetNumberOfCells();
@@ -277,18 +295,18 @@ void SetColumnValue(vtkTable* table, const std::string& name, Value value)
 }
 } // namespace
 
-void AppendTopologyRow(vtkTable* table, const VoxelTopologyResult& result, const std::string& prefix)
+void AppendTopologyRow(vtkTable* table, const VoxelTopologyResult& result, const std::string& genusName)
 {
-  SetColumnValue<vtkIdTypeArray>(table, prefix + "NumberOfVoxels", vtkIdType(result.NumberOfVoxels));
-  SetColumnValue<vtkIdTypeArray>(table, prefix + "EulerCharacteristic", vtkIdType(result.EulerCharacteristic));
-  SetColumnValue<vtkIdTypeArray>(table, prefix + "B0", vtkIdType(result.B0));
-  SetColumnValue<vtkIdTypeArray>(table, prefix + "B1", vtkIdType(result.B1));
-  SetColumnValue<vtkIdTypeArray>(table, prefix + "B2", vtkIdType(result.B2));
-  SetColumnValue<vtkIdTypeArray>(table, prefix + "Genus", vtkIdType(result.Genus));
-  SetColumnValue<vtkStringArray>(table, prefix + "GenusNote", vtkStdString(result.GenusNote));
-  SetColumnValue<vtkIntArray>(table, prefix + "IsSeparating", result.IsSeparating ? 1 : 0);
+  SetColumnValue<vtkIdTypeArray>(table, "NumberOfVoxels", vtkIdType(result.NumberOfVoxels));
+  SetColumnValue<vtkIdTypeArray>(table, "EulerCharacteristic", vtkIdType(result.EulerCharacteristic));
+  SetColumnValue<vtkIdTypeArray>(table, "B0", vtkIdType(result.B0));
+  SetColumnValue<vtkIdTypeArray>(table, "B1", vtkIdType(result.B1));
+  SetColumnValue<vtkIdTypeArray>(table, "B2", vtkIdType(result.B2));
+  SetColumnValue<vtkIdTypeArray>(table, genusName, vtkIdType(result.Genus));
+  SetColumnValue<vtkStringArray>(table, genusName + "Note", vtkStdString(result.GenusNote));
+  SetColumnValue<vtkIntArray>(table, "IsSeparating", result.IsSeparating ? 1 : 0);
   SetColumnValue<vtkIdTypeArray>(
-    table, prefix + "ComplementComponents", vtkIdType(result.ComplementComponents));
+    table, "ComplementComponents", vtkIdType(result.ComplementComponents));
 }
 
 void RequestWholeInput(vtkInformation* info)

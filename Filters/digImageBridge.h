@@ -81,6 +81,11 @@ DIGFILTERS_EXPORT void WriteVoxelArrays(const VoxelSet& voxels, vtkImageData* im
 DIGFILTERS_EXPORT void ScatterToCells(const std::vector<VoxelKey>& keys,
   const std::vector<std::int32_t>& values, std::int32_t fill, vtkImageData* image, vtkIntArray* array);
 
+/// The values of the int32 cell array `name` at the cells of `keys`; false when the image has
+/// no such array.
+DIGFILTERS_EXPORT bool GatherFromCells(vtkImageData* image, const char* name,
+  const std::vector<VoxelKey>& keys, std::vector<std::int32_t>& values);
+
 /// Reads the voxels of a suite image (non-zero VoxelLabel). On failure returns false with the
 /// reason in `error`. `xi` receives the ScaleFactor field value.
 DIGFILTERS_EXPORT bool ReadVoxelSet(
@@ -91,10 +96,11 @@ DIGFILTERS_EXPORT bool ReadVoxelSet(
 DIGFILTERS_EXPORT void RequestWholeInput(vtkInformation* inputInformation);
 
 /// Sets the topology columns (NumberOfVoxels, EulerCharacteristic, B0, B1, B2, Genus,
-/// GenusNote, IsSeparating, ComplementComponents, each name prefixed by `prefix`) of the first
-/// row of `table`, adding the row and the columns when missing.
+/// GenusNote, IsSeparating, ComplementComponents) of the first row of `table`, adding the row
+/// and the columns when missing. `genusName` renames Genus (and GenusNote) where the table has
+/// a Genus of its own.
 DIGFILTERS_EXPORT void AppendTopologyRow(
-  vtkTable* table, const VoxelTopologyResult& result, const std::string& prefix);
+  vtkTable* table, const VoxelTopologyResult& result, const std::string& genusName = "Genus");
 
 /// One-tuple field-data values.
 DIGFILTERS_EXPORT void SetFieldValue(vtkDataObject* data, const char* name, double value);

@@ -42,7 +42,7 @@ int vtkVoxelTopology::RequestData(
   this->UpdateProgress(0.2);
   const dig::VoxelSet selected = voxels.Select(this->Labels == NAIVE_ONLY);
   const dig::VoxelTopologyResult result = dig::VoxelTopology().Compute(selected);
-  dig::AppendTopologyRow(output, result, "");
+  dig::AppendTopologyRow(output, result);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -159,5 +159,109 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="GeodesicBFS" class="vtkGeodesicBFS" label="GeodesicBFS">
+      <Documentation
+        long_help="Geodesic distance on the voxel surface: shortest 26-path length from a seed voxel."
+        short_help="Geodesic distance on a voxel set by breadth-first search.">
+        Breadth-first search inside the voxel set from the seed voxel(s): GeodesicDistance (cell
+        array, int32) is the length of the shortest 26-path (or 18-, 6-path) from the nearest
+        seed, -1 where empty, outside the Domain or unreached. Seeds: Automatic (the first
+        domain voxel in cell order, lowest z then y then x), Point (SeedPoint in world
+        coordinates, the nearest domain voxel within SeedTolerance voxels), Voxel (SeedVoxel,
+        lattice coordinates), or the points of the optional Seeds input (all of them: the
+        distance to the nearest). Field data: SeedVoxels, MaximumGeodesicDistance,
+        NumberOfReachedVoxels, NumberOfUnreachedVoxels.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>A NaiveVoxelize or GracefulRepair output.</Documentation>
+      </InputProperty>
+      <InputProperty name="Seeds" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>Optional seed points (world coordinates); overrides SeedMode.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SeedMode" command="SetSeedMode" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Point" />
+          <Entry value="2" text="Voxel" />
+        </EnumerationDomain>
+        <Documentation>
+          Automatic: the first domain voxel in cell order. Point: the domain voxel nearest to
+          SeedPoint. Voxel: the voxel SeedVoxel.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SeedPoint" command="SetSeedPoint" number_of_elements="3"
+        default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SeedMode" value="1" />
+        </Hints>
+        <Documentation>The seed in world coordinates (Point mode).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SeedVoxel" command="SetSeedVoxel" number_of_elements="3"
+        default_values="0 0 0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SeedMode" value="2" />
+        </Hints>
+        <Documentation>The seed voxel, lattice coordinates (i, j, k) (Voxel mode).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SeedTolerance" command="SetSeedTolerance"
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          Largest distance, in voxels, from a world seed to its voxel; a seed farther from the
+          surface is an error.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Domain" command="SetDomain" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="All voxels" />
+          <Entry value="1" text="Naive only" />
+        </EnumerationDomain>
+        <Documentation>The voxels paths may use.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Connectivity" command="SetConnectivity" number_of_elements="1"
+        default_values="26" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="26" text="26" />
+          <Entry value="18" text="18" />
+          <Entry value="6" text="6" />
+        </EnumerationDomain>
+        <Documentation>Neighbourhood of one path step (26: the paper's 0-paths).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumDistance" command="SetMaximumDistance"
+        number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1" />
+        <Documentation>Stop after this distance; -1 for no cut-off.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="DIG" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -30,3 +30,5 @@ target_link_libraries(MakeDataMeshes PRIVATE DIGTestSupport)
 
 dig_add_test(TestMeshes TestMeshes.cxx)
 dig_add_test(TestPipeline TestPipeline.cxx LIBRARIES VTK::IOXML VTK::IOGeometry)
+dig_add_test(TestGeodesicBFS TestGeodesicBFS.cxx)
+dig_add_test(TestDIGExtract TestDIGExtract.cxx)

@@ -11,3 +11,4 @@ endfunction ()
 
 dig_add_python_test(TestNaiveVoxelizePython)
 dig_add_python_test(TestRepairChainPython)
+dig_add_python_test(TestGeodesicChainPython)
