@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// dig <mesh> [--resolution N | --scale-factor XI] [--padding P] [--output DIR]
-// Runs NaiveVoxelize -> GracefulRepair -> VoxelTopology on a mesh file (.vtp .stl .ply .obj),
-// writes the voxel images and prints the topology table.
+// dig <mesh> [--resolution N | --scale-factor XI] [--padding P] [--tau T] [--seed x,y,z]
+//     [--output DIR]
+// Runs the whole chain NaiveVoxelize -> GracefulRepair -> GeodesicBFS -> DIGExtract on a mesh
+// file (.vtp .stl .ply .obj), writes the outputs and prints the topology table.
+#include "vtkDIGExtract.h"
+#include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
 #include "vtkVoxelTopology.h"
@@ -10,6 +13,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -21,6 +25,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
 #include <vtkXMLImageDataWriter.h>
+#include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <cstdio>
@@ -35,9 +40,12 @@ namespace
 void Usage()
 {
   std::cerr << "usage: dig <mesh.vtp|.stl|.ply|.obj> [--resolution N | --scale-factor XI]\n"
-               "           [--padding P] [--output DIR]\n"
-               "Voxelizes the mesh (naive model), adds the Steiner voxels of the graceful repair,\n"
-               "writes naive.vti and voxels.vti to DIR (default: .) and prints the topology.\n";
+               "           [--padding P] [--tau T] [--seed x,y,z] [--output DIR]\n"
+               "Voxelizes the mesh (naive model, default resolution 128), adds the Steiner voxels\n"
+               "of the graceful repair, measures geodesic distance from the seed (world point;\n"
+               "default: the first voxel), extracts the DIGs every T voxels (default 5), writes\n"
+               "voxels.vti, digs.vtp and levelgraph.vtp to DIR (default: .) and prints the\n"
+               "topology read from the DIGs beside the voxel set's Betti numbers.\n";
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix)
@@ -99,8 +107,10 @@ void PrintRow(vtkTable* table)
 int main(int argc, char* argv[])
 {
   std::string input, outputDir = ".";
-  int resolution = 128, padding = 2;
+  int resolution = 128, padding = 2, tau = 5;
   double scaleFactor = 0.0;
+  bool hasSeed = false;
+  double seed[3] = { 0, 0, 0 };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -118,6 +128,18 @@ int main(int argc, char* argv[])
       scaleFactor = std::atof(value().c_str());
     else if (arg == "--padding")
       padding = std::atoi(value().c_str());
+    else if (arg == "--tau")
+      tau = std::atoi(value().c_str());
+    else if (arg == "--seed")
+    {
+      const std::string text = value();
+      if (std::sscanf(text.c_str(), "%lf,%lf,%lf", &seed[0], &seed[1], &seed[2]) != 3)
+      {
+        std::cerr << "dig: --seed takes x,y,z (got " << text << ")\n";
+        return 2;
+      }
+      hasSeed = true;
+    }
     else if (arg == "--output")
       outputDir = value();
     else if (arg == "--help" || arg == "-h")
@@ -173,29 +195,50 @@ int main(int argc, char* argv[])
   repair->SetSourceConnection(reader->GetOutputPort());
   repair->AddObserver(vtkCommand::ProgressEvent, progress);
 
-  vtkNew<vtkVoxelTopology> topology;
-  topology->SetInputConnection(repair->GetOutputPort());
+  vtkNew<vtkGeodesicBFS> bfs;
+  bfs->SetInputConnection(repair->GetOutputPort());
+  if (hasSeed)
+  {
+    bfs->SetSeedMode(vtkGeodesicBFS::POINT);
+    bfs->SetSeedPoint(seed);
+  }
+  bfs->AddObserver(vtkCommand::ProgressEvent, progress);
+
+  vtkNew<vtkDIGExtract> extract;
+  extract->SetInputConnection(bfs->GetOutputPort());
+  extract->SetTau(tau);
+  extract->AddObserver(vtkCommand::ProgressEvent, progress);
+
   vtkNew<vtkVoxelTopology> naiveTopology;
   naiveTopology->SetInputConnection(voxelize->GetOutputPort());
 
-  topology->Update();
+  extract->Update();
   naiveTopology->Update();
-  vtkImageData* voxels = repair->GetOutput();
-  if (voxels->GetNumberOfCells() == 0)
+  vtkImageData* voxels = bfs->GetOutput();
+  vtkTable* table = extract->GetTopology();
+  if (voxels->GetNumberOfCells() == 0 || table->GetNumberOfRows() == 0)
   {
-    std::cerr << "dig: no voxels were produced (see the errors above)\n";
+    std::cerr << "dig: the chain produced no result (see the errors above)\n";
     return 1;
   }
 
-  vtkNew<vtkXMLImageDataWriter> writer;
   // Inline binary: Debian 12's expat makes VTK 9.2 unable to read appended-mode files back.
-  writer->SetDataModeToBinary();
-  writer->SetInputConnection(voxelize->GetOutputPort());
-  writer->SetFileName((outputDir + "/naive.vti").c_str());
-  writer->Write();
-  writer->SetInputConnection(repair->GetOutputPort());
-  writer->SetFileName((outputDir + "/voxels.vti").c_str());
-  writer->Write();
+  vtkNew<vtkXMLImageDataWriter> imageWriter;
+  imageWriter->SetDataModeToBinary();
+  imageWriter->SetInputConnection(bfs->GetOutputPort());
+  imageWriter->SetFileName((outputDir + "/voxels.vti").c_str());
+  vtkNew<vtkXMLPolyDataWriter> polyWriter;
+  polyWriter->SetDataModeToBinary();
+  polyWriter->SetInputConnection(extract->GetOutputPort(0));
+  polyWriter->SetFileName((outputDir + "/digs.vtp").c_str());
+  if (!imageWriter->Write() || !polyWriter->Write())
+  {
+    std::cerr << "dig: cannot write to " << outputDir << "\n";
+    return 1;
+  }
+  polyWriter->SetInputConnection(extract->GetOutputPort(1));
+  polyWriter->SetFileName((outputDir + "/levelgraph.vtp").c_str());
+  polyWriter->Write();
 
   vtkFieldData* fd = voxels->GetFieldData();
   auto field = [fd](const char* name) {
@@ -210,10 +253,15 @@ int main(int argc, char* argv[])
   std::printf("  voxels %s, of which Steiner %s (jump repair %s, tunnel closing %s)\n",
     field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
     field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTunnelSteinerVoxels").c_str());
-  std::printf("Topology of the naive voxel set N(S):\n");
+  vtkDataArray* seeds = fd->GetArray("SeedVoxels");
+  std::printf("  seed voxel (%g, %g, %g), largest geodesic distance %s, tau %d\n",
+    seeds->GetComponent(0, 0), seeds->GetComponent(0, 1), seeds->GetComponent(0, 2),
+    field("MaximumGeodesicDistance").c_str(), tau);
+  std::printf("Naive voxel set N(S) alone:\n");
   PrintRow(naiveTopology->GetOutput());
-  std::printf("Topology of the repaired voxel set:\n");
-  PrintRow(topology->GetOutput());
-  std::printf("Wrote %s/naive.vti and %s/voxels.vti\n", outputDir.c_str(), outputDir.c_str());
+  std::printf("Topology read from the DIGs (and the repaired voxel set's Betti numbers):\n");
+  PrintRow(table);
+  std::printf("Wrote %s/voxels.vti, %s/digs.vtp, %s/levelgraph.vtp\n", outputDir.c_str(),
+    outputDir.c_str(), outputDir.c_str());
   return 0;
 }

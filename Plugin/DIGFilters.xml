@@ -263,5 +263,59 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="DIGExtract" class="vtkDIGExtract" label="DIGExtract">
+      <Documentation
+        long_help="Discrete iso-contour geodesics of a geodesic distance field, their level graph and the topology they reveal."
+        short_help="Iso-contour geodesics (DIGs), level graph and genus.">
+        The DIGs are the 26-connected components of the voxel sets at geodesic distance
+        k * Tau (k = FirstLevel .. LastLevel, -1: all), or at the explicit Distances. Each DIG is
+        thinned (voxels not needed to separate the levels are removed while connectivity and end
+        points are kept), walked into polylines, and measured: IsClosed (it goes around a loop),
+        IsZeroMinimal (its projection on the functional planes has no simple pixel). The level
+        graph joins the DIG components and the components of the bands between levels that
+        touch; its cycle rank is the Genus of the table (port 2), beside the paper's handle rule
+        (Handles), the split and merge events, the articulation levels and the voxel set's own
+        Betti numbers (B0, B1, B2, EulerCharacteristic, VoxelGenus, Agrees).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" />
+        <Documentation>A GeodesicBFS output.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Tau" command="SetTau" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="1" max="50" />
+        <Documentation>Spacing of the levels, in voxels of geodesic distance.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FirstLevel" command="SetFirstLevel" number_of_elements="1"
+        default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>First k of the levels k * Tau.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastLevel" command="SetLastLevel" number_of_elements="1"
+        default_values="-1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1" />
+        <Documentation>Last k of the levels; -1 for all levels up to the largest distance.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Distances" command="AddDistance" clean_command="RemoveAllDistances"
+        repeat_command="1" number_of_elements_per_command="1" use_index="0"
+        number_of_elements="0" panel_visibility="advanced">
+        <Documentation>
+          Explicit level distances; when any are given they replace the Tau levels.
+        </Documentation>
+      </IntVectorProperty>
+      <OutputPort name="DIGs" index="0" />
+      <OutputPort name="LevelGraph" index="1" />
+      <OutputPort name="Topology" index="2" />
+      <Hints>
+        <ShowInMenu category="DIG" />
+      </Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

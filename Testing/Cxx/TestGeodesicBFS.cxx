@@ -1240,6 +1240,19 @@ TEST(GeodesicBFSFilter, SeedPointFarFromTheSurfaceIsAnError)
         std::vector<Coord>{ NearestVoxelBruteForce(t.Voxels, t.Domain, shifted, t.Xi) });
     }
   }
+  // The largest tolerance the filter accepts takes any point to its nearest voxel, promptly.
+  const double far[3] = { 50, -20, 7 };
+  capture->Clear();
+  output = RunBFS(t.Image,
+    [&](vtkGeodesicBFS* f) {
+      f->SetSeedMode(vtkGeodesicBFS::POINT);
+      f->SetSeedPoint(far[0], far[1], far[2]);
+      f->SetSeedTolerance(1.0e6);
+    },
+    capture);
+  EXPECT_TRUE(capture->Errors.empty()) << capture->Errors;
+  EXPECT_EQ(SeedVoxelsOf(output),
+    std::vector<Coord>{ NearestVoxelBruteForce(t.Voxels, t.Domain, far, t.Xi) });
 }
 
 TEST(GeodesicBFSFilter, SeedVoxelOutsideTheDomainIsAnError)
