@@ -44,6 +44,30 @@ paraview_plugin_build(
 
 add_subdirectory(Applications)
 
+# --- Install and packaging -----------------------------------------------------------------------
+# paraview_plugin_build above installs the module (library in the plugin folder, headers under
+# include/DIG_plugins, the DIG and DIGPlugins exports) and the plugin (DIG.so, dig.plugins.xml);
+# this adds the package files that find_package(DIG) reads, and dig's relative RPATH.
+include(CMakePackageConfigHelpers)
+set(DIG_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/DIG")
+set(DIG_PLUGIN_DIR
+  "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/DIG")
+set(DIG_PARAVIEW_VERSION "${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}")
+set(DIG_PLUGIN_PATH "${DIG_PLUGIN_DIR}/DIG${CMAKE_SHARED_MODULE_SUFFIX}")
+file(RELATIVE_PATH DIG_CONFIG_TO_PREFIX "/prefix/${DIG_INSTALL_CMAKEDIR}" "/prefix")
+# Written next to the build tree's own exports, so the build folder is a usable DIG_DIR as well.
+configure_file(cmake/DIGConfig.cmake.in "${CMAKE_BINARY_DIR}/${DIG_INSTALL_CMAKEDIR}/DIGConfig.cmake"
+  @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/${DIG_INSTALL_CMAKEDIR}/DIGConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+    "${CMAKE_BINARY_DIR}/${DIG_INSTALL_CMAKEDIR}/DIGConfig.cmake"
+    "${CMAKE_BINARY_DIR}/${DIG_INSTALL_CMAKEDIR}/DIGConfigVersion.cmake"
+  DESTINATION "${DIG_INSTALL_CMAKEDIR}")
+# libDIGFilters.so lives in the plugin folder; the installed dig finds it relative to itself.
+file(RELATIVE_PATH _dig_bin_to_plugin "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${DIG_PLUGIN_DIR}")
+set_property(TARGET dig PROPERTY INSTALL_RPATH "$ORIGIN/${_dig_bin_to_plugin}")
+
 if (BUILD_TESTING)
   include(CTest)
   enable_testing()

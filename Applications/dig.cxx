@@ -214,7 +214,7 @@ int main(int argc, char* argv[])
 
   extract->Update();
   naiveTopology->Update();
-  vtkImageData* voxels = bfs->GetOutput();
+  vtkImageData* voxels = bfs->GetImageDataOutput();
   vtkTable* table = extract->GetTopology();
   if (voxels->GetNumberOfCells() == 0 || table->GetNumberOfRows() == 0)
   {

@@ -11,6 +11,7 @@ set(sources
   digGeodesicBFS.cxx
   digGracefulRepair.cxx
   digImageBridge.cxx
+  digParallel.cxx
   digTriangleSoup.cxx
   digVoxelSet.cxx
   digVoxelTopology.cxx)
@@ -22,6 +23,7 @@ set(headers
   digGeodesicBFS.h
   digGracefulRepair.h
   digImageBridge.h
+  digParallel.h
   digTriangleRaster.h
   digTriangleSoup.h
   digVoxelSet.h

@@ -449,15 +449,9 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_
     const auto last = UnpackVoxel(voxels.Keys[std::size_t(main.back())]);
     dig.WalkClosed = main.size() >= 4 && std::abs(first[0] - last[0]) <= 1 &&
       std::abs(first[1] - last[1]) <= 1 && std::abs(first[2] - last[2]) <= 1;
-    {
-      std::vector<VoxelKey> keys;
-      keys.reserve(dig.Voxels.size());
-      for (std::int64_t v : dig.Voxels)
-      {
-        keys.push_back(voxels.Keys[std::size_t(v)]);
-      }
-      dig.Closed = VoxelTopology().Compute(keys).B1 >= 1;
-    }
+    // B1 = B0 + B2 - chi with B0 = 1 (a DIG is connected) and B2 = 0 (a level set of a surface
+    // distance encloses no cavity): the DIG holds a loop when chi <= 0.
+    dig.Closed = VoxelTopology::EulerCharacteristicOfSubset(index, inDIG, dig.Voxels) <= 0;
     for (bool more = true; more;)
     {
       more = false;

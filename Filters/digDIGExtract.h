@@ -26,7 +26,7 @@
  * unvisited neighbour that shares a face, else an edge, else a corner, fewest unvisited
  * neighbours first, lowest key last; voxels a walk leaves (thick spots, branches) start further
  * walks. A DIG is closed when it goes around a loop: its voxels, as a union of closed cubes,
- * have B1 >= 1 (VoxelTopology). The first walk is drawn closed when it ends next to its start.
+ * have B1 >= 1, i.e. chi <= 0 (B0 = 1, and B2 = 0 for a level set of a surface distance). The first walk is drawn closed when it ends next to its start.
  *
  * 0-minimality (Theorem 2), measured per DIG voxel q on the functional plane F of q's
  * triangle: the DIG voxels of q's 26-neighbourhood are projected on F; q is simple when the

@@ -8,6 +8,8 @@
 namespace dig
 {
 
+// Rank look-ups dominate: compile a hardware-popcount clone too, picked at run time.
+DIG_POPCOUNT_CLONES
 bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
   const std::vector<std::int64_t>& seeds, GeodesicBFSResult& result, const ProgressHooks& hooks) const
 {

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digImageBridge.h"
 
+#include <vtkPointData.h>
+#include <vtkDataSetAttributes.h>
+#include <algorithm>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -157,106 +160,302 @@ struct CellLocator
       (c[0] - this->Extent[0]);
   }
 };
-} // namespace
 
-void ScatterToCells(const std::vector<VoxelKey>& keys, const std::vector<std::int32_t>& values,
-  std::int32_t fill, vtkImageData* image, vtkIntArray* array)
+/// The lattice key of every point of a voxel list; false when a point is off the lattice range.
+bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
 {
-  const vtkIdType cells = image->GetNumberOfCells();
-  array->SetNumberOfComponents(1);
-  array->SetNumberOfValues(cells);
-  int* out = array->GetPointer(0);
-  vtkSMPTools::Fill(out, out + cells, fill);
-  const CellLocator cellOf(image);
-  for (std::size_t i = 0; i < keys.size(); ++i)
+  const vtkIdType n = list->GetNumberOfPoints();
+  keys.resize(std::size_t(n));
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    out[cellOf(keys[i])] = values[i];
-  }
-}
-
-bool GatherFromCells(vtkImageData* image, const char* name, const std::vector<VoxelKey>& keys,
-  std::vector<std::int32_t>& values)
-{
-  auto* array = vtkIntArray::SafeDownCast(image->GetCellData()->GetArray(name));
-  if (!array || array->GetNumberOfTuples() != image->GetNumberOfCells())
-  {
-    return false;
-  }
-  const int* in = array->GetPointer(0);
-  const CellLocator cellOf(image);
-  values.resize(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i)
-  {
-    values[i] = in[cellOf(keys[i])];
+    double p[3];
+    list->GetPoint(i, p);
+    std::int32_t c[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lattice = std::floor(p[a] * xi + 0.5);
+      if (!CoordinateFits(lattice))
+      {
+        return false;
+      }
+      c[a] = std::int32_t(lattice);
+    }
+    keys[std::size_t(i)] = PackVoxel(c[0], c[1], c[2]);
   }
   return true;
 }
 
-void WriteVoxelArrays(const VoxelSet& voxels, vtkImageData* image)
+/// Where the voxel of each key sits in the arrays of `data`: its cell in an image, its point in
+/// a voxel list. -1 when absent.
+std::vector<std::int64_t> LocateVoxels(vtkDataSet* data, const std::vector<VoxelKey>& keys)
 {
-  const vtkIdType cells = image->GetNumberOfCells();
-  const CellLocator cellOf(image);
+  std::vector<std::int64_t> where(keys.size(), -1);
+  if (auto* image = vtkImageData::SafeDownCast(data))
+  {
+    const CellLocator cellOf(image);
+    for (std::size_t i = 0; i < keys.size(); ++i)
+    {
+      where[i] = cellOf(keys[i]);
+    }
+    return where;
+  }
+  auto* list = vtkPolyData::SafeDownCast(data);
+  std::vector<VoxelKey> listed;
+  if (!list || !ListKeys(list, GetFieldValue(list, names::ScaleFactor, 0.0), listed))
+  {
+    return where;
+  }
+  if (listed == keys)
+  {
+    for (std::size_t i = 0; i < keys.size(); ++i)
+    {
+      where[i] = std::int64_t(i); // the suite's lists: same voxels, same order
+    }
+    return where;
+  }
+  std::vector<std::int64_t> order(listed.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = std::int64_t(i);
+  }
+  std::sort(order.begin(), order.end(), [&listed](std::int64_t a, std::int64_t b) {
+    return listed[std::size_t(a)] < listed[std::size_t(b)];
+  });
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    auto it = std::lower_bound(order.begin(), order.end(), keys[i],
+      [&listed](std::int64_t a, VoxelKey key) { return listed[std::size_t(a)] < key; });
+    if (it != order.end() && listed[std::size_t(*it)] == keys[i])
+    {
+      where[i] = *it;
+    }
+  }
+  return where;
+}
+} // namespace
+
+vtkDataSetAttributes* VoxelAttributes(vtkDataSet* data)
+{
+  if (vtkImageData::SafeDownCast(data))
+  {
+    return data->GetCellData();
+  }
+  if (vtkPolyData::SafeDownCast(data))
+  {
+    return data->GetPointData();
+  }
+  return nullptr;
+}
+
+bool IsVoxelList(vtkDataObject* data)
+{
+  return vtkPolyData::SafeDownCast(data) != nullptr;
+}
+
+void EnsureVoxelOutput(vtkInformation* outInfo, bool voxelList)
+{
+  vtkDataObject* current = outInfo->Get(vtkDataObject::DATA_OBJECT());
+  const bool matches = voxelList ? vtkPolyData::SafeDownCast(current) != nullptr
+                                 : vtkImageData::SafeDownCast(current) != nullptr;
+  if (!matches)
+  {
+    vtkSmartPointer<vtkDataObject> created;
+    if (voxelList)
+    {
+      created = vtkSmartPointer<vtkPolyData>::New();
+    }
+    else
+    {
+      created = vtkSmartPointer<vtkImageData>::New();
+    }
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), created);
+  }
+}
+
+void ScatterVoxelValues(const std::vector<VoxelKey>& keys, const std::vector<std::int32_t>& values,
+  std::int32_t fill, vtkDataSet* output, vtkIntArray* array)
+{
+  const vtkIdType tuples = IsVoxelList(output) ? output->GetNumberOfPoints() : output->GetNumberOfCells();
+  array->SetNumberOfComponents(1);
+  array->SetNumberOfValues(tuples);
+  int* out = array->GetPointer(0);
+  vtkSMPTools::Fill(out, out + tuples, fill);
+  const std::vector<std::int64_t> where = LocateVoxels(output, keys);
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    if (where[i] >= 0)
+    {
+      out[where[i]] = values[i];
+    }
+  }
+}
+
+bool GatherVoxelValues(vtkDataSet* data, const char* name, const std::vector<VoxelKey>& keys,
+  std::vector<std::int32_t>& values)
+{
+  vtkDataSetAttributes* attributes = VoxelAttributes(data);
+  auto* array = attributes ? vtkIntArray::SafeDownCast(attributes->GetArray(name)) : nullptr;
+  const vtkIdType tuples = IsVoxelList(data) ? data->GetNumberOfPoints() : data->GetNumberOfCells();
+  if (!array || array->GetNumberOfTuples() != tuples)
+  {
+    return false;
+  }
+  const int* in = array->GetPointer(0);
+  const std::vector<std::int64_t> where = LocateVoxels(data, keys);
+  values.resize(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    values[i] = where[i] >= 0 ? in[where[i]] : -1;
+  }
+  return true;
+}
+
+void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
+{
+  auto* list = vtkPolyData::SafeDownCast(output);
+  auto* image = vtkImageData::SafeDownCast(output);
+  const vtkIdType tuples = list ? vtkIdType(voxels.Size()) : image->GetNumberOfCells();
 
   vtkNew<vtkUnsignedCharArray> labels;
   labels->SetName(names::VoxelLabel);
-  labels->SetNumberOfValues(cells);
+  labels->SetNumberOfValues(tuples);
   vtkNew<vtkIntArray> triangles;
   triangles->SetName(names::TriangleId);
-  triangles->SetNumberOfValues(cells);
+  triangles->SetNumberOfValues(tuples);
   vtkNew<vtkSignedCharArray> axes;
   axes->SetName(names::FunctionalAxis);
-  axes->SetNumberOfValues(cells);
+  axes->SetNumberOfValues(tuples);
   std::uint8_t* label = labels->GetPointer(0);
   int* triangle = triangles->GetPointer(0);
   signed char* axis = axes->GetPointer(0);
-  vtkSMPTools::Fill(label, label + cells, std::uint8_t(EmptyLabel));
-  vtkSMPTools::Fill(triangle, triangle + cells, -1);
-  vtkSMPTools::Fill(axis, axis + cells, static_cast<signed char>(-1));
-  for (std::size_t i = 0; i < voxels.Size(); ++i)
+  if (list)
   {
-    const std::int64_t cell = cellOf(voxels.Keys[i]);
-    label[cell] = voxels.Labels[i];
-    triangle[cell] = voxels.TriangleIds[i];
-    axis[cell] = static_cast<signed char>(voxels.Axes[i]);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(tuples);
+    float* xyz = static_cast<float*>(points->GetVoidPointer(0));
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->SetNumberOfValues(tuples + 1);
+    connectivity->SetNumberOfValues(tuples);
+    vtkIdType* offset = offsets->GetPointer(0);
+    vtkIdType* ids = connectivity->GetPointer(0);
+    vtkSMPTools::For(0, tuples, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const auto c = UnpackVoxel(voxels.Keys[std::size_t(i)]);
+        xyz[3 * i] = float(c[0] / xi);
+        xyz[3 * i + 1] = float(c[1] / xi);
+        xyz[3 * i + 2] = float(c[2] / xi);
+        offset[i] = i;
+        ids[i] = i;
+        label[i] = voxels.Labels[std::size_t(i)];
+        triangle[i] = voxels.TriangleIds[std::size_t(i)];
+        axis[i] = static_cast<signed char>(voxels.Axes[std::size_t(i)]);
+      }
+    });
+    offset[tuples] = tuples;
+    vtkNew<vtkCellArray> verts;
+    verts->SetData(offsets, connectivity);
+    list->SetPoints(points);
+    list->SetVerts(verts);
+    SetFieldValue(list, names::ScaleFactor, xi);
   }
-  vtkCellData* cd = image->GetCellData();
-  cd->AddArray(labels);
-  cd->SetActiveScalars(names::VoxelLabel);
-  cd->AddArray(triangles);
-  cd->AddArray(axes);
+  else
+  {
+    vtkSMPTools::Fill(label, label + tuples, std::uint8_t(EmptyLabel));
+    vtkSMPTools::Fill(triangle, triangle + tuples, -1);
+    vtkSMPTools::Fill(axis, axis + tuples, static_cast<signed char>(-1));
+    const CellLocator cellOf(image);
+    for (std::size_t i = 0; i < voxels.Size(); ++i)
+    {
+      const std::int64_t cell = cellOf(voxels.Keys[i]);
+      label[cell] = voxels.Labels[i];
+      triangle[cell] = voxels.TriangleIds[i];
+      axis[cell] = static_cast<signed char>(voxels.Axes[i]);
+    }
+  }
+  vtkDataSetAttributes* attributes = VoxelAttributes(output);
+  attributes->AddArray(labels);
+  attributes->SetActiveScalars(names::VoxelLabel);
+  attributes->AddArray(triangles);
+  attributes->AddArray(axes);
 }
 
-bool ReadVoxelSet(vtkImageData* image, VoxelSet& voxels, double& xi, std::string& error)
+bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& error)
 {
   voxels.Clear();
-  xi = GetFieldValue(image, names::ScaleFactor, 0.0);
-  if (!image)
+  xi = GetFieldValue(data, names::ScaleFactor, 0.0);
+  if (!data)
   {
-    error = "no input image";
+    error = "no input";
+    return false;
+  }
+  auto* image = vtkImageData::SafeDownCast(data);
+  auto* list = vtkPolyData::SafeDownCast(data);
+  if (!image && !list)
+  {
+    error = std::string("the input is a ") + data->GetClassName() +
+      ", not a voxel image (vtkImageData) or voxel list (vtkPolyData) of the DIG suite";
     return false;
   }
   if (!(xi > 0.0))
   {
-    error = "the image has no positive 'ScaleFactor' field value: it is not a voxel image of the "
+    error = "the input has no positive 'ScaleFactor' field value: it is not a voxel set of the "
             "DIG suite (NaiveVoxelize output)";
     return false;
   }
-  auto* labels = vtkUnsignedCharArray::SafeDownCast(image->GetCellData()->GetArray(names::VoxelLabel));
-  if (!labels || labels->GetNumberOfTuples() != image->GetNumberOfCells())
+  vtkDataSetAttributes* attributes = VoxelAttributes(data);
+  const vtkIdType tuples = list ? list->GetNumberOfPoints() : image->GetNumberOfCells();
+  auto* labels = vtkUnsignedCharArray::SafeDownCast(attributes->GetArray(names::VoxelLabel));
+  if (!labels || labels->GetNumberOfTuples() != tuples)
   {
-    error = "the image has no uint8 cell array 'VoxelLabel' with one value per cell";
+    error = list ? "the voxel list has no uint8 point array 'VoxelLabel' with one value per point"
+                 : "the image has no uint8 cell array 'VoxelLabel' with one value per cell";
     return false;
   }
-  auto* triangles = vtkIntArray::SafeDownCast(image->GetCellData()->GetArray(names::TriangleId));
-  auto* axes = vtkSignedCharArray::SafeDownCast(image->GetCellData()->GetArray(names::FunctionalAxis));
+  auto* triangles = vtkIntArray::SafeDownCast(attributes->GetArray(names::TriangleId));
+  auto* axes = vtkSignedCharArray::SafeDownCast(attributes->GetArray(names::FunctionalAxis));
+  const std::uint8_t* label = labels->GetPointer(0);
+  const int* triangle =
+    triangles && triangles->GetNumberOfTuples() == tuples ? triangles->GetPointer(0) : nullptr;
+  const signed char* axis = axes && axes->GetNumberOfTuples() == tuples ? axes->GetPointer(0) : nullptr;
+  auto push = [&](VoxelKey key, std::int64_t at) {
+    voxels.PushBack(key, label[at], triangle ? triangle[at] : -1,
+      std::uint8_t(axis && axis[at] >= 0 ? axis[at] : 0));
+  };
+  if (list)
+  {
+    std::vector<VoxelKey> keys;
+    if (!ListKeys(list, xi, keys))
+    {
+      error = "a point of the voxel list lies outside the supported lattice range";
+      return false;
+    }
+    std::vector<std::int64_t> order(keys.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+    {
+      order[i] = std::int64_t(i);
+    }
+    if (!std::is_sorted(keys.begin(), keys.end()))
+    {
+      std::stable_sort(order.begin(), order.end(),
+        [&keys](std::int64_t a, std::int64_t b) { return keys[std::size_t(a)] < keys[std::size_t(b)]; });
+    }
+    for (std::int64_t at : order)
+    {
+      const VoxelKey key = keys[std::size_t(at)];
+      if (label[at] != EmptyLabel && (voxels.Keys.empty() || voxels.Keys.back() != key))
+      {
+        push(key, at);
+      }
+    }
+    return true;
+  }
   int extent[6];
   image->GetExtent(extent);
   const std::int64_t nx = extent[1] - extent[0];
   const std::int64_t ny = extent[3] - extent[2];
   const std::int64_t nz = extent[5] - extent[4];
-  const std::uint8_t* label = labels->GetPointer(0);
-  const int* triangle = triangles ? triangles->GetPointer(0) : nullptr;
-  const signed char* axis = axes ? axes->GetPointer(0) : nullptr;
   std::int64_t cell = 0;
   for (std::int64_t k = 0; k < nz; ++k)
   {
@@ -266,10 +465,9 @@ bool ReadVoxelSet(vtkImageData* image, VoxelSet& voxels, double& xi, std::string
       {
         if (label[cell] != EmptyLabel)
         {
-          voxels.PushBack(PackVoxel(std::int32_t(extent[0] + i), std::int32_t(extent[2] + j),
-                            std::int32_t(extent[4] + k)),
-            label[cell], triangle ? triangle[cell] : -1,
-            std::uint8_t(axis && axis[cell] >= 0 ? axis[cell] : 0));
+          push(PackVoxel(std::int32_t(extent[0] + i), std::int32_t(extent[2] + j),
+                 std::int32_t(extent[4] + k)),
+            cell);
         }
       }
     }

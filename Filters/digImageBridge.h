@@ -21,6 +21,8 @@
 #include <string>
 
 class vtkDataObject;
+class vtkDataSet;
+class vtkDataSetAttributes;
 class vtkImageData;
 class vtkInformation;
 class vtkIntArray;
@@ -42,6 +44,9 @@ constexpr const char* ScaleFactor = "ScaleFactor";
 
 /// Bytes of cell arrays per cell of a voxel image (VoxelLabel, TriangleId, FunctionalAxis).
 constexpr double VoxelImageBytesPerCell = 1.0 + 4.0 + 1.0;
+
+/// Bytes per voxel of a voxel list: float point, vertex cell (offset and id), the three arrays.
+constexpr double VoxelListBytesPerVoxel = 12.0 + 16.0 + 6.0;
 
 /// What BuildTriangleSoup found besides triangles.
 struct SoupReport
@@ -72,24 +77,41 @@ DIGFILTERS_EXPORT void SetUpLatticeImage(
 DIGFILTERS_EXPORT std::array<int, 6> PointExtentOfCells(const std::array<std::int64_t, 6>& cellBounds);
 DIGFILTERS_EXPORT double NumberOfCells(const std::array<std::int64_t, 6>& cellBounds);
 
-/// Writes VoxelLabel, TriangleId and FunctionalAxis of `voxels` into the cells of `image`
-/// (already set up; every voxel must lie in its extent).
-DIGFILTERS_EXPORT void WriteVoxelArrays(const VoxelSet& voxels, vtkImageData* image);
+/**
+ * Voxel sets travel in one of two representations, and every filter of the suite reads both:
+ * - a dense vtkImageData whose cells are the voxels (SetUpLatticeImage), arrays on the cells;
+ * - a sparse voxel list, a vtkPolyData with one point (and one vertex cell) per voxel at its
+ *   centre, in key order, arrays on the points: memory and time proportional to the voxels,
+ *   for grids a dense image cannot hold (a 1024^3 image needs 6 GiB of cell arrays).
+ * Both carry the ScaleFactor field value.
+ */
+/// The attributes that hold the per-voxel arrays of `data` (cell data of an image, point data
+/// of a voxel list); null for any other data set.
+DIGFILTERS_EXPORT vtkDataSetAttributes* VoxelAttributes(vtkDataSet* data);
+DIGFILTERS_EXPORT bool IsVoxelList(vtkDataObject* data);
 
-/// Writes `values` (one per key) into the cells of those voxels in `array` (resized to the
-/// image's cells, `fill` elsewhere).
-DIGFILTERS_EXPORT void ScatterToCells(const std::vector<VoxelKey>& keys,
-  const std::vector<std::int32_t>& values, std::int32_t fill, vtkImageData* image, vtkIntArray* array);
+/// Writes VoxelLabel, TriangleId and FunctionalAxis of `voxels` into `output`: the cells of an
+/// image already set up (every voxel in its extent), or the points of a voxel list, which is
+/// built here (with `xi`).
+DIGFILTERS_EXPORT void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi);
 
-/// The values of the int32 cell array `name` at the cells of `keys`; false when the image has
-/// no such array.
-DIGFILTERS_EXPORT bool GatherFromCells(vtkImageData* image, const char* name,
+/// Writes `values` (one per key) of the voxels into `array`, sized for `output` (`fill` on the
+/// empty cells of an image).
+DIGFILTERS_EXPORT void ScatterVoxelValues(const std::vector<VoxelKey>& keys,
+  const std::vector<std::int32_t>& values, std::int32_t fill, vtkDataSet* output, vtkIntArray* array);
+
+/// The values of the int32 voxel array `name` at `keys`; false when there is no such array.
+DIGFILTERS_EXPORT bool GatherVoxelValues(vtkDataSet* data, const char* name,
   const std::vector<VoxelKey>& keys, std::vector<std::int32_t>& values);
 
-/// Reads the voxels of a suite image (non-zero VoxelLabel). On failure returns false with the
-/// reason in `error`. `xi` receives the ScaleFactor field value.
+/// Reads the voxels (non-zero VoxelLabel) of an image or a voxel list of the suite. On failure
+/// returns false with the reason in `error`. `xi` receives the ScaleFactor field value.
 DIGFILTERS_EXPORT bool ReadVoxelSet(
-  vtkImageData* image, VoxelSet& voxels, double& xi, std::string& error);
+  vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& error);
+
+/// Makes the output data object of `outputInformation` a vtkPolyData (voxel list) or a
+/// vtkImageData, for RequestDataObject.
+DIGFILTERS_EXPORT void EnsureVoxelOutput(vtkInformation* outputInformation, bool voxelList);
 
 /// Asks the upstream for all of its data on this input (whole extent, piece 0 of 1): the
 /// algorithms of the suite need the whole surface.

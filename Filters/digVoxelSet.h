@@ -23,6 +23,14 @@
 #include <string>
 #include <vector>
 
+/// Hot loops that call VoxelIndex::FindLinear get a clone built for the POPCNT instruction,
+/// chosen at run time (the package targets baseline x86-64, where popcount is a library call).
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__))
+#define DIG_POPCOUNT_CLONES __attribute__((target_clones("popcnt", "default")))
+#else
+#define DIG_POPCOUNT_CLONES
+#endif
+
 namespace dig
 {
 

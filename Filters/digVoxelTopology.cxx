@@ -316,6 +316,34 @@ long long VoxelTopology::EulerCharacteristic(
   return ScanNeighbourhoods(keys, index, none);
 }
 
+long long VoxelTopology::EulerCharacteristicOfSubset(const VoxelIndex& index,
+  const std::vector<std::uint8_t>& member, const std::vector<std::int64_t>& subset)
+{
+  const NeighbourhoodTable& table = GetNeighbourhoodTable();
+  const auto offsets = EarlierOffsets();
+  std::array<std::int64_t, EarlierCount> linearOffsets;
+  for (int k = 0; k < EarlierCount; ++k)
+  {
+    linearOffsets[k] =
+      (std::int64_t(offsets[k][2]) * index.Dimensions[1] + offsets[k][1]) * index.Dimensions[0] +
+      offsets[k][0];
+  }
+  const std::vector<std::int64_t>& positions = index.GetLinearPositions();
+  long long euler = 0;
+  for (std::int64_t i : subset)
+  {
+    const std::int64_t linear = positions[std::size_t(i)];
+    unsigned mask = 0;
+    for (int k = 0; k < EarlierCount; ++k)
+    {
+      const std::int64_t neighbour = index.FindLinear(linear + linearOffsets[k]);
+      mask |= unsigned(neighbour >= 0 && member[std::size_t(neighbour)]) << k;
+    }
+    euler += table.Euler[mask];
+  }
+  return euler;
+}
+
 long long VoxelTopology::CountComponents(const std::vector<VoxelKey>& keys, const VoxelIndex& index,
   std::vector<std::int32_t>* componentIds)
 {

@@ -74,6 +74,12 @@ public:
   static long long CountComplementComponents(
     const std::vector<VoxelKey>& keys, const VoxelIndex& index);
 
+  /// chi of a subset of an indexed set: the voxels at list positions `subset` whose `member`
+  /// flag (one per list position) is set. Costs 13 look-ups per subset voxel, whatever the size
+  /// of the index box.
+  static long long EulerCharacteristicOfSubset(const VoxelIndex& index,
+    const std::vector<std::uint8_t>& member, const std::vector<std::int64_t>& subset);
+
   /// Fills Genus and GenusNote of `result` from its B0, B1, B2.
   static void ClassifyGenus(VoxelTopologyResult& result);
 };

@@ -65,7 +65,7 @@ vtkTable* vtkDIGExtract::GetTopology()
 
 int vtkDIGExtract::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   return 1;
 }
 
@@ -104,7 +104,7 @@ vtkSmartPointer<ArrayType> NamedArray(const char* name)
 int vtkDIGExtract::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkDataSet* image = vtkDataSet::GetData(inputVector[0]);
   vtkPolyData* digsOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* graphOut = vtkPolyData::GetData(outputVector, 1);
   vtkTable* table = vtkTable::GetData(outputVector, 2);
@@ -121,7 +121,7 @@ int vtkDIGExtract::RequestData(
     return 1;
   }
   std::vector<std::int32_t> allDistances;
-  if (!dig::GatherFromCells(image, dig::names::GeodesicDistance, all.Keys, allDistances))
+  if (!dig::GatherVoxelValues(image, dig::names::GeodesicDistance, all.Keys, allDistances))
   {
     vtkErrorMacro("DIGExtract: the input has no int32 cell array 'GeodesicDistance': apply "
                   "GeodesicBFS first.");

@@ -38,7 +38,7 @@ int vtkGeodesicBFS::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 0)
   {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   }
   else
   {
@@ -62,11 +62,11 @@ int vtkGeodesicBFS::RequestUpdateExtent(
 int vtkGeodesicBFS::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkDataSet* image = vtkDataSet::GetData(inputVector[0]);
   vtkPointSet* seedPoints = inputVector[1]->GetNumberOfInformationObjects() > 0
     ? vtkPointSet::GetData(inputVector[1])
     : nullptr;
-  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
   output->Initialize();
 
   if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
@@ -158,8 +158,8 @@ int vtkGeodesicBFS::RequestData(
   output->ShallowCopy(image);
   vtkNew<vtkIntArray> distances;
   distances->SetName(dig::names::GeodesicDistance);
-  dig::ScatterToCells(domain.Keys, result.Distances, -1, output, distances);
-  output->GetCellData()->AddArray(distances);
+  dig::ScatterVoxelValues(domain.Keys, result.Distances, -1, output, distances);
+  dig::VoxelAttributes(output)->AddArray(distances);
 
   vtkNew<vtkIntArray> seedVoxels;
   seedVoxels->SetName("SeedVoxels");

@@ -4,7 +4,8 @@
  * @brief Geodesic distance d_g(s, v) on the voxel surface: shortest 26-path (or 18-, 6-path)
  * length from a seed voxel, by breadth-first search inside the voxel set.
  *
- * Input port 0: a voxel image of the suite (NaiveVoxelize or GracefulRepair output). Optional
+ * Input port 0: a voxel image or voxel list of the suite (NaiveVoxelize or GracefulRepair
+ * output); the output has the same representation. Optional
  * input port 1 (`Seeds`): a vtkPointSet whose points, in world coordinates, are all seeds
  * (multi-source distance: the distance to the nearest seed); when connected it overrides
  * `SeedMode`.
@@ -20,7 +21,7 @@
  * `Domain`: ALL_VOXELS (VoxelLabel != 0, default) or NAIVE_ONLY. `Connectivity` 26 (default, the
  * paper), 18 or 6. `MaximumDistance` >= 0 stops the search after that distance (-1: none).
  *
- * Output: the input image plus the cell array `GeodesicDistance` (int32; -1 where empty, outside
+ * Output: the input plus the voxel array `GeodesicDistance` (int32; -1 where empty, outside
  * the domain or unreached). Field data: `SeedVoxels` (lattice coordinates, one tuple per seed),
  * `MaximumGeodesicDistance`, `NumberOfReachedVoxels`, `NumberOfUnreachedVoxels` (domain voxels).
  * Linear time and memory in the number of domain voxels.
@@ -30,16 +31,16 @@
 
 #include "DIGFiltersModule.h"
 
-#include <vtkImageAlgorithm.h>
+#include <vtkDataSetAlgorithm.h>
 
 class vtkAlgorithmOutput;
 class vtkDataObject;
 
-class DIGFILTERS_EXPORT vtkGeodesicBFS : public vtkImageAlgorithm
+class DIGFILTERS_EXPORT vtkGeodesicBFS : public vtkDataSetAlgorithm
 {
 public:
   static vtkGeodesicBFS* New();
-  vtkTypeMacro(vtkGeodesicBFS, vtkImageAlgorithm);
+  vtkTypeMacro(vtkGeodesicBFS, vtkDataSetAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum SeedModes

@@ -32,7 +32,7 @@ void vtkGracefulRepair::SetSourceData(vtkDataObject* mesh)
 
 int vtkGracefulRepair::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkImageData" : "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkDataSet" : "vtkPolyData");
   return 1;
 }
 
@@ -47,15 +47,15 @@ int vtkGracefulRepair::RequestUpdateExtent(
 int vtkGracefulRepair::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkPolyData* mesh = vtkPolyData::GetData(inputVector[1]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
   output->Initialize();
 
   dig::VoxelSet naive;
   double xi = 0.0;
   std::string error;
-  if (!dig::ReadVoxelSet(image, naive, xi, error))
+  if (!dig::ReadVoxelSet(input, naive, xi, error))
   {
     vtkErrorMacro("GracefulRepair: " << error << ".");
     return 1;
@@ -102,9 +102,9 @@ int vtkGracefulRepair::RequestData(
     return 1;
   }
   int extent[6];
-  image->GetExtent(extent);
+  auto* image = vtkImageData::SafeDownCast(input);
   std::array<std::int32_t, 6> bounds;
-  if (repaired.GetBounds(bounds) &&
+  if (image && (image->GetExtent(extent), true) && repaired.GetBounds(bounds) &&
     (bounds[0] < extent[0] || bounds[1] >= extent[1] || bounds[2] < extent[2] ||
       bounds[3] >= extent[3] || bounds[4] < extent[4] || bounds[5] >= extent[5]))
   {
@@ -113,9 +113,12 @@ int vtkGracefulRepair::RequestData(
     return 1;
   }
 
-  output->CopyStructure(image);
-  output->GetFieldData()->ShallowCopy(image->GetFieldData());
-  dig::WriteVoxelArrays(repaired, output);
+  if (image)
+  {
+    output->CopyStructure(image);
+  }
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  dig::WriteVoxelArrays(repaired, output, xi);
   dig::SetFieldCount(output, "NumberOfVoxels", vtkIdType(repaired.Size()));
   dig::SetFieldCount(output, "NumberOfJumps", vtkIdType(statistics.Jumps));
   dig::SetFieldCount(output, "NumberOfSteinerVoxels", vtkIdType(statistics.SteinerVoxels()));

@@ -3,7 +3,8 @@
  * @class vtkGracefulRepair
  * @brief Adds Steiner voxels to a naive voxelization so that it is a well-formed surface.
  *
- * Input port 0: a vtkNaiveVoxelize output image. Input port 1 (`Source`): the mesh it was
+ * Input port 0: a vtkNaiveVoxelize output (image or voxel list; the output has the same
+ * representation). Input port 1 (`Source`): the mesh it was
  * voxelized from. The filter works on the image's lattice (its ScaleFactor field value) and
  * refuses an image and a mesh that do not belong together (the mesh's naive voxels at that
  * scale factor must be exactly the image's VoxelLabel = 1 cells).
@@ -24,16 +25,16 @@
 
 #include "DIGFiltersModule.h"
 
-#include <vtkImageAlgorithm.h>
+#include <vtkDataSetAlgorithm.h>
 
 class vtkAlgorithmOutput;
 class vtkDataObject;
 
-class DIGFILTERS_EXPORT vtkGracefulRepair : public vtkImageAlgorithm
+class DIGFILTERS_EXPORT vtkGracefulRepair : public vtkDataSetAlgorithm
 {
 public:
   static vtkGracefulRepair* New();
-  vtkTypeMacro(vtkGracefulRepair, vtkImageAlgorithm);
+  vtkTypeMacro(vtkGracefulRepair, vtkDataSetAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{

@@ -95,24 +95,42 @@ bool vtkNaiveVoxelize::ComputeLattice(
     }
   }
   const double needed = dig::NumberOfCells(cells) * dig::VoxelImageBytesPerCell;
-  if (needed > this->MemoryLimit * 1024.0 * 1024.0)
+  if (this->OutputType == IMAGE && needed > this->MemoryLimit * 1024.0 * 1024.0)
   {
     message << "the output grid of "
       << (cells[1] - cells[0] + 1) << " x " << (cells[3] - cells[2] + 1) << " x "
       << (cells[5] - cells[4] + 1) << " voxels would need " << dig::FormatBytes(needed)
       << " of cell arrays, more than MemoryLimit ("
       << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
-      << "). Lower the Resolution or ScaleFactor, or raise MemoryLimit.";
+      << "). Lower the Resolution or ScaleFactor, raise MemoryLimit, or choose the voxel list "
+               "output (OutputType), whose size follows the voxels, not the grid.";
     error = message.str();
     return false;
   }
   return true;
 }
 
+int vtkNaiveVoxelize::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataSet");
+  return 1;
+}
+
+int vtkNaiveVoxelize::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  dig::EnsureVoxelOutput(outputVector->GetInformationObject(0), this->OutputType == VOXEL_LIST);
+  return 1;
+}
+
 int vtkNaiveVoxelize::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (this->OutputType == VOXEL_LIST)
+  {
+    return 1; // no extent to announce: the lattice is computed in RequestData
+  }
   // The extent depends on the mesh's bounds: bring the input up to date first.
   if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0))
   {
@@ -155,7 +173,7 @@ int vtkNaiveVoxelize::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
   output->Initialize();
   this->UsedScaleFactor = 0.0;
 
@@ -164,7 +182,7 @@ int vtkNaiveVoxelize::RequestData(
   std::string error;
   if (!this->ComputeLattice(mesh, xi, cells, error))
   {
-    if (error != this->LatticeError) // RequestInformation reported it already
+    if (this->OutputType == VOXEL_LIST || error != this->LatticeError) // not reported yet
     {
       vtkErrorMacro(<< error);
     }
@@ -198,8 +216,18 @@ int vtkNaiveVoxelize::RequestData(
   }
   const std::size_t degenerate = soup.CountDegenerate();
 
-  dig::SetUpLatticeImage(output, cells, xi);
-  dig::WriteVoxelArrays(voxels, output);
+  if (auto* image = vtkImageData::SafeDownCast(output))
+  {
+    dig::SetUpLatticeImage(image, cells, xi);
+  }
+  else if (double(voxels.Size()) * dig::VoxelListBytesPerVoxel > this->MemoryLimit * 1024.0 * 1024.0)
+  {
+    vtkErrorMacro("NaiveVoxelize: the voxel list of " << voxels.Size() << " voxels would need "
+      << dig::FormatBytes(double(voxels.Size()) * dig::VoxelListBytesPerVoxel)
+      << ", more than MemoryLimit (" << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0) << ").");
+    return 1;
+  }
+  dig::WriteVoxelArrays(voxels, output, xi);
   dig::SetFieldCount(output, "NumberOfVoxels", vtkIdType(voxels.Size()));
   dig::SetFieldCount(output, "NumberOfTriangles", vtkIdType(soup.Size()));
   dig::SetFieldCount(output, "NumberOfDegenerateTriangles", vtkIdType(degenerate));
@@ -216,6 +244,7 @@ int vtkNaiveVoxelize::RequestData(
 void vtkNaiveVoxelize::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image") << "\n";
   os << indent << "SizingMode: " << (this->SizingMode == RESOLUTION ? "Resolution" : "ScaleFactor")
      << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";

@@ -22,15 +22,18 @@
  * `TriangleId` counts triangles in that order (polygons, then strips): for a triangle mesh it is
  * the polygon's index.
  *
- * Output cell arrays: `VoxelLabel` (uint8, 1 on N(S), 0 elsewhere), `TriangleId` (int32, -1 on
+ * Output (`OutputType`): a vtkImageData whose cells are the voxels (default), or a voxel list,
+ * a vtkPolyData with one point per voxel at its centre (arrays on the points).
+ * Output arrays: `VoxelLabel` (uint8, 1 on N(S), 0 elsewhere), `TriangleId` (int32, -1 on
  * empty cells), `FunctionalAxis` (int8: 0, 1, 2; -1 on empty cells). Field data: `ScaleFactor`,
  * `NumberOfVoxels`, `NumberOfTriangles`, `NumberOfDegenerateTriangles`.
  *
  * Sizing: `SizingMode` Resolution (xi = Resolution / longest bounding-box side) or ScaleFactor
  * (xi given). `Padding` empty voxels surround the surface. An output whose cell arrays would
- * exceed `MemoryLimit` (MiB) is refused with the size it would need.
+ * exceed `MemoryLimit` (MiB) is refused with the size it would need (for a voxel list, the
+ * voxels' arrays and points).
  *
- * The lattice extent depends on the mesh bounds, which the pipeline only knows once the input
+ * The image extent depends on the mesh bounds, which the pipeline only knows once the input
  * has executed; RequestInformation therefore updates the input before it reports the extent.
  */
 #ifndef vtkNaiveVoxelize_h
@@ -38,7 +41,7 @@
 
 #include "DIGFiltersModule.h"
 
-#include <vtkImageAlgorithm.h>
+#include <vtkDataSetAlgorithm.h>
 
 #include <array>
 #include <cstdint>
@@ -46,12 +49,25 @@
 
 class vtkPolyData;
 
-class DIGFILTERS_EXPORT vtkNaiveVoxelize : public vtkImageAlgorithm
+class DIGFILTERS_EXPORT vtkNaiveVoxelize : public vtkDataSetAlgorithm
 {
 public:
   static vtkNaiveVoxelize* New();
-  vtkTypeMacro(vtkNaiveVoxelize, vtkImageAlgorithm);
+  vtkTypeMacro(vtkNaiveVoxelize, vtkDataSetAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum OutputTypes
+  {
+    IMAGE = 0,     ///< dense vtkImageData, cells = voxels
+    VOXEL_LIST = 1 ///< sparse vtkPolyData, one point per voxel (see digImageBridge.h)
+  };
+
+  ///@{
+  /// The representation of the output. Default IMAGE. VOXEL_LIST costs memory and time in
+  /// proportion to the voxels, not the grid, for resolutions a dense image cannot hold.
+  vtkSetClampMacro(OutputType, int, IMAGE, VOXEL_LIST);
+  vtkGetMacro(OutputType, int);
+  ///@}
 
   enum SizingModes
   {
@@ -99,10 +115,13 @@ protected:
   ~vtkNaiveVoxelize() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int OutputType = IMAGE;
   int SizingMode = RESOLUTION;
   int Resolution = 128;
   double ScaleFactor = 1.0;

@@ -14,7 +14,7 @@ vtkStandardNewMacro(vtkVoxelTopology);
 
 int vtkVoxelTopology::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   return 1;
 }
 
@@ -28,7 +28,7 @@ int vtkVoxelTopology::RequestUpdateExtent(
 int vtkVoxelTopology::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkDataSet* image = vtkDataSet::GetData(inputVector[0]);
   vtkTable* output = vtkTable::GetData(outputVector);
   output->Initialize();
   dig::VoxelSet voxels;

@@ -25,6 +25,18 @@
         </DataTypeDomain>
         <Documentation>The surface mesh to voxelize (polygons or triangle strips).</Documentation>
       </InputProperty>
+      <IntVectorProperty name="OutputType" command="SetOutputType" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Image" />
+          <Entry value="1" text="Voxel list" />
+        </EnumerationDomain>
+        <Documentation>
+          Image: a vtkImageData whose cells are the voxels. Voxel list: a vtkPolyData with one
+          point per voxel at its centre, whose size follows the voxels, not the grid (for large
+          resolutions; every DIG filter reads both, and keeps the representation).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SizingMode" command="SetSizingMode" number_of_elements="1"
         default_values="0">
         <EnumerationDomain name="enum">
@@ -93,6 +105,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData" />
+          <DataType value="vtkPolyData" />
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="cell" />
         <Documentation>The NaiveVoxelize output.</Documentation>
@@ -142,6 +155,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData" />
+          <DataType value="vtkPolyData" />
         </DataTypeDomain>
         <Documentation>A voxel image of the suite.</Documentation>
       </InputProperty>
@@ -156,6 +170,7 @@
       <Hints>
         <ShowInMenu category="DIG" />
         <View type="SpreadSheetView" />
+        <PipelineIcon name="SpreadSheetView" />
       </Hints>
     </SourceProxy>
 
@@ -179,6 +194,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData" />
+          <DataType value="vtkPolyData" />
         </DataTypeDomain>
         <Documentation>A NaiveVoxelize or GracefulRepair output.</Documentation>
       </InputProperty>
@@ -258,6 +274,16 @@
         <IntRangeDomain name="range" min="-1" />
         <Documentation>Stop after this distance; -1 for no cut-off.</Documentation>
       </IntVectorProperty>
+      <!-- GUI: SeedPoint as a point widget in the render view (drag it onto the surface),
+           shown in Point mode only; placed from the Input's bounds. -->
+      <PropertyGroup label="Seed Point" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="SeedPoint" />
+        <Property function="Input" name="Input" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SeedMode" value="1" />
+        </Hints>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="DIG" />
       </Hints>
@@ -284,6 +310,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData" />
+          <DataType value="vtkPolyData" />
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="cell" />
         <Documentation>A GeodesicBFS output.</Documentation>
@@ -314,6 +341,10 @@
       <OutputPort name="Topology" index="2" />
       <Hints>
         <ShowInMenu category="DIG" />
+        <!-- GUI: the Topology table opens in a spreadsheet; DIGs and level graph stay in the
+             render view. -->
+        <View type="SpreadSheetView" port="2" />
+        <PipelineIcon name="SpreadSheetView" port="2" />
       </Hints>
     </SourceProxy>
 

@@ -58,7 +58,7 @@ vtkSmartPointer<vtkImageData> Repaired(vtkPolyData* mesh, int resolution, double
   repair->SetInputConnection(voxelize->GetOutputPort());
   repair->SetSourceData(mesh);
   repair->Update();
-  return repair->GetOutput();
+  return repair->GetImageDataOutput();
 }
 
 ChainRun Extract(vtkImageData* voxels, const std::array<int, 3>& seed, int tau,
@@ -77,7 +77,7 @@ ChainRun Extract(vtkImageData* voxels, const std::array<int, 3>& seed, int tau,
   }
   extract->Update();
   ChainRun run;
-  run.Distances = bfs->GetOutput();
+  run.Distances = bfs->GetImageDataOutput();
   run.DIGs = extract->GetDIGs();
   run.Graph = extract->GetLevelGraph();
   run.Table = extract->GetTopology();
@@ -274,7 +274,7 @@ TEST(DIGExtract, DIGVoxelsLieOnTheirLevelAndStayConnected)
       std::string error;
       ASSERT_TRUE(dig::ReadVoxelSet(run.Distances, set, unused, error));
       std::vector<std::int32_t> distances;
-      ASSERT_TRUE(dig::GatherFromCells(run.Distances, "GeodesicDistance", set.Keys, distances));
+      ASSERT_TRUE(dig::GatherVoxelValues(run.Distances, "GeodesicDistance", set.Keys, distances));
       std::map<dig::VoxelKey, int> distanceOf;
       for (std::size_t i = 0; i < set.Size(); ++i)
       {
@@ -367,4 +367,40 @@ TEST(DIGExtractBadInput, NeedsGeodesicDistances)
   EXPECT_NE(capture->Errors.find("GeodesicDistance"), std::string::npos) << capture->Errors;
   EXPECT_EQ(extract->GetDIGs()->GetNumberOfPoints(), 0);
   EXPECT_EQ(extract->GetTopology()->GetNumberOfRows(), 0);
+}
+
+TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
+{
+  auto mesh = digtest::MakeMug();
+  std::map<std::string, std::vector<double>> results;
+  for (int type : { vtkNaiveVoxelize::IMAGE, vtkNaiveVoxelize::VOXEL_LIST })
+  {
+    vtkNew<vtkNaiveVoxelize> voxelize;
+    voxelize->SetInputData(mesh);
+    voxelize->SetResolution(96);
+    voxelize->SetOutputType(type);
+    vtkNew<vtkGracefulRepair> repair;
+    repair->SetInputConnection(voxelize->GetOutputPort());
+    repair->SetSourceData(mesh);
+    vtkNew<vtkGeodesicBFS> bfs;
+    bfs->SetInputConnection(repair->GetOutputPort());
+    vtkNew<vtkDIGExtract> extract;
+    extract->SetInputConnection(bfs->GetOutputPort());
+    extract->SetTau(3);
+    extract->Update();
+    EXPECT_EQ(std::string(bfs->GetOutput()->GetClassName()),
+      type == vtkNaiveVoxelize::IMAGE ? "vtkImageData" : "vtkPolyData");
+    std::vector<double>& row = results[bfs->GetOutput()->GetClassName()];
+    vtkTable* table = extract->GetTopology();
+    ASSERT_EQ(table->GetNumberOfRows(), 1);
+    for (const char* column : { "Genus", "Handles", "SplitEvents", "MergeEvents", "NumberOfDIGs",
+           "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2" })
+    {
+      row.push_back(table->GetValueByName(0, column).ToDouble());
+    }
+    row.push_back(double(extract->GetDIGs()->GetNumberOfPoints()));
+    row.push_back(dig::GetFieldValue(bfs->GetOutput(), "MaximumGeodesicDistance", -1));
+    EXPECT_EQ(table->GetValueByName(0, "Genus").ToInt(), 1);
+  }
+  EXPECT_EQ(results["vtkImageData"], results["vtkPolyData"]);
 }

@@ -198,13 +198,13 @@ vtkSmartPointer<vtkImageData> Voxelize(vtkPolyData* mesh, int resolution, bool r
   if (!repair)
   {
     voxelize->Update();
-    return voxelize->GetOutput();
+    return voxelize->GetImageDataOutput();
   }
   vtkNew<vtkGracefulRepair> graceful;
   graceful->SetInputConnection(voxelize->GetOutputPort());
   graceful->SetSourceData(mesh);
   graceful->Update();
-  return graceful->GetOutput();
+  return graceful->GetImageDataOutput();
 }
 
 /// Runs vtkGeodesicBFS on `image` after `configure`; errors and warnings go to `capture`.
@@ -223,7 +223,7 @@ vtkSmartPointer<vtkImageData> RunBFS(vtkImageData* image,
     configure(bfs);
   }
   bfs->Update();
-  return bfs->GetOutput();
+  return bfs->GetImageDataOutput();
 }
 
 /// Checks GeodesicDistance of `output` against the reference distances on `voxels` (-1 where
@@ -894,7 +894,7 @@ TEST(GeodesicBFSLemma3, FlatSquareMeshThroughTheChainIsChebyshev)
   repair->SetInputConnection(voxelize->GetOutputPort());
   repair->SetSourceData(square);
   repair->Update();
-  vtkImageData* image = repair->GetOutput();
+  vtkImageData* image = repair->GetImageDataOutput();
   const ImageVoxels voxels = ReadImageVoxels(image);
   std::size_t naive = 0;
   for (std::size_t i = 0; i < voxels.Coords.size(); ++i)

@@ -44,8 +44,8 @@ Chain RunChain(vtkPolyData* mesh, int resolution, bool repairJumps = true, bool 
   repair->SetCloseTunnels(closeTunnels);
   repair->Update();
   Chain chain;
-  chain.Naive = voxelize->GetOutput();
-  chain.Repaired = repair->GetOutput();
+  chain.Naive = voxelize->GetImageDataOutput();
+  chain.Repaired = repair->GetImageDataOutput();
   std::string error;
   EXPECT_TRUE(dig::ReadVoxelSet(chain.Naive, chain.NaiveVoxels, chain.ScaleFactor, error)) << error;
   EXPECT_TRUE(dig::ReadVoxelSet(chain.Repaired, chain.RepairedVoxels, chain.ScaleFactor, error))
@@ -279,7 +279,7 @@ TEST(GracefulRepairBadInput, MeshThatDoesNotBelongToTheImage)
   repair->SetSourceData(digtest::MakeTorus());
   repair->Update();
   EXPECT_NE(capture->Errors.find("do not belong together"), std::string::npos) << capture->Errors;
-  EXPECT_EQ(repair->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(repair->GetImageDataOutput()->GetNumberOfCells(), 0);
 }
 
 TEST(GracefulRepairBadInput, ImageThatIsNotAVoxelImage)
@@ -293,7 +293,7 @@ TEST(GracefulRepairBadInput, ImageThatIsNotAVoxelImage)
   repair->SetSourceData(digtest::MakeSphere(500));
   repair->Update();
   EXPECT_NE(capture->Errors.find("ScaleFactor"), std::string::npos) << capture->Errors;
-  EXPECT_EQ(repair->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(repair->GetImageDataOutput()->GetNumberOfCells(), 0);
 }
 
 TEST(VoxelTopologyFilter, TableOfARepairedTorus)
@@ -320,5 +320,5 @@ TEST(VoxelTopologyFilter, TableOfARepairedTorus)
   topology->SetLabels(vtkVoxelTopology::NAIVE_ONLY);
   topology->Update();
   EXPECT_LT(table->GetValueByName(0, "NumberOfVoxels").ToInt(),
-    int(dig::GetFieldValue(repair->GetOutput(), "NumberOfVoxels", 0)));
+    int(dig::GetFieldValue(repair->GetImageDataOutput(), "NumberOfVoxels", 0)));
 }

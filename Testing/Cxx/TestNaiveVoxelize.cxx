@@ -72,7 +72,7 @@ Voxelized Voxelize(vtkPolyData* mesh, double scaleFactor, int resolution = 0, in
   filter->SetPadding(padding);
   filter->Update();
   Voxelized result;
-  result.Image = filter->GetOutput();
+  result.Image = filter->GetImageDataOutput();
   std::string error;
   EXPECT_TRUE(dig::ReadVoxelSet(result.Image, result.Voxels, result.ScaleFactor, error)) << error;
   return result;
@@ -529,4 +529,47 @@ TEST(NaiveVoxelizeBadInput, GridTooBigForTheMemoryLimitIsRefusedWithItsSize)
   });
   EXPECT_NE(run.Errors.find("would need 45.0 GiB"), std::string::npos) << run.Errors;
   EXPECT_EQ(run.Cells, 0);
+}
+
+TEST(NaiveVoxelize, VoxelListHoldsTheSameVoxelsAsTheImage)
+{
+  auto mesh = digtest::Rotate(digtest::MakeTorus(1.0, 0.4, 40, 20), 4);
+  const Voxelized image = Voxelize(mesh, 0, 64);
+  vtkNew<vtkNaiveVoxelize> filter;
+  filter->SetInputData(mesh);
+  filter->SetResolution(64);
+  filter->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
+  filter->Update();
+  vtkPolyData* list = filter->GetPolyDataOutput();
+  ASSERT_NE(list, nullptr);
+  EXPECT_EQ(list->GetNumberOfPoints(), vtkIdType(image.Voxels.Size()));
+  EXPECT_EQ(list->GetNumberOfVerts(), vtkIdType(image.Voxels.Size()));
+  dig::VoxelSet fromList;
+  double xi = 0;
+  std::string error;
+  ASSERT_TRUE(dig::ReadVoxelSet(list, fromList, xi, error)) << error;
+  EXPECT_EQ(xi, image.ScaleFactor);
+  EXPECT_EQ(fromList.Keys, image.Voxels.Keys);
+  EXPECT_EQ(fromList.Labels, image.Voxels.Labels);
+  EXPECT_EQ(fromList.TriangleIds, image.Voxels.TriangleIds);
+  EXPECT_EQ(fromList.Axes, image.Voxels.Axes);
+  EXPECT_EQ(dig::GetFieldValue(list, "NumberOfVoxels", -1), double(image.Voxels.Size()));
+  // Each point is its voxel's centre.
+  double p[3];
+  list->GetPoint(0, p);
+  const auto c = dig::UnpackVoxel(fromList.Keys[0]);
+  EXPECT_NEAR(p[0], c[0] / xi, 1e-6);
+  EXPECT_NEAR(p[2], c[2] / xi, 1e-6);
+}
+
+TEST(NaiveVoxelizeBadInput, VoxelListOverTheMemoryLimitIsRefusedWithItsSize)
+{
+  auto mesh = digtest::MakeSphere(2000);
+  const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
+    f->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
+    f->SetResolution(1000); // a dense 1005^3 image would need 5.7 GiB; the list ~3M voxels
+    f->SetMemoryLimit(10);
+  });
+  EXPECT_NE(run.Errors.find("the voxel list of"), std::string::npos) << run.Errors;
+  EXPECT_NE(run.Errors.find("would need"), std::string::npos) << run.Errors;
 }

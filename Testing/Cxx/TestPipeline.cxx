@@ -35,7 +35,7 @@ TEST(Pipeline, ReaderVoxelizeWriterRoundTrip)
   writer->SetDataModeToBinary(); // appended data does not read back with Debian 12's expat
   ASSERT_EQ(writer->Write(), 1);
 
-  vtkImageData* produced = repair->GetOutput();
+  vtkImageData* produced = repair->GetImageDataOutput();
   dig::VoxelSet voxels;
   double xi = 0;
   std::string error;
@@ -73,11 +73,11 @@ TEST(Pipeline, ModifiedInputReexecutesWithTheNewExtent)
   voxelize->SetScaleFactor(10);
   voxelize->Update();
   int before[6];
-  voxelize->GetOutput()->GetExtent(before);
+  voxelize->GetImageDataOutput()->GetExtent(before);
   voxelize->SetScaleFactor(20);
   voxelize->Update();
   int after[6];
-  voxelize->GetOutput()->GetExtent(after);
+  voxelize->GetImageDataOutput()->GetExtent(after);
   EXPECT_EQ(before[1], 10 + 2 + 1);
   EXPECT_EQ(after[1], 20 + 2 + 1);
 }
