@@ -26,8 +26,10 @@
 #include <vtkTable.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLWriter.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,11 +42,13 @@ namespace
 void Usage()
 {
   std::cerr << "usage: dig <mesh.vtp|.stl|.ply|.obj> [--resolution N | --scale-factor XI]\n"
-               "           [--padding P] [--tau T] [--seed x,y,z] [--output DIR]\n"
+               "           [--padding P] [--tau T] [--seed x,y,z] [--voxel-list] [--timings]\n"
+               "           [--output DIR]\n"
                "Voxelizes the mesh (naive model, default resolution 128), adds the Steiner voxels\n"
                "of the graceful repair, measures geodesic distance from the seed (world point;\n"
                "default: the first voxel), extracts the DIGs every T voxels (default 5), writes\n"
-               "voxels.vti, digs.vtp and levelgraph.vtp to DIR (default: .) and prints the\n"
+               "voxels.vti (voxels.vtp with --voxel-list, the sparse representation for large\n"
+               "resolutions), digs.vtp and levelgraph.vtp to DIR (default: .) and prints the\n"
                "topology read from the DIGs beside the voxel set's Betti numbers.\n";
 }
 
@@ -109,7 +113,7 @@ int main(int argc, char* argv[])
   std::string input, outputDir = ".";
   int resolution = 128, padding = 2, tau = 5;
   double scaleFactor = 0.0;
-  bool hasSeed = false;
+  bool hasSeed = false, voxelList = false, timings = false;
   double seed[3] = { 0, 0, 0 };
   for (int i = 1; i < argc; ++i)
   {
@@ -140,6 +144,10 @@ int main(int argc, char* argv[])
       }
       hasSeed = true;
     }
+    else if (arg == "--voxel-list")
+      voxelList = true;
+    else if (arg == "--timings")
+      timings = true;
     else if (arg == "--output")
       outputDir = value();
     else if (arg == "--help" || arg == "-h")
@@ -188,6 +196,7 @@ int main(int argc, char* argv[])
     voxelize->SetResolution(resolution);
   }
   voxelize->SetPadding(padding);
+  voxelize->SetOutputType(voxelList ? vtkNaiveVoxelize::VOXEL_LIST : vtkNaiveVoxelize::IMAGE);
   voxelize->AddObserver(vtkCommand::ProgressEvent, progress);
 
   vtkNew<vtkGracefulRepair> repair;
@@ -212,26 +221,48 @@ int main(int argc, char* argv[])
   vtkNew<vtkVoxelTopology> naiveTopology;
   naiveTopology->SetInputConnection(voxelize->GetOutputPort());
 
-  extract->Update();
-  naiveTopology->Update();
-  vtkImageData* voxels = bfs->GetImageDataOutput();
+  // Each stage updated on its own, so that --timings can say where the time goes.
+  const std::pair<const char*, vtkAlgorithm*> stages[] = { { "read", reader },
+    { "NaiveVoxelize", voxelize }, { "GracefulRepair", repair }, { "GeodesicBFS", bfs },
+    { "DIGExtract", extract }, { "VoxelTopology (naive)", naiveTopology } };
+  for (const auto& stage : stages)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    stage.second->Update();
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (timings)
+    {
+      std::printf("  %-22s %8.3f s\n", stage.first, seconds);
+    }
+  }
+  vtkDataSet* voxels = bfs->GetOutput();
   vtkTable* table = extract->GetTopology();
-  if (voxels->GetNumberOfCells() == 0 || table->GetNumberOfRows() == 0)
+  if (voxels->GetNumberOfPoints() == 0 || table->GetNumberOfRows() == 0)
   {
     std::cerr << "dig: the chain produced no result (see the errors above)\n";
     return 1;
   }
 
   // Inline binary: Debian 12's expat makes VTK 9.2 unable to read appended-mode files back.
-  vtkNew<vtkXMLImageDataWriter> imageWriter;
-  imageWriter->SetDataModeToBinary();
-  imageWriter->SetInputConnection(bfs->GetOutputPort());
-  imageWriter->SetFileName((outputDir + "/voxels.vti").c_str());
+  const std::string voxelFile = outputDir + (voxelList ? "/voxels.vtp" : "/voxels.vti");
+  vtkSmartPointer<vtkXMLWriter> voxelWriter;
+  if (voxelList)
+  {
+    voxelWriter = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  }
+  else
+  {
+    voxelWriter = vtkSmartPointer<vtkXMLImageDataWriter>::New();
+  }
+  voxelWriter->SetDataModeToBinary();
+  voxelWriter->SetInputConnection(bfs->GetOutputPort());
+  voxelWriter->SetFileName(voxelFile.c_str());
   vtkNew<vtkXMLPolyDataWriter> polyWriter;
   polyWriter->SetDataModeToBinary();
   polyWriter->SetInputConnection(extract->GetOutputPort(0));
   polyWriter->SetFileName((outputDir + "/digs.vtp").c_str());
-  if (!imageWriter->Write() || !polyWriter->Write())
+  if (!voxelWriter->Write() || !polyWriter->Write())
   {
     std::cerr << "dig: cannot write to " << outputDir << "\n";
     return 1;
@@ -246,10 +277,14 @@ int main(int argc, char* argv[])
     return a ? a->GetVariantValue(0).ToString() : std::string("?");
   };
   std::printf("dig: %s\n", input.c_str());
-  std::printf("  scale factor %s, %s triangles (%s degenerate), grid %d x %d x %d\n",
-    field("ScaleFactor").c_str(), field("NumberOfTriangles").c_str(),
-    field("NumberOfDegenerateTriangles").c_str(), voxels->GetDimensions()[0] - 1,
-    voxels->GetDimensions()[1] - 1, voxels->GetDimensions()[2] - 1);
+  std::printf("  scale factor %s, %s triangles (%s degenerate)", field("ScaleFactor").c_str(),
+    field("NumberOfTriangles").c_str(), field("NumberOfDegenerateTriangles").c_str());
+  if (auto* image = vtkImageData::SafeDownCast(voxels))
+  {
+    std::printf(", grid %d x %d x %d", image->GetDimensions()[0] - 1,
+      image->GetDimensions()[1] - 1, image->GetDimensions()[2] - 1);
+  }
+  std::printf("\n");
   std::printf("  voxels %s, of which Steiner %s (jump repair %s, tunnel closing %s)\n",
     field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
     field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTunnelSteinerVoxels").c_str());
@@ -261,7 +296,7 @@ int main(int argc, char* argv[])
   PrintRow(naiveTopology->GetOutput());
   std::printf("Topology read from the DIGs (and the repaired voxel set's Betti numbers):\n");
   PrintRow(table);
-  std::printf("Wrote %s/voxels.vti, %s/digs.vtp, %s/levelgraph.vtp\n", outputDir.c_str(),
+  std::printf("Wrote %s, %s/digs.vtp, %s/levelgraph.vtp\n", voxelFile.c_str(),
     outputDir.c_str(), outputDir.c_str());
   return 0;
 }

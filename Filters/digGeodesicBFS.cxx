@@ -14,10 +14,37 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
   const std::vector<std::int64_t>& seeds, GeodesicBFSResult& result, const ProgressHooks& hooks) const
 {
   result = GeodesicBFSResult();
-  const std::vector<std::int64_t> offsets = index.NeighbourOffsets(this->Connectivity);
-  if (offsets.empty())
+  if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
   {
     return false;
+  }
+  // The neighbourhood as 9 rows along x: the linear offset of the row's x-1 cell and which of
+  // x-1, x, x+1 (bits 0, 1, 2) the connectivity takes, so that one Window3 serves a row.
+  struct Row
+  {
+    std::int64_t Offset;
+    unsigned Allowed;
+  };
+  std::vector<Row> rows;
+  for (int dz = -1; dz <= 1; ++dz)
+  {
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      unsigned allowed = 0;
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const int order = (dx != 0) + (dy != 0) + (dz != 0);
+        const int largest = this->Connectivity == 6 ? 1 : (this->Connectivity == 18 ? 2 : 3);
+        if (order >= 1 && order <= largest)
+        {
+          allowed |= 1u << (dx + 1);
+        }
+      }
+      if (allowed)
+      {
+        rows.push_back({ (std::int64_t(dz) * index.Dimensions[1] + dy) * index.Dimensions[0] - 1, allowed });
+      }
+    }
   }
   result.Distances.assign(numberOfVoxels, -1);
   std::int32_t* distance = result.Distances.data();
@@ -45,13 +72,21 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
       break; // FIFO order: every voxel still queued is at the cut-off already
     }
     const std::int64_t position = linear[current];
-    for (std::int64_t offset : offsets)
+    for (const Row& row : rows)
     {
-      const std::int64_t neighbour = index.FindLinear(position + offset);
-      if (neighbour >= 0 && distance[neighbour] < 0)
+      std::int64_t before;
+      const unsigned window = index.Window3(position + row.Offset, before);
+      unsigned present = window & row.Allowed;
+      while (present)
       {
-        distance[neighbour] = next;
-        queue[tail++] = std::int32_t(neighbour);
+        const unsigned bit = unsigned(__builtin_ctz(present));
+        present &= present - 1;
+        const std::int64_t neighbour = before + __builtin_popcount(window & ((1u << bit) - 1u));
+        if (distance[neighbour] < 0)
+        {
+          distance[neighbour] = next;
+          queue[tail++] = std::int32_t(neighbour);
+        }
       }
     }
     if (head >= nextReport)

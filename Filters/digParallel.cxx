@@ -2,6 +2,7 @@
 #include "digParallel.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkAlgorithmOutput.h>
 #include <vtkAppendPolyData.h>
 #include <vtkDataObject.h>
 #include <vtkDataSetAttributes.h>
@@ -129,6 +130,23 @@ void RequestMeshPiece(vtkInformation* info)
   info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), ProcessRank());
   info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), NumberOfProcesses());
   info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+vtkSmartPointer<vtkPolyData> UpdateAndGatherMeshInput(vtkAlgorithm* algorithm, int port)
+{
+  vtkPolyData* piece = nullptr;
+  if (algorithm && port >= 0 && port < algorithm->GetNumberOfInputPorts() &&
+    algorithm->GetNumberOfInputConnections(port) > 0)
+  {
+    // The request RequestUpdateExtent will make, so that the upstream executes once.
+    RequestMeshPiece(algorithm->GetInputInformation(port, 0));
+    if (vtkAlgorithm* producer = algorithm->GetInputAlgorithm(port, 0))
+    {
+      producer->Update(algorithm->GetInputConnection(port, 0)->GetIndex());
+    }
+    piece = vtkPolyData::SafeDownCast(algorithm->GetInputDataObject(port, 0));
+  }
+  return GatherPolyData(piece);
 }
 
 } // namespace dig

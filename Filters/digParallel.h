@@ -18,10 +18,17 @@
  *
  * The process count is the global controller's: 1 (rank 0) without a controller (plain C++
  * programs) and under the vtkDummyController of a serial pvpython. All functions here are cheap
- * except GatherPolyData, which is COLLECTIVE: every rank must call it, the same number of times
- * and in the same order, before any early return of the calling request. ParaView guarantees
- * that a multi-process pipeline executes the same requests on every rank; a program that runs
- * independent pipelines on the ranks of a multi-process controller cannot use these filters.
+ * except GatherPolyData and UpdateAndGatherMeshInput, which are COLLECTIVE: every rank must
+ * call them, the same number of times and in the same order.
+ *
+ * Call them from RequestInformation only, never from RequestData. ParaView runs a request on
+ * every rank, but each rank's executive decides by itself whether a filter must execute: the
+ * information pass depends on modification times only, the same everywhere, while the data pass
+ * also compares the requested extent with the data held, and the empty images of ranks > 0 never
+ * hold the requested extent. So ranks > 0 re-execute RequestData on every update and rank 0 does
+ * not; a gather in RequestData deadlocks (seen with Fetch in pvbatch -n 2). The filters keep the
+ * mesh gathered in RequestInformation for RequestData. A program that runs independent
+ * pipelines on the ranks of a multi-process controller cannot use these filters.
  */
 #ifndef digParallel_h
 #define digParallel_h
@@ -30,6 +37,7 @@
 
 #include <vtkSmartPointer.h>
 
+class vtkAlgorithm;
 class vtkInformation;
 class vtkPolyData;
 
@@ -65,6 +73,15 @@ DIGFILTERS_EXPORT vtkSmartPointer<vtkPolyData> GatherPolyData(vtkPolyData* piece
  * With one process it asks for piece 0 of 1, as RequestWholeInput does.
  */
 DIGFILTERS_EXPORT void RequestMeshPiece(vtkInformation* inputInformation);
+
+/**
+ * For a mesh input port, in RequestInformation: asks the upstream for this rank's piece
+ * (RequestMeshPiece), brings it up to date and returns the whole mesh (GatherPolyData; the input
+ * itself with one process; empty, not null, when no rank has an input on that port in a
+ * multi-process run). COLLECTIVE when there is more than one process.
+ */
+DIGFILTERS_EXPORT vtkSmartPointer<vtkPolyData> UpdateAndGatherMeshInput(
+  vtkAlgorithm* algorithm, int port);
 
 } // namespace dig
 

@@ -107,7 +107,8 @@ void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
     this->Dimensions[a] = std::int64_t(hi[a]) - lo[a] + 1 + 2 * margin;
   }
   const std::int64_t cells = this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2];
-  const std::size_t words = std::size_t((cells + 63) / 64);
+  // One spare word, so that Window3 may read past the last cell.
+  const std::size_t words = std::size_t((cells + 63) / 64) + 1;
   this->Bits.assign(words, 0);
   this->Ranks.assign(words, 0);
   this->Positions.resize(keys.size());

@@ -139,6 +139,24 @@ public:
     return std::int64_t(this->Ranks[std::size_t(linear >> 6)]) +
       __builtin_popcountll(word & (bit - 1));
   }
+  /// Presence of the cells linear, linear + 1, linear + 2 (bits 0, 1, 2: three neighbours along
+  /// x) and, in `before`, how many members precede `linear`: the list position of the first
+  /// present cell of the window is `before` plus the present bits below it. One word look-up
+  /// and one popcount serve three neighbours.
+  unsigned Window3(std::int64_t linear, std::int64_t& before) const
+  {
+    const std::size_t w = std::size_t(linear >> 6);
+    const unsigned b = unsigned(linear & 63);
+    const std::uint64_t word = this->Bits[w];
+    std::uint64_t window = word >> b;
+    if (b > 61)
+    {
+      window |= this->Bits[w + 1] << (64 - b); // Bits has a spare last word for this
+    }
+    before = std::int64_t(this->Ranks[w]) +
+      __builtin_popcountll(word & ((std::uint64_t(1) << b) - 1));
+    return unsigned(window & 7u);
+  }
   /// Position of (x, y, z) in the list, or -1 when absent or outside the box.
   std::int64_t Find(std::int32_t x, std::int32_t y, std::int32_t z) const
   {

@@ -3,6 +3,7 @@
 
 #include "digDIGExtract.h"
 #include "digImageBridge.h"
+#include "digParallel.h"
 #include "digVoxelTopology.h"
 
 #include <vtkCellArray.h>
@@ -111,6 +112,10 @@ int vtkDIGExtract::RequestData(
   digsOut->Initialize();
   graphOut->Initialize();
   table->Initialize();
+  if (dig::IsQuietEmptyRank())
+  {
+    return 1; // rank 0 holds the voxels of a distributed run (digParallel.h)
+  }
 
   dig::VoxelSet all;
   double xi = 0.0;

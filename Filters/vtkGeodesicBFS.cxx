@@ -3,6 +3,7 @@
 
 #include "digGeodesicBFS.h"
 #include "digImageBridge.h"
+#include "digParallel.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>
@@ -68,6 +69,10 @@ int vtkGeodesicBFS::RequestData(
     : nullptr;
   vtkDataSet* output = vtkDataSet::GetData(outputVector);
   output->Initialize();
+  if (dig::IsQuietEmptyRank())
+  {
+    return 1; // rank 0 holds the voxels of a distributed run (digParallel.h)
+  }
 
   if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
   {

@@ -3,6 +3,7 @@
 
 #include "digGracefulRepair.h"
 #include "digImageBridge.h"
+#include "digParallel.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>
@@ -40,7 +41,7 @@ int vtkGracefulRepair::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
-  dig::RequestWholeInput(inputVector[1]->GetInformationObject(0));
+  dig::RequestMeshPiece(inputVector[1]->GetInformationObject(0));
   return 1;
 }
 
@@ -48,9 +49,14 @@ int vtkGracefulRepair::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[1]);
+  // The mesh pieces of all ranks (collective, so before any return); the voxels live on rank 0.
+  const vtkSmartPointer<vtkPolyData> mesh = dig::GatherPolyData(vtkPolyData::GetData(inputVector[1]));
   vtkDataSet* output = vtkDataSet::GetData(outputVector);
   output->Initialize();
+  if (dig::IsQuietEmptyRank())
+  {
+    return 1;
+  }
 
   dig::VoxelSet naive;
   double xi = 0.0;

@@ -2,6 +2,7 @@
 #include "vtkNaiveVoxelize.h"
 
 #include "digImageBridge.h"
+#include "digParallel.h"
 #include "digTriangleSoup.h"
 
 #include <vtkAlgorithmOutput.h>
@@ -110,6 +111,18 @@ bool vtkNaiveVoxelize::ComputeLattice(
   return true;
 }
 
+vtkPolyData* vtkNaiveVoxelize::WholeMesh(vtkPolyData* piece)
+{
+  // Collective in a distributed run: every rank gathers in the same requests (RequestData, and
+  // RequestInformation for an image output), so no rank may skip it on its own.
+  if (dig::NumberOfProcesses() <= 1)
+  {
+    return piece;
+  }
+  this->GatheredMesh = dig::GatherPolyData(piece);
+  return this->GatheredMesh;
+}
+
 int vtkNaiveVoxelize::FillOutputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataSet");
@@ -131,12 +144,21 @@ int vtkNaiveVoxelize::RequestInformation(
   {
     return 1; // no extent to announce: the lattice is computed in RequestData
   }
-  // The extent depends on the mesh's bounds: bring the input up to date first.
+  // The extent depends on the whole mesh's bounds: bring this rank's piece up to date first,
+  // then gather the pieces of all ranks (digParallel.h).
   if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0))
   {
-    producer->Update(this->GetInputConnection(0, 0)->GetIndex());
+    const int port = this->GetInputConnection(0, 0)->GetIndex();
+    if (port == 0)
+    {
+      producer->UpdatePiece(dig::ProcessRank(), dig::NumberOfProcesses(), 0);
+    }
+    else
+    {
+      producer->Update(port);
+    }
   }
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* mesh = this->WholeMesh(vtkPolyData::GetData(inputVector[0]));
   double xi = 0.0;
   std::array<std::int64_t, 6> cells;
   this->LatticeError.clear();
@@ -165,17 +187,21 @@ int vtkNaiveVoxelize::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // The whole mesh is needed for any part of the lattice.
-  dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+  dig::RequestMeshPiece(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 
 int vtkNaiveVoxelize::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* mesh = this->WholeMesh(vtkPolyData::GetData(inputVector[0]));
   vtkDataSet* output = vtkDataSet::GetData(outputVector);
   output->Initialize();
   this->UsedScaleFactor = 0.0;
+  if (dig::IsQuietEmptyRank())
+  {
+    return 1; // rank 0 holds the voxels of a distributed run
+  }
 
   double xi = 0.0;
   std::array<std::int64_t, 6> cells;

@@ -42,6 +42,7 @@
 #include "DIGFiltersModule.h"
 
 #include <vtkDataSetAlgorithm.h>
+#include <vtkSmartPointer.h>
 
 #include <array>
 #include <cstdint>
@@ -138,6 +139,11 @@ private:
   bool ComputeLattice(
     vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells, std::string& error);
   std::string LatticeError; ///< what RequestInformation reported, so RequestData does not repeat it
+
+  /// The whole mesh: `piece` itself in a single process, the gathered pieces of all ranks in a
+  /// distributed run (see digParallel.h).
+  vtkPolyData* WholeMesh(vtkPolyData* piece);
+  vtkSmartPointer<vtkPolyData> GatheredMesh; ///< keeps the gathered mesh of a request alive
 };
 
 #endif

@@ -2,6 +2,7 @@
 #include "vtkVoxelTopology.h"
 
 #include "digImageBridge.h"
+#include "digParallel.h"
 #include "digVoxelTopology.h"
 
 #include <vtkImageData.h>
@@ -31,6 +32,10 @@ int vtkVoxelTopology::RequestData(
   vtkDataSet* image = vtkDataSet::GetData(inputVector[0]);
   vtkTable* output = vtkTable::GetData(outputVector);
   output->Initialize();
+  if (dig::IsQuietEmptyRank())
+  {
+    return 1; // rank 0 holds the voxels of a distributed run (digParallel.h)
+  }
   dig::VoxelSet voxels;
   double xi = 0.0;
   std::string error;

@@ -13,3 +13,48 @@ dig_add_python_test(TestNaiveVoxelizePython)
 dig_add_python_test(TestRepairChainPython)
 dig_add_python_test(TestGeodesicChainPython)
 dig_add_python_test(TestFullChainPython)
+
+
+# The GUI hints of Plugin/DIGFilters.xml (point widget, sliders, spreadsheet port), as loaded.
+dig_add_python_test(TestGUIHintsPython)
+
+# Rendering tests. Debian's ParaView renders through X11 only: pvbatch aborts without a display
+# even with --force-offscreen-rendering ("bad X server connection"), so pvbatch and the paraview
+# GUI run under run_with_xvfb.sh, a private Xvfb per test (Xvfb -displayfd: no display-number
+# race between parallel tests, unlike xvfb-run -a).
+find_program(DIG_PVBATCH pvbatch)
+find_program(DIG_PARAVIEW paraview)
+find_program(DIG_XVFB Xvfb)
+set(dig_render_environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  "VTK_SMP_BACKEND_IN_USE=STDThread" "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# dig_add_render_test(<name> LABELS <labels> COMMAND <args>...): a test run with an X display.
+function (dig_add_render_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELS;COMMAND")
+  add_test(NAME ${name}
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" ${arg_COMMAND})
+  set_property(TEST ${name} PROPERTY LABELS ${arg_LABELS})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 180
+    ENVIRONMENT "${dig_render_environment}" FAIL_REGULAR_EXPRESSION "FAIL:")
+endfunction ()
+
+if (NOT DIG_XVFB)
+  message(STATUS "DIG: Xvfb not found (package xvfb): no figure or GUI tests")
+else ()
+  if (DIG_PVBATCH)
+    # The paper's Fig. 4 and Fig. 5 as PNGs in <build>/Testing/Python/Figures, measured.
+    dig_add_render_test(MakeFigures LABELS "python;figures"
+      COMMAND "${DIG_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/MakeFigures.py" "$<TARGET_FILE:DIG>"
+        "${PROJECT_SOURCE_DIR}/Data" "${CMAKE_CURRENT_BINARY_DIR}/Figures")
+  endif ()
+  if (DIG_PARAVIEW)
+    # The paraview GUI: plugin at start-up, the chain on the mug, a screenshot, measured. The
+    # driver (pvpython) starts its own Xvfb through run_with_xvfb.sh and ends it on a hang.
+    add_test(NAME TestGUIScreenshot
+      COMMAND "${DIG_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIScreenshot.py"
+        "$<TARGET_FILE:DIG>" "${PROJECT_SOURCE_DIR}/Data" "${DIG_PARAVIEW}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${CMAKE_CURRENT_BINARY_DIR}/GUI")
+    set_tests_properties(TestGUIScreenshot PROPERTIES LABELS "gui" TIMEOUT 180
+      ENVIRONMENT "${dig_render_environment}" FAIL_REGULAR_EXPRESSION "FAIL:")
+  endif ()
+endif ()
