@@ -64,89 +64,13 @@ double MugFunction(double x, double y, double z)
   return std::min(cup, handle);
 }
 
-/// Isosurface of MugFunction with grid spacing `spacing`, cleaned and triangulated.
+/// Isosurface of MugFunction with grid spacing `spacing`.
 vtkSmartPointer<vtkPolyData> SampleMug(double spacing)
 {
   const double margin = 3 * spacing;
-  const double lower[3] = { -OuterRadius - margin, -OuterRadius - margin, -margin };
-  const double upper[3] = { HandleCentreX + HandleRadius + HandleTube + margin,
-    OuterRadius + margin, Height + margin };
-  int dims[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    dims[axis] = static_cast<int>(std::ceil((upper[axis] - lower[axis]) / spacing)) + 1;
-  }
-  vtkNew<vtkImageData> grid;
-  grid->SetOrigin(lower[0], lower[1], lower[2]);
-  grid->SetSpacing(spacing, spacing, spacing);
-  grid->SetDimensions(dims);
-  vtkNew<vtkDoubleArray> values;
-  values->SetNumberOfValues(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
-  // Keep samples off the iso value so no marching-cubes vertex lands on a grid point (which would
-  // give zero-area triangles and pinched vertices).
-  const double nudge = 1e-3 * spacing;
-  vtkIdType index = 0;
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      for (int i = 0; i < dims[0]; ++i, ++index)
-      {
-        double value = MugFunction(
-          lower[0] + i * spacing, lower[1] + j * spacing, lower[2] + k * spacing);
-        if (std::abs(value) < nudge)
-        {
-          value = value < 0.0 ? -nudge : nudge;
-        }
-        values->SetValue(index, value);
-      }
-    }
-  }
-  grid->GetPointData()->SetScalars(values);
-
-  vtkNew<vtkFlyingEdges3D> isosurface;
-  isosurface->SetInputData(grid);
-  isosurface->SetValue(0, 0.0);
-  isosurface->ComputeNormalsOff();
-  isosurface->ComputeGradientsOff();
-  isosurface->ComputeScalarsOff();
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(isosurface->GetOutputPort());
-  clean->SetTolerance(0.0);
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertLinesToPointsOff();
-  clean->ConvertStripsToPolysOff();
-  clean->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(clean->GetOutputPort());
-  triangles->PassVertsOff();
-  triangles->PassLinesOff();
-  triangles->Update();
-
-  auto mug = vtkSmartPointer<vtkPolyData>::New();
-  mug->SetPoints(triangles->GetOutput()->GetPoints());
-  mug->SetPolys(triangles->GetOutput()->GetPolys());
-  return mug;
-}
-
-/// Signed volume; positive when the triangles face outward.
-double SignedVolume(vtkPolyData* mesh)
-{
-  double volume = 0.0;
-  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(size, ids);
-    double a[3], b[3], c[3];
-    mesh->GetPoint(ids[0], a);
-    mesh->GetPoint(ids[1], b);
-    mesh->GetPoint(ids[2], c);
-    volume += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
-  }
-  return volume / 6.0;
+  const double bounds[6] = { -OuterRadius - margin, HandleCentreX + HandleRadius + HandleTube + margin,
+    -OuterRadius - margin, OuterRadius + margin, -margin, Height + margin };
+  return digtest::ExtractClosedIsosurface(MugFunction, bounds, spacing);
 }
 
 /// Triangles that repeat a vertex or have zero area.
@@ -187,7 +111,7 @@ bool Report(const std::string& name, vtkPolyData* mesh, long long expectedChi)
               "degenerate %lld volume %.4f bounds [%.3f %.3f] [%.3f %.3f] [%.3f %.3f]\n",
     name.c_str(), topology.Faces, topology.Vertices, topology.EulerCharacteristic, topology.Genus,
     topology.BoundaryEdges, topology.NonManifoldEdges, static_cast<long long>(degenerate),
-    SignedVolume(mesh), bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
+    digtest::SignedVolume(mesh), bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
   return topology.EulerCharacteristic == expectedChi && topology.BoundaryEdges == 0 &&
     topology.NonManifoldEdges == 0 && topology.Components == 1 && degenerate == 0;
 }
@@ -209,7 +133,7 @@ int main(int argc, char* argv[])
   bool ok = true;
 
   auto mug = SampleMug(0.04);
-  if (SignedVolume(mug) < 0.0)
+  if (digtest::SignedVolume(mug) < 0.0)
   {
     mug = digtest::ReverseOrientation(mug);
   }

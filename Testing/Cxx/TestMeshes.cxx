@@ -64,25 +64,6 @@ bool ConsistentlyOriented(vtkPolyData* mesh)
   return true;
 }
 
-double SignedVolume(vtkPolyData* mesh)
-{
-  double volume = 0.0;
-  for (vtkIdType cell = 0; cell < mesh->GetNumberOfPolys(); ++cell)
-  {
-    const auto ids = CellPoints(mesh->GetPolys(), cell);
-    double a[3], b[3], c[3];
-    mesh->GetPoint(ids[0], a);
-    for (std::size_t i = 1; i + 1 < ids.size(); ++i)
-    {
-      mesh->GetPoint(ids[i], b);
-      mesh->GetPoint(ids[i + 1], c);
-      volume += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
-        a[2] * (b[0] * c[1] - b[1] * c[0]);
-    }
-  }
-  return volume / 6.0;
-}
-
 double SmallestTriangleArea(vtkPolyData* mesh)
 {
   double smallest = std::numeric_limits<double>::infinity();
@@ -142,7 +123,7 @@ TEST(KnownMeshes, ClosedManifoldWithExpectedGenus)
   {
     ExpectClosedSurface(known.Mesh, known.Genus, known.Name);
     EXPECT_TRUE(ConsistentlyOriented(known.Mesh)) << known.Name;
-    EXPECT_GT(SignedVolume(known.Mesh), 0.0) << known.Name << " should face outward";
+    EXPECT_GT(digtest::SignedVolume(known.Mesh), 0.0) << known.Name << " should face outward";
     EXPECT_GT(SmallestTriangleArea(known.Mesh), 0.0) << known.Name;
     EXPECT_LE(known.Mesh->GetNumberOfPolys(), 30000) << known.Name << " is too big for quick tests";
   }
@@ -217,7 +198,7 @@ TEST(MultiTorus, GenusAtDefaultAndCoarseSampling)
         "genus " + std::to_string(genus) + " at " + std::to_string(samples) + " samples";
       ExpectClosedSurface(mesh, genus, name);
       EXPECT_TRUE(ConsistentlyOriented(mesh)) << name;
-      EXPECT_GT(SignedVolume(mesh), 0.0) << name;
+      EXPECT_GT(digtest::SignedVolume(mesh), 0.0) << name;
       EXPECT_GT(SmallestTriangleArea(mesh), 0.0) << name;
     }
   }
@@ -230,7 +211,7 @@ TEST(Mug, ClosedGenusOne)
   ExpectClosedSurface(mug, 1, "mug");
   ExpectClosedSurface(digtest::Rotate(mug, 11), 1, "rotated mug");
   EXPECT_TRUE(ConsistentlyOriented(mug));
-  EXPECT_GT(SignedVolume(mug), 0.0);
+  EXPECT_GT(digtest::SignedVolume(mug), 0.0);
   EXPECT_GT(SmallestTriangleArea(mug), 0.0);
   EXPECT_GE(mug->GetNumberOfPolys(), 20000);
   EXPECT_LE(mug->GetNumberOfPolys(), 60000);
@@ -372,7 +353,7 @@ TEST(Rotate, PreservesDistancesAndIsDeterministic)
   }
   EXPECT_TRUE(moved);
   // A proper rotation (no reflection): the enclosed volume keeps its sign.
-  EXPECT_NEAR(SignedVolume(rotated), SignedVolume(mesh), 1e-9);
+  EXPECT_NEAR(digtest::SignedVolume(rotated), digtest::SignedVolume(mesh), 1e-9);
 
   auto again = digtest::Rotate(mesh, 42);
   auto other = digtest::Rotate(mesh, 43);
@@ -396,7 +377,7 @@ TEST(ReverseOrientation, ReversesEveryTriangle)
     EXPECT_EQ(CellPoints(reversed->GetPolys(), cell), ids);
   }
   EXPECT_TRUE(ConsistentlyOriented(reversed));
-  EXPECT_NEAR(SignedVolume(reversed), -SignedVolume(mesh), 1e-12);
+  EXPECT_NEAR(digtest::SignedVolume(reversed), -digtest::SignedVolume(mesh), 1e-12);
   ExpectClosedSurface(reversed, 1, "reversed torus");
 }
 

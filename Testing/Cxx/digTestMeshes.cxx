@@ -61,27 +61,6 @@ double UnitUniform(std::mt19937& engine)
   return static_cast<double>(engine()) / 4294967296.0;
 }
 
-/// Signed volume enclosed by the polygons (fan-triangulated); positive when they face outward.
-double SignedVolume(vtkPolyData* mesh)
-{
-  double volume = 0.0;
-  auto polygons = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (polygons->GoToFirstCell(); !polygons->IsDoneWithTraversal(); polygons->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polygons->GetCurrentCell(size, ids);
-    double p0[3], p1[3], p2[3];
-    mesh->GetPoint(ids[0], p0);
-    for (vtkIdType i = 1; i + 1 < size; ++i)
-    {
-      mesh->GetPoint(ids[i], p1);
-      mesh->GetPoint(ids[i + 1], p2);
-      volume += Dot(Vec3{ p0[0], p0[1], p0[2] }, Cross({ p1[0], p1[1], p1[2] }, { p2[0], p2[1], p2[2] }));
-    }
-  }
-  return volume / 6.0;
-}
 
 /// The mesh with only its points (double precision) and polygons: no normals or other arrays,
 /// so every generator returns the same kind of data.
@@ -148,10 +127,71 @@ vtkIdType RemoveDegenerateTriangles(vtkPolyData* mesh)
   return dropped;
 }
 
-using SignedFunction = std::function<double(double x, double y, double z)>;
+/// Signed distance to the torus of major radius R, minor r, centred at (cx, 0, 0), axis z.
+double TorusDistance(double x, double y, double z, double cx, double R, double r)
+{
+  const double ring = std::hypot(x - cx, y) - R;
+  return std::hypot(ring, z) - r;
+}
 
-/// Closed triangle mesh of the zero set of `inside` (negative inside) sampled with spacing
-/// `spacing` over `bounds`, which must leave the surface strictly inside.
+/// Union-find with path compression; `parity` (relative to the parent) supports the orientability
+/// check, where each face carries a flip bit.
+struct DisjointSets
+{
+  std::vector<vtkIdType> Parent;
+  std::vector<unsigned char> Parity;
+
+  explicit DisjointSets(vtkIdType n)
+    : Parent(n)
+    , Parity(n, 0)
+  {
+    std::iota(Parent.begin(), Parent.end(), vtkIdType(0));
+  }
+  /// Root of x; `parityToRoot` receives x's flip bit relative to the root.
+  vtkIdType Find(vtkIdType x, unsigned char& parityToRoot)
+  {
+    unsigned char parity = 0;
+    vtkIdType root = x;
+    while (Parent[root] != root)
+    {
+      parity ^= Parity[root];
+      root = Parent[root];
+    }
+    // Compress: point every node on the path straight at the root with its accumulated parity.
+    unsigned char remaining = parity;
+    while (Parent[x] != x)
+    {
+      const vtkIdType next = Parent[x];
+      const unsigned char own = Parity[x];
+      Parent[x] = root;
+      Parity[x] = remaining;
+      remaining ^= own;
+      x = next;
+    }
+    parityToRoot = parity;
+    return root;
+  }
+  vtkIdType Find(vtkIdType x)
+  {
+    unsigned char ignored;
+    return Find(x, ignored);
+  }
+  /// Joins the sets of a and b requiring parity(a) ^ parity(b) == relation; false on conflict.
+  bool Union(vtkIdType a, vtkIdType b, unsigned char relation = 0)
+  {
+    unsigned char pa, pb;
+    const vtkIdType ra = Find(a, pa), rb = Find(b, pb);
+    if (ra == rb)
+    {
+      return (pa ^ pb) == relation;
+    }
+    Parent[ra] = rb;
+    Parity[ra] = pa ^ pb ^ relation;
+    return true;
+  }
+};
+} // namespace
+
 vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
   const SignedFunction& inside, const double bounds[6], double spacing)
 {
@@ -227,70 +267,27 @@ vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
   return mesh;
 }
 
-/// Signed distance to the torus of major radius R, minor r, centred at (cx, 0, 0), axis z.
-double TorusDistance(double x, double y, double z, double cx, double R, double r)
+double SignedVolume(vtkPolyData* mesh)
 {
-  const double ring = std::hypot(x - cx, y) - R;
-  return std::hypot(ring, z) - r;
+  double volume = 0.0;
+  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(size, ids);
+    double a[3], b[3], d[3];
+    mesh->GetPoint(ids[0], a);
+    for (vtkIdType i = 1; i + 1 < size; ++i)
+    {
+      mesh->GetPoint(ids[i], b);
+      mesh->GetPoint(ids[i + 1], d);
+      volume += a[0] * (b[1] * d[2] - b[2] * d[1]) + a[1] * (b[2] * d[0] - b[0] * d[2]) +
+        a[2] * (b[0] * d[1] - b[1] * d[0]);
+    }
+  }
+  return volume / 6.0;
 }
-
-/// Union-find with path compression; `parity` (relative to the parent) supports the orientability
-/// check, where each face carries a flip bit.
-struct DisjointSets
-{
-  std::vector<vtkIdType> Parent;
-  std::vector<unsigned char> Parity;
-
-  explicit DisjointSets(vtkIdType n)
-    : Parent(n)
-    , Parity(n, 0)
-  {
-    std::iota(Parent.begin(), Parent.end(), vtkIdType(0));
-  }
-  /// Root of x; `parityToRoot` receives x's flip bit relative to the root.
-  vtkIdType Find(vtkIdType x, unsigned char& parityToRoot)
-  {
-    unsigned char parity = 0;
-    vtkIdType root = x;
-    while (Parent[root] != root)
-    {
-      parity ^= Parity[root];
-      root = Parent[root];
-    }
-    // Compress: point every node on the path straight at the root with its accumulated parity.
-    unsigned char remaining = parity;
-    while (Parent[x] != x)
-    {
-      const vtkIdType next = Parent[x];
-      const unsigned char own = Parity[x];
-      Parent[x] = root;
-      Parity[x] = remaining;
-      remaining ^= own;
-      x = next;
-    }
-    parityToRoot = parity;
-    return root;
-  }
-  vtkIdType Find(vtkIdType x)
-  {
-    unsigned char ignored;
-    return Find(x, ignored);
-  }
-  /// Joins the sets of a and b requiring parity(a) ^ parity(b) == relation; false on conflict.
-  bool Union(vtkIdType a, vtkIdType b, unsigned char relation = 0)
-  {
-    unsigned char pa, pb;
-    const vtkIdType ra = Find(a, pa), rb = Find(b, pb);
-    if (ra == rb)
-    {
-      return (pa ^ pb) == relation;
-    }
-    Parent[ra] = rb;
-    Parity[ra] = pa ^ pb ^ relation;
-    return true;
-  }
-};
-} // namespace
 
 vtkSmartPointer<vtkPolyData> MakeSphere(int triangles)
 {

@@ -10,6 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,15 @@ vtkSmartPointer<vtkPolyData> ReverseOrientation(vtkPolyData* mesh);
 /// A copy with the triangles in a random order drawn from `seed`; `permutation[new] = old`.
 vtkSmartPointer<vtkPolyData> ShuffleTriangles(
   vtkPolyData* mesh, unsigned seed, std::vector<vtkIdType>* permutation = nullptr);
+
+/// A solid as a function: negative inside, positive outside, zero on the surface.
+using SignedFunction = std::function<double(double x, double y, double z)>;
+/// Closed, outward-facing triangle mesh of the zero set of `inside`, sampled with spacing
+/// `spacing` over `bounds`, which must leave the surface strictly inside (or it throws).
+vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
+  const SignedFunction& inside, const double bounds[6], double spacing);
+/// Signed volume enclosed by a polygon mesh; positive when its polygons face outward.
+double SignedVolume(vtkPolyData* mesh);
 
 /// Reads .vtp, .stl, .ply or .obj.
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
