@@ -4,6 +4,7 @@
 #include <vtkPointData.h>
 #include <vtkDataSetAttributes.h>
 #include <algorithm>
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -505,6 +506,14 @@ void AppendTopologyRow(vtkTable* table, const VoxelTopologyResult& result, const
   SetColumnValue<vtkIntArray>(table, "IsSeparating", result.IsSeparating ? 1 : 0);
   SetColumnValue<vtkIdTypeArray>(
     table, "ComplementComponents", vtkIdType(result.ComplementComponents));
+}
+
+ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end)
+{
+  ProgressHooks hooks;
+  hooks.Report = [filter, begin, end](double p) { filter->UpdateProgress(begin + (end - begin) * p); };
+  hooks.Abort = [filter]() { return filter->GetAbortExecute() != 0; };
+  return hooks;
 }
 
 void RequestWholeInput(vtkInformation* info)

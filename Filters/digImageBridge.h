@@ -20,6 +20,7 @@
 #include <array>
 #include <string>
 
+class vtkAlgorithm;
 class vtkDataObject;
 class vtkDataSet;
 class vtkDataSetAttributes;
@@ -123,6 +124,10 @@ DIGFILTERS_EXPORT void RequestWholeInput(vtkInformation* inputInformation);
 /// a Genus of its own.
 DIGFILTERS_EXPORT void AppendTopologyRow(
   vtkTable* table, const VoxelTopologyResult& result, const std::string& genusName = "Genus");
+
+/// Progress and abort of a VTK filter for the algorithms: the algorithm's progress p becomes
+/// the filter's begin + (end - begin) p; abort is the filter's AbortExecute flag.
+DIGFILTERS_EXPORT ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end);
 
 /// One-tuple field-data values.
 DIGFILTERS_EXPORT void SetFieldValue(vtkDataObject* data, const char* name, double value);

@@ -45,6 +45,20 @@ std::array<std::array<int, 3>, EarlierCount> EarlierOffsets()
   return offsets;
 }
 
+/// EarlierOffsets() as linear offsets in the box of `index`.
+std::array<std::int64_t, EarlierCount> EarlierLinearOffsets(const VoxelIndex& index)
+{
+  const auto offsets = EarlierOffsets();
+  std::array<std::int64_t, EarlierCount> linear;
+  for (int k = 0; k < EarlierCount; ++k)
+  {
+    linear[k] =
+      (std::int64_t(offsets[k][2]) * index.Dimensions[1] + offsets[k][1]) * index.Dimensions[0] +
+      offsets[k][0];
+  }
+  return linear;
+}
+
 /// What a voxel contributes, as a function of which earlier neighbours are present.
 struct NeighbourhoodTable
 {
@@ -264,15 +278,8 @@ long long ScanNeighbourhoods(
 {
   constexpr bool joining = !std::is_same<Components, NoComponents>::value;
   const NeighbourhoodTable& table = GetNeighbourhoodTable();
-  const auto offsets = EarlierOffsets();
   static_assert(EarlierCount == 13, "bit 0 is x-1, the previous entry of the list");
-  std::array<std::int64_t, EarlierCount> linearOffsets;
-  for (int k = 0; k < EarlierCount; ++k)
-  {
-    linearOffsets[k] =
-      (std::int64_t(offsets[k][2]) * index.Dimensions[1] + offsets[k][1]) * index.Dimensions[0] +
-      offsets[k][0];
-  }
+  const auto linearOffsets = EarlierLinearOffsets(index);
   const std::vector<std::int64_t>& positions = index.GetLinearPositions();
   long long euler = 0;
   const std::size_t n = keys.size();
@@ -320,14 +327,7 @@ long long VoxelTopology::EulerCharacteristicOfSubset(const VoxelIndex& index,
   const std::vector<std::uint8_t>& member, const std::vector<std::int64_t>& subset)
 {
   const NeighbourhoodTable& table = GetNeighbourhoodTable();
-  const auto offsets = EarlierOffsets();
-  std::array<std::int64_t, EarlierCount> linearOffsets;
-  for (int k = 0; k < EarlierCount; ++k)
-  {
-    linearOffsets[k] =
-      (std::int64_t(offsets[k][2]) * index.Dimensions[1] + offsets[k][1]) * index.Dimensions[0] +
-      offsets[k][0];
-  }
+  const auto linearOffsets = EarlierLinearOffsets(index);
   const std::vector<std::int64_t>& positions = index.GetLinearPositions();
   long long euler = 0;
   for (std::int64_t i : subset)

@@ -154,9 +154,7 @@ int vtkDIGExtract::RequestData(
   extractor.FirstLevel = this->FirstLevel;
   extractor.LastLevel = this->LastLevel;
   extractor.ExplicitDistances = this->Distances;
-  dig::ProgressHooks hooks;
-  hooks.Report = [this](double p) { this->UpdateProgress(0.8 * p); };
-  hooks.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.8);
   dig::DIGExtractResult result;
   if (!extractor.Execute(reached, distances, result, hooks))
   {

@@ -150,9 +150,7 @@ int vtkGeodesicBFS::RequestData(
   dig::GeodesicBFS bfs;
   bfs.Connectivity = this->Connectivity;
   bfs.CutOff = this->MaximumDistance;
-  dig::ProgressHooks hooks;
-  hooks.Report = [this](double p) { this->UpdateProgress(0.1 + 0.8 * p); };
-  hooks.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.1, 0.9);
   dig::GeodesicBFSResult result;
   if (!bfs.Execute(index, domain.Size(), seeds, result, hooks))
   {

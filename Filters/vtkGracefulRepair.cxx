@@ -85,9 +85,7 @@ int vtkGracefulRepair::RequestData(
   dig::GracefulRepairer repairer;
   repairer.RepairJumps = this->RepairJumps;
   repairer.CloseTunnels = this->CloseTunnels;
-  dig::ProgressHooks hooks;
-  hooks.Report = [this](double p) { this->UpdateProgress(0.9 * p); };
-  hooks.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.9);
   dig::VoxelSet repaired;
   dig::GracefulRepairStatistics statistics;
   if (!repairer.Execute(soup, repaired, statistics, hooks))

@@ -231,9 +231,7 @@ int vtkNaiveVoxelize::RequestData(
                                               << " vertices; only polygons and strips are voxelized.");
   }
 
-  dig::ProgressHooks hooks;
-  hooks.Report = [this](double p) { this->UpdateProgress(0.9 * p); };
-  hooks.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.9);
   dig::VoxelSet voxels;
   if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks))
   {

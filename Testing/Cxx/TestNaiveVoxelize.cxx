@@ -7,6 +7,7 @@
 #include "digTriangleSoup.h"
 #include "vtkNaiveVoxelize.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -572,4 +573,61 @@ TEST(NaiveVoxelizeBadInput, VoxelListOverTheMemoryLimitIsRefusedWithItsSize)
   });
   EXPECT_NE(run.Errors.find("the voxel list of"), std::string::npos) << run.Errors;
   EXPECT_NE(run.Errors.find("would need"), std::string::npos) << run.Errors;
+}
+
+namespace
+{
+/// Records progress and aborts the filter once progress passes `abortAt` (> 1: never).
+struct ProgressWatch
+{
+  std::vector<double> Values;
+  double AbortAt = 2.0;
+  static void Callback(vtkObject* caller, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressWatch*>(clientData);
+    const double progress = *static_cast<double*>(callData);
+    self->Values.push_back(progress);
+    if (progress >= self->AbortAt)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  }
+};
+} // namespace
+
+TEST(NaiveVoxelize, ReportsProgressAndHonoursAbort)
+{
+  auto mesh = digtest::MakeSphere(60000); // enough triangles for chunked progress
+  std::size_t fullRunEvents = 0;
+  for (double abortAt : { 2.0, 0.3 })
+  {
+    vtkNew<vtkNaiveVoxelize> filter;
+    filter->SetInputData(mesh);
+    filter->SetResolution(128);
+    ProgressWatch watch;
+    watch.AbortAt = abortAt;
+    vtkNew<vtkCallbackCommand> observer;
+    observer->SetCallback(ProgressWatch::Callback);
+    observer->SetClientData(&watch);
+    filter->AddObserver(vtkCommand::ProgressEvent, observer);
+    vtkNew<digtest::MessageCapture> capture;
+    capture->Watch(filter);
+    filter->Update();
+    ASSERT_GE(watch.Values.size(), 10u);
+    EXPECT_TRUE(std::is_sorted(watch.Values.begin(), watch.Values.end()));
+    if (abortAt > 1.0)
+    {
+      EXPECT_EQ(watch.Values.back(), 1.0);
+      EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
+      fullRunEvents = watch.Values.size();
+    }
+    else
+    {
+      EXPECT_NE(capture->Warnings.find("aborted"), std::string::npos) << capture->Warnings;
+      EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+      // The voxelization stopped at the next chunk: far fewer progress steps than a full run
+      // (the executive still reports 1.0 when the request ends).
+      EXPECT_LT(watch.Values.size(), fullRunEvents / 2);
+    }
+  }
 }
