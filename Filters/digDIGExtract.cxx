@@ -103,62 +103,68 @@ std::vector<std::pair<int, int>> DIGExtractor::Levels(int maximum) const
   return levels;
 }
 
-bool DIGExtractor::IsZeroMinimal(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
-  const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG,
-  const std::vector<std::int64_t>& dig)
+bool DIGExtractor::IsSimpleInProjection(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
+  const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG, std::int64_t q)
 {
-  const auto offsets = NeighbourhoodOffsets(26);
-  for (std::int64_t q : dig)
+  static const auto offsets = NeighbourhoodOffsets(26);
+  const auto c = UnpackVoxel(keys[std::size_t(q)]);
+  const int f = axes[std::size_t(q)] % 3;
+  const int a0 = f == 0 ? 1 : 0, a1 = f == 2 ? 1 : 2;
+  bool covered[3][3] = { { false } };
+  for (const auto& d : offsets)
   {
-    const auto c = UnpackVoxel(keys[std::size_t(q)]);
-    const int f = axes[std::size_t(q)] % 3;
-    const int a0 = f == 0 ? 1 : 0, a1 = f == 2 ? 1 : 2;
-    bool covered[3][3] = { { false } };
-    for (const auto& d : offsets)
+    const std::int64_t n = index.Find(c[0] + d[0], c[1] + d[1], c[2] + d[2]);
+    if (n >= 0 && inDIG[std::size_t(n)])
     {
-      const std::int64_t n = index.Find(c[0] + d[0], c[1] + d[1], c[2] + d[2]);
-      if (n >= 0 && inDIG[std::size_t(n)])
-      {
-        covered[d[a0] + 1][d[a1] + 1] = true;
-      }
+      covered[d[a0] + 1][d[a1] + 1] = true;
     }
-    // 8-components of the uncovered window pixels, centre excluded.
-    bool seen[3][3] = { { false } };
-    int components = 0;
-    for (int i = 0; i < 3; ++i)
+  }
+  // 8-components of the uncovered window pixels, centre excluded.
+  bool seen[3][3] = { { false } };
+  int components = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
     {
-      for (int j = 0; j < 3; ++j)
+      if ((i == 1 && j == 1) || covered[i][j] || seen[i][j])
       {
-        if ((i == 1 && j == 1) || covered[i][j] || seen[i][j])
+        continue;
+      }
+      ++components;
+      int stack[9][2], top = 0;
+      stack[top][0] = i;
+      stack[top++][1] = j;
+      seen[i][j] = true;
+      while (top > 0)
+      {
+        --top;
+        const int ci = stack[top][0], cj = stack[top][1];
+        for (int ni = std::max(0, ci - 1); ni <= std::min(2, ci + 1); ++ni)
         {
-          continue;
-        }
-        ++components;
-        int stack[9][2], top = 0;
-        stack[top][0] = i;
-        stack[top++][1] = j;
-        seen[i][j] = true;
-        while (top > 0)
-        {
-          --top;
-          const int ci = stack[top][0], cj = stack[top][1];
-          for (int ni = std::max(0, ci - 1); ni <= std::min(2, ci + 1); ++ni)
+          for (int nj = std::max(0, cj - 1); nj <= std::min(2, cj + 1); ++nj)
           {
-            for (int nj = std::max(0, cj - 1); nj <= std::min(2, cj + 1); ++nj)
+            if ((ni == 1 && nj == 1) || covered[ni][nj] || seen[ni][nj])
             {
-              if ((ni == 1 && nj == 1) || covered[ni][nj] || seen[ni][nj])
-              {
-                continue;
-              }
-              seen[ni][nj] = true;
-              stack[top][0] = ni;
-              stack[top++][1] = nj;
+              continue;
             }
+            seen[ni][nj] = true;
+            stack[top][0] = ni;
+            stack[top++][1] = nj;
           }
         }
       }
     }
-    if (components <= 1)
+  }
+  return components <= 1;
+}
+
+bool DIGExtractor::IsZeroMinimal(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
+  const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG,
+  const std::vector<std::int64_t>& dig)
+{
+  for (std::int64_t q : dig)
+  {
+    if (IsSimpleInProjection(index, keys, axes, inDIG, q))
     {
       return false;
     }
@@ -378,6 +384,53 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_
           inDIG[std::size_t(v)] = 0;
           changed = true;
         }
+      }
+    }
+    // Lemma 2 (Steiner repair), as far as it keeps the DIG connected: a naive voxel that is
+    // simple in its projection, next to a Steiner voxel of the DIG that forms a tandem with one
+    // of its DIG neighbours, is replaced by that tandem (the Steiner voxel is in the DIG
+    // already, at the same distance), unless it is an end point or holds the DIG together.
+    for (std::int64_t v : kept)
+    {
+      if (!inDIG[std::size_t(v)] || voxels.Labels[std::size_t(v)] != NaiveLabel ||
+        !IsSimpleInProjection(index, voxels.Keys, voxels.Axes, inDIG, v))
+      {
+        continue;
+      }
+      bool present[27] = { false };
+      int neighbours = 0;
+      bool tandem = false;
+      for (std::size_t k = 0; k < hood.Linear.size(); ++k)
+      {
+        const std::int64_t u = index.FindLinear(linear[std::size_t(v)] + hood.Linear[k]);
+        if (u < 0 || !inDIG[std::size_t(u)])
+        {
+          continue;
+        }
+        present[BlockIndex(hood.Offsets[k])] = true;
+        ++neighbours;
+        if (voxels.Labels[std::size_t(u)] != SteinerLabel)
+        {
+          continue;
+        }
+        // u forms a tandem with a DIG neighbour p of v: p and u are face neighbours along p's
+        // functional axis (they project to one pixel of F(p)).
+        const std::uint8_t axis = voxels.Axes[std::size_t(u)];
+        for (int side = -1; side <= 1 && !tandem; side += 2)
+        {
+          auto c = UnpackVoxel(voxels.Keys[std::size_t(u)]);
+          c[axis % 3] += side;
+          const std::int64_t p = index.Find(c[0], c[1], c[2]);
+          tandem = p >= 0 && p != v && inDIG[std::size_t(p)] &&
+            std::abs(c[0] - UnpackVoxel(voxels.Keys[std::size_t(v)])[0]) <= 1 &&
+            std::abs(c[1] - UnpackVoxel(voxels.Keys[std::size_t(v)])[1]) <= 1 &&
+            std::abs(c[2] - UnpackVoxel(voxels.Keys[std::size_t(v)])[2]) <= 1;
+        }
+      }
+      if (tandem && neighbours >= 2 && BlockConnected(present))
+      {
+        inDIG[std::size_t(v)] = 0;
+        ++dig.SteinerReplacements;
       }
     }
     for (std::int64_t v : kept)

@@ -22,6 +22,12 @@
  * until none changes, when they have at least two DIG neighbours and those neighbours stay
  * 26-connected inside the 3x3x3 block without it: connectivity and end points are never lost.
  *
+ * Steiner repair (Lemma 2), after thinning, as far as it keeps the DIG connected: a naive DIG
+ * voxel that is simple in its functional-plane projection and is 26-adjacent to a Steiner voxel
+ * of the DIG forming a tandem with another DIG neighbour (face neighbours along that one's
+ * functional axis) is dropped: the tandem takes its place. End points and voxels that hold the
+ * DIG together (3x3x3 test) stay.
+ *
  * Walk: from the voxel with the fewest DIG neighbours (lowest key on ties), repeatedly to the
  * unvisited neighbour that shares a face, else an edge, else a corner, fewest unvisited
  * neighbours first, lowest key last; voxels a walk leaves (thick spots, branches) start further
@@ -59,6 +65,7 @@ struct DIGCurve
   std::size_t LevelSetVoxels = 0;              ///< |component of B_k| before thinning
   std::vector<std::int64_t> Voxels;            ///< list positions after thinning, key order
   std::vector<std::vector<std::int64_t>> Walks; ///< polylines; the first is the longest walk
+  std::size_t SteinerReplacements = 0;         ///< naive voxels Lemma 2 replaced by a tandem
   bool Closed = false;     ///< the DIG goes around: its voxels hold a loop (B1 >= 1)
   bool WalkClosed = false; ///< the first walk ends next to its start (drawn as a closed line)
   bool ZeroMinimal = false;
@@ -105,8 +112,13 @@ public:
   /// The levels this extractor uses for a largest distance `maximum`: (k, L_k) pairs.
   std::vector<std::pair<int, int>> Levels(int maximum) const;
 
+  /// Is voxel q (list position) of the DIG marked in `inDIG` simple in its functional-plane
+  /// projection? `axes` are the voxels' functional axes.
+  static bool IsSimpleInProjection(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
+    const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG, std::int64_t q);
+
   /// The measurement of the header: true when no voxel of `dig` (list positions) is simple in
-  /// its functional-plane projection. `axes` are the voxels' functional axes.
+  /// its functional-plane projection.
   static bool IsZeroMinimal(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
     const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG,
     const std::vector<std::int64_t>& dig);

@@ -181,6 +181,7 @@ int vtkDIGExtract::RequestData(
     auto cellClosed = NamedArray<vtkUnsignedCharArray>("IsClosed");
     auto cellMinimal = NamedArray<vtkUnsignedCharArray>("IsZeroMinimal");
     auto cellSize = NamedArray<vtkIdTypeArray>("NumberOfVoxels");
+    auto cellReplacements = NamedArray<vtkIdTypeArray>("SteinerReplacements");
     std::vector<vtkIdType> pointOf(reached.Size(), -1);
     auto addCellValues = [&](const dig::DIGCurve& dig, int id) {
       cellLevel->InsertNextValue(dig.Level);
@@ -188,6 +189,7 @@ int vtkDIGExtract::RequestData(
       cellClosed->InsertNextValue(dig.Closed ? 1 : 0);
       cellMinimal->InsertNextValue(dig.ZeroMinimal ? 1 : 0);
       cellSize->InsertNextValue(vtkIdType(dig.Voxels.size()));
+      cellReplacements->InsertNextValue(vtkIdType(dig.SteinerReplacements));
     };
     for (std::size_t d = 0; d < result.DIGs.size(); ++d)
     {
@@ -239,7 +241,7 @@ int vtkDIGExtract::RequestData(
     digsOut->GetPointData()->SetActiveScalars("Level");
     for (vtkDataArray* a : { static_cast<vtkDataArray*>(cellLevel), static_cast<vtkDataArray*>(cellComponent),
            static_cast<vtkDataArray*>(cellClosed), static_cast<vtkDataArray*>(cellMinimal),
-           static_cast<vtkDataArray*>(cellSize) })
+           static_cast<vtkDataArray*>(cellSize), static_cast<vtkDataArray*>(cellReplacements) })
     {
       digsOut->GetCellData()->AddArray(a);
     }

@@ -12,7 +12,7 @@
  * Output port 0, vtkPolyData of DIGs: a point per DIG voxel (its centre), a vertex cell per
  * voxel and a polyline per walk (closed DIGs repeat their first point). Point arrays `Level`,
  * `Distance`, `ComponentId`, `VoxelLabel`; cell arrays `Level`, `ComponentId`, `IsClosed`,
- * `IsZeroMinimal`, `NumberOfVoxels` (on vertices and lines alike).
+ * `IsZeroMinimal`, `NumberOfVoxels`, `SteinerReplacements` (Lemma 2) on vertices and lines alike.
  * Output port 1, vtkPolyData level graph: a point per node at its voxels' centroid, a line per
  * edge; point arrays `Level`, `Distance`, `Size`, `NodeKind` (0 DIG, 1 band).
  * Output port 2, vtkTable, one row: `Genus` (cycle rank of the level graph), `Handles` (the

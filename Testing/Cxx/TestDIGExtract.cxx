@@ -331,7 +331,17 @@ TEST(DIGExtract, IcosahedronFigure4OneClosedDIGPerLevelUntilTheFarSide)
       std::printf(" L%d:%zu%s%s", entry.first * tau, entry.second.size(),
         closedAt[entry.first].empty() ? "" : "c", minimalAt[entry.first].empty() ? "" : "m");
     }
-    std::printf("   (count, c closed, m 0-minimal)\n");
+    double replaced = 0;
+    for (vtkIdType c = 0; c < run.DIGs->GetNumberOfCells(); ++c)
+    {
+      if (run.DIGs->GetCellType(c) == VTK_VERTEX)
+      {
+        // every vertex of a DIG carries the DIG's count: add its share
+        replaced += cd->GetArray("SteinerReplacements")->GetTuple1(c) /
+          cd->GetArray("NumberOfVoxels")->GetTuple1(c);
+      }
+    }
+    std::printf("   (count, c closed, m 0-minimal); Lemma 2 replaced %.0f naive voxels\n", replaced);
     // "Until the far side": every level at least one tau short of the largest distance.
     for (int k = 1; (k + 1) * tau <= maximum; ++k)
     {
