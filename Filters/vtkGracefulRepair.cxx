@@ -37,6 +37,24 @@ int vtkGracefulRepair::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
+int vtkGracefulRepair::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // In a distributed run, the Source pieces of all ranks: collective, so here and never in
+  // RequestData (digParallel.h).
+  // RequestData reads it on rank 0 only (the other ranks' outputs stay empty).
+  this->GatheredSource = nullptr;
+  if (dig::NumberOfProcesses() > 1)
+  {
+    vtkSmartPointer<vtkPolyData> source = dig::UpdateAndGatherMeshInput(this, 1);
+    if (dig::ProcessRank() == 0)
+    {
+      this->GatheredSource = source;
+    }
+  }
+  return this->Superclass::RequestInformation(request, inputVector, outputVector);
+}
+
 int vtkGracefulRepair::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
@@ -49,8 +67,9 @@ int vtkGracefulRepair::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  // The mesh pieces of all ranks (collective, so before any return); the voxels live on rank 0.
-  const vtkSmartPointer<vtkPolyData> mesh = dig::GatherPolyData(vtkPolyData::GetData(inputVector[1]));
+  // In a distributed run, the mesh pieces of all ranks, gathered by RequestInformation.
+  vtkPolyData* mesh = dig::NumberOfProcesses() > 1 ? this->GatheredSource.Get()
+                                                   : vtkPolyData::GetData(inputVector[1]);
   vtkDataSet* output = vtkDataSet::GetData(outputVector);
   output->Initialize();
   if (dig::IsQuietEmptyRank())

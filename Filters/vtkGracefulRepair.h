@@ -26,9 +26,11 @@
 #include "DIGFiltersModule.h"
 
 #include <vtkDataSetAlgorithm.h>
+#include <vtkSmartPointer.h> // for GatheredSource
 
 class vtkAlgorithmOutput;
 class vtkDataObject;
+class vtkPolyData;
 
 class DIGFILTERS_EXPORT vtkGracefulRepair : public vtkDataSetAlgorithm
 {
@@ -60,6 +62,7 @@ protected:
   ~vtkGracefulRepair() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -67,6 +70,9 @@ protected:
   bool CloseTunnels = true;
 
 private:
+  /// The whole Source mesh, gathered by RequestInformation in a distributed run (digParallel.h).
+  vtkSmartPointer<vtkPolyData> GatheredSource;
+
   vtkGracefulRepair(const vtkGracefulRepair&) = delete;
   void operator=(const vtkGracefulRepair&) = delete;
 };

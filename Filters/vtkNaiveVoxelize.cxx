@@ -113,14 +113,9 @@ bool vtkNaiveVoxelize::ComputeLattice(
 
 vtkPolyData* vtkNaiveVoxelize::WholeMesh(vtkPolyData* piece)
 {
-  // Collective in a distributed run: every rank gathers in the same requests (RequestData, and
-  // RequestInformation for an image output), so no rank may skip it on its own.
-  if (dig::NumberOfProcesses() <= 1)
-  {
-    return piece;
-  }
-  this->GatheredMesh = dig::GatherPolyData(piece);
-  return this->GatheredMesh;
+  // In a distributed run, the mesh RequestInformation gathered: the gather is collective, and
+  // only the information pass runs on every rank alike (digParallel.h).
+  return dig::NumberOfProcesses() > 1 ? this->GatheredMesh.Get() : piece;
 }
 
 int vtkNaiveVoxelize::FillOutputPortInformation(int, vtkInformation* info)
@@ -140,31 +135,30 @@ int vtkNaiveVoxelize::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // The extent depends on the whole mesh's bounds: bring this rank's piece up to date first,
+  // then, in a distributed run, gather the pieces of all ranks, here and never in RequestData
+  // (collective; digParallel.h), for either output type.
+  const bool distributed = dig::NumberOfProcesses() > 1;
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (this->OutputType != VOXEL_LIST || distributed)
+  {
+    mesh = dig::UpdateAndGatherMeshInput(this, 0);
+  }
+  // RequestData reads it on rank 0 only (the other ranks' outputs stay empty).
+  this->GatheredMesh = distributed && dig::ProcessRank() == 0 ? mesh : nullptr;
   if (this->OutputType == VOXEL_LIST)
   {
     return 1; // no extent to announce: the lattice is computed in RequestData
   }
-  // The extent depends on the whole mesh's bounds: bring this rank's piece up to date first,
-  // then gather the pieces of all ranks (digParallel.h).
-  if (vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0))
-  {
-    const int port = this->GetInputConnection(0, 0)->GetIndex();
-    if (port == 0)
-    {
-      producer->UpdatePiece(dig::ProcessRank(), dig::NumberOfProcesses(), 0);
-    }
-    else
-    {
-      producer->Update(port);
-    }
-  }
-  vtkPolyData* mesh = this->WholeMesh(vtkPolyData::GetData(inputVector[0]));
   double xi = 0.0;
   std::array<std::int64_t, 6> cells;
   this->LatticeError.clear();
   if (!this->ComputeLattice(mesh, xi, cells, this->LatticeError))
   {
-    vtkErrorMacro(<< this->LatticeError);
+    if (!dig::IsQuietEmptyRank()) // every rank finds the same error: rank 0 reports it
+    {
+      vtkErrorMacro(<< this->LatticeError);
+    }
     const int empty[6] = { 0, -1, 0, -1, 0, -1 };
     outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), empty, 6);
     if (vtkImageData* output = vtkImageData::GetData(outInfo))

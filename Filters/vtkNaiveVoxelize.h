@@ -140,10 +140,10 @@ private:
     vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells, std::string& error);
   std::string LatticeError; ///< what RequestInformation reported, so RequestData does not repeat it
 
-  /// The whole mesh: `piece` itself in a single process, the gathered pieces of all ranks in a
-  /// distributed run (see digParallel.h).
+  /// The whole mesh: `piece` itself in a single process, in a distributed run the pieces of all
+  /// ranks that RequestInformation gathered (see digParallel.h).
   vtkPolyData* WholeMesh(vtkPolyData* piece);
-  vtkSmartPointer<vtkPolyData> GatheredMesh; ///< keeps the gathered mesh of a request alive
+  vtkSmartPointer<vtkPolyData> GatheredMesh; ///< gathered by RequestInformation (several ranks)
 };
 
 #endif

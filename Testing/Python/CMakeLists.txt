@@ -58,3 +58,27 @@ else ()
       ENVIRONMENT "${dig_render_environment}" FAIL_REGULAR_EXPRESSION "FAIL:")
   endif ()
 endif ()
+
+# TestMPIChain: the chain on a mesh distributed over 2 MPI ranks (pvbatch under mpiexec) must
+# give the table of a one-process run, which TestMPIChainReference computes first (fixture).
+find_program(DIG_PVBATCH pvbatch)
+find_program(DIG_MPIEXEC NAMES mpiexec mpirun)
+if (DIG_PVBATCH AND DIG_MPIEXEC)
+  set(dig_mpi_reference "${CMAKE_CURRENT_BINARY_DIR}/TestMPIChain-reference.json")
+  # OpenMPI refuses to run as root without the two OMPI variables.
+  set(dig_mpi_environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    "VTK_SMP_BACKEND_IN_USE=STDThread" "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  add_test(NAME TestMPIChainReference
+    COMMAND "${DIG_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIChain.py" "$<TARGET_FILE:DIG>"
+      "${PROJECT_SOURCE_DIR}/Data" --write-reference "${dig_mpi_reference}")
+  set_tests_properties(TestMPIChainReference PROPERTIES LABELS "mpi" TIMEOUT 300
+    FIXTURES_SETUP DIGMPIChainReference ENVIRONMENT "${dig_mpi_environment}")
+  add_test(NAME TestMPIChain
+    COMMAND "${DIG_MPIEXEC}" --oversubscribe -n 2
+      "${DIG_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIChain.py" "$<TARGET_FILE:DIG>"
+      "${PROJECT_SOURCE_DIR}/Data" --compare "${dig_mpi_reference}")
+  # Any VTK error or warning, on any rank, fails the test: ranks > 0 must stay quiet.
+  set_tests_properties(TestMPIChain PROPERTIES LABELS "mpi" TIMEOUT 300
+    FIXTURES_REQUIRED DIGMPIChainReference ENVIRONMENT "${dig_mpi_environment}"
+    FAIL_REGULAR_EXPRESSION "ERR\\||WARN\\||FAIL:")
+endif ()
