@@ -11,6 +11,7 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
@@ -167,23 +168,44 @@ bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
 {
   const vtkIdType n = list->GetNumberOfPoints();
   keys.resize(std::size_t(n));
-  for (vtkIdType i = 0; i < n; ++i)
+  if (n == 0)
   {
-    double p[3];
-    list->GetPoint(i, p);
-    std::int32_t c[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      const double lattice = std::floor(p[a] * xi + 0.5);
-      if (!CoordinateFits(lattice))
-      {
-        return false;
-      }
-      c[a] = std::int32_t(lattice);
-    }
-    keys[std::size_t(i)] = PackVoxel(c[0], c[1], c[2]);
+    return true;
   }
-  return true;
+  bool fits = true;
+  auto convert = [&](const auto* xyz) {
+    for (vtkIdType i = 0; i < n && fits; ++i)
+    {
+      std::int32_t c[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        const double lattice = std::floor(double(xyz[3 * i + a]) * xi + 0.5);
+        fits = fits && CoordinateFits(lattice);
+        c[a] = fits ? std::int32_t(lattice) : 0;
+      }
+      keys[std::size_t(i)] = PackVoxel(c[0], c[1], c[2]);
+    }
+  };
+  // The suite writes float points; raw pointers avoid a virtual call per coordinate.
+  vtkDataArray* data = list->GetPoints()->GetData();
+  if (auto* floats = vtkFloatArray::FastDownCast(data))
+  {
+    convert(floats->GetPointer(0));
+  }
+  else if (auto* doubles = vtkDoubleArray::FastDownCast(data))
+  {
+    convert(doubles->GetPointer(0));
+  }
+  else
+  {
+    std::vector<double> xyz(std::size_t(3 * n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      list->GetPoint(i, &xyz[std::size_t(3 * i)]);
+    }
+    convert(xyz.data());
+  }
+  return fits;
 }
 
 /// Where the voxel of each key sits in the arrays of `data`: its cell in an image, its point in

@@ -41,27 +41,29 @@ struct TriangleSoup
   std::size_t CountDegenerate() const;
 };
 
-/// One voxel emitted by a producer. Label values above SteinerLabel name Steiner causes; they
-/// are folded to SteinerLabel in the VoxelSet, lower values winning.
+/// One voxel emitted by a producer, packed into one 128-bit integer so that sorting compares
+/// integers: key in the high 64 bits, then label, triangle id and axis. Label values above
+/// SteinerLabel name Steiner causes; they are folded to SteinerLabel in the VoxelSet, lower
+/// values winning.
 struct VoxelEntry
 {
-  VoxelKey Key;
-  std::int32_t TriangleId;
-  std::uint8_t Label;
-  std::uint8_t Axis;
+  unsigned __int128 Packed;
+
+  VoxelEntry(VoxelKey key, std::int32_t triangleId, std::uint8_t label, std::uint8_t axis)
+    : Packed((static_cast<unsigned __int128>(key) << 64) | (std::uint64_t(label) << 40) |
+        (std::uint64_t(std::uint32_t(triangleId)) << 8) | axis)
+  {
+  }
+  VoxelKey Key() const { return VoxelKey(this->Packed >> 64); }
+  std::uint8_t Label() const { return std::uint8_t(std::uint64_t(this->Packed) >> 40); }
+  std::int32_t TriangleId() const { return std::int32_t(std::uint32_t(std::uint64_t(this->Packed) >> 8)); }
+  std::uint8_t Axis() const { return std::uint8_t(this->Packed); }
 };
 
+/// Order of CollectVoxels: by key, then label, then triangle id.
 inline bool operator<(const VoxelEntry& a, const VoxelEntry& b)
 {
-  if (a.Key != b.Key)
-  {
-    return a.Key < b.Key;
-  }
-  if (a.Label != b.Label)
-  {
-    return a.Label < b.Label;
-  }
-  return a.TriangleId < b.TriangleId;
+  return a.Packed < b.Packed;
 }
 
 /// What one thread's producer calls write into.
@@ -74,8 +76,8 @@ struct VoxelSink
   void Emit(const std::array<std::int64_t, 3>& c, std::int32_t triangleId, std::uint8_t label,
     std::uint8_t axis)
   {
-    this->Entries.push_back({ PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])),
-      triangleId, label, axis });
+    this->Entries.emplace_back(
+      PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])), triangleId, label, axis);
   }
 };
 
@@ -158,15 +160,16 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
   for (std::size_t i = 0; i < entries.size(); ++i)
   {
     const VoxelEntry& e = entries[i];
-    if (i > 0 && entries[i - 1].Key == e.Key)
+    const VoxelKey key = e.Key();
+    if (i > 0 && entries[i - 1].Key() == key)
     {
       continue;
     }
-    output.PushBack(e.Key, e.Label > SteinerLabel ? std::uint8_t(SteinerLabel) : e.Label,
-      e.TriangleId, e.Axis);
-    if (labelCounts && e.Label < labelCounts->size())
+    const std::uint8_t label = e.Label();
+    output.PushBack(key, label > SteinerLabel ? std::uint8_t(SteinerLabel) : label, e.TriangleId(), e.Axis());
+    if (labelCounts && label < labelCounts->size())
     {
-      ++(*labelCounts)[e.Label];
+      ++(*labelCounts)[label];
     }
   }
   if (events)
