@@ -385,9 +385,16 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
   }
   else
   {
+    // Empty cells are blanked (VTK's hidden-cell ghost flag): ParaView's Surface representation
+    // then draws the voxels as cubes, as in the paper's figures, with no Threshold.
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghosts->SetNumberOfValues(tuples);
+    std::uint8_t* ghost = ghosts->GetPointer(0);
     vtkSMPTools::Fill(label, label + tuples, std::uint8_t(EmptyLabel));
     vtkSMPTools::Fill(triangle, triangle + tuples, -1);
     vtkSMPTools::Fill(axis, axis + tuples, static_cast<signed char>(-1));
+    vtkSMPTools::Fill(ghost, ghost + tuples, std::uint8_t(vtkDataSetAttributes::HIDDENCELL));
     const CellLocator cellOf(image);
     for (std::size_t i = 0; i < voxels.Size(); ++i)
     {
@@ -395,7 +402,9 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
       label[cell] = voxels.Labels[i];
       triangle[cell] = voxels.TriangleIds[i];
       axis[cell] = static_cast<signed char>(voxels.Axes[i]);
+      ghost[cell] = 0;
     }
+    image->GetCellData()->AddArray(ghosts);
   }
   vtkDataSetAttributes* attributes = VoxelAttributes(output);
   attributes->AddArray(labels);

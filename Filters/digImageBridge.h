@@ -43,8 +43,9 @@ constexpr const char* GeodesicDistance = "GeodesicDistance";
 constexpr const char* ScaleFactor = "ScaleFactor";
 }
 
-/// Bytes of cell arrays per cell of a voxel image (VoxelLabel, TriangleId, FunctionalAxis).
-constexpr double VoxelImageBytesPerCell = 1.0 + 4.0 + 1.0;
+/// Bytes of cell arrays per cell of a voxel image (VoxelLabel, TriangleId, FunctionalAxis and
+/// the vtkGhostType array that blanks the empty cells).
+constexpr double VoxelImageBytesPerCell = 1.0 + 4.0 + 1.0 + 1.0;
 
 /// Bytes per voxel of a voxel list: float point, vertex cell (offset and id), the three arrays.
 constexpr double VoxelListBytesPerVoxel = 12.0 + 16.0 + 6.0;
@@ -92,8 +93,9 @@ DIGFILTERS_EXPORT vtkDataSetAttributes* VoxelAttributes(vtkDataSet* data);
 DIGFILTERS_EXPORT bool IsVoxelList(vtkDataObject* data);
 
 /// Writes VoxelLabel, TriangleId and FunctionalAxis of `voxels` into `output`: the cells of an
-/// image already set up (every voxel in its extent), or the points of a voxel list, which is
-/// built here (with `xi`).
+/// image already set up (every voxel in its extent; the empty cells are blanked with VTK's
+/// vtkGhostType HIDDENCELL flag, so that renderers draw only the voxels), or the points of a
+/// voxel list, which is built here (with `xi`).
 DIGFILTERS_EXPORT void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi);
 
 /// Writes `values` (one per key) of the voxels into `array`, sized for `output` (`fill` on the

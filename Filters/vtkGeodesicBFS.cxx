@@ -163,6 +163,7 @@ int vtkGeodesicBFS::RequestData(
   distances->SetName(dig::names::GeodesicDistance);
   dig::ScatterVoxelValues(domain.Keys, result.Distances, -1, output, distances);
   dig::VoxelAttributes(output)->AddArray(distances);
+  dig::VoxelAttributes(output)->SetActiveScalars(dig::names::GeodesicDistance);
 
   vtkNew<vtkIntArray> seedVoxels;
   seedVoxels->SetName("SeedVoxels");

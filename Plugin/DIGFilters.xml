@@ -75,11 +75,13 @@
         default_values="4096" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" />
         <Documentation>
-          Largest output the filter will allocate, in MiB of cell arrays (6 bytes per grid cell).
+          Largest output the filter will allocate, in MiB of cell arrays (7 bytes per grid cell for an image).
           A larger grid is refused with the size it would need.
         </Documentation>
       </DoubleVectorProperty>
       <Hints>
+        <!-- Empty cells are blanked: Surface shows the voxels as cubes. -->
+        <RepresentationType view="RenderView" type="Surface" />
         <ShowInMenu category="DIG" />
       </Hints>
     </SourceProxy>
@@ -133,6 +135,8 @@
         </Documentation>
       </IntVectorProperty>
       <Hints>
+        <!-- Empty cells are blanked: Surface shows the voxels as cubes. -->
+        <RepresentationType view="RenderView" type="Surface" />
         <ShowInMenu category="DIG" />
       </Hints>
     </SourceProxy>
@@ -285,6 +289,8 @@
         </Hints>
       </PropertyGroup>
       <Hints>
+        <!-- Empty cells are blanked: Surface shows the voxels as cubes. -->
+        <RepresentationType view="RenderView" type="Surface" />
         <ShowInMenu category="DIG" />
       </Hints>
     </SourceProxy>

@@ -525,10 +525,10 @@ TEST(NaiveVoxelizeBadInput, GridTooBigForTheMemoryLimitIsRefusedWithItsSize)
 {
   auto mesh = digtest::MakeCube(1);
   const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
-    f->SetResolution(2000); // 2005^3 cells * 6 bytes = 45.0 GiB
+    f->SetResolution(2000); // 2005^3 cells * 7 bytes = 52.5 GiB
     f->SetMemoryLimit(4096);
   });
-  EXPECT_NE(run.Errors.find("would need 45.0 GiB"), std::string::npos) << run.Errors;
+  EXPECT_NE(run.Errors.find("would need 52.5 GiB"), std::string::npos) << run.Errors;
   EXPECT_EQ(run.Cells, 0);
 }
 

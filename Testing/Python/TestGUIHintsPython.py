@@ -64,3 +64,17 @@ views = [controller.GetPreferredViewType(digs.SMProxy, port) for port in range(3
 print("DIGExtract preferred views by port:", views)
 support.check(views[2] == "SpreadSheetView", "the Topology port opens in a spreadsheet")
 support.check(views[0] is None and views[1] is None, "DIGs and level graph: the current view")
+
+# Voxel outputs open as Surface: with their empty cells blanked (vtkGhostType HIDDENCELL), the
+# render view draws the voxels as cubes at once, no Threshold needed.
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+view = GetActiveViewOrCreate("RenderView")
+for proxy in (naive, bfs):
+    display = Show(proxy, view)
+    support.check(display.Representation == "Surface",
+                  "%s opens as Surface (%s)" % (proxy.GetXMLLabel(), display.Representation))
+image = support.fetch(naive)
+labels = vtk_to_numpy(image.GetCellData().GetArray("VoxelLabel"))
+ghosts = vtk_to_numpy(image.GetCellData().GetArray("vtkGhostType"))
+support.check(((ghosts == 32) == (labels == 0)).all() and ((ghosts == 0) == (labels != 0)).all(),
+              "empty cells, and only they, are blanked (HIDDENCELL)")
