@@ -2,3 +2,14 @@
 # benchmark`; nothing here is a test).
 add_executable(BenchmarkGeodesicBFS BenchmarkGeodesicBFS.cxx)
 target_link_libraries(BenchmarkGeodesicBFS PRIVATE DIGTestSupport)
+
+# BenchmarkVoxelize: the DIG voxelization and whole chain against vtkVoxelModeller and, where the
+# VTK in use has the ImagingStencil module, vtkPolyDataToImageStencil, on the same grid (run by
+# hand; see the source's header and RESULTS.md). ParaView 5.11's VTK has no ImagingStencil: the
+# stencil is then skipped.
+add_executable(BenchmarkVoxelize BenchmarkVoxelize.cxx)
+target_link_libraries(BenchmarkVoxelize PRIVATE DIGTestSupport VTK::ImagingHybrid VTK::ImagingCore)
+if (TARGET VTK::ImagingStencil)
+  target_link_libraries(BenchmarkVoxelize PRIVATE VTK::ImagingStencil)
+  target_compile_definitions(BenchmarkVoxelize PRIVATE DIG_BENCHMARK_HAVE_STENCIL=1)
+endif ()
