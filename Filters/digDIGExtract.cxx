@@ -172,6 +172,7 @@ bool DIGExtractor::IsZeroMinimal(const VoxelIndex& index, const std::vector<Voxe
   return true;
 }
 
+DIG_POPCOUNT_CLONES
 bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_t>& distances,
   DIGExtractResult& result, const ProgressHooks& hooks) const
 {

@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 namespace dig
 {
@@ -55,7 +56,19 @@ struct CanonicalTriangle
   CanonicalTriangle(const Point3& a, const Point3& b, const Point3& c)
   {
     this->P = { a, b, c };
-    std::sort(this->P.begin(), this->P.end());
+    // Lexicographic order by a three-element sorting network (std::sort costs more here).
+    if (P[1] < P[0])
+    {
+      std::swap(P[0], P[1]);
+    }
+    if (P[2] < P[1])
+    {
+      std::swap(P[1], P[2]);
+    }
+    if (P[1] < P[0])
+    {
+      std::swap(P[0], P[1]);
+    }
     const Point3 e1{ { P[1][0] - P[0][0], P[1][1] - P[0][1], P[1][2] - P[0][2] } };
     const Point3 e2{ { P[2][0] - P[0][0], P[2][1] - P[0][1], P[2][2] - P[0][2] } };
     this->Normal = { { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],

@@ -323,6 +323,7 @@ long long VoxelTopology::EulerCharacteristic(
   return ScanNeighbourhoods(keys, index, none);
 }
 
+DIG_POPCOUNT_CLONES
 long long VoxelTopology::EulerCharacteristicOfSubset(const VoxelIndex& index,
   const std::vector<std::uint8_t>& member, const std::vector<std::int64_t>& subset)
 {
@@ -507,6 +508,7 @@ void VoxelTopology::ClassifyGenus(VoxelTopologyResult& result)
   }
 }
 
+DIG_POPCOUNT_CLONES
 VoxelTopologyResult VoxelTopology::Compute(
   const std::vector<VoxelKey>& keys, const VoxelIndex& index) const
 {
