@@ -1011,6 +1011,22 @@ long long CountOccupied(vtkImageData* image)
   return count;
 }
 
+/// One timed Update() of an alternative filter: its whole run is the voxelization.
+RunSample TimeAlternative(vtkAlgorithm* alternative)
+{
+  RunSample sample;
+  const ProcessUsage u0 = ProcessUsage::Now();
+  const auto t0 = Clock::now();
+  alternative->Update();
+  const auto t1 = Clock::now();
+  const ProcessUsage u1 = ProcessUsage::Now();
+  sample.CpuSeconds = sample.VoxelizeCpuSeconds = u1.Cpu - u0.Cpu;
+  sample.MinorFaults = u1.MinorFaults - u0.MinorFaults;
+  sample.PeakMiB = sample.VoxelizePeakMiB = PeakMiB();
+  sample.Times = { { Seconds(t0, t1), 0.0, 0.0, 0.0, Seconds(t0, t1) } };
+  return sample;
+}
+
 JobResult RunVoxelModeller(vtkPolyData* mesh, int resolution, const Grid& grid, int runs,
   const Options& options, const std::string& label)
 {
@@ -1039,20 +1055,7 @@ JobResult RunVoxelModeller(vtkPolyData* mesh, int resolution, const Grid& grid, 
     // MaximumDistance is a fraction of the longest side of the model bounds: one voxel.
     modeller->SetMaximumDistance(grid.Spacing[0] / longest);
     modeller->SetScalarTypeToBit();
-    RunSample sample;
-    const ProcessUsage u0 = ProcessUsage::Now();
-    const auto t0 = Clock::now();
-    modeller->Update();
-    const auto t1 = Clock::now();
-    const ProcessUsage u1 = ProcessUsage::Now();
-    sample.CpuSeconds = u1.Cpu - u0.Cpu;
-    sample.MinorFaults = u1.MinorFaults - u0.MinorFaults;
-    if (std::isnan(sample.VoxelizeCpuSeconds)) // the alternatives: the whole run
-    {
-      sample.VoxelizeCpuSeconds = sample.CpuSeconds;
-    }
-    sample.PeakMiB = sample.VoxelizePeakMiB = PeakMiB();
-    sample.Times = { { Seconds(t0, t1), 0.0, 0.0, 0.0, Seconds(t0, t1) } };
+    RunSample sample = TimeAlternative(modeller);
     if (messages.HasError())
     {
       result.Error = messages.Messages();
@@ -1145,20 +1148,7 @@ JobResult RunStencil(
     stencil->SetOutputSpacing(grid.Spacing);
     stencil->SetOutputWholeExtent(grid.Extent[0], grid.Extent[1] - 1, grid.Extent[2],
       grid.Extent[3] - 1, grid.Extent[4], grid.Extent[5] - 1);
-    RunSample sample;
-    const ProcessUsage u0 = ProcessUsage::Now();
-    const auto t0 = Clock::now();
-    stencil->Update();
-    const auto t1 = Clock::now();
-    const ProcessUsage u1 = ProcessUsage::Now();
-    sample.CpuSeconds = u1.Cpu - u0.Cpu;
-    sample.MinorFaults = u1.MinorFaults - u0.MinorFaults;
-    if (std::isnan(sample.VoxelizeCpuSeconds)) // the alternatives: the whole run
-    {
-      sample.VoxelizeCpuSeconds = sample.CpuSeconds;
-    }
-    sample.PeakMiB = sample.VoxelizePeakMiB = PeakMiB();
-    sample.Times = { { Seconds(t0, t1), 0.0, 0.0, 0.0, Seconds(t0, t1) } };
+    RunSample sample = TimeAlternative(stencil);
     if (messages.HasError())
     {
       result.Error = messages.Messages();
@@ -1806,8 +1796,8 @@ std::string NotesText(const std::vector<CaseResult>& cases)
        "job serves both thread counts. It marks the voxels whose centre's closest surface point "
        "lies in the voxel: a shell thicker than the naive one.\n"
     << "- vtkPolyDataToImageStencil gives the SOLID inside the closed surface, as run-length "
-       "extents (no dense image, none built); compiled from VTK 9.3's source (ParaView 5.11's "
-       "VTK lacks ImagingStencil); it processes slices in parallel with vtkSMPTools.\n"
+       "extents (no dense image, none built); only where the VTK in use has the ImagingStencil "
+       "module (ParaView 5.11's has not: n/a).\n"
     << "- Peak MiB: VmHWM of a forked child that holds the input mesh and runs only that "
        "configuration, reset before each run (max over runs); base = the child's resident size "
        "before its first run (libraries + mesh). DIG's voxelization peak is read after "
