@@ -4,18 +4,8 @@
 namespace dig
 {
 
-std::size_t TriangleSoup::CountDegenerate() const
-{
-  std::size_t count = 0;
-  for (std::size_t t = 0; t < this->Size(); ++t)
-  {
-    count += this->Triangle(t).Degenerate ? 1 : 0;
-  }
-  return count;
-}
-
-bool NaiveVoxelizer::Execute(
-  const TriangleSoup& soup, VoxelSet& output, const ProgressHooks& hooks) const
+bool NaiveVoxelizer::Execute(const TriangleSoup& soup, VoxelSet& output, const ProgressHooks& hooks,
+  std::size_t* degenerate) const
 {
   return CollectVoxels(
     soup,
@@ -24,7 +14,7 @@ bool NaiveVoxelizer::Execute(
       triangle.ForEachNaiveVoxel(
         [&](const std::array<std::int64_t, 3>& c) { sink.Emit(c, id, NaiveLabel, axis); });
     },
-    hooks, output);
+    hooks, output, nullptr, nullptr, degenerate);
 }
 
 } // namespace dig

@@ -37,8 +37,6 @@ struct TriangleSoup
     const auto& ids = this->Triangles[t];
     return CanonicalTriangle(this->Points[ids[0]], this->Points[ids[1]], this->Points[ids[2]]);
   }
-  /// Number of zero-area triangles (they produce no voxels).
-  std::size_t CountDegenerate() const;
 };
 
 /// One voxel emitted by a producer, packed into one 128-bit integer so that sorting compares
@@ -71,6 +69,7 @@ struct VoxelSink
 {
   std::vector<VoxelEntry> Entries;
   std::size_t Events = 0;               ///< a count the producer may keep (e.g. jumps found)
+  std::size_t Degenerate = 0;           ///< zero-area triangles met (skipped)
   std::vector<std::int32_t> Scratch;    ///< reusable per-thread buffer for the producer
 
   void Emit(const std::array<std::int64_t, 3>& c, std::int32_t triangleId, std::uint8_t label,
@@ -101,12 +100,13 @@ struct ProgressHooks
  * Runs produce(triangleId, triangle, sink) for every non-degenerate triangle, in parallel, and
  * merges the entries into `output`. Progress goes from `progressBegin` to `progressEnd`.
  * Returns false (output cleared) when aborted. `extraLabels[l]` receives how many voxels were
- * kept with entry label l (size it to the largest label + 1), and `events` the producers' sum.
+ * kept with entry label l (size it to the largest label + 1), `events` the producers' sum, and
+ * `degenerate` the number of zero-area triangles skipped.
  */
 template <typename Producer>
 bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressHooks& hooks,
   VoxelSet& output, std::vector<std::size_t>* labelCounts = nullptr, std::size_t* events = nullptr,
-  double progressBegin = 0.0, double progressEnd = 1.0)
+  std::size_t* degenerate = nullptr, double progressBegin = 0.0, double progressEnd = 1.0)
 {
   output.Clear();
   vtkSMPThreadLocal<VoxelSink> sinks;
@@ -126,7 +126,11 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
       for (vtkIdType t = first; t < last; ++t)
       {
         const CanonicalTriangle triangle = soup.Triangle(std::size_t(t));
-        if (!triangle.Degenerate)
+        if (triangle.Degenerate)
+        {
+          ++sink.Degenerate;
+        }
+        else
         {
           produce(std::int32_t(t), triangle, sink);
         }
@@ -136,11 +140,12 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
   }
 
   std::size_t total = 0;
-  std::size_t eventSum = 0;
+  std::size_t eventSum = 0, degenerateSum = 0;
   for (auto& sink : sinks)
   {
     total += sink.Entries.size();
     eventSum += sink.Events;
+    degenerateSum += sink.Degenerate;
   }
   std::vector<VoxelEntry> entries;
   entries.reserve(total);
@@ -176,6 +181,10 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
   {
     *events = eventSum;
   }
+  if (degenerate)
+  {
+    *degenerate = degenerateSum;
+  }
   hooks.Progress(progressEnd);
   return true;
 }
@@ -184,8 +193,10 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
 class DIGFILTERS_EXPORT NaiveVoxelizer
 {
 public:
-  /// Fills `output` with N(S), labels NaiveLabel. Returns false when aborted.
-  bool Execute(const TriangleSoup& soup, VoxelSet& output, const ProgressHooks& hooks = {}) const;
+  /// Fills `output` with N(S), labels NaiveLabel; `degenerate` receives the number of zero-area
+  /// triangles skipped. Returns false when aborted.
+  bool Execute(const TriangleSoup& soup, VoxelSet& output, const ProgressHooks& hooks = {},
+    std::size_t* degenerate = nullptr) const;
 };
 
 } // namespace dig

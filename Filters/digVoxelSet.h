@@ -180,8 +180,7 @@ private:
 /// corners), or an empty list for any other connectivity.
 DIGFILTERS_EXPORT std::vector<std::array<int, 3>> NeighbourhoodOffsets(int connectivity);
 
-/// Memory, in bytes, that a dense image of `cells` cells with `bytesPerCell` bytes of cell arrays
-/// needs; and a human-readable form ("3.2 GiB") for error messages.
+/// A byte count in human-readable form ("3.2 GiB"), for error messages.
 DIGFILTERS_EXPORT std::string FormatBytes(double bytes);
 
 } // namespace dig

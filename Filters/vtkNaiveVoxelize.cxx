@@ -227,12 +227,12 @@ int vtkNaiveVoxelize::RequestData(
 
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.9);
   dig::VoxelSet voxels;
-  if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks))
+  std::size_t degenerate = 0;
+  if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks, &degenerate))
   {
     vtkWarningMacro("NaiveVoxelize: aborted.");
     return 1;
   }
-  const std::size_t degenerate = soup.CountDegenerate();
 
   if (auto* image = vtkImageData::SafeDownCast(output))
   {
