@@ -57,6 +57,15 @@ public:
     const ProgressHooks& hooks = {}) const;
 
   /**
+   * The same result as Execute, from `naive` = N(S) of the same soup (NaiveVoxelizer's output,
+   * e.g. read from NaiveVoxelize's output; only its naive voxels are used): only the Steiner
+   * candidates are produced and sorted, and merged into the naive list. The caller is
+   * responsible for `naive` and `soup` belonging together.
+   */
+  bool Repair(const TriangleSoup& soup, const VoxelSet& naive, VoxelSet& output,
+    GracefulRepairStatistics& statistics, const ProgressHooks& hooks = {}) const;
+
+  /**
    * Calls visit(steinerVoxel, p, q) for every jump (p, q) of the naive triangle, with the
    * Steiner voxel the rule above picks. `scratch` is reused between calls.
    */
@@ -71,15 +80,10 @@ void GracefulRepairer::ForEachJump(
 {
   const int w = triangle.FunctionalAxis;
   const std::array<int, 2> axes = PlaneAxes(w);
-  double lo[2], hi[2];
-  for (int k = 0; k < 2; ++k)
-  {
-    lo[k] = std::min(triangle.P[0][axes[k]], std::min(triangle.P[1][axes[k]], triangle.P[2][axes[k]]));
-    hi[k] = std::max(triangle.P[0][axes[k]], std::max(triangle.P[1][axes[k]], triangle.P[2][axes[k]]));
-  }
-  const std::int64_t u0 = std::int64_t(std::ceil(lo[0])), v0 = std::int64_t(std::ceil(lo[1]));
-  const std::int64_t nu = std::int64_t(std::floor(hi[0])) - u0 + 1;
-  const std::int64_t nv = std::int64_t(std::floor(hi[1])) - v0 + 1;
+  const std::array<double, 2> rangeU = triangle.Range(axes[0]), rangeV = triangle.Range(axes[1]);
+  const std::int64_t u0 = std::int64_t(std::ceil(rangeU[0])), v0 = std::int64_t(std::ceil(rangeV[0]));
+  const std::int64_t nu = std::int64_t(std::floor(rangeU[1])) - u0 + 1;
+  const std::int64_t nv = std::int64_t(std::floor(rangeV[1])) - v0 + 1;
   if (nu <= 0 || nv <= 0)
   {
     return;

@@ -14,6 +14,7 @@
 #include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkIntArray.h>
@@ -357,11 +358,18 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(tuples);
     float* xyz = static_cast<float*>(points->GetVoidPointer(0));
-    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    // One vertex cell per point, in 32-bit storage (half the memory) while ids fit.
+    using Id = vtkTypeInt32;
+    if (double(tuples) >= MaximumVoxelListSize)
+    {
+      vtkGenericWarningMacro("WriteVoxelArrays: more than 2^31 voxels are not supported.");
+      return;
+    }
+    vtkNew<vtkTypeInt32Array> offsets, connectivity;
     offsets->SetNumberOfValues(tuples + 1);
     connectivity->SetNumberOfValues(tuples);
-    vtkIdType* offset = offsets->GetPointer(0);
-    vtkIdType* ids = connectivity->GetPointer(0);
+    Id* offset = offsets->GetPointer(0);
+    Id* ids = connectivity->GetPointer(0);
     vtkSMPTools::For(0, tuples, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
@@ -369,14 +377,14 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
         xyz[3 * i] = float(c[0] / xi);
         xyz[3 * i + 1] = float(c[1] / xi);
         xyz[3 * i + 2] = float(c[2] / xi);
-        offset[i] = i;
-        ids[i] = i;
+        offset[i] = Id(i);
+        ids[i] = Id(i);
         label[i] = voxels.Labels[std::size_t(i)];
         triangle[i] = voxels.TriangleIds[std::size_t(i)];
         axis[i] = static_cast<signed char>(voxels.Axes[std::size_t(i)]);
       }
     });
-    offset[tuples] = tuples;
+    offset[tuples] = Id(tuples);
     vtkNew<vtkCellArray> verts;
     verts->SetData(offsets, connectivity);
     list->SetPoints(points);
@@ -463,23 +471,32 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
       error = "a point of the voxel list lies outside the supported lattice range";
       return false;
     }
-    std::vector<std::int64_t> order(keys.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-    {
-      order[i] = std::int64_t(i);
-    }
-    if (!std::is_sorted(keys.begin(), keys.end()))
-    {
-      std::stable_sort(order.begin(), order.end(),
-        [&keys](std::int64_t a, std::int64_t b) { return keys[std::size_t(a)] < keys[std::size_t(b)]; });
-    }
-    for (std::int64_t at : order)
-    {
+    voxels.Reserve(keys.size());
+    auto pushUnlessEmptyOrRepeated = [&](std::int64_t at) {
       const VoxelKey key = keys[std::size_t(at)];
       if (label[at] != EmptyLabel && (voxels.Keys.empty() || voxels.Keys.back() != key))
       {
         push(key, at);
       }
+    };
+    if (std::is_sorted(keys.begin(), keys.end())) // the suite's own lists
+    {
+      for (std::size_t at = 0; at < keys.size(); ++at)
+      {
+        pushUnlessEmptyOrRepeated(std::int64_t(at));
+      }
+      return true;
+    }
+    std::vector<std::int64_t> order(keys.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+    {
+      order[i] = std::int64_t(i);
+    }
+    std::stable_sort(order.begin(), order.end(),
+      [&keys](std::int64_t a, std::int64_t b) { return keys[std::size_t(a)] < keys[std::size_t(b)]; });
+    for (std::int64_t at : order)
+    {
+      pushUnlessEmptyOrRepeated(at);
     }
     return true;
   }
@@ -592,6 +609,19 @@ double GetFieldValue(vtkDataObject* data, const char* name, double fallback)
     return fallback;
   }
   return array->GetTuple1(0);
+}
+
+bool GetFieldCount(vtkDataObject* data, const char* name, vtkIdType& value)
+{
+  auto* array = data && data->GetFieldData()
+    ? vtkIdTypeArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name))
+    : nullptr;
+  if (!array || array->GetNumberOfTuples() != 1)
+  {
+    return false;
+  }
+  value = array->GetValue(0);
+  return true;
 }
 
 } // namespace dig

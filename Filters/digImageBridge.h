@@ -41,14 +41,20 @@ constexpr const char* TriangleId = "TriangleId";
 constexpr const char* FunctionalAxis = "FunctionalAxis";
 constexpr const char* GeodesicDistance = "GeodesicDistance";
 constexpr const char* ScaleFactor = "ScaleFactor";
+/// Field value of a voxel set: the Fingerprint of the triangle soup it was voxelized from.
+constexpr const char* MeshFingerprint = "MeshFingerprint";
 }
 
 /// Bytes of cell arrays per cell of a voxel image (VoxelLabel, TriangleId, FunctionalAxis and
 /// the vtkGhostType array that blanks the empty cells).
 constexpr double VoxelImageBytesPerCell = 1.0 + 4.0 + 1.0 + 1.0;
 
-/// Bytes per voxel of a voxel list: float point, vertex cell (offset and id), the three arrays.
-constexpr double VoxelListBytesPerVoxel = 12.0 + 16.0 + 6.0;
+/// Bytes per voxel of a voxel list: float point, vertex cell (32-bit offset and id), the three
+/// arrays.
+constexpr double VoxelListBytesPerVoxel = 12.0 + 8.0 + 6.0;
+
+/// A voxel list holds fewer voxels than this (its vertex cells use 32-bit ids).
+constexpr double MaximumVoxelListSize = 2147483647.0;
 
 /// What BuildTriangleSoup found besides triangles.
 struct SoupReport
@@ -136,6 +142,8 @@ DIGFILTERS_EXPORT void SetFieldValue(vtkDataObject* data, const char* name, doub
 DIGFILTERS_EXPORT void SetFieldCount(vtkDataObject* data, const char* name, vtkIdType value);
 /// The value of a one-tuple numeric field array, or `fallback` when absent.
 DIGFILTERS_EXPORT double GetFieldValue(vtkDataObject* data, const char* name, double fallback);
+/// The value of a one-tuple integer field array written by SetFieldCount; false when absent.
+DIGFILTERS_EXPORT bool GetFieldCount(vtkDataObject* data, const char* name, vtkIdType& value);
 
 } // namespace dig
 

@@ -95,25 +95,16 @@ struct CanonicalTriangle
   template <typename Visitor>
   void ForEachColumn(int axis, Visitor&& visit) const
   {
-    if (this->Degenerate)
+    const double s = this->ProjectionSign(axis);
+    if (s == 0.0)
     {
       return;
     }
     const std::array<int, 2> axes = PlaneAxes(axis);
     const int iu = axes[0], iv = axes[1];
-    // Orientation of the projected triangle; the edge (P0, P2) runs against the cycle.
-    const double orientation = this->Edge(0, 1, axes, P[2][iu], P[2][iv]);
-    if (orientation == 0.0 || this->Normal[axis] == 0.0)
-    {
-      return;
-    }
-    const double s = orientation > 0.0 ? 1.0 : -1.0;
-    const double minW = std::min(P[0][axis], std::min(P[1][axis], P[2][axis]));
-    const double maxW = std::max(P[0][axis], std::max(P[1][axis], P[2][axis]));
-    const double minU = std::min(P[0][iu], std::min(P[1][iu], P[2][iu]));
-    const double maxU = std::max(P[0][iu], std::max(P[1][iu], P[2][iu]));
-    const double minV = std::min(P[0][iv], std::min(P[1][iv], P[2][iv]));
-    const double maxV = std::max(P[0][iv], std::max(P[1][iv], P[2][iv]));
+    const auto [minW, maxW] = this->Range(axis);
+    const auto [minU, maxU] = this->Range(iu);
+    const auto [minV, maxV] = this->Range(iv);
     const std::int64_t firstU = std::int64_t(std::ceil(minU));
     const std::int64_t lastU = std::int64_t(std::floor(maxU));
     const std::int64_t firstV = std::int64_t(std::ceil(minV));
@@ -155,16 +146,62 @@ struct CanonicalTriangle
       for (std::int64_t v = vBegin; v <= vEnd; ++v)
       {
         const double du = double(u), dv = double(v);
-        if (s * this->Edge(0, 1, axes, du, dv) >= 0.0 && s * this->Edge(1, 2, axes, du, dv) >= 0.0 &&
-          -s * this->Edge(0, 2, axes, du, dv) >= 0.0)
+        if (this->InsideProjection(axes, s, du, dv))
         {
-          // Inside the projection the true height lies within the triangle's range along the
-          // axis; clamping keeps nearly parallel projections (tiny Normal[axis]) in it too.
-          const double height = std::min(maxW, std::max(minW, this->PlaneHeight(axis, du, dv)));
-          visit(u, v, height);
+          visit(u, v, this->HeightInRange(axis, du, dv, minW, maxW));
         }
       }
     }
+  }
+
+  /**
+   * Orientation of the triangle's projection on the plane orthogonal to `axis` (+1 or -1), or 0
+   * when that projection has zero area (or the triangle is degenerate): the `s` of
+   * InsideProjection.
+   */
+  double ProjectionSign(int axis) const
+  {
+    if (this->Degenerate || this->Normal[axis] == 0.0)
+    {
+      return 0.0;
+    }
+    const std::array<int, 2> axes = PlaneAxes(axis);
+    const double orientation = this->Edge(0, 1, axes, P[2][axes[0]], P[2][axes[1]]);
+    return orientation > 0.0 ? 1.0 : (orientation < 0.0 ? -1.0 : 0.0);
+  }
+
+  /// The closed column test: (u, v) inside or on the boundary of the projection whose
+  /// orientation is `s`. The edge (P0, P2) runs against the cycle.
+  bool InsideProjection(const std::array<int, 2>& axes, double s, double u, double v) const
+  {
+    return s * this->Edge(0, 1, axes, u, v) >= 0.0 && s * this->Edge(1, 2, axes, u, v) >= 0.0 &&
+      -s * this->Edge(0, 2, axes, u, v) >= 0.0;
+  }
+
+  /// Smallest and largest vertex coordinate along `axis`.
+  std::array<double, 2> Range(int axis) const
+  {
+    return { { std::min(P[0][axis], std::min(P[1][axis], P[2][axis])),
+      std::max(P[0][axis], std::max(P[1][axis], P[2][axis])) } };
+  }
+
+  /// PlaneHeight clamped to [minW, maxW], the triangle's range along `axis`: inside the
+  /// projection the true height lies in that range, and clamping keeps nearly parallel
+  /// projections (tiny Normal[axis]) in it too.
+  double HeightInRange(int axis, double u, double v, double minW, double maxW) const
+  {
+    return std::min(maxW, std::max(minW, this->PlaneHeight(axis, u, v)));
+  }
+
+  /// Whether voxel c belongs to N(t), decided with the arithmetic of ForEachNaiveVoxel.
+  /// `functionalSign` is ProjectionSign(FunctionalAxis).
+  bool IsNaiveVoxel(const std::array<std::int64_t, 3>& c, double functionalSign) const
+  {
+    const int w = this->FunctionalAxis;
+    const std::array<int, 2> axes = PlaneAxes(w);
+    const double u = double(c[axes[0]]), v = double(c[axes[1]]);
+    return functionalSign != 0.0 && this->InsideProjection(axes, functionalSign, u, v) &&
+      RoundToLattice(this->HeightInRange(w, u, v, this->Range(w)[0], this->Range(w)[1])) == c[w];
   }
 
   /// Calls visit(x, y, z) for every voxel of the naive triangle N(t).

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digTriangleSoup.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+
 namespace dig
 {
 
@@ -14,7 +19,186 @@ bool NaiveVoxelizer::Execute(const TriangleSoup& soup, VoxelSet& output, const P
       triangle.ForEachNaiveVoxel(
         [&](const std::array<std::int64_t, 3>& c) { sink.Emit(c, id, NaiveLabel, axis); });
     },
-    hooks, output, nullptr, nullptr, degenerate);
+    hooks, output, EstimateNaiveVoxels(soup), nullptr, degenerate);
+}
+
+std::size_t EstimateNaiveVoxels(const TriangleSoup& soup)
+{
+  vtkSMPThreadLocal<double> sums;
+  vtkSMPTools::For(0, vtkIdType(soup.Size()), [&](vtkIdType first, vtkIdType last) {
+    double& sum = sums.Local();
+    for (vtkIdType t = first; t < last; ++t)
+    {
+      const auto& ids = soup.Triangles[std::size_t(t)];
+      const Point3& a = soup.Points[std::size_t(ids[0])];
+      const Point3& b = soup.Points[std::size_t(ids[1])];
+      const Point3& c = soup.Points[std::size_t(ids[2])];
+      const Point3 e1{ { b[0] - a[0], b[1] - a[1], b[2] - a[2] } };
+      const Point3 e2{ { c[0] - a[0], c[1] - a[1], c[2] - a[2] } };
+      const Point3 n{ { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0] } };
+      const int w = std::fabs(n[0]) >= std::fabs(n[1]) && std::fabs(n[0]) >= std::fabs(n[2])
+        ? 0
+        : (std::fabs(n[1]) >= std::fabs(n[2]) ? 1 : 2);
+      const std::array<int, 2> axes = PlaneAxes(w);
+      double perimeter = 0.0;
+      for (const auto& [p, q] : { std::pair<const Point3*, const Point3*>{ &a, &b }, { &b, &c }, { &c, &a } })
+      {
+        perimeter += std::hypot((*q)[axes[0]] - (*p)[axes[0]], (*q)[axes[1]] - (*p)[axes[1]]);
+      }
+      const double estimate = 0.5 * std::fabs(n[w]) + 0.5 * perimeter + 1.0;
+      sum += std::isfinite(estimate) ? estimate : 0.0;
+    }
+  });
+  double total = 0.0;
+  for (double sum : sums)
+  {
+    total += sum;
+  }
+  return std::size_t(std::min(total, 1e12));
+}
+
+void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
+{
+  output.Clear();
+  std::size_t total = 0;
+  std::int64_t minZ = MaximumCoordinate, maxZ = MinimumCoordinate;
+  for (const VoxelSink* sink : sinks)
+  {
+    total += sink->Entries.size();
+    minZ = std::min(minZ, sink->MinZ);
+    maxZ = std::max(maxZ, sink->MaxZ);
+  }
+  if (total == 0)
+  {
+    return;
+  }
+  // Slabs of 2^shift z values, no more of them than a sixteenth of the entries (a sparse set
+  // spread over a huge z range must not get a huge histogram).
+  int shift = 0;
+  while (((maxZ - minZ) >> shift) + 1 > std::int64_t(std::max<std::size_t>(1024, total / 16)))
+  {
+    ++shift;
+  }
+  const std::size_t slabs = std::size_t(((maxZ - minZ) >> shift) + 1);
+  const std::uint64_t zBase = std::uint64_t(minZ - MinimumCoordinate);
+  auto slabOf = [zBase, shift](const VoxelEntry& e) {
+    return std::size_t(((e.Key() >> (2 * CoordinateBits)) - zBase) >> shift);
+  };
+
+  // Per sink and slab: how many entries, then where they go.
+  const vtkIdType numberOfSinks = vtkIdType(sinks.size());
+  std::vector<std::vector<std::size_t>> start(sinks.size(), std::vector<std::size_t>(slabs + 1, 0));
+  vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType s = first; s < last; ++s)
+    {
+      for (const VoxelEntry& e : sinks[std::size_t(s)]->Entries)
+      {
+        ++start[std::size_t(s)][slabOf(e)];
+      }
+    }
+  });
+  std::vector<std::size_t> slabStart(slabs + 1, 0);
+  std::size_t running = 0;
+  for (std::size_t b = 0; b < slabs; ++b)
+  {
+    slabStart[b] = running;
+    for (auto& sinkStart : start)
+    {
+      const std::size_t count = sinkStart[b];
+      sinkStart[b] = running;
+      running += count;
+    }
+  }
+  slabStart[slabs] = running;
+
+  std::unique_ptr<VoxelEntry[]> entries(new VoxelEntry[total]);
+  vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType s = first; s < last; ++s)
+    {
+      std::vector<std::size_t>& next = start[std::size_t(s)];
+      for (const VoxelEntry& e : sinks[std::size_t(s)]->Entries)
+      {
+        entries[next[slabOf(e)]++] = e;
+      }
+      std::vector<VoxelEntry>().swap(sinks[std::size_t(s)]->Entries);
+    }
+  });
+
+  // Sort every slab and count its distinct keys; then every slab writes its own part.
+  std::vector<std::size_t> firstOutput(slabs + 1, 0);
+  vtkSMPTools::For(0, vtkIdType(slabs), 16, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType b = first; b < last; ++b)
+    {
+      VoxelEntry* begin = entries.get() + slabStart[std::size_t(b)];
+      VoxelEntry* end = entries.get() + slabStart[std::size_t(b) + 1];
+      std::sort(begin, end);
+      std::size_t distinct = 0;
+      for (VoxelEntry* it = begin; it != end; ++it)
+      {
+        distinct += (it == begin || (it - 1)->Key() != it->Key());
+      }
+      firstOutput[std::size_t(b) + 1] = distinct;
+    }
+  });
+  for (std::size_t b = 0; b < slabs; ++b)
+  {
+    firstOutput[b + 1] += firstOutput[b];
+  }
+  const std::size_t size = firstOutput[slabs];
+  output.Keys.resize(size);
+  output.Labels.resize(size);
+  output.TriangleIds.resize(size);
+  output.Axes.resize(size);
+  vtkSMPTools::For(0, vtkIdType(slabs), 16, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType b = first; b < last; ++b)
+    {
+      std::size_t out = firstOutput[std::size_t(b)];
+      for (std::size_t i = slabStart[std::size_t(b)]; i < slabStart[std::size_t(b) + 1]; ++i)
+      {
+        const VoxelEntry& e = entries[i];
+        if (i > slabStart[std::size_t(b)] && entries[i - 1].Key() == e.Key())
+        {
+          continue;
+        }
+        output.Keys[out] = e.Key();
+        output.Labels[out] = e.Label();
+        output.TriangleIds[out] = e.TriangleId();
+        output.Axes[out] = e.Axis();
+        ++out;
+      }
+    }
+  });
+}
+
+std::uint64_t Fingerprint(const TriangleSoup& soup)
+{
+  // FNV-1a over 64-bit words, with a shift to spread the high bits of each product.
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  auto mix = [&hash](std::uint64_t word) {
+    hash ^= word;
+    hash *= 0x100000001b3ull;
+    hash ^= hash >> 29;
+  };
+  mix(soup.Points.size());
+  mix(soup.Triangles.size());
+  for (const Point3& p : soup.Points)
+  {
+    for (double c : p)
+    {
+      std::uint64_t bits;
+      std::memcpy(&bits, &c, sizeof(bits));
+      mix(bits);
+    }
+  }
+  for (const auto& t : soup.Triangles)
+  {
+    for (std::int64_t id : t)
+    {
+      mix(std::uint64_t(id));
+    }
+  }
+  return hash;
 }
 
 } // namespace dig

@@ -40,13 +40,13 @@ struct TriangleSoup
 };
 
 /// One voxel emitted by a producer, packed into one 128-bit integer so that sorting compares
-/// integers: key in the high 64 bits, then label, triangle id and axis. Label values above
-/// SteinerLabel name Steiner causes; they are folded to SteinerLabel in the VoxelSet, lower
-/// values winning.
+/// integers: key in the high 64 bits, then label, triangle id and axis. A producer may use label
+/// values above SteinerLabel to name Steiner causes (lower values win); CollectVoxels keeps them.
 struct VoxelEntry
 {
   unsigned __int128 Packed;
 
+  VoxelEntry() = default; // trivial: big entry buffers are not zero-filled before being written
   VoxelEntry(VoxelKey key, std::int32_t triangleId, std::uint8_t label, std::uint8_t axis)
     : Packed((static_cast<unsigned __int128>(key) << 64) | (std::uint64_t(label) << 40) |
         (std::uint64_t(std::uint32_t(triangleId)) << 8) | axis)
@@ -71,10 +71,14 @@ struct VoxelSink
   std::size_t Events = 0;               ///< a count the producer may keep (e.g. jumps found)
   std::size_t Degenerate = 0;           ///< zero-area triangles met (skipped)
   std::vector<std::int32_t> Scratch;    ///< reusable per-thread buffer for the producer
+  std::int64_t MinZ = MaximumCoordinate; ///< z range of the entries, for MergeSinkEntries
+  std::int64_t MaxZ = MinimumCoordinate;
 
   void Emit(const std::array<std::int64_t, 3>& c, std::int32_t triangleId, std::uint8_t label,
     std::uint8_t axis)
   {
+    this->MinZ = std::min(this->MinZ, c[2]);
+    this->MaxZ = std::max(this->MaxZ, c[2]);
     this->Entries.emplace_back(
       PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])), triangleId, label, axis);
   }
@@ -97,15 +101,25 @@ struct ProgressHooks
 };
 
 /**
+ * Sorts the entries of all sinks by (key, label, triangle id) and keeps the first entry of each
+ * key, emptying the sinks. Entries are first distributed by z (the key's most significant part,
+ * so the slabs come out in key order), then every slab is sorted on its own: cache-sized sorts,
+ * in parallel.
+ */
+DIGFILTERS_EXPORT void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output);
+
+/**
  * Runs produce(triangleId, triangle, sink) for every non-degenerate triangle, in parallel, and
- * merges the entries into `output`. Progress goes from `progressBegin` to `progressEnd`.
- * Returns false (output cleared) when aborted. `extraLabels[l]` receives how many voxels were
- * kept with entry label l (size it to the largest label + 1), `events` the producers' sum, and
- * `degenerate` the number of zero-area triangles skipped.
+ * merges the entries into `output` (MergeSinkEntries): a voxel gets the lowest label any
+ * producer gave it and, for that label, the lowest triangle id. Progress goes from
+ * `progressBegin` to `progressEnd`. Returns false (output cleared) when aborted. `events`
+ * receives the producers' sum, `degenerate` the number of zero-area triangles skipped.
+ * `expectedEntries`, an upper estimate of all entries, is reserved in every thread's sink: only
+ * the pages a thread writes become memory, and no sink is copied as it grows.
  */
 template <typename Producer>
 bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressHooks& hooks,
-  VoxelSet& output, std::vector<std::size_t>* labelCounts = nullptr, std::size_t* events = nullptr,
+  VoxelSet& output, std::size_t expectedEntries = 0, std::size_t* events = nullptr,
   std::size_t* degenerate = nullptr, double progressBegin = 0.0, double progressEnd = 1.0)
 {
   output.Clear();
@@ -123,6 +137,10 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
     const vtkIdType end = vtkIdType(n * (chunk + 1) / chunks);
     vtkSMPTools::For(begin, end, 256, [&](vtkIdType first, vtkIdType last) {
       VoxelSink& sink = sinks.Local();
+      if (sink.Entries.capacity() < expectedEntries)
+      {
+        sink.Entries.reserve(expectedEntries);
+      }
       for (vtkIdType t = first; t < last; ++t)
       {
         const CanonicalTriangle triangle = soup.Triangle(std::size_t(t));
@@ -138,45 +156,20 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
     });
     hooks.Progress(progressBegin + span * 0.8 * double(chunk + 1) / double(chunks));
   }
-
-  std::size_t total = 0;
-  std::size_t eventSum = 0, degenerateSum = 0;
-  for (auto& sink : sinks)
-  {
-    total += sink.Entries.size();
-    eventSum += sink.Events;
-    degenerateSum += sink.Degenerate;
-  }
-  std::vector<VoxelEntry> entries;
-  entries.reserve(total);
-  for (auto& sink : sinks)
-  {
-    entries.insert(entries.end(), sink.Entries.begin(), sink.Entries.end());
-    std::vector<VoxelEntry>().swap(sink.Entries);
-  }
   if (hooks.Aborted())
   {
     return false;
   }
-  vtkSMPTools::Sort(entries.begin(), entries.end());
-  hooks.Progress(progressBegin + span * 0.95);
-
-  output.Reserve(entries.size());
-  for (std::size_t i = 0; i < entries.size(); ++i)
+  std::vector<VoxelSink*> all;
+  std::size_t eventSum = 0, degenerateSum = 0;
+  for (auto& sink : sinks)
   {
-    const VoxelEntry& e = entries[i];
-    const VoxelKey key = e.Key();
-    if (i > 0 && entries[i - 1].Key() == key)
-    {
-      continue;
-    }
-    const std::uint8_t label = e.Label();
-    output.PushBack(key, label > SteinerLabel ? std::uint8_t(SteinerLabel) : label, e.TriangleId(), e.Axis());
-    if (labelCounts && label < labelCounts->size())
-    {
-      ++(*labelCounts)[label];
-    }
+    all.push_back(&sink);
+    eventSum += sink.Events;
+    degenerateSum += sink.Degenerate;
   }
+  MergeSinkEntries(all, output);
+  hooks.Progress(progressBegin + span * 0.95);
   if (events)
   {
     *events = eventSum;
@@ -188,6 +181,15 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
   hooks.Progress(progressEnd);
   return true;
 }
+
+/// An upper estimate of |N(S)| summed over the triangles (area plus half the perimeter plus one
+/// of each triangle's projection on its functional plane), for CollectVoxels' expectedEntries.
+DIGFILTERS_EXPORT std::size_t EstimateNaiveVoxels(const TriangleSoup& soup);
+
+/// A 64-bit fingerprint of the soup's scaled points and triangles: equal soups (the same mesh
+/// at the same scale factor) give equal fingerprints, so a voxel set can name the mesh it came
+/// from without being re-voxelized to check it.
+DIGFILTERS_EXPORT std::uint64_t Fingerprint(const TriangleSoup& soup);
 
 /// N(S): the naive voxelization of every triangle of the soup (DESIGN.md section 2).
 class DIGFILTERS_EXPORT NaiveVoxelizer

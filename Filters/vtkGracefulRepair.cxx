@@ -104,26 +104,41 @@ int vtkGracefulRepair::RequestData(
   dig::GracefulRepairer repairer;
   repairer.RepairJumps = this->RepairJumps;
   repairer.CloseTunnels = this->CloseTunnels;
-  const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.9);
   dig::VoxelSet repaired;
   dig::GracefulRepairStatistics statistics;
-  if (!repairer.Execute(soup, repaired, statistics, hooks))
+  // NaiveVoxelize's output names its mesh (MeshFingerprint): then its naive voxels are used as
+  // they are. Any other voxel set is checked against the mesh by voxelizing the mesh again.
+  vtkIdType fingerprint = 0;
+  const bool named = dig::GetFieldCount(input, dig::names::MeshFingerprint, fingerprint);
+  if (named && fingerprint != vtkIdType(dig::Fingerprint(soup)))
+  {
+    vtkErrorMacro("GracefulRepair: the image and the Source mesh do not belong together: the "
+                  "image was voxelized from another mesh (or at another scale factor). Connect "
+                  "the mesh that NaiveVoxelize voxelized.");
+    return 1;
+  }
+  dig::VoxelSet recomputedNaive;
+  if (!named &&
+    !dig::NaiveVoxelizer().Execute(soup, recomputedNaive, dig::FilterProgress(this, 0.0, 0.3)))
+  {
+    vtkWarningMacro("GracefulRepair: aborted.");
+    return 1;
+  }
+  if (!named && recomputedNaive.Keys != naive.Select(true).Keys)
+  {
+    vtkErrorMacro("GracefulRepair: the image and the Source mesh do not belong together: at the "
+                  "image's scale factor "
+      << xi << " the mesh gives " << recomputedNaive.Size() << " naive voxels, the image holds "
+      << naive.CountLabel(dig::NaiveLabel) << " (different voxels). Connect the mesh that NaiveVoxelize voxelized.");
+    return 1;
+  }
+  if (!repairer.Repair(soup, named ? naive : recomputedNaive, repaired, statistics,
+        dig::FilterProgress(this, named ? 0.0 : 0.3, 0.9)))
   {
     vtkWarningMacro("GracefulRepair: aborted.");
     return 1;
   }
 
-  // The image and the mesh belong together when the mesh's naive voxels are the image's.
-  const dig::VoxelSet recomputedNaive = repaired.Select(true);
-  if (recomputedNaive.Keys != naive.Select(true).Keys)
-  {
-    vtkErrorMacro("GracefulRepair: the image and the Source mesh do not belong together: at the "
-                  "image's scale factor "
-      << xi << " the mesh gives " << recomputedNaive.Size() << " naive voxels, the image holds "
-      << naive.CountLabel(dig::NaiveLabel)
-      << " (different voxels). Connect the mesh that NaiveVoxelize voxelized.");
-    return 1;
-  }
   int extent[6];
   auto* image = vtkImageData::SafeDownCast(input);
   std::array<std::int32_t, 6> bounds;

@@ -238,6 +238,12 @@ int vtkNaiveVoxelize::RequestData(
   {
     dig::SetUpLatticeImage(image, cells, xi);
   }
+  else if (double(voxels.Size()) >= dig::MaximumVoxelListSize)
+  {
+    vtkErrorMacro("NaiveVoxelize: " << voxels.Size() << " voxels; a voxel list holds fewer than "
+                                    << dig::MaximumVoxelListSize << ".");
+    return 1;
+  }
   else if (double(voxels.Size()) * dig::VoxelListBytesPerVoxel > this->MemoryLimit * 1024.0 * 1024.0)
   {
     vtkErrorMacro("NaiveVoxelize: the voxel list of " << voxels.Size() << " voxels would need "
@@ -249,6 +255,7 @@ int vtkNaiveVoxelize::RequestData(
   dig::SetFieldCount(output, "NumberOfVoxels", vtkIdType(voxels.Size()));
   dig::SetFieldCount(output, "NumberOfTriangles", vtkIdType(soup.Size()));
   dig::SetFieldCount(output, "NumberOfDegenerateTriangles", vtkIdType(degenerate));
+  dig::SetFieldCount(output, dig::names::MeshFingerprint, vtkIdType(dig::Fingerprint(soup)));
   this->UsedScaleFactor = xi;
   if (degenerate > 0)
   {

@@ -10,6 +10,7 @@
 #include "vtkNaiveVoxelize.h"
 #include "vtkVoxelTopology.h"
 
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -113,6 +114,97 @@ TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
     }
   }
   std::printf("largest tunnel-closing share: %.2f%% of the naive voxels\n", 100 * worstTunnelShare);
+}
+
+TEST(GracefulRepair, EveryPathEqualsTheRuleAppliedToEveryCandidate)
+{
+  // Reference: every triangle's naive voxels, jump Steiner voxels and every tunnel-closing
+  // column (none skipped), the lowest (cause, triangle id) winning per voxel, in a std::map.
+  // GracefulRepairer::Execute (which skips candidates that are their triangle's own naive
+  // voxels, and merges by z slab), the filter on NaiveVoxelize's output (naive voxels taken
+  // from its input by MeshFingerprint) and the filter on an input without the fingerprint
+  // (naive voxels recomputed and compared) must all give exactly this set.
+  using Winner = std::array<std::int64_t, 3>; // cause, triangle id, axis
+  for (const auto& known : digtest::KnownGenusMeshes())
+  {
+    for (unsigned rotation : { 0u, 2u })
+    {
+      vtkSmartPointer<vtkPolyData> mesh =
+        rotation == 0 ? known.Mesh : digtest::Rotate(known.Mesh, 100 + rotation);
+      SCOPED_TRACE(known.Name + " rotation " + std::to_string(rotation));
+      const Chain chain = RunChain(mesh, 64);
+      dig::TriangleSoup soup;
+      dig::SoupReport report;
+      dig::BuildTriangleSoup(mesh, chain.ScaleFactor, soup, report);
+      std::map<dig::VoxelKey, Winner> reference;
+      auto offer = [&reference](const std::array<std::int64_t, 3>& c, Winner w) {
+        auto it = reference.emplace(Key(c), w).first;
+        it->second = std::min(it->second, w);
+      };
+      std::vector<std::int32_t> scratch;
+      std::size_t jumps = 0;
+      for (std::size_t t = 0; t < soup.Size(); ++t)
+      {
+        const dig::CanonicalTriangle triangle = soup.Triangle(t);
+        const std::int64_t id = std::int64_t(t), axis = triangle.FunctionalAxis;
+        triangle.ForEachNaiveVoxel([&](const std::array<std::int64_t, 3>& c) {
+          offer(c, { dig::GracefulRepairer::Naive, id, axis });
+        });
+        dig::GracefulRepairer::ForEachJump(triangle, scratch,
+          [&](const std::array<std::int64_t, 3>& steiner, const std::array<std::int64_t, 3>&,
+            const std::array<std::int64_t, 3>&) {
+            offer(steiner, { dig::GracefulRepairer::JumpSteiner, id, axis });
+            ++jumps;
+          });
+        for (int other = 0; other < 3; ++other)
+        {
+          const std::array<int, 2> axes = dig::PlaneAxes(other);
+          triangle.ForEachColumn(other, [&](std::int64_t u, std::int64_t v, double height) {
+            std::array<std::int64_t, 3> c;
+            c[axes[0]] = u;
+            c[axes[1]] = v;
+            c[other] = dig::RoundToLattice(height);
+            offer(c, { dig::GracefulRepairer::TunnelSteiner, id, axis });
+          });
+        }
+      }
+      dig::VoxelSet expected;
+      std::array<std::size_t, 4> causes{ { 0, 0, 0, 0 } };
+      for (const auto& entry : reference)
+      {
+        const Winner& w = entry.second;
+        ++causes[std::size_t(w[0])];
+        expected.PushBack(entry.first, std::uint8_t(std::min<std::int64_t>(w[0], dig::SteinerLabel)),
+          std::int32_t(w[1]), std::uint8_t(w[2]));
+      }
+
+      dig::VoxelSet direct;
+      dig::GracefulRepairStatistics statistics;
+      ASSERT_TRUE(dig::GracefulRepairer().Execute(soup, direct, statistics));
+      EXPECT_EQ(statistics.NaiveVoxels, causes[dig::GracefulRepairer::Naive]);
+      EXPECT_EQ(statistics.JumpSteinerVoxels, causes[dig::GracefulRepairer::JumpSteiner]);
+      EXPECT_EQ(statistics.TunnelSteinerVoxels, causes[dig::GracefulRepairer::TunnelSteiner]);
+      EXPECT_EQ(statistics.Jumps, jumps);
+      vtkNew<vtkImageData> unnamed;
+      unnamed->DeepCopy(chain.Naive);
+      unnamed->GetFieldData()->RemoveArray(dig::names::MeshFingerprint);
+      vtkNew<vtkGracefulRepair> repair;
+      repair->SetInputData(unnamed);
+      repair->SetSourceData(mesh);
+      repair->Update();
+      dig::VoxelSet recomputed;
+      double xi = 0;
+      std::string error;
+      ASSERT_TRUE(dig::ReadVoxelSet(repair->GetImageDataOutput(), recomputed, xi, error)) << error;
+      for (const dig::VoxelSet* actual : std::vector<const dig::VoxelSet*>{ &direct, &chain.RepairedVoxels, &recomputed })
+      {
+        EXPECT_EQ(actual->Keys, expected.Keys);
+        EXPECT_EQ(actual->Labels, expected.Labels);
+        EXPECT_EQ(actual->TriangleIds, expected.TriangleIds);
+        EXPECT_EQ(actual->Axes, expected.Axes);
+      }
+    }
+  }
 }
 
 TEST(GracefulRepair, EverySteinerVoxelMeetsTheTriangleThatCausedIt)
@@ -279,6 +371,25 @@ TEST(GracefulRepairBadInput, MeshThatDoesNotBelongToTheImage)
   repair->SetSourceData(digtest::MakeTorus());
   repair->Update();
   EXPECT_NE(capture->Errors.find("do not belong together"), std::string::npos) << capture->Errors;
+  EXPECT_EQ(repair->GetImageDataOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(GracefulRepairBadInput, MeshThatDoesNotBelongToAnImageWithoutFingerprint)
+{
+  // Without NaiveVoxelize's MeshFingerprint, the mesh is voxelized again and compared.
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  voxelize->SetInputData(digtest::MakeSphere(2000));
+  voxelize->Update();
+  vtkNew<vtkImageData> unnamed;
+  unnamed->DeepCopy(voxelize->GetImageDataOutput());
+  unnamed->GetFieldData()->RemoveArray(dig::names::MeshFingerprint);
+  vtkNew<vtkGracefulRepair> repair;
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(repair);
+  repair->SetInputData(unnamed);
+  repair->SetSourceData(digtest::MakeTorus());
+  repair->Update();
+  EXPECT_NE(capture->Errors.find("(different voxels)"), std::string::npos) << capture->Errors;
   EXPECT_EQ(repair->GetImageDataOutput()->GetNumberOfCells(), 0);
 }
 
