@@ -11,6 +11,7 @@ set(sources
   digGeodesicBFS.cxx
   digGracefulRepair.cxx
   digImageBridge.cxx
+  digMemory.cxx
   digParallel.cxx
   digTriangleSoup.cxx
   digVoxelSet.cxx
@@ -23,6 +24,7 @@ set(headers
   digGeodesicBFS.h
   digGracefulRepair.h
   digImageBridge.h
+  digMemory.h
   digParallel.h
   digTriangleRaster.h
   digTriangleSoup.h

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digImageBridge.h"
 
+#include "digMemory.h"
+
 #include <vtkPointData.h>
 #include <vtkDataSetAttributes.h>
 #include <algorithm>
@@ -164,6 +166,17 @@ struct CellLocator
   }
 };
 
+/// Gives `array` `values` uninitialized values in an AllocateBuffer buffer (huge pages when big:
+/// these arrays are sized by the grid or the voxels) that the array owns and frees.
+template <typename ArrayType>
+typename ArrayType::ValueType* AllocateValues(ArrayType* array, vtkIdType values)
+{
+  using Value = typename ArrayType::ValueType;
+  auto* buffer = static_cast<Value*>(AllocateBuffer(std::size_t(std::max<vtkIdType>(values, 0)) * sizeof(Value)));
+  array->SetArray(buffer, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return buffer;
+}
+
 /// The lattice key of every point of a voxel list; false when a point is off the lattice range.
 bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
 {
@@ -301,8 +314,7 @@ void ScatterVoxelValues(const std::vector<VoxelKey>& keys, const std::vector<std
 {
   const vtkIdType tuples = IsVoxelList(output) ? output->GetNumberOfPoints() : output->GetNumberOfCells();
   array->SetNumberOfComponents(1);
-  array->SetNumberOfValues(tuples);
-  int* out = array->GetPointer(0);
+  int* out = AllocateValues(array, tuples);
   vtkSMPTools::Fill(out, out + tuples, fill);
   const std::vector<std::int64_t> where = LocateVoxels(output, keys);
   for (std::size_t i = 0; i < keys.size(); ++i)
@@ -342,22 +354,20 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
 
   vtkNew<vtkUnsignedCharArray> labels;
   labels->SetName(names::VoxelLabel);
-  labels->SetNumberOfValues(tuples);
+  std::uint8_t* label = AllocateValues(labels.Get(), tuples);
   vtkNew<vtkIntArray> triangles;
   triangles->SetName(names::TriangleId);
-  triangles->SetNumberOfValues(tuples);
+  int* triangle = AllocateValues(triangles.Get(), tuples);
   vtkNew<vtkSignedCharArray> axes;
   axes->SetName(names::FunctionalAxis);
-  axes->SetNumberOfValues(tuples);
-  std::uint8_t* label = labels->GetPointer(0);
-  int* triangle = triangles->GetPointer(0);
-  signed char* axis = axes->GetPointer(0);
+  signed char* axis = AllocateValues(axes.Get(), tuples);
   if (list)
   {
+    vtkNew<vtkFloatArray> coordinates;
+    coordinates->SetNumberOfComponents(3);
+    float* xyz = AllocateValues(coordinates.Get(), 3 * tuples);
     vtkNew<vtkPoints> points;
-    points->SetDataTypeToFloat();
-    points->SetNumberOfPoints(tuples);
-    float* xyz = static_cast<float*>(points->GetVoidPointer(0));
+    points->SetData(coordinates);
     // One vertex cell per point, in 32-bit storage (half the memory) while ids fit.
     using Id = vtkTypeInt32;
     if (double(tuples) >= MaximumVoxelListSize)
@@ -366,10 +376,8 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
       return;
     }
     vtkNew<vtkTypeInt32Array> offsets, connectivity;
-    offsets->SetNumberOfValues(tuples + 1);
-    connectivity->SetNumberOfValues(tuples);
-    Id* offset = offsets->GetPointer(0);
-    Id* ids = connectivity->GetPointer(0);
+    Id* offset = AllocateValues(offsets.Get(), tuples + 1);
+    Id* ids = AllocateValues(connectivity.Get(), tuples);
     vtkSMPTools::For(0, tuples, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
@@ -397,8 +405,7 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
     // then draws the voxels as cubes, as in the paper's figures, with no Threshold.
     vtkNew<vtkUnsignedCharArray> ghosts;
     ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
-    ghosts->SetNumberOfValues(tuples);
-    std::uint8_t* ghost = ghosts->GetPointer(0);
+    std::uint8_t* ghost = AllocateValues(ghosts.Get(), tuples);
     vtkSMPTools::Fill(label, label + tuples, std::uint8_t(EmptyLabel));
     vtkSMPTools::Fill(triangle, triangle + tuples, -1);
     vtkSMPTools::Fill(axis, axis + tuples, static_cast<signed char>(-1));

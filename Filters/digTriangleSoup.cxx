@@ -24,7 +24,7 @@ bool NaiveVoxelizer::Execute(const TriangleSoup& soup, VoxelSet& output, const P
 
 std::size_t EstimateNaiveVoxels(const TriangleSoup& soup)
 {
-  vtkSMPThreadLocal<double> sums;
+  vtkSMPThreadLocal<double> sums(0.0); // without the exemplar a double starts undefined
   vtkSMPTools::For(0, vtkIdType(soup.Size()), [&](vtkIdType first, vtkIdType last) {
     double& sum = sums.Local();
     for (vtkIdType t = first; t < last; ++t)
@@ -112,7 +112,8 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
   }
   slabStart[slabs] = running;
 
-  std::unique_ptr<VoxelEntry[]> entries(new VoxelEntry[total]);
+  std::unique_ptr<VoxelEntry[], decltype(&std::free)> entries(
+    static_cast<VoxelEntry*>(AllocateBuffer(total * sizeof(VoxelEntry))), &std::free);
   vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)
     {
@@ -121,7 +122,7 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
       {
         entries[next[slabOf(e)]++] = e;
       }
-      std::vector<VoxelEntry>().swap(sinks[std::size_t(s)]->Entries);
+      decltype(VoxelSink::Entries)().swap(sinks[std::size_t(s)]->Entries);
     }
   });
 

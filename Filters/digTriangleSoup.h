@@ -13,6 +13,7 @@
 #ifndef digTriangleSoup_h
 #define digTriangleSoup_h
 
+#include "digMemory.h"
 #include "digTriangleRaster.h"
 #include "digVoxelSet.h"
 
@@ -67,7 +68,7 @@ inline bool operator<(const VoxelEntry& a, const VoxelEntry& b)
 /// What one thread's producer calls write into.
 struct VoxelSink
 {
-  std::vector<VoxelEntry> Entries;
+  std::vector<VoxelEntry, BufferAllocator<VoxelEntry>> Entries;
   std::size_t Events = 0;               ///< a count the producer may keep (e.g. jumps found)
   std::size_t Degenerate = 0;           ///< zero-area triangles met (skipped)
   std::vector<std::int32_t> Scratch;    ///< reusable per-thread buffer for the producer

@@ -17,6 +17,7 @@
 #define digVoxelSet_h
 
 #include "DIGFiltersModule.h"
+#include "digMemory.h"
 
 #include <array>
 #include <cstdint>
@@ -171,8 +172,9 @@ public:
   std::array<std::int64_t, 3> Dimensions{ { 0, 0, 0 } };
 
 private:
-  std::vector<std::uint64_t> Bits;
-  std::vector<std::uint32_t> Ranks;
+  // Box-sized: huge-page buffers (digMemory.h), which fault in many times faster.
+  std::vector<std::uint64_t, BufferAllocator<std::uint64_t>> Bits;
+  std::vector<std::uint32_t, BufferAllocator<std::uint32_t>> Ranks;
   std::vector<std::int64_t> Positions;
 };
 

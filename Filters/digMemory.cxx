@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "digMemory.h"
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace dig
+{
+
+void* AllocateBuffer(std::size_t bytes)
+{
+  if (bytes == 0)
+  {
+    bytes = 1;
+  }
+  if (bytes < LargeBufferBytes)
+  {
+    if (void* p = std::malloc(bytes))
+    {
+      return p;
+    }
+    throw std::bad_alloc();
+  }
+  constexpr std::size_t hugePage = std::size_t(2) << 20;
+  const std::size_t rounded = (bytes + hugePage - 1) / hugePage * hugePage;
+  void* p = nullptr;
+  if (posix_memalign(&p, hugePage, rounded) != 0 || !p)
+  {
+    throw std::bad_alloc();
+  }
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  madvise(p, rounded, MADV_HUGEPAGE); // a hint: without huge pages the memory still works
+#endif
+  return p;
+}
+
+} // namespace dig
