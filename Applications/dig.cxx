@@ -29,6 +29,7 @@
 #include <vtkXMLWriter.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,7 @@
 #include <iostream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace
 {
@@ -49,7 +51,8 @@ void Usage()
                "default: the first voxel), extracts the DIGs every T voxels (default 5), writes\n"
                "voxels.vti (voxels.vtp with --voxel-list, the sparse representation for large\n"
                "resolutions), digs.vtp and levelgraph.vtp to DIR (default: .) and prints the\n"
-               "topology read from the DIGs beside the voxel set's Betti numbers.\n";
+               "topology read from the DIGs beside the voxel set's Betti numbers. Each stage's\n"
+               "progress goes to stderr (one line rewritten in place on a terminal).\n";
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix)
@@ -86,16 +89,49 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
   return nullptr;
 }
 
-// Progress on a terminal: one line per stage, rewritten in place.
-void ShowProgress(vtkObject* caller, unsigned long, void*, void* callData)
+// Progress of the stage being updated, on stderr so that it never mixes with the table on
+// stdout. On a terminal one line per stage is rewritten in place ('\r'); otherwise (a log, a
+// pipe) a few plain lines per stage: its start, each quarter reached and its end.
+struct ProgressLine
 {
-  if (!isatty(STDERR_FILENO))
+  bool Terminal = isatty(STDERR_FILENO) != 0;
+  const char* Stage = "";
+  std::chrono::steady_clock::time_point Start;
+  int Shown = -1; // last percent written (terminal) or last quarter written (plain lines)
+
+  double Elapsed() const
   {
-    return;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
   }
-  const double progress = *static_cast<double*>(callData);
-  std::fprintf(stderr, "\r%-16s %3d%%%s", caller->GetClassName() + 3, int(progress * 100 + 0.5),
-    progress >= 1.0 ? "\n" : "");
+  void Write(int percent, bool last) const
+  {
+    std::fprintf(stderr, this->Terminal ? "\r%-22s %3d%% %8.2f s%s" : "dig: %-22s %3d%% %8.2f s%s",
+      this->Stage, percent, this->Elapsed(), last || !this->Terminal ? "\n" : "");
+    std::fflush(stderr);
+  }
+  void Begin(const char* stage)
+  {
+    this->Stage = stage;
+    this->Start = std::chrono::steady_clock::now();
+    this->Shown = 0;
+    this->Write(0, false);
+  }
+  void Update(double progress)
+  {
+    const int percent = std::min(99, std::max(0, int(progress * 100.0))); // 100 is End's
+    const int shown = this->Terminal ? percent : percent / 25;
+    if (shown > this->Shown)
+    {
+      this->Shown = shown;
+      this->Write(percent, false);
+    }
+  }
+  void End() const { this->Write(100, true); }
+};
+
+void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  static_cast<ProgressLine*>(clientData)->Update(*static_cast<double*>(callData));
 }
 
 void PrintRow(vtkTable* table)
@@ -181,8 +217,11 @@ int main(int argc, char* argv[])
     return 2;
   }
 
+  ProgressLine progressLine;
   vtkNew<vtkCallbackCommand> progress;
-  progress->SetCallback(ShowProgress);
+  progress->SetCallback(OnProgress);
+  progress->SetClientData(&progressLine);
+  reader->AddObserver(vtkCommand::ProgressEvent, progress);
 
   vtkNew<vtkNaiveVoxelize> voxelize;
   voxelize->SetInputConnection(reader->GetOutputPort());
@@ -220,20 +259,25 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkVoxelTopology> naiveTopology;
   naiveTopology->SetInputConnection(voxelize->GetOutputPort());
+  naiveTopology->AddObserver(vtkCommand::ProgressEvent, progress);
 
   // Each stage updated on its own, so that --timings can say where the time goes.
   const std::pair<const char*, vtkAlgorithm*> stages[] = { { "read", reader },
     { "NaiveVoxelize", voxelize }, { "GracefulRepair", repair }, { "GeodesicBFS", bfs },
     { "DIGExtract", extract }, { "VoxelTopology (naive)", naiveTopology } };
+  std::vector<double> seconds;
   for (const auto& stage : stages)
   {
-    const auto start = std::chrono::steady_clock::now();
+    progressLine.Begin(stage.first);
     stage.second->Update();
-    const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (timings)
+    seconds.push_back(progressLine.Elapsed());
+    progressLine.End();
+  }
+  if (timings)
+  {
+    for (std::size_t i = 0; i < seconds.size(); ++i)
     {
-      std::printf("  %-22s %8.3f s\n", stage.first, seconds);
+      std::printf("  %-22s %8.3f s\n", stages[i].first, seconds[i]);
     }
   }
   vtkDataSet* voxels = bfs->GetOutput();

@@ -112,6 +112,7 @@ int vtkDIGExtract::RequestData(
   digsOut->Initialize();
   graphOut->Initialize();
   table->Initialize();
+  this->Genus = this->Handles = this->NumberOfLevels = this->NumberOfDIGs = -1;
   if (dig::IsQuietEmptyRank())
   {
     return 1; // rank 0 holds the voxels of a distributed run (digParallel.h)
@@ -275,6 +276,7 @@ int vtkDIGExtract::RequestData(
     graphOut->GetPointData()->AddArray(distance);
     graphOut->GetPointData()->AddArray(size);
     graphOut->GetPointData()->AddArray(kind);
+    graphOut->GetPointData()->SetActiveScalars("Level"); // ParaView colours it by Level on Show
   }
 
   // Port 2: the topology table, with the independent check beside it.
@@ -312,6 +314,10 @@ int vtkDIGExtract::RequestData(
     agrees->InsertNextValue(voxelTopology.Genus >= 0 && voxelTopology.Genus == result.Genus ? 1 : 0);
     addColumn(agrees);
   }
+  this->Genus = int(result.Genus);
+  this->Handles = int(result.PaperHandles);
+  this->NumberOfLevels = int(result.Distances.size());
+  this->NumberOfDIGs = int(result.DIGs.size());
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -328,4 +334,8 @@ void vtkDIGExtract::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << d;
   }
   os << "\n";
+  os << indent << "Genus: " << this->Genus << "\n";
+  os << indent << "Handles: " << this->Handles << "\n";
+  os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
+  os << indent << "NumberOfDIGs: " << this->NumberOfDIGs << "\n";
 }

@@ -14,7 +14,8 @@
  * `Distance`, `ComponentId`, `VoxelLabel`; cell arrays `Level`, `ComponentId`, `IsClosed`,
  * `IsZeroMinimal`, `NumberOfVoxels`, `SteinerReplacements` (Lemma 2) on vertices and lines alike.
  * Output port 1, vtkPolyData level graph: a point per node at its voxels' centroid, a line per
- * edge; point arrays `Level`, `Distance`, `Size`, `NodeKind` (0 DIG, 1 band).
+ * edge; point arrays `Level`, `Distance`, `Size`, `NodeKind` (0 DIG, 1 band). On both polydata
+ * outputs `Level` is the active point scalars, so ParaView colours them by level on Show.
  * Output port 2, vtkTable, one row: `Genus` (cycle rank of the level graph), `Handles` (the
  * paper's rule), `SplitEvents`, `MergeEvents`, `ArticulationLevels` (distances, text),
  * `NumberOfLevels`, `NumberOfDIGs`, then `B0`, `B1`, `B2`, `EulerCharacteristic` and `VoxelGenus`
@@ -71,6 +72,15 @@ public:
   vtkPolyData* GetLevelGraph();
   vtkTable* GetTopology();
 
+  ///@{
+  /// Key numbers of the Topology table of the last execution, for ParaView's information-only
+  /// properties (the panel cannot show a table cell); -1 before a successful execution.
+  vtkGetMacro(Genus, int);
+  vtkGetMacro(Handles, int);
+  vtkGetMacro(NumberOfLevels, int);
+  vtkGetMacro(NumberOfDIGs, int);
+  ///@}
+
 protected:
   vtkDIGExtract();
   ~vtkDIGExtract() override = default;
@@ -84,6 +94,11 @@ protected:
   int FirstLevel = 1;
   int LastLevel = -1;
   std::vector<int> Distances;
+
+  int Genus = -1;
+  int Handles = -1;
+  int NumberOfLevels = -1;
+  int NumberOfDIGs = -1;
 
 private:
   vtkDIGExtract(const vtkDIGExtract&) = delete;

@@ -14,6 +14,7 @@
         (lowest triangle id of the voxel, -1 elsewhere) and FunctionalAxis (0, 1, 2; -1
         elsewhere). Polygons are triangulated, strips split, lines and vertices ignored,
         zero-area triangles skipped and counted (field data NumberOfDegenerateTriangles).
+        Shown as cubes coloured by VoxelLabel, as categories (naive, Steiner).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -82,6 +83,9 @@
       <Hints>
         <!-- Empty cells are blanked: Surface shows the voxels as cubes. -->
         <RepresentationType view="RenderView" type="Surface" />
+        <!-- Coloured by the active scalars on Show/Apply, which 5.11 drops for 3D images
+             (Plugin/vtkDIGPipelineController.h). -->
+        <DIGColoring />
         <ShowInMenu category="DIG" />
       </Hints>
     </SourceProxy>
@@ -137,6 +141,9 @@
       <Hints>
         <!-- Empty cells are blanked: Surface shows the voxels as cubes. -->
         <RepresentationType view="RenderView" type="Surface" />
+        <!-- Coloured by the active scalars on Show/Apply, which 5.11 drops for 3D images
+             (Plugin/vtkDIGPipelineController.h). -->
+        <DIGColoring />
         <ShowInMenu category="DIG" />
       </Hints>
     </SourceProxy>
@@ -291,6 +298,9 @@
       <Hints>
         <!-- Empty cells are blanked: Surface shows the voxels as cubes. -->
         <RepresentationType view="RenderView" type="Surface" />
+        <!-- Coloured by the active scalars on Show/Apply, which 5.11 drops for 3D images
+             (Plugin/vtkDIGPipelineController.h). -->
+        <DIGColoring />
         <ShowInMenu category="DIG" />
       </Hints>
     </SourceProxy>
@@ -307,7 +317,9 @@
         graph joins the DIG components and the components of the bands between levels that
         touch; its cycle rank is the Genus of the table (port 2), beside the paper's handle rule
         (Handles), the split and merge events, the articulation levels and the voxel set's own
-        Betti numbers (B0, B1, B2, EulerCharacteristic, VoxelGenus, Agrees).
+        Betti numbers (B0, B1, B2, EulerCharacteristic, VoxelGenus, Agrees). Genus, Handles
+        and NumberOfLevels (NumberOfDIGs under advanced) are also shown, read only, in the
+        Properties panel after Apply. The DIGs and the level graph are coloured by Level.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -342,6 +354,43 @@
           Explicit level distances; when any are given they replace the Tau levels.
         </Documentation>
       </IntVectorProperty>
+      <!-- The table's key numbers in the Properties panel: information-only properties are
+           hidden unless panel_visibility is given (5.11 vtkSMProperty::ReadXMLAttributes
+           defaults them to "never"); pqProxyWidget then draws them read-only, refreshed after
+           each Apply (pqPropertiesPanel::apply -> UpdatePipelineInformation). -->
+      <IntVectorProperty name="Genus" command="GetGenus" information_only="1"
+        number_of_elements="1" default_values="-1" panel_visibility="default">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          Read only: the Genus of the Topology table (cycle rank of the level graph), -1 until
+          the filter has run.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Handles" command="GetHandles" information_only="1"
+        number_of_elements="1" default_values="-1" panel_visibility="default">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          Read only: the Handles of the Topology table (the paper's handle rule), -1 until the
+          filter has run.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfLevels" command="GetNumberOfLevels"
+        information_only="1" number_of_elements="1" default_values="-1"
+        panel_visibility="default">
+        <SimpleIntInformationHelper />
+        <Documentation>Read only: how many level distances were extracted (-1 until run).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfDIGs" command="GetNumberOfDIGs" information_only="1"
+        number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <SimpleIntInformationHelper />
+        <Documentation>Read only: how many DIG components were found (-1 until run).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Topology (read only)">
+        <Property name="Genus" />
+        <Property name="Handles" />
+        <Property name="NumberOfLevels" />
+        <Property name="NumberOfDIGs" />
+      </PropertyGroup>
       <OutputPort name="DIGs" index="0" />
       <OutputPort name="LevelGraph" index="1" />
       <OutputPort name="Topology" index="2" />

@@ -6,7 +6,13 @@
   which is what makes ParaView 5.11's pqIntVectorPropertyWidget draw a slider (no hint exists
   or is needed for that); the same holds for NaiveVoxelize's Resolution and Padding;
 - DIGExtract: the Topology port (2) prefers a spreadsheet view (View hint with port="2"),
-  the DIGs and the level graph stay in the view at hand.
+  the DIGs and the level graph stay in the view at hand;
+- DIGExtract: Genus, Handles, NumberOfLevels are information-only properties that the
+  Properties panel shows (panel_visibility given: 5.11 hides information-only properties by
+  default) and that follow the Topology table once the pipeline has run;
+- default colouring on Show (the controller paraview.simple and the GUI's Apply share): voxel
+  images by VoxelLabel with a categorical naive/Steiner colour map, DIGs and level graph by
+  Level.
 """
 import dig_test_support as support
 from paraview import servermanager
@@ -78,3 +84,47 @@ labels = vtk_to_numpy(image.GetCellData().GetArray("VoxelLabel"))
 ghosts = vtk_to_numpy(image.GetCellData().GetArray("vtkGhostType"))
 support.check(((ghosts == 32) == (labels == 0)).all() and ((ghosts == 0) == (labels != 0)).all(),
               "empty cells, and only they, are blanked (HIDDENCELL)")
+
+# Key numbers in the Properties panel: information-only, visible, equal to the table's row.
+for name in ("Genus", "Handles", "NumberOfLevels"):
+    prop = digs.SMProxy.GetProperty(name)
+    support.check(prop is not None and prop.GetInformationOnly()
+                  and prop.GetPanelVisibility() == "default",
+                  "DIGExtract %s is an information-only property the panel shows" % name)
+support.check(digs.SMProxy.GetProperty("NumberOfDIGs").GetPanelVisibility() == "advanced",
+              "NumberOfDIGs is shown under advanced")
+support.check(digs.Genus == -1, "Genus reads -1 before the filter has run (%s)" % digs.Genus)
+digs.UpdatePipeline()
+digs.UpdatePipelineInformation()  # what the panel's Apply does after showing the outputs
+table = servermanager.Fetch(digs, idx=2)
+for name in ("Genus", "Handles", "NumberOfLevels", "NumberOfDIGs"):
+    expected = table.GetColumnByName(name).GetValue(0)
+    value = digs.GetPropertyValue(name)
+    support.check(value == expected, "%s information %s == the Topology table's %s"
+                  % (name, value, expected))
+support.check(digs.Genus >= 0, "Genus is set once the filter has run (%s)" % digs.Genus)
+digs.Tau = 3
+digs.UpdatePipeline()
+digs.UpdatePipelineInformation()
+levels = servermanager.Fetch(digs, idx=2).GetColumnByName("NumberOfLevels").GetValue(0)
+support.check(digs.NumberOfLevels == levels,
+              "NumberOfLevels follows a new Tau (%s levels)" % digs.NumberOfLevels)
+
+# Default colouring, on a view of its own so that no upstream display is inherited from.
+colour_view = CreateRenderView()
+repaired = GracefulRepair(Input=naive, Source=mesh)
+expected_colours = [(naive, 0, "VoxelLabel"), (repaired, 0, "VoxelLabel"), (digs, 0, "Level"),
+                    (digs, 1, "Level")]
+for proxy, port, array in expected_colours:
+    for other in GetSources().values():  # no inherited colouring: one display at a time
+        for p in range(other.GetNumberOfOutputPorts()):
+            Hide(OutputPort(other, p), colour_view)
+    display = Show(OutputPort(proxy, port), colour_view)
+    support.check(display.ColorArrayName[1] == array,
+                  "%s port %d is coloured by %s on Show (%s)"
+                  % (proxy.GetXMLLabel(), port, array, display.ColorArrayName))
+lut = GetColorTransferFunction("VoxelLabel")
+support.check(lut.InterpretValuesAsCategories == 1
+              and list(lut.Annotations) == ["1", "naive", "2", "Steiner"]
+              and len(lut.IndexedColors) == 6,
+              "VoxelLabel's colour map is categorical: naive, Steiner (%s)" % list(lut.Annotations))

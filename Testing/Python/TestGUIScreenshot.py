@@ -7,7 +7,9 @@ screenshot, and exits (--exit). --dr keeps the user's settings (and their dialog
 
 Checks: paraview finished within the time limit, the script's status file says it ran to the
 end with the plugin loaded by the GUI, no Python traceback in paraview's output, the default
-displays and preferred views the XML hints ask for, and the screenshot itself: the requested
+displays (voxels coloured by VoxelLabel, DIGs and level graph by Level) and preferred views the
+XML hints ask for, DIGExtract's information-only properties (Genus, Handles, NumberOfLevels:
+what the Properties panel shows) equal to its table, and the screenshot itself: the requested
 size, a background and a measurable share of foreground, green (DIG) and red (seed) pixels.
 """
 import json
@@ -92,12 +94,21 @@ print("default displays in the GUI's render view:")
 for name, display in sorted(status["representations"].items()):
     print("  %-22s %-10s coloured by %s" % (name, display["Representation"],
                                               display["ColorArrayName"][1] or "(solid)"))
+for name, array in (("NaiveVoxelize", "VoxelLabel"), ("GracefulRepair", "VoxelLabel"),
+                    ("DIGExtract:DIGs", "Level"), ("DIGExtract:LevelGraph", "Level")):
+    check(status["representations"][name]["ColorArrayName"][1] == array,
+          "the GUI shows %s coloured by %s" % (name, array))
 print("preferred views:", status["preferred_views"])
 check(status["preferred_views"].get("DIGExtract:2") == "SpreadSheetView",
       "the Topology port opens in a spreadsheet (View hint, port 2)")
 print(dig_scene.format_topology("Topology table from the GUI (mug, seed at the handle):",
                                 status["topology"]))
 topology = dict(status["topology"])
+print("DIGExtract panel information:", status["panel_information"])
+for name in ("Genus", "Handles", "NumberOfLevels"):
+    value, visibility = status["panel_information"][name]
+    check(str(value) == topology.get(name) and visibility == "default",
+          "the Properties panel's %s (%s) is the table's" % (name, value))
 check(topology.get("Genus") == "1", "the GUI's DIGExtract finds the mug's genus 1")
 
 ok = dig_image_check.check(screenshot, size=(WIDTH, HEIGHT), min_red=0.0003, min_green=0.01,

@@ -85,6 +85,13 @@ def main():
     simple.SaveScreenshot(os.environ["DIG_SCREENSHOT"], view, ImageResolution=[width, height])
     step("saved %s" % os.environ["DIG_SCREENSHOT"])
     status["topology"] = chain.topology()
+    # The information-only properties the Properties panel shows, refreshed the way its Apply
+    # does (pqPropertiesPanel::apply -> UpdatePipelineInformation).
+    chain.digs.UpdatePipelineInformation()
+    status["panel_information"] = {
+        name: [chain.digs.GetPropertyValue(name),
+               chain.digs.SMProxy.GetProperty(name).GetPanelVisibility()]
+        for name in ("Genus", "Handles", "NumberOfLevels")}
     status["seconds"] = round(time.time() - start, 2)
     status["ok"] = True
 

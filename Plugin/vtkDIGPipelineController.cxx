@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDIGPipelineController.h"
+
+#include <vtkObjectFactory.h>
+#include <vtkPVXMLElement.h>
+#include <vtkSMPVRepresentationProxy.h>
+#include <vtkSMProperty.h>
+#include <vtkSMPropertyHelper.h>
+#include <vtkSMSourceProxy.h>
+#include <vtkVersion.h>
+
+#include <cstring>
+
+vtkStandardNewMacro(vtkDIGPipelineController);
+
+namespace
+{
+bool WantsDIGColoring(vtkSMProxy* representation)
+{
+  vtkSMProperty* input = representation->GetProperty("Input");
+  vtkSMProxy* producer = input ? vtkSMPropertyHelper(input).GetAsProxy() : nullptr;
+  vtkPVXMLElement* hints = producer ? producer->GetHints() : nullptr;
+  return hints && hints->FindNestedElementByName("DIGColoring");
+}
+
+// VoxelLabel 1 naive, 2 Steiner as two colours with a legend (0, empty, is blanked).
+void MakeVoxelLabelCategorical(vtkSMProxy* representation)
+{
+  vtkSMProperty* lutProperty = representation->GetProperty("LookupTable");
+  vtkSMProxy* lut = lutProperty ? vtkSMPropertyHelper(lutProperty).GetAsProxy() : nullptr;
+  if (!lut || !lut->GetProperty("Annotations") ||
+    vtkSMPropertyHelper(lut, "Annotations").GetNumberOfElements() != 0)
+  {
+    return; // the user's (or a state file's) map stays
+  }
+  const char* annotations[] = { "1", "naive", "2", "Steiner" };
+  vtkSMPropertyHelper annotationsHelper(lut, "Annotations");
+  annotationsHelper.SetNumberOfElements(4);
+  for (unsigned int i = 0; i < 4; ++i)
+  {
+    annotationsHelper.Set(i, annotations[i]);
+  }
+  const double colours[] = { 0.70, 0.74, 0.80, 0.95, 0.55, 0.10 }; // grey-blue, orange
+  vtkSMPropertyHelper(lut, "IndexedColors").Set(colours, 6);
+  vtkSMPropertyHelper(lut, "IndexedLookup").Set(1); // "Interpret Values As Categories"
+  lut->UpdateVTKObjects();
+}
+
+// Registered when the plugin library is loaded (GUI, pvpython, pvbatch alike).
+class vtkDIGControllerFactory : public vtkObjectFactory
+{
+public:
+  static vtkDIGControllerFactory* New()
+  {
+    auto* f = new vtkDIGControllerFactory;
+    f->InitializeObjectBase();
+    return f;
+  }
+  vtkTypeMacro(vtkDIGControllerFactory, vtkObjectFactory);
+  const char* GetVTKSourceVersion() override { return VTK_SOURCE_VERSION; }
+  const char* GetDescription() override { return "DIG plugin: default colouring of voxel images"; }
+
+protected:
+  vtkDIGControllerFactory()
+  {
+    this->RegisterOverride("vtkSMParaViewPipelineControllerWithRendering",
+      "vtkDIGPipelineController", "DIG default colouring", 1,
+      []() -> vtkObject* { return vtkDIGPipelineController::New(); });
+  }
+};
+
+const bool FactoryRegistered = []() {
+  vtkDIGControllerFactory* factory = vtkDIGControllerFactory::New();
+  vtkObjectFactory::RegisterFactory(factory);
+  factory->Delete();
+  return true;
+}();
+} // namespace
+
+bool vtkDIGPipelineController::RegisterRepresentationProxy(vtkSMProxy* proxy)
+{
+  const bool dig = proxy && proxy->GetProperty("ColorArrayName") && WantsDIGColoring(proxy) &&
+    !vtkSMPVRepresentationProxy::GetUsingScalarColoring(proxy);
+  if (dig)
+  {
+    const char* type = proxy->GetProperty("Representation")
+      ? vtkSMPropertyHelper(proxy, "Representation").GetAsString()
+      : nullptr;
+    if (type && std::strcmp(type, "Outline") != 0) // outlines stay uncoloured, as in ParaView
+    {
+      proxy->GetProperty("ColorArrayName")->ResetToDomainDefaults();
+      proxy->UpdateVTKObjects();
+    }
+  }
+  // The superclass makes the colour map of the array chosen above and rescales it.
+  if (!this->Superclass::RegisterRepresentationProxy(proxy))
+  {
+    return false;
+  }
+  if (dig && vtkSMPVRepresentationProxy::GetUsingScalarColoring(proxy))
+  {
+    const char* array = vtkSMPropertyHelper(proxy, "ColorArrayName").GetInputArrayNameToProcess();
+    if (array && std::strcmp(array, "VoxelLabel") == 0)
+    {
+      MakeVoxelLabelCategorical(proxy);
+    }
+  }
+  return true;
+}
