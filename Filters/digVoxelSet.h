@@ -21,6 +21,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -141,22 +142,29 @@ public:
       __builtin_popcountll(word & (bit - 1));
   }
   /// Presence of the cells linear, linear + 1, linear + 2 (bits 0, 1, 2: three neighbours along
-  /// x) and, in `before`, how many members precede `linear`: the list position of the first
-  /// present cell of the window is `before` plus the present bits below it. One word look-up
-  /// and one popcount serve three neighbours.
-  unsigned Window3(std::int64_t linear, std::int64_t& before) const
+  /// x) in one look-up and no branch (Bits has a spare last word, so reads may pass the box).
+  unsigned Window3(std::int64_t linear) const
   {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    // The two bytes holding the three bits, read unaligned: half the instructions of the words.
+    std::uint16_t pair;
+    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(this->Bits.data());
+    std::memcpy(&pair, bytes + (linear >> 3), 2);
+    return (unsigned(pair) >> (linear & 7)) & 7u;
+#else
     const std::size_t w = std::size_t(linear >> 6);
     const unsigned b = unsigned(linear & 63);
-    const std::uint64_t word = this->Bits[w];
-    std::uint64_t window = word >> b;
-    if (b > 61)
-    {
-      window |= this->Bits[w + 1] << (64 - b); // Bits has a spare last word for this
-    }
-    before = std::int64_t(this->Ranks[w]) +
-      __builtin_popcountll(word & ((std::uint64_t(1) << b) - 1));
-    return unsigned(window & 7u);
+    // Two shifts instead of << (64 - b): a shift by 64 is undefined when b is 0.
+    return unsigned(((this->Bits[w] >> b) | ((this->Bits[w + 1] << 1) << (63 - b))) & 7u);
+#endif
+  }
+  /// How many members precede the cell `linear`: its list position when it is a member. The
+  /// present cells of a Window3 take consecutive list positions from Rank(linear) on.
+  std::int64_t Rank(std::int64_t linear) const
+  {
+    const std::size_t w = std::size_t(linear >> 6);
+    return std::int64_t(this->Ranks[w]) +
+      __builtin_popcountll(this->Bits[w] & ((std::uint64_t(1) << (linear & 63)) - 1));
   }
   /// Position of (x, y, z) in the list, or -1 when absent or outside the box.
   std::int64_t Find(std::int32_t x, std::int32_t y, std::int32_t z) const

@@ -4,12 +4,24 @@
 //
 //   BenchmarkGeodesicBFS [runs = 7] [resolution = 512] [nu = 512] [nv = 256]
 //
-// Prints the number of voxels, the median time of each BFS over the runs, the voxels settled
-// per second (median) and the ratio. The BFS itself runs on one thread (it is sequential); the
-// voxelization before it uses vtkSMPTools as configured (VTK_SMP_BACKEND_IN_USE).
+// Each measurement runs once cold (left out of the medians) and then `runs` times. Prints the
+// number of voxels and, as medians over the warm runs (min .. max), the times of:
+// - VoxelIndex build and unordered_set build (each BFS's domain structure, built once per set);
+// - GeodesicBFS::Execute, the whole call: allocating and initialising the distances and the
+//   visited bits, then the search (the same result object each run, so its memory is reused);
+// - its set-up alone (Execute with CutOff 0: every allocation and initialisation, no search), and
+//   the search alone = Execute - set-up: the voxels settled per second of the BFS proper;
+// - the first Execute of the process (its result memory may be fresh: DESIGN.md section 7);
+// - the hash-set reference BFS, and vtkGeodesicBFS (the whole filter on the repaired image:
+//   reading the voxels from the image, the index, the BFS and the output array) for context.
+// Voxels per second are given per wall second and per CPU second (the CPU time of the process:
+// on a loaded machine the wall time also holds time the thread waited for a core); the load
+// average is printed before and after. Everything runs on one thread except the voxelization set
+// up before it (vtkSMPTools as configured, VTK_SMP_BACKEND_IN_USE).
 #include "digGeodesicBFS.h"
 #include "digImageBridge.h"
 #include "digTestMeshes.h"
+#include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
 
@@ -18,6 +30,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -32,6 +45,25 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
+}
+
+double CpuSeconds()
+{
+  return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
+std::string LoadAverage()
+{
+  double load[3] = { -1, -1, -1 };
+#if defined(__linux__) || defined(__APPLE__)
+  if (getloadavg(load, 3) != 3)
+  {
+    return "n/a";
+  }
+#endif
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.2f %.2f %.2f", load[0], load[1], load[2]);
+  return buffer;
 }
 
 double Median(std::vector<double> values)
@@ -102,11 +134,12 @@ HashBFSResult HashBFS(const std::unordered_set<dig::VoxelKey>& domain, dig::Voxe
 
 int main(int argc, char* argv[])
 {
-  const int runs = argc > 1 ? std::max(5, std::atoi(argv[1])) : 7;
+  const int runs = (argc > 1 ? std::max(5, std::atoi(argv[1])) : 7) + 1; // + the first, cold run
   const int resolution = argc > 2 ? std::atoi(argv[2]) : 512;
   const int nu = argc > 3 ? std::atoi(argv[3]) : 512;
   const int nv = argc > 4 ? std::atoi(argv[4]) : 256;
 
+  const std::string loadBefore = LoadAverage();
   const auto t0 = Clock::now();
   auto torus = digtest::MakeTorus(1.0, 0.4, nu, nv);
   vtkNew<vtkNaiveVoxelize> voxelize;
@@ -131,7 +164,7 @@ int main(int argc, char* argv[])
     voxels.CountLabel(dig::SteinerLabel), Seconds(t0, t1));
 
   // Index (built once per set, as vtkGeodesicBFS does) and hash set, timed for information.
-  std::vector<double> indexTimes, hashBuildTimes, bfsTimes, hashTimes;
+  std::vector<double> indexTimes, hashBuildTimes;
   dig::VoxelIndex index;
   std::unordered_set<dig::VoxelKey> hashSet;
   for (int run = 0; run < runs; ++run)
@@ -147,49 +180,95 @@ int main(int argc, char* argv[])
 
   const std::vector<std::int64_t> seeds = { 0 };
   dig::GeodesicBFS bfs; // 26-connectivity, no cut-off
-  dig::GeodesicBFSResult result;
+  dig::GeodesicBFS setUp;
+  setUp.CutOff = 0; // the seed only: allocation and initialisation, no search
+  dig::GeodesicBFSResult result, seedOnly;
   HashBFSResult reference;
   bool agree = true;
+  double firstCall = 0;
+  std::vector<double> bfsTimes, bfsCpuTimes, setUpTimes, hashTimes;
   for (int run = 0; run < runs; ++run)
   {
     const auto a = Clock::now();
+    const double cpuA = CpuSeconds();
     if (!bfs.Execute(index, voxels.Size(), seeds, result))
     {
       std::fprintf(stderr, "BenchmarkGeodesicBFS: the BFS failed\n");
       return 1;
     }
+    const double cpuB = CpuSeconds();
     const auto b = Clock::now();
-    reference = HashBFS(hashSet, voxels.Keys.front());
+    setUp.Execute(index, voxels.Size(), seeds, seedOnly);
     const auto c = Clock::now();
-    bfsTimes.push_back(Seconds(a, b));
-    hashTimes.push_back(Seconds(b, c));
+    reference = HashBFS(hashSet, voxels.Keys.front());
+    const auto d = Clock::now();
     long long sum = 0;
-    for (std::int32_t d : result.Distances)
+    for (std::int32_t distance : result.Distances)
     {
-      sum += d;
+      sum += distance;
     }
     agree = agree && reference.Reached == result.Reached &&
       reference.MaximumDistance == result.MaximumDistance && reference.DistanceSum == sum;
+    if (run == 0)
+    {
+      firstCall = Seconds(a, b); // the first touch of the result's memory
+      continue;
+    }
+    bfsTimes.push_back(Seconds(a, b));
+    bfsCpuTimes.push_back(cpuB - cpuA);
+    setUpTimes.push_back(Seconds(b, c));
+    hashTimes.push_back(Seconds(c, d));
   }
 
-  const double bfsMedian = Median(bfsTimes), hashMedian = Median(hashTimes);
+  // The whole filter, for context: its time is mostly the dense image (DESIGN.md section 7).
+  std::vector<double> filterTimes;
+  vtkNew<vtkGeodesicBFS> filter;
+  filter->SetInputConnection(repair->GetOutputPort());
+  for (int run = 0; run < runs; ++run)
+  {
+    filter->Modified();
+    const auto a = Clock::now();
+    filter->Update();
+    if (run > 0)
+    {
+      filterTimes.push_back(Seconds(a, Clock::now()));
+    }
+  }
+
   const double settled = double(result.Reached);
+  const double bfsMedian = Median(bfsTimes), hashMedian = Median(hashTimes);
+  const double searchMedian = bfsMedian - Median(setUpTimes);
   std::printf("reached %zu of %zu voxels, maximum distance %d; hash reference %s\n",
     result.Reached, voxels.Size(), result.MaximumDistance,
     agree ? "agrees (reached, maximum, sum of distances)" : "DISAGREES");
-  std::printf("median of %d runs (min .. max):\n", runs);
-  std::printf("  VoxelIndex build        %8.2f ms (%.2f .. %.2f)\n", 1e3 * Median(indexTimes),
-    1e3 * *std::min_element(indexTimes.begin(), indexTimes.end()),
-    1e3 * *std::max_element(indexTimes.begin(), indexTimes.end()));
-  std::printf("  unordered_set build     %8.2f ms (%.2f .. %.2f)\n", 1e3 * Median(hashBuildTimes),
-    1e3 * *std::min_element(hashBuildTimes.begin(), hashBuildTimes.end()),
-    1e3 * *std::max_element(hashBuildTimes.begin(), hashBuildTimes.end()));
-  std::printf("  dig::GeodesicBFS        %8.2f ms (%.2f .. %.2f)  %7.2f M voxels/s\n",
-    1e3 * bfsMedian, 1e3 * *std::min_element(bfsTimes.begin(), bfsTimes.end()),
-    1e3 * *std::max_element(bfsTimes.begin(), bfsTimes.end()), settled / bfsMedian / 1e6);
-  std::printf("  hash-set reference BFS  %8.2f ms (%.2f .. %.2f)  %7.2f M voxels/s\n",
-    1e3 * hashMedian, 1e3 * *std::min_element(hashTimes.begin(), hashTimes.end()),
-    1e3 * *std::max_element(hashTimes.begin(), hashTimes.end()), settled / hashMedian / 1e6);
-  std::printf("  ratio (hash time / GeodesicBFS time): %.1fx\n", hashMedian / bfsMedian);
+  auto line = [&](const char* what, const std::vector<double>& times, bool rate) {
+    std::printf("  %-34s %8.2f ms (%.2f .. %.2f)", what, 1e3 * Median(times),
+      1e3 * *std::min_element(times.begin(), times.end()),
+      1e3 * *std::max_element(times.begin(), times.end()));
+    if (rate)
+    {
+      std::printf("  %7.2f M voxels/s", settled / Median(times) / 1e6);
+    }
+    std::printf("\n");
+  };
+  std::printf("median of %d warm runs (min .. max; the first run is left out, see below):\n",
+    runs - 1);
+  indexTimes.erase(indexTimes.begin());
+  hashBuildTimes.erase(hashBuildTimes.begin());
+  line("VoxelIndex build", indexTimes, false);
+  line("unordered_set build", hashBuildTimes, false);
+  line("GeodesicBFS::Execute (whole call)", bfsTimes, true);
+  std::printf("  %-34s %8.2f ms                %7.2f M voxels/s per CPU second\n",
+    "  the same, CPU time", 1e3 * Median(bfsCpuTimes), settled / Median(bfsCpuTimes) / 1e6);
+  line("  set-up alone (CutOff 0)", setUpTimes, false);
+  std::printf("  %-34s %8.2f ms                %7.2f M voxels/s\n",
+    "  search alone (call - set-up)", 1e3 * searchMedian, settled / searchMedian / 1e6);
+  line("hash-set reference BFS", hashTimes, true);
+  line("vtkGeodesicBFS filter (image)", filterTimes, false);
+  std::printf("  %-34s %8.2f ms (the first of the process)\n",
+    "first GeodesicBFS::Execute call", 1e3 * firstCall);
+  std::printf("ratio (hash time / GeodesicBFS time): %.1fx whole call, %.1fx search alone\n",
+    hashMedian / bfsMedian, hashMedian / searchMedian);
+  std::printf("load average before %s, after %s\n", loadBefore.c_str(), LoadAverage().c_str());
   return agree ? 0 : 1;
 }

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GeodesicBFS: d_g equals a brute-force BFS written here (std::set of coordinates, std::queue,
-// no VoxelIndex) on random voxel sets and voxelized meshes for 6-, 18- and 26-connectivity; the
-// BFS invariants of DESIGN.md section 4 hold; Lemma 3 of the paper (d_g = d_inf of the
-// projections on an axis-aligned square, and how far tilted planar patches are from it); and
-// the filter's seeds, domain, cut-off, field data and errors.
+// no VoxelIndex) on random voxel sets, thin shells and voxelized meshes for 6-, 18- and
+// 26-connectivity, with progress reports and abort; the BFS invariants of DESIGN.md section 4
+// hold; Lemma 3 of the paper (d_g = d_inf of the projections on an axis-aligned square, and how
+// far tilted planar patches are from it); and the filter's seeds, domain, cut-off, field data
+// and errors.
 #include "digGeodesicBFS.h"
 #include "digGracefulRepair.h"
 #include "digImageBridge.h"
@@ -408,6 +409,23 @@ struct RandomSet
   std::map<Coord, std::int64_t> PositionOf;
 };
 
+// Keys and positions of set.Domain.
+void IndexDomain(RandomSet& set)
+{
+  set.Keys.clear();
+  set.PositionOf.clear();
+  for (const Coord& c : set.Domain)
+  {
+    set.Keys.push_back(dig::PackVoxel(c[0], c[1], c[2]));
+  }
+  std::sort(set.Keys.begin(), set.Keys.end());
+  for (std::size_t i = 0; i < set.Keys.size(); ++i)
+  {
+    const auto c = dig::UnpackVoxel(set.Keys[i]);
+    set.PositionOf[{ c[0], c[1], c[2] }] = std::int64_t(i);
+  }
+}
+
 RandomSet MakeRandomSet(const Coord& origin, int side, double density, unsigned seed)
 {
   std::mt19937 engine(seed);
@@ -426,16 +444,34 @@ RandomSet MakeRandomSet(const Coord& origin, int side, double density, unsigned 
       }
     }
   }
-  for (const Coord& c : set.Domain)
+  IndexDomain(set);
+  return set;
+}
+
+// The lattice points between two spheres about `centre` (radii in lattice units), with holes
+// punched at random: a thin shell like a voxelized surface, hundreds of levels of small
+// frontiers, rows crossing 64-bit words at every offset.
+RandomSet MakeShell(const Coord& centre, double inner, double outer, double holes, unsigned seed)
+{
+  std::mt19937 engine(seed);
+  std::bernoulli_distribution punch(holes);
+  RandomSet set;
+  const int r = int(std::ceil(outer));
+  for (int z = -r; z <= r; ++z)
   {
-    set.Keys.push_back(dig::PackVoxel(c[0], c[1], c[2]));
+    for (int y = -r; y <= r; ++y)
+    {
+      for (int x = -r; x <= r; ++x)
+      {
+        const double d = std::sqrt(double(x * x + y * y + z * z));
+        if (d >= inner && d <= outer && !punch(engine))
+        {
+          set.Domain.insert({ centre[0] + x, centre[1] + y, centre[2] + z });
+        }
+      }
+    }
   }
-  std::sort(set.Keys.begin(), set.Keys.end());
-  for (std::size_t i = 0; i < set.Keys.size(); ++i)
-  {
-    const auto c = dig::UnpackVoxel(set.Keys[i]);
-    set.PositionOf[{ c[0], c[1], c[2] }] = std::int64_t(i);
-  }
+  IndexDomain(set);
   return set;
 }
 
@@ -521,6 +557,77 @@ TEST(GeodesicBFS, EqualsBruteForceOnRandomVoxelSets)
     }
   }
   std::printf("random voxel sets: %zu BFS runs equal to the reference\n", runs);
+}
+
+TEST(GeodesicBFS, EqualsBruteForceOnShellsAndLargeSetsWithAReusedResult)
+{
+  // Large enough for progress reports (every 65536 voxels) and growing frontier buffers; one
+  // result object for all runs, so that a stale, larger or smaller Distances is overwritten.
+  std::vector<RandomSet> sets;
+  sets.push_back(MakeShell({ 3, -70, 11 }, 30.0, 31.2, 0.0, 1));
+  sets.push_back(MakeShell({ -40, 5, 0 }, 45.0, 46.0, 0.15, 2));
+  sets.push_back(MakeRandomSet({ -9, 4, 1 }, 45, 0.8, 3));
+  dig::GeodesicBFSResult result;
+  for (std::size_t k = 0; k < sets.size(); ++k)
+  {
+    const RandomSet& set = sets[k];
+    dig::VoxelIndex index;
+    index.Build(set.Keys);
+    // One seed on the holed shell, two elsewhere.
+    std::vector<std::int64_t> seeds = { 0 };
+    if (k != 1)
+    {
+      seeds.push_back(std::int64_t(set.Keys.size() / 3));
+    }
+    std::vector<Coord> seedCoords;
+    for (std::int64_t seed : seeds)
+    {
+      const auto c = dig::UnpackVoxel(set.Keys[std::size_t(seed)]);
+      seedCoords.push_back({ c[0], c[1], c[2] });
+    }
+    for (int connectivity : { 6, 18, 26 })
+    {
+      for (int cutOff : { -1, 7 })
+      {
+        dig::GeodesicBFS bfs;
+        bfs.Connectivity = connectivity;
+        bfs.CutOff = cutOff;
+        ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), seeds, result));
+        const DistanceMap reference = ReferenceBFS(set.Domain, seedCoords, connectivity, cutOff);
+        ExpectResultMatches(set, result, reference,
+          "set " + std::to_string(k) + " (" + std::to_string(set.Keys.size()) +
+            " voxels) connectivity " + std::to_string(connectivity) + " cut-off " +
+            std::to_string(cutOff));
+      }
+    }
+  }
+}
+
+TEST(GeodesicBFS, ProgressRisesAndAbortStops)
+{
+  const RandomSet set = MakeRandomSet({ 0, 0, 0 }, 53, 0.95, 4); // about 141k voxels: two reports
+  dig::VoxelIndex index;
+  index.Build(set.Keys);
+  dig::GeodesicBFS bfs;
+  dig::GeodesicBFSResult plain, watched;
+  ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), { 0 }, plain));
+  std::vector<double> reports;
+  dig::ProgressHooks hooks;
+  hooks.Report = [&](double p) { reports.push_back(p); };
+  ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), { 0 }, watched, hooks));
+  EXPECT_EQ(watched.Distances, plain.Distances);
+  ASSERT_FALSE(reports.empty());
+  for (std::size_t i = 0; i < reports.size(); ++i)
+  {
+    EXPECT_GT(reports[i], 0.0);
+    EXPECT_LE(reports[i], 1.0);
+    if (i > 0)
+    {
+      EXPECT_GT(reports[i], reports[i - 1]);
+    }
+  }
+  hooks.Abort = [] { return true; };
+  EXPECT_FALSE(bfs.Execute(index, set.Keys.size(), { 0 }, watched, hooks));
 }
 
 TEST(GeodesicBFS, MultiSeedIsTheMinimumOfSingleSeeds)
