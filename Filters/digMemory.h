@@ -28,7 +28,7 @@ namespace dig
 DIGFILTERS_EXPORT void* AllocateBuffer(std::size_t bytes);
 
 /// From this size on, AllocateBuffer asks for huge pages.
-constexpr std::size_t LargeBufferBytes = std::size_t(4) << 20;
+constexpr std::size_t LargeBufferBytes = std::size_t(1) << 20;
 
 /// A standard allocator over AllocateBuffer, for std::vector buffers that grow with the grid or
 /// the voxel count.
