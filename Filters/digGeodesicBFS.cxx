@@ -95,19 +95,7 @@ struct Search
   std::size_t NextSize;
 
   // Visited bits of the list positions rank, rank + 1, rank + 2 (bits 0, 1, 2).
-  unsigned VisitedWindow(std::int64_t rank) const
-  {
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-    // The two bytes holding the three bits, read unaligned (as VoxelIndex::Window3 does).
-    std::uint16_t pair;
-    std::memcpy(&pair, reinterpret_cast<const unsigned char*>(this->Visited) + (rank >> 3), 2);
-    return (unsigned(pair) >> (rank & 7)) & 7u;
-#else
-    const std::size_t w = std::size_t(rank >> 6);
-    const unsigned b = unsigned(rank & 63);
-    return unsigned(((this->Visited[w] >> b) | ((this->Visited[w + 1] << 1) << (63 - b))) & 7u);
-#endif
-  }
+  unsigned VisitedWindow(std::int64_t rank) const { return ThreeBitsAt(this->Visited, rank); }
 
   void Settle(std::int64_t rank, std::int64_t linear, std::int32_t distance)
   {

@@ -72,6 +72,23 @@ inline bool CoordinateFits(double c)
   return c >= MinimumCoordinate && c <= MaximumCoordinate;
 }
 
+/// Bits bit, bit + 1 and bit + 2 of a bit array (as bits 0, 1, 2) in one look-up and no branch;
+/// the array must have a spare word after the last one in use.
+inline unsigned ThreeBitsAt(const std::uint64_t* words, std::int64_t bit)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  // The two bytes holding the three bits, read unaligned: half the instructions of the words.
+  std::uint16_t pair;
+  std::memcpy(&pair, reinterpret_cast<const unsigned char*>(words) + (bit >> 3), 2);
+  return (unsigned(pair) >> (bit & 7)) & 7u;
+#else
+  const std::size_t w = std::size_t(bit >> 6);
+  const unsigned b = unsigned(bit & 63);
+  // Two shifts instead of << (64 - b): a shift by 64 is undefined when b is 0.
+  return unsigned(((words[w] >> b) | ((words[w + 1] << 1) << (63 - b))) & 7u);
+#endif
+}
+
 /**
  * A set of voxels with their attributes, sorted by key, keys unique.
  * TriangleIds holds, per voxel, the lowest id of the triangles that produced it with that label;
@@ -143,21 +160,7 @@ public:
   }
   /// Presence of the cells linear, linear + 1, linear + 2 (bits 0, 1, 2: three neighbours along
   /// x) in one look-up and no branch (Bits has a spare last word, so reads may pass the box).
-  unsigned Window3(std::int64_t linear) const
-  {
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-    // The two bytes holding the three bits, read unaligned: half the instructions of the words.
-    std::uint16_t pair;
-    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(this->Bits.data());
-    std::memcpy(&pair, bytes + (linear >> 3), 2);
-    return (unsigned(pair) >> (linear & 7)) & 7u;
-#else
-    const std::size_t w = std::size_t(linear >> 6);
-    const unsigned b = unsigned(linear & 63);
-    // Two shifts instead of << (64 - b): a shift by 64 is undefined when b is 0.
-    return unsigned(((this->Bits[w] >> b) | ((this->Bits[w + 1] << 1) << (63 - b))) & 7u);
-#endif
-  }
+  unsigned Window3(std::int64_t linear) const { return ThreeBitsAt(this->Bits.data(), linear); }
   /// How many members precede the cell `linear`: its list position when it is a member. The
   /// present cells of a Window3 take consecutive list positions from Rank(linear) on.
   std::int64_t Rank(std::int64_t linear) const
