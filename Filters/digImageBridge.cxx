@@ -31,6 +31,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+#include <cstring>
 
 namespace dig
 {
@@ -519,6 +520,14 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
     {
       for (std::int64_t i = 0; i < nx; ++i, ++cell)
       {
+        // A surface leaves most cells empty: skip eight empty labels with one compare.
+        std::uint64_t eight;
+        if (i + 8 <= nx && (std::memcpy(&eight, label + cell, 8), eight == 0))
+        {
+          i += 7;
+          cell += 7;
+          continue;
+        }
         if (label[cell] != EmptyLabel)
         {
           push(PackVoxel(std::int32_t(extent[0] + i), std::int32_t(extent[2] + j),

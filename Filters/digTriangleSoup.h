@@ -29,8 +29,9 @@ namespace dig
 /// A triangle mesh already multiplied by the scale factor xi (one voxel = one unit).
 struct TriangleSoup
 {
-  std::vector<Point3> Points;
-  std::vector<std::array<std::int64_t, 3>> Triangles;
+  // Mesh-sized (36 MB for a million triangles): huge-page buffers, like the grids'.
+  std::vector<Point3, BufferAllocator<Point3>> Points;
+  std::vector<std::array<std::int64_t, 3>, BufferAllocator<std::array<std::int64_t, 3>>> Triangles;
 
   std::size_t Size() const { return this->Triangles.size(); }
   CanonicalTriangle Triangle(std::size_t t) const
