@@ -200,8 +200,12 @@ struct CanonicalTriangle
     const int w = this->FunctionalAxis;
     const std::array<int, 2> axes = PlaneAxes(w);
     const double u = double(c[axes[0]]), v = double(c[axes[1]]);
-    return functionalSign != 0.0 && this->InsideProjection(axes, functionalSign, u, v) &&
-      RoundToLattice(this->HeightInRange(w, u, v, this->Range(w)[0], this->Range(w)[1])) == c[w];
+    if (functionalSign == 0.0 || !this->InsideProjection(axes, functionalSign, u, v))
+    {
+      return false;
+    }
+    const std::array<double, 2> range = this->Range(w);
+    return RoundToLattice(this->HeightInRange(w, u, v, range[0], range[1])) == c[w];
   }
 
   /// Calls visit(x, y, z) for every voxel of the naive triangle N(t).

@@ -29,24 +29,22 @@ std::size_t EstimateNaiveVoxels(const TriangleSoup& soup)
     double& sum = sums.Local();
     for (vtkIdType t = first; t < last; ++t)
     {
-      const auto& ids = soup.Triangles[std::size_t(t)];
-      const Point3& a = soup.Points[std::size_t(ids[0])];
-      const Point3& b = soup.Points[std::size_t(ids[1])];
-      const Point3& c = soup.Points[std::size_t(ids[2])];
-      const Point3 e1{ { b[0] - a[0], b[1] - a[1], b[2] - a[2] } };
-      const Point3 e2{ { c[0] - a[0], c[1] - a[1], c[2] - a[2] } };
-      const Point3 n{ { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0] } };
-      const int w = std::fabs(n[0]) >= std::fabs(n[1]) && std::fabs(n[0]) >= std::fabs(n[2])
-        ? 0
-        : (std::fabs(n[1]) >= std::fabs(n[2]) ? 1 : 2);
-      const std::array<int, 2> axes = PlaneAxes(w);
-      double perimeter = 0.0;
-      for (const auto& [p, q] : { std::pair<const Point3*, const Point3*>{ &a, &b }, { &b, &c }, { &c, &a } })
+      const CanonicalTriangle triangle = soup.Triangle(std::size_t(t));
+      if (triangle.Degenerate)
       {
-        perimeter += std::hypot((*q)[axes[0]] - (*p)[axes[0]], (*q)[axes[1]] - (*p)[axes[1]]);
+        continue;
       }
-      const double estimate = 0.5 * std::fabs(n[w]) + 0.5 * perimeter + 1.0;
+      const int w = triangle.FunctionalAxis;
+      const std::array<int, 2> axes = PlaneAxes(w);
+      const auto& P = triangle.P;
+      double perimeter = 0.0;
+      for (int e = 0; e < 3; ++e)
+      {
+        const Point3& p = P[std::size_t(e)];
+        const Point3& q = P[std::size_t((e + 1) % 3)];
+        perimeter += std::hypot(q[axes[0]] - p[axes[0]], q[axes[1]] - p[axes[1]]);
+      }
+      const double estimate = 0.5 * std::fabs(triangle.Normal[w]) + 0.5 * perimeter + 1.0;
       sum += std::isfinite(estimate) ? estimate : 0.0;
     }
   });
