@@ -12,6 +12,7 @@ set(sources
   digGracefulRepair.cxx
   digImageBridge.cxx
   digMemory.cxx
+  digMeshTopology.cxx
   digParallel.cxx
   digTriangleSoup.cxx
   digVoxelSet.cxx
@@ -25,6 +26,7 @@ set(headers
   digGracefulRepair.h
   digImageBridge.h
   digMemory.h
+  digMeshTopology.h
   digParallel.h
   digTriangleRaster.h
   digTriangleSoup.h

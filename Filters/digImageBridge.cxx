@@ -605,6 +605,42 @@ void SetFieldValue(vtkDataObject* data, const char* name, double value)
   data->GetFieldData()->AddArray(array);
 }
 
+void SetMeshTopologyFields(vtkDataObject* data, const MeshTopologyResult& mesh)
+{
+  SetFieldCount(data, names::MeshEulerCharacteristic, vtkIdType(mesh.EulerCharacteristic));
+  SetFieldCount(data, names::MeshComponents, vtkIdType(mesh.Components));
+  SetFieldCount(data, names::MeshIsClosed, mesh.IsClosed ? 1 : 0);
+  SetFieldCount(data, names::MeshIsManifold, mesh.IsManifold ? 1 : 0);
+  SetFieldCount(data, names::MeshGenus, vtkIdType(mesh.Genus));
+  vtkNew<vtkStringArray> note;
+  note->SetName(names::MeshTopologyNote);
+  note->InsertNextValue(mesh.Note);
+  data->GetFieldData()->AddArray(note);
+}
+
+bool GetMeshTopologyFields(vtkDataObject* data, MeshTopologyResult& mesh)
+{
+  vtkIdType chi, components, closed, manifold, genus;
+  if (!GetFieldCount(data, names::MeshEulerCharacteristic, chi) ||
+    !GetFieldCount(data, names::MeshComponents, components) ||
+    !GetFieldCount(data, names::MeshIsClosed, closed) ||
+    !GetFieldCount(data, names::MeshIsManifold, manifold) ||
+    !GetFieldCount(data, names::MeshGenus, genus))
+  {
+    return false;
+  }
+  mesh = MeshTopologyResult();
+  mesh.EulerCharacteristic = chi;
+  mesh.Components = components;
+  mesh.IsClosed = closed != 0;
+  mesh.IsManifold = manifold != 0;
+  mesh.Genus = genus;
+  mesh.IsOrientable = genus >= 0;
+  auto* note = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(names::MeshTopologyNote));
+  mesh.Note = note && note->GetNumberOfValues() > 0 ? note->GetValue(0) : std::string();
+  return true;
+}
+
 void SetFieldCount(vtkDataObject* data, const char* name, vtkIdType value)
 {
   vtkNew<vtkIdTypeArray> array;

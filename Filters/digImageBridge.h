@@ -11,6 +11,7 @@
 #ifndef digImageBridge_h
 #define digImageBridge_h
 
+#include "digMeshTopology.h"
 #include "digTriangleSoup.h"
 #include "digVoxelTopology.h"
 #include "digVoxelSet.h"
@@ -43,6 +44,14 @@ constexpr const char* GeodesicDistance = "GeodesicDistance";
 constexpr const char* ScaleFactor = "ScaleFactor";
 /// Field value of a voxel set: the Fingerprint of the triangle soup it was voxelized from.
 constexpr const char* MeshFingerprint = "MeshFingerprint";
+/// Field values of a voxel set: the topology of the mesh it was voxelized from
+/// (dig::MeshTopology); MeshGenus is -1 where the mesh has none, MeshTopologyNote says why.
+constexpr const char* MeshEulerCharacteristic = "MeshEulerCharacteristic";
+constexpr const char* MeshComponents = "MeshComponents";
+constexpr const char* MeshIsClosed = "MeshIsClosed";
+constexpr const char* MeshIsManifold = "MeshIsManifold";
+constexpr const char* MeshGenus = "MeshGenus";
+constexpr const char* MeshTopologyNote = "MeshTopologyNote";
 }
 
 /// Bytes of cell arrays per cell of a voxel image (VoxelLabel, TriangleId, FunctionalAxis and
@@ -136,6 +145,12 @@ DIGFILTERS_EXPORT void AppendTopologyRow(
 /// Progress and abort of a VTK filter for the algorithms: the algorithm's progress p becomes
 /// the filter's begin + (end - begin) p; abort is the filter's AbortExecute flag.
 DIGFILTERS_EXPORT ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end);
+
+/// Writes the mesh's topology as the field values of names::MeshEulerCharacteristic .. 
+/// MeshTopologyNote.
+DIGFILTERS_EXPORT void SetMeshTopologyFields(vtkDataObject* data, const MeshTopologyResult& mesh);
+/// Reads them back (Vertices, Edges, Faces are not stored); false when `data` has none.
+DIGFILTERS_EXPORT bool GetMeshTopologyFields(vtkDataObject* data, MeshTopologyResult& mesh);
 
 /// One-tuple field-data values.
 DIGFILTERS_EXPORT void SetFieldValue(vtkDataObject* data, const char* name, double value);

@@ -256,6 +256,7 @@ int vtkNaiveVoxelize::RequestData(
   dig::SetFieldCount(output, "NumberOfTriangles", vtkIdType(soup.Size()));
   dig::SetFieldCount(output, "NumberOfDegenerateTriangles", vtkIdType(degenerate));
   dig::SetFieldCount(output, dig::names::MeshFingerprint, vtkIdType(dig::Fingerprint(soup)));
+  dig::SetMeshTopologyFields(output, dig::MeshTopology::Compute(soup));
   this->UsedScaleFactor = xi;
   if (degenerate > 0)
   {

@@ -20,6 +20,7 @@ endfunction ()
 dig_add_test(TestNaiveVoxelize TestNaiveVoxelize.cxx)
 dig_add_test(TestGracefulRepair TestGracefulRepair.cxx)
 dig_add_test(TestVoxelTopology TestVoxelTopology.cxx)
+dig_add_test(TestMeshTopology TestMeshTopology.cxx)
 
 # Readers and writers the test-support meshes need (ReadMesh, MakeDataMeshes, TestMeshes).
 target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY)
