@@ -331,7 +331,7 @@ int main(int argc, char* argv[])
   std::printf("\n");
   std::printf("  voxels %s, of which Steiner %s (jump repair %s, tunnel closing %s)\n",
     field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
-    field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTunnelSteinerVoxels").c_str());
+    field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTopologySteinerVoxels").c_str());
   vtkDataArray* seeds = fd->GetArray("SeedVoxels");
   std::printf("  seed voxel (%g, %g, %g), largest geodesic distance %s, tau %d\n",
     seeds->GetComponent(0, 0), seeds->GetComponent(0, 1), seeds->GetComponent(0, 2),

@@ -14,6 +14,8 @@ set(sources
   digMemory.cxx
   digMeshTopology.cxx
   digParallel.cxx
+  digRegionLocator.cxx
+  digTopologyRepair.cxx
   digTriangleSoup.cxx
   digVoxelSet.cxx
   digVoxelTopology.cxx)
@@ -28,6 +30,10 @@ set(headers
   digMemory.h
   digMeshTopology.h
   digParallel.h
+  digRegionLocator.h
+  digTileMask.h
+  digTopologyRepair.h
+  digSimplePoint.h
   digTriangleRaster.h
   digTriangleSoup.h
   digVoxelSet.h

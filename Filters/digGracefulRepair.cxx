@@ -16,90 +16,96 @@ bool GracefulRepairer::Execute(const TriangleSoup& soup, VoxelSet& output,
     this->Repair(soup, naive, output, statistics, repairHooks);
 }
 
+namespace
+{
+/// Merges two sorted voxel lists with distinct keys into `output` (which must differ from
+/// both).
+void MergeDisjoint(const VoxelSet& a, const VoxelSet& b, VoxelSet& output)
+{
+  output.Clear();
+  output.Reserve(a.Size() + b.Size());
+  std::size_t i = 0, j = 0;
+  while (i < a.Size() || j < b.Size())
+  {
+    const bool fromA = j == b.Size() || (i < a.Size() && a.Keys[i] < b.Keys[j]);
+    const VoxelSet& from = fromA ? a : b;
+    const std::size_t k = fromA ? i++ : j++;
+    output.PushBack(from.Keys[k], from.Labels[k], from.TriangleIds[k], from.Axes[k]);
+  }
+}
+} // namespace
+
 bool GracefulRepairer::Repair(const TriangleSoup& soup, const VoxelSet& naive, VoxelSet& output,
   GracefulRepairStatistics& statistics, const ProgressHooks& hooks) const
 {
   statistics = GracefulRepairStatistics();
   output.Clear();
-  const bool repairJumps = this->RepairJumps;
-  const bool closeTunnels = this->CloseTunnels;
-  // Steiner candidates only; a tunnel candidate that is a naive voxel of its own triangle is
-  // not emitted (that naive voxel wins anyway), which leaves a few per cent of them.
-  VoxelSet candidates;
-  std::size_t jumps = 0;
-  const bool done = CollectVoxels(
-    soup,
-    [repairJumps, closeTunnels](
-      std::int32_t id, const CanonicalTriangle& triangle, VoxelSink& sink) {
-      const std::uint8_t axis = std::uint8_t(triangle.FunctionalAxis);
-      if (repairJumps)
-      {
+  // The jump voxels, sorted; those on naive voxels are dropped in the merge below.
+  VoxelSet jumps;
+  std::size_t jumpCount = 0;
+  if (this->RepairJumps)
+  {
+    const bool done = CollectVoxels(
+      soup,
+      [](std::int32_t id, const CanonicalTriangle& triangle, VoxelSink& sink) {
+        const std::uint8_t axis = std::uint8_t(triangle.FunctionalAxis);
         ForEachJump(triangle, sink.Scratch,
           [&](const std::array<std::int64_t, 3>& steiner, const std::array<std::int64_t, 3>&,
             const std::array<std::int64_t, 3>&) {
-            sink.Emit(steiner, id, JumpSteiner, axis);
+            sink.Emit(steiner, id, SteinerLabel, axis);
             ++sink.Events;
           });
-      }
-      if (closeTunnels)
-      {
-        const double functionalSign = triangle.ProjectionSign(triangle.FunctionalAxis);
-        for (int other = 0; other < 3; ++other)
-        {
-          if (other == triangle.FunctionalAxis)
-          {
-            continue;
-          }
-          const std::array<int, 2> axes = PlaneAxes(other);
-          triangle.ForEachColumn(other, [&](std::int64_t u, std::int64_t v, double height) {
-            std::array<std::int64_t, 3> c;
-            c[axes[0]] = u;
-            c[axes[1]] = v;
-            c[other] = RoundToLattice(height);
-            if (!triangle.IsNaiveVoxel(c, functionalSign))
-            {
-              sink.Emit(c, id, TunnelSteiner, axis);
-            }
-          });
-        }
-      }
-    },
-    hooks, candidates, 0, &jumps, nullptr, 0.0, 0.9);
-  if (!done)
-  {
-    return false;
+      },
+      hooks, jumps, 0, &jumpCount, nullptr, 0.0, 0.2);
+    if (!done)
+    {
+      return false;
+    }
   }
 
-  // Merge the two sorted lists; a candidate on a naive voxel loses to it.
-  const std::size_t n = naive.Size();
-  output.Reserve(n + candidates.Size());
+  // N(S) and the jump voxels: the surface the topology repair never removes from.
+  VoxelSet surface;
+  surface.Reserve(naive.Size() + jumps.Size());
   std::size_t i = 0, j = 0;
-  std::size_t naiveCount = 0;
-  while (i < n || j < candidates.Size())
+  while (i < naive.Size() || j < jumps.Size())
   {
-    if (i < n && naive.Labels[i] != NaiveLabel)
+    if (i < naive.Size() && naive.Labels[i] != NaiveLabel)
     {
       ++i; // a repaired input's Steiner voxels are recomputed
       continue;
     }
-    if (j == candidates.Size() || (i < n && naive.Keys[i] <= candidates.Keys[j]))
+    if (j == jumps.Size() || (i < naive.Size() && naive.Keys[i] <= jumps.Keys[j]))
     {
-      if (j < candidates.Size() && naive.Keys[i] == candidates.Keys[j])
+      if (j < jumps.Size() && naive.Keys[i] == jumps.Keys[j])
       {
-        ++j;
+        ++j; // a jump voxel on a naive voxel is that naive voxel
       }
-      output.PushBack(naive.Keys[i], NaiveLabel, naive.TriangleIds[i], naive.Axes[i]);
-      ++naiveCount;
+      surface.PushBack(naive.Keys[i], NaiveLabel, naive.TriangleIds[i], naive.Axes[i]);
+      ++statistics.NaiveVoxels;
       ++i;
       continue;
     }
-    const std::uint8_t label = candidates.Labels[j];
-    (label == JumpSteiner ? statistics.JumpSteinerVoxels : statistics.TunnelSteinerVoxels)++;
-    output.PushBack(candidates.Keys[j], SteinerLabel, candidates.TriangleIds[j], candidates.Axes[j]);
+    surface.PushBack(jumps.Keys[j], SteinerLabel, jumps.TriangleIds[j], jumps.Axes[j]);
+    ++statistics.JumpSteinerVoxels;
     ++j;
   }
-  statistics.NaiveVoxels = naiveCount;
-  statistics.Jumps = jumps;
+  statistics.Jumps = jumpCount;
+  jumps = VoxelSet();
+
+  if (!this->CloseTunnels)
+  {
+    output = std::move(surface);
+    hooks.Progress(1.0);
+    return true;
+  }
+  VoxelSet added;
+  ProgressHooks topologyHooks = hooks;
+  topologyHooks.Report = [&hooks](double p) { hooks.Progress(0.2 + 0.8 * p); };
+  if (!TopologyRepairer().Execute(soup, surface, added, statistics.Topology, topologyHooks))
+  {
+    return false;
+  }
+  MergeDisjoint(surface, added, output);
   hooks.Progress(1.0);
   return true;
 }

@@ -1,26 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file digGracefulRepair.h
- * @brief N(S) plus the Steiner voxels that make it a well-formed surface (DESIGN.md section 3).
+ * @brief N(S) plus the Steiner voxels that make it a well-formed surface with the mesh's
+ * topology.
  *
  * Two kinds of Steiner voxel, both inside the supercover of the triangle that causes them:
- * - Jump repair (paper, section 3): inside one naive triangle N(t), two voxels p, q whose
- *   columns on F(t) are diagonal neighbours but whose functional coordinates differ by 2 form a
- *   jump. One Steiner voxel at the middle height is added on the column of p (a tandem with p,
- *   0-adjacent to q) or on the column of q; the one whose centre is nearer the triangle's plane
- *   along the functional axis wins, ties going to the column of p, p being the voxel with the
- *   lower first plane coordinate. Both candidates always meet the triangle: the triangle's point
- *   over the shared column corner lies in both cubes.
- * - Tunnel closing (the "crosshair" target): a voxel is also taken for t when one of the two
- *   non-functional axis-parallel unit segments through its centre meets t, i.e. for every
- *   lattice point of t's projection on another coordinate plane, the voxel rounding t's height
- *   over it (same rounding rule as the naive model). Inside a triangle these are naive voxels
- *   already; near edges where triangles of different functional axes meet they close the
- *   6-tunnels that the union of naive triangles leaves.
+ * - Jump voxels (paper, section 3; label SteinerLabel): inside one naive triangle N(t), two
+ *   voxels p, q whose columns on F(t) are diagonal neighbours but whose functional coordinates
+ *   differ by 2 form a jump. One Steiner voxel at the middle height is added on the column of p
+ *   (a tandem with p, 0-adjacent to q) or on the column of q; the one whose centre is nearer the
+ *   triangle's plane along the functional axis wins, ties going to the column of p, p being the
+ *   voxel with the lower first plane coordinate. Both candidates always meet the triangle: the
+ *   triangle's point over the shared column corner lies in both cubes.
+ * - Topology voxels (label TopologySteinerLabel): where triangles of different orientation
+ *   meet, the voxels a homotopic thinning of a supercover band keeps so that the set has the
+ *   surface's topology: no 6-tunnel, no false cavity, no false handle (digTopologyRepair.h,
+ *   which states the guarantee and its condition).
  */
 #ifndef digGracefulRepair_h
 #define digGracefulRepair_h
 
+#include "digTopologyRepair.h"
 #include "digTriangleSoup.h"
 
 #include <limits>
@@ -31,28 +31,27 @@ namespace dig
 struct GracefulRepairStatistics
 {
   std::size_t NaiveVoxels = 0;
-  std::size_t Jumps = 0;               ///< jumps found, summed over triangles
-  std::size_t JumpSteinerVoxels = 0;   ///< Steiner voxels first caused by a jump
-  std::size_t TunnelSteinerVoxels = 0; ///< Steiner voxels caused only by tunnel closing
-  std::size_t SteinerVoxels() const { return this->JumpSteinerVoxels + this->TunnelSteinerVoxels; }
+  std::size_t Jumps = 0;             ///< jumps found, summed over triangles
+  std::size_t JumpSteinerVoxels = 0; ///< jump voxels that are no naive voxel
+  TopologyRepairStatistics Topology; ///< the topology voxels and how they came about
+  std::size_t TopologySteinerVoxels() const { return this->Topology.TopologyVoxels; }
+  std::size_t SteinerVoxels() const
+  {
+    return this->JumpSteinerVoxels + this->TopologySteinerVoxels();
+  }
 };
 
 class DIGFILTERS_EXPORT GracefulRepairer
 {
 public:
   bool RepairJumps = true;
+  /// Add the topology voxels (digTopologyRepair.h); the property keeps its first name, from
+  /// when it closed the 6-tunnels only.
   bool CloseTunnels = true;
 
-  /// Entry labels: naive first, then the Steiner causes in order of precedence.
-  enum EntryLabel : std::uint8_t
-  {
-    Naive = NaiveLabel,
-    JumpSteiner = SteinerLabel,
-    TunnelSteiner = SteinerLabel + 1
-  };
-
-  /// Fills `output` with N(S) and the Steiner voxels (label SteinerLabel); TriangleId of a
-  /// Steiner voxel is the lowest id of the triangles that caused it. False when aborted.
+  /// Fills `output` with N(S), the jump voxels (label SteinerLabel; TriangleId the lowest id of
+  /// the triangles whose jump made them) and the topology voxels (TopologySteinerLabel). False
+  /// when aborted.
   bool Execute(const TriangleSoup& soup, VoxelSet& output, GracefulRepairStatistics& statistics,
     const ProgressHooks& hooks = {}) const;
 

@@ -612,10 +612,7 @@ void SetMeshTopologyFields(vtkDataObject* data, const MeshTopologyResult& mesh)
   SetFieldCount(data, names::MeshIsClosed, mesh.IsClosed ? 1 : 0);
   SetFieldCount(data, names::MeshIsManifold, mesh.IsManifold ? 1 : 0);
   SetFieldCount(data, names::MeshGenus, vtkIdType(mesh.Genus));
-  vtkNew<vtkStringArray> note;
-  note->SetName(names::MeshTopologyNote);
-  note->InsertNextValue(mesh.Note);
-  data->GetFieldData()->AddArray(note);
+  SetFieldString(data, names::MeshTopologyNote, mesh.Note);
 }
 
 bool GetMeshTopologyFields(vtkDataObject* data, MeshTopologyResult& mesh)
@@ -636,9 +633,24 @@ bool GetMeshTopologyFields(vtkDataObject* data, MeshTopologyResult& mesh)
   mesh.IsManifold = manifold != 0;
   mesh.Genus = genus;
   mesh.IsOrientable = genus >= 0;
-  auto* note = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(names::MeshTopologyNote));
-  mesh.Note = note && note->GetNumberOfValues() > 0 ? note->GetValue(0) : std::string();
+  mesh.Note = GetFieldString(data, names::MeshTopologyNote);
   return true;
+}
+
+void SetFieldString(vtkDataObject* data, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  data->GetFieldData()->AddArray(array);
+}
+
+std::string GetFieldString(vtkDataObject* data, const char* name, const std::string& fallback)
+{
+  auto* array = data && data->GetFieldData()
+    ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name))
+    : nullptr;
+  return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : fallback;
 }
 
 void SetFieldCount(vtkDataObject* data, const char* name, vtkIdType value)

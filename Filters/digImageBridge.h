@@ -52,6 +52,10 @@ constexpr const char* MeshIsClosed = "MeshIsClosed";
 constexpr const char* MeshIsManifold = "MeshIsManifold";
 constexpr const char* MeshGenus = "MeshGenus";
 constexpr const char* MeshTopologyNote = "MeshTopologyNote";
+/// Field values of a repaired voxel set: 1 when it has the mesh's topology, 0 when not, -1
+/// when the mesh has none to compare with (dig::TopologyComparison), and why.
+constexpr const char* TopologyPreserved = "TopologyPreserved";
+constexpr const char* TopologyPreservedNote = "TopologyPreservedNote";
 }
 
 /// Bytes of cell arrays per cell of a voxel image (VoxelLabel, TriangleId, FunctionalAxis and
@@ -155,6 +159,11 @@ DIGFILTERS_EXPORT bool GetMeshTopologyFields(vtkDataObject* data, MeshTopologyRe
 /// One-tuple field-data values.
 DIGFILTERS_EXPORT void SetFieldValue(vtkDataObject* data, const char* name, double value);
 DIGFILTERS_EXPORT void SetFieldCount(vtkDataObject* data, const char* name, vtkIdType value);
+/// A one-value string field array.
+DIGFILTERS_EXPORT void SetFieldString(vtkDataObject* data, const char* name, const std::string& value);
+/// The value of a one-value string field array, or `fallback` when absent.
+DIGFILTERS_EXPORT std::string GetFieldString(
+  vtkDataObject* data, const char* name, const std::string& fallback = std::string());
 /// The value of a one-tuple numeric field array, or `fallback` when absent.
 DIGFILTERS_EXPORT double GetFieldValue(vtkDataObject* data, const char* name, double fallback);
 /// The value of a one-tuple integer field array written by SetFieldCount; false when absent.

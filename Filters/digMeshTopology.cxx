@@ -92,12 +92,17 @@ struct EdgeUse
 
 } // namespace
 
-MeshTopologyResult MeshTopology::Compute(const TriangleSoup& soup)
+MeshTopologyResult MeshTopology::Compute(
+  const TriangleSoup& soup, std::vector<std::int32_t>* componentOfTriangle)
 {
   MeshTopologyResult result;
   if (soup.Points.size() >= Unset || 3 * soup.Triangles.size() >= Unset)
   {
     result.Note = "mesh too large for the topology count";
+    if (componentOfTriangle)
+    {
+      componentOfTriangle->assign(soup.Triangles.size(), -1);
+    }
     return result;
   }
   std::uint32_t vertexCount = 0;
@@ -105,7 +110,9 @@ MeshTopologyResult MeshTopology::Compute(const TriangleSoup& soup)
 
   // Faces with three distinct welded vertices.
   std::vector<std::array<std::uint32_t, 3>> faces;
+  std::vector<std::uint32_t> triangleOfFace;
   faces.reserve(soup.Triangles.size());
+  triangleOfFace.reserve(soup.Triangles.size());
   for (const auto& t : soup.Triangles)
   {
     const std::array<std::uint32_t, 3> f{ { welded[std::size_t(t[0])], welded[std::size_t(t[1])],
@@ -115,6 +122,7 @@ MeshTopologyResult MeshTopology::Compute(const TriangleSoup& soup)
       ++result.DegenerateFaces;
       continue;
     }
+    triangleOfFace.push_back(std::uint32_t(&t - soup.Triangles.data()));
     faces.push_back(f);
   }
   result.Faces = (long long)faces.size();
@@ -286,6 +294,14 @@ MeshTopologyResult MeshTopology::Compute(const TriangleSoup& soup)
       index = std::uint32_t(result.Components++);
     }
     componentOfFace[f] = index;
+  }
+  if (componentOfTriangle)
+  {
+    componentOfTriangle->assign(soup.Triangles.size(), -1);
+    for (std::uint32_t f = 0; f < faces.size(); ++f)
+    {
+      (*componentOfTriangle)[triangleOfFace[f]] = std::int32_t(componentOfFace[f]);
+    }
   }
   std::vector<long long> componentChi(std::size_t(result.Components), 0);
   std::vector<std::uint32_t> componentOfVertex(vertexCount, Unset);

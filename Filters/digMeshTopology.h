@@ -25,7 +25,9 @@
 
 #include "DIGFiltersModule.h"
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace dig
 {
@@ -73,7 +75,10 @@ struct TopologyComparison
 class DIGFILTERS_EXPORT MeshTopology
 {
 public:
-  static MeshTopologyResult Compute(const TriangleSoup& soup);
+  /// When `componentOfTriangle` is given it receives, per soup triangle, its component
+  /// (0 .. Components - 1, in order of each component's first triangle), -1 for degenerate ones.
+  static MeshTopologyResult Compute(
+    const TriangleSoup& soup, std::vector<std::int32_t>* componentOfTriangle = nullptr);
 
   /// Compares the topology of a voxel set made from the mesh with the mesh's own.
   static TopologyComparison Compare(

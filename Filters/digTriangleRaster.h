@@ -234,6 +234,112 @@ struct CanonicalTriangle
   }
 };
 
+/**
+ * Does the closed cube of half size `half` centred at `centre` meet the closed triangle P? The
+ * separating axis test (the cube's 3 axes, the triangle's normal, the 9 edge cross products);
+ * touching counts as meeting.
+ */
+inline bool TriangleMeetsCube(const std::array<Point3, 3>& P, const Point3& centre, double half)
+{
+  Point3 v[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      v[i][a] = P[i][a] - centre[a];
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = std::min(v[0][a], std::min(v[1][a], v[2][a]));
+    const double hi = std::max(v[0][a], std::max(v[1][a], v[2][a]));
+    if (lo > half || hi < -half)
+    {
+      return false;
+    }
+  }
+  const Point3 e[3] = { { { v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2] } },
+    { { v[2][0] - v[1][0], v[2][1] - v[1][1], v[2][2] - v[1][2] } },
+    { { v[0][0] - v[2][0], v[0][1] - v[2][1], v[0][2] - v[2][2] } } };
+  auto separates = [&](const Point3& axis) {
+    const double p0 = axis[0] * v[0][0] + axis[1] * v[0][1] + axis[2] * v[0][2];
+    const double p1 = axis[0] * v[1][0] + axis[1] * v[1][1] + axis[2] * v[1][2];
+    const double p2 = axis[0] * v[2][0] + axis[1] * v[2][1] + axis[2] * v[2][2];
+    const double r = half * (std::fabs(axis[0]) + std::fabs(axis[1]) + std::fabs(axis[2]));
+    return std::min(p0, std::min(p1, p2)) > r || std::max(p0, std::max(p1, p2)) < -r;
+  };
+  const Point3 normal{ { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
+    e[0][0] * e[1][1] - e[0][1] * e[1][0] } };
+  if (separates(normal))
+  {
+    return false;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    // Cross products of the cube's axes with the edge: (1,0,0) x e, (0,1,0) x e, (0,0,1) x e.
+    if (separates({ { 0.0, -e[i][2], e[i][1] } }) || separates({ { e[i][2], 0.0, -e[i][0] } }) ||
+      separates({ { -e[i][1], e[i][0], 0.0 } }))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Euclidean distance from point q to the closed triangle P (closest point by Voronoi regions).
+inline double DistanceToTriangle(const std::array<Point3, 3>& P, const Point3& q)
+{
+  auto sub = [](const Point3& a, const Point3& b) {
+    return Point3{ { a[0] - b[0], a[1] - b[1], a[2] - b[2] } };
+  };
+  auto dot = [](const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  const Point3 ab = sub(P[1], P[0]), ac = sub(P[2], P[0]), ap = sub(q, P[0]);
+  auto distanceTo = [&](const Point3& c) {
+    const Point3 d = sub(q, c);
+    return std::sqrt(dot(d, d));
+  };
+  auto along = [](const Point3& a, const Point3& d, double t) {
+    return Point3{ { a[0] + t * d[0], a[1] + t * d[1], a[2] + t * d[2] } };
+  };
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return distanceTo(P[0]);
+  }
+  const Point3 bp = sub(q, P[1]);
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return distanceTo(P[1]);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    return distanceTo(along(P[0], ab, d1 / (d1 - d3)));
+  }
+  const Point3 cp = sub(q, P[2]);
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return distanceTo(P[2]);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    return distanceTo(along(P[0], ac, d2 / (d2 - d6)));
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    return distanceTo(along(P[1], sub(P[2], P[1]), (d4 - d3) / ((d4 - d3) + (d5 - d6))));
+  }
+  const double denominator = 1.0 / (va + vb + vc);
+  const double v = vb * denominator, w = vc * denominator;
+  return distanceTo(
+    Point3{ { P[0][0] + ab[0] * v + ac[0] * w, P[0][1] + ab[1] * v + ac[1] * w,
+      P[0][2] + ab[2] * v + ac[2] * w } });
+}
+
 } // namespace dig
 
 #endif

@@ -48,7 +48,8 @@ enum VoxelLabelValue : std::uint8_t
 {
   EmptyLabel = 0,
   NaiveLabel = 1,
-  SteinerLabel = 2
+  SteinerLabel = 2,        ///< a jump's Steiner voxel (the paper's, Lemma 2)
+  TopologySteinerLabel = 3 ///< a voxel the topology repair keeps (digTopologyRepair.h)
 };
 
 inline VoxelKey PackVoxel(std::int32_t x, std::int32_t y, std::int32_t z)

@@ -3,6 +3,8 @@
 
 #include "digGracefulRepair.h"
 #include "digImageBridge.h"
+#include "digMeshTopology.h"
+#include "digVoxelTopology.h"
 #include "digParallel.h"
 
 #include <vtkAlgorithmOutput.h>
@@ -162,7 +164,23 @@ int vtkGracefulRepair::RequestData(
   dig::SetFieldCount(output, "NumberOfSteinerVoxels", vtkIdType(statistics.SteinerVoxels()));
   dig::SetFieldCount(output, "NumberOfJumpSteinerVoxels", vtkIdType(statistics.JumpSteinerVoxels));
   dig::SetFieldCount(
-    output, "NumberOfTunnelSteinerVoxels", vtkIdType(statistics.TunnelSteinerVoxels));
+    output, "NumberOfTopologySteinerVoxels", vtkIdType(statistics.TopologySteinerVoxels()));
+  dig::SetFieldCount(output, "NumberOfTopologyZoneTiles", vtkIdType(statistics.Topology.ZoneTiles));
+
+  // The filter checks itself: the repaired set against the mesh's own topology.
+  const dig::MeshTopologyResult meshTopology = dig::MeshTopology::Compute(soup);
+  dig::SetMeshTopologyFields(output, meshTopology);
+  const dig::VoxelTopologyResult voxelTopology = dig::VoxelTopology().Compute(repaired);
+  const dig::TopologyComparison comparison = dig::MeshTopology::Compare(meshTopology, voxelTopology);
+  dig::SetFieldCount(output, dig::names::TopologyPreserved, comparison.Preserved);
+  dig::SetFieldString(output, dig::names::TopologyPreservedNote, comparison.Note);
+  if (comparison.Preserved == 0)
+  {
+    vtkWarningMacro("GracefulRepair: the repaired voxel set does not have the mesh's topology ("
+      << comparison.Note << "): a feature of the mesh (a gap, a wall, a tunnel) is narrower than "
+                            "about two voxels at this scale factor ("
+      << xi << "). A finer Resolution or larger ScaleFactor resolves it.");
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

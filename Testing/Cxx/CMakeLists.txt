@@ -1,11 +1,12 @@
 find_package(GTest REQUIRED)
 
 # Helpers shared by the tests: generated meshes with known topology and independent oracles.
-add_library(DIGTestSupport STATIC digTestMeshes.cxx)
+add_library(DIGTestSupport STATIC digTestMeshes.cxx digTestTopology.cxx)
 target_include_directories(DIGTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(DIGTestSupport PUBLIC DIG::Filters VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::ImagingCore VTK::CommonTransforms)
-target_compile_definitions(DIGTestSupport PUBLIC "DIG_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+target_compile_definitions(DIGTestSupport PUBLIC "DIG_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
+  "DIG_TESTING_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data\"")
 
 # dig_add_test(<name> <source>... [LABELS <label>...]): one GoogleTest executable, one ctest test.
 function (dig_add_test name)
@@ -21,6 +22,8 @@ dig_add_test(TestNaiveVoxelize TestNaiveVoxelize.cxx)
 dig_add_test(TestGracefulRepair TestGracefulRepair.cxx)
 dig_add_test(TestVoxelTopology TestVoxelTopology.cxx)
 dig_add_test(TestMeshTopology TestMeshTopology.cxx)
+dig_add_test(TestSimplePoint TestSimplePoint.cxx)
+dig_add_test(TestTopologyRepair TestTopologyRepair.cxx)
 
 # Readers and writers the test-support meshes need (ReadMesh, MakeDataMeshes, TestMeshes).
 target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY)

@@ -68,8 +68,8 @@ dig::VoxelKey Key(const std::array<std::int64_t, 3>& c)
 TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
 {
   std::printf("%-18s %4s | %8s %6s %6s %6s | %8s %7s %7s %6s %4s %4s %4s\n", "mesh", "res",
-    "naive", "chi", "B1", "leaks", "steiner", "%jump", "%tunnel", "chi", "B0", "B1", "B2");
-  double worstTunnelShare = 0.0;
+    "naive", "chi", "B1", "leaks", "steiner", "%jump", "%topo", "chi", "B0", "B1", "B2");
+  double worstTopologyShare = 0.0;
   for (const auto& known : digtest::KnownGenusMeshes())
   {
     const digtest::MeshTopology meshTopology = digtest::ComputeMeshTopology(known.Mesh);
@@ -89,13 +89,13 @@ TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
         const double naiveCount = double(chain.NaiveVoxels.Size());
         const double jumpShare =
           dig::GetFieldValue(chain.Repaired, "NumberOfJumpSteinerVoxels", -1) / naiveCount;
-        const double tunnelShare =
-          dig::GetFieldValue(chain.Repaired, "NumberOfTunnelSteinerVoxels", -1) / naiveCount;
-        worstTunnelShare = std::max(worstTunnelShare, tunnelShare);
+        const double topologyShare =
+          dig::GetFieldValue(chain.Repaired, "NumberOfTopologySteinerVoxels", -1) / naiveCount;
+        worstTopologyShare = std::max(worstTopologyShare, topologyShare);
         std::printf("%-18s %4d | %8zu %6lld %6lld %6s | %8zu %6.2f%% %6.2f%% %6lld %4lld %4lld %4lld\n",
           name.c_str(), resolution, chain.NaiveVoxels.Size(), naive.EulerCharacteristic, naive.B1,
           naive.IsSeparating ? "no" : "yes", chain.RepairedVoxels.Size() - chain.NaiveVoxels.Size(),
-          100 * jumpShare, 100 * tunnelShare, repaired.EulerCharacteristic, repaired.B0,
+          100 * jumpShare, 100 * topologyShare, repaired.EulerCharacteristic, repaired.B0,
           repaired.B1, repaired.B2);
 
         // Separating: one closed surface leaves exactly two 6-components of the complement.
@@ -106,25 +106,30 @@ TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
         EXPECT_EQ(repaired.Genus, known.Genus);
         // The repair keeps every naive voxel and adds Steiner voxels only.
         EXPECT_EQ(chain.RepairedVoxels.Select(true).Keys, chain.NaiveVoxels.Keys);
-        EXPECT_EQ(dig::GetFieldValue(chain.Repaired, "NumberOfSteinerVoxels", -1),
+        EXPECT_EQ(dig::GetFieldValue(chain.Repaired, "NumberOfJumpSteinerVoxels", -1),
           double(chain.RepairedVoxels.CountLabel(dig::SteinerLabel)));
-        // Tunnel closing adds few voxels (DESIGN.md section 3 measured 1-3 %).
-        EXPECT_LE(tunnelShare, 0.05);
+        EXPECT_EQ(dig::GetFieldValue(chain.Repaired, "NumberOfTopologySteinerVoxels", -1),
+          double(chain.RepairedVoxels.CountLabel(dig::TopologySteinerLabel)));
+        EXPECT_EQ(dig::GetFieldValue(chain.Repaired, "NumberOfSteinerVoxels", -1),
+          double(chain.RepairedVoxels.Size() - chain.NaiveVoxels.Size()));
+        // The filter's own check agrees.
+        EXPECT_EQ(dig::GetFieldValue(chain.Repaired, dig::names::TopologyPreserved, -2), 1);
+        // The topology voxels are few (the jump voxels are fixed by the planes' normals).
+        EXPECT_LE(topologyShare, 0.05);
       }
     }
   }
-  std::printf("largest tunnel-closing share: %.2f%% of the naive voxels\n", 100 * worstTunnelShare);
+  std::printf("largest topology-voxel share: %.2f%% of the naive voxels\n", 100 * worstTopologyShare);
 }
 
-TEST(GracefulRepair, EveryPathEqualsTheRuleAppliedToEveryCandidate)
+TEST(GracefulRepair, EveryPathGivesTheSameSetAndTheJumpRuleHolds)
 {
-  // Reference: every triangle's naive voxels, jump Steiner voxels and every tunnel-closing
-  // column (none skipped), the lowest (cause, triangle id) winning per voxel, in a std::map.
-  // GracefulRepairer::Execute (which skips candidates that are their triangle's own naive
-  // voxels, and merges by z slab), the filter on NaiveVoxelize's output (naive voxels taken
-  // from its input by MeshFingerprint) and the filter on an input without the fingerprint
-  // (naive voxels recomputed and compared) must all give exactly this set.
-  using Winner = std::array<std::int64_t, 3>; // cause, triangle id, axis
+  // Reference for the naive and jump voxels: every triangle's naive voxels and jump voxels,
+  // naive before jump and then the lowest triangle id winning per voxel, in a std::map.
+  // GracefulRepairer::Execute, the filter on NaiveVoxelize's output (naive voxels taken from
+  // its input by MeshFingerprint) and the filter on an input without the fingerprint (naive
+  // voxels recomputed and compared) must all give this surface, and the same topology voxels.
+  using Winner = std::array<std::int64_t, 3>; // label, triangle id, axis
   for (const auto& known : digtest::KnownGenusMeshes())
   {
     for (unsigned rotation : { 0u, 2u })
@@ -148,43 +153,44 @@ TEST(GracefulRepair, EveryPathEqualsTheRuleAppliedToEveryCandidate)
         const dig::CanonicalTriangle triangle = soup.Triangle(t);
         const std::int64_t id = std::int64_t(t), axis = triangle.FunctionalAxis;
         triangle.ForEachNaiveVoxel([&](const std::array<std::int64_t, 3>& c) {
-          offer(c, { dig::GracefulRepairer::Naive, id, axis });
+          offer(c, { dig::NaiveLabel, id, axis });
         });
         dig::GracefulRepairer::ForEachJump(triangle, scratch,
           [&](const std::array<std::int64_t, 3>& steiner, const std::array<std::int64_t, 3>&,
             const std::array<std::int64_t, 3>&) {
-            offer(steiner, { dig::GracefulRepairer::JumpSteiner, id, axis });
+            offer(steiner, { dig::SteinerLabel, id, axis });
             ++jumps;
           });
-        for (int other = 0; other < 3; ++other)
-        {
-          const std::array<int, 2> axes = dig::PlaneAxes(other);
-          triangle.ForEachColumn(other, [&](std::int64_t u, std::int64_t v, double height) {
-            std::array<std::int64_t, 3> c;
-            c[axes[0]] = u;
-            c[axes[1]] = v;
-            c[other] = dig::RoundToLattice(height);
-            offer(c, { dig::GracefulRepairer::TunnelSteiner, id, axis });
-          });
-        }
       }
       dig::VoxelSet expected;
-      std::array<std::size_t, 4> causes{ { 0, 0, 0, 0 } };
+      std::size_t naive = 0;
       for (const auto& entry : reference)
       {
         const Winner& w = entry.second;
-        ++causes[std::size_t(w[0])];
-        expected.PushBack(entry.first, std::uint8_t(std::min<std::int64_t>(w[0], dig::SteinerLabel)),
-          std::int32_t(w[1]), std::uint8_t(w[2]));
+        naive += w[0] == dig::NaiveLabel ? 1 : 0;
+        expected.PushBack(entry.first, std::uint8_t(w[0]), std::int32_t(w[1]), std::uint8_t(w[2]));
       }
 
       dig::VoxelSet direct;
       dig::GracefulRepairStatistics statistics;
       ASSERT_TRUE(dig::GracefulRepairer().Execute(soup, direct, statistics));
-      EXPECT_EQ(statistics.NaiveVoxels, causes[dig::GracefulRepairer::Naive]);
-      EXPECT_EQ(statistics.JumpSteinerVoxels, causes[dig::GracefulRepairer::JumpSteiner]);
-      EXPECT_EQ(statistics.TunnelSteinerVoxels, causes[dig::GracefulRepairer::TunnelSteiner]);
+      EXPECT_EQ(statistics.NaiveVoxels, naive);
+      EXPECT_EQ(statistics.JumpSteinerVoxels, expected.Size() - naive);
       EXPECT_EQ(statistics.Jumps, jumps);
+      EXPECT_EQ(statistics.TopologySteinerVoxels(), direct.CountLabel(dig::TopologySteinerLabel));
+      dig::VoxelSet surface;
+      for (std::size_t i = 0; i < direct.Size(); ++i)
+      {
+        if (direct.Labels[i] != dig::TopologySteinerLabel)
+        {
+          surface.PushBack(direct.Keys[i], direct.Labels[i], direct.TriangleIds[i], direct.Axes[i]);
+        }
+      }
+      EXPECT_EQ(surface.Keys, expected.Keys);
+      EXPECT_EQ(surface.Labels, expected.Labels);
+      EXPECT_EQ(surface.TriangleIds, expected.TriangleIds);
+      EXPECT_EQ(surface.Axes, expected.Axes);
+
       vtkNew<vtkImageData> unnamed;
       unnamed->DeepCopy(chain.Naive);
       unnamed->GetFieldData()->RemoveArray(dig::names::MeshFingerprint);
@@ -196,43 +202,78 @@ TEST(GracefulRepair, EveryPathEqualsTheRuleAppliedToEveryCandidate)
       double xi = 0;
       std::string error;
       ASSERT_TRUE(dig::ReadVoxelSet(repair->GetImageDataOutput(), recomputed, xi, error)) << error;
-      for (const dig::VoxelSet* actual : std::vector<const dig::VoxelSet*>{ &direct, &chain.RepairedVoxels, &recomputed })
+      for (const dig::VoxelSet* actual : std::vector<const dig::VoxelSet*>{ &chain.RepairedVoxels, &recomputed })
       {
-        EXPECT_EQ(actual->Keys, expected.Keys);
-        EXPECT_EQ(actual->Labels, expected.Labels);
-        EXPECT_EQ(actual->TriangleIds, expected.TriangleIds);
-        EXPECT_EQ(actual->Axes, expected.Axes);
+        EXPECT_EQ(actual->Keys, direct.Keys);
+        EXPECT_EQ(actual->Labels, direct.Labels);
+        EXPECT_EQ(actual->TriangleIds, direct.TriangleIds);
+        EXPECT_EQ(actual->Axes, direct.Axes);
       }
     }
   }
 }
 
-TEST(GracefulRepair, EverySteinerVoxelMeetsTheTriangleThatCausedIt)
+TEST(GracefulRepair, SteinerVoxelsStayInTheirBands)
 {
+  // A jump voxel's cube meets the triangle that caused it; a topology voxel lies within the
+  // band the repair documents: its cube grown to half size TopologyBand meets the mesh.
+  // Checked with the test's own triangle/box overlap, not the filter's.
+  const double TopologyBand = 1.5;
   for (const auto& known : digtest::KnownGenusMeshes())
   {
-    auto mesh = digtest::Rotate(known.Mesh, 7);
-    const Chain chain = RunChain(mesh, 96);
-    dig::TriangleSoup soup;
-    dig::SoupReport report;
-    dig::BuildTriangleSoup(mesh, chain.ScaleFactor, soup, report);
-    std::size_t steiner = 0;
-    for (std::size_t i = 0; i < chain.RepairedVoxels.Size(); ++i)
+    std::size_t steinerOverSeeds = 0;
+    for (unsigned seed : { 7u, 8u, 9u })
     {
-      if (chain.RepairedVoxels.Labels[i] != dig::SteinerLabel)
+      auto mesh = digtest::Rotate(known.Mesh, seed);
+      const Chain chain = RunChain(mesh, 96);
+      dig::TriangleSoup soup;
+      dig::SoupReport report;
+      dig::BuildTriangleSoup(mesh, chain.ScaleFactor, soup, report);
+      std::size_t steiner = 0;
+      double farthest = 0.0; // the smallest half size that reaches the mesh, worst voxel
+      for (std::size_t i = 0; i < chain.RepairedVoxels.Size(); ++i)
       {
-        continue;
+        const std::uint8_t label = chain.RepairedVoxels.Labels[i];
+        if (label == dig::NaiveLabel)
+        {
+          continue;
+        }
+        ++steiner;
+        const auto c = dig::UnpackVoxel(chain.RepairedVoxels.Keys[i]);
+        const double centre[3] = { double(c[0]), double(c[1]), double(c[2]) };
+        auto meets = [&](std::size_t t, double half) {
+          const auto& ids = soup.Triangles[t];
+          return digtest::TriangleBoxOverlap(soup.Points[ids[0]].data(),
+            soup.Points[ids[1]].data(), soup.Points[ids[2]].data(), centre, half, 1e-9);
+        };
+        if (label == dig::SteinerLabel)
+        {
+          ASSERT_TRUE(meets(std::size_t(chain.RepairedVoxels.TriangleIds[i]), 0.5))
+            << known.Name << ": jump voxel (" << c[0] << ", " << c[1] << ", " << c[2]
+            << ") does not meet triangle " << chain.RepairedVoxels.TriangleIds[i];
+          continue;
+        }
+        ASSERT_EQ(label, dig::TopologySteinerLabel);
+        double lo = 0.0, hi = 8.0;
+        for (int step = 0; step < 20; ++step)
+        {
+          const double mid = 0.5 * (lo + hi);
+          bool any = false;
+          for (std::size_t t = 0; t < soup.Size() && !any; ++t)
+          {
+            any = meets(t, mid);
+          }
+          (any ? hi : lo) = mid;
+        }
+        farthest = std::max(farthest, hi);
+        ASSERT_LE(hi, TopologyBand) << known.Name << ": topology voxel (" << c[0] << ", " << c[1]
+                                    << ", " << c[2] << ") is outside the band";
       }
-      ++steiner;
-      const auto c = dig::UnpackVoxel(chain.RepairedVoxels.Keys[i]);
-      const double centre[3] = { double(c[0]), double(c[1]), double(c[2]) };
-      const auto& ids = soup.Triangles[std::size_t(chain.RepairedVoxels.TriangleIds[i])];
-      ASSERT_TRUE(digtest::TriangleBoxOverlap(soup.Points[ids[0]].data(),
-        soup.Points[ids[1]].data(), soup.Points[ids[2]].data(), centre, 0.5, 1e-9))
-        << known.Name << ": Steiner voxel (" << c[0] << ", " << c[1] << ", " << c[2]
-        << ") does not meet triangle " << chain.RepairedVoxels.TriangleIds[i];
+      std::printf("%-12s seed %u: %zu Steiner voxels, topology voxels reach the mesh within %.3f\n",
+        known.Name.c_str(), seed, steiner, farthest);
+      steinerOverSeeds += steiner;
     }
-    EXPECT_GT(steiner, 0u) << known.Name;
+    EXPECT_GT(steinerOverSeeds, 0u) << known.Name;
   }
 }
 
@@ -322,11 +363,11 @@ TEST(GracefulRepair, OptionsSelectTheCauses)
   EXPECT_EQ(dig::GetFieldValue(none.Repaired, "NumberOfSteinerVoxels", -1), 0);
   const Chain jumps = RunChain(mesh, 64, true, false);
   EXPECT_GT(dig::GetFieldValue(jumps.Repaired, "NumberOfJumps", -1), 0);
-  EXPECT_EQ(dig::GetFieldValue(jumps.Repaired, "NumberOfTunnelSteinerVoxels", -1), 0);
+  EXPECT_EQ(dig::GetFieldValue(jumps.Repaired, "NumberOfTopologySteinerVoxels", -1), 0);
   EXPECT_GT(dig::GetFieldValue(jumps.Repaired, "NumberOfJumpSteinerVoxels", -1), 0);
-  const Chain tunnels = RunChain(mesh, 64, false, true);
-  EXPECT_EQ(dig::GetFieldValue(tunnels.Repaired, "NumberOfJumpSteinerVoxels", -1), 0);
-  EXPECT_GT(dig::GetFieldValue(tunnels.Repaired, "NumberOfTunnelSteinerVoxels", -1), 0);
+  const Chain topology = RunChain(mesh, 64, false, true);
+  EXPECT_EQ(dig::GetFieldValue(topology.Repaired, "NumberOfJumpSteinerVoxels", -1), 0);
+  EXPECT_GT(dig::GetFieldValue(topology.Repaired, "NumberOfTopologySteinerVoxels", -1), 0);
 }
 
 TEST(GracefulRepair, JumpOfAHandWorkedTriangleGetsTheSteinerVoxelNearerThePlane)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // dig::VoxelTopology against hand-computed values and against brute-force references (distinct
 // cube elements in doubled coordinates, BFS over std::set, dense BFS of the padded complement).
+#include "digTestTopology.h"
 #include "digVoxelTopology.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@
 namespace
 {
 
-using Point = std::array<int, 3>;
+using Point = digtest::LatticePoint;
 
 dig::VoxelSet MakeSet(const std::vector<Point>& points)
 {
@@ -105,137 +106,10 @@ std::vector<Point> BlockWithHoles(Point lo, Point hi, const std::vector<std::arr
   return points;
 }
 
-// ---- brute-force references ------------------------------------------------------------------
-
-struct ElementCounts
-{
-  long long Vertices = 0, Edges = 0, Faces = 0, Cubes = 0;
-  long long Euler() const { return this->Vertices - this->Edges + this->Faces - this->Cubes; }
-};
-
-/// Distinct cube elements in doubled coordinates: element 2p + d, d in {-1, 0, 1}^3; its
-/// dimension is the number of even coordinates.
-ElementCounts BruteForceElements(const std::vector<Point>& points)
-{
-  std::set<Point> elements;
-  for (const Point& p : points)
-  {
-    for (int dz = -1; dz <= 1; ++dz)
-    {
-      for (int dy = -1; dy <= 1; ++dy)
-      {
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          elements.insert({ 2 * p[0] + dx, 2 * p[1] + dy, 2 * p[2] + dz });
-        }
-      }
-    }
-  }
-  long long byDimension[4] = { 0, 0, 0, 0 };
-  for (const Point& e : elements)
-  {
-    ++byDimension[(e[0] % 2 == 0) + (e[1] % 2 == 0) + (e[2] % 2 == 0)];
-  }
-  ElementCounts counts;
-  counts.Vertices = byDimension[0];
-  counts.Edges = byDimension[1];
-  counts.Faces = byDimension[2];
-  counts.Cubes = byDimension[3];
-  return counts;
-}
-
-long long BruteForceComponents(const std::vector<Point>& points)
-{
-  std::set<Point> unvisited(points.begin(), points.end());
-  long long components = 0;
-  while (!unvisited.empty())
-  {
-    ++components;
-    std::deque<Point> queue{ *unvisited.begin() };
-    unvisited.erase(unvisited.begin());
-    while (!queue.empty())
-    {
-      const Point p = queue.front();
-      queue.pop_front();
-      for (int dz = -1; dz <= 1; ++dz)
-      {
-        for (int dy = -1; dy <= 1; ++dy)
-        {
-          for (int dx = -1; dx <= 1; ++dx)
-          {
-            auto it = unvisited.find({ p[0] + dx, p[1] + dy, p[2] + dz });
-            if (it != unvisited.end())
-            {
-              queue.push_back(*it);
-              unvisited.erase(it);
-            }
-          }
-        }
-      }
-    }
-  }
-  return components;
-}
-
-/// 6-components of the complement in the bounding box padded by one cell, on a dense grid.
-long long BruteForceComplementComponents(const std::vector<Point>& points)
-{
-  if (points.empty())
-  {
-    return 1;
-  }
-  Point lo = points[0], hi = points[0];
-  for (const Point& p : points)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      lo[a] = std::min(lo[a], p[a] - 1);
-      hi[a] = std::max(hi[a], p[a] + 1);
-    }
-  }
-  const int nx = hi[0] - lo[0] + 1, ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
-  auto cell = [&](int x, int y, int z) { return (std::size_t(z) * ny + y) * nx + x; };
-  std::vector<char> state(std::size_t(nx) * ny * nz, 0); // 0 empty, 1 set or visited
-  for (const Point& p : points)
-  {
-    state[cell(p[0] - lo[0], p[1] - lo[1], p[2] - lo[2])] = 1;
-  }
-  const int steps[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
-    { 0, 0, -1 } };
-  long long components = 0;
-  for (int z = 0; z < nz; ++z)
-  {
-    for (int y = 0; y < ny; ++y)
-    {
-      for (int x = 0; x < nx; ++x)
-      {
-        if (state[cell(x, y, z)])
-        {
-          continue;
-        }
-        ++components;
-        std::deque<Point> queue{ { x, y, z } };
-        state[cell(x, y, z)] = 1;
-        while (!queue.empty())
-        {
-          const Point p = queue.front();
-          queue.pop_front();
-          for (const auto& s : steps)
-          {
-            const int qx = p[0] + s[0], qy = p[1] + s[1], qz = p[2] + s[2];
-            if (qx >= 0 && qy >= 0 && qz >= 0 && qx < nx && qy < ny && qz < nz &&
-              !state[cell(qx, qy, qz)])
-            {
-              state[cell(qx, qy, qz)] = 1;
-              queue.push_back({ qx, qy, qz });
-            }
-          }
-        }
-      }
-    }
-  }
-  return components;
-}
+using digtest::BruteForceComplementComponents;
+using digtest::BruteForceComponents;
+using digtest::BruteForceElements;
+using digtest::ElementCounts;
 
 void ExpectConsistent(const dig::VoxelTopologyResult& r)
 {

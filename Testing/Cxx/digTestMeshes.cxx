@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <sstream>
 #include <functional>
 #include <limits>
 #include <map>
@@ -618,6 +619,55 @@ vtkSmartPointer<vtkPolyData> ShuffleTriangles(
   return result;
 }
 
+vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
+{
+  // Header "OFF", then "V F E" and the vertices and faces; '#' starts a comment.
+  std::ifstream file(path);
+  std::stringstream text;
+  for (std::string line; std::getline(file, line);)
+  {
+    text << line.substr(0, line.find('#')) << "\n";
+  }
+  std::string header;
+  long long vertices = -1, faces = -1, edges = -1;
+  if (!(text >> header >> vertices >> faces >> edges) || header != "OFF" || vertices < 0 || faces < 0)
+  {
+    throw std::runtime_error("ReadOFF: bad header in " + path);
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (long long i = 0; i < vertices; ++i)
+  {
+    double p[3];
+    if (!(text >> p[0] >> p[1] >> p[2]))
+    {
+      throw std::runtime_error("ReadOFF: truncated vertices in " + path);
+    }
+    points->InsertNextPoint(p);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (long long f = 0; f < faces; ++f)
+  {
+    long long size = 0;
+    text >> size;
+    std::vector<vtkIdType> ids(static_cast<std::size_t>(std::max(size, 0LL)));
+    for (auto& id : ids)
+    {
+      text >> id;
+    }
+    if (!text || size < 3 ||
+      std::any_of(ids.begin(), ids.end(), [&](vtkIdType id) { return id < 0 || id >= vertices; }))
+    {
+      throw std::runtime_error("ReadOFF: bad face " + std::to_string(f) + " in " + path);
+    }
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
 {
   if (!std::ifstream(path).good())
@@ -652,6 +702,10 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
     auto obj = vtkSmartPointer<vtkOBJReader>::New();
     obj->SetFileName(path.c_str());
     reader = obj;
+  }
+  else if (extension == "off")
+  {
+    return ReadOFF(path);
   }
   else
   {

@@ -48,8 +48,10 @@ vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
 /// Signed volume enclosed by a polygon mesh; positive when its polygons face outward.
 double SignedVolume(vtkPolyData* mesh);
 
-/// Reads .vtp, .stl, .ply or .obj.
+/// Reads .vtp, .stl, .ply, .obj or .off.
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
+/// A small reader of the OFF format (the test cases' format).
+vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path);
 std::string DataPath(const std::string& file);
 
 /// Topology of a triangle mesh after welding coincident points.

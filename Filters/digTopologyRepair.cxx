@@ -1,0 +1,916 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "digTopologyRepair.h"
+
+#include "digMeshTopology.h"
+#include "digRegionLocator.h"
+#include "digSimplePoint.h"
+#include "digTileMask.h"
+
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <queue>
+
+namespace dig
+{
+namespace
+{
+
+constexpr std::uint8_t NoClass = 255;
+/// Priority of filled and pinch voxels: above every band distance (removed first).
+constexpr std::uint8_t FilledPriority = 255;
+
+/// Band distance in 1/256 voxel: the voxel entry's label slot, so that the merge keeps each
+/// voxel's nearest triangle (lowest label wins).
+std::uint8_t QuantizedDistance(double d)
+{
+  return std::uint8_t(std::min(254.0, std::floor(d * 256.0)));
+}
+
+/// A small open-addressing map from packed tile keys to class masks, for the zone's dilation.
+class TileClassMap
+{
+public:
+  void Or(const std::array<std::int32_t, 3>& t, std::uint8_t classes)
+  {
+    if (2 * (this->Count + 1) > this->Keys.size())
+    {
+      this->Grow();
+    }
+    const std::uint64_t key = Pack(t);
+    std::size_t s = Hash(key) & (this->Keys.size() - 1);
+    while (this->Keys[s] != Empty && this->Keys[s] != key)
+    {
+      s = (s + 1) & (this->Keys.size() - 1);
+    }
+    if (this->Keys[s] == Empty)
+    {
+      this->Keys[s] = key;
+      this->Tiles[s] = t;
+      ++this->Count;
+    }
+    this->Classes[s] |= classes;
+  }
+  template <typename Visitor>
+  void ForEach(Visitor&& visit) const
+  {
+    for (std::size_t s = 0; s < this->Keys.size(); ++s)
+    {
+      if (this->Keys[s] != Empty)
+      {
+        visit(this->Tiles[s], this->Classes[s]);
+      }
+    }
+  }
+
+private:
+  static constexpr std::uint64_t Empty = std::numeric_limits<std::uint64_t>::max();
+  static std::uint64_t Pack(const std::array<std::int32_t, 3>& t)
+  {
+    constexpr std::uint64_t mask = (std::uint64_t(1) << 21) - 1;
+    return (std::uint64_t(std::uint32_t(t[0])) & mask) |
+      ((std::uint64_t(std::uint32_t(t[1])) & mask) << 21) |
+      ((std::uint64_t(std::uint32_t(t[2])) & mask) << 42);
+  }
+  static std::size_t Hash(std::uint64_t key)
+  {
+    key ^= key >> 33;
+    key *= 0xFF51AFD7ED558CCDull;
+    key ^= key >> 33;
+    return std::size_t(key);
+  }
+  void Grow()
+  {
+    std::vector<std::uint64_t> keys(std::max<std::size_t>(1024, 2 * this->Keys.size()), Empty);
+    std::vector<std::array<std::int32_t, 3>> tiles(keys.size());
+    std::vector<std::uint8_t> classes(keys.size(), 0);
+    for (std::size_t s = 0; s < this->Keys.size(); ++s)
+    {
+      if (this->Keys[s] == Empty)
+      {
+        continue;
+      }
+      std::size_t t = Hash(this->Keys[s]) & (keys.size() - 1);
+      while (keys[t] != Empty)
+      {
+        t = (t + 1) & (keys.size() - 1);
+      }
+      keys[t] = this->Keys[s];
+      tiles[t] = this->Tiles[s];
+      classes[t] = this->Classes[s];
+    }
+    this->Keys.swap(keys);
+    this->Tiles.swap(tiles);
+    this->Classes.swap(classes);
+  }
+
+  std::vector<std::uint64_t> Keys;
+  std::vector<std::array<std::int32_t, 3>> Tiles;
+  std::vector<std::uint8_t> Classes;
+  std::size_t Count = 0;
+};
+
+/// Open-addressing map from voxel keys to candidate positions, for the thinning's look-ups.
+class CandidateMap
+{
+public:
+  explicit CandidateMap(std::size_t expected)
+  {
+    std::size_t capacity = 1024;
+    while (capacity < 2 * expected)
+    {
+      capacity *= 2;
+    }
+    this->Keys.assign(capacity, Empty);
+    this->Values.assign(capacity, -1);
+  }
+  void Insert(VoxelKey key, std::int64_t value)
+  {
+    std::size_t s = Hash(key) & (this->Keys.size() - 1);
+    while (this->Keys[s] != Empty && this->Keys[s] != key)
+    {
+      s = (s + 1) & (this->Keys.size() - 1);
+    }
+    this->Keys[s] = key;
+    this->Values[s] = value;
+  }
+  std::int64_t Find(VoxelKey key) const
+  {
+    for (std::size_t s = Hash(key) & (this->Keys.size() - 1);; s = (s + 1) & (this->Keys.size() - 1))
+    {
+      if (this->Keys[s] == key)
+      {
+        return this->Values[s];
+      }
+      if (this->Keys[s] == Empty)
+      {
+        return -1;
+      }
+    }
+  }
+
+private:
+  static constexpr VoxelKey Empty = std::numeric_limits<VoxelKey>::max();
+  static std::size_t Hash(VoxelKey key)
+  {
+    key ^= key >> 31;
+    key *= 0x9E3779B97F4A7C15ull;
+    key ^= key >> 29;
+    return std::size_t(key);
+  }
+  std::vector<VoxelKey> Keys;
+  std::vector<std::int64_t> Values;
+};
+
+/// One voxel the thinning may remove.
+struct Candidate
+{
+  VoxelKey Key;
+  std::int32_t Tile;
+  std::int32_t TriangleId; ///< -1 for filled and pinch voxels until the end
+  std::uint8_t Priority;   ///< quantized distance, or FilledPriority
+  bool Present;
+  bool Queued;
+};
+
+/**
+ * The rows of a tile padded by one voxel on every side: Padded[pz][py] holds bits px = 0..9
+ * for local x = -1..8, at local y = py - 1 and z = pz - 1.
+ */
+struct PaddedTile
+{
+  std::uint16_t Rows[10][10];
+
+  void Load(const TileMask& mask, std::int32_t tile)
+  {
+    for (int pz = 0; pz < 10; ++pz)
+    {
+      const int tz = pz == 0 ? -1 : (pz == 9 ? 1 : 0);
+      const int rz = (pz + 7) & 7; // local z of the row in its own tile
+      for (int py = 0; py < 10; ++py)
+      {
+        const int ty = py == 0 ? -1 : (py == 9 ? 1 : 0);
+        const int ry = (py + 7) & 7;
+        const unsigned left = mask.Row3(tile, -1, ty, tz, ry, rz);
+        const unsigned middle = mask.Row3(tile, 0, ty, tz, ry, rz);
+        const unsigned right = mask.Row3(tile, 1, ty, tz, ry, rz);
+        this->Rows[pz][py] =
+          std::uint16_t(((left >> 7) & 1u) | (middle << 1) | ((right & 1u) << 9));
+      }
+    }
+  }
+};
+
+/// Empty voxels of the tile (local coordinates) in no empty 2 x 2 x 2 block.
+template <typename Visitor>
+void ForEachUncoveredEmptyVoxel(const PaddedTile& p, Visitor&& visit)
+{
+  // Empty[pz][py] bit px: the block with padded minimum corner (px, py, pz) is empty.
+  std::uint16_t empty[9][9];
+  for (int pz = 0; pz < 9; ++pz)
+  {
+    for (int py = 0; py < 9; ++py)
+    {
+      const unsigned o = unsigned(p.Rows[pz][py] | p.Rows[pz][py + 1] | p.Rows[pz + 1][py] |
+        p.Rows[pz + 1][py + 1]);
+      empty[pz][py] = std::uint16_t(~(o | (o >> 1)) & 0x1FFu);
+    }
+  }
+  for (int pz = 1; pz <= 8; ++pz)
+  {
+    for (int py = 1; py <= 8; ++py)
+    {
+      const unsigned blocks = unsigned(empty[pz - 1][py - 1] | empty[pz - 1][py] |
+        empty[pz][py - 1] | empty[pz][py]);
+      const unsigned covered = blocks | (blocks << 1); // the block at px - 1 covers px too
+      unsigned uncovered = ~(unsigned(p.Rows[pz][py]) | covered) & 0x1FEu; // px = 1..8
+      while (uncovered)
+      {
+        const int px = __builtin_ctz(uncovered);
+        uncovered &= uncovered - 1;
+        visit(px - 1, py - 1, pz - 1);
+      }
+    }
+  }
+}
+
+/**
+ * Blocks of the padded tile (minimum corner px, py, pz in 0..8, i.e. every block that holds a
+ * voxel of the tile) whose only voxels are two opposite corners: calls visit(x, y, z) with the
+ * local coordinates of the empty voxel to fill, the block's lowest-key empty voxel.
+ */
+template <typename Visitor>
+void ForEachCornerPinch(const PaddedTile& p, Visitor&& visit)
+{
+  for (int pz = 0; pz <= 8; ++pz)
+  {
+    for (int py = 0; py <= 8; ++py)
+    {
+      // Corner (i, j, k) of the block at px is bit px + i of row r[j][k] (y + j, z + k).
+      const unsigned r00 = p.Rows[pz][py], r10 = p.Rows[pz][py + 1];
+      const unsigned r01 = p.Rows[pz + 1][py], r11 = p.Rows[pz + 1][py + 1];
+      const unsigned s00 = r00 >> 1, s10 = r10 >> 1, s01 = r01 >> 1, s11 = r11 >> 1;
+      // The four pairs of opposite corners; each term is bit px of "only that pair present".
+      const unsigned a = r00 & ~s00 & ~r10 & ~s10 & ~r01 & ~s01 & ~r11 & s11;  // 000, 111
+      const unsigned b = ~r00 & s00 & ~r10 & ~s10 & ~r01 & ~s01 & r11 & ~s11;  // 100, 011
+      const unsigned c = ~r00 & ~s00 & r10 & ~s10 & ~r01 & s01 & ~r11 & ~s11;  // 010, 101
+      const unsigned d = ~r00 & ~s00 & ~r10 & s10 & r01 & ~s01 & ~r11 & ~s11;  // 110, 001
+      unsigned pinches = (a | b | c | d) & 0x1FFu;
+      while (pinches)
+      {
+        const int px = __builtin_ctz(pinches);
+        pinches &= pinches - 1;
+        // Lowest key first: z, then y, then x. For pair 000-111 that is corner 100; for the
+        // other three, corner 000.
+        const int dx = (a >> px) & 1u ? 1 : 0;
+        visit(px - 1 + dx, py - 1, pz - 1);
+      }
+    }
+  }
+}
+
+
+/// A 6-component of the empty voxels of the zone (the complement, cut at the zone's border).
+struct ComplementPart
+{
+  std::size_t First = 0; ///< its voxels: PartVoxels[First .. First + Count)
+  std::size_t Count = 0;
+  bool Open = false;  ///< it has an empty 6-neighbour outside the zone
+  bool Thick = false; ///< it holds an empty 2 x 2 x 2 block
+  int Region = -1;    ///< the region of space its voxels lie in (closed meshes)
+};
+
+/// The state of one repair: the voxel set being repaired (surface, band and added voxels) as a
+/// tile mask, the zone, and the voxels the thinning may remove.
+class Repair
+{
+public:
+  Repair(const TriangleSoup& soup, const VoxelSet& surface, double bandRadius,
+    TopologyRepairStatistics& statistics)
+    : Soup(soup)
+    , Surface(surface)
+    , BandRadius(bandRadius)
+    , Statistics(statistics)
+    , Classes(TopologyRepairer::OrientationClasses(soup))
+  {
+  }
+
+  /// Steps 1-4 of the header; false when aborted.
+  bool Run(VoxelSet& added, const ProgressHooks& hooks)
+  {
+    this->LoadSurface();
+    if (!this->BuildZone())
+    {
+      hooks.Progress(1.0);
+      return true; // one class everywhere: nothing to repair
+    }
+    hooks.Progress(0.1);
+    if (hooks.Aborted() || !this->CollectBand(hooks) || !this->RepairComplement(hooks))
+    {
+      return false;
+    }
+    hooks.Progress(0.5);
+    if (!this->Thin(hooks))
+    {
+      return false;
+    }
+    hooks.Progress(0.9);
+    this->Output(added);
+    hooks.Progress(1.0);
+    return true;
+  }
+
+private:
+  std::int32_t ZoneIndex(std::int32_t tile) const
+  {
+    return tile == TileMask::Absent || std::size_t(tile) >= this->ZoneOfTile.size()
+      ? -1
+      : this->ZoneOfTile[std::size_t(tile)];
+  }
+
+  /// The surface voxels into the mask, and the classes present per tile.
+  void LoadSurface()
+  {
+    for (std::size_t i = 0; i < this->Surface.Size(); ++i)
+    {
+      const auto c = UnpackVoxel(this->Surface.Keys[i]);
+      this->Occupied.Set(c[0], c[1], c[2]);
+      const std::int32_t tile = this->Occupied.Find(TileMask::TileOf(c[0], c[1], c[2]));
+      this->TileClasses.resize(this->Occupied.NumberOfTiles(), 0);
+      const std::int32_t t = this->Surface.TriangleIds[i];
+      if (t >= 0 && std::size_t(t) < this->Classes.size() && this->Classes[std::size_t(t)] != NoClass)
+      {
+        this->TileClasses[std::size_t(tile)] |= std::uint8_t(1u << this->Classes[std::size_t(t)]);
+      }
+    }
+  }
+
+  /// Step 1: the tiles whose 3 x 3 x 3 tile neighbourhood holds two or more classes. Creates
+  /// the empty ones in the mask and caches every tile's neighbours. False for an empty zone.
+  bool BuildZone()
+  {
+    TileClassMap dilated;
+    for (std::size_t tile = 0; tile < this->TileClasses.size(); ++tile)
+    {
+      if (this->TileClasses[tile] == 0)
+      {
+        continue;
+      }
+      const auto& t = this->Occupied.TileCoordinates(std::int32_t(tile));
+      for (int k = 0; k < 27; ++k)
+      {
+        dilated.Or({ { t[0] + k % 3 - 1, t[1] + (k / 3) % 3 - 1, t[2] + k / 9 - 1 } },
+          this->TileClasses[tile]);
+      }
+    }
+    std::vector<std::array<std::int32_t, 3>> zoneTiles;
+    dilated.ForEach([&](const std::array<std::int32_t, 3>& t, std::uint8_t mask) {
+      if (__builtin_popcount(mask) >= 2)
+      {
+        zoneTiles.push_back(t);
+      }
+    });
+    std::sort(zoneTiles.begin(), zoneTiles.end()); // deterministic tile creation order
+    for (const auto& t : zoneTiles)
+    {
+      this->Occupied.Insert(t);
+    }
+    this->ZoneOfTile.assign(this->Occupied.NumberOfTiles(), -1);
+    for (const auto& t : zoneTiles)
+    {
+      const std::int32_t tile = this->Occupied.Find(t);
+      this->ZoneOfTile[std::size_t(tile)] = std::int32_t(this->ZoneTiles.size());
+      this->ZoneTiles.push_back(tile);
+    }
+    this->Statistics.ZoneTiles = zoneTiles.size();
+    this->Occupied.CacheNeighbours();
+    return !zoneTiles.empty();
+  }
+
+  /// Step 2: the zone voxels within BandRadius of a triangle, each with its nearest triangle.
+  bool CollectBand(const ProgressHooks& hooks)
+  {
+    VoxelSet band;
+    const bool done = CollectVoxels(
+      this->Soup,
+      [this](std::int32_t id, const CanonicalTriangle& triangle, VoxelSink& sink) {
+        this->EmitBand(id, triangle, sink);
+      },
+      hooks, band, 0, nullptr, nullptr, 0.1, 0.3);
+    if (!done)
+    {
+      return false;
+    }
+    this->Statistics.BandVoxels = band.Size();
+    this->Candidates.reserve(band.Size() + band.Size() / 8);
+    for (std::size_t i = 0; i < band.Size(); ++i)
+    {
+      const auto c = UnpackVoxel(band.Keys[i]);
+      this->Occupied.Set(c[0], c[1], c[2]);
+      this->Candidates.push_back(Candidate{ band.Keys[i],
+        this->Occupied.Find(TileMask::TileOf(c[0], c[1], c[2])), band.TriangleIds[i],
+        band.Labels[i], true, false });
+    }
+    return true;
+  }
+
+  /// The band voxels of one triangle: columns of its functional plane, tile by tile, then the
+  /// cube and distance tests.
+  void EmitBand(std::int32_t id, const CanonicalTriangle& triangle, VoxelSink& sink) const
+  {
+    std::array<std::int64_t, 3> lo, hi;
+    for (int a = 0; a < 3; ++a)
+    {
+      const auto range = triangle.Range(a);
+      lo[std::size_t(a)] = std::int64_t(std::ceil(range[0] - 0.5));
+      hi[std::size_t(a)] = std::int64_t(std::floor(range[1] + 0.5));
+    }
+    const int w = triangle.FunctionalAxis;
+    const std::array<int, 2> plane = PlaneAxes(w);
+    const std::size_t au = std::size_t(plane[0]), av = std::size_t(plane[1]), aw = std::size_t(w);
+    const auto rangeW = triangle.Range(w);
+    const std::uint8_t axis = std::uint8_t(w);
+    // The w range of the triangle's plane over a rectangle of (u, v).
+    auto heightRange = [&](double u0, double u1, double v0, double v1) {
+      double h0 = std::numeric_limits<double>::infinity(), h1 = -h0;
+      for (const double u : { u0, u1 })
+      {
+        for (const double v : { v0, v1 })
+        {
+          const double h = triangle.HeightInRange(w, u, v, rangeW[0], rangeW[1]);
+          h0 = std::min(h0, h);
+          h1 = std::max(h1, h);
+        }
+      }
+      return std::array<double, 2>{ { h0, h1 } };
+    };
+    for (std::int64_t tu = lo[au] >> TileMask::Shift; tu <= (hi[au] >> TileMask::Shift); ++tu)
+    {
+      const std::int64_t u0 = std::max(lo[au], tu * TileMask::Size);
+      const std::int64_t u1 = std::min(hi[au], tu * TileMask::Size + 7);
+      for (std::int64_t tv = lo[av] >> TileMask::Shift; tv <= (hi[av] >> TileMask::Shift); ++tv)
+      {
+        const std::int64_t v0 = std::max(lo[av], tv * TileMask::Size);
+        const std::int64_t v1 = std::min(hi[av], tv * TileMask::Size + 7);
+        const auto tileHeights =
+          heightRange(double(u0) - 0.5, double(u1) + 0.5, double(v0) - 0.5, double(v1) + 0.5);
+        const std::int64_t w0 = std::max(lo[aw], std::int64_t(std::ceil(tileHeights[0] - 0.5)));
+        const std::int64_t w1 = std::min(hi[aw], std::int64_t(std::floor(tileHeights[1] + 0.5)));
+        for (std::int64_t tw = w0 >> TileMask::Shift; tw <= (w1 >> TileMask::Shift); ++tw)
+        {
+          std::array<std::int32_t, 3> tileCoordinates;
+          tileCoordinates[au] = std::int32_t(tu);
+          tileCoordinates[av] = std::int32_t(tv);
+          tileCoordinates[aw] = std::int32_t(tw);
+          const std::int32_t tile = this->Occupied.Find(tileCoordinates);
+          if (this->ZoneIndex(tile) < 0)
+          {
+            continue;
+          }
+          const TileMask::Layers& bits = this->Occupied.TileBits(tile);
+          for (std::int64_t u = u0; u <= u1; ++u)
+          {
+            for (std::int64_t v = v0; v <= v1; ++v)
+            {
+              const auto column =
+                heightRange(double(u) - 0.5, double(u) + 0.5, double(v) - 0.5, double(v) + 0.5);
+              const std::int64_t c0 = std::max(std::max(w0, tw * TileMask::Size),
+                std::int64_t(std::ceil(column[0] - 0.5)));
+              const std::int64_t c1 = std::min(std::min(w1, tw * TileMask::Size + 7),
+                std::int64_t(std::floor(column[1] + 0.5)));
+              for (std::int64_t h = c0; h <= c1; ++h)
+              {
+                std::array<std::int64_t, 3> voxel;
+                voxel[au] = u;
+                voxel[av] = v;
+                voxel[aw] = h;
+                if (TileMask::TestBit(bits, int(voxel[0] & 7), int(voxel[1] & 7), int(voxel[2] & 7)))
+                {
+                  continue; // a surface voxel
+                }
+                const Point3 centre{ { double(voxel[0]), double(voxel[1]), double(voxel[2]) } };
+                if (!TriangleMeetsCube(triangle.P, centre, 0.5))
+                {
+                  continue;
+                }
+                const double distance = DistanceToTriangle(triangle.P, centre);
+                if (distance <= this->BandRadius)
+                {
+                  sink.Emit(voxel, id, QuantizedDistance(distance), axis);
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+
+  /// Adds an empty zone voxel as a voxel the thinning may remove again; false when it is not
+  /// empty or not in the zone.
+  bool Fill(const std::array<std::int32_t, 3>& v)
+  {
+    const std::int32_t tile = this->Occupied.Find(TileMask::TileOf(v[0], v[1], v[2]));
+    if (this->ZoneIndex(tile) < 0 || this->Occupied.Contains(v[0], v[1], v[2]))
+    {
+      return false;
+    }
+    this->Occupied.Set(v[0], v[1], v[2]);
+    this->Candidates.push_back(
+      Candidate{ PackVoxel(v[0], v[1], v[2]), tile, -1, FilledPriority, true, false });
+    return true;
+  }
+
+  /// Fills `voxels` in key order (so that the result does not depend on how they were found);
+  /// returns how many were empty zone voxels.
+  std::size_t FillAll(std::vector<std::array<std::int32_t, 3>>& voxels)
+  {
+    std::sort(voxels.begin(), voxels.end(),
+      [](const std::array<std::int32_t, 3>& a, const std::array<std::int32_t, 3>& b) {
+        return PackVoxel(a[0], a[1], a[2]) < PackVoxel(b[0], b[1], b[2]);
+      });
+    std::size_t filled = 0;
+    for (const auto& v : voxels)
+    {
+      filled += this->Fill(v) ? 1 : 0;
+    }
+    return filled;
+  }
+
+  /// Calls found(x, y, z) (world lattice coordinates) for what `scan(padded, record)` records
+  /// in every zone tile, the tiles in parallel; the results in zone tile order.
+  template <typename Scan>
+  std::vector<std::array<std::int32_t, 3>> ScanZone(Scan&& scan) const
+  {
+    std::vector<std::vector<std::array<std::int32_t, 3>>> perTile(this->ZoneTiles.size());
+    vtkSMPTools::For(0, vtkIdType(this->ZoneTiles.size()), 64, [&](vtkIdType first, vtkIdType last) {
+      PaddedTile padded;
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        const std::int32_t tile = this->ZoneTiles[std::size_t(i)];
+        padded.Load(this->Occupied, tile);
+        const auto& t = this->Occupied.TileCoordinates(tile);
+        auto& out = perTile[std::size_t(i)];
+        scan(padded, [&](int lx, int ly, int lz) {
+          out.push_back({ { t[0] * TileMask::Size + lx, t[1] * TileMask::Size + ly,
+            t[2] * TileMask::Size + lz } });
+        });
+      }
+    });
+    std::vector<std::array<std::int32_t, 3>> all;
+    for (const auto& out : perTile)
+    {
+      all.insert(all.end(), out.begin(), out.end());
+    }
+    return all;
+  }
+
+  /// Step 3: corner pinches, slivers and pockets of the complement, until none is left.
+  bool RepairComplement(const ProgressHooks& hooks)
+  {
+    for (;;)
+    {
+      if (hooks.Aborted())
+      {
+        return false;
+      }
+      std::vector<std::array<std::int32_t, 3>> pinches = this->ScanZone(
+        [](const PaddedTile& padded, auto&& record) { ForEachCornerPinch(padded, record); });
+      const std::size_t pinched = this->FillAll(pinches);
+      this->Statistics.PinchVoxels += pinched;
+
+      std::vector<std::array<std::int32_t, 3>> fills = this->ComplementFills();
+      const std::size_t filled = this->FillAll(fills);
+      this->Statistics.FilledVoxels += filled;
+      if (pinched + filled == 0)
+      {
+        return true;
+      }
+    }
+  }
+
+  /**
+   * The empty zone voxels to fill now: every voxel of a part that is a pocket (a part without
+   * an empty 2 x 2 x 2 block whose region has another part to keep), and the slivers (voxels
+   * in no empty 2 x 2 x 2 block) of the parts that are open or thick. A region of space that
+   * lies wholly in the zone keeps its largest part even when that part is thin.
+   */
+  std::vector<std::array<std::int32_t, 3>> ComplementFills()
+  {
+    // Slivers per zone tile, as bit masks.
+    std::vector<TileMask::Layers> slivers(this->ZoneTiles.size(), TileMask::Layers{});
+    for (const auto& v : this->ScanZone(
+           [](const PaddedTile& padded, auto&& record) { ForEachUncoveredEmptyVoxel(padded, record); }))
+    {
+      const std::int32_t zone = this->ZoneIndex(this->Occupied.Find(TileMask::TileOf(v[0], v[1], v[2])));
+      slivers[std::size_t(zone)][std::size_t(v[2] & 7)] |= std::uint64_t(1) << ((v[0] & 7) + 8 * (v[1] & 7));
+    }
+    std::vector<ComplementPart> parts;
+    std::vector<std::array<std::int32_t, 3>> voxels;
+    this->LabelComplementParts(slivers, parts, voxels);
+    this->AssignRegions(parts, voxels);
+
+    // Per region: does it have an open part, and which closed part is its best.
+    std::map<int, bool> regionIsOpen;
+    std::map<int, std::size_t> best;
+    for (std::size_t p = 0; p < parts.size(); ++p)
+    {
+      const ComplementPart& part = parts[p];
+      if (part.Open)
+      {
+        regionIsOpen[part.Region] = true;
+        continue;
+      }
+      auto it = best.find(part.Region);
+      if (it == best.end() ||
+        std::make_pair(part.Thick, part.Count) >
+          std::make_pair(parts[it->second].Thick, parts[it->second].Count))
+      {
+        best[part.Region] = p;
+      }
+    }
+    std::vector<std::array<std::int32_t, 3>> fills;
+    for (std::size_t p = 0; p < parts.size(); ++p)
+    {
+      const ComplementPart& part = parts[p];
+      const bool kept = part.Open || part.Thick ||
+        (!regionIsOpen[part.Region] && best[part.Region] == p);
+      for (std::size_t i = part.First; i < part.First + part.Count; ++i)
+      {
+        const auto& v = voxels[i];
+        const std::int32_t zone =
+          this->ZoneIndex(this->Occupied.Find(TileMask::TileOf(v[0], v[1], v[2])));
+        const bool sliver = TileMask::TestBit(slivers[std::size_t(zone)], v[0] & 7, v[1] & 7, v[2] & 7);
+        if (!kept || (sliver && (part.Open || part.Thick)))
+        {
+          fills.push_back(v);
+        }
+      }
+    }
+    return fills;
+  }
+
+  /// 6-components of the empty voxels of the zone, in zone tile order.
+  void LabelComplementParts(const std::vector<TileMask::Layers>& slivers,
+    std::vector<ComplementPart>& parts, std::vector<std::array<std::int32_t, 3>>& voxels) const
+  {
+    std::vector<TileMask::Layers> visited(this->ZoneTiles.size(), TileMask::Layers{});
+    static const int steps[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 },
+      { 0, 0, 1 }, { 0, 0, -1 } };
+    for (std::size_t zone = 0; zone < this->ZoneTiles.size(); ++zone)
+    {
+      const std::int32_t tile = this->ZoneTiles[zone];
+      const auto& t = this->Occupied.TileCoordinates(tile);
+      const TileMask::Layers& bits = this->Occupied.TileBits(tile);
+      for (int lz = 0; lz < 8; ++lz)
+      {
+        std::uint64_t unvisited = ~bits[std::size_t(lz)] & ~visited[zone][std::size_t(lz)];
+        while (unvisited)
+        {
+          const int bit = __builtin_ctzll(unvisited);
+          unvisited &= unvisited - 1;
+          if (TileMask::TestBit(visited[zone], bit & 7, bit >> 3, lz))
+          {
+            continue;
+          }
+          ComplementPart part;
+          part.First = voxels.size();
+          auto visit = [&](std::size_t z, const std::array<std::int32_t, 3>& v) {
+            visited[z][std::size_t(v[2] & 7)] |= std::uint64_t(1) << ((v[0] & 7) + 8 * (v[1] & 7));
+            voxels.push_back(v);
+            part.Thick = part.Thick || !TileMask::TestBit(slivers[z], v[0] & 7, v[1] & 7, v[2] & 7);
+          };
+          visit(zone, { { t[0] * 8 + (bit & 7), t[1] * 8 + (bit >> 3), t[2] * 8 + lz } });
+          for (std::size_t next = part.First; next < voxels.size(); ++next)
+          {
+            const std::array<std::int32_t, 3> v = voxels[next];
+            for (const auto& s : steps)
+            {
+              const std::array<std::int32_t, 3> q{ { v[0] + s[0], v[1] + s[1], v[2] + s[2] } };
+              const std::int32_t qTile = this->Occupied.Find(TileMask::TileOf(q[0], q[1], q[2]));
+              if (qTile == TileMask::Absent)
+              {
+                part.Open = true;
+                continue;
+              }
+              if (TileMask::TestBit(this->Occupied.TileBits(qTile), q[0] & 7, q[1] & 7, q[2] & 7))
+              {
+                continue;
+              }
+              const std::int32_t qZone = this->ZoneIndex(qTile);
+              if (qZone < 0)
+              {
+                part.Open = true;
+              }
+              else if (!TileMask::TestBit(visited[std::size_t(qZone)], q[0] & 7, q[1] & 7, q[2] & 7))
+              {
+                visit(std::size_t(qZone), q);
+              }
+            }
+          }
+          part.Count = voxels.size() - part.First;
+          parts.push_back(part);
+        }
+      }
+    }
+  }
+
+  /// The region of every part (by one of its voxels), when the mesh is closed: parts are only
+  /// told apart by region where regions mean something.
+  void AssignRegions(std::vector<ComplementPart>& parts,
+    const std::vector<std::array<std::int32_t, 3>>& voxels)
+  {
+    const bool anyClosed =
+      std::any_of(parts.begin(), parts.end(), [](const ComplementPart& p) { return !p.Open; });
+    if (!anyClosed)
+    {
+      return;
+    }
+    if (!this->Locator)
+    {
+      const MeshTopologyResult mesh = MeshTopology::Compute(this->Soup, &this->Shells);
+      this->ClosedMesh = mesh.HasGenus();
+      this->Locator.reset(new RegionLocator(this->Soup, this->Shells));
+    }
+    if (!this->ClosedMesh)
+    {
+      return; // every part its own region: no pocket is told apart from its region's best part
+    }
+    for (ComplementPart& part : parts)
+    {
+      const auto& v = voxels[part.First];
+      const auto shells =
+        this->Locator->EnclosingShells({ { double(v[0]), double(v[1]), double(v[2]) } });
+      part.Region = this->RegionIds.emplace(shells, int(this->RegionIds.size())).first->second;
+    }
+  }
+
+  /// Step 4: homotopic thinning, farthest first.
+  bool Thin(const ProgressHooks& hooks)
+  {
+    CandidateMap positions(this->Candidates.size());
+    for (std::size_t i = 0; i < this->Candidates.size(); ++i)
+    {
+      positions.Insert(this->Candidates[i].Key, std::int64_t(i));
+    }
+    std::vector<Candidate>& candidates = this->Candidates;
+    auto later = [&candidates](std::int64_t a, std::int64_t b) {
+      const Candidate& ca = candidates[std::size_t(a)];
+      const Candidate& cb = candidates[std::size_t(b)];
+      // std::priority_queue pops the largest: the farthest, then the lowest key.
+      return ca.Priority != cb.Priority ? ca.Priority < cb.Priority : ca.Key > cb.Key;
+    };
+    std::priority_queue<std::int64_t, std::vector<std::int64_t>, decltype(later)> queue(later);
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+    {
+      candidates[i].Queued = true;
+      queue.push(std::int64_t(i));
+    }
+    const auto offsets = NeighbourhoodOffsets(26);
+    std::size_t pops = 0;
+    while (!queue.empty())
+    {
+      if (++pops % 65536 == 0 && hooks.Aborted())
+      {
+        return false;
+      }
+      const std::int64_t i = queue.top();
+      queue.pop();
+      Candidate& candidate = candidates[std::size_t(i)];
+      candidate.Queued = false;
+      const auto c = UnpackVoxel(candidate.Key);
+      if (!IsSimpleVoxel(this->Occupied.Neighbourhood(candidate.Tile, c[0], c[1], c[2])))
+      {
+        continue;
+      }
+      candidate.Present = false;
+      this->Occupied.Clear(c[0], c[1], c[2]);
+      // Its neighbours' neighbourhoods changed: check the candidates among them again.
+      for (const auto& d : offsets)
+      {
+        const std::int32_t x = c[0] + d[0], y = c[1] + d[1], z = c[2] + d[2];
+        if (!this->Occupied.Contains(x, y, z))
+        {
+          continue;
+        }
+        const std::int64_t j = positions.Find(PackVoxel(x, y, z));
+        if (j >= 0 && candidates[std::size_t(j)].Present && !candidates[std::size_t(j)].Queued)
+        {
+          candidates[std::size_t(j)].Queued = true;
+          queue.push(j);
+        }
+      }
+    }
+    this->Positions.reset(new CandidateMap(std::move(positions)));
+    return true;
+  }
+
+  /// The voxels that stay, in key order; filled and pinch voxels take a neighbour's triangle.
+  void Output(VoxelSet& added) const
+  {
+    std::vector<std::int64_t> kept;
+    for (std::size_t i = 0; i < this->Candidates.size(); ++i)
+    {
+      if (this->Candidates[i].Present)
+      {
+        kept.push_back(std::int64_t(i));
+      }
+    }
+    std::sort(kept.begin(), kept.end(), [this](std::int64_t a, std::int64_t b) {
+      return this->Candidates[std::size_t(a)].Key < this->Candidates[std::size_t(b)].Key;
+    });
+    const auto offsets = NeighbourhoodOffsets(26);
+    added.Reserve(kept.size());
+    for (std::int64_t i : kept)
+    {
+      const Candidate& candidate = this->Candidates[std::size_t(i)];
+      std::int32_t triangle = candidate.TriangleId;
+      const auto c = UnpackVoxel(candidate.Key);
+      for (std::size_t k = 0; triangle < 0 && k < offsets.size(); ++k)
+      {
+        const auto& d = offsets[k];
+        triangle = this->TriangleAt(PackVoxel(c[0] + d[0], c[1] + d[1], c[2] + d[2]));
+      }
+      const std::uint8_t axis = triangle >= 0 && this->Classes[std::size_t(triangle)] != NoClass
+        ? std::uint8_t(this->Classes[std::size_t(triangle)] / 2)
+        : 0;
+      added.PushBack(candidate.Key, TopologySteinerLabel, triangle, axis);
+    }
+    this->Statistics.TopologyVoxels = added.Size();
+  }
+
+  /// The triangle of a surface or band voxel, -1 for any other.
+  std::int32_t TriangleAt(VoxelKey key) const
+  {
+    const auto it = std::lower_bound(this->Surface.Keys.begin(), this->Surface.Keys.end(), key);
+    if (it != this->Surface.Keys.end() && *it == key)
+    {
+      return this->Surface.TriangleIds[std::size_t(it - this->Surface.Keys.begin())];
+    }
+    const std::int64_t j = this->Positions->Find(key);
+    return j >= 0 ? this->Candidates[std::size_t(j)].TriangleId : -1;
+  }
+
+  const TriangleSoup& Soup;
+  const VoxelSet& Surface;
+  const double BandRadius;
+  TopologyRepairStatistics& Statistics;
+  const std::vector<std::uint8_t> Classes;
+  TileMask Occupied;
+  std::vector<std::uint8_t> TileClasses;
+  std::vector<std::int32_t> ZoneOfTile; ///< per tile: its zone index, -1 outside the zone
+  std::vector<std::int32_t> ZoneTiles;  ///< per zone index: the tile
+  std::vector<Candidate> Candidates;
+  std::unique_ptr<CandidateMap> Positions;
+  std::vector<std::int32_t> Shells;
+  bool ClosedMesh = false;
+  std::unique_ptr<RegionLocator> Locator;
+  std::map<std::vector<std::int32_t>, int> RegionIds;
+};
+
+} // namespace
+
+std::vector<std::uint8_t> TopologyRepairer::OrientationClasses(const TriangleSoup& soup)
+{
+  std::vector<std::uint8_t> classes(soup.Size(), NoClass);
+  vtkSMPTools::For(0, vtkIdType(soup.Size()), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType t = first; t < last; ++t)
+    {
+      const CanonicalTriangle triangle = soup.Triangle(std::size_t(t));
+      if (triangle.Degenerate)
+      {
+        continue;
+      }
+      // The outward normal from the mesh's own vertex order.
+      const auto& ids = soup.Triangles[std::size_t(t)];
+      const Point3& a = soup.Points[std::size_t(ids[0])];
+      const Point3& b = soup.Points[std::size_t(ids[1])];
+      const Point3& c = soup.Points[std::size_t(ids[2])];
+      const int w = triangle.FunctionalAxis;
+      const int u = (w + 1) % 3, v = (w + 2) % 3;
+      const double normal = (b[u] - a[u]) * (c[v] - a[v]) - (b[v] - a[v]) * (c[u] - a[u]);
+      classes[std::size_t(t)] = std::uint8_t(2 * w + (normal > 0.0 ? 1 : 0));
+    }
+  });
+  return classes;
+}
+
+bool TopologyRepairer::Execute(const TriangleSoup& soup, const VoxelSet& surface, VoxelSet& added,
+  TopologyRepairStatistics& statistics, const ProgressHooks& hooks) const
+{
+  statistics = TopologyRepairStatistics();
+  added.Clear();
+  if (surface.Empty())
+  {
+    return true;
+  }
+  Repair repair(soup, surface, this->BandRadius, statistics);
+  return repair.Run(added, hooks);
+}
+
+} // namespace dig

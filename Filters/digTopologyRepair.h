@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digTopologyRepair.h
+ * @brief The voxels that give N(S) plus its jump voxels the topology of the surface S where
+ * triangles of different orientation meet: the topology part of GracefulRepair.
+ *
+ * Why: inside one naive triangle, and across triangles whose normals point into the same octant
+ * of the same functional axis, the naive voxels form a rounded height field over one coordinate
+ * plane: 26-connected, 6-separating, locally a disk. Where triangles of different functional
+ * axes or opposite orientation along it meet (creases, corners, the seams between the
+ * functional-axis regions of a curved surface, two sheets close together), their naive voxels
+ * can leave 6-tunnels, enclose an empty voxel (a false cavity) or touch at one cube corner across
+ * empty voxels (a false handle).
+ *
+ * How (every step is deterministic, whatever the number of threads):
+ * 1. Zone. Every triangle has an orientation class: its functional axis and the sign of its
+ *    outward normal along it (6 classes). The lattice is cut into 8 x 8 x 8 tiles. A tile is in
+ *    the zone when the tiles of its 3 x 3 x 3 tile neighbourhood hold voxels of two or more
+ *    classes. Outside the zone, within 8 voxels of any point, there is one class: the height
+ *    field case, left as it is.
+ * 2. Band. In the zone, every voxel whose closed cube meets a triangle (the supercover K(S)) is
+ *    added. The union of the band's closed cubes contains S, and no voxel outside the band
+ *    meets S.
+ * 3. Complement. Inside a region bounded by S that the lattice resolves, every empty voxel lies
+ *    in some empty 2 x 2 x 2 block. Empty zone voxels in no empty 2 x 2 x 2 block (slivers of
+ *    the inside of a sharp wedge, pockets the band traps at creases) are filled. Then every
+ *    2 x 2 x 2 block of the zone whose only voxels are two opposite corners (two sheets touching
+ *    at one cube corner, the complement passing round it) gets one of its six empty voxels:
+ *    the hexagon of empty voxels round that corner spans a disk that S does not meet, so it is
+ *    never a tunnel of the surface. Both rules are repeated until neither applies.
+ * 4. Thinning. The band and the filled voxels are removed again one at a time, farthest from S
+ *    first (filled voxels, then band voxels by distance to their nearest triangle, ties by
+ *    key), whenever the voxel is simple (digSimplePoint.h): a homotopic thinning, so the
+ *    result has exactly the topology of the set after step 3. The naive and jump voxels are
+ *    never removed. What stays are the topology voxels.
+ *
+ * Guarantee, and its condition: the result's B0, B1, B2 and complement components are those of
+ * the set after step 3, exactly. That set has the surface's topology when the lattice resolves
+ * the mesh: every region of space the surface bounds (inside, outside, through every handle)
+ * holds an empty 2 x 2 x 2 block wherever it is wider than the band, and sheets of the surface
+ * that are not joined by the mesh are farther apart than the band is thick (about two voxels).
+ * Sharp creases and corners are not a condition: the band fills a thin wedge, and step 3 opens
+ * or fills what the lattice makes of its tip. GracefulRepair checks the result against the
+ * mesh's own topology (dig::MeshTopology) and reports TopologyPreserved.
+ */
+#ifndef digTopologyRepair_h
+#define digTopologyRepair_h
+
+#include "digTriangleSoup.h"
+#include "digVoxelSet.h"
+
+namespace dig
+{
+
+struct TopologyRepairStatistics
+{
+  std::size_t ZoneTiles = 0;      ///< 8^3 tiles where orientation classes meet
+  std::size_t BandVoxels = 0;     ///< supercover voxels of the zone beyond the surface voxels
+  std::size_t FilledVoxels = 0;   ///< empty zone voxels in no empty 2 x 2 x 2 block, filled
+  std::size_t PinchVoxels = 0;    ///< added where two voxels met at one corner only
+  std::size_t TopologyVoxels = 0; ///< kept after the thinning
+};
+
+class DIGFILTERS_EXPORT TopologyRepairer
+{
+public:
+  /// The band holds the zone voxels whose centre lies within this distance of a triangle (and
+  /// whose cube meets it).
+  double BandRadius = 0.5;
+
+  /**
+   * `surface` is N(S) with the jump voxels (sorted, as GracefulRepairer makes it); `added`
+   * receives the topology voxels (sorted, label TopologySteinerLabel, TriangleId the nearest
+   * triangle whose cube test put them in the band, or a neighbour's for filled voxels). Returns
+   * false when aborted.
+   */
+  bool Execute(const TriangleSoup& soup, const VoxelSet& surface, VoxelSet& added,
+    TopologyRepairStatistics& statistics, const ProgressHooks& hooks = {}) const;
+
+  /// The orientation class (2 * functional axis + 1 when the outward normal points along +axis)
+  /// of every triangle; 255 for degenerate ones.
+  static std::vector<std::uint8_t> OrientationClasses(const TriangleSoup& soup);
+};
+
+} // namespace dig
+
+#endif
