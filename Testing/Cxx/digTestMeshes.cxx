@@ -504,6 +504,374 @@ vtkSmartPointer<vtkPolyData> MakeMug()
   return ReadMesh(DataPath("mug.vtp"));
 }
 
+
+vtkSmartPointer<vtkPolyData> MakeConvexHull(const std::vector<std::array<double, 3>>& points)
+{
+  using P = std::array<double, 3>;
+  auto sub = [](const P& a, const P& b) { return P{ a[0] - b[0], a[1] - b[1], a[2] - b[2] }; };
+  auto cross = [](const P& a, const P& b) {
+    return P{ a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+  };
+  auto dot = [](const P& a, const P& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  // Signed volume of (a, b, c, p): positive when p is in front of the face (a, b, c).
+  auto orient = [&](int a, int b, int c, int p) {
+    return dot(cross(sub(points[b], points[a]), sub(points[c], points[a])), sub(points[p], points[a]));
+  };
+  const int n = static_cast<int>(points.size());
+  if (n < 4)
+  {
+    throw std::invalid_argument("MakeConvexHull: need 4 points");
+  }
+  // A first tetrahedron: points 0 and 1, the point farthest from their line, the point
+  // farthest from that plane.
+  int i2 = -1, i3 = -1;
+  double best = 0;
+  for (int p = 2; p < n; ++p)
+  {
+    const P c = cross(sub(points[1], points[0]), sub(points[p], points[0]));
+    if (dot(c, c) > best)
+    {
+      best = dot(c, c);
+      i2 = p;
+    }
+  }
+  best = 0;
+  for (int p = 2; p < n; ++p)
+  {
+    if (p != i2 && i2 >= 0 && std::fabs(orient(0, 1, i2, p)) > best)
+    {
+      best = std::fabs(orient(0, 1, i2, p));
+      i3 = p;
+    }
+  }
+  if (i2 < 0 || i3 < 0)
+  {
+    throw std::invalid_argument("MakeConvexHull: the points lie in one plane");
+  }
+  std::vector<std::array<int, 3>> faces;
+  if (orient(0, 1, i2, i3) > 0)
+  {
+    faces = { { 0, i2, 1 }, { 0, 1, i3 }, { 1, i2, i3 }, { 0, i3, i2 } };
+  }
+  else
+  {
+    faces = { { 0, 1, i2 }, { 0, i3, 1 }, { 1, i3, i2 }, { 0, i2, i3 } };
+  }
+  const double tolerance = 1e-12;
+  for (int p = 0; p < n; ++p)
+  {
+    if (p == 0 || p == 1 || p == i2 || p == i3)
+    {
+      continue;
+    }
+    std::vector<bool> visible(faces.size());
+    bool any = false;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      visible[f] = orient(faces[f][0], faces[f][1], faces[f][2], p) > tolerance;
+      any = any || visible[f];
+    }
+    if (!any)
+    {
+      continue; // inside
+    }
+    // Horizon: directed edges of visible faces whose reverse belongs to a hidden face.
+    std::map<std::pair<int, int>, bool> hiddenEdges;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      if (!visible[f])
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          hiddenEdges[{ faces[f][k], faces[f][(k + 1) % 3] }] = true;
+        }
+      }
+    }
+    std::vector<std::array<int, 3>> next;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      if (!visible[f])
+      {
+        next.push_back(faces[f]);
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = faces[f][k], b = faces[f][(k + 1) % 3];
+        if (hiddenEdges.count({ b, a }))
+        {
+          next.push_back({ a, b, p });
+        }
+      }
+    }
+    faces.swap(next);
+  }
+  // Keep only the points the hull uses.
+  std::map<int, vtkIdType> used;
+  vtkNew<vtkPoints> hullPoints;
+  hullPoints->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  for (const auto& f : faces)
+  {
+    vtkIdType ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      auto it = used.find(f[k]);
+      if (it == used.end())
+      {
+        it = used.emplace(f[k], hullPoints->InsertNextPoint(points[f[k]].data())).first;
+      }
+      ids[k] = it->second;
+    }
+    polys->InsertNextCell(3, ids);
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(hullPoints);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+double ConvexInradius(vtkPolyData* mesh)
+{
+  // Face planes n.x <= d with unit n; the inradius is max over x of min_i (d_i - n_i.x), a
+  // concave function: a grid search that shrinks round its best point converges.
+  std::vector<std::array<double, 4>> planes;
+  auto polys = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    polys->GetCurrentCell(size, ids);
+    double a[3], b[3], c[3];
+    mesh->GetPoint(ids[0], a);
+    mesh->GetPoint(ids[1], b);
+    mesh->GetPoint(ids[2], c);
+    double nrm[3] = { (b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+      (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+      (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) };
+    const double length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    if (length == 0)
+    {
+      continue;
+    }
+    for (double& v : nrm)
+    {
+      v /= length;
+    }
+    planes.push_back({ nrm[0], nrm[1], nrm[2], nrm[0] * a[0] + nrm[1] * a[1] + nrm[2] * a[2] });
+  }
+  auto depth = [&](const double x[3]) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& p : planes)
+    {
+      d = std::min(d, p[3] - p[0] * x[0] - p[1] * x[1] - p[2] * x[2]);
+    }
+    return d;
+  };
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  double half = 0.5 * std::max(bounds[1] - bounds[0], std::max(bounds[3] - bounds[2], bounds[5] - bounds[4]));
+  double bestDepth = depth(centre);
+  for (int round = 0; round < 40; ++round)
+  {
+    double bestPoint[3] = { centre[0], centre[1], centre[2] };
+    const int steps = 8;
+    for (int i = -steps; i <= steps; ++i)
+      for (int j = -steps; j <= steps; ++j)
+        for (int k = -steps; k <= steps; ++k)
+        {
+          const double x[3] = { centre[0] + half * i / steps, centre[1] + half * j / steps,
+            centre[2] + half * k / steps };
+          const double d = depth(x);
+          if (d > bestDepth)
+          {
+            bestDepth = d;
+            bestPoint[0] = x[0];
+            bestPoint[1] = x[1];
+            bestPoint[2] = x[2];
+          }
+        }
+    std::copy(bestPoint, bestPoint + 3, centre);
+    half *= 0.6;
+  }
+  return std::max(0.0, bestDepth);
+}
+
+vtkSmartPointer<vtkPolyData> MakeGroovedBox(
+  double angleDegrees, double width, double length, double height, double depth)
+{
+  const double halfOpening = depth * std::tan(0.5 * angleDegrees * std::acos(-1.0) / 180.0);
+  if (!(depth < height) || !(2 * halfOpening < width))
+  {
+    throw std::invalid_argument("MakeGroovedBox: the groove must fit in the box");
+  }
+  // Cross-section in (x, z), counter-clockwise seen from -y, extruded along y.
+  const std::vector<std::array<double, 2>> section = { { 0, 0 }, { width, 0 }, { width, height },
+    { 0.5 * width + halfOpening, height }, { 0.5 * width, height - depth },
+    { 0.5 * width - halfOpening, height }, { 0, height } };
+  const vtkIdType m = static_cast<vtkIdType>(section.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (double y : { 0.0, length })
+  {
+    for (const auto& p : section)
+    {
+      points->InsertNextPoint(p[0], y, p[1]);
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  // The caps, as polygons (triangulated by the suite like any polygon).
+  std::vector<vtkIdType> front, back;
+  for (vtkIdType i = 0; i < m; ++i)
+  {
+    front.push_back(i);
+    back.push_back(2 * m - 1 - i);
+  }
+  // Seen from -y the section runs counter-clockwise in (x, z): outward at y = 0 is -y.
+  polys->InsertNextCell(m, front.data());
+  polys->InsertNextCell(m, back.data());
+  for (vtkIdType i = 0; i < m; ++i)
+  {
+    const vtkIdType j = (i + 1) % m;
+    const vtkIdType quad[4] = { i, i + m, j + m, j };
+    polys->InsertNextCell(4, quad);
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  if (SignedVolume(mesh) < 0)
+  {
+    return ReverseOrientation(mesh);
+  }
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> MakeBlockShape(unsigned seed, int n, int blocks)
+{
+  std::mt19937 random(seed);
+  auto index = [n](int x, int y, int z) { return (static_cast<std::size_t>(z) * n + y) * n + x; };
+  auto inside = [n](int x, int y, int z) { return x >= 0 && y >= 0 && z >= 0 && x < n && y < n && z < n; };
+  for (int attempt = 0;; ++attempt)
+  {
+    std::vector<char> solid(static_cast<std::size_t>(n) * n * n, 0);
+    std::vector<std::array<int, 3>> members{ { n / 2, n / 2, n / 2 } };
+    solid[index(n / 2, n / 2, n / 2)] = 1;
+    const int steps[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+    while (static_cast<int>(members.size()) < blocks)
+    {
+      const auto& from = members[random() % members.size()];
+      const auto& s = steps[random() % 6];
+      const int x = from[0] + s[0], y = from[1] + s[1], z = from[2] + s[2];
+      if (inside(x, y, z) && !solid[index(x, y, z)])
+      {
+        solid[index(x, y, z)] = 1;
+        members.push_back({ x, y, z });
+      }
+    }
+    // A 2-manifold boundary: no 2 x 2 (x 1) square and no 2 x 2 x 2 block in which the solid
+    // cells, or the empty ones, are exactly a diagonal pair.
+    auto at = [&](int x, int y, int z) { return inside(x, y, z) && solid[index(x, y, z)]; };
+    bool manifold = true;
+    for (int z = -1; z < n && manifold; ++z)
+      for (int y = -1; y < n && manifold; ++y)
+        for (int x = -1; x < n && manifold; ++x)
+        {
+          const bool c[8] = { at(x, y, z), at(x + 1, y, z), at(x, y + 1, z), at(x + 1, y + 1, z),
+            at(x, y, z + 1), at(x + 1, y, z + 1), at(x, y + 1, z + 1), at(x + 1, y + 1, z + 1) };
+          // Squares in the three planes through the block.
+          const int squares[6][4] = { { 0, 1, 2, 3 }, { 4, 5, 6, 7 }, { 0, 1, 4, 5 }, { 2, 3, 6, 7 },
+            { 0, 2, 4, 6 }, { 1, 3, 5, 7 } };
+          for (const auto& q : squares)
+          {
+            if (c[q[0]] == c[q[3]] && c[q[1]] == c[q[2]] && c[q[0]] != c[q[1]])
+            {
+              manifold = false;
+            }
+          }
+          const int count = c[0] + c[1] + c[2] + c[3] + c[4] + c[5] + c[6] + c[7];
+          for (int d = 0; d < 4 && (count == 2 || count == 6); ++d)
+          {
+            if (c[d] == c[7 - d] && (count == 2) == c[d])
+            {
+              manifold = false;
+            }
+          }
+        }
+    if (!manifold)
+    {
+      continue;
+    }
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    std::map<std::array<int, 3>, vtkIdType> vertex;
+    auto id = [&](int x, int y, int z) {
+      auto it = vertex.find({ x, y, z });
+      if (it == vertex.end())
+      {
+        it = vertex.emplace(std::array<int, 3>{ x, y, z }, points->InsertNextPoint(x, y, z)).first;
+      }
+      return it->second;
+    };
+    vtkNew<vtkCellArray> polys;
+    for (const auto& b : members)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        for (int side = 0; side < 2; ++side)
+        {
+          std::array<int, 3> neighbour = b;
+          neighbour[axis] += side ? 1 : -1;
+          if (at(neighbour[0], neighbour[1], neighbour[2]))
+          {
+            continue;
+          }
+          // The face's four corners, counter-clockwise seen from outside.
+          const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+          std::array<std::array<int, 3>, 4> corners;
+          const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
+          for (int k = 0; k < 4; ++k)
+          {
+            corners[k] = b;
+            corners[k][axis] += side;
+            corners[k][u] += du[k];
+            corners[k][v] += dv[k];
+          }
+          vtkIdType quad[4];
+          for (int k = 0; k < 4; ++k)
+          {
+            const auto& c = corners[side ? k : 3 - k];
+            quad[k] = id(c[0], c[1], c[2]);
+          }
+          polys->InsertNextCell(4, quad);
+        }
+      }
+    }
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->SetPoints(points);
+    mesh->SetPolys(polys);
+    return mesh;
+  }
+}
+
+vtkSmartPointer<vtkPolyData> Translate(vtkPolyData* mesh, double dx, double dy, double dz)
+{
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(mesh);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    points->SetPoint(i, p[0] + dx, p[1] + dy, p[2] + dz);
+  }
+  result->SetPoints(points);
+  return result;
+}
+
 vtkSmartPointer<vtkPolyData> Rotate(vtkPolyData* mesh, unsigned seed)
 {
   // Shoemake's uniform random unit quaternion (w, x, y, z).

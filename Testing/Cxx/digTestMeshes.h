@@ -10,6 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,6 +31,24 @@ vtkSmartPointer<vtkPolyData> MakeCube(int n = 4);
 vtkSmartPointer<vtkPolyData> MakeIcosahedron();
 /// The shipped mug (Data/mug.vtp): a closed cup with one handle, genus 1.
 vtkSmartPointer<vtkPolyData> MakeMug();
+
+/// Closed, outward-facing triangle mesh of the convex hull of `points` (at least 4 points, not
+/// all in one plane); points inside the hull are left out.
+vtkSmartPointer<vtkPolyData> MakeConvexHull(const std::vector<std::array<double, 3>>& points);
+/// Radius of the largest ball inside a closed convex polyhedron (outward faces), to within a
+/// thousandth of its size.
+double ConvexInradius(vtkPolyData* mesh);
+/// A box [0, width] x [0, length] x [0, height] with a V-groove along y in its top face, of
+/// opening angle `angleDegrees` and depth `depth`, centred in x: a closed prism.
+vtkSmartPointer<vtkPolyData> MakeGroovedBox(
+  double angleDegrees, double width, double length, double height, double depth);
+/// A CAD-like solid: a union of unit cubes on an n^3 grid, grown at random from the centre by
+/// `blocks` face-neighbours (seed), whose boundary is a 2-manifold (configurations where two
+/// cubes meet only at an edge or a corner are rejected and regrown). Its genus follows from
+/// the growth; every wall, gap and hole is at least one unit wide.
+vtkSmartPointer<vtkPolyData> MakeBlockShape(unsigned seed, int n, int blocks);
+/// A copy of `mesh` moved by (dx, dy, dz).
+vtkSmartPointer<vtkPolyData> Translate(vtkPolyData* mesh, double dx, double dy, double dz);
 
 /// A copy of `mesh` under a random rotation about the origin drawn from `seed` (deterministic).
 vtkSmartPointer<vtkPolyData> Rotate(vtkPolyData* mesh, unsigned seed);
