@@ -79,6 +79,13 @@ void GracefulRepairer::ForEachJump(
 {
   const int w = triangle.FunctionalAxis;
   const std::array<int, 2> axes = PlaneAxes(w);
+  // Diagonal columns differ in plane height by at most (|n_u| + |n_v|) / |n_w|: at most 1, no
+  // rounded height differs by 2 (the margin covers rounding in the heights).
+  const Point3& n = triangle.Normal;
+  if (std::fabs(n[axes[0]]) + std::fabs(n[axes[1]]) < (1.0 - 1e-9) * std::fabs(n[w]))
+  {
+    return;
+  }
   const std::array<double, 2> rangeU = triangle.Range(axes[0]), rangeV = triangle.Range(axes[1]);
   const std::int64_t u0 = std::int64_t(std::ceil(rangeU[0])), v0 = std::int64_t(std::ceil(rangeV[0]));
   const std::int64_t nu = std::int64_t(std::floor(rangeU[1])) - u0 + 1;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digTopologyRepair.h"
 
+#include "digDisjointSets.h"
 #include "digMeshTopology.h"
 #include "digRegionLocator.h"
 #include "digSimplePoint.h"
@@ -206,9 +207,8 @@ struct PaddedTile
   }
 };
 
-/// Empty voxels of the tile (local coordinates) in no empty 2 x 2 x 2 block.
-template <typename Visitor>
-void ForEachUncoveredEmptyVoxel(const PaddedTile& p, Visitor&& visit)
+/// The empty voxels of the tile in no empty 2 x 2 x 2 block (slivers), as a tile bit mask.
+TileMask::Layers SliverMask(const PaddedTile& p)
 {
   // Empty[pz][py] bit px: the block with padded minimum corner (px, py, pz) is empty.
   std::uint16_t empty[9][9];
@@ -221,6 +221,7 @@ void ForEachUncoveredEmptyVoxel(const PaddedTile& p, Visitor&& visit)
       empty[pz][py] = std::uint16_t(~(o | (o >> 1)) & 0x1FFu);
     }
   }
+  TileMask::Layers slivers{};
   for (int pz = 1; pz <= 8; ++pz)
   {
     for (int py = 1; py <= 8; ++py)
@@ -228,15 +229,97 @@ void ForEachUncoveredEmptyVoxel(const PaddedTile& p, Visitor&& visit)
       const unsigned blocks = unsigned(empty[pz - 1][py - 1] | empty[pz - 1][py] |
         empty[pz][py - 1] | empty[pz][py]);
       const unsigned covered = blocks | (blocks << 1); // the block at px - 1 covers px too
-      unsigned uncovered = ~(unsigned(p.Rows[pz][py]) | covered) & 0x1FEu; // px = 1..8
-      while (uncovered)
-      {
-        const int px = __builtin_ctz(uncovered);
-        uncovered &= uncovered - 1;
-        visit(px - 1, py - 1, pz - 1);
-      }
+      const unsigned uncovered = ~(unsigned(p.Rows[pz][py]) | covered) & 0x1FEu; // px = 1..8
+      slivers[std::size_t(pz - 1)] |= std::uint64_t(uncovered >> 1) << (8 * (py - 1));
     }
   }
+  return slivers;
+}
+
+/// Bit-parallel 6-dilation of a tile mask inside the tile (word = z layer, bit = x + 8 y).
+TileMask::Layers DilateInTile(const TileMask::Layers& f)
+{
+  constexpr std::uint64_t x0 = 0x0101010101010101ull, x7 = 0x8080808080808080ull;
+  TileMask::Layers g;
+  for (int z = 0; z < 8; ++z)
+  {
+    const std::uint64_t w = f[std::size_t(z)];
+    std::uint64_t d = w | ((w << 1) & ~x0) | ((w >> 1) & ~x7) | (w << 8) | (w >> 8);
+    d |= z > 0 ? f[std::size_t(z - 1)] : 0;
+    d |= z < 7 ? f[std::size_t(z + 1)] : 0;
+    g[std::size_t(z)] = d;
+  }
+  return g;
+}
+
+/// The 6-components of `set` inside one tile, as masks.
+std::vector<TileMask::Layers> ComponentsInTile(TileMask::Layers rest)
+{
+  std::vector<TileMask::Layers> components;
+  for (int z = 0; z < 8; ++z)
+  {
+    while (rest[std::size_t(z)] != 0)
+    {
+      TileMask::Layers component{};
+      component[std::size_t(z)] = rest[std::size_t(z)] & (0 - rest[std::size_t(z)]);
+      for (;;)
+      {
+        TileMask::Layers grown = DilateInTile(component);
+        bool changed = false;
+        for (int k = 0; k < 8; ++k)
+        {
+          grown[std::size_t(k)] &= rest[std::size_t(k)];
+          changed = changed || grown[std::size_t(k)] != component[std::size_t(k)];
+        }
+        component = grown;
+        if (!changed)
+        {
+          break;
+        }
+      }
+      for (int k = 0; k < 8; ++k)
+      {
+        rest[std::size_t(k)] &= ~component[std::size_t(k)];
+      }
+      components.push_back(component);
+    }
+  }
+  return components;
+}
+
+/**
+ * The 64 voxels of a tile face as bits: the face orthogonal to `axis` at local coordinate 7
+ * (`upper`) or 0, bit a + 8 b for the face's two other coordinates in axis order. A tile's
+ * upper face and its neighbour's lower face put the voxels that touch on the same bit.
+ */
+std::uint64_t FaceBits(const TileMask::Layers& mask, int axis, bool upper)
+{
+  const int at = upper ? 7 : 0;
+  if (axis == 2)
+  {
+    return mask[std::size_t(at)];
+  }
+  std::uint64_t face = 0;
+  for (int z = 0; z < 8; ++z)
+  {
+    const std::uint64_t w = mask[std::size_t(z)];
+    // axis 0: bit y of the byte is voxel (at, y, z); axis 1: row `at`, bit x.
+    const std::uint64_t bits = axis == 0
+      ? (((w >> at) & 0x0101010101010101ull) * 0x0102040810204080ull) >> 56
+      : (w >> (8 * at)) & 0xFFu;
+    face |= bits << (8 * z);
+  }
+  return face;
+}
+
+bool Any(const TileMask::Layers& mask)
+{
+  std::uint64_t any = 0;
+  for (std::uint64_t word : mask)
+  {
+    any |= word;
+  }
+  return any != 0;
 }
 
 /**
@@ -278,11 +361,18 @@ void ForEachCornerPinch(const PaddedTile& p, Visitor&& visit)
 /// A 6-component of the empty voxels of the zone (the complement, cut at the zone's border).
 struct ComplementPart
 {
-  std::size_t First = 0; ///< its voxels: PartVoxels[First .. First + Count)
-  std::size_t Count = 0;
   bool Open = false;  ///< it has an empty 6-neighbour outside the zone
-  bool Thick = false; ///< it holds an empty 2 x 2 x 2 block
-  int Region = -1;    ///< the region of space its voxels lie in (closed meshes)
+  bool Thick = false; ///< it holds an empty 2 x 2 x 2 block (a voxel that is no sliver)
+  std::size_t Size = 0;
+  std::array<std::int32_t, 3> Representative{ { 0, 0, 0 } }; ///< its first voxel in zone order
+  int Region = -1; ///< the region of space it lies in (closed meshes; -1: not told apart)
+};
+
+/// The 6-components of the empty voxels of one zone tile, and the parts they belong to.
+struct TileComponents
+{
+  std::vector<TileMask::Layers> Masks;
+  std::vector<std::uint32_t> Nodes; ///< union-find node of each component
 };
 
 /// The state of one repair: the voxel set being repaired (surface, band and added voxels) as a
@@ -419,36 +509,37 @@ private:
     return true;
   }
 
-  /// The band voxels of one triangle: columns of its functional plane, tile by tile, then the
-  /// cube and distance tests.
+  /// The band voxels of one triangle: the columns of its functional plane, tile by tile, the
+  /// voxels of each column within BandRadius of the triangle's plane, then the exact distance.
   void EmitBand(std::int32_t id, const CanonicalTriangle& triangle, VoxelSink& sink) const
   {
+    const double r = this->BandRadius;
     std::array<std::int64_t, 3> lo, hi;
     for (int a = 0; a < 3; ++a)
     {
       const auto range = triangle.Range(a);
-      lo[std::size_t(a)] = std::int64_t(std::ceil(range[0] - 0.5));
-      hi[std::size_t(a)] = std::int64_t(std::floor(range[1] + 0.5));
+      lo[std::size_t(a)] = std::int64_t(std::ceil(range[0] - r));
+      hi[std::size_t(a)] = std::int64_t(std::floor(range[1] + r));
     }
     const int w = triangle.FunctionalAxis;
     const std::array<int, 2> plane = PlaneAxes(w);
     const std::size_t au = std::size_t(plane[0]), av = std::size_t(plane[1]), aw = std::size_t(w);
-    const auto rangeW = triangle.Range(w);
-    const std::uint8_t axis = std::uint8_t(w);
-    // The w range of the triangle's plane over a rectangle of (u, v).
-    auto heightRange = [&](double u0, double u1, double v0, double v1) {
-      double h0 = std::numeric_limits<double>::infinity(), h1 = -h0;
-      for (const double u : { u0, u1 })
-      {
-        for (const double v : { v0, v1 })
-        {
-          const double h = triangle.HeightInRange(w, u, v, rangeW[0], rangeW[1]);
-          h0 = std::min(h0, h);
-          h1 = std::max(h1, h);
-        }
-      }
-      return std::array<double, 2>{ { h0, h1 } };
+    // The plane w = h(u, v) = P0_w + gu (u - P0_u) + gv (v - P0_v), with |gu|, |gv| <= 1; a
+    // voxel within r of the plane lies within r |n| / |n_w| of it along w.
+    const Point3& n = triangle.Normal;
+    const double gu = -n[au] / n[aw], gv = -n[av] / n[aw];
+    const double thickness = r * std::sqrt(1.0 + gu * gu + gv * gv);
+    const Point3& p0 = triangle.P[0];
+    auto height = [&](double u, double v) { return p0[aw] + gu * (u - p0[au]) + gv * (v - p0[av]); };
+    // The w voxels that can be within r of the plane over the columns [u0, u1] x [v0, v1].
+    auto columnRange = [&](std::int64_t u0, std::int64_t u1, std::int64_t v0, std::int64_t v1) {
+      const double middle = height(0.5 * double(u0 + u1), 0.5 * double(v0 + v1));
+      const double spread =
+        0.5 * (std::fabs(gu) * double(u1 - u0) + std::fabs(gv) * double(v1 - v0)) + thickness;
+      return std::array<std::int64_t, 2>{ { std::max(lo[aw], std::int64_t(std::ceil(middle - spread))),
+        std::min(hi[aw], std::int64_t(std::floor(middle + spread))) } };
     };
+    const std::uint8_t axis = std::uint8_t(w);
     for (std::int64_t tu = lo[au] >> TileMask::Shift; tu <= (hi[au] >> TileMask::Shift); ++tu)
     {
       const std::int64_t u0 = std::max(lo[au], tu * TileMask::Size);
@@ -457,11 +548,9 @@ private:
       {
         const std::int64_t v0 = std::max(lo[av], tv * TileMask::Size);
         const std::int64_t v1 = std::min(hi[av], tv * TileMask::Size + 7);
-        const auto tileHeights =
-          heightRange(double(u0) - 0.5, double(u1) + 0.5, double(v0) - 0.5, double(v1) + 0.5);
-        const std::int64_t w0 = std::max(lo[aw], std::int64_t(std::ceil(tileHeights[0] - 0.5)));
-        const std::int64_t w1 = std::min(hi[aw], std::int64_t(std::floor(tileHeights[1] + 0.5)));
-        for (std::int64_t tw = w0 >> TileMask::Shift; tw <= (w1 >> TileMask::Shift); ++tw)
+        const auto tileRange = columnRange(u0, u1, v0, v1);
+        for (std::int64_t tw = tileRange[0] >> TileMask::Shift; tw <= (tileRange[1] >> TileMask::Shift);
+             ++tw)
         {
           std::array<std::int32_t, 3> tileCoordinates;
           tileCoordinates[au] = std::int32_t(tu);
@@ -477,12 +566,9 @@ private:
           {
             for (std::int64_t v = v0; v <= v1; ++v)
             {
-              const auto column =
-                heightRange(double(u) - 0.5, double(u) + 0.5, double(v) - 0.5, double(v) + 0.5);
-              const std::int64_t c0 = std::max(std::max(w0, tw * TileMask::Size),
-                std::int64_t(std::ceil(column[0] - 0.5)));
-              const std::int64_t c1 = std::min(std::min(w1, tw * TileMask::Size + 7),
-                std::int64_t(std::floor(column[1] + 0.5)));
+              const auto range = columnRange(u, u, v, v);
+              const std::int64_t c0 = std::max(range[0], tw * TileMask::Size);
+              const std::int64_t c1 = std::min(range[1], tw * TileMask::Size + 7);
               for (std::int64_t h = c0; h <= c1; ++h)
               {
                 std::array<std::int64_t, 3> voxel;
@@ -493,13 +579,10 @@ private:
                 {
                   continue; // a surface voxel
                 }
-                const Point3 centre{ { double(voxel[0]), double(voxel[1]), double(voxel[2]) } };
-                if (!TriangleMeetsCube(triangle.P, centre, 0.5))
-                {
-                  continue;
-                }
-                const double distance = DistanceToTriangle(triangle.P, centre);
-                if (distance <= this->BandRadius)
+                // Within r <= 1/2 of the triangle: the voxel's cube meets it too.
+                const double distance = DistanceToTriangle(
+                  triangle.P, { { double(voxel[0]), double(voxel[1]), double(voxel[2]) } });
+                if (distance <= r)
                 {
                   sink.Emit(voxel, id, QuantizedDistance(distance), axis);
                 }
@@ -542,34 +625,6 @@ private:
     return filled;
   }
 
-  /// Calls found(x, y, z) (world lattice coordinates) for what `scan(padded, record)` records
-  /// in every zone tile, the tiles in parallel; the results in zone tile order.
-  template <typename Scan>
-  std::vector<std::array<std::int32_t, 3>> ScanZone(Scan&& scan) const
-  {
-    std::vector<std::vector<std::array<std::int32_t, 3>>> perTile(this->ZoneTiles.size());
-    vtkSMPTools::For(0, vtkIdType(this->ZoneTiles.size()), 64, [&](vtkIdType first, vtkIdType last) {
-      PaddedTile padded;
-      for (vtkIdType i = first; i < last; ++i)
-      {
-        const std::int32_t tile = this->ZoneTiles[std::size_t(i)];
-        padded.Load(this->Occupied, tile);
-        const auto& t = this->Occupied.TileCoordinates(tile);
-        auto& out = perTile[std::size_t(i)];
-        scan(padded, [&](int lx, int ly, int lz) {
-          out.push_back({ { t[0] * TileMask::Size + lx, t[1] * TileMask::Size + ly,
-            t[2] * TileMask::Size + lz } });
-        });
-      }
-    });
-    std::vector<std::array<std::int32_t, 3>> all;
-    for (const auto& out : perTile)
-    {
-      all.insert(all.end(), out.begin(), out.end());
-    }
-    return all;
-  }
-
   /// Step 3: corner pinches, slivers and pockets of the complement, until none is left.
   bool RepairComplement(const ProgressHooks& hooks)
   {
@@ -579,12 +634,10 @@ private:
       {
         return false;
       }
-      std::vector<std::array<std::int32_t, 3>> pinches = this->ScanZone(
-        [](const PaddedTile& padded, auto&& record) { ForEachCornerPinch(padded, record); });
+      std::vector<std::array<std::int32_t, 3>> pinches;
+      std::vector<std::array<std::int32_t, 3>> fills = this->ComplementFills(pinches);
       const std::size_t pinched = this->FillAll(pinches);
       this->Statistics.PinchVoxels += pinched;
-
-      std::vector<std::array<std::int32_t, 3>> fills = this->ComplementFills();
       const std::size_t filled = this->FillAll(fills);
       this->Statistics.FilledVoxels += filled;
       if (pinched + filled == 0)
@@ -599,21 +652,144 @@ private:
    * an empty 2 x 2 x 2 block whose region has another part to keep), and the slivers (voxels
    * in no empty 2 x 2 x 2 block) of the parts that are open or thick. A region of space that
    * lies wholly in the zone keeps its largest part even when that part is thin.
+   *
+   * Parts are found tile by tile: the components inside each tile by bit-parallel flood fills,
+   * joined across tile faces by a union-find. `pinches` receives, from the same state, the
+   * voxels that open the corner pinches.
    */
-  std::vector<std::array<std::int32_t, 3>> ComplementFills()
+  std::vector<std::array<std::int32_t, 3>> ComplementFills(
+    std::vector<std::array<std::int32_t, 3>>& pinches)
   {
-    // Slivers per zone tile, as bit masks.
-    std::vector<TileMask::Layers> slivers(this->ZoneTiles.size(), TileMask::Layers{});
-    for (const auto& v : this->ScanZone(
-           [](const PaddedTile& padded, auto&& record) { ForEachUncoveredEmptyVoxel(padded, record); }))
+    const std::size_t tiles = this->ZoneTiles.size();
+    std::vector<TileMask::Layers> slivers(tiles);
+    std::vector<TileComponents> components(tiles);
+    std::vector<std::vector<std::array<std::int32_t, 3>>> tilePinches(tiles);
+    vtkSMPTools::For(0, vtkIdType(tiles), 32, [&](vtkIdType first, vtkIdType last) {
+      PaddedTile padded;
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        const std::int32_t tile = this->ZoneTiles[std::size_t(i)];
+        padded.Load(this->Occupied, tile);
+        slivers[std::size_t(i)] = SliverMask(padded);
+        const auto& t = this->Occupied.TileCoordinates(tile);
+        ForEachCornerPinch(padded, [&](int lx, int ly, int lz) {
+          tilePinches[std::size_t(i)].push_back({ { t[0] * TileMask::Size + lx,
+            t[1] * TileMask::Size + ly, t[2] * TileMask::Size + lz } });
+        });
+        TileMask::Layers empty;
+        const TileMask::Layers& bits = this->Occupied.TileBits(tile);
+        for (int k = 0; k < 8; ++k)
+        {
+          empty[std::size_t(k)] = ~bits[std::size_t(k)];
+        }
+        components[std::size_t(i)].Masks = ComponentsInTile(empty);
+      }
+    });
+    std::uint32_t nodes = 0;
+    for (auto& c : components)
     {
-      const std::int32_t zone = this->ZoneIndex(this->Occupied.Find(TileMask::TileOf(v[0], v[1], v[2])));
-      slivers[std::size_t(zone)][std::size_t(v[2] & 7)] |= std::uint64_t(1) << ((v[0] & 7) + 8 * (v[1] & 7));
+      c.Nodes.resize(c.Masks.size());
+      for (auto& node : c.Nodes)
+      {
+        node = nodes++;
+      }
     }
+    DisjointSets sets(nodes);
+    std::vector<std::uint8_t> open(nodes, 0);
+    // Across the six faces of every zone tile: join with a zone neighbour's components where
+    // their face voxels touch, or mark the component open where an empty voxel outside the
+    // zone touches it.
+    for (std::size_t i = 0; i < tiles; ++i)
+    {
+      const std::int32_t tile = this->ZoneTiles[i];
+      const TileComponents& here = components[i];
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        for (const bool upper : { false, true })
+        {
+          int offset[3] = { 0, 0, 0 };
+          offset[axis] = upper ? 1 : -1;
+          const std::int32_t neighbour = this->Occupied.Neighbour(tile, offset[0], offset[1], offset[2]);
+          const std::int32_t neighbourZone = this->ZoneIndex(neighbour);
+          if (neighbourZone >= 0 && !upper)
+          {
+            continue; // joined from the other side
+          }
+          std::uint64_t outsideEmpty = ~std::uint64_t(0);
+          if (neighbour != TileMask::Absent && neighbourZone < 0)
+          {
+            outsideEmpty = ~FaceBits(this->Occupied.TileBits(neighbour), axis, !upper);
+          }
+          for (std::size_t k = 0; k < here.Masks.size(); ++k)
+          {
+            const std::uint64_t face = FaceBits(here.Masks[k], axis, upper);
+            if (face == 0)
+            {
+              continue;
+            }
+            if (neighbourZone < 0)
+            {
+              open[here.Nodes[k]] |= (face & outsideEmpty) != 0 ? 1 : 0;
+              continue;
+            }
+            const TileComponents& there = components[std::size_t(neighbourZone)];
+            for (std::size_t m = 0; m < there.Masks.size(); ++m)
+            {
+              if ((face & FaceBits(there.Masks[m], axis, false)) != 0)
+              {
+                sets.Unite(here.Nodes[k], there.Nodes[m]);
+              }
+            }
+          }
+        }
+      }
+    }
+    // The parts: union-find roots, numbered in zone order.
+    std::vector<std::int32_t> partOfRoot(nodes, -1);
     std::vector<ComplementPart> parts;
-    std::vector<std::array<std::int32_t, 3>> voxels;
-    this->LabelComplementParts(slivers, parts, voxels);
-    this->AssignRegions(parts, voxels);
+    std::vector<std::vector<std::int32_t>> partOf(tiles);
+    for (std::size_t i = 0; i < tiles; ++i)
+    {
+      const auto& t = this->Occupied.TileCoordinates(this->ZoneTiles[i]);
+      for (std::size_t k = 0; k < components[i].Masks.size(); ++k)
+      {
+        const TileMask::Layers& mask = components[i].Masks[k];
+        const std::uint32_t node = components[i].Nodes[k];
+        std::int32_t& part = partOfRoot[sets.Find(node)];
+        if (part < 0)
+        {
+          part = std::int32_t(parts.size());
+          ComplementPart created;
+          for (int z = 0; z < 8; ++z)
+          {
+            if (mask[std::size_t(z)] != 0)
+            {
+              const int bit = __builtin_ctzll(mask[std::size_t(z)]);
+              created.Representative = { { t[0] * 8 + (bit & 7), t[1] * 8 + (bit >> 3), t[2] * 8 + z } };
+              break;
+            }
+          }
+          parts.push_back(created);
+        }
+        ComplementPart& p = parts[std::size_t(part)];
+        p.Open = p.Open || open[node];
+        TileMask::Layers thick;
+        std::size_t size = 0;
+        for (int z = 0; z < 8; ++z)
+        {
+          thick[std::size_t(z)] = mask[std::size_t(z)] & ~slivers[i][std::size_t(z)];
+          size += std::size_t(__builtin_popcountll(mask[std::size_t(z)]));
+        }
+        p.Thick = p.Thick || Any(thick);
+        p.Size += size;
+        partOf[i].push_back(part);
+      }
+    }
+    for (const auto& list : tilePinches)
+    {
+      pinches.insert(pinches.end(), list.begin(), list.end());
+    }
+    this->AssignRegions(parts);
 
     // Per region: does it have an open part, and which closed part is its best.
     std::map<int, bool> regionIsOpen;
@@ -626,104 +802,48 @@ private:
         regionIsOpen[part.Region] = true;
         continue;
       }
-      auto it = best.find(part.Region);
+      const int region = part.Region < 0 ? -int(p) - 2 : part.Region; // untold: its own region
+      auto it = best.find(region);
       if (it == best.end() ||
-        std::make_pair(part.Thick, part.Count) >
-          std::make_pair(parts[it->second].Thick, parts[it->second].Count))
+        std::make_pair(part.Thick, part.Size) > std::make_pair(parts[it->second].Thick, parts[it->second].Size))
       {
-        best[part.Region] = p;
+        best[region] = p;
       }
     }
     std::vector<std::array<std::int32_t, 3>> fills;
-    for (std::size_t p = 0; p < parts.size(); ++p)
+    for (std::size_t i = 0; i < tiles; ++i)
     {
-      const ComplementPart& part = parts[p];
-      const bool kept = part.Open || part.Thick ||
-        (!regionIsOpen[part.Region] && best[part.Region] == p);
-      for (std::size_t i = part.First; i < part.First + part.Count; ++i)
+      const auto& t = this->Occupied.TileCoordinates(this->ZoneTiles[i]);
+      TileMask::Layers fill{};
+      for (std::size_t k = 0; k < components[i].Masks.size(); ++k)
       {
-        const auto& v = voxels[i];
-        const std::int32_t zone =
-          this->ZoneIndex(this->Occupied.Find(TileMask::TileOf(v[0], v[1], v[2])));
-        const bool sliver = TileMask::TestBit(slivers[std::size_t(zone)], v[0] & 7, v[1] & 7, v[2] & 7);
-        if (!kept || (sliver && (part.Open || part.Thick)))
+        const std::size_t p = std::size_t(partOf[i][k]);
+        const ComplementPart& part = parts[p];
+        const int region = part.Region < 0 ? -int(p) - 2 : part.Region;
+        const bool opened = part.Open || part.Thick; // its slivers go, the rest stays
+        const bool kept = opened || (!regionIsOpen[part.Region] && best[region] == p);
+        for (int z = 0; z < 8; ++z)
         {
-          fills.push_back(v);
+          const std::uint64_t mask = components[i].Masks[k][std::size_t(z)];
+          fill[std::size_t(z)] |= !kept ? mask : (opened ? mask & slivers[i][std::size_t(z)] : 0);
+        }
+      }
+      for (int z = 0; z < 8; ++z)
+      {
+        for (std::uint64_t bits = fill[std::size_t(z)]; bits; bits &= bits - 1)
+        {
+          const int bit = __builtin_ctzll(bits);
+          fills.push_back({ { t[0] * 8 + (bit & 7), t[1] * 8 + (bit >> 3), t[2] * 8 + z } });
         }
       }
     }
     return fills;
   }
 
-  /// 6-components of the empty voxels of the zone, in zone tile order.
-  void LabelComplementParts(const std::vector<TileMask::Layers>& slivers,
-    std::vector<ComplementPart>& parts, std::vector<std::array<std::int32_t, 3>>& voxels) const
-  {
-    std::vector<TileMask::Layers> visited(this->ZoneTiles.size(), TileMask::Layers{});
-    static const int steps[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 },
-      { 0, 0, 1 }, { 0, 0, -1 } };
-    for (std::size_t zone = 0; zone < this->ZoneTiles.size(); ++zone)
-    {
-      const std::int32_t tile = this->ZoneTiles[zone];
-      const auto& t = this->Occupied.TileCoordinates(tile);
-      const TileMask::Layers& bits = this->Occupied.TileBits(tile);
-      for (int lz = 0; lz < 8; ++lz)
-      {
-        std::uint64_t unvisited = ~bits[std::size_t(lz)] & ~visited[zone][std::size_t(lz)];
-        while (unvisited)
-        {
-          const int bit = __builtin_ctzll(unvisited);
-          unvisited &= unvisited - 1;
-          if (TileMask::TestBit(visited[zone], bit & 7, bit >> 3, lz))
-          {
-            continue;
-          }
-          ComplementPart part;
-          part.First = voxels.size();
-          auto visit = [&](std::size_t z, const std::array<std::int32_t, 3>& v) {
-            visited[z][std::size_t(v[2] & 7)] |= std::uint64_t(1) << ((v[0] & 7) + 8 * (v[1] & 7));
-            voxels.push_back(v);
-            part.Thick = part.Thick || !TileMask::TestBit(slivers[z], v[0] & 7, v[1] & 7, v[2] & 7);
-          };
-          visit(zone, { { t[0] * 8 + (bit & 7), t[1] * 8 + (bit >> 3), t[2] * 8 + lz } });
-          for (std::size_t next = part.First; next < voxels.size(); ++next)
-          {
-            const std::array<std::int32_t, 3> v = voxels[next];
-            for (const auto& s : steps)
-            {
-              const std::array<std::int32_t, 3> q{ { v[0] + s[0], v[1] + s[1], v[2] + s[2] } };
-              const std::int32_t qTile = this->Occupied.Find(TileMask::TileOf(q[0], q[1], q[2]));
-              if (qTile == TileMask::Absent)
-              {
-                part.Open = true;
-                continue;
-              }
-              if (TileMask::TestBit(this->Occupied.TileBits(qTile), q[0] & 7, q[1] & 7, q[2] & 7))
-              {
-                continue;
-              }
-              const std::int32_t qZone = this->ZoneIndex(qTile);
-              if (qZone < 0)
-              {
-                part.Open = true;
-              }
-              else if (!TileMask::TestBit(visited[std::size_t(qZone)], q[0] & 7, q[1] & 7, q[2] & 7))
-              {
-                visit(std::size_t(qZone), q);
-              }
-            }
-          }
-          part.Count = voxels.size() - part.First;
-          parts.push_back(part);
-        }
-      }
-    }
-  }
-
-  /// The region of every part (by one of its voxels), when the mesh is closed: parts are only
-  /// told apart by region where regions mean something.
-  void AssignRegions(std::vector<ComplementPart>& parts,
-    const std::vector<std::array<std::int32_t, 3>>& voxels)
+  /// The region of every part (by its representative voxel), when the mesh is closed: parts
+  /// are only told apart by region where regions mean something. Nothing to do without a
+  /// closed part.
+  void AssignRegions(std::vector<ComplementPart>& parts)
   {
     const bool anyClosed =
       std::any_of(parts.begin(), parts.end(), [](const ComplementPart& p) { return !p.Open; });
@@ -739,11 +859,11 @@ private:
     }
     if (!this->ClosedMesh)
     {
-      return; // every part its own region: no pocket is told apart from its region's best part
+      return;
     }
     for (ComplementPart& part : parts)
     {
-      const auto& v = voxels[part.First];
+      const auto& v = part.Representative;
       const auto shells =
         this->Locator->EnclosingShells({ { double(v[0]), double(v[1]), double(v[2]) } });
       part.Region = this->RegionIds.emplace(shells, int(this->RegionIds.size())).first->second;

@@ -64,8 +64,9 @@ struct TopologyRepairStatistics
 class DIGFILTERS_EXPORT TopologyRepairer
 {
 public:
-  /// The band holds the zone voxels whose centre lies within this distance of a triangle (and
-  /// whose cube meets it).
+  /// The band holds the zone voxels whose centre lies within this distance of a triangle. At
+  /// 1/2 (the least that keeps the band 6-separating: a 6-step between two voxels farther than
+  /// 1/2 from the surface cannot cross it) every band voxel's cube meets the surface.
   double BandRadius = 0.5;
 
   /**
