@@ -36,12 +36,17 @@ dig_add_test(TestDIGExtract TestDIGExtract.cxx)
 
 # dig::GatherPolyData and friends (Filters/digParallel.h): serially (no controller, dummy
 # controller) and on 2 MPI ranks (mpiexec; OpenMPI refuses root without the two variables).
-dig_add_test(TestParallelGather TestParallelGather.cxx
-  LIBRARIES VTK::ParallelCore VTK::ParallelMPI)
-find_program(DIG_MPIEXEC NAMES mpiexec mpirun)
-if (DIG_MPIEXEC)
-  add_test(NAME TestParallelGatherMPI
-    COMMAND "${DIG_MPIEXEC}" --oversubscribe -n 2 "$<TARGET_FILE:TestParallelGather>" --mpi)
-  set_tests_properties(TestParallelGatherMPI PROPERTIES LABELS "mpi" TIMEOUT 300
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;VTK_SMP_BACKEND_IN_USE=STDThread")
+# ParaView's VTK and Debian's have MPI; a VTK without it skips both tests.
+if (TARGET VTK::ParallelMPI AND TARGET MPI::MPI_C)
+  dig_add_test(TestParallelGather TestParallelGather.cxx
+    LIBRARIES VTK::ParallelCore VTK::ParallelMPI)
+  find_program(DIG_MPIEXEC NAMES mpiexec mpirun)
+  if (DIG_MPIEXEC)
+    add_test(NAME TestParallelGatherMPI
+      COMMAND "${DIG_MPIEXEC}" --oversubscribe -n 2 "$<TARGET_FILE:TestParallelGather>" --mpi)
+    set_tests_properties(TestParallelGatherMPI PROPERTIES LABELS "mpi" TIMEOUT 300
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;VTK_SMP_BACKEND_IN_USE=STDThread")
+  endif ()
+else ()
+  message(STATUS "DIG: the VTK found has no MPI (VTK::ParallelMPI): no TestParallelGather")
 endif ()

@@ -4,7 +4,10 @@
 #  2. check the files the package promises, and that no CMake file or RUNPATH names the build;
 #  3. configure, build and run Examples/DIGChain against the moved prefix (find_package(DIG)) on
 #     Data/mug.vtp: the topology table must say Genus 1;
-#  4. the installed dig starts, and pvpython loads the installed plugin and runs a filter.
+#  4. the installed dig starts; with the plugin, pvpython loads the installed plugin and runs a
+#     filter; with the Python package, VTK's Python imports the installed dig and runs a filter.
+# MODULE_LIBDIR and HEADERS_DIR say where the configuration installs the module; PLUGIN_PATH is
+# empty without the plugin, PYTHON_DIR without the Python package.
 cmake_minimum_required(VERSION 3.16)
 
 # run(<what> <command>...): runs the command, fails the test with its output if it fails.
@@ -27,21 +30,29 @@ file(RENAME "${stage}" "${prefix}")
 message(STATUS "installed to ${stage}, moved to ${prefix}")
 
 # 2. What the package promises.
-get_filename_component(plugin_dir "${PLUGIN_PATH}" DIRECTORY)
 file(GLOB class_headers RELATIVE "${DIG_SOURCE_DIR}/Filters" "${DIG_SOURCE_DIR}/Filters/vtk*.h")
 set(expected
   bin/dig
-  "${PLUGIN_PATH}"
-  "${plugin_dir}/${FILTERS_LIBRARY}"
-  "${plugin_dir}/../dig.plugins.xml"
+  "${MODULE_LIBDIR}/${FILTERS_LIBRARY}"
   lib/cmake/DIG/DIGConfig.cmake
   lib/cmake/DIG/DIGConfigVersion.cmake
-  include/DIG_plugins/DIGFiltersModule.h
-  include/DIG_plugins/digVoxelSet.h
-  include/DIG_plugins/digDIGExtract.h)
+  lib/cmake/DIG/DIG-targets.cmake
+  "${HEADERS_DIR}/DIGFiltersModule.h"
+  "${HEADERS_DIR}/digVoxelSet.h"
+  "${HEADERS_DIR}/digDIGExtract.h")
 foreach (header IN LISTS class_headers)
-  list(APPEND expected "include/DIG_plugins/${header}")
+  list(APPEND expected "${HEADERS_DIR}/${header}")
 endforeach ()
+set(binaries bin/dig "${MODULE_LIBDIR}/${FILTERS_LIBRARY}")
+if (PLUGIN_PATH)
+  get_filename_component(plugin_dir "${PLUGIN_PATH}" DIRECTORY)
+  list(APPEND expected "${PLUGIN_PATH}" "${plugin_dir}/../dig.plugins.xml")
+  list(APPEND binaries "${PLUGIN_PATH}")
+endif ()
+if (PYTHON_DIR)
+  list(APPEND expected "${PYTHON_DIR}/dig/__init__.py" "${PYTHON_DIR}/dig/${PYTHON_MODULE}")
+  list(APPEND binaries "${PYTHON_DIR}/dig/${PYTHON_MODULE}")
+endif ()
 foreach (file IN LISTS expected)
   if (NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "not installed: ${file}")
@@ -59,7 +70,7 @@ foreach (file IN LISTS cmake_files)
 endforeach ()
 find_program(READELF readelf)
 if (READELF)
-  foreach (file IN ITEMS bin/dig "${PLUGIN_PATH}" "${plugin_dir}/${FILTERS_LIBRARY}")
+  foreach (file IN LISTS binaries)
     run("readelf ${file}" "${READELF}" -d "${prefix}/${file}")
     string(REGEX MATCH "(RUN|R)PATH\\)[^[]*(\\[[^]]*\\])" rpath "${run_output}")
     set(rpath "${CMAKE_MATCH_2}")
@@ -89,9 +100,10 @@ if (NOT run_output MATCHES "\n  Genus +1\n")
   message(FATAL_ERROR "dig_chain did not find genus 1 on the mug")
 endif ()
 
-# 4. The installed dig and plugin (no semicolons in the Python: CMake would split the argument).
+# 4. The installed dig, plugin and Python package (no semicolons in the Python: CMake would split
+# the argument).
 run("installed dig --help" "${prefix}/bin/dig" --help)
-if (PVPYTHON)
+if (PLUGIN_PATH AND PVPYTHON)
   run("pvpython LoadPlugin" "${PVPYTHON}" -c "
 from paraview.simple import *
 path = r'${prefix}/${PLUGIN_PATH}'
@@ -105,8 +117,27 @@ assert cells > 0, 'NaiveVoxelize gave no voxels'
 print('pvpython loaded', path, 'and ran NaiveVoxelize on a sphere:', cells, 'cells')
 ")
   message(STATUS "${run_output}")
-else ()
+elseif (PLUGIN_PATH)
   message(STATUS "pvpython not found: the plugin load is not checked")
+endif ()
+if (PYTHON_DIR)
+  # The installed package alone: the build's dig is not on the path, VTK's Python modules are.
+  set(ENV{PYTHONPATH} "${prefix}/${PYTHON_DIR}:${VTK_PYTHONPATH}")
+  run("import the installed dig" "${PYTHON}" -c "
+import dig
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+assert dig.__file__.startswith(r'${prefix}/'), 'imported ' + dig.__file__
+sphere = vtkSphereSource()
+voxelize = dig.vtkNaiveVoxelize()
+voxelize.SetInputConnection(sphere.GetOutputPort())
+voxelize.SetResolution(32)
+voxelize.SetOutputType(dig.vtkNaiveVoxelize.VOXEL_LIST)
+voxelize.Update()
+voxels = voxelize.GetOutput().GetNumberOfPoints()
+assert voxels > 0, 'vtkNaiveVoxelize gave no voxels'
+print('python imported', dig.__file__, 'and ran vtkNaiveVoxelize on a sphere:', voxels, 'voxels')
+")
+  message(STATUS "${run_output}")
 endif ()
 
 string(TIMESTAMP end "%s")

@@ -1,0 +1,7 @@
+"""The DIG filters for VTK's Python: vtkNaiveVoxelize, vtkGracefulRepair, vtkVoxelTopology,
+vtkGeodesicBFS and vtkDIGExtract, used like any vtkmodules class.
+
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    from dig import vtkNaiveVoxelize
+"""
+from .DIGFilters import *  # noqa: F401,F403
