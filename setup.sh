@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Set up a Debian 12 machine for the DIG suite, build it, and run it.
 #   ./setup.sh demo   install what is missing, build, run the main job on Data/mug.vtp
-#   ./setup.sh test   install what is missing, build, run the whole test suite (ctest)
+#   ./setup.sh test   install what is missing, build, run the whole test suite (ctest); then
+#                     build the VTK-only configuration (DIG_BUILD_PLUGIN OFF) against ParaView's
+#                     bundled VTK as a VTK without ParaView, and run its tests
 # Run as root (apt-get). Idempotent: installed packages are not fetched again.
-# DIG_BUILD_DIR overrides the build folder (default: ./build).
+# DIG_BUILD_DIR overrides the build folder (default: ./build); the VTK-only build goes next to
+# it, in <build folder>-vtk.
 set -euo pipefail
 
 mode="${1:-demo}"
@@ -25,7 +28,7 @@ packages=(
   libgl2ps-dev libgdal-dev libfreetype-dev libavcodec-dev libavformat-dev libswscale-dev
   libavutil-dev libeigen3-dev libexpat1-dev libboost-dev mpi-default-dev python3-mpi4py
   libdouble-conversion-dev libx11-dev libgl-dev libpython3-dev
-  libgtest-dev
+  libgtest-dev ccache
   xvfb xauth
 )
 
@@ -49,7 +52,21 @@ fi
 export VTK_SMP_BACKEND_IN_USE="${VTK_SMP_BACKEND_IN_USE:-STDThread}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-cmake -S "$source_dir" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release
+# ccache: the VTK-only build compiles the same sources against the same VTK headers as the main
+# one, so its compilations are cache hits. The two build folders are siblings, and ccache rewrites
+# absolute paths below CCACHE_BASEDIR to relative ones: their compile commands are then equal.
+common_dir="$source_dir"
+while [ "$common_dir" != / ] && [[ "$build_dir/" != "$common_dir/"* ]]; do
+  common_dir="$(dirname "$common_dir")"
+done
+if [ "$common_dir" != / ]; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$common_dir}"
+fi
+launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+# DIG_BUILD_PLUGIN ON: this build needs ParaView, and fails rather than build without the plugin.
+cmake -S "$source_dir" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDIG_BUILD_PLUGIN=ON \
+  "${launcher[@]}"
 cmake --build "$build_dir" --parallel "$(nproc)"
 
 if [ "$mode" = demo ]; then
@@ -57,6 +74,16 @@ if [ "$mode" = demo ]; then
   mkdir -p "$output_dir"
   "$build_dir/bin/dig" "$source_dir/Data/mug.vtp" --output "$output_dir"
 else
-  cd "$build_dir"
-  ctest --output-on-failure --parallel 2 --label-exclude benchmark
+  (cd "$build_dir" && ctest --output-on-failure --parallel 2 --label-exclude benchmark)
+
+  # The VTK-only configuration (README "C++ with VTK only"): the VTK that ParaView's own package
+  # found (lib/cmake/paraview-5.11/vtk) serves as a VTK without ParaView; its tests are the C++
+  # tests, the plain-VTK Python test, and TestInstall with the example project.
+  vtk_dir="$(sed -n 's/^VTK_DIR:[A-Z]*=//p' "$build_dir/CMakeCache.txt")"
+  vtk_build_dir="$build_dir-vtk"
+  echo "setup.sh: the VTK-only configuration against $vtk_dir, in $vtk_build_dir"
+  cmake -S "$source_dir" -B "$vtk_build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DDIG_BUILD_PLUGIN=OFF -DVTK_DIR="$vtk_dir" "${launcher[@]}"
+  cmake --build "$vtk_build_dir" --parallel "$(nproc)"
+  (cd "$vtk_build_dir" && ctest --output-on-failure --parallel 2 --label-exclude benchmark)
 fi
