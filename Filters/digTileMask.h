@@ -141,6 +141,14 @@ public:
    */
   std::uint32_t Neighbourhood(std::int32_t tile, std::int32_t x, std::int32_t y, std::int32_t z) const
   {
+    return this->NeighbourhoodIn(this->Bits, tile, x, y, z);
+  }
+  /// The same over other bits laid out by this mask's tiles: `bits[tile]` for every tile index
+  /// (a second set that lives on the same tiles).
+  template <typename TileBitsVector>
+  std::uint32_t NeighbourhoodIn(const TileBitsVector& bits, std::int32_t tile, std::int32_t x,
+    std::int32_t y, std::int32_t z) const
+  {
     const int lx = x & 7, ly = y & 7, lz = z & 7;
     std::uint32_t mask = 0;
     for (int dz = -1; dz <= 1; ++dz)
@@ -151,7 +159,7 @@ public:
       {
         const int ty = (ly + dy) < 0 ? -1 : ((ly + dy) > 7 ? 1 : 0);
         const int ry = (ly + dy) & 7;
-        const unsigned row = this->Row(tile, ty, tz, ry, rz);
+        const unsigned row = this->RowIn(bits, tile, 0, ty, tz, ry, rz);
         unsigned three;
         if (lx >= 1 && lx <= 6)
         {
@@ -159,11 +167,11 @@ public:
         }
         else if (lx == 0)
         {
-          three = ((row & 3u) << 1) | ((this->Row3(tile, -1, ty, tz, ry, rz) >> 7) & 1u);
+          three = ((row & 3u) << 1) | ((this->RowIn(bits, tile, -1, ty, tz, ry, rz) >> 7) & 1u);
         }
         else
         {
-          three = ((row >> 6) & 3u) | ((this->Row3(tile, 1, ty, tz, ry, rz) & 1u) << 2);
+          three = ((row >> 6) & 3u) | ((this->RowIn(bits, tile, 1, ty, tz, ry, rz) & 1u) << 2);
         }
         mask |= three << (3 * (dy + 1) + 9 * (dz + 1));
       }
@@ -171,17 +179,17 @@ public:
     return mask;
   }
 
-  /// Row (8 bits along x) ry of layer rz of the neighbour (0, ty, tz) of `tile`.
-  unsigned Row(std::int32_t tile, int ty, int tz, int ry, int rz) const
-  {
-    return this->Row3(tile, 0, ty, tz, ry, rz);
-  }
   /// Row ry of layer rz of the neighbour (tx, ty, tz) of `tile` (0 when that tile is absent).
   unsigned Row3(std::int32_t tile, int tx, int ty, int tz, int ry, int rz) const
   {
+    return this->RowIn(this->Bits, tile, tx, ty, tz, ry, rz);
+  }
+  template <typename TileBitsVector>
+  unsigned RowIn(const TileBitsVector& bits, std::int32_t tile, int tx, int ty, int tz, int ry,
+    int rz) const
+  {
     const std::int32_t n = this->Neighbour(tile, tx, ty, tz);
-    return n == Absent ? 0u
-                       : unsigned((this->Bits[std::size_t(n)][std::size_t(rz)] >> (8 * ry)) & 0xFFu);
+    return n == Absent ? 0u : unsigned((bits[std::size_t(n)][std::size_t(rz)] >> (8 * ry)) & 0xFFu);
   }
 
 private:

@@ -23,6 +23,11 @@ namespace
 {
 
 constexpr std::uint8_t NoClass = 255;
+/// A seam point has voxels of two orientation classes within this L-infinity distance; the
+/// zone is every voxel within ZoneMargin of a seam point.
+constexpr int SeamReach = 2;
+constexpr int ZoneMargin = 3;
+
 /// Priority of filled and pinch voxels: above every band distance (removed first).
 constexpr std::uint8_t FilledPriority = 255;
 
@@ -189,6 +194,17 @@ struct PaddedTile
 
   void Load(const TileMask& mask, std::int32_t tile)
   {
+    // The 27 tiles around, resolved once (null where absent).
+    const TileMask::Layers* around[27];
+    for (int k = 0; k < 27; ++k)
+    {
+      const std::int32_t n = mask.Neighbour(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
+      around[k] = n == TileMask::Absent ? nullptr : &mask.TileBits(n);
+    }
+    auto row = [&around](int tx, int ty, int tz, int ry, int rz) {
+      const TileMask::Layers* t = around[(tx + 1) + 3 * (ty + 1) + 9 * (tz + 1)];
+      return t ? unsigned(((*t)[std::size_t(rz)] >> (8 * ry)) & 0xFFu) : 0u;
+    };
     for (int pz = 0; pz < 10; ++pz)
     {
       const int tz = pz == 0 ? -1 : (pz == 9 ? 1 : 0);
@@ -197,11 +213,8 @@ struct PaddedTile
       {
         const int ty = py == 0 ? -1 : (py == 9 ? 1 : 0);
         const int ry = (py + 7) & 7;
-        const unsigned left = mask.Row3(tile, -1, ty, tz, ry, rz);
-        const unsigned middle = mask.Row3(tile, 0, ty, tz, ry, rz);
-        const unsigned right = mask.Row3(tile, 1, ty, tz, ry, rz);
-        this->Rows[pz][py] =
-          std::uint16_t(((left >> 7) & 1u) | (middle << 1) | ((right & 1u) << 9));
+        this->Rows[pz][py] = std::uint16_t(((row(-1, ty, tz, ry, rz) >> 7) & 1u) |
+          (row(0, ty, tz, ry, rz) << 1) | ((row(1, ty, tz, ry, rz) & 1u) << 9));
       }
     }
   }
@@ -236,8 +249,75 @@ TileMask::Layers SliverMask(const PaddedTile& p)
   return slivers;
 }
 
+/**
+ * The voxels of `tile` within L-infinity distance `radius` (1..4) of the voxels that
+ * `bitsOf(tileIndex)` (a pointer to a tile's layers, or null) holds, over the tile and its 26
+ * neighbours: rows padded by `radius` on every side, dilated along x, y and z in turn.
+ */
+template <typename BitsOf>
+TileMask::Layers DilateAround(const TileMask& mask, std::int32_t tile, int radius, BitsOf&& bitsOf)
+{
+  const TileMask::Layers* around[27];
+  for (int k = 0; k < 27; ++k)
+  {
+    const std::int32_t n = mask.Neighbour(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
+    around[k] = n == TileMask::Absent ? nullptr : bitsOf(n);
+  }
+  const int size = 8 + 2 * radius;
+  const unsigned low = (1u << radius) - 1u;
+  std::uint32_t rows[16][16];
+  for (int pz = 0; pz < size; ++pz)
+  {
+    const int lz = pz - radius, tz = lz < 0 ? -1 : (lz > 7 ? 1 : 0), rz = lz & 7;
+    for (int py = 0; py < size; ++py)
+    {
+      const int ly = py - radius, ty = ly < 0 ? -1 : (ly > 7 ? 1 : 0), ry = ly & 7;
+      auto row = [&](int tx) {
+        const TileMask::Layers* t = around[(tx + 1) + 3 * (ty + 1) + 9 * (tz + 1)];
+        return t ? std::uint32_t(((*t)[std::size_t(rz)] >> (8 * ry)) & 0xFFu) : 0u;
+      };
+      std::uint32_t r = ((row(-1) >> (8 - radius)) & low) | (row(0) << radius) |
+        ((row(1) & low) << (8 + radius));
+      std::uint32_t d = r;
+      for (int k = 1; k <= radius; ++k)
+      {
+        d |= (r << k) | (r >> k);
+      }
+      rows[pz][py] = d;
+    }
+  }
+  // Along y for every padded layer, then along z: each output row is an OR of 2 r + 1 rows.
+  std::uint32_t alongY[16][8];
+  for (int pz = 0; pz < size; ++pz)
+  {
+    for (int y = 0; y < 8; ++y)
+    {
+      std::uint32_t d = 0;
+      for (int py = y; py <= y + 2 * radius; ++py)
+      {
+        d |= rows[pz][py];
+      }
+      alongY[pz][y] = d;
+    }
+  }
+  TileMask::Layers result{};
+  for (int z = 0; z < 8; ++z)
+  {
+    for (int y = 0; y < 8; ++y)
+    {
+      std::uint32_t d = 0;
+      for (int pz = z; pz <= z + 2 * radius; ++pz)
+      {
+        d |= alongY[pz][y];
+      }
+      result[std::size_t(z)] |= std::uint64_t((d >> radius) & 0xFFu) << (8 * y);
+    }
+  }
+  return result;
+}
+
 /// Bit-parallel 6-dilation of a tile mask inside the tile (word = z layer, bit = x + 8 y).
-TileMask::Layers DilateInTile(const TileMask::Layers& f)
+TileMask::Layers Dilate6InTile(const TileMask::Layers& f)
 {
   constexpr std::uint64_t x0 = 0x0101010101010101ull, x7 = 0x8080808080808080ull;
   TileMask::Layers g;
@@ -252,6 +332,72 @@ TileMask::Layers DilateInTile(const TileMask::Layers& f)
   return g;
 }
 
+/**
+ * The part of `free` 6-connected to `seed` inside one tile (word = z layer, bit = x + 8 y):
+ * occluded fills along x and y inside every word (three shift-and-mask steps each way, as
+ * bitboard engines fill), then along z across the words, repeated until nothing grows.
+ */
+TileMask::Layers FillInTile(TileMask::Layers seed, const TileMask::Layers& free)
+{
+  constexpr std::uint64_t notX0 = ~0x0101010101010101ull, notX7 = ~0x8080808080808080ull;
+  for (;;)
+  {
+    bool grew = false;
+    for (int z = 0; z < 8; ++z)
+    {
+      const std::uint64_t f = free[std::size_t(z)];
+      std::uint64_t g = seed[std::size_t(z)];
+      const std::uint64_t before = g;
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        std::uint64_t e = g, pe = f & notX0; // +x
+        e |= pe & (e << 1);
+        pe &= pe << 1;
+        e |= pe & (e << 2);
+        pe &= pe << 2;
+        e |= pe & (e << 4);
+        std::uint64_t w = e, pw = f & notX7; // -x
+        w |= pw & (w >> 1);
+        pw &= pw >> 1;
+        w |= pw & (w >> 2);
+        pw &= pw >> 2;
+        w |= pw & (w >> 4);
+        std::uint64_t n = w, pn = f; // +y
+        n |= pn & (n << 8);
+        pn &= pn << 8;
+        n |= pn & (n << 16);
+        pn &= pn << 16;
+        n |= pn & (n << 32);
+        std::uint64_t o = n, po = f; // -y
+        o |= po & (o >> 8);
+        po &= po >> 8;
+        o |= po & (o >> 16);
+        po &= po >> 16;
+        o |= po & (o >> 32);
+        g = o;
+      }
+      seed[std::size_t(z)] = g;
+      grew = grew || g != before;
+    }
+    for (int z = 1; z < 8; ++z)
+    {
+      const std::uint64_t g = seed[std::size_t(z)] | (seed[std::size_t(z - 1)] & free[std::size_t(z)]);
+      grew = grew || g != seed[std::size_t(z)];
+      seed[std::size_t(z)] = g;
+    }
+    for (int z = 6; z >= 0; --z)
+    {
+      const std::uint64_t g = seed[std::size_t(z)] | (seed[std::size_t(z + 1)] & free[std::size_t(z)]);
+      grew = grew || g != seed[std::size_t(z)];
+      seed[std::size_t(z)] = g;
+    }
+    if (!grew)
+    {
+      return seed;
+    }
+  }
+}
+
 /// The 6-components of `set` inside one tile, as masks.
 std::vector<TileMask::Layers> ComponentsInTile(TileMask::Layers rest)
 {
@@ -260,23 +406,9 @@ std::vector<TileMask::Layers> ComponentsInTile(TileMask::Layers rest)
   {
     while (rest[std::size_t(z)] != 0)
     {
-      TileMask::Layers component{};
-      component[std::size_t(z)] = rest[std::size_t(z)] & (0 - rest[std::size_t(z)]);
-      for (;;)
-      {
-        TileMask::Layers grown = DilateInTile(component);
-        bool changed = false;
-        for (int k = 0; k < 8; ++k)
-        {
-          grown[std::size_t(k)] &= rest[std::size_t(k)];
-          changed = changed || grown[std::size_t(k)] != component[std::size_t(k)];
-        }
-        component = grown;
-        if (!changed)
-        {
-          break;
-        }
-      }
+      TileMask::Layers seed{};
+      seed[std::size_t(z)] = rest[std::size_t(z)] & (0 - rest[std::size_t(z)]);
+      const TileMask::Layers component = FillInTile(seed, rest);
       for (int k = 0; k < 8; ++k)
       {
         rest[std::size_t(k)] &= ~component[std::size_t(k)];
@@ -372,7 +504,8 @@ struct ComplementPart
 struct TileComponents
 {
   std::vector<TileMask::Layers> Masks;
-  std::vector<std::uint32_t> Nodes; ///< union-find node of each component
+  std::vector<std::uint8_t> OpenInside; ///< it touches an empty voxel of the tile outside the zone
+  std::vector<std::uint32_t> Nodes;     ///< union-find node of each component
 };
 
 /// The state of one repair: the voxel set being repaired (surface, band and added voxels) as a
@@ -423,7 +556,8 @@ private:
       : this->ZoneOfTile[std::size_t(tile)];
   }
 
-  /// The surface voxels into the mask, and the classes present per tile.
+  /// The surface voxels into the mask, with a bit mask per class and the classes present
+  /// per tile.
   void LoadSurface()
   {
     for (std::size_t i = 0; i < this->Surface.Size(); ++i)
@@ -432,16 +566,24 @@ private:
       this->Occupied.Set(c[0], c[1], c[2]);
       const std::int32_t tile = this->Occupied.Find(TileMask::TileOf(c[0], c[1], c[2]));
       this->TileClasses.resize(this->Occupied.NumberOfTiles(), 0);
+      this->ClassBits.resize(this->Occupied.NumberOfTiles());
       const std::int32_t t = this->Surface.TriangleIds[i];
       if (t >= 0 && std::size_t(t) < this->Classes.size() && this->Classes[std::size_t(t)] != NoClass)
       {
-        this->TileClasses[std::size_t(tile)] |= std::uint8_t(1u << this->Classes[std::size_t(t)]);
+        const std::uint8_t k = this->Classes[std::size_t(t)];
+        this->TileClasses[std::size_t(tile)] |= std::uint8_t(1u << k);
+        this->ClassBits[std::size_t(tile)][k][std::size_t(c[2] & 7)] |=
+          std::uint64_t(1) << ((c[0] & 7) + 8 * (c[1] & 7));
       }
     }
   }
 
-  /// Step 1: the tiles whose 3 x 3 x 3 tile neighbourhood holds two or more classes. Creates
-  /// the empty ones in the mask and caches every tile's neighbours. False for an empty zone.
+  /**
+   * Step 1: the zone, voxel by voxel: the voxels within ZoneMargin of a point that has voxels
+   * of two classes within SeamReach. Found in the tiles whose 3 x 3 x 3 tile neighbourhood
+   * holds two classes (no other tile can have zone voxels); those tiles are created in the
+   * mask and every tile's neighbours are cached. False for an empty zone.
+   */
   bool BuildZone()
   {
     TileClassMap dilated;
@@ -458,28 +600,85 @@ private:
           this->TileClasses[tile]);
       }
     }
-    std::vector<std::array<std::int32_t, 3>> zoneTiles;
+    std::vector<std::array<std::int32_t, 3>> near;
+    std::vector<std::uint8_t> nearClasses;
     dilated.ForEach([&](const std::array<std::int32_t, 3>& t, std::uint8_t mask) {
       if (__builtin_popcount(mask) >= 2)
       {
-        zoneTiles.push_back(t);
+        near.push_back(t);
       }
     });
-    std::sort(zoneTiles.begin(), zoneTiles.end()); // deterministic tile creation order
-    for (const auto& t : zoneTiles)
+    std::sort(near.begin(), near.end()); // deterministic tile creation order
+    std::vector<std::int32_t> nearTiles;
+    for (const auto& t : near)
     {
-      this->Occupied.Insert(t);
+      nearTiles.push_back(this->Occupied.Insert(t));
     }
-    this->ZoneOfTile.assign(this->Occupied.NumberOfTiles(), -1);
-    for (const auto& t : zoneTiles)
-    {
-      const std::int32_t tile = this->Occupied.Find(t);
-      this->ZoneOfTile[std::size_t(tile)] = std::int32_t(this->ZoneTiles.size());
-      this->ZoneTiles.push_back(tile);
-    }
-    this->Statistics.ZoneTiles = zoneTiles.size();
     this->Occupied.CacheNeighbours();
-    return !zoneTiles.empty();
+    this->ClassBits.resize(this->Occupied.NumberOfTiles());
+    this->TileClasses.resize(this->Occupied.NumberOfTiles(), 0);
+
+    // Seam points: two classes within SeamReach. Then the zone: within ZoneMargin of one.
+    std::vector<TileMask::Layers> seam(this->Occupied.NumberOfTiles(), TileMask::Layers{});
+    vtkSMPTools::For(0, vtkIdType(nearTiles.size()), 16, [&](vtkIdType first, vtkIdType last) {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        const std::int32_t tile = nearTiles[std::size_t(i)];
+        std::uint8_t present = 0;
+        for (int k = 0; k < 27; ++k)
+        {
+          const std::int32_t n = this->Occupied.Neighbour(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
+          present |= n == TileMask::Absent ? 0 : this->TileClasses[std::size_t(n)];
+        }
+        TileMask::Layers once{}, twice{};
+        for (int c = 0; c < 6; ++c)
+        {
+          if (!(present >> c & 1u))
+          {
+            continue;
+          }
+          const TileMask::Layers reach = DilateAround(this->Occupied, tile, SeamReach,
+            [this, c](std::int32_t n) { return &this->ClassBits[std::size_t(n)][std::size_t(c)]; });
+          for (int z = 0; z < 8; ++z)
+          {
+            twice[std::size_t(z)] |= once[std::size_t(z)] & reach[std::size_t(z)];
+            once[std::size_t(z)] |= reach[std::size_t(z)];
+          }
+        }
+        seam[std::size_t(tile)] = twice;
+      }
+    });
+    std::vector<TileMask::Layers> zoneBits(nearTiles.size());
+    vtkSMPTools::For(0, vtkIdType(nearTiles.size()), 16, [&](vtkIdType first, vtkIdType last) {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        zoneBits[std::size_t(i)] = DilateAround(this->Occupied, nearTiles[std::size_t(i)],
+          ZoneMargin, [&seam](std::int32_t n) { return &seam[std::size_t(n)]; });
+      }
+    });
+    this->ZoneOfTile.assign(this->Occupied.NumberOfTiles(), -1);
+    for (std::size_t i = 0; i < nearTiles.size(); ++i)
+    {
+      if (Any(zoneBits[i]))
+      {
+        this->ZoneOfTile[std::size_t(nearTiles[i])] = std::int32_t(this->ZoneTiles.size());
+        this->ZoneTiles.push_back(nearTiles[i]);
+        this->ZoneBits.push_back(zoneBits[i]);
+        for (std::uint64_t word : zoneBits[i])
+        {
+          this->Statistics.ZoneVoxels += std::size_t(__builtin_popcountll(word));
+        }
+      }
+    }
+    this->Statistics.ZoneTiles = this->ZoneTiles.size();
+    this->ClassBits = std::vector<std::array<TileMask::Layers, 6>>();
+    return !this->ZoneTiles.empty();
+  }
+
+  /// Is voxel v of zone tile `zone` (a zone index) in the zone?
+  bool InZone(std::int32_t zone, const std::array<std::int64_t, 3>& v) const
+  {
+    return TileMask::TestBit(this->ZoneBits[std::size_t(zone)], int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
   }
 
   /// Step 2: the zone voxels within BandRadius of a triangle, each with its nearest triangle.
@@ -557,7 +756,8 @@ private:
           tileCoordinates[av] = std::int32_t(tv);
           tileCoordinates[aw] = std::int32_t(tw);
           const std::int32_t tile = this->Occupied.Find(tileCoordinates);
-          if (this->ZoneIndex(tile) < 0)
+          const std::int32_t zone = this->ZoneIndex(tile);
+          if (zone < 0)
           {
             continue;
           }
@@ -575,9 +775,10 @@ private:
                 voxel[au] = u;
                 voxel[av] = v;
                 voxel[aw] = h;
-                if (TileMask::TestBit(bits, int(voxel[0] & 7), int(voxel[1] & 7), int(voxel[2] & 7)))
+                if (TileMask::TestBit(bits, int(voxel[0] & 7), int(voxel[1] & 7), int(voxel[2] & 7)) ||
+                  !this->InZone(zone, voxel))
                 {
-                  continue; // a surface voxel
+                  continue; // a surface voxel, or outside the zone
                 }
                 // Within r <= 1/2 of the triangle: the voxel's cube meets it too.
                 const double distance = DistanceToTriangle(
@@ -599,7 +800,9 @@ private:
   bool Fill(const std::array<std::int32_t, 3>& v)
   {
     const std::int32_t tile = this->Occupied.Find(TileMask::TileOf(v[0], v[1], v[2]));
-    if (this->ZoneIndex(tile) < 0 || this->Occupied.Contains(v[0], v[1], v[2]))
+    const std::int32_t zone = this->ZoneIndex(tile);
+    if (zone < 0 || !this->InZone(zone, { { v[0], v[1], v[2] } }) ||
+      this->Occupied.Contains(v[0], v[1], v[2]))
     {
       return false;
     }
@@ -678,11 +881,25 @@ private:
         });
         TileMask::Layers empty;
         const TileMask::Layers& bits = this->Occupied.TileBits(tile);
+        const TileMask::Layers& zone = this->ZoneBits[std::size_t(i)];
+        TileMask::Layers outside; // empty voxels of the tile outside the zone
         for (int k = 0; k < 8; ++k)
         {
-          empty[std::size_t(k)] = ~bits[std::size_t(k)];
+          empty[std::size_t(k)] = ~bits[std::size_t(k)] & zone[std::size_t(k)];
+          outside[std::size_t(k)] = ~bits[std::size_t(k)] & ~zone[std::size_t(k)];
         }
-        components[std::size_t(i)].Masks = ComponentsInTile(empty);
+        TileComponents& c = components[std::size_t(i)];
+        c.Masks = ComponentsInTile(empty);
+        for (const TileMask::Layers& mask : c.Masks)
+        {
+          const TileMask::Layers grown = Dilate6InTile(mask);
+          std::uint64_t touches = 0;
+          for (int k = 0; k < 8; ++k)
+          {
+            touches |= grown[std::size_t(k)] & outside[std::size_t(k)];
+          }
+          c.OpenInside.push_back(touches != 0 ? 1 : 0);
+        }
       }
     });
     std::uint32_t nodes = 0;
@@ -697,12 +914,16 @@ private:
     DisjointSets sets(nodes);
     std::vector<std::uint8_t> open(nodes, 0);
     // Across the six faces of every zone tile: join with a zone neighbour's components where
-    // their face voxels touch, or mark the component open where an empty voxel outside the
-    // zone touches it.
+    // their face voxels touch, and mark the component open where an empty voxel outside the
+    // zone touches it (in the tile, or across a face).
     for (std::size_t i = 0; i < tiles; ++i)
     {
       const std::int32_t tile = this->ZoneTiles[i];
       const TileComponents& here = components[i];
+      for (std::size_t k = 0; k < here.Masks.size(); ++k)
+      {
+        open[here.Nodes[k]] |= here.OpenInside[k];
+      }
       for (int axis = 0; axis < 3; ++axis)
       {
         for (const bool upper : { false, true })
@@ -711,14 +932,14 @@ private:
           offset[axis] = upper ? 1 : -1;
           const std::int32_t neighbour = this->Occupied.Neighbour(tile, offset[0], offset[1], offset[2]);
           const std::int32_t neighbourZone = this->ZoneIndex(neighbour);
-          if (neighbourZone >= 0 && !upper)
-          {
-            continue; // joined from the other side
-          }
           std::uint64_t outsideEmpty = ~std::uint64_t(0);
-          if (neighbour != TileMask::Absent && neighbourZone < 0)
+          if (neighbour != TileMask::Absent)
           {
             outsideEmpty = ~FaceBits(this->Occupied.TileBits(neighbour), axis, !upper);
+            if (neighbourZone >= 0)
+            {
+              outsideEmpty &= ~FaceBits(this->ZoneBits[std::size_t(neighbourZone)], axis, !upper);
+            }
           }
           for (std::size_t k = 0; k < here.Masks.size(); ++k)
           {
@@ -727,10 +948,10 @@ private:
             {
               continue;
             }
-            if (neighbourZone < 0)
+            open[here.Nodes[k]] |= (face & outsideEmpty) != 0 ? 1 : 0;
+            if (neighbourZone < 0 || !upper)
             {
-              open[here.Nodes[k]] |= (face & outsideEmpty) != 0 ? 1 : 0;
-              continue;
+              continue; // zone neighbours are joined from their lower side
             }
             const TileComponents& there = components[std::size_t(neighbourZone)];
             for (std::size_t m = 0; m < there.Masks.size(); ++m)
@@ -891,7 +1112,15 @@ private:
       candidates[i].Queued = true;
       queue.push(std::int64_t(i));
     }
-    const auto offsets = NeighbourhoodOffsets(26);
+    // The candidates that are present and not queued, on the mask's tiles: a removal finds the
+    // neighbours to check again with one neighbourhood look-up.
+    std::vector<TileMask::Layers> waiting(this->Occupied.NumberOfTiles(), TileMask::Layers{});
+    auto setWaiting = [&waiting](const Candidate& c, bool on) {
+      const auto v = UnpackVoxel(c.Key);
+      std::uint64_t& word = waiting[std::size_t(c.Tile)][std::size_t(v[2] & 7)];
+      const std::uint64_t bit = std::uint64_t(1) << ((v[0] & 7) + 8 * (v[1] & 7));
+      word = on ? (word | bit) : (word & ~bit);
+    };
     std::size_t pops = 0;
     while (!queue.empty())
     {
@@ -906,24 +1135,24 @@ private:
       const auto c = UnpackVoxel(candidate.Key);
       if (!IsSimpleVoxel(this->Occupied.Neighbourhood(candidate.Tile, c[0], c[1], c[2])))
       {
+        setWaiting(candidate, true);
         continue;
       }
       candidate.Present = false;
       this->Occupied.Clear(c[0], c[1], c[2]);
-      // Its neighbours' neighbourhoods changed: check the candidates among them again.
-      for (const auto& d : offsets)
+      // Its neighbours' neighbourhoods changed: check the waiting candidates among them again.
+      std::uint32_t again = this->Occupied.NeighbourhoodIn(waiting, candidate.Tile, c[0], c[1], c[2]);
+      again &= ~(1u << NeighbourhoodCentreBit);
+      while (again)
       {
-        const std::int32_t x = c[0] + d[0], y = c[1] + d[1], z = c[2] + d[2];
-        if (!this->Occupied.Contains(x, y, z))
-        {
-          continue;
-        }
-        const std::int64_t j = positions.Find(PackVoxel(x, y, z));
-        if (j >= 0 && candidates[std::size_t(j)].Present && !candidates[std::size_t(j)].Queued)
-        {
-          candidates[std::size_t(j)].Queued = true;
-          queue.push(j);
-        }
+        const int bit = __builtin_ctz(again);
+        again &= again - 1;
+        const std::int64_t j = positions.Find(
+          PackVoxel(c[0] + bit % 3 - 1, c[1] + (bit / 3) % 3 - 1, c[2] + bit / 9 - 1));
+        Candidate& neighbour = candidates[std::size_t(j)];
+        neighbour.Queued = true;
+        setWaiting(neighbour, false);
+        queue.push(j);
       }
     }
     this->Positions.reset(new CandidateMap(std::move(positions)));
@@ -983,8 +1212,10 @@ private:
   const std::vector<std::uint8_t> Classes;
   TileMask Occupied;
   std::vector<std::uint8_t> TileClasses;
+  std::vector<std::array<TileMask::Layers, 6>> ClassBits; ///< per tile: its voxels by class
   std::vector<std::int32_t> ZoneOfTile; ///< per tile: its zone index, -1 outside the zone
   std::vector<std::int32_t> ZoneTiles;  ///< per zone index: the tile
+  std::vector<TileMask::Layers> ZoneBits; ///< per zone index: the tile's zone voxels
   std::vector<Candidate> Candidates;
   std::unique_ptr<CandidateMap> Positions;
   std::vector<std::int32_t> Shells;

@@ -54,7 +54,8 @@ namespace dig
 
 struct TopologyRepairStatistics
 {
-  std::size_t ZoneTiles = 0;      ///< 8^3 tiles where orientation classes meet
+  std::size_t ZoneTiles = 0;      ///< 8^3 tiles that hold zone voxels
+  std::size_t ZoneVoxels = 0;     ///< voxels of the zone, empty or not
   std::size_t BandVoxels = 0;     ///< supercover voxels of the zone beyond the surface voxels
   std::size_t FilledVoxels = 0;   ///< empty zone voxels in no empty 2 x 2 x 2 block, filled
   std::size_t PinchVoxels = 0;    ///< added where two voxels met at one corner only
