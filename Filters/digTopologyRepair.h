@@ -14,34 +14,44 @@
  *
  * How (every step is deterministic, whatever the number of threads):
  * 1. Zone. Every triangle has an orientation class: its functional axis and the sign of its
- *    outward normal along it (6 classes). The lattice is cut into 8 x 8 x 8 tiles. A tile is in
- *    the zone when the tiles of its 3 x 3 x 3 tile neighbourhood hold voxels of two or more
- *    classes. Outside the zone, within 8 voxels of any point, there is one class: the height
- *    field case, left as it is.
- * 2. Band. In the zone, every voxel whose closed cube meets a triangle (the supercover K(S)) is
- *    added. The union of the band's closed cubes contains S, and no voxel outside the band
- *    meets S.
- * 3. Complement. Inside a region bounded by S that the lattice resolves, every empty voxel lies
- *    in some empty 2 x 2 x 2 block. Empty zone voxels in no empty 2 x 2 x 2 block (slivers of
- *    the inside of a sharp wedge, pockets the band traps at creases) are filled. Then every
- *    2 x 2 x 2 block of the zone whose only voxels are two opposite corners (two sheets touching
- *    at one cube corner, the complement passing round it) gets one of its six empty voxels:
- *    the hexagon of empty voxels round that corner spans a disk that S does not meet, so it is
- *    never a tunnel of the surface. Both rules are repeated until neither applies.
+ *    outward normal along it (6 classes). A seam point is a voxel position with surface voxels
+ *    of two classes within L-infinity distance 2; the zone is every voxel within distance 3 of
+ *    a seam point. Outside the zone every surface voxel has only its own class within 2: the
+ *    height field case, left as it is, and the zone's border crosses only such places.
+ * 2. Band. In the zone, every voxel whose centre lies within 1/2 of a triangle is added (its
+ *    cube meets the triangle). A 6-step between two voxels farther than 1/2 from the surface
+ *    cannot cross it, so the band with the surface voxels is 6-separating.
+ * 3. Complement. The empty voxels of the zone fall into parts (6-components, cut at the zone's
+ *    border; a part is open when it touches an empty voxel outside the zone). Inside a region
+ *    of space that the lattice resolves, every empty voxel lies in some empty 2 x 2 x 2 block.
+ *    So:
+ *    - the slivers (empty voxels in no empty 2 x 2 x 2 block) of open parts and of parts that
+ *      hold such a block are filled: slivers of the inside of a sharp wedge, channels along a
+ *      crease;
+ *    - a part without such a block is a pocket and is filled, unless it is the largest part
+ *      of a region of space (told by dig::RegionLocator) that has no open part: a small
+ *      closed mesh keeps its inside however thin;
+ *    - every 2 x 2 x 2 block whose only voxels are two opposite corners (two sheets touching at
+ *      one cube corner, the complement passing round it) gets one of its six empty voxels (the
+ *      lowest key): that hexagon of empty voxels bounds a disk a voxel wide, never a tunnel of
+ *      a resolved surface.
+ *    The three rules are applied together to one state, and repeated until none applies.
  * 4. Thinning. The band and the filled voxels are removed again one at a time, farthest from S
  *    first (filled voxels, then band voxels by distance to their nearest triangle, ties by
  *    key), whenever the voxel is simple (digSimplePoint.h): a homotopic thinning, so the
  *    result has exactly the topology of the set after step 3. The naive and jump voxels are
- *    never removed. What stays are the topology voxels.
+ *    never removed. What stays are the topology voxels, all within the band or next to it.
  *
  * Guarantee, and its condition: the result's B0, B1, B2 and complement components are those of
- * the set after step 3, exactly. That set has the surface's topology when the lattice resolves
- * the mesh: every region of space the surface bounds (inside, outside, through every handle)
- * holds an empty 2 x 2 x 2 block wherever it is wider than the band, and sheets of the surface
- * that are not joined by the mesh are farther apart than the band is thick (about two voxels).
- * Sharp creases and corners are not a condition: the band fills a thin wedge, and step 3 opens
- * or fills what the lattice makes of its tip. GracefulRepair checks the result against the
- * mesh's own topology (dig::MeshTopology) and reports TopologyPreserved.
+ * the set after step 3, exactly, and that set has the surface's when the lattice resolves the
+ * mesh: every wall, gap, tube and hole of the solid and of the space around it is at least 4
+ * voxels across. Sharp creases and corners are not a condition: the band fills a thin wedge,
+ * and step 3 opens or fills what the lattice makes of its tip. Measured (TestTopologyRepair):
+ * 645 of 645 resolved cases right (convex polyhedra, poses of genus 1-3 handlebodies, grooved
+ * boxes of 20-90 degrees, block shapes); below 4 voxels 177 of 245 still right, most of the rest
+ * solids thinner than 2 voxels whose inside holds no voxel the surface does not take.
+ * GracefulRepair checks every result against the mesh's own topology (dig::MeshTopology) and
+ * reports TopologyPreserved.
  */
 #ifndef digTopologyRepair_h
 #define digTopologyRepair_h

@@ -167,9 +167,14 @@ int vtkGracefulRepair::RequestData(
     output, "NumberOfTopologySteinerVoxels", vtkIdType(statistics.TopologySteinerVoxels()));
   dig::SetFieldCount(output, "NumberOfTopologyZoneTiles", vtkIdType(statistics.Topology.ZoneTiles));
 
-  // The filter checks itself: the repaired set against the mesh's own topology.
-  const dig::MeshTopologyResult meshTopology = dig::MeshTopology::Compute(soup);
-  dig::SetMeshTopologyFields(output, meshTopology);
+  // The filter checks itself: the repaired set against the mesh's own topology, which
+  // NaiveVoxelize's output carries for its mesh.
+  dig::MeshTopologyResult meshTopology;
+  if (!named || !dig::GetMeshTopologyFields(input, meshTopology))
+  {
+    meshTopology = dig::MeshTopology::Compute(soup);
+    dig::SetMeshTopologyFields(output, meshTopology);
+  }
   const dig::VoxelTopologyResult voxelTopology = dig::VoxelTopology().Compute(repaired);
   const dig::TopologyComparison comparison = dig::MeshTopology::Compare(meshTopology, voxelTopology);
   dig::SetFieldCount(output, dig::names::TopologyPreserved, comparison.Preserved);

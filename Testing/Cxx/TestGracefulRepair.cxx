@@ -474,3 +474,52 @@ TEST(VoxelTopologyFilter, TableOfARepairedTorus)
   EXPECT_LT(table->GetValueByName(0, "NumberOfVoxels").ToInt(),
     int(dig::GetFieldValue(repair->GetImageDataOutput(), "NumberOfVoxels", 0)));
 }
+
+TEST(GracefulRepair, ReportsWhetherTheMeshTopologyIsPreserved)
+{
+  auto run = [](vtkPolyData* mesh, int resolution, digtest::MessageCapture* capture) {
+    vtkNew<vtkNaiveVoxelize> voxelize;
+    voxelize->SetInputData(mesh);
+    voxelize->SetResolution(resolution);
+    vtkNew<vtkGracefulRepair> repair;
+    capture->Watch(repair);
+    repair->SetInputConnection(voxelize->GetOutputPort());
+    repair->SetSourceData(mesh);
+    repair->Update();
+    return vtkSmartPointer<vtkDataSet>(repair->GetOutput());
+  };
+  // Resolved: preserved, no warning.
+  {
+    vtkNew<digtest::MessageCapture> capture;
+    auto out = run(digtest::Rotate(digtest::MakeMultiTorus(2), 3), 96, capture);
+    EXPECT_EQ(dig::GetFieldValue(out, dig::names::TopologyPreserved, -2), 1);
+    EXPECT_EQ(dig::GetFieldValue(out, dig::names::MeshGenus, -2), 2);
+    EXPECT_EQ(capture->Warnings, "");
+  }
+  // A genus-2 row at Resolution 12: its 0.6-wide tubes span 1.9 voxels, the holes close. Not
+  // preserved, and the warning gives the numbers.
+  {
+    vtkNew<digtest::MessageCapture> capture;
+    auto out = run(digtest::MakeMultiTorus(2), 12, capture);
+    EXPECT_EQ(dig::GetFieldValue(out, dig::names::TopologyPreserved, -2), 0);
+    const std::string note = dig::GetFieldString(out, dig::names::TopologyPreservedNote);
+    EXPECT_NE(note.find("where the mesh gives"), std::string::npos) << note;
+    EXPECT_NE(capture->Warnings.find("does not have the mesh's topology"), std::string::npos)
+      << capture->Warnings;
+    EXPECT_NE(capture->Warnings.find(note), std::string::npos) << capture->Warnings;
+  }
+  // An open mesh: unknown, and the note says why.
+  {
+    vtkNew<digtest::MessageCapture> capture;
+    // A cube without the two triangles of one face square.
+    vtkNew<vtkPolyData> cut;
+    cut->DeepCopy(digtest::MakeCube(2));
+    cut->BuildLinks();
+    cut->DeleteCell(0);
+    cut->DeleteCell(1);
+    cut->RemoveDeletedCells();
+    auto out = run(cut, 32, capture);
+    EXPECT_EQ(dig::GetFieldValue(out, dig::names::TopologyPreserved, -2), -1);
+    EXPECT_NE(dig::GetFieldString(out, dig::names::TopologyPreservedNote).find("open"), std::string::npos);
+  }
+}
