@@ -9,16 +9,23 @@
  * refuses an image and a mesh that do not belong together (the mesh's naive voxels at that
  * scale factor must be exactly the image's VoxelLabel = 1 cells).
  *
- * Steiner voxels get `VoxelLabel` = 2, `TriangleId`/`FunctionalAxis` of the triangle that
- * caused them (the lowest id when several did). Each lies in the supercover of that triangle.
+ * Every naive voxel stays. Steiner voxels get `TriangleId`/`FunctionalAxis` of the triangle
+ * that caused them:
  * - RepairJumps (default on): one Steiner voxel per jump of every naive triangle (a tandem with
- *   one jump voxel, 0-adjacent to the other; the candidate nearer the plane wins).
- * - CloseTunnels (default on): the crosshair voxels that make the union of all triangles
- *   6-separating where triangles of different functional axes meet.
+ *   one jump voxel, 0-adjacent to the other; the candidate nearer the plane wins), `VoxelLabel`
+ *   2, inside that triangle's supercover (the lowest id when several triangles made it).
+ * - CloseTunnels (default on): the topology voxels, `VoxelLabel` 3, where triangles of
+ *   different orientation meet, so that the set has the mesh's topology: no 6-tunnel, no false
+ *   cavity, no false handle (dig::TopologyRepairer states the construction, its guarantee and
+ *   the condition: every feature of the object at least 4 voxels across).
  * See dig::GracefulRepairer for the exact rules.
  *
- * Field data added: `NumberOfJumps`, `NumberOfSteinerVoxels`, `NumberOfJumpSteinerVoxels`,
- * `NumberOfTunnelSteinerVoxels`; `NumberOfVoxels` counts naive and Steiner voxels.
+ * The filter checks itself: field values `TopologyPreserved` (1 when the result's B0, B1, B2
+ * and Euler characteristic are the mesh's, 0 when not, with a warning; -1 when the mesh is open
+ * or not manifold) and `TopologyPreservedNote`; the mesh's own topology (`Mesh*`, see
+ * dig::SetMeshTopologyFields). Also `NumberOfJumps`, `NumberOfSteinerVoxels`,
+ * `NumberOfJumpSteinerVoxels`, `NumberOfTopologySteinerVoxels`; `NumberOfVoxels` counts naive
+ * and Steiner voxels.
  */
 #ifndef vtkGracefulRepair_h
 #define vtkGracefulRepair_h
@@ -47,7 +54,8 @@ public:
   ///@}
 
   ///@{
-  /// Close the 6-tunnels between triangles of different functional axes. Default on.
+  /// Add the topology voxels (the name is the property's first, from when it closed the
+  /// 6-tunnels only). Default on.
   vtkSetMacro(CloseTunnels, bool);
   vtkGetMacro(CloseTunnels, bool);
   vtkBooleanMacro(CloseTunnels, bool);

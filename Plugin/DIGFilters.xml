@@ -92,17 +92,24 @@
 
     <SourceProxy name="GracefulRepair" class="vtkGracefulRepair" label="GracefulRepair">
       <Documentation
-        long_help="Adds Steiner voxels to a naive voxelization so that it is a well-formed, separating surface."
+        long_help="Adds Steiner voxels to a naive voxelization so that it has the mesh's topology."
         short_help="Steiner voxels for a naive voxel set.">
-        Works on the lattice of a NaiveVoxelize image and the mesh it came from (Source). Adds
-        Steiner voxels (VoxelLabel 2), each inside the supercover of the triangle that caused it
-        (its TriangleId): RepairJumps adds, for every jump of a naive triangle (diagonal columns
-        whose voxels are two apart), the middle voxel on the column nearer the plane;
-        CloseTunnels adds the voxels whose axis-parallel unit segments through the centre meet a
-        triangle, which closes the 6-tunnels the naive union leaves where triangles of
-        different functional axes meet. Field data: NumberOfJumps, NumberOfSteinerVoxels,
-        NumberOfJumpSteinerVoxels, NumberOfTunnelSteinerVoxels. An image and a mesh that do not
-        belong together are refused.
+        Works on the lattice of a NaiveVoxelize image and the mesh it came from (Source), and
+        keeps every naive voxel. RepairJumps adds, for every jump of a naive triangle (diagonal
+        columns whose voxels are two apart), the middle voxel on the column nearer the plane
+        (VoxelLabel 2, inside the triangle's supercover). CloseTunnels adds the topology voxels
+        (VoxelLabel 3) where triangles of different orientation meet: a band of voxels within
+        half a voxel of the mesh there, its false cavities and false handles removed, thinned
+        again by simple voxels, so that the set has no 6-tunnel, no false cavity and no false
+        handle. The result has the mesh's topology when every wall, gap, tube and hole of the
+        object and of the space around it spans at least 4 voxels; the filter checks itself
+        against the mesh's own topology: TopologyPreserved is 1 (same B0, B1, B2, Euler
+        characteristic), 0 (with a warning and the numbers: raise the Resolution), or -1 when
+        the mesh is open or not manifold (TopologyPreservedNote says why). Field data:
+        NumberOfJumps, NumberOfSteinerVoxels, NumberOfJumpSteinerVoxels,
+        NumberOfTopologySteinerVoxels, TopologyPreserved, TopologyPreservedNote and the mesh's
+        topology (MeshEulerCharacteristic, MeshComponents, MeshIsClosed, MeshIsManifold,
+        MeshGenus). An image and a mesh that do not belong together are refused.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -135,7 +142,9 @@
         default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Add the crosshair voxels that make the union of all triangles 6-separating.
+          Add the topology voxels, so that the set has no 6-tunnel, false cavity or false
+          handle where triangles of different orientation meet (the name is the property's
+          first, from when it closed the 6-tunnels only).
         </Documentation>
       </IntVectorProperty>
       <Hints>

@@ -23,7 +23,8 @@ bool WantsDIGColoring(vtkSMProxy* representation)
   return hints && hints->FindNestedElementByName("DIGColoring");
 }
 
-// VoxelLabel 1 naive, 2 Steiner as two colours with a legend (0, empty, is blanked).
+// VoxelLabel 1 naive, 2 jump Steiner, 3 topology Steiner as three colours with a legend (0,
+// empty, is blanked).
 void MakeVoxelLabelCategorical(vtkSMProxy* representation)
 {
   vtkSMProperty* lutProperty = representation->GetProperty("LookupTable");
@@ -33,15 +34,16 @@ void MakeVoxelLabelCategorical(vtkSMProxy* representation)
   {
     return; // the user's (or a state file's) map stays
   }
-  const char* annotations[] = { "1", "naive", "2", "Steiner" };
+  const char* annotations[] = { "1", "naive", "2", "Steiner (jump)", "3", "Steiner (topology)" };
   vtkSMPropertyHelper annotationsHelper(lut, "Annotations");
-  annotationsHelper.SetNumberOfElements(4);
-  for (unsigned int i = 0; i < 4; ++i)
+  annotationsHelper.SetNumberOfElements(6);
+  for (unsigned int i = 0; i < 6; ++i)
   {
     annotationsHelper.Set(i, annotations[i]);
   }
-  const double colours[] = { 0.70, 0.74, 0.80, 0.95, 0.55, 0.10 }; // grey-blue, orange
-  vtkSMPropertyHelper(lut, "IndexedColors").Set(colours, 6);
+  // Grey-blue, orange, magenta.
+  const double colours[] = { 0.70, 0.74, 0.80, 0.95, 0.55, 0.10, 0.85, 0.20, 0.65 };
+  vtkSMPropertyHelper(lut, "IndexedColors").Set(colours, 9);
   vtkSMPropertyHelper(lut, "IndexedLookup").Set(1); // "Interpret Values As Categories"
   lut->UpdateVTKObjects();
 }

@@ -10,7 +10,7 @@
  * the RepresentationType hint that makes the voxels Surface comes after that, and no hint sets a
  * colour. For producers whose XML hints hold `<DIGColoring/>`, this subclass restores the
  * active-scalars default once the representation type is final, and makes the `VoxelLabel`
- * colour map categorical (naive, Steiner) the first time it is made.
+ * colour map categorical (naive, jump Steiner, topology Steiner) the first time it is made.
  *
  * The plugin installs it as an object-factory override of
  * vtkSMParaViewPipelineControllerWithRendering, which the GUI's Apply (pqApplyBehavior) and

@@ -11,7 +11,8 @@
   Properties panel shows (panel_visibility given: 5.11 hides information-only properties by
   default) and that follow the Topology table once the pipeline has run;
 - default colouring on Show (the controller paraview.simple and the GUI's Apply share): voxel
-  images by VoxelLabel with a categorical naive/Steiner colour map, DIGs and level graph by
+  images by VoxelLabel with a categorical naive / jump Steiner / topology Steiner colour map,
+  DIGs and level graph by
   Level.
 """
 import dig_test_support as support
@@ -125,6 +126,7 @@ for proxy, port, array in expected_colours:
                   % (proxy.GetXMLLabel(), port, array, display.ColorArrayName))
 lut = GetColorTransferFunction("VoxelLabel")
 support.check(lut.InterpretValuesAsCategories == 1
-              and list(lut.Annotations) == ["1", "naive", "2", "Steiner"]
-              and len(lut.IndexedColors) == 6,
-              "VoxelLabel's colour map is categorical: naive, Steiner (%s)" % list(lut.Annotations))
+              and list(lut.Annotations) == ["1", "naive", "2", "Steiner (jump)", "3", "Steiner (topology)"]
+              and len(lut.IndexedColors) == 9,
+              "VoxelLabel's colour map is categorical: naive, jump and topology Steiner (%s)"
+              % list(lut.Annotations))
