@@ -1,7 +1,8 @@
 """Measures a rendered PNG with VTK alone (vtkPNGReader + numpy, both in pvpython/pvbatch): its
 size, the fraction of pixels that differ from the background, and the fractions of clearly red
-(the seed) and clearly green (the DIGs) pixels. Used by MakeFigures.py and TestGUIScreenshot.py;
-also a command-line check:
+(the seed, or the high end of ParaView's default colour map), clearly green (the DIGs) and
+clearly blue (the low end of the colour map) pixels. Used by MakeFigures.py, TestGUIScreenshot.py
+and TestGUIPlayer.py (which also writes its pictures with write_rgb); also a command-line check:
 
     pvpython dig_image_check.py [--size WxH] [--min-red F] [--min-green F] [--min-foreground F]
         image.png...
@@ -12,7 +13,8 @@ import sys
 
 import numpy
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 
 
 def read_rgb(path):
@@ -35,6 +37,29 @@ def read_rgb(path):
     return pixels[::-1, :, :3].astype(numpy.int32)
 
 
+def write_rgb(rgb, path):
+    """Writes a (height x width x 3) uint8 array, row 0 at the top, as a PNG (compressed hard:
+    pictures of windows go into the documentation)."""
+    height, width, _ = rgb.shape
+    image = vtkImageData()
+    image.SetDimensions(width, height, 1)
+    scalars = numpy_support.numpy_to_vtk(
+        numpy.ascontiguousarray(rgb[::-1].reshape(-1, 3), dtype=numpy.uint8), deep=1)
+    scalars.SetName("RGB")
+    image.GetPointData().SetScalars(scalars)
+    writer = vtkPNGWriter()
+    writer.SetCompressionLevel(9)
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.Write()
+
+
+def fraction_near(rgb, colour, tolerance=12):
+    """The fraction of pixels within `tolerance` (per channel) of an (r, g, b) colour."""
+    difference = numpy.abs(rgb - numpy.array(colour, dtype=numpy.int32)).max(axis=2)
+    return (difference <= tolerance).sum() / float(rgb.shape[0] * rgb.shape[1])
+
+
 def measure(path, background=None):
     """Size and colour fractions of a PNG. background: an (r, g, b) or None for the colour of
     the image's corners (the most frequent of the four)."""
@@ -44,19 +69,19 @@ def measure(path, background=None):
         corners = [tuple(rgb[y, x]) for y in (0, height - 1) for x in (0, width - 1)]
         background = max(set(corners), key=corners.count)
     r, g, b = rgb[:, :, 0], rgb[:, :, 1], rgb[:, :, 2]
-    difference = numpy.abs(rgb - numpy.array(background, dtype=numpy.int32)).max(axis=2)
-    foreground = difference > 12
     red = (r >= 140) & (g <= 0.45 * r) & (b <= 0.45 * r)
     green = (g >= 90) & (r <= 0.6 * g) & (b <= 0.6 * g)
+    blue = (b >= 140) & (r <= 0.6 * b) & (g <= 0.75 * b)
     total = float(width * height)
     return {
         "path": path,
         "width": width,
         "height": height,
         "background": tuple(int(c) for c in background),
-        "foreground": foreground.sum() / total,
+        "foreground": 1.0 - fraction_near(rgb, background),
         "red": red.sum() / total,
         "green": green.sum() / total,
+        "blue": blue.sum() / total,
         "distinct_colours": len(numpy.unique(rgb.reshape(-1, 3)[::7], axis=0)),
         "bytes": os.path.getsize(path),
     }
@@ -64,9 +89,10 @@ def measure(path, background=None):
 
 def describe(m):
     return ("%s: %dx%d, %d bytes, background %s, foreground %.1f%%, red %.2f%%, green %.2f%%, "
-            "%d colours (sampled)" % (os.path.basename(m["path"]), m["width"], m["height"],
-                                      m["bytes"], m["background"], 100 * m["foreground"],
-                                      100 * m["red"], 100 * m["green"], m["distinct_colours"]))
+            "blue %.2f%%, %d colours (sampled)"
+            % (os.path.basename(m["path"]), m["width"], m["height"], m["bytes"], m["background"],
+               100 * m["foreground"], 100 * m["red"], 100 * m["green"], 100 * m["blue"],
+               m["distinct_colours"]))
 
 
 def failures(m, size=None, min_red=0.0, min_green=0.0, min_foreground=0.0, max_foreground=0.995):

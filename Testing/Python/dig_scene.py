@@ -30,9 +30,13 @@ def _filter(name):
 class Chain(object):
     """NaiveVoxelize -> GracefulRepair -> GeodesicBFS -> DIGExtract on one mesh source."""
 
-    def __init__(self, mesh, resolution=96, tau=5, seed_point=None):
+    def __init__(self, mesh, resolution=96, tau=5, seed_point=None, output_type=0):
+        """resolution None: NaiveVoxelize's default; output_type 1: voxel lists."""
         self.mesh = mesh
-        self.naive = _filter("NaiveVoxelize")(Input=mesh, Resolution=resolution)
+        settings = {"OutputType": output_type}
+        if resolution is not None:
+            settings["Resolution"] = resolution
+        self.naive = _filter("NaiveVoxelize")(Input=mesh, **settings)
         self.repaired = _filter("GracefulRepair")(Input=self.naive, Source=mesh)
         self.bfs = _filter("GeodesicBFS")(Input=self.repaired)
         if seed_point is not None:

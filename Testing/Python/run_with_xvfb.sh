@@ -1,9 +1,11 @@
 #!/bin/sh
-# run_with_xvfb.sh [-s WIDTHxHEIGHTxDEPTH] command [args...]
+# run_with_xvfb.sh [-s WIDTHxHEIGHTxDEPTH] [-f FRAMEBUFFER_DIR] command [args...]
 #
 # Runs a command against a private Xvfb server and stops the server afterwards; the command's
 # exit code is returned. Debian's ParaView renders through X11 only (pvbatch
 # --force-offscreen-rendering still opens an X display), so rendering tests need a server.
+# -f: Xvfb keeps its screen in FRAMEBUFFER_DIR/Xvfb_screen0 (XWD format, updated as the screen
+# changes): a picture of whole windows, which ParaView's own screenshots (views only) cannot take.
 #
 # Why not `xvfb-run -a`: it picks the display number by looking for a free lock file and then
 # starts Xvfb, which races with other xvfb-run calls on the same machine (parallel ctest, other
@@ -12,12 +14,16 @@
 # report it once it accepts connections.
 set -u
 screen="1280x1024x24"
-if [ "${1:-}" = "-s" ]; then
-  screen="$2"
-  shift 2
-fi
+framebuffer=""
+while [ $# -ge 2 ]; do
+  case "$1" in
+    -s) screen="$2"; shift 2 ;;
+    -f) framebuffer="$2"; shift 2 ;;
+    *) break ;;
+  esac
+done
 if [ $# -eq 0 ]; then
-  echo "usage: $0 [-s WxHxD] command [args...]" >&2
+  echo "usage: $0 [-s WxHxD] [-f FRAMEBUFFER_DIR] command [args...]" >&2
   exit 2
 fi
 if ! command -v Xvfb >/dev/null 2>&1; then
@@ -26,8 +32,14 @@ if ! command -v Xvfb >/dev/null 2>&1; then
 fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/dig-xvfb.XXXXXX")
-Xvfb -displayfd 3 -screen 0 "$screen" -nolisten tcp -noreset 3>"$tmp/display" \
-  2>"$tmp/xvfb.log" &
+if [ -n "$framebuffer" ]; then
+  mkdir -p "$framebuffer" || exit 2
+  Xvfb -displayfd 3 -screen 0 "$screen" -nolisten tcp -noreset -fbdir "$framebuffer" \
+    3>"$tmp/display" 2>"$tmp/xvfb.log" &
+else
+  Xvfb -displayfd 3 -screen 0 "$screen" -nolisten tcp -noreset 3>"$tmp/display" \
+    2>"$tmp/xvfb.log" &
+fi
 xvfb=$!
 cleanup() {
   kill "$xvfb" 2>/dev/null
