@@ -24,6 +24,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
+        <DIGInputDomain name="mesh" kind="mesh" />
         <Documentation>The surface mesh to voxelize (polygons or triangle strips).</Documentation>
       </InputProperty>
       <IntVectorProperty name="OutputType" command="SetOutputType" number_of_elements="1"
@@ -113,7 +114,8 @@
           <DataType value="vtkImageData" />
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="cell" />
+        <!-- Either representation: image (cell arrays) or voxel list (point arrays). -->
+        <DIGInputDomain name="voxel_set" kind="voxels" />
         <Documentation>The NaiveVoxelize output.</Documentation>
       </InputProperty>
       <InputProperty name="Source" command="SetInputConnection" port_index="1">
@@ -124,6 +126,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
+        <DIGInputDomain name="mesh" kind="mesh" />
         <Documentation>The surface mesh the image was voxelized from.</Documentation>
       </InputProperty>
       <IntVectorProperty name="RepairJumps" command="SetRepairJumps" number_of_elements="1"
@@ -168,6 +171,7 @@
           <DataType value="vtkImageData" />
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
+        <DIGInputDomain name="voxel_set" kind="voxels" />
         <Documentation>A voxel image of the suite.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Labels" command="SetLabels" number_of_elements="1"
@@ -207,6 +211,7 @@
           <DataType value="vtkImageData" />
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
+        <DIGInputDomain name="voxel_set" kind="voxels" />
         <Documentation>A NaiveVoxelize or GracefulRepair output.</Documentation>
       </InputProperty>
       <InputProperty name="Seeds" command="SetInputConnection" port_index="1">
@@ -305,7 +310,9 @@
       </Hints>
     </SourceProxy>
 
-    <SourceProxy name="DIGExtract" class="vtkDIGExtract" label="DIGExtract">
+    <!-- DIGSourceProxy (Plugin/ServerManager/vtkSMDIGSourceProxy.h): the ExecutionResult
+         properties below are the current execution's values, or -1 (unknown). -->
+    <DIGSourceProxy name="DIGExtract" class="vtkDIGExtract" label="DIGExtract">
       <Documentation
         long_help="Discrete iso-contour geodesics of a geodesic distance field, their level graph and the topology they reveal."
         short_help="Iso-contour geodesics (DIGs), level graph and genus.">
@@ -319,7 +326,8 @@
         (Handles), the split and merge events, the articulation levels and the voxel set's own
         Betti numbers (B0, B1, B2, EulerCharacteristic, VoxelGenus, Agrees). Genus, Handles
         and NumberOfLevels (NumberOfDIGs under advanced) are also shown, read only, in the
-        Properties panel after Apply. The DIGs and the level graph are coloured by Level.
+        Properties panel, as unknown until the filter has run on its current settings and
+        input. The DIGs and the level graph are coloured by Level.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -330,7 +338,7 @@
           <DataType value="vtkImageData" />
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="cell" />
+        <DIGInputDomain name="voxel_set" kind="voxels" array="GeodesicDistance" />
         <Documentation>A GeodesicBFS output.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Tau" command="SetTau" number_of_elements="1" default_values="5">
@@ -354,36 +362,55 @@
           Explicit level distances; when any are given they replace the Tau levels.
         </Documentation>
       </IntVectorProperty>
-      <!-- The table's key numbers in the Properties panel: information-only properties are
+      <!-- The table's key numbers in the Properties panel. Information-only properties are
            hidden unless panel_visibility is given (5.11 vtkSMProperty::ReadXMLAttributes
-           defaults them to "never"); pqProxyWidget then draws them read-only, refreshed after
-           each Apply (pqPropertiesPanel::apply -> UpdatePipelineInformation). -->
+           defaults them to "never"). ExecutionResult: the DIGSourceProxy pulls them after each
+           execution and sets them to -1 (unknown) when DIGExtract or its input changes. -->
       <IntVectorProperty name="Genus" command="GetGenus" information_only="1"
         number_of_elements="1" default_values="-1" panel_visibility="default">
         <SimpleIntInformationHelper />
+        <Hints>
+          <ExecutionResult />
+        </Hints>
         <Documentation>
-          Read only: the Genus of the Topology table (cycle rank of the level graph), -1 until
-          the filter has run.
+          Read only: the Genus of the Topology table (cycle rank of the level graph) of the
+          current execution; -1 (unknown) until DIGExtract has run on the current settings and
+          input.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Handles" command="GetHandles" information_only="1"
         number_of_elements="1" default_values="-1" panel_visibility="default">
         <SimpleIntInformationHelper />
+        <Hints>
+          <ExecutionResult />
+        </Hints>
         <Documentation>
-          Read only: the Handles of the Topology table (the paper's handle rule), -1 until the
-          filter has run.
+          Read only: the Handles of the Topology table (the paper's handle rule); -1 (unknown)
+          until DIGExtract has run on the current settings and input.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfLevels" command="GetNumberOfLevels"
         information_only="1" number_of_elements="1" default_values="-1"
         panel_visibility="default">
         <SimpleIntInformationHelper />
-        <Documentation>Read only: how many level distances were extracted (-1 until run).</Documentation>
+        <Hints>
+          <ExecutionResult />
+        </Hints>
+        <Documentation>
+          Read only: how many level distances were extracted; -1 (unknown) until DIGExtract has
+          run on the current settings and input.
+        </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfDIGs" command="GetNumberOfDIGs" information_only="1"
         number_of_elements="1" default_values="-1" panel_visibility="advanced">
         <SimpleIntInformationHelper />
-        <Documentation>Read only: how many DIG components were found (-1 until run).</Documentation>
+        <Hints>
+          <ExecutionResult />
+        </Hints>
+        <Documentation>
+          Read only: how many DIG components were found; -1 (unknown) until DIGExtract has run
+          on the current settings and input.
+        </Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Topology (read only)">
         <Property name="Genus" />
@@ -401,7 +428,7 @@
         <View type="SpreadSheetView" port="2" />
         <PipelineIcon name="SpreadSheetView" port="2" />
       </Hints>
-    </SourceProxy>
+    </DIGSourceProxy>
 
   </ProxyGroup>
 </ServerManagerConfiguration>

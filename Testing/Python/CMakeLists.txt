@@ -17,6 +17,12 @@ dig_add_python_test(TestFullChainPython)
 
 # The GUI hints of Plugin/DIGFilters.xml (point widget, sliders, spreadsheet port), as loaded.
 dig_add_python_test(TestGUIHintsPython)
+# What the GUI offers and shows, without the GUI: the Filters menu's input domains for every
+# filter and output in both representations; DIGExtract's read-only results (current or
+# unknown); a state file of the whole chain saved and loaded back with the same outputs.
+dig_add_python_test(TestInputDomainsPython)
+dig_add_python_test(TestExecutionResultsPython)
+dig_add_python_test(TestStatePython)
 
 # Rendering tests. Debian's ParaView renders through X11 only: pvbatch aborts without a display
 # even with --force-offscreen-rendering ("bad X server connection"), so pvbatch and the paraview
