@@ -87,7 +87,7 @@
         <!-- Coloured by the active scalars on Show/Apply, which 5.11 drops for 3D images
              (Plugin/vtkDIGPipelineController.h). -->
         <DIGColoring />
-        <ShowInMenu category="DIG" />
+        <ShowInMenu category="DIG" show_in_toolbar="1" icon=":/DIG/Icons/NaiveVoxelize.svg" />
       </Hints>
     </SourceProxy>
 
@@ -147,7 +147,7 @@
         <!-- Coloured by the active scalars on Show/Apply, which 5.11 drops for 3D images
              (Plugin/vtkDIGPipelineController.h). -->
         <DIGColoring />
-        <ShowInMenu category="DIG" />
+        <ShowInMenu category="DIG" show_in_toolbar="1" icon=":/DIG/Icons/GracefulRepair.svg" />
       </Hints>
     </SourceProxy>
 
@@ -183,7 +183,7 @@
         <Documentation>Which voxels make the set: naive and Steiner, or naive only.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="DIG" />
+        <ShowInMenu category="DIG" show_in_toolbar="1" icon=":/DIG/Icons/VoxelTopology.svg" />
         <View type="SpreadSheetView" />
         <PipelineIcon name="SpreadSheetView" />
       </Hints>
@@ -306,7 +306,7 @@
         <!-- Coloured by the active scalars on Show/Apply, which 5.11 drops for 3D images
              (Plugin/vtkDIGPipelineController.h). -->
         <DIGColoring />
-        <ShowInMenu category="DIG" />
+        <ShowInMenu category="DIG" show_in_toolbar="1" icon=":/DIG/Icons/GeodesicBFS.svg" />
       </Hints>
     </SourceProxy>
 
@@ -365,7 +365,9 @@
       <!-- The table's key numbers in the Properties panel. Information-only properties are
            hidden unless panel_visibility is given (5.11 vtkSMProperty::ReadXMLAttributes
            defaults them to "never"). ExecutionResult: the DIGSourceProxy pulls them after each
-           execution and sets them to -1 (unknown) when DIGExtract or its input changes. -->
+           execution and sets them to -1 (unknown) when DIGExtract or its input changes; the
+           "dig_results" group widget (Plugin/pqDIGResultsWidget.h) shows -1 as "unknown"
+           with the reason. -->
       <IntVectorProperty name="Genus" command="GetGenus" information_only="1"
         number_of_elements="1" default_values="-1" panel_visibility="default">
         <SimpleIntInformationHelper />
@@ -412,7 +414,7 @@
           on the current settings and input.
         </Documentation>
       </IntVectorProperty>
-      <PropertyGroup label="Topology (read only)">
+      <PropertyGroup label="Topology (read only)" panel_widget="dig_results">
         <Property name="Genus" />
         <Property name="Handles" />
         <Property name="NumberOfLevels" />
@@ -422,7 +424,7 @@
       <OutputPort name="LevelGraph" index="1" />
       <OutputPort name="Topology" index="2" />
       <Hints>
-        <ShowInMenu category="DIG" />
+        <ShowInMenu category="DIG" show_in_toolbar="1" icon=":/DIG/Icons/DIGExtract.svg" />
         <!-- GUI: the Topology table opens in a spreadsheet; DIGs and level graph stay in the
              render view. -->
         <View type="SpreadSheetView" port="2" />
