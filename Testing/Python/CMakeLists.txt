@@ -62,6 +62,25 @@ else ()
         "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${CMAKE_CURRENT_BINARY_DIR}/GUI")
     set_tests_properties(TestGUIScreenshot PROPERTIES LABELS "gui" TIMEOUT 180
       ENVIRONMENT "${dig_render_environment}" FAIL_REGULAR_EXPRESSION "FAIL:")
+
+    # The paraview GUI driven through its widgets by ParaView's own test player (GUI/*.xml,
+    # --test-script): menus, Apply, the Properties panel, state files, a picture of the window.
+    function (dig_add_gui_test scenario)
+      add_test(NAME TestGUI${scenario}
+        COMMAND "${DIG_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIPlayer.py"
+          "$<TARGET_FILE:DIG>" "${PROJECT_SOURCE_DIR}/Data" "${DIG_PARAVIEW}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${CMAKE_CURRENT_BINARY_DIR}/GUI/${scenario}"
+          ${scenario} ${ARGN})
+      set_tests_properties(TestGUI${scenario} PROPERTIES LABELS "gui" TIMEOUT 180
+        ENVIRONMENT "${dig_render_environment}" FAIL_REGULAR_EXPRESSION "FAIL:")
+    endfunction ()
+    dig_add_gui_test(ImageChain)
+    dig_add_gui_test(VoxelListChain)
+    dig_add_gui_test(MenuStates)
+    dig_add_gui_test(PythonShell)
+    dig_add_gui_test(StateFile "${CMAKE_CURRENT_BINARY_DIR}/GUI/ImageChain/chain.pvsm")
+    set_tests_properties(TestGUIImageChain PROPERTIES FIXTURES_SETUP DIGGUIState)
+    set_tests_properties(TestGUIStateFile PROPERTIES FIXTURES_REQUIRED DIGGUIState)
   endif ()
 endif ()
 

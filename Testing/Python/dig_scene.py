@@ -63,10 +63,15 @@ class Chain(object):
 
     def topology(self):
         """The DIGExtract Topology table (port 2) as a list of (column, value) strings."""
-        from paraview import servermanager
-        table = servermanager.Fetch(self.digs, idx=2)
-        return [(table.GetColumnName(c), table.GetValue(0, c).ToString())
-                for c in range(table.GetNumberOfColumns())]
+        return topology(self.digs)
+
+
+def topology(digs):
+    """A DIGExtract's Topology table (port 2) as a list of (column, value) strings."""
+    from paraview import servermanager
+    table = servermanager.Fetch(digs, idx=2)
+    return [(table.GetColumnName(c), table.GetValue(0, c).ToString())
+            for c in range(table.GetNumberOfColumns())]
 
 
 def format_topology(title, rows):
