@@ -15,6 +15,7 @@ set(sources
   digMeshTopology.cxx
   digParallel.cxx
   digRegionLocator.cxx
+  digResolutionSearch.cxx
   digTopologyRepair.cxx
   digTriangleSoup.cxx
   digVoxelSet.cxx
@@ -31,6 +32,7 @@ set(headers
   digMeshTopology.h
   digParallel.h
   digRegionLocator.h
+  digResolutionSearch.h
   digTileMask.h
   digTopologyRepair.h
   digSimplePoint.h

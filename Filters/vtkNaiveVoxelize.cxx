@@ -3,6 +3,7 @@
 
 #include "digImageBridge.h"
 #include "digParallel.h"
+#include "digResolutionSearch.h"
 #include "digTriangleSoup.h"
 
 #include <vtkAlgorithmOutput.h>
@@ -13,6 +14,7 @@
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+#include <vtkIntArray.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <cmath>
@@ -21,6 +23,35 @@
 vtkStandardNewMacro(vtkNaiveVoxelize);
 
 vtkNaiveVoxelize::vtkNaiveVoxelize() = default;
+vtkNaiveVoxelize::~vtkNaiveVoxelize() = default;
+
+const dig::ResolutionSearchResult& vtkNaiveVoxelize::SearchResolution(vtkPolyData* mesh, double longest)
+{
+  if (this->Search && this->SearchMesh == mesh && this->SearchMeshTime == mesh->GetMTime() &&
+    this->SearchSettingsTime == this->GetMTime())
+  {
+    return *this->Search;
+  }
+  dig::TriangleSoup world;
+  dig::SoupReport report;
+  dig::BuildTriangleSoup(mesh, 1.0, world, report);
+  dig::ResolutionSearch search;
+  search.MaximumResolution = this->MaximumResolution;
+  search.MemoryLimit = this->MemoryLimit * 1024.0 * 1024.0;
+  this->Search.reset(new dig::ResolutionSearchResult);
+  if (!search.Execute(world, longest, dig::MeshTopology::Compute(world), *this->Search,
+        dig::FilterProgress(this, 0.0, 0.5)))
+  {
+    this->Search->Note = "aborted";
+  }
+  this->SearchNarrowestFeature = dig::ResolutionSearch::NarrowestFeature(world);
+  this->SearchSufficientResolution =
+    dig::ResolutionSearch::SufficientResolution(longest, this->SearchNarrowestFeature);
+  this->SearchMesh = mesh;
+  this->SearchMeshTime = mesh->GetMTime();
+  this->SearchSettingsTime = this->GetMTime();
+  return *this->Search;
+}
 
 int vtkNaiveVoxelize::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -69,6 +100,24 @@ bool vtkNaiveVoxelize::ComputeLattice(
       return false;
     }
     xi = double(this->Resolution) / longest;
+  }
+  else if (this->SizingMode == AUTOMATIC)
+  {
+    if (!(longest > 0.0))
+    {
+      message << "the input's bounding box has zero size; Automatic sizing cannot choose a "
+                 "scale factor.";
+      error = message.str();
+      return false;
+    }
+    const dig::ResolutionSearchResult& search = this->SearchResolution(mesh, longest);
+    if (!search.Found)
+    {
+      message << "Automatic sizing found no Resolution: " << search.Note << ".";
+      error = message.str();
+      return false;
+    }
+    xi = search.ScaleFactor;
   }
   else
   {
@@ -257,6 +306,31 @@ int vtkNaiveVoxelize::RequestData(
   dig::SetFieldCount(output, "NumberOfDegenerateTriangles", vtkIdType(degenerate));
   dig::SetFieldCount(output, dig::names::MeshFingerprint, vtkIdType(dig::Fingerprint(soup)));
   dig::SetMeshTopologyFields(output, dig::MeshTopology::Compute(soup));
+  this->ChosenResolution = 0;
+  if (this->SizingMode == AUTOMATIC && this->Search && this->Search->Found)
+  {
+    this->ChosenResolution = this->Search->Resolution;
+    dig::SetFieldCount(output, "ChosenResolution", this->Search->Resolution);
+    vtkNew<vtkIntArray> trail;
+    trail->SetName("ResolutionTrail");
+    const char* components[] = { "Resolution", "TopologyPreserved", "B0", "B1", "B2",
+      "EulerCharacteristic", "NumberOfVoxels" };
+    trail->SetNumberOfComponents(7);
+    for (int c = 0; c < 7; ++c)
+    {
+      trail->SetComponentName(c, components[c]);
+    }
+    for (const dig::ResolutionTrial& t : this->Search->Trail)
+    {
+      const int tuple[7] = { t.Resolution, t.Comparison.Preserved, int(t.Topology.B0),
+        int(t.Topology.B1), int(t.Topology.B2), int(t.Topology.EulerCharacteristic),
+        int(std::min<std::size_t>(t.Topology.NumberOfVoxels, 2147483647)) };
+      trail->InsertNextTypedTuple(tuple);
+    }
+    output->GetFieldData()->AddArray(trail);
+    dig::SetFieldValue(output, "NarrowestFeature", this->SearchNarrowestFeature);
+    dig::SetFieldCount(output, "SufficientResolution", this->SearchSufficientResolution);
+  }
   this->UsedScaleFactor = xi;
   if (degenerate > 0)
   {
@@ -271,8 +345,12 @@ void vtkNaiveVoxelize::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image") << "\n";
-  os << indent << "SizingMode: " << (this->SizingMode == RESOLUTION ? "Resolution" : "ScaleFactor")
+  os << indent << "SizingMode: "
+     << (this->SizingMode == RESOLUTION ? "Resolution"
+                                        : (this->SizingMode == SCALE_FACTOR ? "ScaleFactor" : "Automatic"))
      << "\n";
+  os << indent << "MaximumResolution: " << this->MaximumResolution << "\n";
+  os << indent << "ChosenResolution: " << this->ChosenResolution << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";
   os << indent << "ScaleFactor: " << this->ScaleFactor << "\n";
   os << indent << "Padding: " << this->Padding << "\n";

@@ -26,10 +26,19 @@
  * a vtkPolyData with one point per voxel at its centre (arrays on the points).
  * Output arrays: `VoxelLabel` (uint8, 1 on N(S), 0 elsewhere), `TriangleId` (int32, -1 on
  * empty cells), `FunctionalAxis` (int8: 0, 1, 2; -1 on empty cells). Field data: `ScaleFactor`,
- * `NumberOfVoxels`, `NumberOfTriangles`, `NumberOfDegenerateTriangles`.
+ * `NumberOfVoxels`, `NumberOfTriangles`, `NumberOfDegenerateTriangles`, and the mesh's own
+ * topology (`MeshEulerCharacteristic`, `MeshComponents`, `MeshIsClosed`, `MeshIsManifold`,
+ * `MeshGenus`, `MeshTopologyNote`; see dig::MeshTopology).
  *
- * Sizing: `SizingMode` Resolution (xi = Resolution / longest bounding-box side) or ScaleFactor
- * (xi given). `Padding` empty voxels surround the surface. An output whose cell arrays would
+ * Sizing: `SizingMode` Resolution (xi = Resolution / longest bounding-box side), ScaleFactor
+ * (xi given), or Automatic: the smallest Resolution from 16 up to `MaximumResolution` at which
+ * the repaired voxel set keeps the mesh's topology (dig::ResolutionSearch: doubling, then
+ * bisection, on voxel lists; it needs a closed, manifold mesh and errors with what the largest
+ * trial gave when no Resolution works). Automatic adds the field values `ChosenResolution`,
+ * `ResolutionTrail` (one tuple per trial: Resolution, TopologyPreserved, B0, B1, B2,
+ * EulerCharacteristic, NumberOfVoxels), `NarrowestFeature` (world units) and
+ * `SufficientResolution`, the bound computed from the mesh alone (0 when unknown).
+ * `Padding` empty voxels surround the surface. An output whose cell arrays would
  * exceed `MemoryLimit` (MiB) is refused with the size it would need (for a voxel list, the
  * voxels' arrays and points).
  *
@@ -46,9 +55,14 @@
 
 #include <array>
 #include <cstdint>
+#include <memory> // for Search
 #include <string>
 
 class vtkPolyData;
+namespace dig
+{
+struct ResolutionSearchResult;
+}
 
 class DIGFILTERS_EXPORT vtkNaiveVoxelize : public vtkDataSetAlgorithm
 {
@@ -73,16 +87,27 @@ public:
   enum SizingModes
   {
     RESOLUTION = 0,
-    SCALE_FACTOR = 1
+    SCALE_FACTOR = 1,
+    AUTOMATIC = 2
   };
 
   ///@{
-  /// How xi is chosen: RESOLUTION (default) or SCALE_FACTOR.
-  vtkSetClampMacro(SizingMode, int, RESOLUTION, SCALE_FACTOR);
+  /// How xi is chosen: RESOLUTION (default), SCALE_FACTOR or AUTOMATIC.
+  vtkSetClampMacro(SizingMode, int, RESOLUTION, AUTOMATIC);
   vtkGetMacro(SizingMode, int);
   void SetSizingModeToResolution() { this->SetSizingMode(RESOLUTION); }
   void SetSizingModeToScaleFactor() { this->SetSizingMode(SCALE_FACTOR); }
+  void SetSizingModeToAutomatic() { this->SetSizingMode(AUTOMATIC); }
   ///@}
+
+  ///@{
+  /// The largest Resolution the AUTOMATIC search tries. Default 1024.
+  vtkSetClampMacro(MaximumResolution, int, 16, 65536);
+  vtkGetMacro(MaximumResolution, int);
+  ///@}
+
+  /// The Resolution the last AUTOMATIC execution chose (0 otherwise).
+  vtkGetMacro(ChosenResolution, int);
 
   ///@{
   /// Voxels along the longest bounding-box side (RESOLUTION mode). Default 128.
@@ -113,7 +138,7 @@ public:
 
 protected:
   vtkNaiveVoxelize();
-  ~vtkNaiveVoxelize() override = default;
+  ~vtkNaiveVoxelize() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
@@ -128,7 +153,9 @@ protected:
   double ScaleFactor = 1.0;
   int Padding = 2;
   double MemoryLimit = 4096.0;
+  int MaximumResolution = 1024;
   double UsedScaleFactor = 0.0;
+  int ChosenResolution = 0;
 
 private:
   vtkNaiveVoxelize(const vtkNaiveVoxelize&) = delete;
@@ -139,6 +166,15 @@ private:
   bool ComputeLattice(
     vtkPolyData* mesh, double& xi, std::array<std::int64_t, 6>& cells, std::string& error);
   std::string LatticeError; ///< what RequestInformation reported, so RequestData does not repeat it
+
+  /// The AUTOMATIC search for `mesh`, made once per mesh and settings (RequestInformation and
+  /// RequestData both need it).
+  const dig::ResolutionSearchResult& SearchResolution(vtkPolyData* mesh, double longest);
+  std::unique_ptr<dig::ResolutionSearchResult> Search;
+  double SearchNarrowestFeature = 0.0;
+  int SearchSufficientResolution = 0;
+  vtkMTimeType SearchMeshTime = 0, SearchSettingsTime = 0;
+  vtkPolyData* SearchMesh = nullptr;
 
   /// The whole mesh: `piece` itself in a single process, in a distributed run the pieces of all
   /// ranks that RequestInformation gathered (see digParallel.h).

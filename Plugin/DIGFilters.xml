@@ -44,11 +44,27 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Resolution" />
           <Entry value="1" text="ScaleFactor" />
+          <Entry value="2" text="Automatic" />
         </EnumerationDomain>
         <Documentation>
           Resolution: the scale factor xi is chosen so that the longest side of the bounding box
-          spans Resolution voxels. ScaleFactor: xi is given (voxels per world unit).
+          spans Resolution voxels. ScaleFactor: xi is given (voxels per world unit). Automatic:
+          the smallest Resolution, from 16 up to MaximumResolution, at which the repaired voxel
+          set keeps the mesh's topology (doubling, then bisection, then a check of the
+          resolutions above the answer up to twice it; voxel lists only). It needs a closed,
+          manifold mesh. Field data: ChosenResolution, ResolutionTrail (per trial: Resolution,
+          TopologyPreserved, B0, B1, B2, EulerCharacteristic, NumberOfVoxels),
+          NarrowestFeature and SufficientResolution (a bound computed from the mesh alone).
         </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumResolution" command="SetMaximumResolution"
+        number_of_elements="1" default_values="1024">
+        <IntRangeDomain name="range" min="16" max="65536" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SizingMode" value="2" />
+        </Hints>
+        <Documentation>The largest Resolution the Automatic search tries.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
         default_values="128">

@@ -24,6 +24,7 @@ dig_add_test(TestVoxelTopology TestVoxelTopology.cxx)
 dig_add_test(TestMeshTopology TestMeshTopology.cxx)
 dig_add_test(TestSimplePoint TestSimplePoint.cxx)
 dig_add_test(TestTopologyRepair TestTopologyRepair.cxx)
+dig_add_test(TestResolutionSearch TestResolutionSearch.cxx)
 
 # Readers and writers the test-support meshes need (ReadMesh, MakeDataMeshes, TestMeshes).
 target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY)
