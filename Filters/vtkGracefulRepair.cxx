@@ -182,9 +182,12 @@ int vtkGracefulRepair::RequestData(
   if (comparison.Preserved == 0)
   {
     vtkWarningMacro("GracefulRepair: the repaired voxel set does not have the mesh's topology ("
-      << comparison.Note << "): a feature of the mesh (a gap, a wall, a tunnel) is narrower than "
-                            "about two voxels at this scale factor ("
-      << xi << "). A finer Resolution or larger ScaleFactor resolves it.");
+      << comparison.Note
+      << "): a feature of the mesh (a wall, a gap, a tube or a hole) is too narrow for the "
+         "lattice at scale factor "
+      << xi
+      << " (the repair keeps the topology when every one spans at least 4 voxels). A finer "
+         "Resolution, a larger ScaleFactor, or NaiveVoxelize's SizingMode Automatic resolves it.");
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -52,6 +52,10 @@ else ()
     dig_add_render_test(MakeFigures LABELS "python;figures"
       COMMAND "${DIG_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/MakeFigures.py" "$<TARGET_FILE:DIG>"
         "${PROJECT_SOURCE_DIR}/Data" "${CMAKE_CURRENT_BINARY_DIR}/Figures")
+    # B1 and chi against Resolution for a thin torus, and the Automatic answer (README).
+    dig_add_render_test(MakeResolutionPlot LABELS "python;figures"
+      COMMAND "${DIG_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/MakeResolutionPlot.py"
+        "$<TARGET_FILE:DIG>" "${CMAKE_CURRENT_BINARY_DIR}/Figures")
   endif ()
   if (DIG_PARAVIEW)
     # The paraview GUI: plugin at start-up, the chain on the mug, a screenshot, measured. The
