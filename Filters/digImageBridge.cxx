@@ -572,6 +572,20 @@ void AppendTopologyRow(vtkTable* table, const VoxelTopologyResult& result, const
     table, "ComplementComponents", vtkIdType(result.ComplementComponents));
 }
 
+void AppendMeshTopologyColumns(
+  vtkTable* table, const MeshTopologyResult& mesh, const VoxelTopologyResult& voxels)
+{
+  SetColumnValue<vtkIdTypeArray>(table, names::MeshEulerCharacteristic, vtkIdType(mesh.EulerCharacteristic));
+  SetColumnValue<vtkIdTypeArray>(table, names::MeshComponents, vtkIdType(mesh.Components));
+  SetColumnValue<vtkIntArray>(table, names::MeshIsClosed, mesh.IsClosed ? 1 : 0);
+  SetColumnValue<vtkIntArray>(table, names::MeshIsManifold, mesh.IsManifold ? 1 : 0);
+  SetColumnValue<vtkIdTypeArray>(table, names::MeshGenus, vtkIdType(mesh.Genus));
+  SetColumnValue<vtkStringArray>(table, names::MeshTopologyNote, vtkStdString(mesh.Note));
+  const TopologyComparison comparison = MeshTopology::Compare(mesh, voxels);
+  SetColumnValue<vtkIntArray>(table, names::TopologyPreserved, comparison.Preserved);
+  SetColumnValue<vtkStringArray>(table, names::TopologyPreservedNote, vtkStdString(comparison.Note));
+}
+
 ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end)
 {
   ProgressHooks hooks;

@@ -146,6 +146,13 @@ DIGFILTERS_EXPORT void RequestWholeInput(vtkInformation* inputInformation);
 DIGFILTERS_EXPORT void AppendTopologyRow(
   vtkTable* table, const VoxelTopologyResult& result, const std::string& genusName = "Genus");
 
+/// Adds the mesh's topology (MeshEulerCharacteristic, MeshComponents, MeshIsClosed,
+/// MeshIsManifold, MeshGenus, MeshTopologyNote) and the comparison with `voxels`
+/// (TopologyPreserved 1 / 0 / -1 and TopologyPreservedNote, the reason) to the first row of
+/// `table`.
+DIGFILTERS_EXPORT void AppendMeshTopologyColumns(
+  vtkTable* table, const MeshTopologyResult& mesh, const VoxelTopologyResult& voxels);
+
 /// Progress and abort of a VTK filter for the algorithms: the algorithm's progress p becomes
 /// the filter's begin + (end - begin) p; abort is the filter's AbortExecute flag.
 DIGFILTERS_EXPORT ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end);

@@ -48,6 +48,12 @@ int vtkVoxelTopology::RequestData(
   const dig::VoxelSet selected = voxels.Select(this->Labels == NAIVE_ONLY);
   const dig::VoxelTopologyResult result = dig::VoxelTopology().Compute(selected);
   dig::AppendTopologyRow(output, result);
+  // Beside it, the topology of the mesh the voxels came from, where the input carries it.
+  dig::MeshTopologyResult mesh;
+  if (dig::GetMeshTopologyFields(image, mesh))
+  {
+    dig::AppendMeshTopologyColumns(output, mesh, result);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -10,6 +10,11 @@
  * `B1` (B0 + B2 - chi), `B2` (6-components of the padded complement minus one), `Genus` (B1/2 for
  * closed shells, -1 otherwise), `GenusNote` (why), `IsSeparating` (the complement is not
  * 6-connected), `ComplementComponents`. Linear in the number of voxels; see dig::VoxelTopology.
+ * When the input carries its mesh's topology (NaiveVoxelize's `Mesh*` field values), the row
+ * shows it beside the voxels' (`MeshEulerCharacteristic`, `MeshComponents`, `MeshIsClosed`,
+ * `MeshIsManifold`, `MeshGenus`, `MeshTopologyNote`) with `TopologyPreserved` (1 when the
+ * voxels have the mesh's B0, B1, B2 and Euler characteristic, 0 when not, -1 when the mesh is
+ * open or not manifold) and `TopologyPreservedNote`, the reason.
  */
 #ifndef vtkVoxelTopology_h
 #define vtkVoxelTopology_h

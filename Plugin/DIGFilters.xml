@@ -185,7 +185,11 @@
         (V - E + F - C), B0 (26-connected components), B1 (B0 + B2 - chi), B2 (bounded
         6-components of the complement), Genus (B1/2 for closed shells, -1 otherwise, with
         GenusNote), IsSeparating (the complement is not 6-connected) and ComplementComponents.
-        Linear in the number of voxels.
+        Beside them, when the voxels came from NaiveVoxelize, the mesh's own topology
+        (MeshEulerCharacteristic, MeshComponents, MeshIsClosed, MeshIsManifold, MeshGenus,
+        MeshTopologyNote) and TopologyPreserved: 1 when the voxels have the mesh's B0, B1, B2 and
+        Euler characteristic, 0 when not, -1 when the mesh is open or not manifold, with
+        TopologyPreservedNote saying why. Linear in the number of voxels.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -468,11 +468,19 @@ TEST(VoxelTopologyFilter, TableOfARepairedTorus)
   EXPECT_EQ(table->GetValueByName(0, "B2").ToInt(), 1);
   EXPECT_EQ(table->GetValueByName(0, "Genus").ToInt(), 1);
   EXPECT_EQ(table->GetValueByName(0, "IsSeparating").ToInt(), 1);
+  // The mesh's own topology beside it, and the comparison.
+  EXPECT_EQ(table->GetValueByName(0, "MeshGenus").ToInt(), 1);
+  EXPECT_EQ(table->GetValueByName(0, "MeshEulerCharacteristic").ToInt(), 0);
+  EXPECT_EQ(table->GetValueByName(0, "TopologyPreserved").ToInt(), 1);
   // Naive only: the same image read with Labels = naive leaks.
   topology->SetLabels(vtkVoxelTopology::NAIVE_ONLY);
   topology->Update();
   EXPECT_LT(table->GetValueByName(0, "NumberOfVoxels").ToInt(),
     int(dig::GetFieldValue(repair->GetImageDataOutput(), "NumberOfVoxels", 0)));
+  // The naive set leaks: not the mesh's topology, and the note says what differs.
+  EXPECT_EQ(table->GetValueByName(0, "TopologyPreserved").ToInt(), 0);
+  EXPECT_NE(table->GetValueByName(0, "TopologyPreservedNote").ToString().find("where the mesh gives"),
+    std::string::npos);
 }
 
 TEST(GracefulRepair, ReportsWhetherTheMeshTopologyIsPreserved)
