@@ -56,7 +56,7 @@ bool GracefulRepairer::Repair(const TriangleSoup& soup, const VoxelSet& naive, V
             ++sink.Events;
           });
       },
-      hooks, jumps, 0, &jumpCount, nullptr, 0.0, 0.2);
+      hooks, jumps, 0, &jumpCount, nullptr, 0.0, 0.2, MayHaveNaiveColumn()); // jumps need columns
     if (!done)
     {
       return false;

@@ -87,9 +87,9 @@ void GracefulRepairer::ForEachJump(
     return;
   }
   const std::array<double, 2> rangeU = triangle.Range(axes[0]), rangeV = triangle.Range(axes[1]);
-  const std::int64_t u0 = std::int64_t(std::ceil(rangeU[0])), v0 = std::int64_t(std::ceil(rangeV[0]));
-  const std::int64_t nu = std::int64_t(std::floor(rangeU[1])) - u0 + 1;
-  const std::int64_t nv = std::int64_t(std::floor(rangeV[1])) - v0 + 1;
+  const std::int64_t u0 = CeilToInteger(rangeU[0]), v0 = CeilToInteger(rangeV[0]);
+  const std::int64_t nu = FloorToInteger(rangeU[1]) - u0 + 1;
+  const std::int64_t nv = FloorToInteger(rangeV[1]) - v0 + 1;
   if (nu <= 0 || nv <= 0)
   {
     return;

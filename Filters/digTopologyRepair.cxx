@@ -717,8 +717,8 @@ private:
     for (int a = 0; a < 3; ++a)
     {
       const auto range = triangle.Range(a);
-      lo[std::size_t(a)] = std::int64_t(std::ceil(range[0] - r));
-      hi[std::size_t(a)] = std::int64_t(std::floor(range[1] + r));
+      lo[std::size_t(a)] = CeilToInteger(range[0] - r);
+      hi[std::size_t(a)] = FloorToInteger(range[1] + r);
     }
     const int w = triangle.FunctionalAxis;
     const std::array<int, 2> plane = PlaneAxes(w);
@@ -735,8 +735,8 @@ private:
       const double middle = height(0.5 * double(u0 + u1), 0.5 * double(v0 + v1));
       const double spread =
         0.5 * (std::fabs(gu) * double(u1 - u0) + std::fabs(gv) * double(v1 - v0)) + thickness;
-      return std::array<std::int64_t, 2>{ { std::max(lo[aw], std::int64_t(std::ceil(middle - spread))),
-        std::min(hi[aw], std::int64_t(std::floor(middle + spread))) } };
+      return std::array<std::int64_t, 2>{ { std::max(lo[aw], CeilToInteger(middle - spread)),
+        std::min(hi[aw], FloorToInteger(middle + spread)) } };
     };
     const std::uint8_t axis = std::uint8_t(w);
     for (std::int64_t tu = lo[au] >> TileMask::Shift; tu <= (hi[au] >> TileMask::Shift); ++tu)

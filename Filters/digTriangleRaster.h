@@ -31,10 +31,28 @@ namespace dig
 
 using Point3 = std::array<double, 3>;
 
+/// floor(x) as an integer, exactly, without a call into libm (baseline x86-64 has no rounding
+/// instruction, so std::floor is a function call): truncation, moved down for negative
+/// non-integers. Values beyond 2^52 in magnitude (integers already) go through std::floor.
+inline std::int64_t FloorToInteger(double x)
+{
+  if (!(std::fabs(x) < 4503599627370496.0))
+  {
+    return std::int64_t(std::floor(x));
+  }
+  const std::int64_t t = std::int64_t(x);
+  return t - (double(t) > x ? 1 : 0);
+}
+/// ceil(x) as an integer, exactly (see FloorToInteger).
+inline std::int64_t CeilToInteger(double x)
+{
+  return -FloorToInteger(-x);
+}
+
 /// The rounding rule of the naive model: nearest lattice coordinate, half-way goes up.
 inline std::int32_t RoundToLattice(double w)
 {
-  return std::int32_t(std::floor(w + 0.5));
+  return std::int32_t(FloorToInteger(w + 0.5));
 }
 
 /// The two coordinate axes of the plane orthogonal to `axis`, lower index first.
@@ -105,10 +123,27 @@ struct CanonicalTriangle
     const auto [minW, maxW] = this->Range(axis);
     const auto [minU, maxU] = this->Range(iu);
     const auto [minV, maxV] = this->Range(iv);
-    const std::int64_t firstU = std::int64_t(std::ceil(minU));
-    const std::int64_t lastU = std::int64_t(std::floor(maxU));
-    const std::int64_t firstV = std::int64_t(std::ceil(minV));
-    const std::int64_t lastV = std::int64_t(std::floor(maxV));
+    const std::int64_t firstU = CeilToInteger(minU);
+    const std::int64_t lastU = FloorToInteger(maxU);
+    const std::int64_t firstV = CeilToInteger(minV);
+    const std::int64_t lastV = FloorToInteger(maxV);
+    if (lastU - firstU <= 1 && lastV - firstV <= 1)
+    {
+      // A small triangle (most of a fine mesh's): its at most 2 x 2 candidate columns go
+      // straight to the exact closed test, without the row spans below.
+      for (std::int64_t u = firstU; u <= lastU; ++u)
+      {
+        for (std::int64_t v = firstV; v <= lastV; ++v)
+        {
+          const double du = double(u), dv = double(v);
+          if (this->InsideProjection(axes, s, du, dv))
+          {
+            visit(u, v, this->HeightInRange(axis, du, dv, minW, maxW));
+          }
+        }
+      }
+      return;
+    }
     static const int edges[3][2] = { { 0, 1 }, { 1, 2 }, { 0, 2 } };
     for (std::int64_t u = firstU; u <= lastU; ++u)
     {
@@ -141,8 +176,8 @@ struct CanonicalTriangle
       {
         continue;
       }
-      const std::int64_t vBegin = std::max(firstV, std::int64_t(std::ceil(lo)) - 1);
-      const std::int64_t vEnd = std::min(lastV, std::int64_t(std::floor(hi)) + 1);
+      const std::int64_t vBegin = std::max(firstV, CeilToInteger(lo) - 1);
+      const std::int64_t vEnd = std::min(lastV, FloorToInteger(hi) + 1);
       for (std::int64_t v = vBegin; v <= vEnd; ++v)
       {
         const double du = double(u), dv = double(v);
@@ -233,6 +268,52 @@ struct CanonicalTriangle
       Normal[axis];
   }
 };
+
+/**
+ * False only when the triangle (a, b, c), in any vertex order, is not degenerate and its
+ * projection on its functional plane holds no lattice point, so that N(t) is empty: the cheap
+ * test CollectVoxels runs before it builds the canonical triangle. Axes whose normal component
+ * ties the largest within rounding are all tried, so the canonical triangle's choice is among
+ * them.
+ */
+struct MayHaveNaiveColumn
+{
+  bool operator()(const Point3& a, const Point3& b, const Point3& c) const;
+};
+
+inline bool MayHaveNaiveColumn::operator()(const Point3& a, const Point3& b, const Point3& c) const
+{
+  const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double n[3] = { std::fabs(e1[1] * e2[2] - e1[2] * e2[1]),
+    std::fabs(e1[2] * e2[0] - e1[0] * e2[2]), std::fabs(e1[0] * e2[1] - e1[1] * e2[0]) };
+  const double largest = std::max(n[0], std::max(n[1], n[2]));
+  if (!(largest > 0.0) || !std::isfinite(largest))
+  {
+    return true; // degenerate: CollectVoxels counts it
+  }
+  // Some integer lies in [lo, hi] exactly when floor(hi) >= lo.
+  auto holdsLatticePoint = [&](int axis) {
+    for (const int k : { (axis + 1) % 3, (axis + 2) % 3 })
+    {
+      const double lo = std::min(a[k], std::min(b[k], c[k]));
+      const double hi = std::max(a[k], std::max(b[k], c[k]));
+      if (double(FloorToInteger(hi)) < lo)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (n[axis] >= (1.0 - 1e-9) * largest && holdsLatticePoint(axis))
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 /**
  * Does the closed cube of half size `half` centred at `centre` meet the closed triangle P? The

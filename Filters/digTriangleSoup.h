@@ -111,7 +111,8 @@ struct ProgressHooks
 DIGFILTERS_EXPORT void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output);
 
 /**
- * Runs produce(triangleId, triangle, sink) for every non-degenerate triangle, in parallel, and
+ * Runs produce(triangleId, triangle, sink) for every non-degenerate triangle that
+ * mayProduce(a, b, c) (the raw vertices) accepts, in parallel, and
  * merges the entries into `output` (MergeSinkEntries): a voxel gets the lowest label any
  * producer gave it and, for that label, the lowest triangle id. Progress goes from
  * `progressBegin` to `progressEnd`. Returns false (output cleared) when aborted. `events`
@@ -119,10 +120,17 @@ DIGFILTERS_EXPORT void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet
  * `expectedEntries`, an upper estimate of all entries, is reserved in every thread's sink: only
  * the pages a thread writes become memory, and no sink is copied as it grows.
  */
-template <typename Producer>
+/// The prefilter of CollectVoxels that lets every triangle through.
+struct EveryTriangle
+{
+  bool operator()(const Point3&, const Point3&, const Point3&) const { return true; }
+};
+
+template <typename Producer, typename Prefilter = EveryTriangle>
 bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressHooks& hooks,
   VoxelSet& output, std::size_t expectedEntries = 0, std::size_t* events = nullptr,
-  std::size_t* degenerate = nullptr, double progressBegin = 0.0, double progressEnd = 1.0)
+  std::size_t* degenerate = nullptr, double progressBegin = 0.0, double progressEnd = 1.0,
+  Prefilter mayProduce = Prefilter())
 {
   output.Clear();
   vtkSMPThreadLocal<VoxelSink> sinks;
@@ -145,6 +153,12 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
       }
       for (vtkIdType t = first; t < last; ++t)
       {
+        const auto& ids = soup.Triangles[std::size_t(t)];
+        if (!mayProduce(soup.Points[std::size_t(ids[0])], soup.Points[std::size_t(ids[1])],
+              soup.Points[std::size_t(ids[2])]))
+        {
+          continue; // the producer would emit nothing (and the triangle is not degenerate)
+        }
         const CanonicalTriangle triangle = soup.Triangle(std::size_t(t));
         if (triangle.Degenerate)
         {
@@ -185,8 +199,10 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
 }
 
 /// An upper estimate of |N(S)| summed over the triangles (area plus half the perimeter plus one
-/// of each triangle's projection on its functional plane), for CollectVoxels' expectedEntries.
-DIGFILTERS_EXPORT std::size_t EstimateNaiveVoxels(const TriangleSoup& soup);
+/// of each triangle's projection on its functional plane). With `stride` > 1 only every
+/// stride-th triangle is measured and the sum scaled: a cheap estimate (not a bound) for
+/// CollectVoxels' expectedEntries.
+DIGFILTERS_EXPORT std::size_t EstimateNaiveVoxels(const TriangleSoup& soup, std::size_t stride = 1);
 
 /// A 64-bit fingerprint of the soup's scaled points and triangles: equal soups (the same mesh
 /// at the same scale factor) give equal fingerprints, so a voxel set can name the mesh it came

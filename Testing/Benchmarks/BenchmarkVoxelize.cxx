@@ -48,6 +48,7 @@
 // - Times are wall clock (steady_clock) around Update(); filters are created anew for every
 //   run. The DIG stage times come from one pipeline run: Update() on each stage in turn.
 // - --no-fork runs everything in this process (for profilers); peaks are then process-wide.
+#include "digBenchmarkSupport.h"
 #include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
@@ -101,159 +102,10 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double>(b - a).count();
-}
-
-double Median(std::vector<double> values)
-{
-  if (values.empty())
-  {
-    return std::nan("");
-  }
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-//------------------------------------------------------------------------------------------------
-// Process memory (Linux).
-double StatusMiB(const char* field)
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  const std::size_t n = std::strlen(field);
-  while (std::getline(status, line))
-  {
-    if (line.compare(0, n, field) == 0 && line.size() > n && line[n] == ':')
-    {
-      return std::atof(line.c_str() + n + 1) / 1024.0; // kB
-    }
-  }
-  return std::nan("");
-}
-/// CPU time of the process (all threads) and its minor page faults so far.
-struct ProcessUsage
-{
-  double Cpu = 0.0;
-  double MinorFaults = 0.0;
-  static ProcessUsage Now()
-  {
-    ProcessUsage u;
-    timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    u.Cpu = double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-    rusage r;
-    getrusage(RUSAGE_SELF, &r);
-    u.MinorFaults = double(r.ru_minflt);
-    return u;
-  }
-};
-
-double PeakMiB()
-{
-  return StatusMiB("VmHWM");
-}
-double ResidentMiB()
-{
-  return StatusMiB("VmRSS");
-}
-/// Resets VmHWM to the current resident size; false when the kernel refuses.
-bool ResetPeak()
-{
-  std::ofstream clear("/proc/self/clear_refs");
-  clear << "5" << std::flush;
-  return bool(clear);
-}
-
-std::string ReadFirstLine(const std::string& path, const std::string& prefix)
-{
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.compare(0, prefix.size(), prefix) == 0)
-    {
-      const std::size_t colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(colon + 2);
-    }
-  }
-  return "unknown";
-}
+using namespace digbench;
 
 //------------------------------------------------------------------------------------------------
 // Options.
-struct MeshSpec
-{
-  std::string Name; ///< sphere-100k, torus-1M, ...
-  bool Torus = false;
-  long long Triangles = 0; ///< requested
-};
-
-MeshSpec ParseMesh(const std::string& name)
-{
-  MeshSpec spec;
-  spec.Name = name;
-  const std::size_t dash = name.find('-');
-  if (dash == std::string::npos)
-  {
-    throw std::invalid_argument("mesh names look like sphere-100k or torus-1M: " + name);
-  }
-  const std::string kind = name.substr(0, dash);
-  if (kind != "sphere" && kind != "torus")
-  {
-    throw std::invalid_argument("mesh kind must be sphere or torus: " + name);
-  }
-  spec.Torus = kind == "torus";
-  std::string count = name.substr(dash + 1);
-  double scale = 1.0;
-  if (!count.empty() && (count.back() == 'k' || count.back() == 'K'))
-  {
-    scale = 1e3;
-    count.pop_back();
-  }
-  else if (!count.empty() && (count.back() == 'm' || count.back() == 'M'))
-  {
-    scale = 1e6;
-    count.pop_back();
-  }
-  spec.Triangles = static_cast<long long>(std::atof(count.c_str()) * scale);
-  if (spec.Triangles < 100)
-  {
-    throw std::invalid_argument("too few triangles in " + name);
-  }
-  return spec;
-}
-
-vtkSmartPointer<vtkPolyData> MakeMesh(const MeshSpec& spec)
-{
-  if (spec.Torus)
-  {
-    // 2 nu nv triangles with nv = nu / 2: nu^2 triangles. R = 1, r = 0.4.
-    const int nu = std::max(8, int(std::lround(std::sqrt(double(spec.Triangles)))));
-    return digtest::MakeTorus(1.0, 0.4, nu, std::max(4, nu / 2));
-  }
-  return digtest::MakeSphere(int(spec.Triangles));
-}
-
-std::vector<std::string> Split(const std::string& text)
-{
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ','))
-  {
-    if (!part.empty())
-    {
-      parts.push_back(part);
-    }
-  }
-  return parts;
-}
-
 struct Options
 {
   std::vector<int> Resolutions{ 128, 256, 512, 1024 };
@@ -703,105 +555,32 @@ JobResult RunIsolated(const Options& options, const std::function<JobResult()>& 
 {
   if (!options.Fork)
   {
-    JobResult r = job();
-    return r;
+    return job();
   }
-  int fds[2];
-  if (pipe(fds) != 0)
-  {
-    JobResult r;
-    r.Error = "pipe() failed";
-    return r;
-  }
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const pid_t pid = fork();
-  if (pid < 0)
-  {
-    close(fds[0]);
-    close(fds[1]);
-    JobResult r;
-    r.Error = "fork() failed";
-    return r;
-  }
-  if (pid == 0)
-  {
-    close(fds[0]);
-    if (options.Timeout > 0)
-    {
-      alarm(unsigned(std::ceil(options.Timeout)));
-    }
-    std::string text;
-    try
-    {
-      text = Serialize(job());
-    }
-    catch (const std::exception& e)
-    {
-      JobResult r;
-      r.Error = std::string("exception: ") + e.what();
-      text = Serialize(r);
-    }
-    const char* p = text.data();
-    std::size_t left = text.size();
-    while (left > 0)
-    {
-      const ssize_t n = write(fds[1], p, left);
-      if (n <= 0)
+  std::string failure;
+  const std::string text = digbench::RunIsolated(options.Timeout,
+    [&job]() {
+      try
       {
-        break;
+        return Serialize(job());
       }
-      p += n;
-      left -= std::size_t(n);
-    }
-    close(fds[1]);
-    std::fflush(stdout);
-    std::fflush(stderr);
-    _exit(0); // no VTK teardown in the child
-  }
-  close(fds[1]);
-  std::string text;
-  char buffer[4096];
-  for (;;)
-  {
-    const ssize_t n = read(fds[0], buffer, sizeof(buffer));
-    if (n <= 0)
-    {
-      break;
-    }
-    text.append(buffer, std::size_t(n));
-  }
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (WIFSIGNALED(status))
+      catch (const std::exception& e)
+      {
+        JobResult r;
+        r.Error = std::string("exception: ") + e.what();
+        return Serialize(r);
+      }
+    },
+    failure);
+  if (!failure.empty())
   {
     JobResult r;
-    const int sig = WTERMSIG(status);
-    std::ostringstream why;
-    if (sig == SIGALRM)
-    {
-      why << "timed out (more than " << options.Timeout << " s)";
-    }
-    else if (sig == SIGKILL)
-    {
-      why << "killed (SIGKILL: out of memory?)";
-    }
-    else
-    {
-      why << "child died of signal " << sig << " (" << strsignal(sig) << ")";
-    }
-    r.Error = why.str();
+    r.Error = failure;
     return r;
   }
   return Deserialize(text);
 }
 
-void UseThreads(int threads)
-{
-  vtkSMPTools::SetBackend("STDThread");
-  vtkSMPTools::Initialize(threads);
-}
 
 /// Collects the error and warning messages of the filters it watches.
 class MessageCatcher
@@ -1427,27 +1206,7 @@ double Peak(const JobResult* r, bool voxelize)
   return r ? r->MaxPeak(voxelize) : std::nan("");
 }
 
-std::string LoadAverage()
-{
-  std::ifstream in("/proc/loadavg");
-  std::string a, b, c;
-  in >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
 
-std::string MachineText()
-{
-  char date[64];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M %Z", std::localtime(&now));
-  std::ostringstream s;
-  s << "Machine: " << sysconf(_SC_NPROCESSORS_ONLN) << " cores (nproc), CPU "
-    << ReadFirstLine("/proc/cpuinfo", "model name") << ", "
-    << MiB(double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) / 1048576.0)
-    << " MiB RAM; " << date << "; VTK " << vtkVersion::GetVTKVersion()
-    << " (ParaView's), vtkSMPTools backend STDThread.";
-  return s.str();
-}
 
 /// "warm (cold)" of the DIG voxelization (naive + repair).
 std::string DigCell(const JobResult* d)

@@ -1,5 +1,10 @@
 # Benchmarks: executables run by hand, never by ctest (the CI runs `ctest --label-exclude
 # benchmark`; nothing here is a test).
+# What the benchmark programs share (timing, peak memory, process isolation, meshes, machine).
+add_library(DIGBenchmarkSupport STATIC digBenchmarkSupport.cxx)
+target_include_directories(DIGBenchmarkSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(DIGBenchmarkSupport PUBLIC DIGTestSupport)
+
 add_executable(BenchmarkGeodesicBFS BenchmarkGeodesicBFS.cxx)
 target_link_libraries(BenchmarkGeodesicBFS PRIVATE DIGTestSupport)
 
@@ -8,7 +13,7 @@ target_link_libraries(BenchmarkGeodesicBFS PRIVATE DIGTestSupport)
 # hand; see the source's header and RESULTS.md). ParaView 5.11's VTK has no ImagingStencil: the
 # stencil is then skipped.
 add_executable(BenchmarkVoxelize BenchmarkVoxelize.cxx)
-target_link_libraries(BenchmarkVoxelize PRIVATE DIGTestSupport VTK::ImagingHybrid VTK::ImagingCore)
+target_link_libraries(BenchmarkVoxelize PRIVATE DIGBenchmarkSupport VTK::ImagingHybrid VTK::ImagingCore)
 if (TARGET VTK::ImagingStencil)
   target_link_libraries(BenchmarkVoxelize PRIVATE VTK::ImagingStencil)
   target_compile_definitions(BenchmarkVoxelize PRIVATE DIG_BENCHMARK_HAVE_STENCIL=1)
