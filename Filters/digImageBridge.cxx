@@ -2,6 +2,7 @@
 #include "digImageBridge.h"
 
 #include "digMemory.h"
+#include "digParallel.h"
 
 #include <vtkPointData.h>
 #include <vtkDataSetAttributes.h>
@@ -19,6 +20,7 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
+#include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -27,11 +29,14 @@
 #include <vtkSignedCharArray.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
+#include <vtkDemandDrivenPipeline.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
+#include <system_error>
 
 namespace dig
 {
@@ -61,6 +66,45 @@ void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupRep
   report.Vertices = mesh->GetNumberOfVerts();
   report.Polygons = mesh->GetNumberOfPolys();
   report.Strips = mesh->GetNumberOfStrips();
+
+  // Ids past the point list would read other memory (or crash) in every algorithm that follows.
+  // VTK numbers cells vertices first, then lines, polygons, strips.
+  const vtkIdType firstPolygon = report.Vertices + report.Lines;
+  const std::pair<vtkCellArray*, vtkIdType> kinds[] = { { mesh->GetPolys(), firstPolygon },
+    { mesh->GetStrips(), firstPolygon + report.Polygons } };
+  for (const auto& kind : kinds)
+  {
+    const char* name = kind.second == firstPolygon ? "polygon" : "triangle strip";
+    if (!kind.first->IsValid())
+    {
+      report.BadCell = std::string("the ") + name + " cell array is inconsistent (its offsets do not "
+        "run from 0 up to the size of its connectivity)";
+      return;
+    }
+    vtkIdType cell = 0;
+    auto it = vtk::TakeSmartPointer(kind.first->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= numberOfPoints)
+        {
+          std::ostringstream message;
+          message << "cell " << kind.second + cell << " (" << name << " " << cell << ") names point "
+                  << ids[k] << ", but the mesh has " << numberOfPoints << " points";
+          if (numberOfPoints > 0)
+          {
+            message << " (ids 0 .. " << numberOfPoints - 1 << ")";
+          }
+          report.BadCell = message.str();
+          return;
+        }
+      }
+    }
+  }
 
   vtkNew<vtkPolygon> polygon;
   vtkNew<vtkIdList> triangleIds;
@@ -576,8 +620,108 @@ ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end)
 {
   ProgressHooks hooks;
   hooks.Report = [filter, begin, end](double p) { filter->UpdateProgress(begin + (end - begin) * p); };
-  hooks.Abort = [filter]() { return filter->GetAbortExecute() != 0; };
+  hooks.Abort = [filter]() { return filter->CheckAbort(); };
   return hooks;
+}
+
+std::string FailedStageOf(vtkDataObject* data)
+{
+  auto* stage = data && data->GetFieldData()
+    ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(names::FailedStage))
+    : nullptr;
+  return stage && stage->GetNumberOfValues() > 0 ? stage->GetValue(0) : std::string();
+}
+
+namespace
+{
+bool IsEmptyOutput(vtkDataObject* data)
+{
+  if (auto* table = vtkTable::SafeDownCast(data))
+  {
+    return table->GetNumberOfRows() == 0;
+  }
+  auto* set = vtkDataSet::SafeDownCast(data);
+  return !set || (set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0);
+}
+
+void MarkFailed(vtkInformationVector* outputVector, const std::string& stage, bool empty)
+{
+  for (int i = 0; i < outputVector->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkDataObject* output = outputVector->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT());
+    if (!output)
+    {
+      continue;
+    }
+    if (empty)
+    {
+      output->Initialize();
+    }
+    vtkNew<vtkStringArray> marker;
+    marker->SetName(names::FailedStage);
+    marker->InsertNextValue(stage);
+    output->GetFieldData()->AddArray(marker);
+  }
+}
+} // namespace
+
+vtkTypeBool GuardedProcessRequest(vtkAlgorithm* filter, const char* stage, vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  const std::function<vtkTypeBool()>& process)
+{
+  const bool data = request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()) != 0;
+  if (data)
+  {
+    for (int port = 0; port < filter->GetNumberOfInputPorts(); ++port)
+    {
+      for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+      {
+        const std::string failed =
+          FailedStageOf(inputVector[port]->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
+        if (!failed.empty())
+        {
+          MarkFailed(outputVector, failed, true);
+          return 1;
+        }
+      }
+    }
+  }
+  std::string failure;
+  try
+  {
+    const vtkTypeBool result = process();
+    if (data && !IsQuietEmptyRank())
+    {
+      bool empty = true;
+      for (int i = 0; i < outputVector->GetNumberOfInformationObjects() && empty; ++i)
+      {
+        empty = IsEmptyOutput(outputVector->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
+      }
+      if (empty)
+      {
+        MarkFailed(outputVector, stage, false);
+      }
+    }
+    return result;
+  }
+  catch (const std::bad_alloc&)
+  {
+    failure = "out of memory: the system could not give this execution the memory it needs. "
+              "Lower the resolution (or ScaleFactor), or lower MemoryLimit so that NaiveVoxelize "
+              "refuses such sizes before it starts";
+  }
+  catch (const std::system_error& exception)
+  {
+    failure = std::string("the system refused a resource (") + exception.what() +
+      "): memory or threads are short";
+  }
+  catch (const std::exception& exception)
+  {
+    failure = std::string("internal error: ") + exception.what();
+  }
+  vtkErrorWithObjectMacro(filter, << stage << ": " << failure << ".");
+  MarkFailed(outputVector, stage, true);
+  return 1;
 }
 
 void RequestWholeInput(vtkInformation* info)

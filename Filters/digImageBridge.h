@@ -19,6 +19,7 @@
 #include <vtkType.h>
 
 #include <array>
+#include <functional>
 #include <string>
 
 class vtkAlgorithm;
@@ -27,6 +28,7 @@ class vtkDataSet;
 class vtkDataSetAttributes;
 class vtkImageData;
 class vtkInformation;
+class vtkInformationVector;
 class vtkIntArray;
 class vtkPolyData;
 class vtkTable;
@@ -62,6 +64,14 @@ constexpr double VoxelImageBytesPerCell = 1.0 + 4.0 + 1.0 + 1.0;
 /// arrays.
 constexpr double VoxelListBytesPerVoxel = 12.0 + 8.0 + 6.0;
 
+/// Peak memory of the whole chain (NaiveVoxelize, GracefulRepair, GeodesicBFS, DIGExtract)
+/// per voxel, and per grid cell of a voxel image on top, for NaiveVoxelize's MemoryLimit.
+/// Measured (peak resident set of dig on Data/mug.vtp at Resolution 256, 512, 1024, less the
+/// fixed part): 181-185 bytes per voxel with a voxel list, 16.8 bytes more per image cell (the
+/// cell arrays of NaiveVoxelize, GracefulRepair and GeodesicBFS's outputs); rounded up.
+constexpr double ChainBytesPerVoxel = 200.0;
+constexpr double ChainBytesPerImageCell = 18.0;
+
 /// A voxel list holds fewer voxels than this (its vertex cells use 32-bit ids).
 constexpr double MaximumVoxelListSize = 2147483647.0;
 
@@ -73,10 +83,14 @@ struct SoupReport
   vtkIdType Lines = 0;
   vtkIdType Vertices = 0;
   vtkIdType NonFinitePoints = 0;
+  /// Not empty when a polygon or strip names a point the mesh does not have (or its cell array
+  /// is inconsistent): the cell and the id. The soup is then left without triangles.
+  std::string BadCell;
 };
 
 /// Triangulates the polygons (ear clipping beyond triangles) and strips of `mesh` and scales
-/// its points by `xi`. Triangle ids follow the order polygons then strips.
+/// its points by `xi`. Triangle ids follow the order polygons then strips. Every point id is
+/// checked first (report.BadCell).
 DIGFILTERS_EXPORT void BuildTriangleSoup(
   vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupReport& report);
 
@@ -143,8 +157,32 @@ DIGFILTERS_EXPORT void AppendTopologyRow(
   vtkTable* table, const VoxelTopologyResult& result, const std::string& genusName = "Genus");
 
 /// Progress and abort of a VTK filter for the algorithms: the algorithm's progress p becomes
-/// the filter's begin + (end - begin) p; abort is the filter's AbortExecute flag.
+/// the filter's begin + (end - begin) p; abort is vtkAlgorithm::CheckAbort, which also tells the
+/// executive that the output is incomplete, so that the next Update executes again.
 DIGFILTERS_EXPORT ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end);
+
+/// Field value (string) of an output left empty because its filter failed (an error, an
+/// abort, no memory): the failing stage. The suite's filters pass it on without a message of
+/// their own, so a chain stops at the first error and that error is reported once.
+namespace names
+{
+constexpr const char* FailedStage = "DIGFailedStage";
+}
+/// The stage that failed upstream of `data` (empty when `data` is not marked).
+DIGFILTERS_EXPORT std::string FailedStageOf(vtkDataObject* data);
+
+/**
+ * Every filter of the suite runs its pipeline requests through this (from ProcessRequest;
+ * `process` is the superclass's ProcessRequest), so that bad input never ends the process:
+ * - REQUEST_DATA with an input marked names::FailedStage: the outputs stay empty and marked,
+ *   without any message (the failing stage has said why);
+ * - a std::bad_alloc (or another std::exception) thrown by any request: an error that names
+ *   `stage`, the outputs emptied, and the process lives;
+ * - REQUEST_DATA that leaves every output empty (an error, an abort) marks them failed.
+ */
+DIGFILTERS_EXPORT vtkTypeBool GuardedProcessRequest(vtkAlgorithm* filter, const char* stage,
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  const std::function<vtkTypeBool()>& process);
 
 /// Writes the mesh's topology as the field values of names::MeshEulerCharacteristic .. 
 /// MeshTopologyNote.

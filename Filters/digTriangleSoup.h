@@ -20,7 +20,9 @@
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
+#include <atomic>
 #include <functional>
+#include <new>
 #include <vector>
 
 namespace dig
@@ -129,6 +131,7 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
   const std::size_t n = soup.Size();
   const std::size_t chunks = n < 20000 ? 1 : 20;
   const double span = progressEnd - progressBegin;
+  std::atomic<bool> outOfMemory(false);
   for (std::size_t chunk = 0; chunk < chunks; ++chunk)
   {
     if (hooks.Aborted())
@@ -138,24 +141,36 @@ bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressH
     const vtkIdType begin = vtkIdType(n * chunk / chunks);
     const vtkIdType end = vtkIdType(n * (chunk + 1) / chunks);
     vtkSMPTools::For(begin, end, 256, [&](vtkIdType first, vtkIdType last) {
-      VoxelSink& sink = sinks.Local();
-      if (sink.Entries.capacity() < expectedEntries)
+      // An exception must not leave a worker thread (std::terminate): it is rethrown below.
+      try
       {
-        sink.Entries.reserve(expectedEntries);
+        VoxelSink& sink = sinks.Local();
+        if (sink.Entries.capacity() < expectedEntries)
+        {
+          sink.Entries.reserve(expectedEntries);
+        }
+        for (vtkIdType t = first; t < last; ++t)
+        {
+          const CanonicalTriangle triangle = soup.Triangle(std::size_t(t));
+          if (triangle.Degenerate)
+          {
+            ++sink.Degenerate;
+          }
+          else
+          {
+            produce(std::int32_t(t), triangle, sink);
+          }
+        }
       }
-      for (vtkIdType t = first; t < last; ++t)
+      catch (const std::bad_alloc&)
       {
-        const CanonicalTriangle triangle = soup.Triangle(std::size_t(t));
-        if (triangle.Degenerate)
-        {
-          ++sink.Degenerate;
-        }
-        else
-        {
-          produce(std::int32_t(t), triangle, sink);
-        }
+        outOfMemory = true;
       }
     });
+    if (outOfMemory)
+    {
+      throw std::bad_alloc();
+    }
     hooks.Progress(progressBegin + span * 0.8 * double(chunk + 1) / double(chunks));
   }
   if (hooks.Aborted())

@@ -79,16 +79,19 @@ int vtkDIGExtract::FillOutputPortInformation(int port, vtkInformation* info)
 vtkTypeBool vtkDIGExtract::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
-  {
-    dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
-    return 1;
-  }
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
-  {
-    return this->RequestData(request, inputVector, outputVector);
-  }
-  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+  return dig::GuardedProcessRequest(this, "DIGExtract", request, inputVector, outputVector,
+    [&]() -> vtkTypeBool {
+      if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
+      {
+        dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+        return 1;
+      }
+      if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+      {
+        return this->RequestData(request, inputVector, outputVector);
+      }
+      return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+    });
 }
 
 namespace

@@ -16,6 +16,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointSet.h>
 
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkGeodesicBFS);
@@ -60,6 +61,13 @@ int vtkGeodesicBFS::RequestUpdateExtent(
   return 1;
 }
 
+vtkTypeBool vtkGeodesicBFS::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return dig::GuardedProcessRequest(this, "GeodesicBFS", request, inputVector, outputVector,
+    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+}
+
 int vtkGeodesicBFS::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -100,6 +108,12 @@ int vtkGeodesicBFS::RequestData(
   // Seeds, as positions in the domain list.
   std::vector<std::int64_t> seeds;
   auto seedFromWorld = [&](const double world[3]) -> bool {
+    if (!std::isfinite(world[0]) || !std::isfinite(world[1]) || !std::isfinite(world[2]))
+    {
+      vtkErrorMacro("GeodesicBFS: the seed (" << world[0] << ", " << world[1] << ", " << world[2]
+                                             << ") has a NaN or infinite coordinate.");
+      return false;
+    }
     const dig::Point3 scaled{ { world[0] * xi, world[1] * xi, world[2] * xi } };
     const std::int64_t at = dig::GeodesicBFS::NearestVoxel(index, domain.Keys, scaled, this->SeedTolerance);
     if (at < 0)

@@ -108,6 +108,8 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Every request through dig::GuardedProcessRequest (digImageBridge.h).
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SeedMode = AUTOMATIC;
   double SeedPoint[3] = { 0.0, 0.0, 0.0 };

@@ -63,6 +63,13 @@ int vtkGracefulRepair::RequestUpdateExtent(
   return 1;
 }
 
+vtkTypeBool vtkGracefulRepair::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return dig::GuardedProcessRequest(this, "GracefulRepair", request, inputVector, outputVector,
+    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+}
+
 int vtkGracefulRepair::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -94,6 +101,11 @@ int vtkGracefulRepair::RequestData(
   dig::TriangleSoup soup;
   dig::SoupReport report;
   dig::BuildTriangleSoup(mesh, xi, soup, report);
+  if (!report.BadCell.empty())
+  {
+    vtkErrorMacro("GracefulRepair: the Source mesh is invalid: " << report.BadCell << ".");
+    return 1;
+  }
   if (report.NonFinitePoints > 0)
   {
     vtkErrorMacro("GracefulRepair: the Source mesh has " << report.NonFinitePoints

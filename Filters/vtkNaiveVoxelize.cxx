@@ -73,6 +73,14 @@ bool vtkNaiveVoxelize::ComputeLattice(
   else
   {
     xi = this->ScaleFactor;
+    if (!(xi >= this->GetScaleFactorMinValue() && xi <= this->GetScaleFactorMaxValue()))
+    {
+      message << "the scale factor must be positive and finite, within ScaleFactor's range "
+              << this->GetScaleFactorMinValue() << " .. " << this->GetScaleFactorMaxValue()
+              << " (got " << xi << ").";
+      error = message.str();
+      return false;
+    }
   }
   if (!(xi > 0.0) || !std::isfinite(xi))
   {
@@ -185,6 +193,13 @@ int vtkNaiveVoxelize::RequestUpdateExtent(
   return 1;
 }
 
+vtkTypeBool vtkNaiveVoxelize::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return dig::GuardedProcessRequest(this, "NaiveVoxelize", request, inputVector, outputVector,
+    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+}
+
 int vtkNaiveVoxelize::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -213,6 +228,11 @@ int vtkNaiveVoxelize::RequestData(
   dig::TriangleSoup soup;
   dig::SoupReport report;
   dig::BuildTriangleSoup(mesh, xi, soup, report);
+  if (!report.BadCell.empty())
+  {
+    vtkErrorMacro("NaiveVoxelize: the input mesh is invalid: " << report.BadCell << ".");
+    return 1;
+  }
   if (report.NonFinitePoints > 0)
   {
     vtkErrorMacro("NaiveVoxelize: " << report.NonFinitePoints
@@ -223,6 +243,24 @@ int vtkNaiveVoxelize::RequestData(
   {
     vtkWarningMacro("NaiveVoxelize: ignored " << report.Lines << " lines and " << report.Vertices
                                               << " vertices; only polygons and strips are voxelized.");
+  }
+
+  // Refuse up front what the chain could not hold: the voxels, estimated from the triangles'
+  // areas before any is made, and the work of every stage on them (and the grid's arrays).
+  const double estimatedVoxels = double(dig::EstimateNaiveVoxels(soup));
+  const bool image = vtkImageData::SafeDownCast(output) != nullptr;
+  const double chainBytes = estimatedVoxels * dig::ChainBytesPerVoxel +
+    (image ? dig::NumberOfCells(cells) * dig::ChainBytesPerImageCell : 0.0);
+  if (chainBytes > this->MemoryLimit * 1024.0 * 1024.0)
+  {
+    vtkErrorMacro("NaiveVoxelize: the " << (image ? "voxel image" : "voxel list") << " of about "
+      << estimatedVoxels << " voxels (estimated from the triangles' areas at scale factor " << xi
+      << ") would need about " << dig::FormatBytes(chainBytes)
+      << " in NaiveVoxelize and the stages after it (GracefulRepair, GeodesicBFS, DIGExtract), more "
+         "than MemoryLimit ("
+      << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
+      << "). Lower the Resolution or ScaleFactor, or raise MemoryLimit.");
+    return 1;
   }
 
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.9);

@@ -29,9 +29,15 @@
  * `NumberOfVoxels`, `NumberOfTriangles`, `NumberOfDegenerateTriangles`.
  *
  * Sizing: `SizingMode` Resolution (xi = Resolution / longest bounding-box side) or ScaleFactor
- * (xi given). `Padding` empty voxels surround the surface. An output whose cell arrays would
- * exceed `MemoryLimit` (MiB) is refused with the size it would need (for a voxel list, the
- * voxels' arrays and points).
+ * (xi given). `Padding` empty voxels surround the surface. `MemoryLimit` (MiB) bounds the whole
+ * chain that starts here: before any voxel is made, a mesh is refused, with the size it would
+ * need, when its voxels (estimated from the triangles' areas, dig::EstimateNaiveVoxels) would
+ * need more in NaiveVoxelize, GracefulRepair, GeodesicBFS and DIGExtract together
+ * (dig::ChainBytesPerVoxel, plus dig::ChainBytesPerImageCell per grid cell of an image), or
+ * when the image's own cell arrays would.
+ *
+ * Bad input (a cell naming a point the mesh lacks, NaN coordinates, no polygons, a lattice out
+ * of range, too little memory) gives an error and an empty output, never a crash.
  *
  * The image extent depends on the mesh bounds, which the pipeline only knows once the input
  * has executed; RequestInformation therefore updates the input before it reports the extent.
@@ -91,19 +97,25 @@ public:
   ///@}
 
   ///@{
-  /// xi, voxels per world unit (SCALE_FACTOR mode). Default 1. Must be positive and finite.
+  /// xi, voxels per world unit (SCALE_FACTOR mode), in GetScaleFactorMinValue() ..
+  /// GetScaleFactorMaxValue() (1e-12 .. 1e12). Default 1. Not clamped: a value outside the range
+  /// (zero, negative, NaN) is kept and refused by the execution with an error, because a clamp
+  /// would silently voxelize at another scale.
   vtkSetMacro(ScaleFactor, double);
   vtkGetMacro(ScaleFactor, double);
+  double GetScaleFactorMinValue() { return 1.0e-12; }
+  double GetScaleFactorMaxValue() { return 1.0e12; }
   ///@}
 
   ///@{
-  /// Empty voxels around the surface on every side. Default 2.
-  vtkSetClampMacro(Padding, int, 0, 1024);
+  /// Empty voxels around the surface on every side, 0 .. 64. Default 2.
+  vtkSetClampMacro(Padding, int, 0, 64);
   vtkGetMacro(Padding, int);
   ///@}
 
   ///@{
-  /// Largest output, in MiB of cell arrays, the filter will allocate. Default 4096 (4 GiB).
+  /// Largest memory, in MiB, the chain from this filter's output may need (see above),
+  /// 1 .. 1e9. Default 4096 (4 GiB).
   vtkSetClampMacro(MemoryLimit, double, 1.0, 1.0e9);
   vtkGetMacro(MemoryLimit, double);
   ///@}
@@ -121,6 +133,8 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Every request through dig::GuardedProcessRequest (digImageBridge.h).
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int OutputType = IMAGE;
   int SizingMode = RESOLUTION;

@@ -26,6 +26,13 @@ int vtkVoxelTopology::RequestUpdateExtent(
   return 1;
 }
 
+vtkTypeBool vtkVoxelTopology::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return dig::GuardedProcessRequest(this, "VoxelTopology", request, inputVector, outputVector,
+    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+}
+
 int vtkVoxelTopology::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -51,7 +51,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
         default_values="128">
-        <IntRangeDomain name="range" min="1" max="2048" />
+        <IntRangeDomain name="range" min="1" max="65536" />
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
             property="SizingMode" value="0" />
@@ -60,12 +60,12 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="ScaleFactor" command="SetScaleFactor" number_of_elements="1"
         default_values="1.0">
-        <DoubleRangeDomain name="range" min="1e-12" />
+        <DoubleRangeDomain name="range" min="1e-12" max="1e12" />
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
             property="SizingMode" value="1" />
         </Hints>
-        <Documentation>The scale factor xi: voxels per world unit (ScaleFactor mode).</Documentation>
+        <Documentation>The scale factor xi: voxels per world unit (ScaleFactor mode), 1e-12 .. 1e12; a value outside is refused.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1"
         default_values="2">
@@ -74,10 +74,12 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="MemoryLimit" command="SetMemoryLimit" number_of_elements="1"
         default_values="4096" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1" />
+        <DoubleRangeDomain name="range" min="1" max="1e9" />
         <Documentation>
-          Largest output the filter will allocate, in MiB of cell arrays (7 bytes per grid cell for an image).
-          A larger grid is refused with the size it would need.
+          Largest memory, in MiB, the chain from this voxel set may need: a mesh whose voxels (estimated
+          from its triangles' areas before any is made) would need more in NaiveVoxelize, GracefulRepair,
+          GeodesicBFS and DIGExtract together, or whose image grid would need more for its cell arrays
+          (7 bytes per cell), is refused with the size it would need.
         </Documentation>
       </DoubleVectorProperty>
       <Hints>

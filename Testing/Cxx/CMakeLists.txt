@@ -45,3 +45,6 @@ if (DIG_MPIEXEC)
   set_tests_properties(TestParallelGatherMPI PROPERTIES LABELS "mpi" TIMEOUT 300
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;VTK_SMP_BACKEND_IN_USE=STDThread")
 endif ()
+
+# The filters on bad input: missing points, no memory, scale factor, NaN seed, abort, one error.
+dig_add_test(TestRobustness TestRobustness.cxx)

@@ -1,0 +1,476 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The filters on bad input (issue 13): cells that name missing points, memory the machine does
+// not have, scale factors out of range, NaN seeds, aborts. Every case gives one clear error and
+// an empty output, the process lives, and the chain stops at the first failure. Cases that
+// would crash or eat memory on a defect run in a child process (gtest death-test machinery)
+// with a limit on its address space.
+#include "digImageBridge.h"
+#include "digTestErrors.h"
+#include "digTestMeshes.h"
+#include "vtkDIGExtract.h"
+#include "vtkGeodesicBFS.h"
+#include "vtkGracefulRepair.h"
+#include "vtkNaiveVoxelize.h"
+#include "vtkVoxelTopology.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkTable.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <malloc.h>
+#include <sys/resource.h>
+
+namespace
+{
+#define EXPECT_HAS(text, piece) EXPECT_NE((text).find(piece), std::string::npos) << "no '" << (piece) << "' in: " << (text)
+
+/// A closed tetrahedron with one polygon id replaced by `badId`.
+vtkSmartPointer<vtkPolyData> TetrahedronNaming(vtkIdType badId, bool asStrip = false)
+{
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(4, 0, 0);
+  points->InsertNextPoint(0, 4, 0);
+  points->InsertNextPoint(0, 0, 4);
+  vtkNew<vtkCellArray> polys, strips;
+  const vtkIdType faces[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, badId } };
+  for (int f = 0; f < 4; ++f)
+  {
+    (asStrip && f == 3 ? strips : polys)->InsertNextCell(3, faces[f]);
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  if (asStrip)
+  {
+    mesh->SetStrips(strips);
+  }
+  return mesh;
+}
+
+bool IsEmpty(vtkDataSet* data)
+{
+  return data->GetNumberOfPoints() == 0 && data->GetNumberOfCells() == 0;
+}
+
+/// Current size of this process's address space, in bytes.
+rlim_t AddressSpaceInUse()
+{
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key)
+  {
+    if (key == "VmSize:")
+    {
+      rlim_t kiB;
+      status >> kiB;
+      return kiB * 1024;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return 0;
+}
+
+void LimitAddressSpace(rlim_t bytes)
+{
+  const rlimit limit = { bytes, bytes };
+  setrlimit(RLIMIT_AS, &limit);
+}
+} // namespace
+
+TEST(BadCells, PointIdsPastThePointListAreRefusedNamingTheCellAndTheId)
+{
+  // A huge id (which read far outside memory), the first missing id and one more (which read
+  // freed memory and gave a genus), a negative id; in a polygon and in a strip.
+  for (const bool strip : { false, true })
+  {
+    for (const vtkIdType bad : { vtkIdType(4000000000LL), vtkIdType(4), vtkIdType(5), vtkIdType(-1) })
+    {
+      SCOPED_TRACE(std::to_string(bad) + (strip ? " in a strip" : " in a polygon"));
+      vtkNew<vtkNaiveVoxelize> voxelize;
+      vtkNew<digtest::MessageCapture> capture;
+      capture->Watch(voxelize);
+      voxelize->SetInputData(TetrahedronNaming(bad, strip));
+      voxelize->SetResolution(16);
+      voxelize->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
+      voxelize->Update();
+      const std::string cell = strip ? "cell 3 (triangle strip 0)" : "cell 3 (polygon 3)";
+      EXPECT_HAS(capture->Errors, "NaiveVoxelize: the input mesh is invalid: " + cell + " names point " +
+          std::to_string(bad) + ", but the mesh has 4 points (ids 0 .. 3).");
+      EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
+    }
+  }
+}
+
+TEST(BadCells, GracefulRepairChecksItsSourceMeshToo)
+{
+  vtkSmartPointer<vtkPolyData> good = TetrahedronNaming(3);
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  voxelize->SetInputData(good);
+  voxelize->SetResolution(16);
+  vtkNew<vtkGracefulRepair> repair;
+  repair->SetInputConnection(voxelize->GetOutputPort());
+  repair->SetSourceData(TetrahedronNaming(4000000000LL));
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(repair);
+  repair->Update();
+  EXPECT_HAS(capture->Errors, "GracefulRepair: the Source mesh is invalid: cell 3 (polygon 3) names point 4000000000");
+  EXPECT_TRUE(IsEmpty(repair->GetOutput()));
+}
+
+TEST(BadCells, InconsistentCellArraysAreRefused)
+{
+  // Offsets that run past the connectivity: walking them reads beyond the array.
+  vtkSmartPointer<vtkPolyData> mesh = TetrahedronNaming(3);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  for (vtkIdType o : { 0, 3, 6, 99 })
+  {
+    offsets->InsertNextValue(o);
+  }
+  for (vtkIdType id : { 0, 2, 1, 0, 1, 3 })
+  {
+    connectivity->InsertNextValue(id);
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  mesh->SetPolys(polys);
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(voxelize);
+  voxelize->SetInputData(mesh);
+  voxelize->SetResolution(16);
+  voxelize->Update();
+  EXPECT_HAS(capture->Errors, "the polygon cell array is inconsistent");
+  EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
+}
+
+namespace
+{
+/// Runs in a child: exits 0 when the voxel list of a 2e9-voxel triangle is refused up front.
+void RefuseHugeTriangle()
+{
+  LimitAddressSpace(AddressSpaceInUse() + (rlim_t(3) << 30));
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(0, 1, 0);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType ids[3] = { 0, 1, 2 };
+  polys->InsertNextCell(3, ids);
+  vtkNew<vtkPolyData> triangle;
+  triangle->SetPoints(points);
+  triangle->SetPolys(polys);
+  {
+    vtkNew<vtkNaiveVoxelize> voxelize; // the default MemoryLimit, 4 GiB
+    vtkNew<digtest::MessageCapture> capture;
+    capture->Watch(voxelize);
+    voxelize->SetInputData(triangle);
+    voxelize->SetResolution(65536);
+    voxelize->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
+    const auto start = std::chrono::steady_clock::now();
+    voxelize->Update();
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const bool refused = capture->Errors.find("would need") != std::string::npos;
+    if (!refused || !IsEmpty(voxelize->GetOutput()) || seconds > 5.0)
+    {
+      std::fprintf(stderr, "not refused up front (%.1f s): %s\n", seconds, capture->Errors.c_str());
+      std::exit(1);
+    }
+  }
+  std::exit(0);
+}
+} // namespace
+
+TEST(Memory, HugeVoxelSetsAreRefusedBeforeAnyVoxelIsMade)
+{
+  // One triangle across 65536 voxels: about 2.1e9 voxels. The estimate refuses it at once; the
+  // child's address space is limited so that a missing guard fails instead of eating memory.
+  EXPECT_EXIT(RefuseHugeTriangle(), ::testing::ExitedWithCode(0), "");
+}
+
+TEST(Memory, TheLimitCoversTheWholeChainNotOnlyTheVoxelList)
+{
+  // The mug at 256: about 540 thousand voxels estimated; the chain needs about 200 bytes each
+  // (dig::ChainBytesPerVoxel), 108 MB, which a 64 MiB limit refuses and a 256 MiB one allows.
+  vtkSmartPointer<vtkPolyData> mug = digtest::MakeMug();
+  for (const double limit : { 64.0, 256.0 })
+  {
+    vtkNew<vtkNaiveVoxelize> voxelize;
+    vtkNew<digtest::MessageCapture> capture;
+    capture->Watch(voxelize);
+    voxelize->SetInputData(mug);
+    voxelize->SetResolution(256);
+    voxelize->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
+    voxelize->SetMemoryLimit(limit);
+    voxelize->Update();
+    if (limit < 100)
+    {
+      EXPECT_HAS(capture->Errors, "NaiveVoxelize: the voxel list of about 540491 voxels");
+      EXPECT_HAS(capture->Errors, "in NaiveVoxelize and the stages after it (GracefulRepair, "
+                                  "GeodesicBFS, DIGExtract), more than MemoryLimit (64.0 MiB)");
+      EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
+    }
+    else
+    {
+      EXPECT_TRUE(capture->Errors.empty()) << capture->Errors;
+      EXPECT_EQ(voxelize->GetOutput()->GetNumberOfPoints(), 238001);
+    }
+  }
+}
+
+namespace
+{
+/// Runs in a child: NaiveVoxelize (on two threads, so that the allocation fails in a worker
+/// thread) or GracefulRepair on a large input with 64 MiB of address space to spare; exits 0
+/// when the filter reported the lack of memory and left its output empty, marked failed.
+void RunOutOfMemory(bool repair)
+{
+  // Blocks from 64 KiB on come from mmap and go back to the system when freed: a large
+  // allocation of the filter then needs new address space.
+  mallopt(M_MMAP_THRESHOLD, 64 * 1024);
+  vtkSmartPointer<vtkPolyData> mug = digtest::MakeMug();
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  voxelize->SetInputData(mug);
+  voxelize->SetResolution(repair ? 1024 : 2048);
+  voxelize->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
+  voxelize->SetMemoryLimit(voxelize->GetMemoryLimitMaxValue()); // no refusal up front
+  vtkNew<vtkGracefulRepair> repairer;
+  repairer->SetInputConnection(voxelize->GetOutputPort());
+  repairer->SetSourceData(mug);
+  vtkAlgorithm* filter = repair ? static_cast<vtkAlgorithm*>(repairer) : voxelize;
+  if (repair)
+  {
+    voxelize->Update();
+  }
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(filter);
+  malloc_trim(0);
+  vtkSMPTools::Initialize(2);
+  LimitAddressSpace(AddressSpaceInUse() + (rlim_t(64) << 20));
+  filter->Update();
+  LimitAddressSpace(RLIM_INFINITY);
+  vtkDataSet* output = vtkDataSet::SafeDownCast(filter->GetOutputDataObject(0));
+  const char* stage = repair ? "GracefulRepair" : "NaiveVoxelize";
+  if (capture->Errors.find(std::string(stage) + ": out of memory") == std::string::npos ||
+    !IsEmpty(output) || dig::FailedStageOf(output) != stage)
+  {
+    std::fprintf(stderr, "failed stage '%s', errors: %s\n", dig::FailedStageOf(output).c_str(),
+      capture->Errors.c_str());
+    std::exit(1);
+  }
+  std::exit(0);
+}
+
+/// A voxel list of two voxels two million voxels apart, with geodesic distances: an index over
+/// its bounding box would need about 10^18 bytes.
+vtkSmartPointer<vtkPolyData> FarApartVoxels()
+{
+  dig::VoxelSet voxels;
+  voxels.PushBack(dig::PackVoxel(-1000000, -1000000, -1000000), dig::NaiveLabel, 0, 0);
+  voxels.PushBack(dig::PackVoxel(1000000, 1000000, 1000000), dig::NaiveLabel, 1, 0);
+  auto list = vtkSmartPointer<vtkPolyData>::New();
+  dig::WriteVoxelArrays(voxels, list, 1.0);
+  vtkNew<vtkIntArray> distances;
+  distances->SetName(dig::names::GeodesicDistance);
+  dig::ScatterVoxelValues(voxels.Keys, { 0, 1 }, -1, list, distances);
+  list->GetPointData()->AddArray(distances);
+  return list;
+}
+} // namespace
+
+TEST(Memory, OutOfMemoryInAnyFilterIsAnErrorAndTheProcessLives)
+{
+  // std::bad_alloc, from any thread, becomes an error naming the stage and an empty output.
+  EXPECT_EXIT(RunOutOfMemory(false), ::testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(RunOutOfMemory(true), ::testing::ExitedWithCode(0), "");
+  // The filters that index a voxel set's bounding box, on a set whose box no machine holds.
+  vtkSmartPointer<vtkPolyData> far = FarApartVoxels();
+  vtkNew<vtkGeodesicBFS> bfs;
+  vtkNew<vtkDIGExtract> extract;
+  vtkNew<vtkVoxelTopology> topology;
+  const std::pair<vtkAlgorithm*, const char*> filters[] = { { bfs, "GeodesicBFS" },
+    { extract, "DIGExtract" }, { topology, "VoxelTopology" } };
+  for (const auto& filter : filters)
+  {
+    SCOPED_TRACE(filter.second);
+    vtkNew<digtest::MessageCapture> capture;
+    capture->Watch(filter.first);
+    filter.first->SetInputDataObject(0, far);
+    filter.first->Update();
+    EXPECT_HAS(capture->Errors, std::string(filter.second) + ": out of memory");
+    vtkDataObject* output = filter.first->GetOutputDataObject(filter.first == extract.Get() ? 2 : 0);
+    EXPECT_EQ(dig::FailedStageOf(output), filter.second);
+  }
+}
+
+TEST(ScaleFactor, ValuesOutsideItsRangeAreRefusedNotClamped)
+{
+  // A mesh a nanometre wide: ScaleFactor 1e12 gives a thousand voxels across, 2e12 is refused.
+  vtkSmartPointer<vtkPolyData> mesh = TetrahedronNaming(3);
+  vtkNew<vtkPoints> tiny;
+  for (vtkIdType i = 0; i < 4; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    tiny->InsertNextPoint(p[0] * 2.5e-11, p[1] * 2.5e-11, p[2] * 2.5e-11);
+  }
+  mesh->SetPoints(tiny);
+  for (const double xi : { 1e12, 2e12, 0.0, 1e-13 })
+  {
+    vtkNew<vtkNaiveVoxelize> voxelize;
+    vtkNew<digtest::MessageCapture> capture;
+    capture->Watch(voxelize);
+    voxelize->SetInputData(mesh);
+    voxelize->SetSizingModeToScaleFactor();
+    voxelize->SetScaleFactor(xi);
+    voxelize->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
+    EXPECT_EQ(voxelize->GetScaleFactor(), xi); // kept as given: the proxy and the class agree
+    voxelize->Update();
+    if (xi == 1e12)
+    {
+      EXPECT_TRUE(capture->Errors.empty()) << capture->Errors;
+      EXPECT_GT(voxelize->GetOutput()->GetNumberOfPoints(), 1000);
+    }
+    else
+    {
+      EXPECT_HAS(capture->Errors, "within ScaleFactor's range 1e-12 .. 1e+12");
+      EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
+    }
+  }
+}
+
+TEST(Seeds, ANaNSeedHasItsOwnMessage)
+{
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  voxelize->SetInputData(digtest::MakeTorus());
+  voxelize->SetResolution(32);
+  vtkNew<vtkGeodesicBFS> bfs;
+  bfs->SetInputConnection(voxelize->GetOutputPort());
+  bfs->SetSeedMode(vtkGeodesicBFS::POINT);
+  bfs->SetSeedPoint(std::nan(""), 0, 0);
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(bfs);
+  bfs->Update();
+  EXPECT_HAS(capture->Errors, "GeodesicBFS: the seed (nan, 0, 0) has a NaN or infinite coordinate.");
+  EXPECT_EQ(capture->Errors.find("SeedTolerance"), std::string::npos) << capture->Errors;
+}
+
+TEST(Chain, StopsAtTheFirstErrorWhichIsReportedOnce)
+{
+  // Lines only: NaiveVoxelize fails; the three filters after it stay quiet and empty, marked
+  // with the stage that failed.
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType ids[2] = { 0, 1 };
+  lines->InsertNextCell(2, ids);
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetLines(lines);
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  voxelize->SetInputData(mesh);
+  vtkNew<vtkGracefulRepair> repair;
+  repair->SetInputConnection(voxelize->GetOutputPort());
+  repair->SetSourceData(mesh);
+  vtkNew<vtkGeodesicBFS> bfs;
+  bfs->SetInputConnection(repair->GetOutputPort());
+  vtkNew<vtkDIGExtract> extract;
+  extract->SetInputConnection(bfs->GetOutputPort());
+  vtkNew<vtkVoxelTopology> topology;
+  topology->SetInputConnection(bfs->GetOutputPort());
+  vtkNew<digtest::MessageCapture> capture;
+  for (vtkAlgorithm* filter : std::vector<vtkAlgorithm*>{ voxelize, repair, bfs, extract, topology })
+  {
+    capture->Watch(filter);
+  }
+  extract->Update();
+  topology->Update();
+  EXPECT_HAS(capture->Errors, "NaiveVoxelize: the input has no polygons or triangle strips");
+  EXPECT_EQ(capture->Errors.find("ERROR:"), capture->Errors.rfind("ERROR:")) << capture->Errors;
+  EXPECT_TRUE(capture->Warnings.empty()) << capture->Warnings;
+  EXPECT_EQ(extract->GetTopology()->GetNumberOfRows(), 0);
+  EXPECT_EQ(topology->GetOutput()->GetNumberOfRows(), 0);
+  EXPECT_EQ(dig::FailedStageOf(extract->GetTopology()), "NaiveVoxelize");
+  EXPECT_EQ(dig::FailedStageOf(bfs->GetOutput()), "NaiveVoxelize");
+  // Fixed upstream, the whole chain runs again and carries no mark.
+  voxelize->SetInputData(digtest::MakeTorus());
+  voxelize->SetResolution(32);
+  repair->SetSourceData(voxelize->GetInput());
+  capture->Clear();
+  extract->Update();
+  EXPECT_TRUE(capture->Errors.empty()) << capture->Errors;
+  EXPECT_EQ(extract->GetTopology()->GetNumberOfRows(), 1);
+  EXPECT_EQ(dig::FailedStageOf(extract->GetTopology()), "");
+}
+
+namespace
+{
+/// Aborts its filter at the first progress event, as ParaView's abort button does
+/// (SetAbortExecuteAndUpdateTime), and clears the flag again when the filter reports the abort,
+/// still inside the execution (as ParaView does once the abort is handled).
+struct AbortOnce
+{
+  bool Aborted = false;
+  static void OnProgress(vtkObject* caller, unsigned long, void* data, void* callData)
+  {
+    auto* self = static_cast<AbortOnce*>(data);
+    if (!self->Aborted && *static_cast<double*>(callData) > 0.0)
+    {
+      self->Aborted = true;
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecuteAndUpdateTime();
+    }
+  }
+  static void OnWarning(vtkObject* caller, unsigned long, void*, void*)
+  {
+    static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(0);
+  }
+};
+} // namespace
+
+TEST(Abort, TheNextUpdateExecutesAgain)
+{
+  // (An image whose extent is empty is executed again anyway: its extent misses the update
+  // extent. A voxel list has no extent to tell.)
+  vtkSmartPointer<vtkPolyData> sphere = digtest::MakeSphere(60000);
+  for (const int type : { vtkNaiveVoxelize::VOXEL_LIST, vtkNaiveVoxelize::IMAGE })
+  {
+    SCOPED_TRACE(type == vtkNaiveVoxelize::IMAGE ? "image" : "voxel list");
+    vtkNew<vtkNaiveVoxelize> voxelize;
+    voxelize->SetInputData(sphere);
+    voxelize->SetResolution(64);
+    voxelize->SetOutputType(type);
+    AbortOnce abort;
+    vtkNew<vtkCallbackCommand> progress, warning;
+    progress->SetCallback(AbortOnce::OnProgress);
+    progress->SetClientData(&abort);
+    warning->SetCallback(AbortOnce::OnWarning);
+    const unsigned long progressTag = voxelize->AddObserver(vtkCommand::ProgressEvent, progress);
+    const unsigned long warningTag = voxelize->AddObserver(vtkCommand::WarningEvent, warning);
+    voxelize->Update();
+    ASSERT_TRUE(abort.Aborted);
+    EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
+    voxelize->RemoveObserver(progressTag);
+    voxelize->RemoveObserver(warningTag);
+    // Nothing changed since: the aborted output must not count as up to date.
+    voxelize->Update();
+    EXPECT_GT(voxelize->GetOutput()->GetNumberOfCells(), 0);
+    EXPECT_EQ(dig::FailedStageOf(voxelize->GetOutput()), "");
+  }
+}
