@@ -46,5 +46,8 @@ if (DIG_MPIEXEC)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;VTK_SMP_BACKEND_IN_USE=STDThread")
 endif ()
 
+# dig's mesh readers (Applications/digMeshReader.h): formats, exact cells, broken files.
+dig_add_test(TestMeshReaders TestMeshReaders.cxx
+  LIBRARIES DIGApplication VTK::IOLegacy VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::FiltersCore)
 # The filters on bad input: missing points, no memory, scale factor, NaN seed, abort, one error.
 dig_add_test(TestRobustness TestRobustness.cxx)
