@@ -1,6 +1,7 @@
-# What dig is made of, in a library of its own so that the tests drive the same code in
-# process: the mesh readers (digMeshReader) and VTK's messages collected (digMessages).
-add_library(DIGApplication STATIC digMeshReader.cxx digMessages.cxx)
+# What dig is made of, in a library of its own so that the tests drive the same readers and the
+# same chain in process: the mesh readers (digMeshReader), VTK's messages collected
+# (digMessages), the chain and the worth of its topology table (digChain).
+add_library(DIGApplication STATIC digChain.cxx digMeshReader.cxx digMessages.cxx)
 target_include_directories(DIGApplication PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(DIGApplication
   PUBLIC DIG::Filters VTK::CommonCore VTK::CommonDataModel
@@ -9,5 +10,5 @@ set_property(TARGET DIGApplication PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 # dig: the whole chain from the command line (the README's main job).
 add_executable(dig dig.cxx)
-target_link_libraries(dig PRIVATE DIG::Filters VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::CommonCore)
+target_link_libraries(dig PRIVATE DIGApplication DIG::Filters VTK::IOXML VTK::CommonCore)
 install(TARGETS dig RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

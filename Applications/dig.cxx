@@ -1,92 +1,324 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // dig <mesh> [--resolution N | --scale-factor XI] [--padding P] [--tau T] [--seed x,y,z]
-//     [--output DIR]
+//     [--memory-limit MIB] [--voxel-list] [--timings] [--output DIR]
 // Runs the whole chain NaiveVoxelize -> GracefulRepair -> GeodesicBFS -> DIGExtract on a mesh
-// file (.vtp .stl .ply .obj), writes the outputs and prints the topology table.
+// file (.vtp .vtk .vtu .stl .obj .ply .off, any case), writes the outputs and prints the
+// topology table.
+//
+// Exit status (scripts read the topology's worth from it):
+//   0  the topology was verified: the DIGs' genus agrees with the voxel set's Betti numbers,
+//      which are the mesh's own
+//   1  an error: the mesh could not be read or is invalid, a stage failed (no memory, bad
+//      input), or an output could not be written (the earlier outputs are then left as they were)
+//   2  a usage error: an unknown option, a value that is not a number or is out of range
+//   3  the topology disagrees: two independent readings differ (the reason is on stderr)
+//   4  the topology is unknown: it could not be checked (open or non-manifold mesh, no level
+//      at this tau; the reason is on stderr)
+// Errors and warnings go to stderr, each once; the chain stops at the first error.
+#include "digChain.h"
+#include "digMeshReader.h"
+#include "digMessages.h"
+
 #include "vtkDIGExtract.h"
-#include "vtkGeodesicBFS.h"
-#include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
-#include "vtkVoxelTopology.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkDataSet.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
-#include <vtkSMPTools.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
+#include <vtkVariant.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLWriter.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <set>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
 namespace
 {
-void Usage()
+const char* const UsageText =
+  "usage: dig <mesh> [--resolution N | --scale-factor XI] [--padding P] [--tau T]\n"
+  "           [--seed x,y,z] [--memory-limit MIB] [--voxel-list] [--timings] [--output DIR]\n"
+  "Reads the mesh (.vtp .vtk .vtu .stl .obj .ply .off, in any case; a .vtu or a legacy .vtk\n"
+  "unstructured grid gives its boundary surface), voxelizes it (naive model, default resolution\n"
+  "128), adds the Steiner voxels of the graceful repair, measures geodesic distance from the\n"
+  "seed (world point; default: the first voxel), extracts the DIGs every T voxels (default 5),\n"
+  "writes voxels.vti (voxels.vtp with --voxel-list, the sparse representation for large\n"
+  "resolutions), digs.vtp and levelgraph.vtp to DIR (default: .; it must exist) and prints the\n"
+  "topology read from the DIGs beside the voxel set's Betti numbers. The outputs are written\n"
+  "under temporary names and renamed only when all are complete, so DIR never mixes two runs.\n"
+  "--memory-limit (MiB, default 4096) refuses, before it starts, a mesh whose voxels would need\n"
+  "more memory in the whole chain. Progress goes to stderr (one line rewritten in place on a\n"
+  "terminal), with errors and warnings; the chain stops at the first error.\n"
+  "Exit status: 0 topology verified; 1 error (unreadable or invalid mesh, a failed stage, a\n"
+  "failed write); 2 usage error; 3 topology disagrees; 4 topology unknown (open or\n"
+  "non-manifold mesh, no level at this tau). For 3 and 4 the reason is on stderr.\n";
+
+struct UsageError
 {
-  std::cerr << "usage: dig <mesh.vtp|.stl|.ply|.obj> [--resolution N | --scale-factor XI]\n"
-               "           [--padding P] [--tau T] [--seed x,y,z] [--voxel-list] [--timings]\n"
-               "           [--output DIR]\n"
-               "Voxelizes the mesh (naive model, default resolution 128), adds the Steiner voxels\n"
-               "of the graceful repair, measures geodesic distance from the seed (world point;\n"
-               "default: the first voxel), extracts the DIGs every T voxels (default 5), writes\n"
-               "voxels.vti (voxels.vtp with --voxel-list, the sparse representation for large\n"
-               "resolutions), digs.vtp and levelgraph.vtp to DIR (default: .) and prints the\n"
-               "topology read from the DIGs beside the voxel set's Betti numbers. Each stage's\n"
-               "progress goes to stderr (one line rewritten in place on a terminal).\n";
+  std::string Message;
+};
+
+struct Options
+{
+  std::string Input;
+  std::string OutputDir = ".";
+  dig::ChainSettings Chain;
+  bool Timings = false;
+  bool Help = false;
+};
+
+std::string Quoted(const std::string& text)
+{
+  return "'" + text + "'";
 }
 
-bool EndsWith(const std::string& s, const std::string& suffix)
+long long ParseInteger(const std::string& option, const std::string& text, long long minimum,
+  long long maximum)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  long long value = 0;
+  const char* end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  if (text.empty() || result.ptr != end || result.ec == std::errc::invalid_argument)
+  {
+    throw UsageError{ option + " takes an integer in " + std::to_string(minimum) + " .. " +
+      std::to_string(maximum) + " (got " + Quoted(text) + ")" };
+  }
+  if (result.ec == std::errc::result_out_of_range || value < minimum || value > maximum)
+  {
+    throw UsageError{ option + " must be in " + std::to_string(minimum) + " .. " +
+      std::to_string(maximum) + " (got " + text + ")" };
+  }
+  return value;
 }
 
-vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
+bool ParseFinite(const std::string& text, double& value)
 {
-  if (EndsWith(path, ".vtp"))
+  const char* end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  return !text.empty() && result.ptr == end && result.ec == std::errc() && std::isfinite(value);
+}
+
+std::string FormatNumber(double value)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", value);
+  return buffer;
+}
+
+double ParseReal(const std::string& option, const std::string& text, double minimum, double maximum)
+{
+  double value = 0.0;
+  if (!ParseFinite(text, value))
   {
-    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    throw UsageError{ option + " takes a finite number in " + FormatNumber(minimum) + " .. " +
+      FormatNumber(maximum) + " (got " + Quoted(text) + ")" };
   }
-  if (EndsWith(path, ".stl"))
+  if (value < minimum || value > maximum)
   {
-    auto reader = vtkSmartPointer<vtkSTLReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    throw UsageError{ option + " must be in " + FormatNumber(minimum) + " .. " +
+      FormatNumber(maximum) + " (got " + text + ")" };
   }
-  if (EndsWith(path, ".ply"))
+  return value;
+}
+
+std::array<double, 3> ParseSeed(const std::string& text)
+{
+  std::vector<std::string> parts(1);
+  for (char c : text)
   {
-    auto reader = vtkSmartPointer<vtkPLYReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    if (c == ',')
+    {
+      parts.emplace_back();
+    }
+    else
+    {
+      parts.back() += c;
+    }
   }
-  if (EndsWith(path, ".obj"))
+  if (parts.size() != 3)
   {
-    auto reader = vtkSmartPointer<vtkOBJReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    throw UsageError{ "--seed takes exactly three numbers x,y,z (got " + Quoted(text) + ")" };
   }
-  return nullptr;
+  std::array<double, 3> seed;
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    double value;
+    const char* end = parts[a].data() + parts[a].size();
+    const auto result = std::from_chars(parts[a].data(), end, value);
+    if (parts[a].empty() || result.ptr != end || result.ec != std::errc())
+    {
+      throw UsageError{ "--seed takes three numbers x,y,z (got " + Quoted(text) + ")" };
+    }
+    if (!std::isfinite(value))
+    {
+      throw UsageError{ "--seed has a NaN or infinite coordinate (got " + Quoted(text) +
+        "): give a point on the surface" };
+    }
+    seed[a] = value;
+  }
+  return seed;
+}
+
+Options ParseOptions(int argc, char* argv[])
+{
+  Options options;
+  vtkNew<vtkNaiveVoxelize> voxelize; // the ranges are the filters' own
+  vtkNew<vtkDIGExtract> extract;
+  std::set<std::string> seen;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h")
+    {
+      options.Help = true;
+      return options;
+    }
+    if (arg.size() > 1 && arg[0] == '-')
+    {
+      if (!seen.insert(arg).second)
+      {
+        throw UsageError{ arg + " is given twice" };
+      }
+    }
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc)
+      {
+        throw UsageError{ arg + " needs a value" };
+      }
+      return argv[++i];
+    };
+    if (arg == "--resolution")
+    {
+      options.Chain.Resolution = int(ParseInteger(
+        arg, value(), voxelize->GetResolutionMinValue(), voxelize->GetResolutionMaxValue()));
+    }
+    else if (arg == "--scale-factor")
+    {
+      options.Chain.ScaleFactor = ParseReal(
+        arg, value(), voxelize->GetScaleFactorMinValue(), voxelize->GetScaleFactorMaxValue());
+    }
+    else if (arg == "--padding")
+    {
+      options.Chain.Padding = int(
+        ParseInteger(arg, value(), voxelize->GetPaddingMinValue(), voxelize->GetPaddingMaxValue()));
+    }
+    else if (arg == "--tau")
+    {
+      options.Chain.Tau =
+        int(ParseInteger(arg, value(), extract->GetTauMinValue(), extract->GetTauMaxValue()));
+    }
+    else if (arg == "--memory-limit")
+    {
+      options.Chain.MemoryLimit = ParseReal(
+        arg, value(), voxelize->GetMemoryLimitMinValue(), voxelize->GetMemoryLimitMaxValue());
+    }
+    else if (arg == "--seed")
+    {
+      options.Chain.Seed = ParseSeed(value());
+      options.Chain.HasSeed = true;
+    }
+    else if (arg == "--voxel-list")
+    {
+      options.Chain.VoxelList = true;
+    }
+    else if (arg == "--timings")
+    {
+      options.Timings = true;
+    }
+    else if (arg == "--output")
+    {
+      options.OutputDir = value();
+      if (options.OutputDir.empty() || options.OutputDir.rfind("--", 0) == 0)
+      {
+        throw UsageError{ "--output needs a folder (got " +
+          (options.OutputDir.empty() ? std::string("an empty name") : "the option " + options.OutputDir) +
+          ")" };
+      }
+    }
+    else if (arg.size() > 1 && arg[0] == '-')
+    {
+      throw UsageError{ "unknown option " + arg };
+    }
+    else if (!options.Input.empty())
+    {
+      throw UsageError{ "one mesh at a time (got " + options.Input + " and " + arg + ")" };
+    }
+    else
+    {
+      options.Input = arg;
+    }
+  }
+  if (seen.count("--resolution") && seen.count("--scale-factor"))
+  {
+    throw UsageError{ "--resolution and --scale-factor exclude each other: give one" };
+  }
+  if (options.Input.empty())
+  {
+    throw UsageError{ "no mesh given" };
+  }
+  if (!dig::IsMeshExtension(options.Input))
+  {
+    const std::size_t dot = options.Input.find_last_of('.');
+    const std::size_t slash = options.Input.find_last_of('/');
+    const bool hasExtension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    throw UsageError{ "cannot read " + options.Input + ": " +
+      (hasExtension ? "unknown extension '" + options.Input.substr(dot) + "'" : std::string("no extension")) +
+      " (accepted, in any case: " + dig::AcceptedMeshExtensions() + ")" };
+  }
+  return options;
+}
+
+/// The filters' messages speak of their properties; dig's users set options.
+std::string InDigTerms(std::string message)
+{
+  const std::pair<const char*, const char*> terms[] = { { "MemoryLimit", "--memory-limit" },
+    { "ScaleFactor", "--scale-factor" }, { "Resolution", "--resolution" },
+    { "Padding", "--padding" }, { "Tau", "--tau" }, { "(OutputType)", "(--voxel-list)" },
+    { "SeedTolerance", "the seed tolerance" } };
+  auto isWord = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const auto& term : terms)
+  {
+    const std::string from = term.first;
+    std::size_t at = 0;
+    while ((at = message.find(from, at)) != std::string::npos)
+    {
+      const bool wordStart = at == 0 || !isWord(message[at - 1]) || !isWord(from.front());
+      const bool wordEnd = at + from.size() >= message.size() ||
+        !isWord(message[at + from.size()]) || !isWord(from.back());
+      if (wordStart && wordEnd)
+      {
+        message.replace(at, from.size(), term.second);
+        at += std::strlen(term.second);
+      }
+      else
+      {
+        at += from.size();
+      }
+    }
+  }
+  return message;
 }
 
 // Progress of the stage being updated, on stderr so that it never mixes with the table on
@@ -98,26 +330,35 @@ struct ProgressLine
   const char* Stage = "";
   std::chrono::steady_clock::time_point Start;
   int Shown = -1; // last percent written (terminal) or last quarter written (plain lines)
+  double Base = 0.0, Span = 1.0; // a part of the stage reports progress (writing: one file)
 
   double Elapsed() const
   {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
   }
+  void Write(const char* state, bool last) const
+  {
+    std::fprintf(stderr, this->Terminal ? "\r%-22s %4s %8.2f s%s" : "dig: %-22s %4s %8.2f s%s",
+      this->Stage, state, this->Elapsed(), last || !this->Terminal ? "\n" : "");
+    std::fflush(stderr);
+  }
   void Write(int percent, bool last) const
   {
-    std::fprintf(stderr, this->Terminal ? "\r%-22s %3d%% %8.2f s%s" : "dig: %-22s %3d%% %8.2f s%s",
-      this->Stage, percent, this->Elapsed(), last || !this->Terminal ? "\n" : "");
-    std::fflush(stderr);
+    const std::string state = std::to_string(percent) + "%";
+    this->Write(state.c_str(), last);
   }
   void Begin(const char* stage)
   {
     this->Stage = stage;
     this->Start = std::chrono::steady_clock::now();
     this->Shown = 0;
+    this->Base = 0.0;
+    this->Span = 1.0;
     this->Write(0, false);
   }
   void Update(double progress)
   {
+    progress = this->Base + this->Span * progress;
     const int percent = std::min(99, std::max(0, int(progress * 100.0))); // 100 is End's
     const int shown = this->Terminal ? percent : percent / 25;
     if (shown > this->Shown)
@@ -127,6 +368,7 @@ struct ProgressLine
     }
   }
   void End() const { this->Write(100, true); }
+  void Fail() const { this->Write("fail", true); }
 };
 
 void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
@@ -142,179 +384,229 @@ void PrintRow(vtkTable* table)
     std::printf("  %-22s %s\n", column->GetName(), column->GetVariantValue(0).ToString().c_str());
   }
 }
+
+/// Prints the messages of a stage that arrived since `first`, each once; returns the errors'
+/// count.
+std::size_t ReportMessages(const dig::MessageCollector* messages, std::size_t firstError,
+  std::size_t firstWarning)
+{
+  std::set<std::string> said;
+  for (std::size_t i = firstWarning; i < messages->Warnings.size(); ++i)
+  {
+    if (said.insert(messages->Warnings[i]).second)
+    {
+      std::fprintf(stderr, "dig: warning: %s\n", InDigTerms(messages->Warnings[i]).c_str());
+    }
+  }
+  for (std::size_t i = firstError; i < messages->Errors.size(); ++i)
+  {
+    if (said.insert(messages->Errors[i]).second)
+    {
+      std::fprintf(stderr, "dig: error: %s\n", InDigTerms(messages->Errors[i]).c_str());
+    }
+  }
+  return messages->Errors.size() - firstError;
+}
+
+/// One output file: written under a temporary name beside its final one.
+struct OutputFile
+{
+  std::string Name;
+  vtkSmartPointer<vtkXMLWriter> Writer;
+  std::string Path, Temporary;
+};
+
+bool IsDirectory(const std::string& path)
+{
+  struct stat info;
+  return stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+
+/// Writes every output under a temporary name in `dir`, then renames them all; on any failure
+/// removes the temporary files and leaves the folder as it was. A file of the other voxel
+/// representation (voxels.vti beside a new voxels.vtp, or the reverse) is removed after.
+bool WriteOutputs(std::vector<OutputFile>& files, const std::string& dir, const std::string& stale,
+  ProgressLine& progress, std::string& error)
+{
+  const std::string pid = std::to_string(getpid());
+  auto removeTemporaries = [&files]() {
+    for (const OutputFile& file : files)
+    {
+      std::remove(file.Temporary.c_str());
+    }
+  };
+  for (std::size_t i = 0; i < files.size(); ++i)
+  {
+    OutputFile& file = files[i];
+    file.Path = dir + "/" + file.Name;
+    file.Temporary = dir + "/." + file.Name + ".dig-" + pid + ".tmp";
+    progress.Base = double(i) / double(files.size());
+    progress.Span = 1.0 / double(files.size());
+    // Inline binary: Debian 12's expat makes VTK 9.2 unable to read appended-mode files back.
+    file.Writer->SetDataModeToBinary();
+    file.Writer->SetFileName(file.Temporary.c_str());
+    errno = 0;
+    const int written = file.Writer->Write();
+    struct stat info;
+    if (!written || file.Writer->GetErrorCode() != 0 || stat(file.Temporary.c_str(), &info) != 0 ||
+      info.st_size == 0)
+    {
+      error = "cannot write " + file.Path + (errno ? std::string(": ") + std::strerror(errno) : "") +
+        (file.Writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError ? " (disk full)" : "") +
+        "; the folder is left as it was";
+      removeTemporaries();
+      return false;
+    }
+  }
+  for (const OutputFile& file : files)
+  {
+    if (std::rename(file.Temporary.c_str(), file.Path.c_str()) != 0)
+    {
+      error = "cannot rename " + file.Temporary + " to " + file.Path + ": " + std::strerror(errno);
+      removeTemporaries();
+      return false;
+    }
+  }
+  const std::string stalePath = dir + "/" + stale;
+  struct stat info;
+  if (stat(stalePath.c_str(), &info) == 0 && std::remove(stalePath.c_str()) != 0)
+  {
+    error = "cannot remove " + stalePath + " of an earlier run: " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  std::string input, outputDir = ".";
-  int resolution = 128, padding = 2, tau = 5;
-  double scaleFactor = 0.0;
-  bool hasSeed = false, voxelList = false, timings = false;
-  double seed[3] = { 0, 0, 0 };
-  for (int i = 1; i < argc; ++i)
+  Options options;
+  try
   {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        std::cerr << "dig: " << arg << " needs a value\n";
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (arg == "--resolution")
-      resolution = std::atoi(value().c_str());
-    else if (arg == "--scale-factor")
-      scaleFactor = std::atof(value().c_str());
-    else if (arg == "--padding")
-      padding = std::atoi(value().c_str());
-    else if (arg == "--tau")
-      tau = std::atoi(value().c_str());
-    else if (arg == "--seed")
-    {
-      const std::string text = value();
-      if (std::sscanf(text.c_str(), "%lf,%lf,%lf", &seed[0], &seed[1], &seed[2]) != 3)
-      {
-        std::cerr << "dig: --seed takes x,y,z (got " << text << ")\n";
-        return 2;
-      }
-      hasSeed = true;
-    }
-    else if (arg == "--voxel-list")
-      voxelList = true;
-    else if (arg == "--timings")
-      timings = true;
-    else if (arg == "--output")
-      outputDir = value();
-    else if (arg == "--help" || arg == "-h")
-    {
-      Usage();
-      return 0;
-    }
-    else if (!arg.empty() && arg[0] == '-')
-    {
-      std::cerr << "dig: unknown option " << arg << "\n";
-      Usage();
-      return 2;
-    }
-    else
-      input = arg;
+    options = ParseOptions(argc, argv);
   }
-  if (input.empty())
+  catch (const UsageError& usage)
   {
-    Usage();
+    std::fprintf(stderr, "dig: %s\nRun 'dig --help' for the options.\n", usage.Message.c_str());
     return 2;
   }
-  vtkSmartPointer<vtkAlgorithm> reader = MakeReader(input);
-  if (!reader)
+  if (options.Help)
   {
-    std::cerr << "dig: cannot read " << input << " (expected .vtp, .stl, .ply or .obj)\n";
-    return 2;
+    std::fputs(UsageText, stdout);
+    return 0;
   }
-  if (access(input.c_str(), R_OK) != 0)
+  const std::string& input = options.Input;
+  const std::string& outputDir = options.OutputDir;
+  if (!IsDirectory(outputDir))
   {
-    std::cerr << "dig: cannot open " << input << "\n";
-    return 2;
+    std::fprintf(stderr, "dig: error: the output folder %s does not exist (or is not a folder)\n",
+      outputDir.c_str());
+    return 1;
   }
 
+  // Every VTK message is collected and said once, in dig's terms, between the progress lines.
+  dig::ScopedMessageCapture capture;
+  dig::MessageCollector* messages = capture.Collector();
   ProgressLine progressLine;
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(OnProgress);
   progress->SetClientData(&progressLine);
-  reader->AddObserver(vtkCommand::ProgressEvent, progress);
+  std::vector<std::pair<const char*, double>> seconds;
 
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputConnection(reader->GetOutputPort());
-  if (scaleFactor > 0.0)
+  progressLine.Begin("read");
+  std::string readError;
+  std::vector<std::string> readWarnings;
+  vtkSmartPointer<vtkPolyData> mesh = dig::ReadMesh(input, readError, &readWarnings);
+  seconds.emplace_back("read", progressLine.Elapsed());
+  if (!mesh)
   {
-    voxelize->SetSizingModeToScaleFactor();
-    voxelize->SetScaleFactor(scaleFactor);
+    progressLine.Fail();
+    std::fprintf(stderr, "dig: error: cannot read %s: %s\n", input.c_str(), readError.c_str());
+    return 1;
   }
-  else
+  progressLine.End();
+  for (const std::string& warning : readWarnings)
   {
-    voxelize->SetResolution(resolution);
+    std::fprintf(stderr, "dig: warning: %s: %s\n", input.c_str(), warning.c_str());
   }
-  voxelize->SetPadding(padding);
-  voxelize->SetOutputType(voxelList ? vtkNaiveVoxelize::VOXEL_LIST : vtkNaiveVoxelize::IMAGE);
-  voxelize->AddObserver(vtkCommand::ProgressEvent, progress);
 
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceConnection(reader->GetOutputPort());
-  repair->AddObserver(vtkCommand::ProgressEvent, progress);
-
-  vtkNew<vtkGeodesicBFS> bfs;
-  bfs->SetInputConnection(repair->GetOutputPort());
-  if (hasSeed)
+  dig::Chain chain(mesh, options.Chain);
+  for (const dig::Chain::Stage& stage : chain.Stages())
   {
-    bfs->SetSeedMode(vtkGeodesicBFS::POINT);
-    bfs->SetSeedPoint(seed);
-  }
-  bfs->AddObserver(vtkCommand::ProgressEvent, progress);
-
-  vtkNew<vtkDIGExtract> extract;
-  extract->SetInputConnection(bfs->GetOutputPort());
-  extract->SetTau(tau);
-  extract->AddObserver(vtkCommand::ProgressEvent, progress);
-
-  vtkNew<vtkVoxelTopology> naiveTopology;
-  naiveTopology->SetInputConnection(voxelize->GetOutputPort());
-  naiveTopology->AddObserver(vtkCommand::ProgressEvent, progress);
-
-  // Each stage updated on its own, so that --timings can say where the time goes.
-  const std::pair<const char*, vtkAlgorithm*> stages[] = { { "read", reader },
-    { "NaiveVoxelize", voxelize }, { "GracefulRepair", repair }, { "GeodesicBFS", bfs },
-    { "DIGExtract", extract }, { "VoxelTopology (naive)", naiveTopology } };
-  std::vector<double> seconds;
-  for (const auto& stage : stages)
-  {
-    progressLine.Begin(stage.first);
-    stage.second->Update();
-    seconds.push_back(progressLine.Elapsed());
-    progressLine.End();
-  }
-  if (timings)
-  {
-    for (std::size_t i = 0; i < seconds.size(); ++i)
+    stage.Algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
+    const std::size_t errors = messages->Errors.size(), warnings = messages->Warnings.size();
+    progressLine.Begin(stage.Name);
+    stage.Algorithm->Update();
+    seconds.emplace_back(stage.Name, progressLine.Elapsed());
+    const bool failed = dig::Chain::Failed(stage) || messages->Errors.size() > errors;
+    if (failed)
     {
-      std::printf("  %-22s %8.3f s\n", stages[i].first, seconds[i]);
+      progressLine.Fail();
+    }
+    else
+    {
+      progressLine.End();
+    }
+    if (ReportMessages(messages, errors, warnings) == 0 && failed)
+    {
+      std::fprintf(stderr, "dig: error: %s stopped without a result\n", stage.Name);
+    }
+    if (failed)
+    {
+      return 1;
     }
   }
-  vtkDataSet* voxels = bfs->GetOutput();
-  vtkTable* table = extract->GetTopology();
-  if (voxels->GetNumberOfPoints() == 0 || table->GetNumberOfRows() == 0)
+  const dig::TopologyVerdict verdict = dig::JudgeTopology(chain.Topology(), chain.Voxels());
+  for (const std::string& warning : verdict.Warnings)
   {
-    std::cerr << "dig: the chain produced no result (see the errors above)\n";
-    return 1;
+    std::fprintf(stderr, "dig: warning: %s\n", warning.c_str());
   }
 
-  // Inline binary: Debian 12's expat makes VTK 9.2 unable to read appended-mode files back.
-  const std::string voxelFile = outputDir + (voxelList ? "/voxels.vtp" : "/voxels.vti");
-  vtkSmartPointer<vtkXMLWriter> voxelWriter;
+  const bool voxelList = options.Chain.VoxelList;
+  std::vector<OutputFile> files(3);
+  files[0].Name = voxelList ? "voxels.vtp" : "voxels.vti";
   if (voxelList)
   {
-    voxelWriter = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    files[0].Writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   }
   else
   {
-    voxelWriter = vtkSmartPointer<vtkXMLImageDataWriter>::New();
+    files[0].Writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
   }
-  voxelWriter->SetDataModeToBinary();
-  voxelWriter->SetInputConnection(bfs->GetOutputPort());
-  voxelWriter->SetFileName(voxelFile.c_str());
-  vtkNew<vtkXMLPolyDataWriter> polyWriter;
-  polyWriter->SetDataModeToBinary();
-  polyWriter->SetInputConnection(extract->GetOutputPort(0));
-  polyWriter->SetFileName((outputDir + "/digs.vtp").c_str());
-  if (!voxelWriter->Write() || !polyWriter->Write())
+  files[0].Writer->SetInputDataObject(chain.Voxels());
+  files[1].Name = "digs.vtp";
+  files[1].Writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  files[1].Writer->SetInputDataObject(chain.DIGs());
+  files[2].Name = "levelgraph.vtp";
+  files[2].Writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  files[2].Writer->SetInputDataObject(chain.LevelGraph());
+  for (OutputFile& file : files)
   {
-    std::cerr << "dig: cannot write to " << outputDir << "\n";
-    return 1;
+    file.Writer->AddObserver(vtkCommand::ProgressEvent, progress);
   }
-  polyWriter->SetInputConnection(extract->GetOutputPort(1));
-  polyWriter->SetFileName((outputDir + "/levelgraph.vtp").c_str());
-  polyWriter->Write();
+  progressLine.Begin("write");
+  std::string writeError;
+  const bool wrote =
+    WriteOutputs(files, outputDir, voxelList ? "voxels.vti" : "voxels.vtp", progressLine, writeError);
+  seconds.emplace_back("write", progressLine.Elapsed());
+  if (wrote)
+  {
+    progressLine.End();
+  }
+  else
+  {
+    progressLine.Fail();
+    std::fprintf(stderr, "dig: error: %s\n", writeError.c_str());
+  }
 
+  if (options.Timings)
+  {
+    for (const auto& stage : seconds)
+    {
+      std::printf("  %-22s %8.3f s\n", stage.first, stage.second);
+    }
+  }
+  vtkDataSet* voxels = chain.Voxels();
   vtkFieldData* fd = voxels->GetFieldData();
   auto field = [fd](const char* name) {
     vtkAbstractArray* a = fd->GetAbstractArray(name);
@@ -333,14 +625,40 @@ int main(int argc, char* argv[])
     field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
     field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTunnelSteinerVoxels").c_str());
   vtkDataArray* seeds = fd->GetArray("SeedVoxels");
-  std::printf("  seed voxel (%g, %g, %g), largest geodesic distance %s, tau %d\n",
-    seeds->GetComponent(0, 0), seeds->GetComponent(0, 1), seeds->GetComponent(0, 2),
-    field("MaximumGeodesicDistance").c_str(), tau);
+  if (seeds && seeds->GetNumberOfTuples() > 0 && seeds->GetNumberOfComponents() == 3)
+  {
+    std::printf("  seed voxel (%g, %g, %g), largest geodesic distance %s, tau %d\n",
+      seeds->GetComponent(0, 0), seeds->GetComponent(0, 1), seeds->GetComponent(0, 2),
+      field("MaximumGeodesicDistance").c_str(), options.Chain.Tau);
+  }
   std::printf("Naive voxel set N(S) alone:\n");
-  PrintRow(naiveTopology->GetOutput());
+  PrintRow(chain.NaiveTopology());
   std::printf("Topology read from the DIGs (and the repaired voxel set's Betti numbers):\n");
-  PrintRow(table);
-  std::printf("Wrote %s, %s/digs.vtp, %s/levelgraph.vtp\n", voxelFile.c_str(),
-    outputDir.c_str(), outputDir.c_str());
-  return 0;
+  PrintRow(chain.Topology());
+  if (!wrote)
+  {
+    return 1;
+  }
+  std::printf("Wrote %s, %s, %s\n", files[0].Path.c_str(), files[1].Path.c_str(),
+    files[2].Path.c_str());
+
+  switch (verdict.Result)
+  {
+    case dig::TopologyVerdict::Verified:
+      std::printf("Topology verified\n");
+      break;
+    case dig::TopologyVerdict::Disagrees:
+      std::printf("Topology NOT verified: the readings disagree (exit status 3)\n");
+      break;
+    case dig::TopologyVerdict::Unknown:
+      std::printf("Topology NOT verified: unknown (exit status 4)\n");
+      break;
+  }
+  for (const std::string& reason : verdict.Reasons)
+  {
+    std::fprintf(stderr, "dig: topology %s: %s\n",
+      verdict.Result == dig::TopologyVerdict::Disagrees ? "disagrees" : "unknown",
+      InDigTerms(reason).c_str());
+  }
+  return int(verdict.Result);
 }

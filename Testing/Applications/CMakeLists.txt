@@ -8,3 +8,14 @@ add_test(NAME TestDigProgress
     -P "${CMAKE_CURRENT_SOURCE_DIR}/TestDigProgress.cmake")
 set_tests_properties(TestDigProgress PROPERTIES LABELS "application" TIMEOUT 120
   ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
+
+# TestDigApplication: dig on hostile meshes, options and folders (issue 13): documented exit
+# status, one clear message, outputs never lost; each case in a child process with a time limit.
+find_package(GTest REQUIRED)
+add_executable(TestDigApplication TestDigApplication.cxx)
+target_link_libraries(TestDigApplication PRIVATE DIGTestSupport GTest::gtest
+  VTK::IOLegacy VTK::IOXML VTK::FiltersCore)
+add_test(NAME TestDigApplication
+  COMMAND TestDigApplication "$<TARGET_FILE:dig>" "${CMAKE_CURRENT_BINARY_DIR}/TestDigApplication")
+set_tests_properties(TestDigApplication PROPERTIES LABELS "application" TIMEOUT 300
+  ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")

@@ -12,7 +12,7 @@ if (NOT rc EQUAL 0)
 endif ()
 
 foreach (stage IN ITEMS "read" "NaiveVoxelize" "GracefulRepair" "GeodesicBFS" "DIGExtract"
-    "VoxelTopology \\(naive\\)")
+    "VoxelTopology \\(naive\\)" "write")
   foreach (percent IN ITEMS 0 100)
     if (NOT err MATCHES "(^|\n)dig: ${stage} +${percent}% +[0-9]+\\.[0-9][0-9] s\n")
       message(FATAL_ERROR "no '${percent}%' progress line for stage ${stage} on stderr")
@@ -23,7 +23,7 @@ endforeach ()
 string(REGEX REPLACE "dig: ([^\n]*[^ \n]) +100%[^\n]*\n" "[\\1]" ends "${err}")
 string(REGEX MATCHALL "\\[[^]]*\\]" ends "${ends}")
 set(expected "[read]" "[NaiveVoxelize]" "[GracefulRepair]" "[GeodesicBFS]" "[DIGExtract]"
-  "[VoxelTopology (naive)]")
+  "[VoxelTopology (naive)]" "[write]")
 if (NOT ends STREQUAL expected)
   message(FATAL_ERROR "stage ends out of order: ${ends}")
 endif ()

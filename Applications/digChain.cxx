@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "digChain.h"
+
+#include "digImageBridge.h"
+#include "digMeshTopology.h"
+#include "digVoxelTopology.h"
+#include "vtkDIGExtract.h"
+#include "vtkGeodesicBFS.h"
+#include "vtkGracefulRepair.h"
+#include "vtkNaiveVoxelize.h"
+#include "vtkVoxelTopology.h"
+
+#include <vtkAbstractArray.h>
+#include <vtkDataSet.h>
+#include <vtkPolyData.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
+
+#include <sstream>
+
+namespace dig
+{
+
+Chain::Chain(vtkPolyData* mesh, const ChainSettings& settings)
+{
+  this->Voxelize->SetInputData(mesh);
+  if (settings.ScaleFactor > 0.0)
+  {
+    this->Voxelize->SetSizingModeToScaleFactor();
+    this->Voxelize->SetScaleFactor(settings.ScaleFactor);
+  }
+  else
+  {
+    this->Voxelize->SetResolution(settings.Resolution);
+  }
+  this->Voxelize->SetPadding(settings.Padding);
+  this->Voxelize->SetMemoryLimit(settings.MemoryLimit);
+  this->Voxelize->SetOutputType(
+    settings.VoxelList ? vtkNaiveVoxelize::VOXEL_LIST : vtkNaiveVoxelize::IMAGE);
+
+  this->Repair->SetInputConnection(this->Voxelize->GetOutputPort());
+  this->Repair->SetSourceData(mesh);
+
+  this->BFS->SetInputConnection(this->Repair->GetOutputPort());
+  if (settings.HasSeed)
+  {
+    this->BFS->SetSeedMode(vtkGeodesicBFS::POINT);
+    this->BFS->SetSeedPoint(settings.Seed[0], settings.Seed[1], settings.Seed[2]);
+  }
+
+  this->Extract->SetInputConnection(this->BFS->GetOutputPort());
+  this->Extract->SetTau(settings.Tau);
+
+  this->NaiveVoxelTopology->SetInputConnection(this->Voxelize->GetOutputPort());
+
+  this->StageList = { { "NaiveVoxelize", this->Voxelize }, { "GracefulRepair", this->Repair },
+    { "GeodesicBFS", this->BFS }, { "DIGExtract", this->Extract },
+    { "VoxelTopology (naive)", this->NaiveVoxelTopology } };
+}
+
+Chain::~Chain() = default;
+
+bool Chain::Failed(const Stage& stage)
+{
+  for (int port = 0; port < stage.Algorithm->GetNumberOfOutputPorts(); ++port)
+  {
+    if (!FailedStageOf(stage.Algorithm->GetOutputDataObject(port)).empty())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+vtkDataSet* Chain::Voxels() const
+{
+  return this->BFS->GetOutput();
+}
+
+vtkPolyData* Chain::DIGs() const
+{
+  return this->Extract->GetDIGs();
+}
+
+vtkPolyData* Chain::LevelGraph() const
+{
+  return this->Extract->GetLevelGraph();
+}
+
+vtkTable* Chain::Topology() const
+{
+  return this->Extract->GetTopology();
+}
+
+vtkTable* Chain::NaiveTopology() const
+{
+  return this->NaiveVoxelTopology->GetOutput();
+}
+
+namespace
+{
+/// The first-row value of `column`, when the table has it and it is a number.
+bool TableNumber(vtkTable* table, const char* column, long long& value)
+{
+  vtkAbstractArray* array = table ? table->GetColumnByName(column) : nullptr;
+  if (!array || array->GetNumberOfValues() < 1)
+  {
+    return false;
+  }
+  bool valid = false;
+  value = array->GetVariantValue(0).ToLongLong(&valid);
+  return valid;
+}
+
+std::string TableText(vtkTable* table, const char* column)
+{
+  vtkAbstractArray* array = table ? table->GetColumnByName(column) : nullptr;
+  return array && array->GetNumberOfValues() > 0 ? array->GetVariantValue(0).ToString()
+                                                  : std::string();
+}
+} // namespace
+
+TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels)
+{
+  TopologyVerdict verdict;
+  std::vector<std::string> disagreements, unknowns;
+
+  long long agrees = -1, genus = -1, voxelGenus = -1, levels = -1;
+  const bool hasAgrees = TableNumber(topology, "Agrees", agrees);
+  TableNumber(topology, "Genus", genus);
+  TableNumber(topology, "VoxelGenus", voxelGenus);
+  const bool hasLevels = TableNumber(topology, "NumberOfLevels", levels);
+  const std::string note = TableText(topology, "TopologyNote");
+  if (hasLevels && levels == 0)
+  {
+    // Without a level the DIGs say nothing: a genus read from them is no disagreement.
+    unknowns.push_back("no level lies within the geodesic distances (Tau is larger than the "
+                       "largest distance)" +
+      (note.empty() ? std::string() : ": " + note));
+  }
+  else if (hasAgrees && agrees == 0)
+  {
+    std::ostringstream reason;
+    reason << "the genus read from the DIGs (" << genus << ") is not the voxel set's ("
+           << voxelGenus << ")";
+    disagreements.push_back(note.empty() ? reason.str() : note);
+  }
+  else if (!hasAgrees || agrees != 1)
+  {
+    unknowns.push_back(note.empty() ? "the topology table does not say that its genus was checked"
+                                    : note);
+  }
+
+  MeshTopologyResult mesh;
+  std::string meshHasNoGenus;
+  if (GetMeshTopologyFields(voxels, mesh))
+  {
+    if (!mesh.IsClosed || !mesh.IsManifold || !mesh.HasGenus())
+    {
+      meshHasNoGenus = "the mesh has no genus: " +
+        (mesh.Note.empty() ? std::string(mesh.IsClosed ? "it is not manifold" : "it is open")
+                           : mesh.Note);
+      verdict.Warnings.push_back(
+        meshHasNoGenus + "; the numbers read from its voxels are not the object's");
+    }
+    else
+    {
+      VoxelTopologyResult voxelTopology;
+      long long b0, b1, b2, chi;
+      if (TableNumber(topology, "B0", b0) && TableNumber(topology, "B1", b1) &&
+        TableNumber(topology, "B2", b2) && TableNumber(topology, "EulerCharacteristic", chi))
+      {
+        voxelTopology.B0 = b0;
+        voxelTopology.B1 = b1;
+        voxelTopology.B2 = b2;
+        voxelTopology.EulerCharacteristic = chi;
+        const TopologyComparison comparison = MeshTopology::Compare(mesh, voxelTopology);
+        if (comparison.Preserved == 0)
+        {
+          disagreements.push_back("the voxel set does not have the mesh's topology (" +
+            comparison.Note + "; the mesh has genus " + std::to_string(mesh.Genus) +
+            "): raise the resolution");
+        }
+      }
+      else
+      {
+        unknowns.push_back("the topology table lacks the voxel set's Betti numbers");
+      }
+    }
+  }
+  else
+  {
+    unknowns.push_back("the voxel set does not carry its mesh's topology");
+  }
+
+  if (!meshHasNoGenus.empty())
+  {
+    // Whatever the voxels say, the object's genus is not defined.
+    verdict.Result = TopologyVerdict::Unknown;
+    verdict.Reasons.push_back(meshHasNoGenus);
+  }
+  else if (!disagreements.empty())
+  {
+    verdict.Result = TopologyVerdict::Disagrees;
+    verdict.Reasons = disagreements;
+  }
+  else if (!unknowns.empty())
+  {
+    verdict.Result = TopologyVerdict::Unknown;
+    verdict.Reasons = unknowns;
+  }
+  else
+  {
+    verdict.Result = TopologyVerdict::Verified;
+  }
+  return verdict;
+}
+
+} // namespace dig
