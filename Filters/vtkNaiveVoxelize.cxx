@@ -15,7 +15,9 @@
 #include <vtkPolyData.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 vtkStandardNewMacro(vtkNaiveVoxelize);
@@ -99,6 +101,21 @@ bool vtkNaiveVoxelize::ComputeLattice(
         << "], beyond the supported range [" << dig::MinimumCoordinate << ", "
         << dig::MaximumCoordinate
         << "] (huge coordinates or scale factor; the lattice is anchored at the world origin).";
+      error = message.str();
+      return false;
+    }
+  }
+  if (this->OutputType == VOXEL_LIST)
+  {
+    // A voxel list keeps its voxel centres as float points.
+    const double reach = std::max(std::fabs(double(cells[0])), std::fabs(double(cells[1] + 1))) / xi;
+    const double reachYZ = std::max({ std::fabs(double(cells[2])), std::fabs(double(cells[3] + 1)),
+                             std::fabs(double(cells[4])), std::fabs(double(cells[5] + 1)) }) / xi;
+    if (std::max(reach, reachYZ) > double(std::numeric_limits<float>::max()))
+    {
+      message << "the mesh reaches world coordinates of " << std::max(reach, reachYZ)
+              << ", beyond the float range of a voxel list's points; choose the image output "
+                 "(OutputType).";
       error = message.str();
       return false;
     }
@@ -269,6 +286,13 @@ int vtkNaiveVoxelize::RequestData(
   if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks, &degenerate))
   {
     vtkWarningMacro("NaiveVoxelize: aborted.");
+    return 1;
+  }
+  if (voxels.Empty())
+  {
+    // Every triangle has zero area at this scale (e.g. one far-away point shrinks the rest).
+    vtkErrorMacro("NaiveVoxelize: no voxel: all " << soup.Size() << " triangles have zero area at "
+                                                   "scale factor " << xi << ".");
     return 1;
   }
 

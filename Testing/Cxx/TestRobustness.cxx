@@ -43,6 +43,7 @@ namespace
 vtkSmartPointer<vtkPolyData> TetrahedronNaming(vtkIdType badId, bool asStrip = false)
 {
   vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
   points->InsertNextPoint(0, 0, 0);
   points->InsertNextPoint(4, 0, 0);
   points->InsertNextPoint(0, 4, 0);
@@ -353,6 +354,57 @@ TEST(ScaleFactor, ValuesOutsideItsRangeAreRefusedNotClamped)
       EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
     }
   }
+}
+
+TEST(FarPoints, OnePointFarAwayIsHandledOrRefusedWithTheReason)
+{
+  // One corner of the tetrahedron at -1e300 (found by TestFuzzMeshes): Resolution mode shrinks
+  // the others to a point. A voxel list cannot hold such coordinates in its float points; the
+  // image can. With every triangle collapsed to zero area there is no voxel at all: an error.
+  vtkSmartPointer<vtkPolyData> far = TetrahedronNaming(3);
+  far->GetPoints()->SetPoint(3, 0, 0, -1e300);
+  for (const int type : { vtkNaiveVoxelize::VOXEL_LIST, vtkNaiveVoxelize::IMAGE })
+  {
+    vtkNew<vtkNaiveVoxelize> voxelize;
+    vtkNew<digtest::MessageCapture> capture;
+    capture->Watch(voxelize);
+    voxelize->SetInputData(far);
+    voxelize->SetResolution(16);
+    voxelize->SetOutputType(type);
+    voxelize->Update();
+    if (type == vtkNaiveVoxelize::VOXEL_LIST)
+    {
+      EXPECT_HAS(capture->Errors, "beyond the float range of a voxel list's points; choose the image output");
+      EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
+    }
+    else
+    {
+      EXPECT_TRUE(capture->Errors.empty()) << capture->Errors;
+      EXPECT_GT(dig::GetFieldValue(voxelize->GetOutput(), "NumberOfVoxels", 0), 0);
+    }
+  }
+  // Two triangles whose second and third corners coincide once scaled: no voxel.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->InsertNextPoint(0, 0, -1e300);
+  points->InsertNextPoint(1e-300, 0, 0);
+  points->InsertNextPoint(0, 1e-300, 0);
+  points->InsertNextPoint(1e-300, 1e-300, 0);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType a[3] = { 1, 2, 3 }, b[3] = { 2, 3, 1 };
+  polys->InsertNextCell(3, a);
+  polys->InsertNextCell(3, b);
+  vtkNew<vtkPolyData> collapsed;
+  collapsed->SetPoints(points);
+  collapsed->SetPolys(polys);
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  vtkNew<digtest::MessageCapture> capture;
+  capture->Watch(voxelize);
+  voxelize->SetInputData(collapsed);
+  voxelize->SetResolution(16);
+  voxelize->Update();
+  EXPECT_HAS(capture->Errors, "NaiveVoxelize: no voxel: all 2 triangles have zero area");
+  EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
 }
 
 TEST(Seeds, ANaNSeedHasItsOwnMessage)
