@@ -25,6 +25,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -32,6 +33,24 @@
 #include <sstream>
 #include <sys/stat.h>
 #include <unordered_map>
+
+#include <csignal>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define DIG_UNDER_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DIG_UNDER_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef DIG_UNDER_ADDRESS_SANITIZER
+#define DIG_UNDER_ADDRESS_SANITIZER 0
+#endif
 
 namespace dig
 {
@@ -1369,6 +1388,245 @@ vtkSmartPointer<vtkPolyData> ReadVTKFile(const std::string& path, const std::str
     ", not polydata or an unstructured grid");
 }
 
+// --- VTK's readers, in a child process ------------------------------------------------------
+// VTK's readers trust the counts and offsets of a file: TestFuzzMeshes found corrupted files on
+// which they crash (a huge NumberOfStrips in a .vtp, an offset past the connectivity of a .vtu
+// under a memory limit, a legacy .vtk of a bogus version whose cell sizes run past the data)
+// or allocate without bound. So they run in a child process with limited memory and time; the
+// child sends back the checked mesh (points and cells only) or the error through a pipe, and a
+// crash of the child is an error, not the end of dig.
+
+constexpr std::uint64_t MeshMessage = 0x4d45534844494731ull;  // "DIGMESH1"
+constexpr std::uint64_t ErrorMessage = 0x4552524f52444731ull; // "DIGERRO1"
+
+void AppendWords(std::string& out, const void* data, std::size_t bytes)
+{
+  out.append(static_cast<const char*>(data), bytes);
+}
+
+void AppendCells(std::string& out, vtkCellArray* cells)
+{
+  std::vector<vtkIdType> offsets{ 0 }, ids;
+  if (cells)
+  {
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* cell;
+      it->GetCurrentCell(n, cell);
+      ids.insert(ids.end(), cell, cell + n);
+      offsets.push_back(vtkIdType(ids.size()));
+    }
+  }
+  const std::uint64_t counts[2] = { offsets.size(), ids.size() };
+  AppendWords(out, counts, sizeof(counts));
+  AppendWords(out, offsets.data(), offsets.size() * sizeof(vtkIdType));
+  AppendWords(out, ids.data(), ids.size() * sizeof(vtkIdType));
+}
+
+std::string Serialize(vtkPolyData* mesh)
+{
+  std::string out;
+  const std::uint64_t header[2] = { MeshMessage, std::uint64_t(mesh->GetNumberOfPoints()) };
+  AppendWords(out, header, sizeof(header));
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    AppendWords(out, p, sizeof(p));
+  }
+  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
+  {
+    AppendCells(out, cells);
+  }
+  return out;
+}
+
+/// Reads what Serialize wrote; every size is checked against the bytes received.
+vtkSmartPointer<vtkPolyData> Deserialize(const std::string& in)
+{
+  std::size_t at = 0;
+  auto take = [&](void* data, std::size_t bytes) {
+    if (bytes > in.size() - at)
+    {
+      Fail("the reader's child process sent an incomplete mesh");
+    }
+    std::memcpy(data, in.data() + at, bytes);
+    at += bytes;
+  };
+  std::uint64_t header[2];
+  take(header, sizeof(header));
+  if (header[0] == ErrorMessage)
+  {
+    Fail(in.substr(at));
+  }
+  if (header[0] != MeshMessage || header[1] > (in.size() - at) / 24)
+  {
+    Fail("the reader's child process sent no mesh");
+  }
+  MeshBuilder mesh;
+  mesh.Points.resize(std::size_t(3 * header[1]));
+  take(mesh.Points.data(), mesh.Points.size() * sizeof(double));
+  std::vector<vtkIdType>* kinds[4][2] = { { &mesh.VertOffsets, &mesh.VertIds },
+    { &mesh.LineOffsets, &mesh.LineIds }, { &mesh.PolyOffsets, &mesh.PolyIds },
+    { nullptr, nullptr } };
+  std::vector<vtkIdType> stripOffsets, stripIds;
+  kinds[3][0] = &stripOffsets;
+  kinds[3][1] = &stripIds;
+  for (auto& kind : kinds)
+  {
+    std::uint64_t counts[2];
+    take(counts, sizeof(counts));
+    if (counts[0] < 1 || counts[0] > (in.size() - at) / 8 || counts[1] > (in.size() - at) / 8)
+    {
+      Fail("the reader's child process sent an incomplete mesh");
+    }
+    kind[0]->resize(std::size_t(counts[0]));
+    take(kind[0]->data(), kind[0]->size() * sizeof(vtkIdType));
+    kind[1]->resize(std::size_t(counts[1]));
+    take(kind[1]->data(), kind[1]->size() * sizeof(vtkIdType));
+  }
+  vtkSmartPointer<vtkPolyData> result = mesh.Build();
+  if (!stripIds.empty())
+  {
+    vtkNew<vtkIdTypeArray> o, c;
+    o->SetNumberOfValues(vtkIdType(stripOffsets.size()));
+    std::copy(stripOffsets.begin(), stripOffsets.end(), o->GetPointer(0));
+    c->SetNumberOfValues(vtkIdType(stripIds.size()));
+    std::copy(stripIds.begin(), stripIds.end(), c->GetPointer(0));
+    vtkNew<vtkCellArray> strips;
+    strips->SetData(o, c);
+    result->SetStrips(strips);
+  }
+  return CheckedPolyData(result);
+}
+
+vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
+  const std::string& path, const std::string& extension, std::size_t fileSize)
+{
+  // Processor time enough for a large file (VTK reads tens of MB/s), not for a reader that
+  // loops; the wall-clock deadline only catches a child that waits for something.
+  const double cpuSeconds = std::floor(1.0 + double(fileSize) / 2.0e6);
+  const double seconds = 5.0 + 10.0 * cpuSeconds;
+  int channel[2];
+  if (pipe(channel) != 0)
+  {
+    Fail("cannot start the reader (", std::strerror(errno), ")");
+  }
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  if (child < 0)
+  {
+    close(channel[0]);
+    close(channel[1]);
+    Fail("cannot start the reader (", std::strerror(errno), ")");
+  }
+  if (child == 0)
+  {
+    close(channel[0]);
+    for (int signal : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+    {
+      std::signal(signal, SIG_DFL); // a crash here is the parent's to report
+    }
+    prctl(PR_SET_PDEATHSIG, SIGKILL); // never outlive dig
+    const rlimit noCore = { 0, 0 };
+    setrlimit(RLIMIT_CORE, &noCore);
+    // A reader that loops (VTK's legacy reader does at some truncated sections) runs out of
+    // processor time: SIGXCPU.
+    const rlimit processorTime = { rlim_t(cpuSeconds), rlim_t(cpuSeconds) + 1 };
+    setrlimit(RLIMIT_CPU, &processorTime);
+#if !DIG_UNDER_ADDRESS_SANITIZER // its shadow memory needs a huge address space
+    // Enough for any mesh the file can hold (compressed data expand), not for a corrupt count.
+    const rlim_t bytes = std::max<rlim_t>(rlim_t(4) << 30, rlim_t(fileSize) * 200);
+    const rlimit memory = { bytes, bytes };
+    setrlimit(RLIMIT_AS, &memory);
+#endif
+    std::string out;
+    try
+    {
+      out = Serialize(ReadVTKFile(path, extension));
+    }
+    catch (const ReadError& failure)
+    {
+      out.assign(reinterpret_cast<const char*>(&ErrorMessage), 8);
+      out.append(8, '\0');
+      out += failure.Message;
+    }
+    catch (const std::bad_alloc&)
+    {
+      out.assign(reinterpret_cast<const char*>(&ErrorMessage), 8);
+      out.append(8, '\0');
+      out += "out of memory while reading it (a count in the file is larger than its data)";
+    }
+    for (std::size_t sent = 0; sent < out.size();)
+    {
+      const ssize_t n = write(channel[1], out.data() + sent, out.size() - sent);
+      if (n <= 0)
+      {
+        break;
+      }
+      sent += std::size_t(n);
+    }
+    _exit(0);
+  }
+  close(channel[1]);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  std::string in;
+  bool timedOut = false;
+  for (;;)
+  {
+    const double left =
+      std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0)
+    {
+      timedOut = true;
+      break;
+    }
+    pollfd ready = { channel[0], POLLIN, 0 };
+    const int polled = poll(&ready, 1, int(std::min(left, 1.0) * 1000.0) + 1);
+    if (polled < 0 && errno != EINTR)
+    {
+      break;
+    }
+    if (polled <= 0)
+    {
+      continue;
+    }
+    char buffer[1 << 16];
+    const ssize_t n = read(channel[0], buffer, sizeof(buffer));
+    if (n <= 0)
+    {
+      break;
+    }
+    in.append(buffer, std::size_t(n));
+  }
+  close(channel[0]);
+  if (timedOut)
+  {
+    kill(child, SIGKILL);
+  }
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  if (timedOut)
+  {
+    Fail("VTK's reader did not finish within ", int(seconds), " s");
+  }
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
+  {
+    Fail("VTK's reader did not finish within ", int(cpuSeconds),
+      " s of processor time (it loops on a corrupt file)");
+  }
+  if (WIFSIGNALED(status))
+  {
+    Fail("VTK's reader crashed on it (", strsignal(WTERMSIG(status)),
+      "): the file is corrupt or not what its extension says");
+  }
+  return Deserialize(in);
+}
+
 bool LoadFile(const std::string& path, std::string& bytes, std::string& error)
 {
   struct stat info;
@@ -1441,7 +1699,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(
         LoadFile(path, bytes, error); // for its message
         return nullptr;
       }
-      return ReadVTKFile(path, extension);
+      return ReadVTKFileInChild(path, extension, std::size_t(info.st_size));
     }
     std::string bytes;
     if (!LoadFile(path, bytes, error))

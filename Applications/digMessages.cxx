@@ -28,9 +28,25 @@ std::string CleanVTKMessage(const std::string& text)
       message = message.substr(close + 3);
     }
   }
-  const std::size_t first = message.find_first_not_of(" \t\r\n");
-  const std::size_t last = message.find_last_not_of(" \t\r\n");
-  return first == std::string::npos ? std::string() : message.substr(first, last - first + 1);
+  // One line: runs of white space (VTK's messages break lines) become one space.
+  std::string line;
+  for (char c : message)
+  {
+    const bool space = c == ' ' || c == '\t' || c == '\r' || c == '\n';
+    if (!space)
+    {
+      line += c;
+    }
+    else if (!line.empty() && line.back() != ' ')
+    {
+      line += ' ';
+    }
+  }
+  if (!line.empty() && line.back() == ' ')
+  {
+    line.pop_back();
+  }
+  return line;
 }
 
 vtkStandardNewMacro(MessageCollector);

@@ -18,7 +18,7 @@ namespace dig
 {
 
 /// A VTK message without what VTK adds around it ("ERROR: In <file>, line <n>", the object's
-/// class and address), trimmed.
+/// class and address), on one line.
 std::string CleanVTKMessage(const std::string& text);
 
 /// A vtkOutputWindow that keeps errors and warnings (cleaned) and prints nothing itself.

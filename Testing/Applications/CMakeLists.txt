@@ -15,6 +15,8 @@ find_package(GTest REQUIRED)
 add_executable(TestDigApplication TestDigApplication.cxx)
 target_link_libraries(TestDigApplication PRIVATE DIGTestSupport GTest::gtest
   VTK::IOLegacy VTK::IOXML VTK::FiltersCore)
+target_compile_definitions(TestDigApplication PRIVATE
+  "DIG_HOSTILE_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/Hostile\"")
 add_test(NAME TestDigApplication
   COMMAND TestDigApplication "$<TARGET_FILE:dig>" "${CMAKE_CURRENT_BINARY_DIR}/TestDigApplication")
 set_tests_properties(TestDigApplication PROPERTIES LABELS "application" TIMEOUT 300

@@ -405,6 +405,26 @@ TEST(DigReading, OffVtkAndVtuFilesAreRead)
   }
 }
 
+TEST(DigReading, FilesThatCrashOrHangVTKsReadersAreErrors)
+{
+  // Found by TestFuzzMeshes (Testing/Data/Hostile, corrupted copies of Data/icosahedron.vtp):
+  // VTK 9.2's readers segfault on the first two and loop on the last two (pvpython as well).
+  const std::pair<const char*, const char*> files[] = {
+    { "huge-strip-count.vtp", "VTK's reader crashed on it" },
+    { "bogus-version.vtk", "VTK's reader crashed on it" },
+    { "endless-information.vtk", "VTK's reader did not finish within 1 s of processor time" },
+    { "endless.vtu", "VTK's reader did not finish within 1 s of processor time" },
+  };
+  for (const auto& file : files)
+  {
+    const std::string path = std::string(DIG_HOSTILE_DIR) + "/" + file.first;
+    const DigRun run = RunDig({ path, "--output", Folder("hostile") }, { 30, 0, 0 });
+    EXPECT_EQ(run.ExitCode, 1) << file.first << "\n" << run;
+    EXPECT_HAS(run.Err, "dig: error: cannot read " + path + ": " + file.second);
+    EXPECT_LT(run.Seconds, 20.0) << run;
+  }
+}
+
 TEST(DigReading, MissingFileIsAnError)
 {
   const DigRun run = RunDig({ WorkDir + "/no-such-mesh.stl" });
