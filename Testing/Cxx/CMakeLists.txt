@@ -23,7 +23,7 @@ dig_add_test(TestVoxelTopology TestVoxelTopology.cxx)
 dig_add_test(TestMeshTopology TestMeshTopology.cxx)
 
 # Readers and writers the test-support meshes need (ReadMesh, MakeDataMeshes, TestMeshes).
-target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY)
+target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::IOLegacy)
 
 # Regenerates Data/mug.vtp, Data/icosahedron.vtp and Data/torus.stl; run by hand, not by ctest.
 add_executable(MakeDataMeshes MakeDataMeshes.cxx)
@@ -51,3 +51,10 @@ dig_add_test(TestMeshReaders TestMeshReaders.cxx
   LIBRARIES DIGApplication VTK::IOLegacy VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::FiltersCore)
 # The filters on bad input: missing points, no memory, scale factor, NaN seed, abort, one error.
 dig_add_test(TestRobustness TestRobustness.cxx)
+# Fuzz test: dig's readers and chain on thousands of corrupted copies of the shipped meshes,
+# seeded, within 40 s; no crash, no hang, a clear error or a result (TestFuzzMeshes.cxx).
+add_executable(TestFuzzMeshes TestFuzzMeshes.cxx)
+target_link_libraries(TestFuzzMeshes PRIVATE DIGTestSupport DIGApplication VTK::FiltersCore)
+add_test(NAME TestFuzzMeshes COMMAND TestFuzzMeshes --seconds 40 --minimum-cases 2000)
+set_tests_properties(TestFuzzMeshes PROPERTIES LABELS "fuzz" TIMEOUT 120
+  ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread" FAIL_REGULAR_EXPRESSION "FAIL:")

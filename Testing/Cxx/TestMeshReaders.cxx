@@ -7,22 +7,17 @@
 #include "digMeshTopology.h"
 #include "digTestMeshes.h"
 
-#include <vtkAppendFilter.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkOBJWriter.h>
-#include <vtkPLYWriter.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
-#include <vtkSTLWriter.h>
 #include <vtkStructuredPointsWriter.h>
 #include <vtkTriangleFilter.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkUnstructuredGridWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -103,84 +98,6 @@ std::string MustFail(const std::string& path)
 
 #define EXPECT_HAS(text, piece) EXPECT_NE((text).find(piece), std::string::npos) << "no '" << (piece) << "' in: " << (text)
 
-void WriteOFF(vtkPolyData* mesh, const std::string& path)
-{
-  std::ofstream out(path);
-  out.precision(17);
-  out << "OFF\n" << mesh->GetNumberOfPoints() << " " << mesh->GetNumberOfPolys() << " 0\n";
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    out << p[0] << " " << p[1] << " " << p[2] << "\n";
-  }
-  for (const auto& cell : Cells(mesh->GetPolys()))
-  {
-    out << cell.size();
-    for (vtkIdType id : cell)
-    {
-      out << " " << id;
-    }
-    out << "\n";
-  }
-}
-
-/// `mesh` written in every format dig reads; returns the paths.
-std::vector<std::string> WriteEveryFormat(vtkPolyData* mesh, const std::string& stem)
-{
-  const std::string base = WorkDir() + "/" + stem;
-  std::vector<std::string> paths;
-  for (bool binary : { false, true })
-  {
-    const std::string suffix = binary ? "-binary" : "-ascii";
-    vtkNew<vtkSTLWriter> stl;
-    stl->SetInputData(mesh);
-    stl->SetFileName((base + suffix + ".stl").c_str());
-    binary ? stl->SetFileTypeToBinary() : stl->SetFileTypeToASCII();
-    stl->Write();
-    vtkNew<vtkPLYWriter> ply;
-    ply->SetInputData(mesh);
-    ply->SetFileName((base + suffix + ".ply").c_str());
-    binary ? ply->SetFileTypeToBinary() : ply->SetFileTypeToASCII();
-    ply->Write();
-    vtkNew<vtkPolyDataWriter> legacy;
-    legacy->SetInputData(mesh);
-    legacy->SetFileName((base + suffix + ".vtk").c_str());
-    binary ? legacy->SetFileTypeToBinary() : legacy->SetFileTypeToASCII();
-    legacy->Write();
-    vtkNew<vtkAppendFilter> grid;
-    grid->AddInputData(mesh);
-    grid->Update();
-    vtkNew<vtkUnstructuredGridWriter> legacyGrid;
-    legacyGrid->SetInputData(grid->GetOutput());
-    legacyGrid->SetFileName((base + suffix + "-grid.vtk").c_str());
-    binary ? legacyGrid->SetFileTypeToBinary() : legacyGrid->SetFileTypeToASCII();
-    legacyGrid->Write();
-    vtkNew<vtkXMLUnstructuredGridWriter> vtu;
-    vtu->SetInputData(grid->GetOutput());
-    vtu->SetFileName((base + suffix + ".vtu").c_str());
-    binary ? vtu->SetDataModeToBinary() : vtu->SetDataModeToAscii();
-    vtu->Write();
-    vtkNew<vtkXMLPolyDataWriter> vtp;
-    vtp->SetInputData(mesh);
-    vtp->SetFileName((base + suffix + ".vtp").c_str());
-    binary ? vtp->SetDataModeToBinary() : vtp->SetDataModeToAscii();
-    vtp->Write();
-    for (const char* extension : { ".stl", ".ply", ".vtk", "-grid.vtk", ".vtu", ".vtp" })
-    {
-      paths.push_back(base + suffix + extension);
-    }
-  }
-  vtkNew<vtkOBJWriter> obj;
-  obj->SetInputData(mesh);
-  obj->SetFileName((base + ".obj").c_str());
-  obj->Write();
-  paths.push_back(base + ".obj");
-  WriteOFF(mesh, base + ".off");
-  paths.push_back(base + ".off");
-  return paths;
-}
-
 std::string Bytes(const void* data, std::size_t size)
 {
   return std::string(static_cast<const char*>(data), size);
@@ -214,7 +131,7 @@ TEST(MeshReaders, ShippedMeshesReadBackInEveryFormat)
     ASSERT_TRUE(expected.HasGenus()) << name;
     double bounds[6];
     mesh->GetBounds(bounds);
-    for (const std::string& path : WriteEveryFormat(mesh, std::string(name) + "-copy"))
+    for (const std::string& path : digtest::WriteMeshFiles(mesh, WorkDir() + "/" + name + "-copy"))
     {
       SCOPED_TRACE(path);
       vtkSmartPointer<vtkPolyData> read = MustRead(path);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digTestMeshes.h"
 
+#include <vtkAppendFilter.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -11,6 +12,14 @@
 #include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYWriter.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSTLWriter.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridWriter.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
@@ -666,6 +675,86 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->ShallowCopy(output);
   return mesh;
+}
+
+void WriteOFF(vtkPolyData* mesh, const std::string& path)
+{
+  std::ofstream out(path);
+  out.precision(17);
+  out << "OFF\n" << mesh->GetNumberOfPoints() << " " << mesh->GetNumberOfPolys() << " 0\n";
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    out << n;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      out << " " << ids[k];
+    }
+    out << "\n";
+  }
+}
+
+std::vector<std::string> WriteMeshFiles(vtkPolyData* mesh, const std::string& base)
+{
+  std::vector<std::string> paths;
+  for (bool binary : { false, true })
+  {
+    const std::string suffix = binary ? "-binary" : "-ascii";
+    vtkNew<vtkSTLWriter> stl;
+    stl->SetInputData(mesh);
+    stl->SetFileName((base + suffix + ".stl").c_str());
+    binary ? stl->SetFileTypeToBinary() : stl->SetFileTypeToASCII();
+    stl->Write();
+    vtkNew<vtkPLYWriter> ply;
+    ply->SetInputData(mesh);
+    ply->SetFileName((base + suffix + ".ply").c_str());
+    binary ? ply->SetFileTypeToBinary() : ply->SetFileTypeToASCII();
+    ply->Write();
+    vtkNew<vtkPolyDataWriter> legacy;
+    legacy->SetInputData(mesh);
+    legacy->SetFileName((base + suffix + ".vtk").c_str());
+    binary ? legacy->SetFileTypeToBinary() : legacy->SetFileTypeToASCII();
+    legacy->Write();
+    vtkNew<vtkAppendFilter> grid;
+    grid->AddInputData(mesh);
+    grid->Update();
+    vtkNew<vtkUnstructuredGridWriter> legacyGrid;
+    legacyGrid->SetInputData(grid->GetOutput());
+    legacyGrid->SetFileName((base + suffix + "-grid.vtk").c_str());
+    binary ? legacyGrid->SetFileTypeToBinary() : legacyGrid->SetFileTypeToASCII();
+    legacyGrid->Write();
+    vtkNew<vtkXMLUnstructuredGridWriter> vtu;
+    vtu->SetInputData(grid->GetOutput());
+    vtu->SetFileName((base + suffix + ".vtu").c_str());
+    binary ? vtu->SetDataModeToBinary() : vtu->SetDataModeToAscii();
+    vtu->Write();
+    vtkNew<vtkXMLPolyDataWriter> vtp;
+    vtp->SetInputData(mesh);
+    vtp->SetFileName((base + suffix + ".vtp").c_str());
+    binary ? vtp->SetDataModeToBinary() : vtp->SetDataModeToAscii();
+    vtp->Write();
+    for (const char* extension : { ".stl", ".ply", ".vtk", "-grid.vtk", ".vtu", ".vtp" })
+    {
+      paths.push_back(base + suffix + extension);
+    }
+  }
+  vtkNew<vtkOBJWriter> obj;
+  obj->SetInputData(mesh);
+  obj->SetFileName((base + ".obj").c_str());
+  obj->Write();
+  paths.push_back(base + ".obj");
+  WriteOFF(mesh, base + ".off");
+  paths.push_back(base + ".off");
+  return paths;
 }
 
 std::string DataPath(const std::string& file)

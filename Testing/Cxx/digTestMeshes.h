@@ -52,6 +52,13 @@ double SignedVolume(vtkPolyData* mesh);
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
 std::string DataPath(const std::string& file);
 
+/// Writes `mesh` as an OFF file (the polygons as they are).
+void WriteOFF(vtkPolyData* mesh, const std::string& path);
+/// Writes `mesh` in every format dig reads, with VTK's writers (ASCII and binary STL, PLY,
+/// legacy VTK polydata and unstructured grid, .vtu, .vtp; OBJ; OFF) to `base` + a suffix each;
+/// returns the paths.
+std::vector<std::string> WriteMeshFiles(vtkPolyData* mesh, const std::string& base);
+
 /// Topology of a triangle mesh after welding coincident points.
 struct MeshTopology
 {
