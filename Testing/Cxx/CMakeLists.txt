@@ -58,3 +58,7 @@ target_link_libraries(TestFuzzMeshes PRIVATE DIGTestSupport DIGApplication VTK::
 add_test(NAME TestFuzzMeshes COMMAND TestFuzzMeshes --seconds 40 --minimum-cases 2000)
 set_tests_properties(TestFuzzMeshes PROPERTIES LABELS "fuzz" TIMEOUT 120
   ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread" FAIL_REGULAR_EXPRESSION "FAIL:")
+# Plugin/DIGFilters.xml's ranges against the classes' clamps.
+dig_add_test(TestPropertyRanges TestPropertyRanges.cxx LIBRARIES VTK::IOXMLParser)
+target_compile_definitions(TestPropertyRanges PRIVATE
+  "DIG_PLUGIN_XML=\"${PROJECT_SOURCE_DIR}/Plugin/DIGFilters.xml\"")
