@@ -94,8 +94,8 @@ std::string Quoted(const std::string& text)
   return "'" + text + "'";
 }
 
-long long ParseInteger(const std::string& option, const std::string& text, long long minimum,
-  long long maximum)
+long long ParseInteger(
+  const std::string& option, const std::string& text, long long minimum, long long maximum)
 {
   long long value = 0;
   const char* end = text.data() + text.size();
@@ -253,7 +253,8 @@ Options ParseOptions(int argc, char* argv[])
       if (options.OutputDir.empty() || options.OutputDir.rfind("--", 0) == 0)
       {
         throw UsageError{ "--output needs a folder (got " +
-          (options.OutputDir.empty() ? std::string("an empty name") : "the option " + options.OutputDir) +
+          (options.OutputDir.empty() ? std::string("an empty name")
+                                     : "the option " + options.OutputDir) +
           ")" };
       }
     }
@@ -282,9 +283,11 @@ Options ParseOptions(int argc, char* argv[])
   {
     const std::size_t dot = options.Input.find_last_of('.');
     const std::size_t slash = options.Input.find_last_of('/');
-    const bool hasExtension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    const bool hasExtension =
+      dot != std::string::npos && (slash == std::string::npos || dot > slash);
     throw UsageError{ "cannot read " + options.Input + ": " +
-      (hasExtension ? "unknown extension '" + options.Input.substr(dot) + "'" : std::string("no extension")) +
+      (hasExtension ? "unknown extension '" + options.Input.substr(dot) + "'"
+                    : std::string("no extension")) +
       " (accepted, in any case: " + dig::AcceptedMeshExtensions() + ")" };
   }
   return options;
@@ -387,8 +390,8 @@ void PrintRow(vtkTable* table)
 
 /// Prints the messages of a stage that arrived since `first`, each once; returns the errors'
 /// count.
-std::size_t ReportMessages(const dig::MessageCollector* messages, std::size_t firstError,
-  std::size_t firstWarning)
+std::size_t ReportMessages(
+  const dig::MessageCollector* messages, std::size_t firstError, std::size_t firstWarning)
 {
   std::set<std::string> said;
   for (std::size_t i = firstWarning; i < messages->Warnings.size(); ++i)
@@ -451,7 +454,8 @@ bool WriteOutputs(std::vector<OutputFile>& files, const std::string& dir, const 
     if (!written || file.Writer->GetErrorCode() != 0 || stat(file.Temporary.c_str(), &info) != 0 ||
       info.st_size == 0)
     {
-      error = "cannot write " + file.Path + (errno ? std::string(": ") + std::strerror(errno) : "") +
+      error = "cannot write " + file.Path +
+        (errno ? std::string(": ") + std::strerror(errno) : "") +
         (file.Writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError ? " (disk full)" : "") +
         "; the folder is left as it was";
       removeTemporaries();
@@ -586,8 +590,8 @@ int main(int argc, char* argv[])
   }
   progressLine.Begin("write");
   std::string writeError;
-  const bool wrote =
-    WriteOutputs(files, outputDir, voxelList ? "voxels.vti" : "voxels.vtp", progressLine, writeError);
+  const bool wrote = WriteOutputs(
+    files, outputDir, voxelList ? "voxels.vti" : "voxels.vtp", progressLine, writeError);
   seconds.emplace_back("write", progressLine.Elapsed());
   if (wrote)
   {
@@ -617,8 +621,8 @@ int main(int argc, char* argv[])
     field("NumberOfTriangles").c_str(), field("NumberOfDegenerateTriangles").c_str());
   if (auto* image = vtkImageData::SafeDownCast(voxels))
   {
-    std::printf(", grid %d x %d x %d", image->GetDimensions()[0] - 1,
-      image->GetDimensions()[1] - 1, image->GetDimensions()[2] - 1);
+    std::printf(", grid %d x %d x %d", image->GetDimensions()[0] - 1, image->GetDimensions()[1] - 1,
+      image->GetDimensions()[2] - 1);
   }
   std::printf("\n");
   std::printf("  voxels %s, of which Steiner %s (jump repair %s, tunnel closing %s)\n",
@@ -639,8 +643,8 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  std::printf("Wrote %s, %s, %s\n", files[0].Path.c_str(), files[1].Path.c_str(),
-    files[2].Path.c_str());
+  std::printf(
+    "Wrote %s, %s, %s\n", files[0].Path.c_str(), files[1].Path.c_str(), files[2].Path.c_str());
 
   switch (verdict.Result)
   {

@@ -116,7 +116,7 @@ std::string TableText(vtkTable* table, const char* column)
 {
   vtkAbstractArray* array = table ? table->GetColumnByName(column) : nullptr;
   return array && array->GetNumberOfValues() > 0 ? array->GetVariantValue(0).ToString()
-                                                  : std::string();
+                                                 : std::string();
 }
 } // namespace
 
@@ -147,8 +147,8 @@ TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels)
   }
   else if (!hasAgrees || agrees != 1)
   {
-    unknowns.push_back(note.empty() ? "the topology table does not say that its genus was checked"
-                                    : note);
+    unknowns.push_back(
+      note.empty() ? "the topology table does not say that its genus was checked" : note);
   }
 
   MeshTopologyResult mesh;

@@ -58,11 +58,11 @@ public:
   /// i.e. an error, an abort or no memory, here or upstream).
   static bool Failed(const Stage& stage);
 
-  vtkDataSet* Voxels() const;       ///< GeodesicBFS's output: the repaired voxels and distances
-  vtkPolyData* DIGs() const;        ///< DIGExtract port 0
-  vtkPolyData* LevelGraph() const;  ///< DIGExtract port 1
-  vtkTable* Topology() const;       ///< DIGExtract port 2
-  vtkTable* NaiveTopology() const;  ///< VoxelTopology of NaiveVoxelize's output
+  vtkDataSet* Voxels() const;      ///< GeodesicBFS's output: the repaired voxels and distances
+  vtkPolyData* DIGs() const;       ///< DIGExtract port 0
+  vtkPolyData* LevelGraph() const; ///< DIGExtract port 1
+  vtkTable* Topology() const;      ///< DIGExtract port 2
+  vtkTable* NaiveTopology() const; ///< VoxelTopology of NaiveVoxelize's output
 
 private:
   vtkNew<vtkNaiveVoxelize> Voxelize;

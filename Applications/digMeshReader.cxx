@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digMeshReader.h"
 
+#include "digImageBridge.h"
 #include "digMessages.h"
 
 #include <vtkCellArray.h>
@@ -167,8 +168,7 @@ public:
   explicit TextReader(const std::string& text, char comment = '\0')
     : Text(text)
     , Comment(comment)
-  {
-  }
+  {}
 
   /// The next line's tokens; false at the end of the file. Comments are dropped.
   bool NextLine(std::vector<std::string_view>& tokens)
@@ -282,7 +282,8 @@ bool EqualsIgnoringCase(std::string_view a, const char* b)
   }
   for (std::size_t i = 0; i < n; ++i)
   {
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+      std::tolower(static_cast<unsigned char>(b[i])))
     {
       return false;
     }
@@ -306,7 +307,8 @@ void ReadOFF(const std::string& text, MeshBuilder& mesh)
     [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
   {
-    Fail("line ", reader.Line(), ": an OFF file starts with the keyword OFF, got ", Quote(tokens[0]));
+    Fail(
+      "line ", reader.Line(), ": an OFF file starts with the keyword OFF, got ", Quote(tokens[0]));
   }
   const std::string prefix = keyword.substr(0, keyword.size() - 3);
   std::size_t extraPerVertex = 0;
@@ -356,70 +358,72 @@ void ReadOFF(const std::string& text, MeshBuilder& mesh)
   mesh.Points.reserve(3 * std::size_t(std::min<double>(double(vertices), bytesAfterCounts / 6.0)));
   try
   {
-  for (long long v = 0; v < vertices; ++v)
-  {
-    if (!reader.NextNonEmptyLine(tokens))
+    for (long long v = 0; v < vertices; ++v)
     {
-      Fail("line ", reader.Line(), ": the file ends after ", v, " of ", vertices, " vertices");
-    }
-    const std::size_t expected = 3 + extraPerVertex;
-    if (tokens.size() < expected || (!colours && tokens.size() != expected) ||
-      (colours && tokens.size() > expected + 4))
-    {
-      Fail("line ", reader.Line(), ": vertex ", v, " has ", tokens.size(), " values; ", keyword,
-        " expects ", expected, colours ? " plus a colour of up to 4" : "");
-    }
-    double xyz[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      xyz[a] = NumberAt(tokens[std::size_t(a)], reader.Line(), "a coordinate");
-    }
-    for (std::size_t t = 3; t < tokens.size(); ++t)
-    {
-      double ignored;
-      if (!ParseDouble(tokens[t].data(), tokens[t].data() + tokens[t].size(), ignored))
+      if (!reader.NextNonEmptyLine(tokens))
       {
-        Fail("line ", reader.Line(), ": vertex ", v, ": ", Quote(tokens[t]), " is not a number");
+        Fail("line ", reader.Line(), ": the file ends after ", v, " of ", vertices, " vertices");
       }
-    }
-    mesh.AddPoint(xyz[0], xyz[1], xyz[2]);
-  }
-  for (long long f = 0; f < faces; ++f)
-  {
-    if (!reader.NextNonEmptyLine(tokens))
-    {
-      Fail("line ", reader.Line(), ": the file ends after ", f, " of ", faces, " faces");
-    }
-    const long long n = IntegerAt(tokens[0], reader.Line(), "a face's vertex count");
-    if (n < 3)
-    {
-      Fail("line ", reader.Line(), ": face ", f, " has ", n, " vertices (a face needs at least 3)");
-    }
-    if (std::size_t(n) + 1 > tokens.size() || std::size_t(n) + 1 + 4 < tokens.size())
-    {
-      Fail("line ", reader.Line(), ": face ", f, " declares ", n, " vertices but the line has ",
-        tokens.size() - 1, " values after the count (the indices, then a colour of up to 4)");
-    }
-    for (long long k = 1; k <= n; ++k)
-    {
-      const long long id = IntegerAt(tokens[std::size_t(k)], reader.Line(), "a vertex index");
-      if (id < 0 || id >= vertices)
+      const std::size_t expected = 3 + extraPerVertex;
+      if (tokens.size() < expected || (!colours && tokens.size() != expected) ||
+        (colours && tokens.size() > expected + 4))
       {
-        Fail("line ", reader.Line(), ": face ", f, " names vertex ", id, ", but the file has ",
-          vertices, " vertices (0 .. ", vertices - 1, ")");
+        Fail("line ", reader.Line(), ": vertex ", v, " has ", tokens.size(), " values; ", keyword,
+          " expects ", expected, colours ? " plus a colour of up to 4" : "");
       }
-      mesh.PolyIds.push_back(vtkIdType(id));
-    }
-    for (std::size_t t = std::size_t(n) + 1; t < tokens.size(); ++t)
-    {
-      double ignored;
-      if (!ParseDouble(tokens[t].data(), tokens[t].data() + tokens[t].size(), ignored))
+      double xyz[3];
+      for (int a = 0; a < 3; ++a)
       {
-        Fail("line ", reader.Line(), ": face ", f, ": ", Quote(tokens[t]), " is not a colour value");
+        xyz[a] = NumberAt(tokens[std::size_t(a)], reader.Line(), "a coordinate");
       }
+      for (std::size_t t = 3; t < tokens.size(); ++t)
+      {
+        double ignored;
+        if (!ParseDouble(tokens[t].data(), tokens[t].data() + tokens[t].size(), ignored))
+        {
+          Fail("line ", reader.Line(), ": vertex ", v, ": ", Quote(tokens[t]), " is not a number");
+        }
+      }
+      mesh.AddPoint(xyz[0], xyz[1], xyz[2]);
     }
-    mesh.PolyOffsets.push_back(vtkIdType(mesh.PolyIds.size()));
-  }
+    for (long long f = 0; f < faces; ++f)
+    {
+      if (!reader.NextNonEmptyLine(tokens))
+      {
+        Fail("line ", reader.Line(), ": the file ends after ", f, " of ", faces, " faces");
+      }
+      const long long n = IntegerAt(tokens[0], reader.Line(), "a face's vertex count");
+      if (n < 3)
+      {
+        Fail(
+          "line ", reader.Line(), ": face ", f, " has ", n, " vertices (a face needs at least 3)");
+      }
+      if (std::size_t(n) + 1 > tokens.size() || std::size_t(n) + 1 + 4 < tokens.size())
+      {
+        Fail("line ", reader.Line(), ": face ", f, " declares ", n, " vertices but the line has ",
+          tokens.size() - 1, " values after the count (the indices, then a colour of up to 4)");
+      }
+      for (long long k = 1; k <= n; ++k)
+      {
+        const long long id = IntegerAt(tokens[std::size_t(k)], reader.Line(), "a vertex index");
+        if (id < 0 || id >= vertices)
+        {
+          Fail("line ", reader.Line(), ": face ", f, " names vertex ", id, ", but the file has ",
+            vertices, " vertices (0 .. ", vertices - 1, ")");
+        }
+        mesh.PolyIds.push_back(vtkIdType(id));
+      }
+      for (std::size_t t = std::size_t(n) + 1; t < tokens.size(); ++t)
+      {
+        double ignored;
+        if (!ParseDouble(tokens[t].data(), tokens[t].data() + tokens[t].size(), ignored))
+        {
+          Fail(
+            "line ", reader.Line(), ": face ", f, ": ", Quote(tokens[t]), " is not a colour value");
+        }
+      }
+      mesh.PolyOffsets.push_back(vtkIdType(mesh.PolyIds.size()));
+    }
   }
   catch (ReadError& failure)
   {
@@ -571,8 +575,7 @@ class PointWelder
 public:
   explicit PointWelder(MeshBuilder& mesh)
     : Mesh(mesh)
-  {
-  }
+  {}
   vtkIdType Add(double x, double y, double z)
   {
     std::array<std::uint64_t, 3> key;
@@ -704,7 +707,8 @@ void ReadASCIISTL(const std::string& text, MeshBuilder& mesh)
           state = State::AfterLoop;
           break;
         }
-        expect(EqualsIgnoringCase(word, "vertex") && tokens.size() == 4, "'vertex x y z' or 'endloop'");
+        expect(
+          EqualsIgnoringCase(word, "vertex") && tokens.size() == 4, "'vertex x y z' or 'endloop'");
         if (++vertices > 3)
         {
           Fail("line ", reader.Line(), ": facet ", facets, " has more than 3 vertices");
@@ -785,7 +789,7 @@ enum class PlyFormat
 struct PlyProperty
 {
   std::string Name;
-  int Bytes = 0;      ///< size of the value (binary)
+  int Bytes = 0; ///< size of the value (binary)
   bool Integer = false;
   bool Signed = false;
   bool IsList = false;
@@ -835,9 +839,11 @@ public:
     : Bytes(bytes)
     , Position(start)
     , Format(format)
+  {}
+  std::size_t Remaining() const
   {
+    return this->Bytes.size() - std::min(this->Position, this->Bytes.size());
   }
-  std::size_t Remaining() const { return this->Bytes.size() - std::min(this->Position, this->Bytes.size()); }
   std::string Where() const
   {
     if (this->Format != PlyFormat::ASCII)
@@ -845,7 +851,8 @@ public:
       return "byte " + std::to_string(this->Position);
     }
     return "line " +
-      std::to_string(1 + std::count(this->Bytes.begin(), this->Bytes.begin() + long(this->Position), '\n'));
+      std::to_string(
+        1 + std::count(this->Bytes.begin(), this->Bytes.begin() + long(this->Position), '\n'));
   }
   double Value(int bytes, bool integer, bool isSigned, const char* what)
   {
@@ -965,7 +972,8 @@ void ReadPLY(const std::string& bytes, MeshBuilder& mesh)
   PlyFormat format;
   if (tokens.size() != 3 || tokens[0] != "format")
   {
-    Fail("line ", lineNumber, ": expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+    Fail(
+      "line ", lineNumber, ": expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
   }
   if (tokens[1] == "ascii")
   {
@@ -1030,8 +1038,8 @@ void ReadPLY(const std::string& bytes, MeshBuilder& mesh)
         if (!PlyType(tokens[2], property.CountBytes, countInteger, property.CountSigned) ||
           !countInteger || !PlyType(tokens[3], property.Bytes, property.Integer, valueSigned))
         {
-          Fail("line ", lineNumber, ": unknown list types ", Quote(tokens[2]), " ", Quote(tokens[3]),
-            " (the count must be an integer type)");
+          Fail("line ", lineNumber, ": unknown list types ", Quote(tokens[2]), " ",
+            Quote(tokens[3]), " (the count must be an integer type)");
         }
         property.Signed = valueSigned;
         property.Name = std::string(tokens[4]);
@@ -1046,7 +1054,8 @@ void ReadPLY(const std::string& bytes, MeshBuilder& mesh)
       }
       else
       {
-        Fail("line ", lineNumber, ": expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
+        Fail("line ", lineNumber,
+          ": expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
       }
       elements.back().Properties.push_back(property);
       continue;
@@ -1138,75 +1147,75 @@ void ReadPLY(const std::string& bytes, MeshBuilder& mesh)
   const PlyProperty* currentProperty = nullptr;
   try
   {
-  for (const PlyElement& element : elements)
-  {
-    currentElement = &element;
-    const bool isVertex = &element == vertex;
-    const bool isFace = &element == face;
-    if (isVertex)
+    for (const PlyElement& element : elements)
     {
-      mesh.Points.reserve(std::size_t(3 * element.Count));
-    }
-    for (long long item = 0; item < element.Count; ++item)
-    {
-      currentItem = item;
-      double point[3] = { 0, 0, 0 };
-      for (std::size_t i = 0; i < element.Properties.size(); ++i)
-      {
-        const PlyProperty& p = element.Properties[i];
-        currentProperty = &p;
-        if (!p.IsList)
-        {
-          const double value = body.Value(p.Bytes, p.Integer, p.Signed, "a property value");
-          for (int a = 0; a < 3; ++a)
-          {
-            if (isVertex && xyz[a] == int(i))
-            {
-              if (!std::isfinite(value))
-              {
-                Fail(body.Where(), ": a NaN or infinite coordinate");
-              }
-              point[a] = value;
-            }
-          }
-          continue;
-        }
-        const double count = body.Value(p.CountBytes, true, p.CountSigned, "a list count");
-        const double itemBytes = format == PlyFormat::ASCII ? 2.0 : double(p.Bytes);
-        if (count < 0 || count * itemBytes > double(body.Remaining()))
-        {
-          Fail(body.Where(), ": a list of ", (long long)count,
-            " values, more than the rest of the file holds");
-        }
-        const bool isIndices = isFace && int(i) == indices;
-        if (isIndices && count < 3)
-        {
-          Fail(body.Where(), ": ", (long long)count, " vertices (a face needs at least 3)");
-        }
-        for (long long k = 0; k < (long long)count; ++k)
-        {
-          const double value = body.Value(p.Bytes, p.Integer, p.Signed, "a list value");
-          if (isIndices)
-          {
-            if (!(value >= 0.0 && value < double(vertices)))
-            {
-              Fail(body.Where(), ": it names vertex ", (long long)value, ", but the file has ",
-                vertices, " vertices (0 .. ", vertices - 1, ")");
-            }
-            mesh.PolyIds.push_back(vtkIdType(value));
-          }
-        }
-        if (isIndices)
-        {
-          mesh.PolyOffsets.push_back(vtkIdType(mesh.PolyIds.size()));
-        }
-      }
+      currentElement = &element;
+      const bool isVertex = &element == vertex;
+      const bool isFace = &element == face;
       if (isVertex)
       {
-        mesh.AddPoint(point[0], point[1], point[2]);
+        mesh.Points.reserve(std::size_t(3 * element.Count));
+      }
+      for (long long item = 0; item < element.Count; ++item)
+      {
+        currentItem = item;
+        double point[3] = { 0, 0, 0 };
+        for (std::size_t i = 0; i < element.Properties.size(); ++i)
+        {
+          const PlyProperty& p = element.Properties[i];
+          currentProperty = &p;
+          if (!p.IsList)
+          {
+            const double value = body.Value(p.Bytes, p.Integer, p.Signed, "a property value");
+            for (int a = 0; a < 3; ++a)
+            {
+              if (isVertex && xyz[a] == int(i))
+              {
+                if (!std::isfinite(value))
+                {
+                  Fail(body.Where(), ": a NaN or infinite coordinate");
+                }
+                point[a] = value;
+              }
+            }
+            continue;
+          }
+          const double count = body.Value(p.CountBytes, true, p.CountSigned, "a list count");
+          const double itemBytes = format == PlyFormat::ASCII ? 2.0 : double(p.Bytes);
+          if (count < 0 || count * itemBytes > double(body.Remaining()))
+          {
+            Fail(body.Where(), ": a list of ", (long long)count,
+              " values, more than the rest of the file holds");
+          }
+          const bool isIndices = isFace && int(i) == indices;
+          if (isIndices && count < 3)
+          {
+            Fail(body.Where(), ": ", (long long)count, " vertices (a face needs at least 3)");
+          }
+          for (long long k = 0; k < (long long)count; ++k)
+          {
+            const double value = body.Value(p.Bytes, p.Integer, p.Signed, "a list value");
+            if (isIndices)
+            {
+              if (!(value >= 0.0 && value < double(vertices)))
+              {
+                Fail(body.Where(), ": it names vertex ", (long long)value, ", but the file has ",
+                  vertices, " vertices (0 .. ", vertices - 1, ")");
+              }
+              mesh.PolyIds.push_back(vtkIdType(value));
+            }
+          }
+          if (isIndices)
+          {
+            mesh.PolyOffsets.push_back(vtkIdType(mesh.PolyIds.size()));
+          }
+        }
+        if (isVertex)
+        {
+          mesh.AddPoint(point[0], point[1], point[2]);
+        }
       }
     }
-  }
   }
   catch (ReadError& failure)
   {
@@ -1237,54 +1246,64 @@ bool CellShape(int type, vtkIdType& points, vtkIdType& minimum)
   minimum = 1;
   switch (type)
   {
-    case VTK_VERTEX: points = 1; return true;
-    case VTK_POLY_VERTEX: minimum = 1; return true;
-    case VTK_LINE: points = 2; return true;
-    case VTK_POLY_LINE: minimum = 2; return true;
-    case VTK_TRIANGLE: points = 3; return true;
-    case VTK_TRIANGLE_STRIP: minimum = 3; return true;
-    case VTK_POLYGON: minimum = 3; return true;
+    case VTK_VERTEX:
+      points = 1;
+      return true;
+    case VTK_POLY_VERTEX:
+      minimum = 1;
+      return true;
+    case VTK_LINE:
+      points = 2;
+      return true;
+    case VTK_POLY_LINE:
+      minimum = 2;
+      return true;
+    case VTK_TRIANGLE:
+      points = 3;
+      return true;
+    case VTK_TRIANGLE_STRIP:
+      minimum = 3;
+      return true;
+    case VTK_POLYGON:
+      minimum = 3;
+      return true;
     case VTK_PIXEL:
-    case VTK_QUAD: points = 4; return true;
-    case VTK_TETRA: points = 4; return true;
+    case VTK_QUAD:
+      points = 4;
+      return true;
+    case VTK_TETRA:
+      points = 4;
+      return true;
     case VTK_VOXEL:
-    case VTK_HEXAHEDRON: points = 8; return true;
-    case VTK_WEDGE: points = 6; return true;
-    case VTK_PYRAMID: points = 5; return true;
-    case VTK_PENTAGONAL_PRISM: points = 10; return true;
-    case VTK_HEXAGONAL_PRISM: points = 12; return true;
-    default: return false;
+    case VTK_HEXAHEDRON:
+      points = 8;
+      return true;
+    case VTK_WEDGE:
+      points = 6;
+      return true;
+    case VTK_PYRAMID:
+      points = 5;
+      return true;
+    case VTK_PENTAGONAL_PRISM:
+      points = 10;
+      return true;
+    case VTK_HEXAGONAL_PRISM:
+      points = 12;
+      return true;
+    default:
+      return false;
   }
 }
 
 /// The cells of a data set read from a file must name existing points before any filter
 /// walks them.
-void CheckCells(vtkCellArray* cells, vtkIdType numberOfPoints, const char* kind)
+void CheckCells(
+  vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType firstCellId, const char* kind)
 {
-  if (!cells)
+  const std::string bad = CheckCellPointIds(cells, numberOfPoints, firstCellId, kind);
+  if (!bad.empty())
   {
-    return;
-  }
-  if (!cells->IsValid())
-  {
-    Fail("the ", kind, " cell array is inconsistent (offsets not increasing from 0 to the "
-      "connectivity size)");
-  }
-  vtkIdType cell = 0;
-  auto it = vtk::TakeSmartPointer(cells->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    it->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= numberOfPoints)
-      {
-        Fail(kind, " cell ", cell, " names point ", ids[k], ", but there are ", numberOfPoints,
-          " points (0 .. ", numberOfPoints - 1, ")");
-      }
-    }
+    throw ReadError{ bad };
   }
 }
 
@@ -1298,7 +1317,7 @@ void CheckUnstructuredGrid(vtkUnstructuredGrid* grid)
     Fail("the unstructured grid has ", n, " cells but ", types ? types->GetNumberOfValues() : 0,
       " cell types");
   }
-  CheckCells(cells, grid->GetNumberOfPoints(), "unstructured grid");
+  CheckCells(cells, grid->GetNumberOfPoints(), 0, nullptr);
   for (vtkIdType c = 0; c < n; ++c)
   {
     const int type = types->GetValue(c);
@@ -1320,11 +1339,13 @@ void CheckUnstructuredGrid(vtkUnstructuredGrid* grid)
 
 vtkSmartPointer<vtkPolyData> CheckedPolyData(vtkPolyData* mesh)
 {
+  // Numbered as VTK numbers them: vertices, lines, polygons, strips.
   const vtkIdType n = mesh->GetNumberOfPoints();
-  CheckCells(mesh->GetVerts(), n, "vertex");
-  CheckCells(mesh->GetLines(), n, "line");
-  CheckCells(mesh->GetPolys(), n, "polygon");
-  CheckCells(mesh->GetStrips(), n, "triangle strip");
+  const vtkIdType lines = mesh->GetNumberOfVerts(), polys = lines + mesh->GetNumberOfLines();
+  CheckCells(mesh->GetVerts(), n, 0, "vertex");
+  CheckCells(mesh->GetLines(), n, lines, "line");
+  CheckCells(mesh->GetPolys(), n, polys, "polygon");
+  CheckCells(mesh->GetStrips(), n, polys + mesh->GetNumberOfPolys(), "triangle strip");
   return mesh;
 }
 
@@ -1348,7 +1369,8 @@ void UpdateVTKReader(vtkAlgorithm* reader)
   const MessageCollector* messages = capture.Collector();
   if (!messages->Errors.empty() || !messages->Warnings.empty())
   {
-    throw ReadError{ messages->Errors.empty() ? messages->Warnings.front() : messages->Errors.front() };
+    throw ReadError{ messages->Errors.empty() ? messages->Warnings.front()
+                                              : messages->Errors.front() };
   }
 }
 
@@ -1436,7 +1458,8 @@ std::string Serialize(vtkPolyData* mesh)
     mesh->GetPoint(i, p);
     AppendWords(out, p, sizeof(p));
   }
-  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
+  for (vtkCellArray* cells :
+    { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
   {
     AppendCells(out, cells);
   }
@@ -1608,8 +1631,7 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
   }
   int status = 0;
   while (waitpid(child, &status, 0) < 0 && errno == EINTR)
-  {
-  }
+  {}
   if (timedOut)
   {
     Fail("VTK's reader did not finish within ", int(seconds), " s");
@@ -1682,8 +1704,8 @@ vtkSmartPointer<vtkPolyData> ReadMesh(
   const std::string extension = LowerExtension(path);
   if (!IsMeshExtension(path))
   {
-    error = "unknown extension '" + extension + "' (accepted, in any case: " +
-      AcceptedMeshExtensions() + ")";
+    error = "unknown extension '" + extension +
+      "' (accepted, in any case: " + AcceptedMeshExtensions() + ")";
     return nullptr;
   }
   std::vector<std::string> ignored;

@@ -41,6 +41,48 @@
 namespace dig
 {
 
+std::string CheckCellPointIds(
+  vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType firstCellId, const char* kind)
+{
+  if (!cells)
+  {
+    return std::string();
+  }
+  if (!cells->IsValid())
+  {
+    return std::string("the ") + (kind ? std::string(kind) + " " : std::string()) +
+      "cell array is inconsistent (its offsets do not run from 0 up to the size of its "
+      "connectivity)";
+  }
+  vtkIdType cell = 0;
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= numberOfPoints)
+      {
+        std::ostringstream message;
+        message << "cell " << firstCellId + cell;
+        if (kind)
+        {
+          message << " (" << kind << " " << cell << ")";
+        }
+        message << " names point " << ids[k] << ", but the mesh has " << numberOfPoints << " points";
+        if (numberOfPoints > 0)
+        {
+          message << " (ids 0 .. " << numberOfPoints - 1 << ")";
+        }
+        return message.str();
+      }
+    }
+  }
+  return std::string();
+}
+
 void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupReport& report)
 {
   soup = TriangleSoup();
@@ -70,40 +112,15 @@ void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupRep
   // Ids past the point list would read other memory (or crash) in every algorithm that follows.
   // VTK numbers cells vertices first, then lines, polygons, strips.
   const vtkIdType firstPolygon = report.Vertices + report.Lines;
-  const std::pair<vtkCellArray*, vtkIdType> kinds[] = { { mesh->GetPolys(), firstPolygon },
-    { mesh->GetStrips(), firstPolygon + report.Polygons } };
-  for (const auto& kind : kinds)
+  report.BadCell = CheckCellPointIds(mesh->GetPolys(), numberOfPoints, firstPolygon, "polygon");
+  if (report.BadCell.empty())
   {
-    const char* name = kind.second == firstPolygon ? "polygon" : "triangle strip";
-    if (!kind.first->IsValid())
-    {
-      report.BadCell = std::string("the ") + name + " cell array is inconsistent (its offsets do not "
-        "run from 0 up to the size of its connectivity)";
-      return;
-    }
-    vtkIdType cell = 0;
-    auto it = vtk::TakeSmartPointer(kind.first->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      it->GetCurrentCell(size, ids);
-      for (vtkIdType k = 0; k < size; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= numberOfPoints)
-        {
-          std::ostringstream message;
-          message << "cell " << kind.second + cell << " (" << name << " " << cell << ") names point "
-                  << ids[k] << ", but the mesh has " << numberOfPoints << " points";
-          if (numberOfPoints > 0)
-          {
-            message << " (ids 0 .. " << numberOfPoints - 1 << ")";
-          }
-          report.BadCell = message.str();
-          return;
-        }
-      }
-    }
+    report.BadCell = CheckCellPointIds(
+      mesh->GetStrips(), numberOfPoints, firstPolygon + report.Polygons, "triangle strip");
+  }
+  if (!report.BadCell.empty())
+  {
+    return;
   }
 
   vtkNew<vtkPolygon> polygon;

@@ -23,6 +23,7 @@
 #include <string>
 
 class vtkAlgorithm;
+class vtkCellArray;
 class vtkDataObject;
 class vtkDataSet;
 class vtkDataSetAttributes;
@@ -87,6 +88,13 @@ struct SoupReport
   /// is inconsistent): the cell and the id. The soup is then left without triangles.
   std::string BadCell;
 };
+
+/// Empty when `cells` (null counts as none) is consistent and names points 0 .. numberOfPoints
+/// - 1 only; otherwise the reason, naming the first bad cell as VTK numbers it (`firstCellId`
+/// plus its place) and, when `kind` is given, its place among its kind ("cell 7 (polygon 3)
+/// names point 12, but the mesh has 8 points (ids 0 .. 7)").
+DIGFILTERS_EXPORT std::string CheckCellPointIds(
+  vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType firstCellId, const char* kind);
 
 /// Triangulates the polygons (ear clipping beyond triangles) and strips of `mesh` and scales
 /// its points by `xi`. Triangle ids follow the order polygons then strips. Every point id is

@@ -41,19 +41,6 @@ namespace
 std::string DigPath;
 std::string WorkDir;
 
-std::string ReadText(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-void WriteText(const std::string& path, const std::string& text)
-{
-  std::ofstream(path, std::ios::binary) << text;
-}
-
 bool Exists(const std::string& path)
 {
   struct stat info;
@@ -134,7 +121,8 @@ DigRun RunDig(const std::vector<std::string>& args, const Limits& limits = Limit
     {
       break;
     }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limits.Seconds)
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+      limits.Seconds)
     {
       run.TimedOut = true;
       kill(child, SIGKILL);
@@ -152,8 +140,8 @@ DigRun RunDig(const std::vector<std::string>& args, const Limits& limits = Limit
   {
     run.Signal = WTERMSIG(status);
   }
-  run.Out = ReadText(out);
-  run.Err = ReadText(err);
+  run.Out = digtest::ReadFileBytes(out);
+  run.Err = digtest::ReadFileBytes(err);
   return run;
 }
 
@@ -171,7 +159,8 @@ int CountLines(const std::string& text, const std::string& pattern)
   return count;
 }
 
-#define EXPECT_HAS(text, piece) EXPECT_NE((text).find(piece), std::string::npos) << "no '" << (piece) << "' in:\n" << (text)
+#define EXPECT_HAS(text, piece)                                                                    \
+  EXPECT_NE((text).find(piece), std::string::npos) << "no '" << (piece) << "' in:\n" << (text)
 
 std::string Mug()
 {
@@ -242,8 +231,10 @@ TEST(DigExitStatus, NonManifoldMeshIsUnknown)
 {
   // Two tetrahedra that share one vertex: closed, but not a manifold at that vertex.
   const std::string path = WorkDir + "/bowtie.obj";
-  WriteText(path, std::string(Tetrahedron) + "v -1 0 0\nv 0 -1 0\nv 0 0 -1\n"
-                                             "f 1 6 5\nf 1 5 7\nf 1 7 6\nf 5 6 7\n");
+  digtest::WriteFileBytes(path,
+    std::string(Tetrahedron) +
+      "v -1 0 0\nv 0 -1 0\nv 0 0 -1\n"
+      "f 1 6 5\nf 1 5 7\nf 1 7 6\nf 5 6 7\n");
   const DigRun run = RunDig({ path, "--resolution", "32", "--output", Folder("bowtie") });
   EXPECT_EQ(run.ExitCode, 4) << run;
   EXPECT_HAS(run.Err, "dig: topology unknown: the mesh has no genus");
@@ -260,7 +251,8 @@ TEST(DigExitStatus, TooCoarseAResolutionDisagreesWithTheMesh)
 
 TEST(DigExitStatus, NoLevelIsUnknown)
 {
-  const DigRun run = RunDig({ Mug(), "--resolution", "32", "--tau", "100000", "--output", Folder("nolevel") });
+  const DigRun run =
+    RunDig({ Mug(), "--resolution", "32", "--tau", "100000", "--output", Folder("nolevel") });
   EXPECT_EQ(run.ExitCode, 4) << run;
   EXPECT_HAS(run.Err, "dig: topology unknown: no level lies within the geodesic distances");
   EXPECT_HAS(run.Err, "--tau");
@@ -331,8 +323,9 @@ TEST(DigReading, FaceIndicesPastTheVerticesAreErrors)
   for (const Case& c : cases)
   {
     const std::string path = WorkDir + "/" + c.Name;
-    WriteText(path, c.Text);
-    const DigRun run = RunDig({ path, "--resolution", "16", "--output", Folder("bad-ids") }, { 30, 4ull << 30 });
+    digtest::WriteFileBytes(path, c.Text);
+    const DigRun run =
+      RunDig({ path, "--resolution", "16", "--output", Folder("bad-ids") }, { 30, 4ull << 30 });
     EXPECT_EQ(run.ExitCode, 1) << c.Name << "\n" << run;
     EXPECT_HAS(run.Err, std::string("dig: error: cannot read ") + path + ": ");
     EXPECT_HAS(run.Err, c.Message);
@@ -342,9 +335,9 @@ TEST(DigReading, FaceIndicesPastTheVerticesAreErrors)
 
 TEST(DigReading, TruncatedBinarySTLIsAnError)
 {
-  const std::string whole = ReadText(digtest::DataPath("torus.stl"));
+  const std::string whole = digtest::ReadFileBytes(digtest::DataPath("torus.stl"));
   const std::string path = WorkDir + "/truncated.stl";
-  WriteText(path, whole.substr(0, whole.size() - 30));
+  digtest::WriteFileBytes(path, whole.substr(0, whole.size() - 30));
   const DigRun run = RunDig({ path, "--output", Folder("truncated") });
   EXPECT_EQ(run.ExitCode, 1) << run;
   EXPECT_HAS(run.Err, "truncated binary STL: the header declares");
@@ -354,7 +347,7 @@ TEST(DigReading, TruncatedBinarySTLIsAnError)
 TEST(DigReading, ExtensionsInAnyCase)
 {
   const std::string path = WorkDir + "/TORUS.STL";
-  WriteText(path, ReadText(digtest::DataPath("torus.stl")));
+  digtest::WriteFileBytes(path, digtest::ReadFileBytes(digtest::DataPath("torus.stl")));
   const DigRun run = RunDig({ path, "--resolution", "48", "--output", Folder("upper") });
   EXPECT_EQ(run.ExitCode, 0) << run;
   EXPECT_HAS(run.Out, "Topology verified");
@@ -363,7 +356,7 @@ TEST(DigReading, ExtensionsInAnyCase)
 TEST(DigReading, UnknownExtensionNamesTheAcceptedOnes)
 {
   const std::string path = WorkDir + "/mesh.xyz";
-  WriteText(path, "0 0 0\n");
+  digtest::WriteFileBytes(path, "0 0 0\n");
   const DigRun run = RunDig({ path });
   EXPECT_EQ(run.ExitCode, 2) << run;
   EXPECT_HAS(run.Err, "unknown extension '.xyz'");
@@ -374,8 +367,9 @@ TEST(DigReading, OffVtkAndVtuFilesAreRead)
 {
   // A cube as OFF (quads), the mug as legacy VTK, a block of hexahedra as .vtu (its surface).
   const std::string off = WorkDir + "/cube.off";
-  WriteText(off, "OFF\n# a unit cube\n8 6 12\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                 "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
+  digtest::WriteFileBytes(off,
+    "OFF\n# a unit cube\n8 6 12\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+    "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
   const std::string vtk = WorkDir + "/mug.vtk";
   {
     vtkNew<vtkPolyDataWriter> writer;
@@ -451,7 +445,8 @@ TEST(DigOptions, BadValuesAreUsageErrorsNamingTheOptionAndItsRange)
     { { "--tau", "0" }, "--tau must be in 1 .. 1000000 (got 0)" },
     { { "--tau", "5.5" }, "--tau takes an integer" },
     { { "--padding", "65" }, "--padding must be in 0 .. 64 (got 65)" },
-    { { "--scale-factor", "nan" }, "--scale-factor takes a finite number in 1e-12 .. 1e+12 (got 'nan')" },
+    { { "--scale-factor", "nan" },
+      "--scale-factor takes a finite number in 1e-12 .. 1e+12 (got 'nan')" },
     { { "--scale-factor", "inf" }, "--scale-factor takes a finite number" },
     { { "--scale-factor", "0" }, "--scale-factor must be in 1e-12 .. 1e+12 (got 0)" },
     { { "--scale-factor", "2e12" }, "--scale-factor must be in 1e-12 .. 1e+12 (got 2e12)" },
@@ -460,7 +455,8 @@ TEST(DigOptions, BadValuesAreUsageErrorsNamingTheOptionAndItsRange)
     { { "--seed", "1,2" }, "--seed takes exactly three numbers" },
     { { "--seed", "1,2,x" }, "--seed takes three numbers x,y,z (got '1,2,x')" },
     { { "--seed", "nan,0,0" }, "--seed has a NaN or infinite coordinate (got 'nan,0,0')" },
-    { { "--resolution", "48", "--scale-factor", "3" }, "--resolution and --scale-factor exclude each other" },
+    { { "--resolution", "48", "--scale-factor", "3" },
+      "--resolution and --scale-factor exclude each other" },
     { { "--tau", "3", "--tau", "4" }, "--tau is given twice" },
     { { "--output", "" }, "--output needs a folder (got an empty name)" },
     { { "--output", "--timings" }, "--output needs a folder (got the option --timings)" },
@@ -509,9 +505,9 @@ TEST(DigWriting, AFailedWriteLeavesTheEarlierOutputsIntact)
 {
   const std::string dir = Folder("full");
   ASSERT_EQ(RunDig({ Mug(), "--resolution", "48", "--output", dir }).ExitCode, 0);
-  const std::string voxels = ReadText(dir + "/voxels.vti");
-  const std::string digs = ReadText(dir + "/digs.vtp");
-  const std::string graph = ReadText(dir + "/levelgraph.vtp");
+  const std::string voxels = digtest::ReadFileBytes(dir + "/voxels.vti");
+  const std::string digs = digtest::ReadFileBytes(dir + "/digs.vtp");
+  const std::string graph = digtest::ReadFileBytes(dir + "/levelgraph.vtp");
   ASSERT_GT(voxels.size(), 1000u);
   // A "disk" that takes 40 KB per file: the larger run's voxels.vti does not fit.
   Limits full;
@@ -521,9 +517,9 @@ TEST(DigWriting, AFailedWriteLeavesTheEarlierOutputsIntact)
   EXPECT_HAS(run.Err, "dig: error: cannot write " + dir + "/voxels.vti");
   EXPECT_HAS(run.Err, "the folder is left as it was");
   EXPECT_EQ(run.Out.find("Wrote"), std::string::npos) << run;
-  EXPECT_EQ(ReadText(dir + "/voxels.vti"), voxels);
-  EXPECT_EQ(ReadText(dir + "/digs.vtp"), digs);
-  EXPECT_EQ(ReadText(dir + "/levelgraph.vtp"), graph);
+  EXPECT_EQ(digtest::ReadFileBytes(dir + "/voxels.vti"), voxels);
+  EXPECT_EQ(digtest::ReadFileBytes(dir + "/digs.vtp"), digs);
+  EXPECT_EQ(digtest::ReadFileBytes(dir + "/levelgraph.vtp"), graph);
   // No temporary file stays behind.
   int files = 0;
   if (FILE* ls = popen(("ls -A '" + dir + "'").c_str(), "r"))
@@ -555,7 +551,8 @@ TEST(DigWriting, OneRepresentationReplacesTheOther)
 
 TEST(DigWriting, WritingHasAProgressLineAndATiming)
 {
-  const DigRun run = RunDig({ Mug(), "--resolution", "48", "--timings", "--output", Folder("timed") });
+  const DigRun run =
+    RunDig({ Mug(), "--resolution", "48", "--timings", "--output", Folder("timed") });
   EXPECT_EQ(run.ExitCode, 0) << run;
   EXPECT_EQ(CountLines(run.Err, "^dig: write +0% +[0-9]+\\.[0-9][0-9] s$"), 1) << run;
   EXPECT_EQ(CountLines(run.Err, "^dig: write +100% +[0-9]+\\.[0-9][0-9] s$"), 1) << run;
@@ -568,7 +565,7 @@ TEST(DigMessages, TheChainStopsAtTheFirstErrorAndSaysItOnce)
 {
   // Lines only: NaiveVoxelize has nothing to voxelize. No later stage may add its own error.
   const std::string path = WorkDir + "/lines.obj";
-  WriteText(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n");
+  digtest::WriteFileBytes(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n");
   const DigRun run = RunDig({ path, "--output", Folder("lines") });
   EXPECT_EQ(run.ExitCode, 1) << run;
   EXPECT_EQ(CountLines(run.Err, "error"), 1) << run;
@@ -583,7 +580,7 @@ TEST(DigMessages, HugeVoxelListsAreRefusedUpFrontInDigTerms)
   // One triangle across 65536 voxels (about 2e9 of them), and the mug at 4096 (tens of
   // millions): refused before any voxel is made, in seconds, with dig's option names.
   const std::string triangle = WorkDir + "/triangle.obj";
-  WriteText(triangle, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  digtest::WriteFileBytes(triangle, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   for (const std::vector<std::string>& args :
     { std::vector<std::string>{ triangle, "--resolution", "65536", "--voxel-list" },
       std::vector<std::string>{ Mug(), "--resolution", "4096", "--voxel-list" },

@@ -50,7 +50,7 @@ endif ()
 dig_add_test(TestMeshReaders TestMeshReaders.cxx
   LIBRARIES DIGApplication VTK::IOLegacy VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::FiltersCore)
 # The filters on bad input: missing points, no memory, scale factor, NaN seed, abort, one error.
-dig_add_test(TestRobustness TestRobustness.cxx)
+dig_add_test(TestRobustness TestRobustness.cxx LIBRARIES DIGApplication)
 # Fuzz test: dig's readers and chain on thousands of corrupted copies of the shipped meshes,
 # seeded, within 40 s; no crash, no hang, a clear error or a result (TestFuzzMeshes.cxx).
 add_executable(TestFuzzMeshes TestFuzzMeshes.cxx)

@@ -65,19 +65,6 @@ void OnFatalSignal(int signal)
   std::raise(signal == SIGALRM ? SIGABRT : signal);
 }
 
-std::string ReadBytes(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
-
-void WriteBytes(const std::string& path, const std::string& bytes)
-{
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
 std::string Extension(const std::string& path)
 {
   return path.substr(path.find_last_of('.'));
@@ -93,10 +80,10 @@ struct Seed
 
 /// Numbers that break readers: ids past the end or negative, counts that no file holds,
 /// integer limits, NaN and infinity, and words where numbers belong.
-const char* const HostileNumbers[] = { "-1", "0", "1", "3", "4", "7", "8", "20", "21", "255",
-  "256", "65535", "65536", "2147483647", "2147483648", "-2147483648", "4294967295",
-  "4294967296", "9223372036854775807", "99999999999999999999", "1e12", "-1e300", "1e308",
-  "nan", "inf", "-inf", "0x10", "1.5", "-0", "", "abc", "3 3", "999999999" };
+const char* const HostileNumbers[] = { "-1", "0", "1", "3", "4", "7", "8", "20", "21", "255", "256",
+  "65535", "65536", "2147483647", "2147483648", "-2147483648", "4294967295", "4294967296",
+  "9223372036854775807", "99999999999999999999", "1e12", "-1e300", "1e308", "nan", "inf", "-inf",
+  "0x10", "1.5", "-0", "", "abc", "3 3", "999999999" };
 
 const std::uint32_t HostileWords[] = { 0u, 1u, 3u, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu,
   0x7FC00000u /* NaN */, 0x7F800000u /* inf */, 0xFF800000u, 1000000u, 0x00010000u, 21u };
@@ -106,8 +93,7 @@ class Mutator
 public:
   explicit Mutator(std::uint64_t seed)
     : Engine(seed)
-  {
-  }
+  {}
 
   /// Applies 1 to 3 random corruptions to `bytes`; `description` says which.
   void Mutate(std::string& bytes, std::string& description)
@@ -202,7 +188,8 @@ private:
       return;
     }
     const auto run = runs[std::size_t(this->Below(runs.size()))];
-    const char* value = HostileNumbers[this->Below(sizeof(HostileNumbers) / sizeof(*HostileNumbers))];
+    const char* value =
+      HostileNumbers[this->Below(sizeof(HostileNumbers) / sizeof(*HostileNumbers))];
     description += " number@" + std::to_string(run.first) + "=" + value;
     bytes.replace(run.first, run.second, value);
   }
@@ -214,7 +201,8 @@ private:
       return;
     }
     const std::size_t at = std::size_t(this->Below(bytes.size() / 4)) * 4;
-    const std::uint32_t word = HostileWords[this->Below(sizeof(HostileWords) / sizeof(*HostileWords))];
+    const std::uint32_t word =
+      HostileWords[this->Below(sizeof(HostileWords) / sizeof(*HostileWords))];
     std::memcpy(&bytes[at], &word, 4);
     description += " word@" + std::to_string(at) + "=" + std::to_string(word);
   }
@@ -227,7 +215,8 @@ private:
     const std::size_t at = std::size_t(this->Below(bytes.size()));
     const std::size_t length = std::min<std::size_t>(1 + this->Below(64), bytes.size() - at);
     const std::size_t to = std::size_t(this->Below(bytes.size() + 1));
-    description += " repeat@" + std::to_string(at) + "+" + std::to_string(length) + "->" + std::to_string(to);
+    description +=
+      " repeat@" + std::to_string(at) + "+" + std::to_string(length) + "->" + std::to_string(to);
     bytes.insert(to, bytes.substr(at, length));
   }
   void DropChunk(std::string& bytes, std::string& description)
@@ -273,7 +262,8 @@ int main(int argc, char** argv)
   const int maximumCases = std::stoi(Option(argc, argv, "--cases", "6000"));
   const int minimumCases = std::stoi(Option(argc, argv, "--minimum-cases", "2000"));
   const double seconds = std::stod(Option(argc, argv, "--seconds", "45"));
-  const std::string work = Option(argc, argv, "--keep", "/tmp/dig-fuzz-" + std::to_string(getpid()));
+  const std::string work =
+    Option(argc, argv, "--keep", "/tmp/dig-fuzz-" + std::to_string(getpid()));
   std::system(("mkdir -p '" + work + "'").c_str());
 
   for (int signal : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM })
@@ -307,13 +297,16 @@ int main(int argc, char** argv)
     decimate->SetTargetReduction(std::strcmp(name, "mug.vtp") == 0 ? 0.955 : 0.0);
     decimate->Update();
     const std::string stem = std::string(name).substr(0, std::string(name).find('.'));
-    for (const std::string& path : digtest::WriteMeshFiles(decimate->GetOutput(), work + "/seed-" + stem))
+    for (const std::string& path :
+      digtest::WriteMeshFiles(decimate->GetOutput(), work + "/seed-" + stem))
     {
-      if (std::getenv("DIG_FUZZ_ONLY") && path.find(std::getenv("DIG_FUZZ_ONLY")) == std::string::npos)
+      if (std::getenv("DIG_FUZZ_ONLY") &&
+        path.find(std::getenv("DIG_FUZZ_ONLY")) == std::string::npos)
       {
         continue;
       }
-      corpus.push_back({ path.substr(path.find_last_of('/') + 1), Extension(path), ReadBytes(path) });
+      corpus.push_back(
+        { path.substr(path.find_last_of('/') + 1), Extension(path), digtest::ReadFileBytes(path) });
     }
   }
 
@@ -331,9 +324,10 @@ int main(int argc, char** argv)
     std::string description;
     mutator.Mutate(bytes, description);
     const std::string path = work + "/case" + source.Extension;
-    WriteBytes(path, bytes);
-    std::snprintf(CurrentCase, sizeof(CurrentCase), "case %d (seed %llu) from %s:%s; the file is %s",
-      cases, (unsigned long long)seed, source.Name.c_str(), description.c_str(), path.c_str());
+    digtest::WriteFileBytes(path, bytes);
+    std::snprintf(CurrentCase, sizeof(CurrentCase),
+      "case %d (seed %llu) from %s:%s; the file is %s", cases, (unsigned long long)seed,
+      source.Name.c_str(), description.c_str(), path.c_str());
     Tally& tally = tallies[source.Extension];
     ++tally.Cases;
     alarm(30);
@@ -344,7 +338,8 @@ int main(int argc, char** argv)
     {
       ++tally.ReadErrors;
       // A clear error: said, in one line, without VTK's file-and-line wrapping.
-      if (error.empty() || error.find('\n') != std::string::npos || error.find("ERROR: In") != std::string::npos)
+      if (error.empty() || error.find('\n') != std::string::npos ||
+        error.find("ERROR: In") != std::string::npos)
       {
         std::fprintf(stderr, "FAIL: unclear read error in %s: '%s'\n", CurrentCase, error.c_str());
         ++failures;
@@ -388,7 +383,8 @@ int main(int argc, char** argv)
         }
         if (std::getenv("DIG_FUZZ_VERBOSE"))
         {
-          std::printf("%s: %s\n", CurrentCase, messages->Errors.size() > before ? messages->Errors[before].c_str() : "");
+          std::printf("%s: %s\n", CurrentCase,
+            messages->Errors.size() > before ? messages->Errors[before].c_str() : "");
         }
         break;
       }
@@ -436,7 +432,8 @@ int main(int argc, char** argv)
   }
   if (cases < minimumCases)
   {
-    std::fprintf(stderr, "FAIL: only %d cases in %.0f s (at least %d wanted)\n", cases, seconds, minimumCases);
+    std::fprintf(
+      stderr, "FAIL: only %d cases in %.0f s (at least %d wanted)\n", cases, seconds, minimumCases);
     return 1;
   }
   if (failures > 0)

@@ -105,20 +105,39 @@ TEST(PropertyRanges, TheXMLRangesAreTheClassRanges)
   vtkNew<vtkVoxelTopology> topology;
   // Every clamped property of the five classes (a new one must be added here to be checked).
   const std::map<std::string, ClassRange> classes = {
-    { "NaiveVoxelize.OutputType", { double(voxelize->GetOutputTypeMinValue()), double(voxelize->GetOutputTypeMaxValue()), true } },
-    { "NaiveVoxelize.SizingMode", { double(voxelize->GetSizingModeMinValue()), double(voxelize->GetSizingModeMaxValue()), true } },
-    { "NaiveVoxelize.Resolution", { double(voxelize->GetResolutionMinValue()), double(voxelize->GetResolutionMaxValue()), true } },
-    { "NaiveVoxelize.ScaleFactor", { voxelize->GetScaleFactorMinValue(), voxelize->GetScaleFactorMaxValue(), true } },
-    { "NaiveVoxelize.Padding", { double(voxelize->GetPaddingMinValue()), double(voxelize->GetPaddingMaxValue()), true } },
-    { "NaiveVoxelize.MemoryLimit", { voxelize->GetMemoryLimitMinValue(), voxelize->GetMemoryLimitMaxValue(), true } },
-    { "VoxelTopology.Labels", { double(topology->GetLabelsMinValue()), double(topology->GetLabelsMaxValue()), true } },
-    { "GeodesicBFS.SeedMode", { double(bfs->GetSeedModeMinValue()), double(bfs->GetSeedModeMaxValue()), true } },
-    { "GeodesicBFS.SeedTolerance", { bfs->GetSeedToleranceMinValue(), bfs->GetSeedToleranceMaxValue(), false } },
-    { "GeodesicBFS.Domain", { double(bfs->GetDomainMinValue()), double(bfs->GetDomainMaxValue()), true } },
-    { "GeodesicBFS.MaximumDistance", { double(bfs->GetMaximumDistanceMinValue()), double(bfs->GetMaximumDistanceMaxValue()), true } },
-    { "DIGExtract.Tau", { double(extract->GetTauMinValue()), double(extract->GetTauMaxValue()), false } },
-    { "DIGExtract.FirstLevel", { double(extract->GetFirstLevelMinValue()), double(extract->GetFirstLevelMaxValue()), true } },
-    { "DIGExtract.LastLevel", { double(extract->GetLastLevelMinValue()), double(extract->GetLastLevelMaxValue()), true } },
+    { "NaiveVoxelize.OutputType",
+      { double(voxelize->GetOutputTypeMinValue()), double(voxelize->GetOutputTypeMaxValue()),
+        true } },
+    { "NaiveVoxelize.SizingMode",
+      { double(voxelize->GetSizingModeMinValue()), double(voxelize->GetSizingModeMaxValue()),
+        true } },
+    { "NaiveVoxelize.Resolution",
+      { double(voxelize->GetResolutionMinValue()), double(voxelize->GetResolutionMaxValue()),
+        true } },
+    { "NaiveVoxelize.ScaleFactor",
+      { voxelize->GetScaleFactorMinValue(), voxelize->GetScaleFactorMaxValue(), true } },
+    { "NaiveVoxelize.Padding",
+      { double(voxelize->GetPaddingMinValue()), double(voxelize->GetPaddingMaxValue()), true } },
+    { "NaiveVoxelize.MemoryLimit",
+      { voxelize->GetMemoryLimitMinValue(), voxelize->GetMemoryLimitMaxValue(), true } },
+    { "VoxelTopology.Labels",
+      { double(topology->GetLabelsMinValue()), double(topology->GetLabelsMaxValue()), true } },
+    { "GeodesicBFS.SeedMode",
+      { double(bfs->GetSeedModeMinValue()), double(bfs->GetSeedModeMaxValue()), true } },
+    { "GeodesicBFS.SeedTolerance",
+      { bfs->GetSeedToleranceMinValue(), bfs->GetSeedToleranceMaxValue(), false } },
+    { "GeodesicBFS.Domain",
+      { double(bfs->GetDomainMinValue()), double(bfs->GetDomainMaxValue()), true } },
+    { "GeodesicBFS.MaximumDistance",
+      { double(bfs->GetMaximumDistanceMinValue()), double(bfs->GetMaximumDistanceMaxValue()),
+        true } },
+    { "DIGExtract.Tau",
+      { double(extract->GetTauMinValue()), double(extract->GetTauMaxValue()), false } },
+    { "DIGExtract.FirstLevel",
+      { double(extract->GetFirstLevelMinValue()), double(extract->GetFirstLevelMaxValue()),
+        true } },
+    { "DIGExtract.LastLevel",
+      { double(extract->GetLastLevelMinValue()), double(extract->GetLastLevelMaxValue()), true } },
   };
   // Not clamped: the execution refuses any other value with an error.
   const std::vector<std::string> refused = { "GeodesicBFS.Connectivity" };
@@ -142,7 +161,8 @@ TEST(PropertyRanges, TheXMLRangesAreTheClassRanges)
     const double xmlMaximum = entry.second.second;
     if (!std::isfinite(xmlMaximum))
     {
-      EXPECT_GE(range.Maximum, double(std::numeric_limits<int>::max())) << "no XML maximum, but the class clamps";
+      EXPECT_GE(range.Maximum, double(std::numeric_limits<int>::max()))
+        << "no XML maximum, but the class clamps";
     }
     else if (range.Exact)
     {

@@ -4,6 +4,7 @@
 // an empty output, the process lives, and the chain stops at the first failure. Cases that
 // would crash or eat memory on a defect run in a child process (gtest death-test machinery)
 // with a limit on its address space.
+#include "digChain.h"
 #include "digImageBridge.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
@@ -37,7 +38,8 @@
 
 namespace
 {
-#define EXPECT_HAS(text, piece) EXPECT_NE((text).find(piece), std::string::npos) << "no '" << (piece) << "' in: " << (text)
+#define EXPECT_HAS(text, piece)                                                                    \
+  EXPECT_NE((text).find(piece), std::string::npos) << "no '" << (piece) << "' in: " << (text)
 
 /// A closed tetrahedron with one polygon id replaced by `badId`.
 vtkSmartPointer<vtkPolyData> TetrahedronNaming(vtkIdType badId, bool asStrip = false)
@@ -100,7 +102,8 @@ TEST(BadCells, PointIdsPastThePointListAreRefusedNamingTheCellAndTheId)
   // freed memory and gave a genus), a negative id; in a polygon and in a strip.
   for (const bool strip : { false, true })
   {
-    for (const vtkIdType bad : { vtkIdType(4000000000LL), vtkIdType(4), vtkIdType(5), vtkIdType(-1) })
+    for (const vtkIdType bad :
+      { vtkIdType(4000000000LL), vtkIdType(4), vtkIdType(5), vtkIdType(-1) })
     {
       SCOPED_TRACE(std::to_string(bad) + (strip ? " in a strip" : " in a polygon"));
       vtkNew<vtkNaiveVoxelize> voxelize;
@@ -111,7 +114,8 @@ TEST(BadCells, PointIdsPastThePointListAreRefusedNamingTheCellAndTheId)
       voxelize->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
       voxelize->Update();
       const std::string cell = strip ? "cell 3 (triangle strip 0)" : "cell 3 (polygon 3)";
-      EXPECT_HAS(capture->Errors, "NaiveVoxelize: the input mesh is invalid: " + cell + " names point " +
+      EXPECT_HAS(capture->Errors,
+        "NaiveVoxelize: the input mesh is invalid: " + cell + " names point " +
           std::to_string(bad) + ", but the mesh has 4 points (ids 0 .. 3).");
       EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
     }
@@ -130,7 +134,8 @@ TEST(BadCells, GracefulRepairChecksItsSourceMeshToo)
   vtkNew<digtest::MessageCapture> capture;
   capture->Watch(repair);
   repair->Update();
-  EXPECT_HAS(capture->Errors, "GracefulRepair: the Source mesh is invalid: cell 3 (polygon 3) names point 4000000000");
+  EXPECT_HAS(capture->Errors,
+    "GracefulRepair: the Source mesh is invalid: cell 3 (polygon 3) names point 4000000000");
   EXPECT_TRUE(IsEmpty(repair->GetOutput()));
 }
 
@@ -223,8 +228,9 @@ TEST(Memory, TheLimitCoversTheWholeChainNotOnlyTheVoxelList)
     if (limit < 100)
     {
       EXPECT_HAS(capture->Errors, "NaiveVoxelize: the voxel list of about 540491 voxels");
-      EXPECT_HAS(capture->Errors, "in NaiveVoxelize and the stages after it (GracefulRepair, "
-                                  "GeodesicBFS, DIGExtract), more than MemoryLimit (64.0 MiB)");
+      EXPECT_HAS(capture->Errors,
+        "in NaiveVoxelize and the stages after it (GracefulRepair, "
+        "GeodesicBFS, DIGExtract), more than MemoryLimit (64.0 MiB)");
       EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
     }
     else
@@ -315,7 +321,8 @@ TEST(Memory, OutOfMemoryInAnyFilterIsAnErrorAndTheProcessLives)
     filter.first->SetInputDataObject(0, far);
     filter.first->Update();
     EXPECT_HAS(capture->Errors, std::string(filter.second) + ": out of memory");
-    vtkDataObject* output = filter.first->GetOutputDataObject(filter.first == extract.Get() ? 2 : 0);
+    vtkDataObject* output =
+      filter.first->GetOutputDataObject(filter.first == extract.Get() ? 2 : 0);
     EXPECT_EQ(dig::FailedStageOf(output), filter.second);
   }
 }
@@ -374,7 +381,8 @@ TEST(FarPoints, OnePointFarAwayIsHandledOrRefusedWithTheReason)
     voxelize->Update();
     if (type == vtkNaiveVoxelize::VOXEL_LIST)
     {
-      EXPECT_HAS(capture->Errors, "beyond the float range of a voxel list's points; choose the image output");
+      EXPECT_HAS(capture->Errors,
+        "beyond the float range of a voxel list's points; choose the image output");
       EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
     }
     else
@@ -419,57 +427,44 @@ TEST(Seeds, ANaNSeedHasItsOwnMessage)
   vtkNew<digtest::MessageCapture> capture;
   capture->Watch(bfs);
   bfs->Update();
-  EXPECT_HAS(capture->Errors, "GeodesicBFS: the seed (nan, 0, 0) has a NaN or infinite coordinate.");
+  EXPECT_HAS(
+    capture->Errors, "GeodesicBFS: the seed (nan, 0, 0) has a NaN or infinite coordinate.");
   EXPECT_EQ(capture->Errors.find("SeedTolerance"), std::string::npos) << capture->Errors;
 }
 
 TEST(Chain, StopsAtTheFirstErrorWhichIsReportedOnce)
 {
-  // Lines only: NaiveVoxelize fails; the three filters after it stay quiet and empty, marked
-  // with the stage that failed.
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(0, 0, 0);
-  points->InsertNextPoint(1, 0, 0);
-  vtkNew<vtkCellArray> lines;
-  const vtkIdType ids[2] = { 0, 1 };
-  lines->InsertNextCell(2, ids);
-  vtkNew<vtkPolyData> mesh;
-  mesh->SetPoints(points);
-  mesh->SetLines(lines);
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputData(mesh);
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceData(mesh);
-  vtkNew<vtkGeodesicBFS> bfs;
-  bfs->SetInputConnection(repair->GetOutputPort());
-  vtkNew<vtkDIGExtract> extract;
-  extract->SetInputConnection(bfs->GetOutputPort());
-  vtkNew<vtkVoxelTopology> topology;
-  topology->SetInputConnection(bfs->GetOutputPort());
+  // Points without polygons: NaiveVoxelize fails; the filters after it (dig's chain: repair,
+  // BFS, DIGExtract, VoxelTopology) stay quiet and empty, marked with the stage that failed.
+  vtkSmartPointer<vtkPolyData> mesh = TetrahedronNaming(3);
+  mesh->SetPolys(vtkNew<vtkCellArray>());
+  dig::Chain chain(mesh, dig::ChainSettings());
   vtkNew<digtest::MessageCapture> capture;
-  for (vtkAlgorithm* filter : std::vector<vtkAlgorithm*>{ voxelize, repair, bfs, extract, topology })
+  for (const dig::Chain::Stage& stage : chain.Stages())
   {
-    capture->Watch(filter);
+    capture->Watch(stage.Algorithm);
   }
-  extract->Update();
-  topology->Update();
+  for (const dig::Chain::Stage& stage : chain.Stages())
+  {
+    stage.Algorithm->Update();
+    EXPECT_TRUE(dig::Chain::Failed(stage)) << stage.Name;
+  }
   EXPECT_HAS(capture->Errors, "NaiveVoxelize: the input has no polygons or triangle strips");
   EXPECT_EQ(capture->Errors.find("ERROR:"), capture->Errors.rfind("ERROR:")) << capture->Errors;
   EXPECT_TRUE(capture->Warnings.empty()) << capture->Warnings;
-  EXPECT_EQ(extract->GetTopology()->GetNumberOfRows(), 0);
-  EXPECT_EQ(topology->GetOutput()->GetNumberOfRows(), 0);
-  EXPECT_EQ(dig::FailedStageOf(extract->GetTopology()), "NaiveVoxelize");
-  EXPECT_EQ(dig::FailedStageOf(bfs->GetOutput()), "NaiveVoxelize");
+  EXPECT_EQ(chain.Topology()->GetNumberOfRows(), 0);
+  EXPECT_EQ(chain.NaiveTopology()->GetNumberOfRows(), 0);
+  EXPECT_EQ(dig::FailedStageOf(chain.Topology()), "NaiveVoxelize");
+  EXPECT_EQ(dig::FailedStageOf(chain.Voxels()), "NaiveVoxelize");
   // Fixed upstream, the whole chain runs again and carries no mark.
-  voxelize->SetInputData(digtest::MakeTorus());
-  voxelize->SetResolution(32);
-  repair->SetSourceData(voxelize->GetInput());
+  vtkSmartPointer<vtkPolyData> torus = digtest::MakeTorus();
+  chain.Stages()[0].Algorithm->SetInputDataObject(0, torus);
+  chain.Stages()[1].Algorithm->SetInputDataObject(1, torus);
   capture->Clear();
-  extract->Update();
+  chain.Stages()[3].Algorithm->Update();
   EXPECT_TRUE(capture->Errors.empty()) << capture->Errors;
-  EXPECT_EQ(extract->GetTopology()->GetNumberOfRows(), 1);
-  EXPECT_EQ(dig::FailedStageOf(extract->GetTopology()), "");
+  EXPECT_EQ(chain.Topology()->GetNumberOfRows(), 1);
+  EXPECT_EQ(dig::FailedStageOf(chain.Topology()), "");
 }
 
 namespace

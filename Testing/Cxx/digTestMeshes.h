@@ -52,6 +52,10 @@ double SignedVolume(vtkPolyData* mesh);
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
 std::string DataPath(const std::string& file);
 
+/// The bytes of a file (empty when it cannot be read), and a file made of `bytes`.
+std::string ReadFileBytes(const std::string& path);
+void WriteFileBytes(const std::string& path, const std::string& bytes);
+
 /// Writes `mesh` as an OFF file (the polygons as they are).
 void WriteOFF(vtkPolyData* mesh, const std::string& path);
 /// Writes `mesh` in every format dig reads, with VTK's writers (ASCII and binary STL, PLY,
