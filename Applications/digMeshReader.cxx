@@ -15,6 +15,7 @@
 #include <vtkNew.h>
 #include <vtkDoubleArray.h>
 #include <vtkPoints.h>
+#include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataReader.h>
@@ -1421,117 +1422,191 @@ vtkSmartPointer<vtkPolyData> ReadVTKFile(const std::string& path, const std::str
 constexpr std::uint64_t MeshMessage = 0x4d45534844494731ull;  // "DIGMESH1"
 constexpr std::uint64_t ErrorMessage = 0x4552524f52444731ull; // "DIGERRO1"
 
-void AppendWords(std::string& out, const void* data, std::size_t bytes)
+/// Writes all of `bytes` to `fd`; false when the other end is gone.
+bool WriteAll(int fd, const void* data, std::size_t bytes)
 {
-  out.append(static_cast<const char*>(data), bytes);
-}
-
-void AppendCells(std::string& out, vtkCellArray* cells)
-{
-  std::vector<vtkIdType> offsets{ 0 }, ids;
-  if (cells)
+  const char* at = static_cast<const char*>(data);
+  while (bytes > 0)
   {
-    auto it = vtk::TakeSmartPointer(cells->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    const ssize_t n = write(fd, at, bytes);
+    if (n < 0 && errno == EINTR)
     {
-      vtkIdType n;
-      const vtkIdType* cell;
-      it->GetCurrentCell(n, cell);
-      ids.insert(ids.end(), cell, cell + n);
-      offsets.push_back(vtkIdType(ids.size()));
+      continue;
     }
+    if (n <= 0)
+    {
+      return false;
+    }
+    at += n;
+    bytes -= std::size_t(n);
   }
-  const std::uint64_t counts[2] = { offsets.size(), ids.size() };
-  AppendWords(out, counts, sizeof(counts));
-  AppendWords(out, offsets.data(), offsets.size() * sizeof(vtkIdType));
-  AppendWords(out, ids.data(), ids.size() * sizeof(vtkIdType));
+  return true;
 }
 
-std::string Serialize(vtkPolyData* mesh)
+/// The child's side: the points as doubles, then for vertices, lines, polygons and strips the
+/// 64-bit offsets and connectivity, each array sent whole, without a copy.
+void SendMesh(int fd, vtkPolyData* mesh)
 {
-  std::string out;
-  const std::uint64_t header[2] = { MeshMessage, std::uint64_t(mesh->GetNumberOfPoints()) };
-  AppendWords(out, header, sizeof(header));
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  if (mesh->GetPoints())
   {
-    double p[3];
-    mesh->GetPoint(i, p);
-    AppendWords(out, p, sizeof(p));
+    xyz->DeepCopy(mesh->GetPoints()->GetData()); // as doubles, whatever the file's type
   }
+  const std::uint64_t header[2] = { MeshMessage, std::uint64_t(xyz->GetNumberOfTuples()) };
+  bool sent = WriteAll(fd, header, sizeof(header)) &&
+    WriteAll(fd, xyz->GetPointer(0), std::size_t(header[1]) * 24);
   for (vtkCellArray* cells :
     { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
   {
-    AppendCells(out, cells);
+    vtkNew<vtkCellArray> empty;
+    vtkCellArray* source = cells ? cells : empty.Get();
+    source->ConvertTo64BitStorage();
+    vtkTypeInt64Array* offsets = source->GetOffsetsArray64();
+    vtkTypeInt64Array* ids = source->GetConnectivityArray64();
+    const std::uint64_t counts[2] = { std::uint64_t(offsets->GetNumberOfValues()),
+      std::uint64_t(ids->GetNumberOfValues()) };
+    sent = sent && WriteAll(fd, counts, sizeof(counts)) &&
+      WriteAll(fd, offsets->GetPointer(0), std::size_t(counts[0]) * 8) &&
+      WriteAll(fd, ids->GetPointer(0), std::size_t(counts[1]) * 8);
   }
-  return out;
 }
 
-/// Reads what Serialize wrote; every size is checked against the bytes received.
-vtkSmartPointer<vtkPolyData> Deserialize(const std::string& in)
+void SendError(int fd, const std::string& message)
 {
-  std::size_t at = 0;
-  auto take = [&](void* data, std::size_t bytes) {
-    if (bytes > in.size() - at)
+  const std::uint64_t header[2] = { ErrorMessage, message.size() };
+  if (WriteAll(fd, header, sizeof(header)))
+  {
+    WriteAll(fd, message.data(), message.size());
+  }
+}
+
+/// The parent's side of the pipe: exact reads until a deadline.
+class Receiver
+{
+public:
+  Receiver(int fd, double seconds)
+    : Fd(fd)
+    , Deadline(std::chrono::steady_clock::now() +
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(seconds)))
+  {}
+  /// False at the end of the data or at the deadline (TimedOut).
+  bool Read(void* data, std::size_t bytes)
+  {
+    char* at = static_cast<char*>(data);
+    while (bytes > 0)
     {
-      Fail("the reader's child process sent an incomplete mesh");
+      const double left =
+        std::chrono::duration<double>(this->Deadline - std::chrono::steady_clock::now()).count();
+      if (left <= 0)
+      {
+        this->TimedOut = true;
+        return false;
+      }
+      pollfd ready = { this->Fd, POLLIN, 0 };
+      const int polled = poll(&ready, 1, int(std::min(left, 1.0) * 1000.0) + 1);
+      if (polled < 0 && errno != EINTR)
+      {
+        return false;
+      }
+      if (polled <= 0)
+      {
+        continue;
+      }
+      const ssize_t n = read(this->Fd, at, bytes);
+      if (n < 0 && errno == EINTR)
+      {
+        continue;
+      }
+      if (n <= 0)
+      {
+        return false;
+      }
+      at += n;
+      bytes -= std::size_t(n);
     }
-    std::memcpy(data, in.data() + at, bytes);
-    at += bytes;
-  };
+    return true;
+  }
+  bool TimedOut = false;
+
+private:
+  int Fd;
+  std::chrono::steady_clock::time_point Deadline;
+};
+
+/// Receives what SendMesh or SendError sent: the mesh, or false with `error` (empty when the
+/// data stopped short, e.g. because the child died). A count beyond `maximumValues` (what the
+/// child's memory could hold) is refused before anything is allocated.
+bool ReceiveMesh(
+  Receiver& in, std::uint64_t maximumValues, vtkSmartPointer<vtkPolyData>& mesh, std::string& error)
+{
   std::uint64_t header[2];
-  take(header, sizeof(header));
-  if (header[0] == ErrorMessage)
+  if (!in.Read(header, sizeof(header)))
   {
-    Fail(in.substr(at));
+    return false;
   }
-  if (header[0] != MeshMessage || header[1] > (in.size() - at) / 24)
+  if (header[0] == ErrorMessage && header[1] < (1u << 20))
   {
-    Fail("the reader's child process sent no mesh");
+    error.resize(std::size_t(header[1]));
+    return in.Read(&error[0], error.size()) && (error = error.empty() ? "unknown" : error, false);
   }
-  MeshBuilder mesh;
-  mesh.Points.resize(std::size_t(3 * header[1]));
-  take(mesh.Points.data(), mesh.Points.size() * sizeof(double));
-  std::vector<vtkIdType>* kinds[4][2] = { { &mesh.VertOffsets, &mesh.VertIds },
-    { &mesh.LineOffsets, &mesh.LineIds }, { &mesh.PolyOffsets, &mesh.PolyIds },
-    { nullptr, nullptr } };
-  std::vector<vtkIdType> stripOffsets, stripIds;
-  kinds[3][0] = &stripOffsets;
-  kinds[3][1] = &stripIds;
-  for (auto& kind : kinds)
+  if (header[0] != MeshMessage || header[1] > maximumValues / 3)
+  {
+    error = "the reader's child process sent no mesh";
+    return false;
+  }
+  mesh = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(vtkIdType(header[1]));
+  if (!in.Read(xyz->GetPointer(0), std::size_t(header[1]) * 24))
+  {
+    return false;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  mesh->SetPoints(points);
+  vtkSmartPointer<vtkCellArray> cells[4];
+  for (auto& kind : cells)
   {
     std::uint64_t counts[2];
-    take(counts, sizeof(counts));
-    if (counts[0] < 1 || counts[0] > (in.size() - at) / 8 || counts[1] > (in.size() - at) / 8)
+    if (!in.Read(counts, sizeof(counts)))
     {
-      Fail("the reader's child process sent an incomplete mesh");
+      return false;
     }
-    kind[0]->resize(std::size_t(counts[0]));
-    take(kind[0]->data(), kind[0]->size() * sizeof(vtkIdType));
-    kind[1]->resize(std::size_t(counts[1]));
-    take(kind[1]->data(), kind[1]->size() * sizeof(vtkIdType));
+    if (counts[0] < 1 || counts[0] > maximumValues || counts[1] > maximumValues)
+    {
+      error = "the reader's child process sent a mesh of impossible size";
+      return false;
+    }
+    vtkNew<vtkTypeInt64Array> offsets, ids;
+    offsets->SetNumberOfValues(vtkIdType(counts[0]));
+    ids->SetNumberOfValues(vtkIdType(counts[1]));
+    if (!in.Read(offsets->GetPointer(0), std::size_t(counts[0]) * 8) ||
+      !in.Read(ids->GetPointer(0), std::size_t(counts[1]) * 8))
+    {
+      return false;
+    }
+    kind = vtkSmartPointer<vtkCellArray>::New();
+    kind->SetData(offsets, ids);
   }
-  vtkSmartPointer<vtkPolyData> result = mesh.Build();
-  if (!stripIds.empty())
-  {
-    vtkNew<vtkIdTypeArray> o, c;
-    o->SetNumberOfValues(vtkIdType(stripOffsets.size()));
-    std::copy(stripOffsets.begin(), stripOffsets.end(), o->GetPointer(0));
-    c->SetNumberOfValues(vtkIdType(stripIds.size()));
-    std::copy(stripIds.begin(), stripIds.end(), c->GetPointer(0));
-    vtkNew<vtkCellArray> strips;
-    strips->SetData(o, c);
-    result->SetStrips(strips);
-  }
-  return CheckedPolyData(result);
+  mesh->SetVerts(cells[0]);
+  mesh->SetLines(cells[1]);
+  mesh->SetPolys(cells[2]);
+  mesh->SetStrips(cells[3]);
+  return true;
 }
 
 vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
   const std::string& path, const std::string& extension, std::size_t fileSize)
 {
   // Processor time enough for a large file (VTK reads tens of MB/s), not for a reader that
-  // loops; the wall-clock deadline only catches a child that waits for something.
+  // loops; the wall-clock deadline only catches a child that waits for something. Memory
+  // enough for any mesh the file can hold (compressed data expand), not for a corrupt count.
   const double cpuSeconds = std::floor(1.0 + double(fileSize) / 2.0e6);
   const double seconds = 5.0 + 10.0 * cpuSeconds;
+  const rlim_t memoryBytes = std::max<rlim_t>(rlim_t(4) << 30, rlim_t(fileSize) * 200);
   int channel[2];
   if (pipe(channel) != 0)
   {
@@ -1552,6 +1627,7 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
     {
       std::signal(signal, SIG_DFL); // a crash here is the parent's to report
     }
+    std::signal(SIGPIPE, SIG_IGN);
     prctl(PR_SET_PDEATHSIG, SIGKILL); // never outlive dig
     const rlimit noCore = { 0, 0 };
     setrlimit(RLIMIT_CORE, &noCore);
@@ -1560,79 +1636,38 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
     const rlimit processorTime = { rlim_t(cpuSeconds), rlim_t(cpuSeconds) + 1 };
     setrlimit(RLIMIT_CPU, &processorTime);
 #if !DIG_UNDER_ADDRESS_SANITIZER // its shadow memory needs a huge address space
-    // Enough for any mesh the file can hold (compressed data expand), not for a corrupt count.
-    const rlim_t bytes = std::max<rlim_t>(rlim_t(4) << 30, rlim_t(fileSize) * 200);
-    const rlimit memory = { bytes, bytes };
+    const rlimit memory = { memoryBytes, memoryBytes };
     setrlimit(RLIMIT_AS, &memory);
 #endif
-    std::string out;
     try
     {
-      out = Serialize(ReadVTKFile(path, extension));
+      SendMesh(channel[1], ReadVTKFile(path, extension));
     }
     catch (const ReadError& failure)
     {
-      out.assign(reinterpret_cast<const char*>(&ErrorMessage), 8);
-      out.append(8, '\0');
-      out += failure.Message;
+      SendError(channel[1], failure.Message);
     }
     catch (const std::bad_alloc&)
     {
-      out.assign(reinterpret_cast<const char*>(&ErrorMessage), 8);
-      out.append(8, '\0');
-      out += "out of memory while reading it (a count in the file is larger than its data)";
-    }
-    for (std::size_t sent = 0; sent < out.size();)
-    {
-      const ssize_t n = write(channel[1], out.data() + sent, out.size() - sent);
-      if (n <= 0)
-      {
-        break;
-      }
-      sent += std::size_t(n);
+      SendError(
+        channel[1], "out of memory while reading it (a count in the file is larger than its data)");
     }
     _exit(0);
   }
   close(channel[1]);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  std::string in;
-  bool timedOut = false;
-  for (;;)
-  {
-    const double left =
-      std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
-    if (left <= 0)
-    {
-      timedOut = true;
-      break;
-    }
-    pollfd ready = { channel[0], POLLIN, 0 };
-    const int polled = poll(&ready, 1, int(std::min(left, 1.0) * 1000.0) + 1);
-    if (polled < 0 && errno != EINTR)
-    {
-      break;
-    }
-    if (polled <= 0)
-    {
-      continue;
-    }
-    char buffer[1 << 16];
-    const ssize_t n = read(channel[0], buffer, sizeof(buffer));
-    if (n <= 0)
-    {
-      break;
-    }
-    in.append(buffer, std::size_t(n));
-  }
+  Receiver in(channel[0], seconds);
+  vtkSmartPointer<vtkPolyData> mesh;
+  std::string error;
+  const bool received = ReceiveMesh(in, std::uint64_t(memoryBytes / 8), mesh, error);
   close(channel[0]);
-  if (timedOut)
+  if (in.TimedOut)
   {
     kill(child, SIGKILL);
   }
   int status = 0;
   while (waitpid(child, &status, 0) < 0 && errno == EINTR)
   {}
-  if (timedOut)
+  if (in.TimedOut)
   {
     Fail("VTK's reader did not finish within ", int(seconds), " s");
   }
@@ -1646,7 +1681,11 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
     Fail("VTK's reader crashed on it (", strsignal(WTERMSIG(status)),
       "): the file is corrupt or not what its extension says");
   }
-  return Deserialize(in);
+  if (!received)
+  {
+    Fail(error.empty() ? std::string("the reader's child process sent an incomplete mesh") : error);
+  }
+  return CheckedPolyData(mesh);
 }
 
 bool LoadFile(const std::string& path, std::string& bytes, std::string& error)

@@ -10,7 +10,7 @@ namespace dig
 {
 
 bool NaiveVoxelizer::Execute(const TriangleSoup& soup, VoxelSet& output, const ProgressHooks& hooks,
-  std::size_t* degenerate) const
+  std::size_t* degenerate, std::size_t estimate) const
 {
   return CollectVoxels(
     soup,
@@ -19,7 +19,7 @@ bool NaiveVoxelizer::Execute(const TriangleSoup& soup, VoxelSet& output, const P
       triangle.ForEachNaiveVoxel(
         [&](const std::array<std::int64_t, 3>& c) { sink.Emit(c, id, NaiveLabel, axis); });
     },
-    hooks, output, EstimateNaiveVoxels(soup), nullptr, degenerate);
+    hooks, output, estimate > 0 ? estimate : EstimateNaiveVoxels(soup), nullptr, degenerate);
 }
 
 std::size_t EstimateNaiveVoxels(const TriangleSoup& soup)

@@ -213,9 +213,10 @@ class DIGFILTERS_EXPORT NaiveVoxelizer
 {
 public:
   /// Fills `output` with N(S), labels NaiveLabel; `degenerate` receives the number of zero-area
-  /// triangles skipped. Returns false when aborted.
+  /// triangles skipped. `estimate` is EstimateNaiveVoxels(soup) when the caller has it (0:
+  /// computed here). Returns false when aborted.
   bool Execute(const TriangleSoup& soup, VoxelSet& output, const ProgressHooks& hooks = {},
-    std::size_t* degenerate = nullptr) const;
+    std::size_t* degenerate = nullptr, std::size_t estimate = 0) const;
 };
 
 } // namespace dig

@@ -283,7 +283,7 @@ int vtkNaiveVoxelize::RequestData(
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.9);
   dig::VoxelSet voxels;
   std::size_t degenerate = 0;
-  if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks, &degenerate))
+  if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks, &degenerate, std::size_t(estimatedVoxels)))
   {
     vtkWarningMacro("NaiveVoxelize: aborted.");
     return 1;
