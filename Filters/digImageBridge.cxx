@@ -723,9 +723,10 @@ vtkTypeBool GuardedProcessRequest(vtkAlgorithm* filter, const char* stage, vtkIn
   }
   catch (const std::bad_alloc&)
   {
-    failure = "out of memory: the system could not give this execution the memory it needs. "
-              "Lower the resolution (or ScaleFactor), or lower MemoryLimit so that NaiveVoxelize "
-              "refuses such sizes before it starts";
+    failure = "out of memory: the system could not give this execution the memory it needs "
+              "(a finer lattice, or voxels spread over a huge box, need more). Lower the "
+              "Resolution (or ScaleFactor), or MemoryLimit so that NaiveVoxelize refuses such "
+              "sizes before it starts";
   }
   catch (const std::system_error& exception)
   {
