@@ -37,6 +37,7 @@
 #include <unordered_map>
 
 #include <csignal>
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -1629,6 +1630,14 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
     }
     std::signal(SIGPIPE, SIG_IGN);
     prctl(PR_SET_PDEATHSIG, SIGKILL); // never outlive dig
+    // VTK's messages are collected; what else a failing reader prints (a failed assert) is not
+    // dig's to show: its exit status says it.
+    const int quiet = open("/dev/null", O_WRONLY);
+    if (quiet >= 0)
+    {
+      dup2(quiet, STDOUT_FILENO);
+      dup2(quiet, STDERR_FILENO);
+    }
     const rlimit noCore = { 0, 0 };
     setrlimit(RLIMIT_CORE, &noCore);
     // A reader that loops (VTK's legacy reader does at some truncated sections) runs out of
