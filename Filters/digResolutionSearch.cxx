@@ -70,7 +70,7 @@ bool ResolutionSearch::Execute(const TriangleSoup& world, double longest,
   result = ResolutionSearchResult();
   if (!mesh.HasGenus())
   {
-    result.Note = "automatic sizing needs a closed, manifold mesh to keep the topology of (" +
+    result.Note = "it needs a closed, manifold mesh, whose topology the voxels can keep (" +
       mesh.Note + ")";
     return true;
   }
@@ -88,7 +88,7 @@ bool ResolutionSearch::Execute(const TriangleSoup& world, double longest,
     const double bytes = EstimatedTrialBytes(world, xi);
     if (bytes > this->MemoryLimit)
     {
-      refused << "Resolution " << resolution << " would need about " << FormatBytes(bytes)
+      refused << "a trial at resolution " << resolution << " would need about " << FormatBytes(bytes)
               << ", more than the memory limit (" << FormatBytes(this->MemoryLimit) << ")";
       return false;
     }
@@ -133,7 +133,7 @@ bool ResolutionSearch::Execute(const TriangleSoup& world, double longest,
   if (found == 0)
   {
     std::ostringstream note;
-    note << "no Resolution from " << lowest << " to " << std::max(failed, lowest)
+    note << "no resolution from " << lowest << " to " << std::max(failed, lowest)
          << " keeps the mesh's topology";
     if (!result.Trail.empty())
     {
@@ -219,7 +219,7 @@ bool ResolutionSearch::Execute(const TriangleSoup& world, double longest,
         {
           return false;
         }
-        result.Note = "the topology flickers up to the largest Resolution tried (" +
+        result.Note = "the topology flickers up to the largest resolution tried (" +
           std::to_string(failed) + " does not keep it)";
         return true;
       }

@@ -10,7 +10,7 @@ namespace dig
 {
 
 bool NaiveVoxelizer::Execute(const TriangleSoup& soup, VoxelSet& output, const ProgressHooks& hooks,
-  std::size_t* degenerate) const
+  std::size_t* degenerate, std::size_t estimate) const
 {
   return CollectVoxels(
     soup,
@@ -19,8 +19,8 @@ bool NaiveVoxelizer::Execute(const TriangleSoup& soup, VoxelSet& output, const P
       triangle.ForEachNaiveVoxel(
         [&](const std::array<std::int64_t, 3>& c) { sink.Emit(c, id, NaiveLabel, axis); });
     },
-    hooks, output, EstimateNaiveVoxels(soup, 32), nullptr, degenerate, 0.0, 1.0,
-    MayHaveNaiveColumn());
+    hooks, output, estimate > 0 ? estimate : EstimateNaiveVoxels(soup, 32), nullptr, degenerate,
+    0.0, 1.0, MayHaveNaiveColumn());
 }
 
 std::size_t EstimateNaiveVoxels(const TriangleSoup& soup, std::size_t stride)

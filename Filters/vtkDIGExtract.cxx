@@ -79,16 +79,25 @@ int vtkDIGExtract::FillOutputPortInformation(int port, vtkInformation* info)
 vtkTypeBool vtkDIGExtract::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
-  {
-    dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
-    return 1;
-  }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    return this->RequestData(request, inputVector, outputVector);
+    // Unknown until this execution says otherwise, also when the guard skips it (a stage
+    // upstream failed): the panel must never show the previous execution's numbers.
+    this->Genus = this->Handles = this->NumberOfLevels = this->NumberOfDIGs = -1;
   }
-  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+  return dig::GuardedProcessRequest(this, "DIGExtract", request, inputVector, outputVector,
+    [&]() -> vtkTypeBool {
+      if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
+      {
+        dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+        return 1;
+      }
+      if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+      {
+        return this->RequestData(request, inputVector, outputVector);
+      }
+      return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+    });
 }
 
 namespace

@@ -17,7 +17,9 @@
 #include <vtkIntArray.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 vtkStandardNewMacro(vtkNaiveVoxelize);
@@ -113,7 +115,7 @@ bool vtkNaiveVoxelize::ComputeLattice(
     const dig::ResolutionSearchResult& search = this->SearchResolution(mesh, longest);
     if (!search.Found)
     {
-      message << "Automatic sizing found no Resolution: " << search.Note << ".";
+      message << "SizingMode Automatic: " << search.Note << ".";
       error = message.str();
       return false;
     }
@@ -122,6 +124,14 @@ bool vtkNaiveVoxelize::ComputeLattice(
   else
   {
     xi = this->ScaleFactor;
+    if (!(xi >= this->GetScaleFactorMinValue() && xi <= this->GetScaleFactorMaxValue()))
+    {
+      message << "the scale factor must be positive and finite, within ScaleFactor's range "
+              << this->GetScaleFactorMinValue() << " .. " << this->GetScaleFactorMaxValue()
+              << " (got " << xi << ").";
+      error = message.str();
+      return false;
+    }
   }
   if (!(xi > 0.0) || !std::isfinite(xi))
   {
@@ -140,6 +150,21 @@ bool vtkNaiveVoxelize::ComputeLattice(
         << "], beyond the supported range [" << dig::MinimumCoordinate << ", "
         << dig::MaximumCoordinate
         << "] (huge coordinates or scale factor; the lattice is anchored at the world origin).";
+      error = message.str();
+      return false;
+    }
+  }
+  if (this->OutputType == VOXEL_LIST)
+  {
+    // A voxel list keeps its voxel centres as float points.
+    const double reach = std::max(std::fabs(double(cells[0])), std::fabs(double(cells[1] + 1))) / xi;
+    const double reachYZ = std::max({ std::fabs(double(cells[2])), std::fabs(double(cells[3] + 1)),
+                             std::fabs(double(cells[4])), std::fabs(double(cells[5] + 1)) }) / xi;
+    if (std::max(reach, reachYZ) > double(std::numeric_limits<float>::max()))
+    {
+      message << "the mesh reaches world coordinates of " << std::max(reach, reachYZ)
+              << ", beyond the float range of a voxel list's points; choose the image output "
+                 "(OutputType).";
       error = message.str();
       return false;
     }
@@ -234,6 +259,13 @@ int vtkNaiveVoxelize::RequestUpdateExtent(
   return 1;
 }
 
+vtkTypeBool vtkNaiveVoxelize::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return dig::GuardedProcessRequest(this, "NaiveVoxelize", request, inputVector, outputVector,
+    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+}
+
 int vtkNaiveVoxelize::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -262,6 +294,11 @@ int vtkNaiveVoxelize::RequestData(
   dig::TriangleSoup soup;
   dig::SoupReport report;
   dig::BuildTriangleSoup(mesh, xi, soup, report);
+  if (!report.BadCell.empty())
+  {
+    vtkErrorMacro("NaiveVoxelize: the input mesh is invalid: " << report.BadCell << ".");
+    return 1;
+  }
   if (report.NonFinitePoints > 0)
   {
     vtkErrorMacro("NaiveVoxelize: " << report.NonFinitePoints
@@ -274,12 +311,37 @@ int vtkNaiveVoxelize::RequestData(
                                               << " vertices; only polygons and strips are voxelized.");
   }
 
+  // Refuse up front what the chain could not hold: the voxels, estimated from the triangles'
+  // areas before any is made, and the work of every stage on them (and the grid's arrays).
+  const double estimatedVoxels = double(dig::EstimateNaiveVoxels(soup));
+  const bool image = vtkImageData::SafeDownCast(output) != nullptr;
+  const double chainBytes = estimatedVoxels * dig::ChainBytesPerVoxel +
+    (image ? dig::NumberOfCells(cells) * dig::ChainBytesPerImageCell : 0.0);
+  if (chainBytes > this->MemoryLimit * 1024.0 * 1024.0)
+  {
+    vtkErrorMacro("NaiveVoxelize: the " << (image ? "voxel image" : "voxel list") << " of about "
+      << estimatedVoxels << " voxels (estimated from the triangles' areas at scale factor " << xi
+      << ") would need about " << dig::FormatBytes(chainBytes)
+      << " in NaiveVoxelize and the stages after it (GracefulRepair, GeodesicBFS, DIGExtract), more "
+         "than MemoryLimit ("
+      << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
+      << "). Lower the Resolution or ScaleFactor, or raise MemoryLimit.");
+    return 1;
+  }
+
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.9);
   dig::VoxelSet voxels;
   std::size_t degenerate = 0;
-  if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks, &degenerate))
+  if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks, &degenerate, std::size_t(estimatedVoxels)))
   {
     vtkWarningMacro("NaiveVoxelize: aborted.");
+    return 1;
+  }
+  if (voxels.Empty())
+  {
+    // Every triangle has zero area at this scale (e.g. one far-away point shrinks the rest).
+    vtkErrorMacro("NaiveVoxelize: no voxel: all " << soup.Size() << " triangles have zero area at "
+                                                   "scale factor " << xi << ".");
     return 1;
   }
 

@@ -27,7 +27,7 @@ dig_add_test(TestTopologyRepair TestTopologyRepair.cxx)
 dig_add_test(TestResolutionSearch TestResolutionSearch.cxx)
 
 # Readers and writers the test-support meshes need (ReadMesh, MakeDataMeshes, TestMeshes).
-target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY)
+target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::IOLegacy)
 
 # Regenerates Data/mug.vtp, Data/icosahedron.vtp and Data/torus.stl; run by hand, not by ctest.
 add_executable(MakeDataMeshes MakeDataMeshes.cxx)
@@ -54,3 +54,20 @@ if (TARGET VTK::ParallelMPI AND TARGET MPI::MPI_C)
 else ()
   message(STATUS "DIG: the VTK found has no MPI (VTK::ParallelMPI): no TestParallelGather")
 endif ()
+
+# dig's mesh readers (Applications/digMeshReader.h): formats, exact cells, broken files.
+dig_add_test(TestMeshReaders TestMeshReaders.cxx
+  LIBRARIES DIGApplication VTK::IOLegacy VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::FiltersCore)
+# The filters on bad input: missing points, no memory, scale factor, NaN seed, abort, one error.
+dig_add_test(TestRobustness TestRobustness.cxx LIBRARIES DIGApplication)
+# Fuzz test: dig's readers and chain on thousands of corrupted copies of the shipped meshes,
+# seeded, within 40 s; no crash, no hang, a clear error or a result (TestFuzzMeshes.cxx).
+add_executable(TestFuzzMeshes TestFuzzMeshes.cxx)
+target_link_libraries(TestFuzzMeshes PRIVATE DIGTestSupport DIGApplication VTK::FiltersCore)
+add_test(NAME TestFuzzMeshes COMMAND TestFuzzMeshes --seconds 40 --minimum-cases 2000)
+set_tests_properties(TestFuzzMeshes PROPERTIES LABELS "fuzz" TIMEOUT 120
+  ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread" FAIL_REGULAR_EXPRESSION "FAIL:")
+# Plugin/DIGFilters.xml's ranges against the classes' clamps.
+dig_add_test(TestPropertyRanges TestPropertyRanges.cxx LIBRARIES VTK::IOXMLParser)
+target_compile_definitions(TestPropertyRanges PRIVATE
+  "DIG_PLUGIN_XML=\"${PROJECT_SOURCE_DIR}/Plugin/DIGFilters.xml\"")

@@ -205,7 +205,9 @@ TEST(ResolutionSearch, NoResolutionUpToTheLimitIsAnError)
   voxelize->SetMaximumResolution(256);
   voxelize->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
   voxelize->Update();
-  EXPECT_NE(capture->Errors.find("no Resolution from 16 to 256"), std::string::npos) << capture->Errors;
+  EXPECT_NE(capture->Errors.find("SizingMode Automatic: no resolution from 16 to 256"),
+    std::string::npos)
+    << capture->Errors;
   EXPECT_NE(capture->Errors.find("where the mesh gives 2"), std::string::npos) << capture->Errors;
   EXPECT_EQ(voxelize->GetOutput()->GetNumberOfPoints(), 0);
 
