@@ -27,7 +27,8 @@ dig_add_test(TestTopologyRepair TestTopologyRepair.cxx)
 dig_add_test(TestResolutionSearch TestResolutionSearch.cxx)
 
 # Readers and writers the test-support meshes need (ReadMesh, MakeDataMeshes, TestMeshes).
-target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::IOLegacy)
+target_link_libraries(DIGTestSupport PUBLIC VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::IOLegacy
+  DIGApplication) # ReadMesh: dig's own readers
 
 # Regenerates Data/mug.vtp, Data/icosahedron.vtp and Data/torus.stl; run by hand, not by ctest.
 add_executable(MakeDataMeshes MakeDataMeshes.cxx)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digTestMeshes.h"
 
+#include "digMeshReader.h"
+
 #include <vtkAppendFilter.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -997,106 +999,15 @@ vtkSmartPointer<vtkPolyData> ShuffleTriangles(
   return result;
 }
 
-vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path)
-{
-  // Header "OFF", then "V F E" and the vertices and faces; '#' starts a comment.
-  std::ifstream file(path);
-  std::stringstream text;
-  for (std::string line; std::getline(file, line);)
-  {
-    text << line.substr(0, line.find('#')) << "\n";
-  }
-  std::string header;
-  long long vertices = -1, faces = -1, edges = -1;
-  if (!(text >> header >> vertices >> faces >> edges) || header != "OFF" || vertices < 0 || faces < 0)
-  {
-    throw std::runtime_error("ReadOFF: bad header in " + path);
-  }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (long long i = 0; i < vertices; ++i)
-  {
-    double p[3];
-    if (!(text >> p[0] >> p[1] >> p[2]))
-    {
-      throw std::runtime_error("ReadOFF: truncated vertices in " + path);
-    }
-    points->InsertNextPoint(p);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (long long f = 0; f < faces; ++f)
-  {
-    long long size = 0;
-    text >> size;
-    std::vector<vtkIdType> ids(static_cast<std::size_t>(std::max(size, 0LL)));
-    for (auto& id : ids)
-    {
-      text >> id;
-    }
-    if (!text || size < 3 ||
-      std::any_of(ids.begin(), ids.end(), [&](vtkIdType id) { return id < 0 || id >= vertices; }))
-    {
-      throw std::runtime_error("ReadOFF: bad face " + std::to_string(f) + " in " + path);
-    }
-    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return mesh;
-}
-
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
 {
-  if (!std::ifstream(path).good())
+  // The readers dig uses (Applications/digMeshReader.h): strict, any of its formats.
+  std::string error;
+  vtkSmartPointer<vtkPolyData> mesh = dig::ReadMesh(path, error);
+  if (!mesh || mesh->GetNumberOfPoints() == 0 || mesh->GetNumberOfCells() == 0)
   {
-    throw std::runtime_error("ReadMesh: cannot open " + path);
+    throw std::runtime_error("ReadMesh: no mesh could be read from " + path + ": " + error);
   }
-  std::string extension = path.substr(path.find_last_of('.') + 1);
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-
-  vtkSmartPointer<vtkAlgorithm> reader; // the XML reader is no vtkPolyDataAlgorithm
-  if (extension == "vtp")
-  {
-    auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    xml->SetFileName(path.c_str());
-    reader = xml;
-  }
-  else if (extension == "stl")
-  {
-    auto stl = vtkSmartPointer<vtkSTLReader>::New();
-    stl->SetFileName(path.c_str());
-    reader = stl;
-  }
-  else if (extension == "ply")
-  {
-    auto ply = vtkSmartPointer<vtkPLYReader>::New();
-    ply->SetFileName(path.c_str());
-    reader = ply;
-  }
-  else if (extension == "obj")
-  {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(path.c_str());
-    reader = obj;
-  }
-  else if (extension == "off")
-  {
-    return ReadOFF(path);
-  }
-  else
-  {
-    throw std::runtime_error("ReadMesh: unknown extension in " + path);
-  }
-  reader->Update();
-  vtkPolyData* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (output == nullptr || output->GetNumberOfPoints() == 0 || output->GetNumberOfCells() == 0)
-  {
-    throw std::runtime_error("ReadMesh: no mesh could be read from " + path);
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->ShallowCopy(output);
   return mesh;
 }
 

@@ -67,10 +67,8 @@ vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
 /// Signed volume enclosed by a polygon mesh; positive when its polygons face outward.
 double SignedVolume(vtkPolyData* mesh);
 
-/// Reads .vtp, .stl, .ply, .obj or .off.
+/// Reads any format dig reads (dig::ReadMesh); throws with the reader's message on failure.
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
-/// A small reader of the OFF format (the test cases' format).
-vtkSmartPointer<vtkPolyData> ReadOFF(const std::string& path);
 std::string DataPath(const std::string& file);
 
 /// The bytes of a file (empty when it cannot be read), and a file made of `bytes`.
