@@ -4,6 +4,7 @@ set(classes
   vtkGeodesicBFS
   vtkGracefulRepair
   vtkNaiveVoxelize
+  vtkObjectSurface
   vtkVoxelTopology)
 
 set(sources
@@ -13,6 +14,7 @@ set(sources
   digImageBridge.cxx
   digMemory.cxx
   digMeshTopology.cxx
+  digObjectSurface.cxx
   digParallel.cxx
   digRegionLocator.cxx
   digTopologyRepair.cxx
@@ -29,6 +31,7 @@ set(headers
   digImageBridge.h
   digMemory.h
   digMeshTopology.h
+  digObjectSurface.h
   digParallel.h
   digRegionLocator.h
   digTileMask.h

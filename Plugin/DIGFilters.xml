@@ -90,6 +90,124 @@
       </Hints>
     </SourceProxy>
 
+    <!-- ObjectSurface: the voxel set of the suite from a volume (issue 16). -->
+    <SourceProxy name="ObjectSurface" class="vtkObjectSurface" label="ObjectSurface">
+      <Documentation
+        long_help="The surface voxels of an object in a volume (segmentation, thresholded scan, mask) as a voxel set of the suite, and the topology of the solid beside the surface's."
+        short_help="Surface voxels and topology of an object in a volume.">
+        The object is the voxels of the input image whose selected point or cell value lies in
+        [LowerThreshold, UpperThreshold] (SelectionMode Threshold) or equals LabelValue (Label).
+        The output is its surface, the object voxels 6-adjacent to the background, as a voxel set
+        that GeodesicBFS, DIGExtract and VoxelTopology read (VoxelLabel 1, TriangleId -1,
+        FunctionalAxis from the mask's gradient), on the suite's lattice: voxel (i, j, k) at
+        (i, j, k) h, h the spacing, the input translated by less than half a voxel onto it
+        (field data LatticeTranslation). Anisotropic volumes are resampled to TargetSpacing (0:
+        the smallest spacing), nearest neighbour for labels, trilinear then the threshold for a
+        range; what was done is printed and kept (Resampling). The Topology table (port 1)
+        gives the surface voxel set's NumberOfVoxels, EulerCharacteristic, B0, B1, B2, Genus,
+        GenusNote, IsSeparating and ComplementComponents beside the solid's own SolidVoxels,
+        SolidEulerCharacteristic, SolidB0 (components), SolidB1 (tunnels) and SolidB2
+        (cavities), both read with 26-adjacency for voxels and 6 for the background, and
+        ThinVoxels. IsSeparating is 1, and Genus given (then equal to SolidB1), only when the
+        surface voxels are closed shells, one per component and cavity of the solid, with
+        chi(surface) = 2 chi(solid); where thin parts or touching parts break that, Genus is -1
+        and GenusNote says why.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="any" number_of_components="1" />
+        <Documentation>The volume: an image with a one-component point or cell array.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" label="Scalars"
+        command="SetInputArrayToProcess" number_of_elements="5" element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point or cell array the object is selected from.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="OutputType" command="SetOutputType" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Image" />
+          <Entry value="1" text="Voxel list" />
+        </EnumerationDomain>
+        <Documentation>
+          Image: a vtkImageData on the input's (resampled) grid whose cells are the voxels.
+          Voxel list: a vtkPolyData with one point per surface voxel, whose size follows the
+          surface, not the grid (for large volumes).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SelectionMode" command="SetSelectionMode" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Threshold" />
+          <Entry value="1" text="Label" />
+        </EnumerationDomain>
+        <Documentation>
+          Threshold: the voxels with LowerThreshold &lt;= value &lt;= UpperThreshold (NaN is
+          background). Label: the voxels whose value equals LabelValue.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LowerThreshold" command="SetLowerThreshold"
+        number_of_elements="1" default_values="0.5">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SelectionMode" value="0" />
+        </Hints>
+        <Documentation>The lowest value of the object (Threshold mode).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="UpperThreshold" command="SetUpperThreshold"
+        number_of_elements="1" default_values="1.7976931348623157e+308">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SelectionMode" value="0" />
+        </Hints>
+        <Documentation>The highest value of the object (Threshold mode).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LabelValue" command="SetLabelValue" number_of_elements="1"
+        default_values="1">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SelectionMode" value="1" />
+        </Hints>
+        <Documentation>The label of the object (Label mode).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetSpacing" command="SetTargetSpacing"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The voxel size of the output, in world units; 0 for the smallest spacing of the input.
+          Axes of another spacing are resampled.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MemoryLimit" command="SetMemoryLimit" number_of_elements="1"
+        default_values="4096" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" />
+        <Documentation>
+          Largest output the filter will allocate, in MiB (7 bytes per grid cell for an image).
+          A larger image is refused with the size it would need.
+        </Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Surface" index="0" />
+      <OutputPort name="Topology" index="1" />
+      <Hints>
+        <!-- Empty cells are blanked: Surface shows the voxels as cubes. -->
+        <RepresentationType view="RenderView" type="Surface" />
+        <DIGColoring />
+        <ShowInMenu category="DIG" />
+        <View type="SpreadSheetView" port="1" />
+        <PipelineIcon name="SpreadSheetView" port="1" />
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="GracefulRepair" class="vtkGracefulRepair" label="GracefulRepair">
       <Documentation
         long_help="Adds Steiner voxels to a naive voxelization so that it has the mesh's topology."

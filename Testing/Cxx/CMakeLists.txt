@@ -36,6 +36,10 @@ dig_add_test(TestMeshes TestMeshes.cxx)
 dig_add_test(TestPipeline TestPipeline.cxx LIBRARIES VTK::IOXML VTK::IOGeometry)
 dig_add_test(TestGeodesicBFS TestGeodesicBFS.cxx)
 dig_add_test(TestDIGExtract TestDIGExtract.cxx)
+target_sources(DIGTestSupport PRIVATE digTestVolumes.cxx)
+dig_add_test(TestObjectSurface TestObjectSurface.cxx)
+add_executable(MakeDataVolumes MakeDataVolumes.cxx) # regenerates Data/labels.vti; run by hand
+target_link_libraries(MakeDataVolumes PRIVATE DIGTestSupport)
 
 # dig::GatherPolyData and friends (Filters/digParallel.h): serially (no controller, dummy
 # controller) and on 2 MPI ranks (mpiexec; OpenMPI refuses root without the two variables).
