@@ -35,7 +35,7 @@ option(DIG_BUILD_PLUGIN "Build the ParaView plugin and its pvpython/GUI tests (n
 # tests' and benchmarks' sources and filters.
 set(dig_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore ParallelCore
-  IOXML IOGeometry IOPLY)
+  IOXML IOGeometry IOPLY IOImage)
 set(dig_vtk_optional_components Python)
 if (BUILD_TESTING)
   list(APPEND dig_vtk_components

@@ -2,7 +2,9 @@
 // dig <mesh> [--resolution N | --scale-factor XI] [--padding P] [--tau T] [--seed x,y,z]
 //     [--output DIR]
 // Runs the whole chain NaiveVoxelize -> GracefulRepair -> GeodesicBFS -> DIGExtract on a mesh
-// file (.vtp .stl .ply .obj), writes the outputs and prints the topology table.
+// file (.vtp .stl .ply .obj), writes the outputs and prints the topology table. A volume goes
+// through ObjectSurface instead of the first two stages (digVolumeInput.h).
+#include "digVolumeInput.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"
@@ -52,7 +54,8 @@ void Usage()
                "voxels.vti (voxels.vtp with --voxel-list, the sparse representation for large\n"
                "resolutions), digs.vtp and levelgraph.vtp to DIR (default: .) and prints the\n"
                "topology read from the DIGs beside the voxel set's Betti numbers. Each stage's\n"
-               "progress goes to stderr (one line rewritten in place on a terminal).\n";
+               "progress goes to stderr (one line rewritten in place on a terminal).\n"
+            << digvolume::VolumeUsage();
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix)
@@ -151,6 +154,7 @@ int main(int argc, char* argv[])
   double scaleFactor = 0.0;
   bool hasSeed = false, voxelList = false, timings = false;
   double seed[3] = { 0, 0, 0 };
+  digvolume::VolumeOptions volumeOptions;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -186,6 +190,15 @@ int main(int argc, char* argv[])
       timings = true;
     else if (arg == "--output")
       outputDir = value();
+    else if (digvolume::IsVolumeOption(arg))
+    {
+      std::string error;
+      if (!digvolume::ParseVolumeOption(arg, value(), volumeOptions, error))
+      {
+        std::cerr << "dig: " << error << "\n";
+        return 2;
+      }
+    }
     else if (arg == "--help" || arg == "-h")
     {
       Usage();
@@ -205,10 +218,12 @@ int main(int argc, char* argv[])
     Usage();
     return 2;
   }
-  vtkSmartPointer<vtkAlgorithm> reader = MakeReader(input);
+  const bool volume = digvolume::IsVolumeFile(input);
+  vtkSmartPointer<vtkAlgorithm> reader = volume ? digvolume::MakeVolumeReader(input) : MakeReader(input);
   if (!reader)
   {
-    std::cerr << "dig: cannot read " << input << " (expected .vtp, .stl, .ply or .obj)\n";
+    std::cerr << "dig: cannot read " << input
+              << " (expected .vtp, .stl, .ply or .obj, or a volume .vti .mha .mhd .nrrd .nhdr .nii .nii.gz)\n";
     return 2;
   }
   if (access(input.c_str(), R_OK) != 0)
@@ -243,8 +258,16 @@ int main(int argc, char* argv[])
   repair->SetSourceConnection(reader->GetOutputPort());
   repair->AddObserver(vtkCommand::ProgressEvent, progress);
 
+  std::string selection;
+  vtkSmartPointer<vtkObjectSurface> surface =
+    volume ? digvolume::MakeObjectSurface(reader, volumeOptions, voxelList, selection) : nullptr;
+  if (surface)
+  {
+    surface->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+
   vtkNew<vtkGeodesicBFS> bfs;
-  bfs->SetInputConnection(repair->GetOutputPort());
+  bfs->SetInputConnection(volume ? surface->GetOutputPort(0) : repair->GetOutputPort());
   if (hasSeed)
   {
     bfs->SetSeedMode(vtkGeodesicBFS::POINT);
@@ -262,9 +285,13 @@ int main(int argc, char* argv[])
   naiveTopology->AddObserver(vtkCommand::ProgressEvent, progress);
 
   // Each stage updated on its own, so that --timings can say where the time goes.
-  const std::pair<const char*, vtkAlgorithm*> stages[] = { { "read", reader },
+  std::vector<std::pair<const char*, vtkAlgorithm*>> stages = { { "read", reader },
     { "NaiveVoxelize", voxelize }, { "GracefulRepair", repair }, { "GeodesicBFS", bfs },
     { "DIGExtract", extract }, { "VoxelTopology (naive)", naiveTopology } };
+  if (volume)
+  {
+    stages = { { "read", reader }, { "ObjectSurface", surface }, { "GeodesicBFS", bfs }, { "DIGExtract", extract } };
+  }
   std::vector<double> seconds;
   for (const auto& stage : stages)
   {
@@ -320,24 +347,39 @@ int main(int argc, char* argv[])
     vtkAbstractArray* a = fd->GetAbstractArray(name);
     return a ? a->GetVariantValue(0).ToString() : std::string("?");
   };
-  std::printf("dig: %s\n", input.c_str());
-  std::printf("  scale factor %s, %s triangles (%s degenerate)", field("ScaleFactor").c_str(),
-    field("NumberOfTriangles").c_str(), field("NumberOfDegenerateTriangles").c_str());
-  if (auto* image = vtkImageData::SafeDownCast(voxels))
+  if (volume)
   {
-    std::printf(", grid %d x %d x %d", image->GetDimensions()[0] - 1,
-      image->GetDimensions()[1] - 1, image->GetDimensions()[2] - 1);
+    digvolume::PrintVolumeSummary(stdout, input, reader, surface, selection);
   }
-  std::printf("\n");
-  std::printf("  voxels %s, of which Steiner %s (jump repair %s, tunnel closing %s)\n",
-    field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
-    field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTopologySteinerVoxels").c_str());
+  else
+  {
+    std::printf("dig: %s\n", input.c_str());
+    std::printf("  scale factor %s, %s triangles (%s degenerate)", field("ScaleFactor").c_str(),
+      field("NumberOfTriangles").c_str(), field("NumberOfDegenerateTriangles").c_str());
+    if (auto* image = vtkImageData::SafeDownCast(voxels))
+    {
+      std::printf(", grid %d x %d x %d", image->GetDimensions()[0] - 1,
+        image->GetDimensions()[1] - 1, image->GetDimensions()[2] - 1);
+    }
+    std::printf("\n");
+    std::printf("  voxels %s, of which Steiner %s (jump repair %s, tunnel closing %s)\n",
+      field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
+      field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTopologySteinerVoxels").c_str());
+  }
   vtkDataArray* seeds = fd->GetArray("SeedVoxels");
   std::printf("  seed voxel (%g, %g, %g), largest geodesic distance %s, tau %d\n",
     seeds->GetComponent(0, 0), seeds->GetComponent(0, 1), seeds->GetComponent(0, 2),
     field("MaximumGeodesicDistance").c_str(), tau);
-  std::printf("Naive voxel set N(S) alone:\n");
-  PrintRow(naiveTopology->GetOutput());
+  if (volume)
+  {
+    std::printf("The object's surface voxels beside the solid object (ObjectSurface):\n");
+    PrintRow(surface->GetTopology());
+  }
+  else
+  {
+    std::printf("Naive voxel set N(S) alone:\n");
+    PrintRow(naiveTopology->GetOutput());
+  }
   std::printf("Topology read from the DIGs (and the repaired voxel set's Betti numbers):\n");
   PrintRow(table);
   std::printf("Wrote %s, %s/digs.vtp, %s/levelgraph.vtp\n", voxelFile.c_str(),

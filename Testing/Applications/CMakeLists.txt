@@ -8,3 +8,14 @@ add_test(NAME TestDigProgress
     -P "${CMAKE_CURRENT_SOURCE_DIR}/TestDigProgress.cmake")
 set_tests_properties(TestDigProgress PROPERTIES LABELS "application" TIMEOUT 120
   ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
+
+# TestDigVolume: dig on the shipped label volume (Data/labels.vti): the ObjectSurface table and
+# the DIG table per label, the volume options' errors.
+add_test(NAME TestDigVolume
+  COMMAND "${CMAKE_COMMAND}"
+    "-DDIG=$<TARGET_FILE:dig>"
+    "-DVOLUME=${PROJECT_SOURCE_DIR}/Data/labels.vti"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/TestDigVolume"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/TestDigVolume.cmake")
+set_tests_properties(TestDigVolume PROPERTIES LABELS "application" TIMEOUT 120
+  ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")

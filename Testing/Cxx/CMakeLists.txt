@@ -40,6 +40,7 @@ target_sources(DIGTestSupport PRIVATE digTestVolumes.cxx)
 dig_add_test(TestObjectSurface TestObjectSurface.cxx)
 add_executable(MakeDataVolumes MakeDataVolumes.cxx) # regenerates Data/labels.vti; run by hand
 target_link_libraries(MakeDataVolumes PRIVATE DIGTestSupport)
+dig_add_test(TestVolumeInput TestVolumeInput.cxx LIBRARIES DIGVolumeInput VTK::IOImage)
 
 # dig::GatherPolyData and friends (Filters/digParallel.h): serially (no controller, dummy
 # controller) and on 2 MPI ranks (mpiexec; OpenMPI refuses root without the two variables).

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digVolumeInput.h
+ * @brief dig's volume input: the readers VTK ships for .vti, .mha/.mhd, .nrrd/.nhdr and
+ * .nii/.nii.gz, the options that select the object (--threshold, --label, --target-spacing,
+ * --array), and the ObjectSurface stage that turns the volume into the voxel set the rest of the
+ * chain (GeodesicBFS, DIGExtract) reads.
+ *
+ * Kept apart from dig.cxx so that dig's own option parsing and output stay in one place: dig
+ * asks IsVolumeFile, hands the volume options to ParseVolumeOption, and builds the stage with
+ * MakeObjectSurface in place of NaiveVoxelize and GracefulRepair.
+ */
+#ifndef digVolumeInput_h
+#define digVolumeInput_h
+
+#include "vtkObjectSurface.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdio>
+#include <limits>
+#include <string>
+
+namespace digvolume
+{
+
+/// True for the volume file types dig reads: .vti, .mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz
+/// (the ending in any case).
+bool IsVolumeFile(const std::string& path);
+
+/// The reader VTK ships for the file type of `path` (vtkXMLImageDataReader, vtkMetaImageReader,
+/// vtkNrrdReader, vtkNIFTIImageReader), with the file name set; null for any other type.
+vtkSmartPointer<vtkAlgorithm> MakeVolumeReader(const std::string& path);
+
+/// How dig selects the object of a volume.
+struct VolumeOptions
+{
+  bool HasThreshold = false; ///< --threshold LO,HI
+  double Lower = 0.5;
+  double Upper = std::numeric_limits<double>::max();
+  bool HasLabel = false; ///< --label V
+  double Label = 1.0;
+  double TargetSpacing = 0.0; ///< --target-spacing H (0: the smallest spacing)
+  std::string Array;          ///< --array NAME (empty: the active point, else cell, scalars)
+};
+
+/// True for --threshold, --label, --target-spacing and --array (each takes one value).
+bool IsVolumeOption(const std::string& option);
+
+/// Reads `value` of the volume option `option` into `options`; false with the reason in
+/// `error` (a malformed number, LO > HI, a second selection, a spacing that is not positive).
+bool ParseVolumeOption(
+  const std::string& option, const std::string& value, VolumeOptions& options, std::string& error);
+
+/// The usage lines of the volume input.
+const char* VolumeUsage();
+
+/**
+ * The ObjectSurface stage on `reader`'s output: the array, the selection (--label, else
+ * --threshold, else the filter's default, the voxels >= 0.5), the target spacing and the output
+ * type. For NIfTI files the selection is given in the file's calibrated values
+ * (value = stored * scl_slope + scl_inter, when the header has a slope): the thresholds or label
+ * are converted to stored values, which VTK's reader returns. `note` receives what was done with
+ * the selection, for the summary.
+ */
+vtkSmartPointer<vtkObjectSurface> MakeObjectSurface(
+  vtkAlgorithm* reader, const VolumeOptions& options, bool voxelList, std::string& note);
+
+/// Prints, above the topology tables, the volume's grid and what ObjectSurface did with it
+/// (resampling, translation) and the selection.
+void PrintVolumeSummary(
+  std::FILE* out, const std::string& input, vtkAlgorithm* reader, vtkObjectSurface* surface, const std::string& note);
+
+} // namespace digvolume
+
+#endif

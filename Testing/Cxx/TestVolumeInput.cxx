@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// dig's volume input (Applications/digVolumeInput.h): the file types and VTK's reader for each
+// (.vti, .mha, .mhd, .nrrd, .nii, .nii.gz, written here with VTK's writers or, for NRRD, by
+// hand), the volume options, and the ObjectSurface stage built from them: the same voxels and
+// the same table from every format, NIfTI's calibration applied to the selection.
+#include "digTestErrors.h"
+#include "digTestVolumes.h"
+#include "digVolumeInput.h"
+
+#include <vtkImageData.h>
+#include <vtkMetaImageWriter.h>
+#include <vtkNIFTIImageWriter.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkTable.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLImageDataWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace
+{
+
+TEST(VolumeInput, FileTypes)
+{
+  for (const char* name : { "a.vti", "a.mha", "a.mhd", "a.nrrd", "a.nhdr", "a.nii", "a.nii.gz", "A.NII.GZ", "dir.x/b.MHA" })
+  {
+    EXPECT_TRUE(digvolume::IsVolumeFile(name)) << name;
+    EXPECT_NE(digvolume::MakeVolumeReader(name), nullptr) << name;
+  }
+  for (const char* name : { "a.vtp", "a.stl", "a.gz", "a.nii.bz2", "vti", "a.img" })
+  {
+    EXPECT_FALSE(digvolume::IsVolumeFile(name)) << name;
+    EXPECT_EQ(digvolume::MakeVolumeReader(name), nullptr) << name;
+  }
+}
+
+TEST(VolumeInput, Options)
+{
+  digvolume::VolumeOptions options;
+  std::string error;
+  EXPECT_TRUE(digvolume::IsVolumeOption("--threshold"));
+  EXPECT_TRUE(digvolume::IsVolumeOption("--array"));
+  EXPECT_FALSE(digvolume::IsVolumeOption("--tau"));
+  EXPECT_TRUE(digvolume::ParseVolumeOption("--threshold", "-1000,400.5", options, error));
+  EXPECT_TRUE(options.HasThreshold);
+  EXPECT_EQ(options.Lower, -1000.0);
+  EXPECT_EQ(options.Upper, 400.5);
+  EXPECT_FALSE(digvolume::ParseVolumeOption("--label", "3", options, error));
+  EXPECT_NE(error.find("not both"), std::string::npos);
+  for (const char* bad : { "5", "1,", ",2", "a,b", "3,2", "1,2,3", "1, 2", "nan,1" })
+  {
+    digvolume::VolumeOptions fresh;
+    EXPECT_FALSE(digvolume::ParseVolumeOption("--threshold", bad, fresh, error)) << bad;
+    EXPECT_FALSE(fresh.HasThreshold);
+  }
+  digvolume::VolumeOptions label;
+  EXPECT_TRUE(digvolume::ParseVolumeOption("--label", "2", label, error));
+  EXPECT_TRUE(label.HasLabel);
+  EXPECT_EQ(label.Label, 2.0);
+  EXPECT_FALSE(digvolume::ParseVolumeOption("--label", "two", label, error));
+  EXPECT_FALSE(digvolume::ParseVolumeOption("--target-spacing", "0", label, error));
+  EXPECT_FALSE(digvolume::ParseVolumeOption("--target-spacing", "-1", label, error));
+  EXPECT_TRUE(digvolume::ParseVolumeOption("--target-spacing", "0.5", label, error));
+  EXPECT_EQ(label.TargetSpacing, 0.5);
+  EXPECT_FALSE(digvolume::ParseVolumeOption("--array", "", label, error));
+  EXPECT_TRUE(digvolume::ParseVolumeOption("--array", "Labels", label, error));
+  EXPECT_EQ(label.Array, "Labels");
+}
+
+/// A folder of this test's own, removed at the end.
+struct Folder
+{
+  std::filesystem::path Path =
+    std::filesystem::temp_directory_path() / ("dig-volume-input-" + std::to_string(getpid()));
+  Folder() { std::filesystem::create_directories(this->Path); }
+  ~Folder() { std::filesystem::remove_all(this->Path); }
+  std::string File(const std::string& name) const { return (this->Path / name).string(); }
+};
+
+/// A NRRD file (raw encoding, one file) of the image's uint8 point scalars.
+void WriteNrrd(vtkImageData* image, const std::string& path)
+{
+  std::ofstream out(path, std::ios::binary);
+  const int* d = image->GetDimensions();
+  const double* s = image->GetSpacing();
+  const double* o = image->GetOrigin();
+  out << "NRRD0004\ntype: unsigned char\ndimension: 3\nspace dimension: 3\n"
+      << "sizes: " << d[0] << " " << d[1] << " " << d[2] << "\n"
+      << "space directions: (" << s[0] << ",0,0) (0," << s[1] << ",0) (0,0," << s[2] << ")\n"
+      << "space origin: (" << o[0] << "," << o[1] << "," << o[2] << ")\n"
+      << "encoding: raw\n\n";
+  auto* values = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  out.write(reinterpret_cast<const char*>(values->GetPointer(0)), values->GetNumberOfValues());
+}
+
+bool SameValues(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* va = a->GetPointData()->GetScalars();
+  vtkDataArray* vb = b->GetPointData()->GetScalars();
+  if (!va || !vb || va->GetNumberOfTuples() != vb->GetNumberOfTuples())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < va->GetNumberOfTuples(); ++i)
+  {
+    if (va->GetTuple1(i) != vb->GetTuple1(i))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+long long Value(vtkTable* table, const char* column)
+{
+  return table->GetValueByName(0, column).ToLongLong();
+}
+
+TEST(VolumeInput, EveryFormatGivesTheSameObject)
+{
+  const Folder folder;
+  const digtest::LabelVolume torus = digtest::SolidTorus(7.0, 3.0);
+  auto image = digtest::ToImage(torus, { { 0.62, 0.62, 1.33 } }, { { 1.1, -2.3, 0.4 } });
+  {
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(image);
+    writer->SetDataModeToBinary();
+    writer->SetFileName(folder.File("torus.vti").c_str());
+    ASSERT_EQ(writer->Write(), 1);
+  }
+  for (const char* name : { "torus.mhd", "torus.mha" })
+  {
+    vtkNew<vtkMetaImageWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(folder.File(name).c_str());
+    writer->Write();
+  }
+  for (const char* name : { "torus.nii", "torus.nii.gz" })
+  {
+    vtkNew<vtkNIFTIImageWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(folder.File(name).c_str());
+    writer->Write();
+  }
+  WriteNrrd(image, folder.File("torus.nrrd"));
+
+  // The reference: ObjectSurface on the image in memory.
+  vtkNew<vtkObjectSurface> reference;
+  reference->SetInputData(image);
+  reference->SetSelectionModeToLabel();
+  reference->Update();
+  ASSERT_EQ(Value(reference->GetTopology(), "Genus"), 1);
+
+  for (const char* name : { "torus.vti", "torus.mhd", "torus.mha", "torus.nrrd", "torus.nii", "torus.nii.gz" })
+  {
+    SCOPED_TRACE(name);
+    const std::string path = folder.File(name);
+    ASSERT_TRUE(std::filesystem::exists(path));
+    auto reader = digvolume::MakeVolumeReader(path);
+    ASSERT_NE(reader, nullptr);
+    vtkNew<digtest::MessageCapture> messages;
+    messages->Watch(reader);
+    reader->Update();
+    EXPECT_TRUE(messages->Errors.empty()) << messages->Errors;
+    auto* read = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+    ASSERT_NE(read, nullptr);
+    EXPECT_EQ(read->GetNumberOfPoints(), image->GetNumberOfPoints());
+    EXPECT_TRUE(SameValues(read, image));
+    const bool nifti = std::string(name).find(".nii") != std::string::npos;
+    for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_NEAR(read->GetSpacing()[a], image->GetSpacing()[a], 1e-6);
+      // VTK's NIfTI reader puts the position into the qform matrix, not the origin.
+      EXPECT_NEAR(read->GetOrigin()[a], nifti ? 0.0 : image->GetOrigin()[a], 1e-6);
+    }
+    digvolume::VolumeOptions options;
+    std::string error, note;
+    ASSERT_TRUE(digvolume::ParseVolumeOption("--label", "1", options, error));
+    auto surface = digvolume::MakeObjectSurface(reader, options, true, note);
+    messages->Watch(surface);
+    surface->Update();
+    EXPECT_TRUE(messages->Errors.empty()) << messages->Errors;
+    vtkTable* table = surface->GetTopology();
+    ASSERT_EQ(table->GetNumberOfRows(), 1);
+    for (const char* column : { "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2", "Genus",
+           "IsSeparating", "SolidVoxels", "SolidB0", "SolidB1", "SolidB2" })
+    {
+      EXPECT_EQ(Value(table, column), Value(reference->GetTopology(), column)) << column;
+    }
+    EXPECT_EQ(note, "label 1");
+  }
+}
+
+TEST(VolumeInput, NIfTICalibrationAppliesToTheSelection)
+{
+  const Folder folder;
+  const digtest::LabelVolume torus = digtest::SolidTorus(7.0, 3.0);
+  auto image = digtest::ToImage(torus, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } });
+  vtkNew<vtkNIFTIImageWriter> writer;
+  writer->SetInputData(image);
+  writer->SetRescaleSlope(2.0);
+  writer->SetRescaleIntercept(10.0);
+  writer->SetFileName(folder.File("calibrated.nii.gz").c_str());
+  writer->Write();
+  // Stored 0 and 1 are the calibrated values 10 and 12.
+  for (const char* threshold : { "11,13", "0.5,2" })
+  {
+    SCOPED_TRACE(threshold);
+    auto reader = digvolume::MakeVolumeReader(folder.File("calibrated.nii.gz"));
+    digvolume::VolumeOptions options;
+    std::string error, note;
+    ASSERT_TRUE(digvolume::ParseVolumeOption("--threshold", threshold, options, error));
+    auto surface = digvolume::MakeObjectSurface(reader, options, true, note);
+    surface->Update();
+    EXPECT_NE(note.find("calibrated values (NIfTI value = stored * 2 + 10)"), std::string::npos) << note;
+    EXPECT_EQ(Value(surface->GetTopology(), "SolidVoxels"),
+      std::string(threshold) == "11,13" ? (long long)torus.Points(1).size() : 0);
+  }
+  {
+    auto reader = digvolume::MakeVolumeReader(folder.File("calibrated.nii.gz"));
+    digvolume::VolumeOptions options;
+    std::string error, note;
+    ASSERT_TRUE(digvolume::ParseVolumeOption("--label", "12", options, error));
+    auto surface = digvolume::MakeObjectSurface(reader, options, false, note);
+    surface->Update();
+    EXPECT_EQ(Value(surface->GetTopology(), "Genus"), 1);
+  }
+}
+
+TEST(VolumeInput, ArrayAndDefaults)
+{
+  const digtest::LabelVolume torus = digtest::SolidTorus(7.0, 3.0);
+  auto image = digtest::ToImage(torus, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, false, "Mask");
+  vtkNew<vtkUnsignedCharArray> empty;
+  empty->SetName("Other");
+  empty->SetNumberOfValues(image->GetNumberOfPoints());
+  empty->Fill(0);
+  image->GetPointData()->AddArray(empty);
+  vtkNew<vtkXMLImageDataWriter> writer;
+  const Folder folder;
+  writer->SetInputData(image);
+  writer->SetDataModeToBinary();
+  writer->SetFileName(folder.File("mask.vti").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  for (const char* array : { "", "Mask", "Other" })
+  {
+    SCOPED_TRACE(array);
+    auto reader = digvolume::MakeVolumeReader(folder.File("mask.vti"));
+    digvolume::VolumeOptions options; // default selection: values >= 0.5
+    std::string error, note;
+    if (*array)
+    {
+      ASSERT_TRUE(digvolume::ParseVolumeOption("--array", array, options, error));
+    }
+    auto surface = digvolume::MakeObjectSurface(reader, options, false, note);
+    surface->Update();
+    EXPECT_NE(note.find("(default)"), std::string::npos);
+    EXPECT_EQ(Value(surface->GetTopology(), "SolidB1"), std::string(array) == "Other" ? 0 : 1);
+  }
+}
+
+} // namespace
