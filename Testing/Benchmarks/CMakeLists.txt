@@ -13,3 +13,8 @@ if (TARGET VTK::ImagingStencil)
   target_link_libraries(BenchmarkVoxelize PRIVATE VTK::ImagingStencil)
   target_compile_definitions(BenchmarkVoxelize PRIVATE DIG_BENCHMARK_HAVE_STENCIL=1)
 endif ()
+
+# BenchmarkObjectSurface: a 512^3 label volume from the image to the DIGs and the genus
+# (ObjectSurface -> GeodesicBFS -> DIGExtract), 1 and 2 threads, times and memory (run by hand).
+add_executable(BenchmarkObjectSurface BenchmarkObjectSurface.cxx)
+target_link_libraries(BenchmarkObjectSurface PRIVATE DIGTestSupport)

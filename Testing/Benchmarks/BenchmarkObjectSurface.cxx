@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark (not a test): a label volume, from the image in memory to the DIGs and the genus:
+// ObjectSurface (voxel list) -> GeodesicBFS -> DIGExtract, on 1 and 2 threads.
+//
+//   BenchmarkObjectSurface [--size 512] [--runs 3] [--threads 1,2] [--tau 5] [--image]
+//
+// The volume: size^3 uint8 labels, spacing 1, origin 0: label 1 three fused solid tori in a row
+// (genus 3, the object measured), label 2 a ball with a cavity beside them (what a label volume
+// also holds; it is read but not selected). Each configuration runs once cold (left out of the
+// medians) and then `runs` times; printed: the median wall time of each stage and of the whole
+// chain (min .. max), the CPU time of the process, the genus ObjectSurface and DIGExtract read,
+// the surface and solid voxel counts, and memory: the peak resident set of the run above the
+// resident set before it (VmHWM, reset before each run through /proc/self/clear_refs), which
+// holds the input volume, the libraries and whatever the previous runs left cached, against the
+// input's own size. ObjectSurface's own peak is measured the same way, alone. The load average
+// is printed before and after: the machine may be shared.
+#include "digTestVolumes.h"
+#include "vtkDIGExtract.h"
+#include "vtkGeodesicBFS.h"
+#include "vtkObjectSurface.h"
+
+#include <vtkDataSet.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double CpuSeconds()
+{
+  return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
+std::string LoadAverage()
+{
+  double load[3] = { -1, -1, -1 };
+  if (getloadavg(load, 3) != 3)
+  {
+    return "n/a";
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.2f %.2f %.2f", load[0], load[1], load[2]);
+  return buffer;
+}
+
+/// A /proc/self/status value in MiB (VmRSS, VmHWM).
+double StatusMiB(const char* key)
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.rfind(key, 0) == 0)
+    {
+      std::istringstream fields(line.substr(std::string(key).size() + 1));
+      double kib = 0.0;
+      fields >> kib;
+      return kib / 1024.0;
+    }
+  }
+  return -1.0;
+}
+
+/// Resets VmHWM to the current resident set.
+void ResetPeak()
+{
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+std::string Summary(const std::vector<double>& values)
+{
+  char buffer[96];
+  std::snprintf(buffer, sizeof(buffer), "%.3f s (%.3f .. %.3f)", Median(values),
+    *std::min_element(values.begin(), values.end()), *std::max_element(values.begin(), values.end()));
+  return buffer;
+}
+
+vtkSmartPointer<vtkImageData> MakeVolume(int n)
+{
+  digtest::LabelVolume volume(n, n, n);
+  const double R = 0.13 * n, r = 0.05 * n, cy = 0.5 * n, cz = 0.3 * n;
+  const double step = 1.6 * R; // rings overlap: the three fused tori have genus 3
+  const double first = 0.5 * n - step;
+  for (int z = 0; z < n; ++z)
+  {
+    if (std::abs(z - cz) > r + 1)
+    {
+      continue;
+    }
+    for (int y = 0; y < n; ++y)
+    {
+      for (int x = 0; x < n; ++x)
+      {
+        for (int t = 0; t < 3; ++t)
+        {
+          const double rho = std::hypot(x - (first + t * step), y - cy);
+          if ((rho - R) * (rho - R) + (z - cz) * (z - cz) <= r * r)
+          {
+            volume.Set(x, y, z, 1);
+            break;
+          }
+        }
+      }
+    }
+  }
+  const double b = 0.15 * n, bc[3] = { 0.5 * n, 0.5 * n, 0.72 * n };
+  for (int z = int(bc[2] - b) - 1; z <= int(bc[2] + b) + 1; ++z)
+  {
+    for (int y = int(bc[1] - b) - 1; y <= int(bc[1] + b) + 1; ++y)
+    {
+      for (int x = int(bc[0] - b) - 1; x <= int(bc[0] + b) + 1; ++x)
+      {
+        const double d2 = (x - bc[0]) * (x - bc[0]) + (y - bc[1]) * (y - bc[1]) + (z - bc[2]) * (z - bc[2]);
+        if (d2 <= b * b && d2 > 0.25 * b * b)
+        {
+          volume.Set(x, y, z, 2);
+        }
+      }
+    }
+  }
+  return digtest::ToImage(volume, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, false, "Labels");
+}
+
+struct RunResult
+{
+  double Surface = 0, BFS = 0, Extract = 0, Chain = 0, Cpu = 0, PeakMiB = 0, SurfacePeakMiB = 0;
+  long long Voxels = 0, SolidVoxels = 0, SurfaceGenus = -2, SolidB1 = -2, DIGGenus = -2, Agrees = -1;
+};
+
+RunResult RunChain(vtkImageData* image, int tau, bool imageOutput)
+{
+  RunResult result;
+  {
+    // ObjectSurface alone, for its own peak.
+    const double before = StatusMiB("VmRSS:");
+    ResetPeak();
+    vtkNew<vtkObjectSurface> surface;
+    surface->SetInputData(image);
+    surface->SetSelectionModeToLabel();
+    surface->SetLabelValue(1);
+    surface->SetOutputType(imageOutput ? vtkObjectSurface::IMAGE : vtkObjectSurface::VOXEL_LIST);
+    surface->Update();
+    result.SurfacePeakMiB = StatusMiB("VmHWM:") - before;
+  }
+  const double before = StatusMiB("VmRSS:");
+  ResetPeak();
+  const double cpu0 = CpuSeconds();
+  const auto t0 = Clock::now();
+  vtkNew<vtkObjectSurface> surface;
+  surface->SetInputData(image);
+  surface->SetSelectionModeToLabel();
+  surface->SetLabelValue(1);
+  surface->SetOutputType(imageOutput ? vtkObjectSurface::IMAGE : vtkObjectSurface::VOXEL_LIST);
+  vtkNew<vtkGeodesicBFS> bfs;
+  bfs->SetInputConnection(surface->GetOutputPort(0));
+  vtkNew<vtkDIGExtract> extract;
+  extract->SetInputConnection(bfs->GetOutputPort());
+  extract->SetTau(tau);
+  surface->Update();
+  const auto t1 = Clock::now();
+  bfs->Update();
+  const auto t2 = Clock::now();
+  extract->Update();
+  const auto t3 = Clock::now();
+  result.Cpu = CpuSeconds() - cpu0;
+  result.PeakMiB = StatusMiB("VmHWM:") - before;
+  result.Surface = Seconds(t0, t1);
+  result.BFS = Seconds(t1, t2);
+  result.Extract = Seconds(t2, t3);
+  result.Chain = Seconds(t0, t3);
+  vtkTable* table = surface->GetTopology();
+  vtkTable* digs = extract->GetTopology();
+  if (table->GetNumberOfRows() == 1 && digs->GetNumberOfRows() == 1)
+  {
+    result.Voxels = table->GetValueByName(0, "NumberOfVoxels").ToLongLong();
+    result.SolidVoxels = table->GetValueByName(0, "SolidVoxels").ToLongLong();
+    result.SurfaceGenus = table->GetValueByName(0, "Genus").ToLongLong();
+    result.SolidB1 = table->GetValueByName(0, "SolidB1").ToLongLong();
+    result.DIGGenus = digs->GetValueByName(0, "Genus").ToLongLong();
+    result.Agrees = digs->GetValueByName(0, "Agrees").ToLongLong();
+  }
+  return result;
+}
+
+std::vector<int> ParseList(const std::string& text)
+{
+  std::vector<int> values;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    values.push_back(std::atoi(item.c_str()));
+  }
+  return values;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  int size = 512, runs = 3, tau = 5;
+  bool imageOutput = false;
+  std::vector<int> threads = { 1, 2 };
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if (arg == "--size")
+      size = std::atoi(next().c_str());
+    else if (arg == "--runs")
+      runs = std::atoi(next().c_str());
+    else if (arg == "--tau")
+      tau = std::atoi(next().c_str());
+    else if (arg == "--threads")
+      threads = ParseList(next());
+    else if (arg == "--image")
+      imageOutput = true;
+    else
+    {
+      std::fprintf(stderr,
+        "usage: BenchmarkObjectSurface [--size N] [--runs R] [--threads 1,2] [--tau T] [--image]\n");
+      return 2;
+    }
+  }
+  if (size < 16 || runs < 1)
+  {
+    std::fprintf(stderr, "BenchmarkObjectSurface: --size >= 16 and --runs >= 1\n");
+    return 2;
+  }
+  std::printf("BenchmarkObjectSurface: %d^3 uint8 label volume (%.0f MiB), label 1 (three fused "
+              "solid tori, genus 3), %s output, Tau %d, %d warm runs; load average %s\n",
+    size, double(size) * size * size / 1048576.0, imageOutput ? "image" : "voxel list", tau, runs,
+    LoadAverage().c_str());
+  const auto g0 = Clock::now();
+  vtkSmartPointer<vtkImageData> image = MakeVolume(size);
+  std::printf("volume made in %.2f s; resident %.0f MiB\n", Seconds(g0, Clock::now()), StatusMiB("VmRSS:"));
+  vtkSMPTools::SetBackend("STDThread");
+  bool ok = true;
+  for (int n : threads)
+  {
+    vtkSMPTools::Initialize(n);
+    std::vector<RunResult> results;
+    for (int r = 0; r <= runs; ++r)
+    {
+      results.push_back(RunChain(image, tau, imageOutput));
+    }
+    const RunResult& cold = results.front();
+    std::vector<double> surface, bfs, extract, chain, cpu, peak, surfacePeak;
+    for (std::size_t r = 1; r < results.size(); ++r)
+    {
+      surface.push_back(results[r].Surface);
+      bfs.push_back(results[r].BFS);
+      extract.push_back(results[r].Extract);
+      chain.push_back(results[r].Chain);
+      cpu.push_back(results[r].Cpu);
+    }
+    for (const RunResult& r : results)
+    {
+      peak.push_back(r.PeakMiB);
+      surfacePeak.push_back(r.SurfacePeakMiB);
+    }
+    const RunResult& last = results.back();
+    std::printf("threads %d (vtkSMPTools estimates %d):\n", n, vtkSMPTools::GetEstimatedNumberOfThreads());
+    std::printf("  ObjectSurface %s, GeodesicBFS %s, DIGExtract %s\n", Summary(surface).c_str(),
+      Summary(bfs).c_str(), Summary(extract).c_str());
+    std::printf("  image to DIGs and genus: warm %s, cold %.3f s, CPU %.3f s\n", Summary(chain).c_str(),
+      cold.Chain, Median(cpu));
+    std::printf("  surface %lld voxels, solid %lld voxels; genus: ObjectSurface %lld (SolidB1 %lld), "
+                "DIGExtract %lld, Agrees %lld\n",
+      last.Voxels, last.SolidVoxels, last.SurfaceGenus, last.SolidB1, last.DIGGenus, last.Agrees);
+    std::printf("  peak above the resident set before the run: chain %.0f MiB (max over runs), "
+                "ObjectSurface alone %.0f MiB; the input volume is %.0f MiB, %.1f bytes per "
+                "surface voxel for the chain\n",
+      *std::max_element(peak.begin(), peak.end()), *std::max_element(surfacePeak.begin(), surfacePeak.end()),
+      double(size) * size * size / 1048576.0,
+      *std::max_element(peak.begin(), peak.end()) * 1048576.0 / double(std::max<long long>(last.Voxels, 1)));
+    ok = ok && last.SurfaceGenus == 3 && last.SolidB1 == 3 && last.DIGGenus == 3;
+  }
+  std::printf("load average after: %s\n", LoadAverage().c_str());
+  if (!ok)
+  {
+    std::printf("BenchmarkObjectSurface: a genus is not 3\n");
+    return 1;
+  }
+  return 0;
+}
