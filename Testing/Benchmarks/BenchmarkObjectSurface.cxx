@@ -3,10 +3,14 @@
 // ObjectSurface (voxel list) -> GeodesicBFS -> DIGExtract, on 1 and 2 threads.
 //
 //   BenchmarkObjectSurface [--size 512] [--runs 3] [--threads 1,2] [--tau 5] [--image]
+//                          [--object tori|lattice]
 //
-// The volume: size^3 uint8 labels, spacing 1, origin 0: label 1 three fused solid tori in a row
-// (genus 3, the object measured), label 2 a ball with a cavity beside them (what a label volume
-// also holds; it is read but not selected). Each configuration runs once cold (left out of the
+// The volume: size^3 uint8 labels, spacing 1, origin 0, label 1 the object measured:
+// - tori (default): three fused solid tori in a row (genus 3), and label 2 a ball with a cavity
+//   beside them (what a label volume also holds; it is read but not selected);
+// - lattice: a 6 x 6 x 6 lattice of round rods of radius size / 50 along the three axes, a
+//   porous solid with a large surface (about 2.6 M surface voxels at 512) whose genus is the
+//   cycle rank of the rod graph, 3 m^2 (m - 1) - m^3 + 1 = 325 for m = 6. Each configuration runs once cold (left out of the
 // medians) and then `runs` times; printed: the median wall time of each stage and of the whole
 // chain (min .. max), the CPU time of the process, the genus ObjectSurface and DIGExtract read,
 // the surface and solid voxel counts, and memory: the peak resident set of the run above the
@@ -14,6 +18,7 @@
 // holds the input volume, the libraries and whatever the previous runs left cached, against the
 // input's own size. ObjectSurface's own peak is measured the same way, alone. The load average
 // is printed before and after: the machine may be shared.
+#include "digBenchmarkSupport.h"
 #include "digTestVolumes.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
@@ -38,32 +43,10 @@
 #include <string>
 #include <vector>
 
+using namespace digbench; // NOLINT: the shared clocks and medians
+
 namespace
 {
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double>(b - a).count();
-}
-
-double CpuSeconds()
-{
-  return double(std::clock()) / CLOCKS_PER_SEC;
-}
-
-std::string LoadAverage()
-{
-  double load[3] = { -1, -1, -1 };
-  if (getloadavg(load, 3) != 3)
-  {
-    return "n/a";
-  }
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.2f %.2f %.2f", load[0], load[1], load[2]);
-  return buffer;
-}
-
 /// A /proc/self/status value in MiB (VmRSS, VmHWM).
 double StatusMiB(const char* key)
 {
@@ -88,12 +71,6 @@ void ResetPeak()
   std::ofstream("/proc/self/clear_refs") << "5";
 }
 
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 std::string Summary(const std::vector<double>& values)
 {
@@ -146,6 +123,47 @@ vtkSmartPointer<vtkImageData> MakeVolume(int n)
       }
     }
   }
+  return digtest::ToImage(volume, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, false, "Labels");
+}
+
+/// The rod lattice (see the file comment) and its genus.
+vtkSmartPointer<vtkImageData> MakeLattice(int n, long long& genus)
+{
+  const int m = 6;
+  const double r = std::max(2.5, n / 50.0);
+  const double margin = r + 4.0;
+  const double step = (n - 1 - 2 * margin) / (m - 1);
+  digtest::LabelVolume volume(n, n, n);
+  auto node = [&](int i) { return margin + i * step; };
+  // Each rod along axis a through the lattice line (b, c) of the two other axes.
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      for (int k = 0; k < m; ++k)
+      {
+        const double cb = node(j), cc = node(k);
+        for (int t = int(std::floor(node(0))); t <= int(std::ceil(node(m - 1))); ++t)
+        {
+          for (int u = int(cb - r) - 1; u <= int(cb + r) + 1; ++u)
+          {
+            for (int v = int(cc - r) - 1; v <= int(cc + r) + 1; ++v)
+            {
+              if ((u - cb) * (u - cb) + (v - cc) * (v - cc) <= r * r && t >= node(0) && t <= node(m - 1))
+              {
+                int p[3];
+                p[a] = t;
+                p[(a + 1) % 3] = u;
+                p[(a + 2) % 3] = v;
+                volume.Set(p[0], p[1], p[2], 1);
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  genus = 3LL * m * m * (m - 1) - 1LL * m * m * m + 1;
   return digtest::ToImage(volume, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } }, false, "Labels");
 }
 
@@ -227,6 +245,7 @@ int main(int argc, char* argv[])
 {
   int size = 512, runs = 3, tau = 5;
   bool imageOutput = false;
+  std::string object = "tori";
   std::vector<int> threads = { 1, 2 };
   for (int i = 1; i < argc; ++i)
   {
@@ -242,24 +261,29 @@ int main(int argc, char* argv[])
       threads = ParseList(next());
     else if (arg == "--image")
       imageOutput = true;
+    else if (arg == "--object")
+      object = next();
     else
     {
       std::fprintf(stderr,
-        "usage: BenchmarkObjectSurface [--size N] [--runs R] [--threads 1,2] [--tau T] [--image]\n");
+        "usage: BenchmarkObjectSurface [--size N] [--runs R] [--threads 1,2] [--tau T] [--image]\n"
+        "                              [--object tori|lattice]\n");
       return 2;
     }
   }
-  if (size < 16 || runs < 1)
+  if (size < 16 || runs < 1 || (object != "tori" && object != "lattice"))
   {
-    std::fprintf(stderr, "BenchmarkObjectSurface: --size >= 16 and --runs >= 1\n");
+    std::fprintf(stderr, "BenchmarkObjectSurface: --size >= 16, --runs >= 1, --object tori or lattice\n");
     return 2;
   }
-  std::printf("BenchmarkObjectSurface: %d^3 uint8 label volume (%.0f MiB), label 1 (three fused "
-              "solid tori, genus 3), %s output, Tau %d, %d warm runs; load average %s\n",
-    size, double(size) * size * size / 1048576.0, imageOutput ? "image" : "voxel list", tau, runs,
-    LoadAverage().c_str());
+  long long genus = 3;
   const auto g0 = Clock::now();
-  vtkSmartPointer<vtkImageData> image = MakeVolume(size);
+  vtkSmartPointer<vtkImageData> image = object == "tori" ? MakeVolume(size) : MakeLattice(size, genus);
+  std::printf("BenchmarkObjectSurface: %d^3 uint8 label volume (%.0f MiB), label 1 %s (genus %lld), "
+              "%s output, Tau %d, %d warm runs; load average %s\n",
+    size, double(size) * size * size / 1048576.0,
+    object == "tori" ? "three fused solid tori" : "a 6 x 6 x 6 rod lattice", genus,
+    imageOutput ? "image" : "voxel list", tau, runs, LoadAverage().c_str());
   std::printf("volume made in %.2f s; resident %.0f MiB\n", Seconds(g0, Clock::now()), StatusMiB("VmRSS:"));
   vtkSMPTools::SetBackend("STDThread");
   bool ok = true;
@@ -301,12 +325,12 @@ int main(int argc, char* argv[])
       *std::max_element(peak.begin(), peak.end()), *std::max_element(surfacePeak.begin(), surfacePeak.end()),
       double(size) * size * size / 1048576.0,
       *std::max_element(peak.begin(), peak.end()) * 1048576.0 / double(std::max<long long>(last.Voxels, 1)));
-    ok = ok && last.SurfaceGenus == 3 && last.SolidB1 == 3 && last.DIGGenus == 3;
+    ok = ok && last.SurfaceGenus == genus && last.SolidB1 == genus && last.DIGGenus == genus;
   }
   std::printf("load average after: %s\n", LoadAverage().c_str());
   if (!ok)
   {
-    std::printf("BenchmarkObjectSurface: a genus is not 3\n");
+    std::printf("BenchmarkObjectSurface: a genus is not %lld\n", genus);
     return 1;
   }
   return 0;
