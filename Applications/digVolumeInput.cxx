@@ -84,34 +84,29 @@ bool IsVolumeFile(const std::string& path)
   return TypeOf(path) != VolumeType::None;
 }
 
+namespace
+{
+template <typename Reader>
+vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+} // namespace
+
 vtkSmartPointer<vtkAlgorithm> MakeVolumeReader(const std::string& path)
 {
   switch (TypeOf(path))
   {
     case VolumeType::XMLImage:
-    {
-      auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
-      reader->SetFileName(path.c_str());
-      return reader;
-    }
+      return NewReader<vtkXMLImageDataReader>(path);
     case VolumeType::MetaImage:
-    {
-      auto reader = vtkSmartPointer<vtkMetaImageReader>::New();
-      reader->SetFileName(path.c_str());
-      return reader;
-    }
+      return NewReader<vtkMetaImageReader>(path);
     case VolumeType::Nrrd:
-    {
-      auto reader = vtkSmartPointer<vtkNrrdReader>::New();
-      reader->SetFileName(path.c_str());
-      return reader;
-    }
+      return NewReader<vtkNrrdReader>(path);
     case VolumeType::NIfTI:
-    {
-      auto reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
-      reader->SetFileName(path.c_str());
-      return reader;
-    }
+      return NewReader<vtkNIFTIImageReader>(path);
     case VolumeType::None:
       break;
   }

@@ -575,25 +575,7 @@ TEST(NaiveVoxelizeBadInput, VoxelListOverTheMemoryLimitIsRefusedWithItsSize)
   EXPECT_NE(run.Errors.find("would need"), std::string::npos) << run.Errors;
 }
 
-namespace
-{
-/// Records progress and aborts the filter once progress passes `abortAt` (> 1: never).
-struct ProgressWatch
-{
-  std::vector<double> Values;
-  double AbortAt = 2.0;
-  static void Callback(vtkObject* caller, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<ProgressWatch*>(clientData);
-    const double progress = *static_cast<double*>(callData);
-    self->Values.push_back(progress);
-    if (progress >= self->AbortAt)
-    {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-    }
-  }
-};
-} // namespace
+using digtest::ProgressWatch;
 
 TEST(NaiveVoxelize, ReportsProgressAndHonoursAbort)
 {

@@ -38,6 +38,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <iterator>
 #include <random>
 #include <set>
 
@@ -261,36 +262,12 @@ TEST(ObjectSurface, TheFailuresSayWhy)
 /// Brute force: 6-components of the interior of `object` (its voxels whose 6 neighbours are in it).
 long long InteriorComponents(const std::vector<LatticePoint>& object)
 {
-  const std::set<LatticePoint> inside(object.begin(), object.end());
   const std::vector<LatticePoint> surface = digtest::BruteForceSurface(object);
-  std::set<LatticePoint> interior(object.begin(), object.end());
-  for (const LatticePoint& p : surface)
-  {
-    interior.erase(p);
-  }
-  const int steps[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
-  long long components = 0;
-  while (!interior.empty())
-  {
-    ++components;
-    std::vector<LatticePoint> stack{ *interior.begin() };
-    interior.erase(interior.begin());
-    while (!stack.empty())
-    {
-      const LatticePoint p = stack.back();
-      stack.pop_back();
-      for (const auto& step : steps)
-      {
-        auto it = interior.find({ p[0] + step[0], p[1] + step[1], p[2] + step[2] });
-        if (it != interior.end())
-        {
-          stack.push_back(*it);
-          interior.erase(it);
-        }
-      }
-    }
-  }
-  return components;
+  const std::set<LatticePoint> boundary(surface.begin(), surface.end());
+  std::vector<LatticePoint> interior;
+  std::copy_if(object.begin(), object.end(), std::back_inserter(interior),
+    [&](const LatticePoint& p) { return !boundary.count(p); });
+  return digtest::BruteForceComponents(interior, 6);
 }
 
 // Random solids: unions of random balls in a 22^3 box, some hollowed. Every count is compared
@@ -690,6 +667,36 @@ TEST(ObjectSurface, TargetSpacingAndNoResampling)
   }
 }
 
+TEST(ObjectSurface, ExtentOffsetAndFlatImages)
+{
+  // An extent that does not start at 0: the lattice follows the world position.
+  const LabelVolume volume = digtest::SolidTorus(6.0, 2.5);
+  const Oracle oracle(volume.Points(1));
+  auto image = UnitImage(volume);
+  const int* d = image->GetDimensions();
+  image->SetExtent(10, 10 + d[0] - 1, -4, -4 + d[1] - 1, 3, 3 + d[2] - 1);
+  SurfaceRun run(image);
+  EXPECT_EQ(PointsOf(run.Voxels, { 10, -4, 3 }), oracle.Surface);
+  EXPECT_EQ(Value(run.Table(), "Genus"), 1);
+  // A direction matrix: a warning, and the voxels along the index axes.
+  image->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1);
+  SurfaceRun rotated(image);
+  EXPECT_NE(rotated.Messages->Warnings.find("direction matrix"), std::string::npos);
+  EXPECT_EQ(PointsOf(rotated.Voxels, { 10, -4, 3 }), oracle.Surface);
+  // A single layer (a 2-D image) is a sheet one voxel thick: counted, never a shell.
+  LabelVolume flat(12, 12, 1);
+  flat.Paint([](double x, double y, double) { return x > 2 && x < 9 && y > 2 && y < 9; }, 1);
+  for (bool cells : { false, true })
+  {
+    SurfaceRun flatRun(UnitImage(flat, cells));
+    EXPECT_TRUE(flatRun.Messages->Errors.empty()) << flatRun.Messages->Errors;
+    EXPECT_EQ(Value(flatRun.Table(), "NumberOfVoxels"), 36);
+    EXPECT_EQ(Value(flatRun.Table(), "ThinVoxels"), 36);
+    EXPECT_EQ(Value(flatRun.Table(), "IsSeparating"), 0);
+    EXPECT_EQ(Value(flatRun.Table(), "SolidEulerCharacteristic"), 1);
+  }
+}
+
 // --- Limits and bad input ---------------------------------------------------------------------
 
 TEST(ObjectSurface, MemoryLimitRefusesOnlyTheImageThatPassesIt)
@@ -778,23 +785,6 @@ TEST(ObjectSurface, BadInputIsRefusedClearly)
   }
 }
 
-/// Records progress and aborts the filter once progress passes `abortAt` (> 1: never).
-struct ProgressWatch
-{
-  std::vector<double> Values;
-  double AbortAt = 2.0;
-  static void Callback(vtkObject* caller, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<ProgressWatch*>(clientData);
-    const double progress = *static_cast<double*>(callData);
-    self->Values.push_back(progress);
-    if (progress >= self->AbortAt)
-    {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-    }
-  }
-};
-
 TEST(ObjectSurface, ReportsProgressAndHonoursAbort)
 {
   LabelVolume volume(20, 20, 400);
@@ -804,10 +794,10 @@ TEST(ObjectSurface, ReportsProgressAndHonoursAbort)
   for (double abortAt : { 2.0, 0.3 })
   {
     SCOPED_TRACE(abortAt);
-    ProgressWatch watch;
+    digtest::ProgressWatch watch;
     watch.AbortAt = abortAt;
     vtkNew<vtkCallbackCommand> observer;
-    observer->SetCallback(ProgressWatch::Callback);
+    observer->SetCallback(digtest::ProgressWatch::Callback);
     observer->SetClientData(&watch);
     SurfaceRun run(image, [&](vtkObjectSurface* f) { f->AddObserver(vtkCommand::ProgressEvent, observer); });
     EXPECT_TRUE(std::is_sorted(watch.Values.begin(), watch.Values.end()));

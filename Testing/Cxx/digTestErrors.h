@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file digTestErrors.h
-/// @brief Captures the errors and warnings an algorithm reports, so tests can assert on them.
+/// @brief Captures the errors and warnings an algorithm reports, and its progress, so tests can
+/// assert on them.
 #ifndef digTestErrors_h
 #define digTestErrors_h
 
+#include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkObject.h>
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 namespace digtest
 {
@@ -42,6 +45,24 @@ public:
   }
   std::string Errors;
   std::string Warnings;
+};
+
+/// Records progress and aborts the filter once progress passes `AbortAt` (> 1: never); observe
+/// with a vtkCallbackCommand whose callback is Callback and client data the watch.
+struct ProgressWatch
+{
+  std::vector<double> Values;
+  double AbortAt = 2.0;
+  static void Callback(vtkObject* caller, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressWatch*>(clientData);
+    const double progress = *static_cast<double*>(callData);
+    self->Values.push_back(progress);
+    if (progress >= self->AbortAt)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  }
 };
 
 } // namespace digtest

@@ -2,6 +2,7 @@
 #include "digTestTopology.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <deque>
 #include <set>
 
@@ -37,8 +38,10 @@ ElementCounts BruteForceElements(const std::vector<LatticePoint>& points)
   return counts;
 }
 
-long long BruteForceComponents(const std::vector<LatticePoint>& points)
+long long BruteForceComponents(const std::vector<LatticePoint>& points, int connectivity)
 {
+  // Neighbours: offsets with at most 1 (6), 2 (18) or 3 (26) non-zero coordinates.
+  const int reach = connectivity == 6 ? 1 : connectivity == 18 ? 2 : 3;
   std::set<LatticePoint> unvisited(points.begin(), points.end());
   long long components = 0;
   while (!unvisited.empty())
@@ -56,6 +59,10 @@ long long BruteForceComponents(const std::vector<LatticePoint>& points)
         {
           for (int dx = -1; dx <= 1; ++dx)
           {
+            if (std::abs(dx) + std::abs(dy) + std::abs(dz) > reach)
+            {
+              continue;
+            }
             auto it = unvisited.find({ p[0] + dx, p[1] + dy, p[2] + dz });
             if (it != unvisited.end())
             {

@@ -27,8 +27,8 @@ struct ElementCounts
 /// Distinct cube elements in doubled coordinates: element 2p + d, d in {-1, 0, 1}^3; its
 /// dimension is the number of even coordinates.
 ElementCounts BruteForceElements(const std::vector<LatticePoint>& points);
-/// 26-components.
-long long BruteForceComponents(const std::vector<LatticePoint>& points);
+/// 26-components (or 6- or 18-components).
+long long BruteForceComponents(const std::vector<LatticePoint>& points, int connectivity = 26);
 /// 6-components of the complement in the bounding box padded by one cell, on a dense grid.
 long long BruteForceComplementComponents(const std::vector<LatticePoint>& points);
 
