@@ -1,5 +1,5 @@
 """The DIG filters for VTK's Python: vtkNaiveVoxelize, vtkGracefulRepair, vtkVoxelTopology,
-vtkGeodesicBFS and vtkDIGExtract, used like any vtkmodules class.
+vtkGeodesicBFS, vtkDIGExtract and vtkObjectSurface, used like any vtkmodules class.
 
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
     from dig import vtkNaiveVoxelize
