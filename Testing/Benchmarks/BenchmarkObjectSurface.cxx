@@ -18,7 +18,6 @@
 // holds the input volume, the libraries and whatever the previous runs left cached, against the
 // input's own size. ObjectSurface's own peak is measured the same way, alone. The load average
 // is printed before and after: the machine may be shared.
-#include "digBenchmarkSupport.h"
 #include "digTestVolumes.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
@@ -43,10 +42,40 @@
 #include <string>
 #include <vector>
 
-using namespace digbench; // NOLINT: the shared clocks and medians
-
 namespace
 {
+// The clocks, load average and median as BenchmarkGeodesicBFS has them (main's
+// digBenchmarkSupport gathers them for every benchmark; this program can use it once merged).
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double CpuSeconds()
+{
+  return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
+std::string LoadAverage()
+{
+  double load[3] = { -1, -1, -1 };
+  if (getloadavg(load, 3) != 3)
+  {
+    return "n/a";
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.2f %.2f %.2f", load[0], load[1], load[2]);
+  return buffer;
+}
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
 /// A /proc/self/status value in MiB (VmRSS, VmHWM).
 double StatusMiB(const char* key)
 {
