@@ -19,6 +19,7 @@
 #include "digChain.h"
 #include "digMeshReader.h"
 #include "digMessages.h"
+#include "digVolumeInput.h"
 
 #include "vtkDIGExtract.h"
 #include "vtkNaiveVoxelize.h"
@@ -48,6 +49,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <cstring>
 #include <iostream>
 #include <set>
@@ -275,6 +277,14 @@ Options ParseOptions(int argc, char* argv[])
           ")" };
       }
     }
+    else if (digvolume::IsVolumeOption(arg))
+    {
+      std::string error;
+      if (!digvolume::ParseVolumeOption(arg, value(), options.Chain.Volume, error))
+      {
+        throw UsageError{ error };
+      }
+    }
     else if (arg.size() > 1 && arg[0] == '-')
     {
       throw UsageError{ "unknown option " + arg };
@@ -300,7 +310,27 @@ Options ParseOptions(int argc, char* argv[])
   {
     throw UsageError{ "no mesh given" };
   }
-  if (!dig::IsMeshExtension(options.Input))
+  const bool volume = digvolume::IsVolumeFile(options.Input);
+  for (const char* option : { "--threshold", "--label", "--target-spacing", "--array" })
+  {
+    if (seen.count(option) && !volume)
+    {
+      throw UsageError{ std::string(option) + " selects the object of a volume; " +
+        options.Input + " is a mesh" };
+    }
+  }
+  if (volume)
+  {
+    for (const char* option : { "--resolution", "--scale-factor", "--maximum-resolution" })
+    {
+      if (seen.count(option))
+      {
+        throw UsageError{ std::string(option) + " sizes a mesh's lattice; a volume's is its own "
+                                                "(--target-spacing resamples it)" };
+      }
+    }
+  }
+  if (!volume && !dig::IsMeshExtension(options.Input))
   {
     const std::size_t dot = options.Input.find_last_of('.');
     const std::size_t slash = options.Input.find_last_of('/');
@@ -309,7 +339,8 @@ Options ParseOptions(int argc, char* argv[])
     throw UsageError{ "cannot read " + options.Input + ": " +
       (hasExtension ? "unknown extension '" + options.Input.substr(dot) + "'"
                     : std::string("no extension")) +
-      " (accepted, in any case: " + dig::AcceptedMeshExtensions() + ")" };
+      " (accepted, in any case: " + dig::AcceptedMeshExtensions() +
+      ", and the volumes .vti .mha .mhd .nrrd .nhdr .nii .nii.gz)" };
   }
   return options;
 }
@@ -542,9 +573,28 @@ int main(int argc, char* argv[])
   progressLine.Begin("read");
   std::string readError;
   std::vector<std::string> readWarnings;
-  vtkSmartPointer<vtkPolyData> mesh = dig::ReadMesh(input, readError, &readWarnings);
+  // A volume goes through ObjectSurface instead of NaiveVoxelize and GracefulRepair.
+  const bool volume = digvolume::IsVolumeFile(input);
+  vtkSmartPointer<vtkAlgorithm> volumeReader;
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (volume)
+  {
+    volumeReader = digvolume::MakeVolumeReader(input);
+    volumeReader->AddObserver(vtkCommand::ProgressEvent, progress);
+    volumeReader->Update();
+    if (!vtkImageData::SafeDownCast(volumeReader->GetOutputDataObject(0)) ||
+      vtkImageData::SafeDownCast(volumeReader->GetOutputDataObject(0))->GetNumberOfPoints() == 0)
+    {
+      readError = messages->Errors.empty() ? std::string("no image in the file")
+                                           : InDigTerms(messages->Errors.front());
+    }
+  }
+  else
+  {
+    mesh = dig::ReadMesh(input, readError, &readWarnings);
+  }
   seconds.emplace_back("read", progressLine.Elapsed());
-  if (!mesh)
+  if (volume ? !readError.empty() : !mesh)
   {
     progressLine.Fail();
     std::fprintf(stderr, "dig: error: cannot read %s: %s\n", input.c_str(), readError.c_str());
@@ -556,7 +606,9 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "dig: warning: %s: %s\n", input.c_str(), warning.c_str());
   }
 
-  dig::Chain chain(mesh, options.Chain);
+  std::unique_ptr<dig::Chain> chainOwner(volume ? new dig::Chain(volumeReader.Get(), options.Chain)
+                                                : new dig::Chain(mesh, options.Chain));
+  dig::Chain& chain = *chainOwner;
   for (const dig::Chain::Stage& stage : chain.Stages())
   {
     stage.Algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
@@ -582,7 +634,7 @@ int main(int argc, char* argv[])
       return 1;
     }
   }
-  const dig::TopologyVerdict verdict = dig::JudgeTopology(chain.Topology(), chain.Voxels());
+  const dig::TopologyVerdict verdict = chain.Verdict();
   for (const std::string& warning : verdict.Warnings)
   {
     std::fprintf(stderr, "dig: warning: %s\n", warning.c_str());
@@ -638,20 +690,28 @@ int main(int argc, char* argv[])
     vtkAbstractArray* a = fd->GetAbstractArray(name);
     return a ? a->GetVariantValue(0).ToString() : std::string("?");
   };
-  std::printf("dig: %s\n", input.c_str());
-  std::printf("  scale factor %s, %s triangles (%s degenerate)", field("ScaleFactor").c_str(),
-    field("NumberOfTriangles").c_str(), field("NumberOfDegenerateTriangles").c_str());
-  if (auto* image = vtkImageData::SafeDownCast(voxels))
+  if (chain.IsVolume())
   {
-    std::printf(", grid %d x %d x %d", image->GetDimensions()[0] - 1, image->GetDimensions()[1] - 1,
-      image->GetDimensions()[2] - 1);
+    digvolume::PrintVolumeSummary(
+      stdout, input, volumeReader, chain.ObjectSurface(), chain.SelectionNote());
   }
-  std::printf("\n");
-  std::printf("  voxels %s, of which Steiner %s (jump repair %s, topology repair %s); the mesh's "
-              "topology kept: %s (%s)\n",
-    field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
-    field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTopologySteinerVoxels").c_str(),
-    field("TopologyPreserved").c_str(), field("TopologyPreservedNote").c_str());
+  else
+  {
+    std::printf("dig: %s\n", input.c_str());
+    std::printf("  scale factor %s, %s triangles (%s degenerate)", field("ScaleFactor").c_str(),
+      field("NumberOfTriangles").c_str(), field("NumberOfDegenerateTriangles").c_str());
+    if (auto* image = vtkImageData::SafeDownCast(voxels))
+    {
+      std::printf(", grid %d x %d x %d", image->GetDimensions()[0] - 1,
+        image->GetDimensions()[1] - 1, image->GetDimensions()[2] - 1);
+    }
+    std::printf("\n");
+    std::printf("  voxels %s, of which Steiner %s (jump repair %s, topology repair %s); the "
+                "mesh's topology kept: %s (%s)\n",
+      field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
+      field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTopologySteinerVoxels").c_str(),
+      field("TopologyPreserved").c_str(), field("TopologyPreservedNote").c_str());
+  }
   if (options.Chain.AutomaticResolution)
   {
     std::printf("  Resolution chosen %s (the bound from the mesh alone: %s); trials:",
@@ -673,9 +733,18 @@ int main(int argc, char* argv[])
       seeds->GetComponent(0, 0), seeds->GetComponent(0, 1), seeds->GetComponent(0, 2),
       field("MaximumGeodesicDistance").c_str(), options.Chain.Tau);
   }
-  std::printf("Naive voxel set N(S) alone:\n");
-  PrintRow(chain.NaiveTopology());
-  std::printf("Topology read from the DIGs (and the repaired voxel set's Betti numbers):\n");
+  if (chain.IsVolume())
+  {
+    std::printf("The object's surface voxels beside the solid object (ObjectSurface):\n");
+    PrintRow(chain.FirstTopology());
+    std::printf("Topology read from the DIGs (and the surface voxels' Betti numbers):\n");
+  }
+  else
+  {
+    std::printf("Naive voxel set N(S) alone:\n");
+    PrintRow(chain.FirstTopology());
+    std::printf("Topology read from the DIGs (and the repaired voxel set's Betti numbers):\n");
+  }
   PrintRow(chain.Topology());
   if (!wrote)
   {

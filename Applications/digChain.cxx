@@ -45,22 +45,34 @@ Chain::Chain(vtkPolyData* mesh, const ChainSettings& settings)
 
   this->Repair->SetInputConnection(this->Voxelize->GetOutputPort());
   this->Repair->SetSourceData(mesh);
-
-  this->BFS->SetInputConnection(this->Repair->GetOutputPort());
-  if (settings.HasSeed)
-  {
-    this->BFS->SetSeedMode(vtkGeodesicBFS::POINT);
-    this->BFS->SetSeedPoint(settings.Seed[0], settings.Seed[1], settings.Seed[2]);
-  }
-
-  this->Extract->SetInputConnection(this->BFS->GetOutputPort());
-  this->Extract->SetTau(settings.Tau);
-
+  this->ConnectAnalysis(this->Repair, settings);
   this->NaiveVoxelTopology->SetInputConnection(this->Voxelize->GetOutputPort());
 
   this->StageList = { { "NaiveVoxelize", this->Voxelize }, { "GracefulRepair", this->Repair },
     { "GeodesicBFS", this->BFS }, { "DIGExtract", this->Extract },
     { "VoxelTopology (naive)", this->NaiveVoxelTopology } };
+}
+
+Chain::Chain(vtkAlgorithm* reader, const ChainSettings& settings)
+{
+  this->Surface =
+    digvolume::MakeObjectSurface(reader, settings.Volume, settings.VoxelList, this->Selection);
+  this->Surface->SetMemoryLimit(settings.MemoryLimit);
+  this->ConnectAnalysis(this->Surface, settings);
+  this->StageList = { { "ObjectSurface", this->Surface }, { "GeodesicBFS", this->BFS },
+    { "DIGExtract", this->Extract } };
+}
+
+void Chain::ConnectAnalysis(vtkAlgorithm* voxels, const ChainSettings& settings)
+{
+  this->BFS->SetInputConnection(voxels->GetOutputPort(0));
+  if (settings.HasSeed)
+  {
+    this->BFS->SetSeedMode(vtkGeodesicBFS::POINT);
+    this->BFS->SetSeedPoint(settings.Seed[0], settings.Seed[1], settings.Seed[2]);
+  }
+  this->Extract->SetInputConnection(this->BFS->GetOutputPort());
+  this->Extract->SetTau(settings.Tau);
 }
 
 Chain::~Chain() = default;
@@ -97,9 +109,9 @@ vtkTable* Chain::Topology() const
   return this->Extract->GetTopology();
 }
 
-vtkTable* Chain::NaiveTopology() const
+vtkTable* Chain::FirstTopology() const
 {
-  return this->NaiveVoxelTopology->GetOutput();
+  return this->Surface ? this->Surface->GetTopology() : this->NaiveVoxelTopology->GetOutput();
 }
 
 namespace
@@ -125,7 +137,12 @@ std::string TableText(vtkTable* table, const char* column)
 }
 } // namespace
 
-TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels)
+TopologyVerdict Chain::Verdict() const
+{
+  return JudgeTopology(this->Topology(), this->Voxels(), this->Surface ? this->FirstTopology() : nullptr);
+}
+
+TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels, vtkTable* objectSurface)
 {
   TopologyVerdict verdict;
   std::vector<std::string> disagreements, unknowns;
@@ -143,6 +160,12 @@ TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels)
                        "largest distance)" +
       (note.empty() ? std::string() : ": " + note));
   }
+  else if (hasAgrees && agrees == 0 && voxelGenus < 0)
+  {
+    // The voxel set's own genus is undefined (not closed shells): nothing to disagree with.
+    unknowns.push_back("the voxel set has no genus to check the DIGs' against" +
+      (note.empty() ? std::string() : ": " + note));
+  }
   else if (hasAgrees && agrees == 0)
   {
     std::ostringstream reason;
@@ -158,7 +181,18 @@ TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels)
 
   MeshTopologyResult mesh;
   std::string meshHasNoGenus;
-  if (GetMeshTopologyFields(voxels, mesh))
+  long long surfaceGenus = -1;
+  if (objectSurface)
+  {
+    // A volume: ObjectSurface says whether its surface voxels stand for the solid.
+    if (!TableNumber(objectSurface, "Genus", surfaceGenus) || surfaceGenus < 0)
+    {
+      const std::string why = TableText(objectSurface, "GenusNote");
+      unknowns.push_back("the object's surface voxels give no genus" +
+        (why.empty() ? std::string() : ": " + why));
+    }
+  }
+  else if (GetMeshTopologyFields(voxels, mesh))
   {
     if (!mesh.IsClosed || !mesh.IsManifold || !mesh.HasGenus())
     {

@@ -8,7 +8,10 @@
 #ifndef digChain_h
 #define digChain_h
 
+#include "digVolumeInput.h"
+
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 
 #include <array>
 #include <string>
@@ -28,6 +31,8 @@ class vtkVoxelTopology;
 namespace dig
 {
 
+struct TopologyVerdict;
+
 struct ChainSettings
 {
   int Resolution = 128;
@@ -40,13 +45,23 @@ struct ChainSettings
   std::array<double, 3> Seed{ { 0.0, 0.0, 0.0 } };
   bool VoxelList = false;
   double MemoryLimit = 4096.0; ///< MiB, NaiveVoxelize's MemoryLimit
+  digvolume::VolumeOptions Volume; ///< how a volume's object is selected (volumes only)
 };
 
 class Chain
 {
 public:
+  /// A mesh: NaiveVoxelize -> GracefulRepair -> GeodesicBFS -> DIGExtract, and VoxelTopology of
+  /// the naive set.
   Chain(vtkPolyData* mesh, const ChainSettings& settings);
+  /// A volume read by `reader`: ObjectSurface -> GeodesicBFS -> DIGExtract.
+  Chain(vtkAlgorithm* reader, const ChainSettings& settings);
   ~Chain();
+
+  bool IsVolume() const { return this->Surface != nullptr; }
+  /// The volume's ObjectSurface stage (null for a mesh), and what was done with the selection.
+  vtkObjectSurface* ObjectSurface() const { return this->Surface; }
+  const std::string& SelectionNote() const { return this->Selection; }
 
   struct Stage
   {
@@ -64,7 +79,11 @@ public:
   vtkPolyData* DIGs() const;       ///< DIGExtract port 0
   vtkPolyData* LevelGraph() const; ///< DIGExtract port 1
   vtkTable* Topology() const;      ///< DIGExtract port 2
-  vtkTable* NaiveTopology() const; ///< VoxelTopology of NaiveVoxelize's output
+  /// The table printed before the DIGs': VoxelTopology of NaiveVoxelize's output for a mesh,
+  /// ObjectSurface's surface and solid topology for a volume.
+  vtkTable* FirstTopology() const;
+  /// JudgeTopology of this chain's tables.
+  TopologyVerdict Verdict() const;
 
 private:
   vtkNew<vtkNaiveVoxelize> Voxelize;
@@ -72,7 +91,11 @@ private:
   vtkNew<vtkGeodesicBFS> BFS;
   vtkNew<vtkDIGExtract> Extract;
   vtkNew<vtkVoxelTopology> NaiveVoxelTopology;
+  vtkSmartPointer<vtkObjectSurface> Surface;
+  std::string Selection;
   std::vector<Stage> StageList;
+  /// GeodesicBFS and DIGExtract on `voxels` (the stages both kinds of input share).
+  void ConnectAnalysis(vtkAlgorithm* voxels, const ChainSettings& settings);
 };
 
 /// What the topology table of a chain is worth. Scripts read it from dig's exit status.
@@ -100,8 +123,12 @@ struct TopologyVerdict
  *   the mesh's (the resolution is too coarse for the object);
  * - otherwise Unknown when the table says so (or says nothing) or when no level exists;
  * - Verified only when none of these holds.
+ * For a volume, `objectSurface` (ObjectSurface's table) stands where the mesh's topology does:
+ * Unknown, with its note, when it gives no genus (the surface voxels are no separating shell,
+ * or the solid and its surface do not match).
  */
-TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels);
+TopologyVerdict JudgeTopology(
+  vtkTable* topology, vtkDataObject* voxels, vtkTable* objectSurface = nullptr);
 
 } // namespace dig
 

@@ -8,6 +8,7 @@
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkNaiveVoxelize.h"
+#include "vtkObjectSurface.h"
 #include "vtkVoxelTopology.h"
 
 #include <vtkNew.h>
@@ -104,8 +105,18 @@ TEST(PropertyRanges, TheXMLRangesAreTheClassRanges)
   vtkNew<vtkGeodesicBFS> bfs;
   vtkNew<vtkDIGExtract> extract;
   vtkNew<vtkVoxelTopology> topology;
-  // Every clamped property of the five classes (a new one must be added here to be checked).
+  vtkNew<vtkObjectSurface> surface;
+  // Every clamped property of the six classes (a new one must be added here to be checked).
   const std::map<std::string, ClassRange> classes = {
+    { "ObjectSurface.OutputType",
+      { double(surface->GetOutputTypeMinValue()), double(surface->GetOutputTypeMaxValue()), true } },
+    { "ObjectSurface.SelectionMode",
+      { double(surface->GetSelectionModeMinValue()), double(surface->GetSelectionModeMaxValue()),
+        true } },
+    { "ObjectSurface.TargetSpacing",
+      { surface->GetTargetSpacingMinValue(), surface->GetTargetSpacingMaxValue(), true } },
+    { "ObjectSurface.MemoryLimit",
+      { surface->GetMemoryLimitMinValue(), surface->GetMemoryLimitMaxValue(), true } },
     { "NaiveVoxelize.OutputType",
       { double(voxelize->GetOutputTypeMinValue()), double(voxelize->GetOutputTypeMaxValue()),
         true } },

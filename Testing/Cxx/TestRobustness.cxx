@@ -453,7 +453,7 @@ TEST(Chain, StopsAtTheFirstErrorWhichIsReportedOnce)
   EXPECT_EQ(capture->Errors.find("ERROR:"), capture->Errors.rfind("ERROR:")) << capture->Errors;
   EXPECT_TRUE(capture->Warnings.empty()) << capture->Warnings;
   EXPECT_EQ(chain.Topology()->GetNumberOfRows(), 0);
-  EXPECT_EQ(chain.NaiveTopology()->GetNumberOfRows(), 0);
+  EXPECT_EQ(chain.FirstTopology()->GetNumberOfRows(), 0);
   EXPECT_EQ(dig::FailedStageOf(chain.Topology()), "NaiveVoxelize");
   EXPECT_EQ(dig::FailedStageOf(chain.Voxels()), "NaiveVoxelize");
   // Fixed upstream, the whole chain runs again and carries no mark.
