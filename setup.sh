@@ -18,7 +18,8 @@ source_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build_dir="${DIG_BUILD_DIR:-$source_dir/build}"
 
 # ParaView 5.11's SDK and what find_package(ParaView) needs beyond paraview-dev's own
-# dependencies (DESIGN.md section 6), the test tools, and Xvfb for the GUI test.
+# dependencies (DESIGN.md section 6), the test tools, OpenVDB (the surface-voxelizer
+# benchmark's nearest outside alternative), and Xvfb for the GUI test.
 packages=(
   build-essential cmake ninja-build pkg-config
   paraview paraview-dev python3-paraview
@@ -29,6 +30,7 @@ packages=(
   libavutil-dev libeigen3-dev libexpat1-dev libboost-dev mpi-default-dev python3-mpi4py
   libdouble-conversion-dev libx11-dev libgl-dev libpython3-dev
   libgtest-dev ccache
+  libopenvdb-dev
   xvfb xauth
 )
 

@@ -23,3 +23,23 @@ endif ()
 # (ObjectSurface -> GeodesicBFS -> DIGExtract), 1 and 2 threads, times and memory (run by hand).
 add_executable(BenchmarkObjectSurface BenchmarkObjectSurface.cxx)
 target_link_libraries(BenchmarkObjectSurface PRIVATE DIGTestSupport)
+
+# BenchmarkSurfaceVoxelizers: NaiveVoxelize (plain and filter) against the CPU conservative
+# surface rule and, where Debian's libopenvdb-dev is installed, OpenVDB, on the same lattice.
+add_executable(BenchmarkSurfaceVoxelizers BenchmarkSurfaceVoxelizers.cxx)
+target_link_libraries(BenchmarkSurfaceVoxelizers PRIVATE DIGBenchmarkSupport)
+# Found by its header and libraries: Debian's FindOpenVDB.cmake stops the configure when
+# Boost.Iostreams is missing, and this dependency must stay optional.
+find_path(DIG_OPENVDB_INCLUDE_DIR openvdb/openvdb.h)
+find_path(DIG_IMATH_INCLUDE_DIR Imath/half.h)
+find_library(DIG_OPENVDB_LIBRARY openvdb)
+find_library(DIG_TBB_LIBRARY tbb)
+if (DIG_OPENVDB_INCLUDE_DIR AND DIG_IMATH_INCLUDE_DIR AND DIG_OPENVDB_LIBRARY AND DIG_TBB_LIBRARY)
+  target_include_directories(BenchmarkSurfaceVoxelizers PRIVATE "${DIG_OPENVDB_INCLUDE_DIR}"
+    "${DIG_IMATH_INCLUDE_DIR}/Imath")
+  target_link_libraries(BenchmarkSurfaceVoxelizers PRIVATE "${DIG_OPENVDB_LIBRARY}" "${DIG_TBB_LIBRARY}")
+  target_compile_definitions(BenchmarkSurfaceVoxelizers PRIVATE DIG_BENCHMARK_HAVE_OPENVDB=1)
+  message(STATUS "DIG: BenchmarkSurfaceVoxelizers measures OpenVDB too (${DIG_OPENVDB_LIBRARY})")
+else ()
+  message(STATUS "DIG: BenchmarkSurfaceVoxelizers without OpenVDB (no libopenvdb-dev)")
+endif ()
