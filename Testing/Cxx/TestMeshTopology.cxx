@@ -15,7 +15,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <array>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace
@@ -282,4 +289,353 @@ TEST(MeshTopology, NaiveVoxelizeOutputCarriesTheMeshTopology)
   EXPECT_FALSE(mesh.IsClosed);
   EXPECT_EQ(mesh.Genus, -1);
   EXPECT_NE(mesh.Note.find("open"), std::string::npos) << mesh.Note;
+}
+
+namespace
+{
+/// The same definitions, computed the slow and obvious way (maps, breadth-first searches), as
+/// the oracle of the randomized test below.
+struct BruteForceTopology
+{
+  dig::MeshTopologyResult Result;
+  std::vector<std::int32_t> ComponentOfTriangle;
+};
+
+BruteForceTopology BruteForce(const dig::TriangleSoup& soup)
+{
+  BruteForceTopology out;
+  dig::MeshTopologyResult& r = out.Result;
+  std::map<std::array<double, 3>, int> weld; // -0.0 compares equal to 0.0, so it welds
+  std::vector<Triangle> faces;
+  std::vector<std::size_t> triangleOfFace;
+  for (std::size_t t = 0; t < soup.Triangles.size(); ++t)
+  {
+    Triangle f;
+    for (int k = 0; k < 3; ++k)
+    {
+      const dig::Point3& p = soup.Points[std::size_t(soup.Triangles[t][std::size_t(k)])];
+      f[std::size_t(k)] = weld.emplace(std::array<double, 3>{ { p[0], p[1], p[2] } }, int(weld.size()))
+                            .first->second;
+    }
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
+    {
+      ++r.DegenerateFaces;
+      continue;
+    }
+    faces.push_back(f);
+    triangleOfFace.push_back(t);
+  }
+  const int F = int(faces.size());
+  r.Faces = F;
+  std::set<std::int64_t> vertices;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::pair<int, bool>>> edges;
+  std::map<std::int64_t, std::vector<int>> facesAt;
+  for (int f = 0; f < F; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int64_t a = faces[std::size_t(f)][std::size_t(k)];
+      const std::int64_t b = faces[std::size_t(f)][std::size_t((k + 1) % 3)];
+      vertices.insert(a);
+      facesAt[a].push_back(f);
+      edges[{ std::min(a, b), std::max(a, b) }].push_back({ f, a < b });
+    }
+  }
+  r.Vertices = (long long)vertices.size();
+  r.Edges = (long long)edges.size();
+  r.EulerCharacteristic = r.Vertices - r.Edges + r.Faces;
+  bool oriented = true;
+  for (const auto& e : edges)
+  {
+    r.BoundaryEdges += e.second.size() == 1 ? 1 : 0;
+    r.NonManifoldEdges += e.second.size() > 2 ? 1 : 0;
+    if (e.second.size() == 2)
+    {
+      oriented = oriented && e.second[0].second != e.second[1].second;
+    }
+  }
+  auto twoFaceEdge = [&edges](std::int64_t a, std::int64_t b) -> const std::vector<std::pair<int, bool>>* {
+    const auto& uses = edges.at({ std::min(a, b), std::max(a, b) });
+    return uses.size() == 2 ? &uses : nullptr;
+  };
+  // Fans: breadth-first search over the faces at v through the two-face edges at v.
+  for (const auto& at : facesAt)
+  {
+    const std::int64_t v = at.first;
+    std::set<int> unseen(at.second.begin(), at.second.end());
+    int fans = 0;
+    while (!unseen.empty())
+    {
+      ++fans;
+      std::vector<int> stack{ *unseen.begin() };
+      unseen.erase(unseen.begin());
+      while (!stack.empty())
+      {
+        const int f = stack.back();
+        stack.pop_back();
+        for (std::int64_t w : faces[std::size_t(f)])
+        {
+          const auto* uses = w == v ? nullptr : twoFaceEdge(v, w);
+          for (int k = 0; uses && k < 2; ++k)
+          {
+            if (unseen.erase((*uses)[std::size_t(k)].first))
+            {
+              stack.push_back((*uses)[std::size_t(k)].first);
+            }
+          }
+        }
+      }
+    }
+    r.NonManifoldVertices += fans > 1 ? 1 : 0;
+  }
+  // Components through shared vertices, numbered in order of their first face; a two-colouring
+  // of the face orientations through the two-face edges.
+  std::vector<int> component(std::size_t(F), -1);
+  bool orientable = true;
+  std::vector<long long> chi;
+  for (int start = 0; start < F; ++start)
+  {
+    if (component[std::size_t(start)] >= 0)
+    {
+      continue;
+    }
+    const int c = int(r.Components++);
+    component[std::size_t(start)] = c;
+    std::vector<int> stack{ start };
+    std::set<std::int64_t> cv;
+    std::set<std::pair<std::int64_t, std::int64_t>> ce;
+    long long cf = 0;
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      ++cf;
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::int64_t a = faces[std::size_t(f)][std::size_t(k)];
+        const std::int64_t b = faces[std::size_t(f)][std::size_t((k + 1) % 3)];
+        cv.insert(a);
+        ce.insert({ std::min(a, b), std::max(a, b) });
+        for (int g : facesAt[a])
+        {
+          if (component[std::size_t(g)] < 0)
+          {
+            component[std::size_t(g)] = c;
+            stack.push_back(g);
+          }
+        }
+      }
+    }
+    chi.push_back((long long)cv.size() - (long long)ce.size() + cf);
+    // Orientations: a breadth-first search inside the component through two-face edges.
+    std::vector<int> colour(std::size_t(F), -1);
+    colour[std::size_t(start)] = 0;
+    std::vector<int> queue{ start };
+    while (!queue.empty())
+    {
+      const int f = queue.back();
+      queue.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto* uses = twoFaceEdge(faces[std::size_t(f)][std::size_t(k)], faces[std::size_t(f)][std::size_t((k + 1) % 3)]);
+        if (!uses)
+        {
+          continue;
+        }
+        const auto& a = (*uses)[0];
+        const auto& b = (*uses)[1];
+        const int other = a.first == f ? b.first : a.first;
+        const int need = colour[std::size_t(f)] ^ (a.second == b.second ? 1 : 0);
+        if (colour[std::size_t(other)] < 0)
+        {
+          colour[std::size_t(other)] = need;
+          queue.push_back(other);
+        }
+        else if (colour[std::size_t(other)] != need)
+        {
+          orientable = false;
+        }
+      }
+    }
+  }
+  r.IsClosed = F > 0 && r.BoundaryEdges == 0;
+  r.IsManifold = r.NonManifoldEdges == 0 && r.NonManifoldVertices == 0;
+  r.IsOrientable = r.IsManifold && orientable;
+  r.IsOriented = r.IsOrientable && oriented;
+  if (r.IsClosed && r.IsManifold && r.IsOrientable)
+  {
+    long long genus = 0;
+    bool even = true;
+    for (long long c : chi)
+    {
+      even = even && c <= 2 && (2 - c) % 2 == 0;
+      genus += (2 - c) / 2;
+    }
+    r.Genus = even ? genus : -1;
+  }
+  out.ComponentOfTriangle.assign(soup.Triangles.size(), -1);
+  for (int f = 0; f < F; ++f)
+  {
+    out.ComponentOfTriangle[triangleOfFace[std::size_t(f)]] = component[std::size_t(f)];
+  }
+  return out;
+}
+
+/// A closed surface: the n x m torus grid (n, m >= 3; with `twist`, the Klein bottle: the last
+/// row glued to the first one reversed) or, for m = 0, the bipyramid over an n-gon (a sphere);
+/// vertex ids from `base`.
+std::vector<Triangle> ClosedSurface(
+  int n, int m, bool twist, std::int64_t base, std::int64_t& vertexCount)
+{
+  std::vector<Triangle> faces;
+  if (m == 0)
+  {
+    const std::int64_t top = base + n, bottom = base + n + 1;
+    for (int i = 0; i < n; ++i)
+    {
+      const std::int64_t a = base + i, b = base + (i + 1) % n;
+      faces.push_back({ { a, b, top } });
+      faces.push_back({ { b, a, bottom } });
+    }
+    vertexCount = n + 2;
+    return faces;
+  }
+  auto id = [&](int i, int j) {
+    j = twist && i == n ? m - j % m : j;
+    return base + std::int64_t((i % n) * m + (j % m));
+  };
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      faces.push_back({ { id(i, j), id(i + 1, j), id(i + 1, j + 1) } });
+      faces.push_back({ { id(i, j), id(i + 1, j + 1), id(i, j + 1) } });
+    }
+  }
+  vertexCount = std::int64_t(n) * m;
+  return faces;
+}
+} // namespace
+
+// Hundreds of soups, closed surfaces of known genus and the same after random damage (flipped,
+// removed, repeated and random faces, vertices welded together, points repeated per triangle,
+// shuffled ids): every count, flag, genus and component label against the brute-force oracle.
+TEST(MeshTopology, AgreesWithBruteForceOnDamagedSurfaces)
+{
+  std::mt19937 random(20261215u);
+  int withGenus = 0, damaged = 0, open = 0, nonManifold = 0, nonOrientable = 0, unoriented = 0;
+  for (int trial = 0; trial < 600; ++trial)
+  {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    std::vector<Triangle> faces;
+    std::int64_t vertexCount = 0;
+    long long expectedGenus = 0;
+    const int shells = 1 + int(random() % 3);
+    for (int s = 0; s < shells; ++s)
+    {
+      const int kind = int(random() % 5); // 0, 1: sphere; 2, 3: torus; 4: Klein bottle
+      std::int64_t count = 0;
+      const auto shell = ClosedSurface(3 + int(random() % 4), kind < 2 ? 0 : 3 + int(random() % 4),
+        kind == 4, vertexCount, count);
+      faces.insert(faces.end(), shell.begin(), shell.end());
+      vertexCount += count;
+      expectedGenus = kind == 4 || expectedGenus < 0 ? -1 : expectedGenus + (kind < 2 ? 0 : 1);
+    }
+    const int damage = trial < 100 ? 0 : 1 + int(random() % 4);
+    std::vector<std::int64_t> weldTo{ std::vector<std::int64_t>(std::size_t(vertexCount)) };
+    std::iota(weldTo.begin(), weldTo.end(), 0);
+    for (int d = 0; d < damage; ++d)
+    {
+      const std::size_t f = random() % faces.size();
+      switch (random() % 6)
+      {
+        case 0: std::swap(faces[f][0], faces[f][1]); break;
+        case 1: faces.erase(faces.begin() + std::ptrdiff_t(f)); break;
+        case 2: faces.push_back(faces[f]); break;
+        case 3:
+          faces.push_back({ { std::int64_t(random() % std::uint64_t(vertexCount)),
+            std::int64_t(random() % std::uint64_t(vertexCount)),
+            std::int64_t(random() % std::uint64_t(vertexCount)) } });
+          break;
+        default: // two vertices at one point
+          weldTo[random() % weldTo.size()] = std::int64_t(random() % weldTo.size());
+          break;
+      }
+    }
+    damaged += damage > 0 ? 1 : 0;
+    // Points: one per vertex at distinct coordinates (0.0 and -0.0 for vertex 0), or, half of
+    // the time, three per triangle as in an STL file; triangles in random order.
+    std::shuffle(faces.begin(), faces.end(), random);
+    std::vector<std::int64_t> label{ std::vector<std::int64_t>(std::size_t(vertexCount)) };
+    std::iota(label.begin(), label.end(), 0);
+    std::shuffle(label.begin(), label.end(), random);
+    auto coordinates = [&](std::int64_t v, bool negativeZero) -> dig::Point3 {
+      const double x = double(label[std::size_t(weldTo[std::size_t(v)])]);
+      return { { x == 0 && negativeZero ? -0.0 : x, 0.5 * x, -x } };
+    };
+    dig::TriangleSoup soup;
+    const bool unshared = random() % 2 == 0;
+    if (unshared)
+    {
+      for (const Triangle& f : faces)
+      {
+        Triangle t;
+        for (int k = 0; k < 3; ++k)
+        {
+          t[std::size_t(k)] = std::int64_t(soup.Points.size());
+          soup.Points.push_back(coordinates(f[std::size_t(k)], random() % 2 == 0));
+        }
+        soup.Triangles.push_back(t);
+      }
+    }
+    else
+    {
+      for (std::int64_t v = 0; v < vertexCount; ++v)
+      {
+        soup.Points.push_back(coordinates(v, v % 2 == 1));
+      }
+      soup.Points.push_back({ { 1e9, 1e9, 1e9 } }); // a point no triangle uses
+      soup.Triangles.assign(faces.begin(), faces.end());
+    }
+    std::vector<std::int32_t> components;
+    const auto got = dig::MeshTopology::Compute(soup, &components);
+    const auto want = BruteForce(soup);
+    const auto& w = want.Result;
+    EXPECT_EQ(got.Vertices, w.Vertices);
+    EXPECT_EQ(got.Edges, w.Edges);
+    EXPECT_EQ(got.Faces, w.Faces);
+    EXPECT_EQ(got.DegenerateFaces, w.DegenerateFaces);
+    EXPECT_EQ(got.EulerCharacteristic, w.EulerCharacteristic);
+    EXPECT_EQ(got.Components, w.Components);
+    EXPECT_EQ(got.BoundaryEdges, w.BoundaryEdges);
+    EXPECT_EQ(got.NonManifoldEdges, w.NonManifoldEdges);
+    EXPECT_EQ(got.NonManifoldVertices, w.NonManifoldVertices);
+    EXPECT_EQ(got.IsClosed, w.IsClosed);
+    EXPECT_EQ(got.IsManifold, w.IsManifold);
+    EXPECT_EQ(got.IsOrientable, w.IsOrientable);
+    EXPECT_EQ(got.IsOriented, w.IsOriented);
+    EXPECT_EQ(got.Genus, w.Genus) << got.Note;
+    EXPECT_EQ(components, want.ComponentOfTriangle);
+    if (damage == 0)
+    {
+      // Undamaged: the generator's own answer, so the oracle is checked too.
+      EXPECT_EQ(w.Genus, expectedGenus);
+      EXPECT_EQ(w.Components, shells);
+      EXPECT_EQ(w.IsOriented, expectedGenus >= 0);
+      EXPECT_TRUE(w.IsClosed && w.IsManifold);
+    }
+    withGenus += got.HasGenus() ? 1 : 0;
+    open += got.IsClosed ? 0 : 1;
+    nonManifold += got.IsManifold ? 0 : 1;
+    nonOrientable += got.IsManifold && !got.IsOrientable ? 1 : 0;
+    unoriented += got.IsOrientable && !got.IsOriented ? 1 : 0;
+  }
+  std::printf("%d with a genus, %d open, %d non-manifold, %d non-orientable, %d not oriented\n", withGenus,
+    open, nonManifold, nonOrientable, unoriented);
+  // The trials must give every kind of answer, or the test proves little.
+  EXPECT_EQ(damaged, 500);
+  for (int count : { withGenus, open, nonManifold, nonOrientable, unoriented })
+  {
+    EXPECT_GE(count, 30);
+  }
 }
