@@ -35,11 +35,94 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
 namespace dig
 {
+namespace
+{
+/// Calls `use(xyz)` with the points' coordinates as one contiguous array: the array itself when
+/// it holds floats or doubles (no virtual call per coordinate), a copy otherwise.
+template <typename Use>
+void WithCoordinates(vtkPoints* points, Use&& use)
+{
+  vtkDataArray* data = points->GetData();
+  if (auto* floats = vtkFloatArray::FastDownCast(data))
+  {
+    use(floats->GetPointer(0));
+  }
+  else if (auto* doubles = vtkDoubleArray::FastDownCast(data))
+  {
+    use(doubles->GetPointer(0));
+  }
+  else
+  {
+    const vtkIdType n = points->GetNumberOfPoints();
+    std::vector<double> xyz(std::size_t(3 * n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->GetPoint(i, &xyz[std::size_t(3 * i)]);
+    }
+    use(static_cast<const double*>(xyz.data()));
+  }
+}
+
+/// Calls `use(connectivity, offsets)` with the cell array's own storage (32- or 64-bit ids).
+template <typename Use>
+void WithCellStorage(vtkCellArray* cells, Use&& use)
+{
+  if (cells->IsStorage64Bit())
+  {
+    use(static_cast<const vtkTypeInt64*>(cells->GetConnectivityArray64()->GetPointer(0)),
+      static_cast<const vtkTypeInt64*>(cells->GetOffsetsArray64()->GetPointer(0)));
+  }
+  else
+  {
+    use(static_cast<const vtkTypeInt32*>(cells->GetConnectivityArray32()->GetPointer(0)),
+      static_cast<const vtkTypeInt32*>(cells->GetOffsetsArray32()->GetPointer(0)));
+  }
+}
+} // namespace
+
+vtkIdType ComputePointBounds(vtkPoints* points, double bounds[6])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] = std::numeric_limits<double>::infinity();
+    bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
+  }
+  vtkIdType nonFinite = 0;
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    return 0;
+  }
+  WithCoordinates(points, [&](const auto* xyz) {
+    double lo[3] = { bounds[0], bounds[2], bounds[4] }, hi[3] = { bounds[1], bounds[3], bounds[5] };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double p[3] = { double(xyz[3 * i]), double(xyz[3 * i + 1]), double(xyz[3 * i + 2]) };
+      if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+      {
+        ++nonFinite;
+        continue;
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], p[a]);
+        hi[a] = std::max(hi[a], p[a]);
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = lo[a];
+      bounds[2 * a + 1] = hi[a];
+    }
+  });
+  return nonFinite;
+}
 
 std::string CheckCellPointIds(
   vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType firstCellId, const char* kind)
@@ -53,6 +136,19 @@ std::string CheckCellPointIds(
     return std::string("the ") + (kind ? std::string(kind) + " " : std::string()) +
       "cell array is inconsistent (its offsets do not run from 0 up to the size of its "
       "connectivity)";
+  }
+  // One scan of the connectivity finds whether any id is bad; only then is the cell looked for.
+  bool allValid = true;
+  WithCellStorage(cells, [&](const auto* connectivity, const auto* offsets) {
+    const vtkIdType size = vtkIdType(offsets[cells->GetNumberOfCells()]);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      allValid = allValid && connectivity[k] >= 0 && vtkIdType(connectivity[k]) < numberOfPoints;
+    }
+  });
+  if (allValid)
+  {
+    return std::string();
   }
   vtkIdType cell = 0;
   auto it = vtk::TakeSmartPointer(cells->NewIterator());
@@ -94,16 +190,15 @@ void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupRep
   const vtkIdType numberOfPoints = mesh->GetNumberOfPoints();
   soup.Points.resize(std::size_t(numberOfPoints));
   vtkPoints* points = mesh->GetPoints();
-  for (vtkIdType i = 0; i < numberOfPoints; ++i)
-  {
-    double p[3];
-    points->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+  WithCoordinates(points, [&](const auto* xyz) {
+    for (vtkIdType i = 0; i < numberOfPoints; ++i)
     {
-      ++report.NonFinitePoints;
+      const double p[3] = { double(xyz[3 * i]), double(xyz[3 * i + 1]), double(xyz[3 * i + 2]) };
+      report.NonFinitePoints +=
+        std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) ? 0 : 1;
+      soup.Points[std::size_t(i)] = { { xi * p[0], xi * p[1], xi * p[2] } };
     }
-    soup.Points[std::size_t(i)] = { { xi * p[0], xi * p[1], xi * p[2] } };
-  }
+  });
   report.Lines = mesh->GetNumberOfLines();
   report.Vertices = mesh->GetNumberOfVerts();
   report.Polygons = mesh->GetNumberOfPolys();
@@ -123,52 +218,61 @@ void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupRep
     return;
   }
 
+  // A polygon of n points gives n - 2 triangles, a strip of n points too.
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkCellArray* strips = mesh->GetStrips();
+  soup.Triangles.reserve(std::size_t(std::max<vtkIdType>(0,
+    polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells() +
+      strips->GetNumberOfConnectivityIds() - 2 * strips->GetNumberOfCells())));
   vtkNew<vtkPolygon> polygon;
   vtkNew<vtkIdList> triangleIds;
-  auto polys = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polys->GetCurrentCell(size, ids);
-    if (size < 3)
+  std::vector<vtkIdType> polygonIds;
+  WithCellStorage(polys, [&](const auto* connectivity, const auto* offsets) {
+    for (vtkIdType cell = 0; cell < polys->GetNumberOfCells(); ++cell)
     {
-      continue;
-    }
-    if (size == 3)
-    {
-      soup.Triangles.push_back({ { ids[0], ids[1], ids[2] } });
-      continue;
-    }
-    polygon->Initialize(int(size), ids, points);
-    if (polygon->Triangulate(triangleIds) && triangleIds->GetNumberOfIds() >= 3)
-    {
-      // Triangulate() returns indices into the polygon's own point list.
-      for (vtkIdType k = 0; k + 2 < triangleIds->GetNumberOfIds(); k += 3)
+      const auto* ids = connectivity + offsets[cell];
+      const vtkIdType size = vtkIdType(offsets[cell + 1] - offsets[cell]);
+      if (size < 3)
       {
-        soup.Triangles.push_back({ { ids[triangleIds->GetId(k)], ids[triangleIds->GetId(k + 1)],
-          ids[triangleIds->GetId(k + 2)] } });
+        continue;
+      }
+      if (size == 3)
+      {
+        soup.Triangles.push_back({ { std::int64_t(ids[0]), std::int64_t(ids[1]), std::int64_t(ids[2]) } });
+        continue;
+      }
+      polygonIds.assign(ids, ids + size);
+      polygon->Initialize(int(size), polygonIds.data(), points);
+      if (polygon->Triangulate(triangleIds) && triangleIds->GetNumberOfIds() >= 3)
+      {
+        // Triangulate() returns indices into the polygon's own point list.
+        for (vtkIdType k = 0; k + 2 < triangleIds->GetNumberOfIds(); k += 3)
+        {
+          soup.Triangles.push_back({ { polygonIds[std::size_t(triangleIds->GetId(k))],
+            polygonIds[std::size_t(triangleIds->GetId(k + 1))],
+            polygonIds[std::size_t(triangleIds->GetId(k + 2))] } });
+        }
+      }
+      else
+      {
+        for (vtkIdType k = 1; k + 1 < size; ++k)
+        {
+          soup.Triangles.push_back({ { std::int64_t(ids[0]), std::int64_t(ids[k]), std::int64_t(ids[k + 1]) } });
+        }
       }
     }
-    else
+  });
+  WithCellStorage(strips, [&](const auto* connectivity, const auto* offsets) {
+    for (vtkIdType cell = 0; cell < strips->GetNumberOfCells(); ++cell)
     {
-      for (vtkIdType k = 1; k + 1 < size; ++k)
+      const auto* ids = connectivity + offsets[cell];
+      const vtkIdType size = vtkIdType(offsets[cell + 1] - offsets[cell]);
+      for (vtkIdType k = 0; k + 2 < size; ++k)
       {
-        soup.Triangles.push_back({ { ids[0], ids[k], ids[k + 1] } });
+        soup.Triangles.push_back({ { std::int64_t(ids[k]), std::int64_t(ids[k + 1]), std::int64_t(ids[k + 2]) } });
       }
     }
-  }
-  auto strips = vtk::TakeSmartPointer(mesh->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    strips->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k + 2 < size; ++k)
-    {
-      soup.Triangles.push_back({ { ids[k], ids[k + 1], ids[k + 2] } });
-    }
-  }
+  });
 }
 
 std::array<std::int64_t, 6> LatticeBoundsOfMesh(const double worldBounds[6], double xi, int padding)
@@ -262,25 +366,8 @@ bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
       keys[std::size_t(i)] = PackVoxel(c[0], c[1], c[2]);
     }
   };
-  // The suite writes float points; raw pointers avoid a virtual call per coordinate.
-  vtkDataArray* data = list->GetPoints()->GetData();
-  if (auto* floats = vtkFloatArray::FastDownCast(data))
-  {
-    convert(floats->GetPointer(0));
-  }
-  else if (auto* doubles = vtkDoubleArray::FastDownCast(data))
-  {
-    convert(doubles->GetPointer(0));
-  }
-  else
-  {
-    std::vector<double> xyz(std::size_t(3 * n));
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      list->GetPoint(i, &xyz[std::size_t(3 * i)]);
-    }
-    convert(xyz.data());
-  }
+  // The suite writes float points.
+  WithCoordinates(list->GetPoints(), convert);
   return fits;
 }
 

@@ -31,6 +31,7 @@ class vtkImageData;
 class vtkInformation;
 class vtkInformationVector;
 class vtkIntArray;
+class vtkPoints;
 class vtkPolyData;
 class vtkTable;
 
@@ -92,6 +93,12 @@ struct SoupReport
   /// is inconsistent): the cell and the id. The soup is then left without triangles.
   std::string BadCell;
 };
+
+/// Bounds {xmin, xmax, ymin, ymax, zmin, zmax} of the finite points (as vtkPoints::GetBounds,
+/// every point, used by a cell or not, in one pass without a virtual call per coordinate);
+/// returns the number of points with a NaN or infinite coordinate, left out. Without finite
+/// points the bounds are empty (min +inf, max -inf).
+DIGFILTERS_EXPORT vtkIdType ComputePointBounds(vtkPoints* points, double bounds[6]);
 
 /// Empty when `cells` (null counts as none) is consistent and names points 0 .. numberOfPoints
 /// - 1 only; otherwise the reason, naming the first bad cell as VTK numbers it (`firstCellId`

@@ -80,14 +80,175 @@ std::vector<std::uint32_t> WeldPoints(const TriangleSoup& soup, std::uint32_t& c
   return welded;
 }
 
-/// One use of an edge by a face: the edge's other (higher) vertex, the face, and whether the
-/// face runs from the lower vertex to the higher.
-struct EdgeUse
+/// A face at a vertex v: its other two vertices in the face's order (v, Next, Previous).
+struct Corner
 {
-  std::uint32_t High;
+  std::uint32_t Next;
+  std::uint32_t Previous;
   std::uint32_t Face;
-  std::uint8_t Corner; ///< position (0..2) of the lower vertex in the face
-  bool Forward;
+};
+
+/// True when the star is one closed fan of consistently oriented faces: walking from a face to
+/// the one whose Previous is its Next visits every face once and comes back, with one
+/// candidate at every step. Then every neighbour is the Next of one face and the Previous of
+/// another (its edge has two faces, traversed both ways), and the star has one fan. This is the
+/// star of almost every vertex of a valid mesh, checked here without sorting.
+bool IsOrientedClosedFan(const Corner* corners, std::uint32_t degree)
+{
+  if (degree < 3 || degree > 32) // larger stars take the sorting path
+  {
+    return false;
+  }
+  std::uint32_t corner = 0;
+  for (std::uint32_t step = 0; step < degree; ++step)
+  {
+    const std::uint32_t next = corners[corner].Next;
+    std::uint32_t found = degree, candidates = 0;
+    for (std::uint32_t c = 0; c < degree; ++c)
+    {
+      const bool match = corners[c].Previous == next;
+      candidates += match ? 1 : 0;
+      found = match ? c : found;
+    }
+    // One candidate, and back at the first face exactly at the last step.
+    if (candidates != 1 || (found == 0) != (step + 1 == degree))
+    {
+      return false;
+    }
+    corner = found;
+  }
+  return true;
+}
+
+/// What one vertex's star tells: its edges to higher vertices, its fans, the orientation
+/// constraints of its two-face edges. Scratch buffers are kept between vertices.
+class StarScan
+{
+public:
+  /// Neighbour uses of the star: (neighbour << 32) | (corner << 1) | (1 when the face runs from
+  /// v to the neighbour), sorted, so that the uses of one edge are adjacent.
+  void Sort(const Corner* corners, std::uint32_t degree)
+  {
+    this->Uses.resize(2 * std::size_t(degree));
+    for (std::uint32_t c = 0; c < degree; ++c)
+    {
+      this->Uses[2 * c] = (std::uint64_t(corners[c].Next) << 32) | (std::uint64_t(c) << 1) | 1u;
+      this->Uses[2 * c + 1] = (std::uint64_t(corners[c].Previous) << 32) | (std::uint64_t(c) << 1);
+    }
+    if (this->Uses.size() <= 24)
+    {
+      // Insertion sort: a typical star has six faces.
+      for (std::size_t i = 1; i < this->Uses.size(); ++i)
+      {
+        const std::uint64_t value = this->Uses[i];
+        std::size_t j = i;
+        for (; j > 0 && this->Uses[j - 1] > value; --j)
+        {
+          this->Uses[j] = this->Uses[j - 1];
+        }
+        this->Uses[j] = value;
+      }
+    }
+    else
+    {
+      std::sort(this->Uses.begin(), this->Uses.end());
+    }
+  }
+
+  /// Calls edge(neighbour, first use, use count) once per edge of the star.
+  template <typename EdgeFunction>
+  void ForEachEdge(EdgeFunction&& edge) const
+  {
+    for (std::size_t u = 0; u < this->Uses.size();)
+    {
+      std::size_t last = u + 1;
+      while (last < this->Uses.size() && (this->Uses[last] >> 32) == (this->Uses[u] >> 32))
+      {
+        ++last;
+      }
+      edge(std::uint32_t(this->Uses[u] >> 32), u, last - u);
+      u = last;
+    }
+  }
+
+  static std::uint32_t CornerOf(std::uint64_t use) { return std::uint32_t(use & 0xFFFFFFFFu) >> 1; }
+  static bool RunsOut(std::uint64_t use) { return (use & 1u) != 0; }
+
+  /// Fans of the star: its faces joined through its two-face edges.
+  std::uint32_t CountFans(std::uint32_t degree)
+  {
+    this->Fans.Reset(degree);
+    std::uint32_t fans = degree;
+    this->ForEachEdge([&](std::uint32_t, std::size_t first, std::size_t count) {
+      if (count == 2 && this->Fans.Unite(CornerOf(this->Uses[first]), CornerOf(this->Uses[first + 1])))
+      {
+        --fans;
+      }
+    });
+    return fans;
+  }
+
+  std::vector<std::uint64_t> Uses;
+
+private:
+  DisjointSets Fans{ 0 };
+};
+
+/// Union-find of faces with the parity of each face's orientation relative to its root.
+class OrientationSets
+{
+public:
+  explicit OrientationSets(std::size_t n)
+    : Parent(n)
+    , Parity(n, 0)
+  {
+    for (std::size_t f = 0; f < n; ++f)
+    {
+      this->Parent[f] = std::uint32_t(f);
+    }
+  }
+
+  /// Records that faces a and b are oriented alike (flip 0) or oppositely (flip 1); false when
+  /// that contradicts what is known.
+  bool Relate(std::uint32_t a, std::uint32_t b, std::uint8_t flip)
+  {
+    std::uint8_t pa, pb;
+    const std::uint32_t ra = this->Find(a, pa), rb = this->Find(b, pb);
+    if (ra == rb)
+    {
+      return (pa ^ pb) == flip;
+    }
+    this->Parent[std::max(ra, rb)] = std::min(ra, rb);
+    this->Parity[std::max(ra, rb)] = std::uint8_t(pa ^ pb ^ flip);
+    return true;
+  }
+
+private:
+  std::uint32_t Find(std::uint32_t f, std::uint8_t& parity)
+  {
+    std::uint32_t root = f;
+    parity = 0;
+    while (this->Parent[root] != root)
+    {
+      parity ^= this->Parity[root];
+      root = this->Parent[root];
+    }
+    // Path compression: every face on the path points at the root with its own parity.
+    std::uint8_t remaining = parity;
+    while (this->Parent[f] != f)
+    {
+      const std::uint32_t up = this->Parent[f];
+      const std::uint8_t own = this->Parity[f];
+      this->Parent[f] = root;
+      this->Parity[f] = remaining;
+      remaining ^= own;
+      f = up;
+    }
+    return root;
+  }
+
+  std::vector<std::uint32_t> Parent;
+  std::vector<std::uint8_t> Parity;
 };
 
 } // namespace
@@ -108,11 +269,13 @@ MeshTopologyResult MeshTopology::Compute(
   std::uint32_t vertexCount = 0;
   const std::vector<std::uint32_t> welded = WeldPoints(soup, vertexCount);
 
-  // Faces with three distinct welded vertices.
+  // Faces with three distinct welded vertices, and every vertex's star (its corners, grouped
+  // by a counting sort).
   std::vector<std::array<std::uint32_t, 3>> faces;
   std::vector<std::uint32_t> triangleOfFace;
   faces.reserve(soup.Triangles.size());
   triangleOfFace.reserve(soup.Triangles.size());
+  std::vector<std::uint32_t> starStart(std::size_t(vertexCount) + 1, 0);
   for (const auto& t : soup.Triangles)
   {
     const std::array<std::uint32_t, 3> f{ { welded[std::size_t(t[0])], welded[std::size_t(t[1])],
@@ -124,176 +287,125 @@ MeshTopologyResult MeshTopology::Compute(
     }
     triangleOfFace.push_back(std::uint32_t(&t - soup.Triangles.data()));
     faces.push_back(f);
+    ++starStart[f[0] + 1];
+    ++starStart[f[1] + 1];
+    ++starStart[f[2] + 1];
   }
   result.Faces = (long long)faces.size();
-  // Only the vertices of non-degenerate faces count.
-  std::vector<std::uint8_t> usedVertex(vertexCount, 0);
-  for (const auto& f : faces)
-  {
-    usedVertex[f[0]] = usedVertex[f[1]] = usedVertex[f[2]] = 1;
-  }
-  result.Vertices = std::count(usedVertex.begin(), usedVertex.end(), std::uint8_t(1));
-
-  // Edge uses grouped by their lower vertex (a counting sort), then by the higher one.
-  std::vector<std::uint32_t> start(std::size_t(vertexCount) + 1, 0);
-  for (const auto& f : faces)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      ++start[std::min(f[k], f[(k + 1) % 3]) + 1];
-    }
-  }
   for (std::size_t v = 0; v < vertexCount; ++v)
   {
-    start[v + 1] += start[v];
+    result.Vertices += starStart[v + 1] > 0 ? 1 : 0; // only vertices of non-degenerate faces
+    starStart[v + 1] += starStart[v];
   }
-  std::vector<EdgeUse> uses(start.back());
+  std::vector<Corner> corners(starStart.back());
   {
-    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    std::vector<std::uint32_t> next(starStart.begin(), starStart.end() - 1);
     for (std::uint32_t face = 0; face < faces.size(); ++face)
     {
       const auto& f = faces[face];
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::uint32_t from = f[k], to = f[(k + 1) % 3];
-        const bool forward = from < to;
-        const std::uint32_t low = forward ? from : to;
-        uses[next[low]++] =
-          EdgeUse{ forward ? to : from, face, std::uint8_t(forward ? k : (k + 1) % 3), forward };
-      }
+      corners[next[f[0]]++] = Corner{ f[1], f[2], face };
+      corners[next[f[1]]++] = Corner{ f[2], f[0], face };
+      corners[next[f[2]]++] = Corner{ f[0], f[1], face };
     }
   }
 
-  // Corners (face, vertex) of one fan are joined through the two-face edges at the vertex;
-  // faces through every edge (components); face orientations through the two-face edges.
-  DisjointSets corners(3 * faces.size());
-  DisjointSets components(faces.size());
-  // Orientation parity of every face relative to its set's root: union-find with parity.
-  std::vector<std::uint32_t> parent(faces.size());
-  std::vector<std::uint8_t> parity(faces.size(), 0);
-  for (std::uint32_t f = 0; f < faces.size(); ++f)
-  {
-    parent[f] = f;
-  }
-  auto findParity = [&](std::uint32_t f, std::uint8_t& p) {
-    std::uint32_t root = f;
-    p = 0;
-    while (parent[root] != root)
-    {
-      p ^= parity[root];
-      root = parent[root];
-    }
-    // Path compression: every face on the path points at the root with its own parity.
-    std::uint8_t remaining = p;
-    while (parent[f] != f)
-    {
-      const std::uint32_t up = parent[f];
-      const std::uint8_t own = parity[f];
-      parent[f] = root;
-      parity[f] = remaining;
-      remaining ^= own;
-      f = up;
-    }
-    return root;
-  };
-  bool orientable = true, oriented = true;
-  auto cornerOf = [&faces](std::uint32_t face, std::uint32_t vertex) {
-    const auto& f = faces[face];
-    return 3 * face + (f[0] == vertex ? 0u : (f[1] == vertex ? 1u : 2u));
-  };
-  for (std::uint32_t low = 0; low < vertexCount; ++low)
-  {
-    EdgeUse* begin = uses.data() + start[low];
-    EdgeUse* end = uses.data() + start[low + 1];
-    std::sort(begin, end, [](const EdgeUse& a, const EdgeUse& b) {
-      return a.High != b.High ? a.High < b.High : a.Face < b.Face;
-    });
-    for (EdgeUse* e = begin; e != end;)
-    {
-      EdgeUse* last = e;
-      while (last != end && last->High == e->High)
-      {
-        ++last;
-      }
-      const long long count = last - e;
-      ++result.Edges;
-      if (count == 1)
-      {
-        ++result.BoundaryEdges;
-      }
-      else if (count > 2)
-      {
-        ++result.NonManifoldEdges;
-      }
-      else
-      {
-        const EdgeUse& a = e[0];
-        const EdgeUse& b = e[1];
-        corners.Unite(cornerOf(a.Face, low), cornerOf(b.Face, low));
-        corners.Unite(cornerOf(a.Face, a.High), cornerOf(b.Face, a.High));
-        // Consistent orientations traverse the edge in opposite directions.
-        const std::uint8_t flip = a.Forward == b.Forward ? 1 : 0;
-        oriented = oriented && flip == 0;
-        std::uint8_t pa, pb;
-        const std::uint32_t ra = findParity(a.Face, pa), rb = findParity(b.Face, pb);
-        if (ra == rb)
-        {
-          orientable = orientable && ((pa ^ pb) == flip);
-        }
-        else
-        {
-          parent[std::max(ra, rb)] = std::min(ra, rb);
-          parity[std::max(ra, rb)] = std::uint8_t(pa ^ pb ^ flip);
-        }
-      }
-      e = last;
-    }
-  }
-
-  // Fans per vertex: corner sets whose root is the corner itself.
-  std::vector<std::uint32_t> fans(vertexCount, 0);
-  for (std::uint32_t c = 0; c < corners.Size(); ++c)
-  {
-    if (corners.IsRoot(c))
-    {
-      ++fans[faces[c / 3][c % 3]];
-    }
-  }
+  // One pass over the stars: edges (counted at their lower vertex), fans, components (vertices
+  // joined through edges) and whether every two-face edge is traversed both ways.
+  DisjointSets vertexSets(vertexCount);
+  std::vector<std::uint32_t> higherEdges(vertexCount, 0); // edges counted at each vertex
+  StarScan star;
+  bool oriented = true;
   for (std::uint32_t v = 0; v < vertexCount; ++v)
   {
-    result.NonManifoldVertices += fans[v] > 1 ? 1 : 0;
-  }
-
-  // Components join faces through shared vertices as well (a vertex where fans meet).
-  {
-    std::vector<std::uint32_t> firstFace(vertexCount, Unset);
-    for (std::uint32_t f = 0; f < faces.size(); ++f)
+    const std::uint32_t degree = starStart[v + 1] - starStart[v];
+    if (degree == 0)
     {
-      for (std::uint32_t v : faces[f])
+      continue;
+    }
+    const Corner* starCorners = corners.data() + starStart[v];
+    if (IsOrientedClosedFan(starCorners, degree))
+    {
+      for (std::uint32_t c = 0; c < degree; ++c)
       {
-        if (firstFace[v] == Unset)
+        const std::uint32_t neighbour = starCorners[c].Next;
+        if (neighbour > v)
         {
-          firstFace[v] = f;
-        }
-        else
-        {
-          components.Unite(firstFace[v], f);
+          ++higherEdges[v];
+          vertexSets.Unite(v, neighbour);
         }
       }
+      result.Edges += higherEdges[v];
+      continue;
+    }
+    star.Sort(starCorners, degree);
+    star.ForEachEdge([&](std::uint32_t neighbour, std::size_t first, std::size_t count) {
+      if (count == 2)
+      {
+        oriented = oriented &&
+          StarScan::RunsOut(star.Uses[first]) != StarScan::RunsOut(star.Uses[first + 1]);
+      }
+      if (neighbour < v)
+      {
+        return;
+      }
+      ++result.Edges;
+      ++higherEdges[v];
+      result.BoundaryEdges += count == 1 ? 1 : 0;
+      result.NonManifoldEdges += count > 2 ? 1 : 0;
+      vertexSets.Unite(v, neighbour);
+    });
+    result.NonManifoldVertices += star.CountFans(degree) > 1 ? 1 : 0;
+  }
+  result.IsManifold = result.NonManifoldEdges == 0 && result.NonManifoldVertices == 0;
+
+  // Orientability, when the faces are not oriented already: faces related through the
+  // two-face edges, alike when they traverse the edge both ways.
+  bool orientable = true;
+  if (result.IsManifold && !oriented)
+  {
+    OrientationSets orientations(faces.size());
+    for (std::uint32_t v = 0; v < vertexCount && orientable; ++v)
+    {
+      const Corner* starCorners = corners.data() + starStart[v];
+      star.Sort(starCorners, starStart[v + 1] - starStart[v]);
+      star.ForEachEdge([&](std::uint32_t neighbour, std::size_t first, std::size_t count) {
+        if (count != 2 || neighbour < v)
+        {
+          return;
+        }
+        const std::uint64_t a = star.Uses[first], b = star.Uses[first + 1];
+        const std::uint8_t flip = StarScan::RunsOut(a) == StarScan::RunsOut(b) ? 1 : 0;
+        orientable = orientations.Relate(starCorners[StarScan::CornerOf(a)].Face,
+                       starCorners[StarScan::CornerOf(b)].Face, flip) &&
+          orientable;
+      });
     }
   }
 
-  // Per component: V, E, F for its genus.
+  // Components numbered in order of their first face; per component V - E + F for its genus.
+  std::vector<std::uint32_t> componentOfRoot(vertexCount, Unset);
+  std::vector<long long> componentChi;
   std::vector<std::uint32_t> componentOfFace(faces.size());
-  std::vector<std::uint32_t> componentIndex(faces.size(), Unset);
   for (std::uint32_t f = 0; f < faces.size(); ++f)
   {
-    std::uint32_t& index = componentIndex[components.Find(f)];
+    std::uint32_t& index = componentOfRoot[vertexSets.Find(faces[f][0])];
     if (index == Unset)
     {
-      index = std::uint32_t(result.Components++);
+      index = std::uint32_t(componentChi.size());
+      componentChi.push_back(0);
     }
     componentOfFace[f] = index;
+    componentChi[index] += 1;
+  }
+  result.Components = (long long)componentChi.size();
+  for (std::uint32_t v = 0; v < vertexCount; ++v)
+  {
+    if (starStart[v + 1] == starStart[v])
+    {
+      continue;
+    }
+    // The vertex, less the edges counted at it.
+    componentChi[componentOfFace[corners[starStart[v]].Face]] += 1 - (long long)higherEdges[v];
   }
   if (componentOfTriangle)
   {
@@ -303,34 +415,9 @@ MeshTopologyResult MeshTopology::Compute(
       (*componentOfTriangle)[triangleOfFace[f]] = std::int32_t(componentOfFace[f]);
     }
   }
-  std::vector<long long> componentChi(std::size_t(result.Components), 0);
-  std::vector<std::uint32_t> componentOfVertex(vertexCount, Unset);
-  for (std::uint32_t f = 0; f < faces.size(); ++f)
-  {
-    componentChi[componentOfFace[f]] += 1;
-    for (std::uint32_t v : faces[f])
-    {
-      if (componentOfVertex[v] == Unset)
-      {
-        componentOfVertex[v] = componentOfFace[f];
-        componentChi[componentOfFace[f]] += 1;
-      }
-    }
-  }
-  for (std::uint32_t low = 0; low < vertexCount; ++low)
-  {
-    for (std::uint32_t u = start[low]; u < start[low + 1]; ++u)
-    {
-      if (u == start[low] || uses[u].High != uses[u - 1].High)
-      {
-        componentChi[componentOfFace[uses[u].Face]] -= 1;
-      }
-    }
-  }
 
   result.EulerCharacteristic = result.Vertices - result.Edges + result.Faces;
   result.IsClosed = result.Faces > 0 && result.BoundaryEdges == 0;
-  result.IsManifold = result.NonManifoldEdges == 0 && result.NonManifoldVertices == 0;
   result.IsOrientable = result.IsManifold && orientable;
   result.IsOriented = result.IsOrientable && oriented;
 

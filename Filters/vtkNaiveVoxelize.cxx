@@ -80,15 +80,11 @@ bool vtkNaiveVoxelize::ComputeLattice(
     return false;
   }
   double bounds[6];
-  mesh->GetBounds(bounds);
-  for (double b : bounds)
+  if (const vtkIdType nonFinite = dig::ComputePointBounds(mesh->GetPoints(), bounds))
   {
-    if (!std::isfinite(b))
-    {
-      message << "the input has NaN or infinite point coordinates.";
-      error = message.str();
-      return false;
-    }
+    message << nonFinite << " input points have NaN or infinite coordinates.";
+    error = message.str();
+    return false;
   }
   const double longest =
     std::max(bounds[1] - bounds[0], std::max(bounds[3] - bounds[2], bounds[5] - bounds[4]));

@@ -613,3 +613,88 @@ TEST(NaiveVoxelize, ReportsProgressAndHonoursAbort)
     }
   }
 }
+
+namespace
+{
+/// The unit cube's six faces as quads (outward), over points of the given data type.
+vtkSmartPointer<vtkPolyData> QuadCube(int pointType, bool storage64)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataType(pointType);
+  for (int k = 0; k < 8; ++k)
+  {
+    points->InsertNextPoint(4.0 * (k & 1), 4.0 * ((k >> 1) & 1), 4.0 * ((k >> 2) & 1));
+  }
+  vtkNew<vtkCellArray> polys;
+  if (storage64)
+  {
+    polys->Use64BitStorage();
+  }
+  else
+  {
+    polys->Use32BitStorage();
+  }
+  const vtkIdType quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (const auto& quad : quads)
+  {
+    polys->InsertNextCell(4, quad);
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+} // namespace
+
+// The soup reads the cell arrays' own storage (32- or 64-bit ids) and the points' own array
+// (float, double, or any other type through a copy): every combination gives the same
+// triangles and points, and bounds equal to VTK's own.
+TEST(NaiveVoxelize, TriangleSoupIsTheSameForEveryStorage)
+{
+  dig::TriangleSoup reference;
+  bool first = true;
+  for (int type : { VTK_FLOAT, VTK_DOUBLE, VTK_INT })
+  {
+    for (bool storage64 : { false, true })
+    {
+      SCOPED_TRACE(std::to_string(type) + (storage64 ? " 64-bit" : " 32-bit"));
+      vtkSmartPointer<vtkPolyData> mesh = QuadCube(type, storage64);
+      dig::TriangleSoup soup;
+      dig::SoupReport report;
+      dig::BuildTriangleSoup(mesh, 0.5, soup, report);
+      EXPECT_TRUE(report.BadCell.empty()) << report.BadCell;
+      ASSERT_EQ(soup.Size(), 12u); // two triangles per quad
+      double bounds[6], vtkBounds[6];
+      EXPECT_EQ(dig::ComputePointBounds(mesh->GetPoints(), bounds), 0);
+      mesh->GetPoints()->GetBounds(vtkBounds);
+      for (int b = 0; b < 6; ++b)
+      {
+        EXPECT_EQ(bounds[b], vtkBounds[b]);
+      }
+      if (first)
+      {
+        reference = soup;
+        first = false;
+        continue;
+      }
+      EXPECT_EQ(soup.Points, reference.Points);
+      EXPECT_EQ(soup.Triangles, reference.Triangles);
+    }
+  }
+  EXPECT_EQ(reference.Points[7], (dig::Point3{ { 2.0, 2.0, 2.0 } }));
+  // A bad id in 32-bit storage names its cell; a NaN point is counted and left out of the bounds.
+  vtkSmartPointer<vtkPolyData> bad = QuadCube(VTK_FLOAT, false);
+  const vtkIdType badQuad[4] = { 0, 1, 2, 9 };
+  bad->GetPolys()->InsertNextCell(4, badQuad);
+  bad->GetPoints()->SetPoint(7, std::nan(""), 0.0, 0.0);
+  dig::TriangleSoup soup;
+  dig::SoupReport report;
+  dig::BuildTriangleSoup(bad, 1.0, soup, report);
+  EXPECT_EQ(report.BadCell, "cell 6 (polygon 6) names point 9, but the mesh has 8 points (ids 0 .. 7)");
+  EXPECT_EQ(report.NonFinitePoints, 1);
+  double bounds[6];
+  EXPECT_EQ(dig::ComputePointBounds(bad->GetPoints(), bounds), 1);
+  EXPECT_EQ(bounds[1], 4.0);
+  EXPECT_EQ(bounds[5], 4.0); // points 4, 5 and 6 still have z = 4
+}
