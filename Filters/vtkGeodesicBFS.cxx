@@ -4,6 +4,7 @@
 #include "digGeodesicBFS.h"
 #include "digImageBridge.h"
 #include "digParallel.h"
+#include "digVoxelTopology.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>
@@ -76,7 +77,8 @@ int vtkGeodesicBFS::RequestData(
 
   if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
   {
-    vtkErrorMacro("GeodesicBFS: Connectivity must be 6, 18 or 26 (got " << this->Connectivity << ").");
+    vtkErrorMacro(
+      "GeodesicBFS: Connectivity must be 6, 18 or 26 (got " << this->Connectivity << ").");
     return 1;
   }
   dig::VoxelSet all;
@@ -97,55 +99,12 @@ int vtkGeodesicBFS::RequestData(
   index.Build(domain.Keys);
   this->UpdateProgress(0.1);
 
-  // Seeds, as positions in the domain list.
   std::vector<std::int64_t> seeds;
-  auto seedFromWorld = [&](const double world[3]) -> bool {
-    const dig::Point3 scaled{ { world[0] * xi, world[1] * xi, world[2] * xi } };
-    const std::int64_t at = dig::GeodesicBFS::NearestVoxel(index, domain.Keys, scaled, this->SeedTolerance);
-    if (at < 0)
-    {
-      vtkErrorMacro("GeodesicBFS: the seed (" << world[0] << ", " << world[1] << ", " << world[2]
-        << ") is farther than SeedTolerance (" << this->SeedTolerance
-        << " voxels) from every domain voxel: place it on the surface.");
-      return false;
-    }
-    seeds.push_back(at);
-    return true;
-  };
-  if (seedPoints && seedPoints->GetNumberOfPoints() > 0)
+  if (!this->FindGivenSeeds(seedPoints, index, domain.Keys, xi, seeds))
   {
-    for (vtkIdType i = 0; i < seedPoints->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      seedPoints->GetPoint(i, p);
-      if (!seedFromWorld(p))
-      {
-        return 1;
-      }
-    }
+    return 1;
   }
-  else if (this->SeedMode == POINT)
-  {
-    if (!seedFromWorld(this->SeedPoint))
-    {
-      return 1;
-    }
-  }
-  else if (this->SeedMode == VOXEL)
-  {
-    const std::int64_t at = index.Find(this->SeedVoxel[0], this->SeedVoxel[1], this->SeedVoxel[2]);
-    if (at < 0)
-    {
-      vtkErrorMacro("GeodesicBFS: SeedVoxel (" << this->SeedVoxel[0] << ", " << this->SeedVoxel[1]
-        << ", " << this->SeedVoxel[2] << ") is not a domain voxel.");
-      return 1;
-    }
-    seeds.push_back(at);
-  }
-  else
-  {
-    seeds.push_back(0);
-  }
+  const std::size_t givenSeeds = seeds.size();
 
   dig::GeodesicBFS bfs;
   bfs.Connectivity = this->Connectivity;
@@ -156,6 +115,32 @@ int vtkGeodesicBFS::RequestData(
   {
     vtkWarningMacro("GeodesicBFS: aborted.");
     return 1;
+  }
+  if (this->SeedEveryComponent && result.Reached < domain.Size())
+  {
+    // Components without a seed: their first voxel (cell order) is their seed, and one more
+    // search from all seeds gives every component its distances.
+    std::vector<std::int32_t> componentOf;
+    const long long components =
+      dig::VoxelTopology::CountComponents(domain.Keys, index, &componentOf);
+    std::vector<std::uint8_t> seeded(std::size_t(components), 0);
+    for (std::int64_t seed : seeds)
+    {
+      seeded[std::size_t(componentOf[std::size_t(seed)])] = 1;
+    }
+    for (std::size_t v = 0; v < domain.Size(); ++v)
+    {
+      if (!seeded[std::size_t(componentOf[v])])
+      {
+        seeded[std::size_t(componentOf[v])] = 1;
+        seeds.push_back(std::int64_t(v));
+      }
+    }
+    if (!bfs.Execute(index, domain.Size(), seeds, result, hooks))
+    {
+      vtkWarningMacro("GeodesicBFS: aborted.");
+      return 1;
+    }
   }
 
   output->ShallowCopy(image);
@@ -177,11 +162,65 @@ int vtkGeodesicBFS::RequestData(
   fieldData->ShallowCopy(image->GetFieldData());
   output->SetFieldData(fieldData);
   output->GetFieldData()->AddArray(seedVoxels);
+  dig::SetFieldCount(output, "NumberOfGivenSeeds", vtkIdType(givenSeeds));
+  dig::SetFieldCount(output, "GeodesicConnectivity", this->Connectivity);
   dig::SetFieldCount(output, "MaximumGeodesicDistance", result.MaximumDistance);
   dig::SetFieldCount(output, "NumberOfReachedVoxels", vtkIdType(result.Reached));
   dig::SetFieldCount(output, "NumberOfUnreachedVoxels", vtkIdType(domain.Size() - result.Reached));
   this->UpdateProgress(1.0);
   return 1;
+}
+
+bool vtkGeodesicBFS::FindGivenSeeds(vtkPointSet* seedPoints, const dig::VoxelIndex& index,
+  const std::vector<std::uint64_t>& keys, double xi, std::vector<std::int64_t>& seeds)
+{
+  auto seedFromWorld = [&](const double world[3]) -> bool
+  {
+    const dig::Point3 scaled{ { world[0] * xi, world[1] * xi, world[2] * xi } };
+    const std::int64_t at =
+      dig::GeodesicBFS::NearestVoxel(index, keys, scaled, this->SeedTolerance);
+    if (at < 0)
+    {
+      vtkErrorMacro("GeodesicBFS: the seed ("
+        << world[0] << ", " << world[1] << ", " << world[2] << ") is farther than SeedTolerance ("
+        << this->SeedTolerance << " voxels) from every domain voxel: place it on the surface.");
+      return false;
+    }
+    seeds.push_back(at);
+    return true;
+  };
+  if (seedPoints && seedPoints->GetNumberOfPoints() > 0)
+  {
+    for (vtkIdType i = 0; i < seedPoints->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      seedPoints->GetPoint(i, p);
+      if (!seedFromWorld(p))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  if (this->SeedMode == POINT)
+  {
+    return seedFromWorld(this->SeedPoint);
+  }
+  if (this->SeedMode == VOXEL)
+  {
+    const std::int64_t at = index.Find(this->SeedVoxel[0], this->SeedVoxel[1], this->SeedVoxel[2]);
+    if (at < 0)
+    {
+      vtkErrorMacro("GeodesicBFS: SeedVoxel (" << this->SeedVoxel[0] << ", " << this->SeedVoxel[1]
+                                               << ", " << this->SeedVoxel[2]
+                                               << ") is not a domain voxel.");
+      return false;
+    }
+    seeds.push_back(at);
+    return true;
+  }
+  seeds.push_back(0);
+  return true;
 }
 
 void vtkGeodesicBFS::PrintSelf(ostream& os, vtkIndent indent)
@@ -197,4 +236,5 @@ void vtkGeodesicBFS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Domain: " << (this->Domain == NAIVE_ONLY ? "naive only" : "all voxels") << "\n";
   os << indent << "Connectivity: " << this->Connectivity << "\n";
   os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
+  os << indent << "SeedEveryComponent: " << this->SeedEveryComponent << "\n";
 }

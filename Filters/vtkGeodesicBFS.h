@@ -18,13 +18,20 @@
  * A world seed farther than `SeedTolerance` voxels (Euclidean, default 2) from every domain
  * voxel is an error, not a silent jump across the object.
  *
+ * `SeedEveryComponent` (default on): a 26-component of the domain that holds no seed gets one,
+ * its first voxel in cell order, so that every component has distances and DIGExtract analyses
+ * the whole object (one seed per component); off, such components stay unreached (-1).
+ *
  * `Domain`: ALL_VOXELS (VoxelLabel != 0, default) or NAIVE_ONLY. `Connectivity` 26 (default, the
  * paper), 18 or 6. `MaximumDistance` >= 0 stops the search after that distance (-1: none).
  *
  * Output: the input plus the voxel array `GeodesicDistance` (int32; -1 where empty, outside
- * the domain or unreached). Field data: `SeedVoxels` (lattice coordinates, one tuple per seed),
- * `MaximumGeodesicDistance`, `NumberOfReachedVoxels`, `NumberOfUnreachedVoxels` (domain voxels).
- * Linear time and memory in the number of domain voxels.
+ * the domain or unreached). Field data: `SeedVoxels` (lattice coordinates, one tuple per seed:
+ * the given seeds, then those SeedEveryComponent added), `NumberOfGivenSeeds`,
+ * `GeodesicConnectivity`, `MaximumGeodesicDistance`, `NumberOfReachedVoxels`,
+ * `NumberOfUnreachedVoxels` (domain voxels). Linear time and memory in the number of domain
+ * voxels (plus one component labelling when some voxel is left unreached).
+ * @sa dig::GeodesicBFS
  */
 #ifndef vtkGeodesicBFS_h
 #define vtkGeodesicBFS_h
@@ -33,8 +40,16 @@
 
 #include <vtkDataSetAlgorithm.h>
 
+#include <cstdint>
+#include <vector>
+
 class vtkAlgorithmOutput;
 class vtkDataObject;
+class vtkPointSet;
+namespace dig
+{
+class VoxelIndex;
+}
 
 class DIGFILTERS_EXPORT vtkGeodesicBFS : public vtkDataSetAlgorithm
 {
@@ -80,6 +95,13 @@ public:
   ///@}
 
   ///@{
+  /// Give every 26-component of the domain without a seed its first voxel as a seed. Default on.
+  vtkSetMacro(SeedEveryComponent, vtkTypeBool);
+  vtkGetMacro(SeedEveryComponent, vtkTypeBool);
+  vtkBooleanMacro(SeedEveryComponent, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Which voxels the paths may use. Default ALL_VOXELS.
   vtkSetClampMacro(Domain, int, ALL_VOXELS, NAIVE_ONLY);
   vtkGetMacro(Domain, int);
@@ -116,8 +138,13 @@ protected:
   int Domain = ALL_VOXELS;
   int Connectivity = 26;
   int MaximumDistance = -1;
+  vtkTypeBool SeedEveryComponent = 1;
 
 private:
+  /// The given seeds as positions in the domain list (false, with an error, when one is not
+  /// on the domain).
+  bool FindGivenSeeds(vtkPointSet* seedPoints, const dig::VoxelIndex& index,
+    const std::vector<std::uint64_t>& keys, double xi, std::vector<std::int64_t>& seeds);
   vtkGeodesicBFS(const vtkGeodesicBFS&) = delete;
   void operator=(const vtkGeodesicBFS&) = delete;
 };

@@ -285,6 +285,15 @@
         <IntRangeDomain name="range" min="-1" />
         <Documentation>Stop after this distance; -1 for no cut-off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SeedEveryComponent" command="SetSeedEveryComponent"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Give every connected piece of the voxel set without a seed its first voxel as a
+          seed, so that DIGExtract analyses the whole object (one seed per piece). Off, such
+          pieces stay unreached and DIGExtract reports the genus as unknown.
+        </Documentation>
+      </IntVectorProperty>
       <!-- GUI: SeedPoint as a point widget in the render view (drag it onto the surface),
            shown in Point mode only; placed from the Input's bounds. -->
       <PropertyGroup label="Seed Point" panel_widget="InteractiveHandle">

@@ -831,24 +831,33 @@ TEST(GeodesicBFS, InvariantsHoldOnRepairedMeshes)
   }
 }
 
-TEST(GeodesicBFS, OtherComponentIsUnreached)
+/// Two unit spheres 3 apart, voxelized at 64: the first voxel in cell order lies on the one at
+/// x = 0.
+vtkSmartPointer<vtkImageData> TwoSpheres()
 {
-  // Two unit spheres 3 apart: the seed (first voxel in cell order) lies on the one at x = 0.
   auto first = digtest::MakeSphere(1500);
   auto second = Translated(first, 3.0, 0.0, 0.0);
   vtkNew<vtkAppendPolyData> append;
   append->AddInputData(first);
   append->AddInputData(second);
   append->Update();
-  vtkSmartPointer<vtkImageData> image = Voxelize(append->GetOutput(), 64);
+  return Voxelize(append->GetOutput(), 64);
+}
+
+TEST(GeodesicBFS, OtherComponentIsUnreached)
+{
+  // With SeedEveryComponent off the seed's sphere alone is reached.
+  vtkSmartPointer<vtkImageData> image = TwoSpheres();
   const ImageVoxels voxels = ReadImageVoxels(image);
   const std::set<Coord> domain = voxels.Domain(false);
   const double xi = dig::GetFieldValue(image, dig::names::ScaleFactor, 0);
   ASSERT_GT(xi, 0);
   for (int connectivity : { 18, 26 })
   {
-    vtkSmartPointer<vtkImageData> output =
-      RunBFS(image, [&](vtkGeodesicBFS* f) { f->SetConnectivity(connectivity); });
+    vtkSmartPointer<vtkImageData> output = RunBFS(image, [&](vtkGeodesicBFS* f) {
+      f->SetConnectivity(connectivity);
+      f->SeedEveryComponentOff();
+    });
     vtkIntArray* distance = DistanceArray(output);
     ASSERT_NE(distance, nullptr);
     std::size_t onFirst = 0, onSecond = 0, reachedOnSecond = 0, reachedOnFirst = 0;
@@ -871,6 +880,34 @@ TEST(GeodesicBFS, OtherComponentIsUnreached)
       ReferenceBFS(domain, { voxels.Coords.front() }, connectivity), "two spheres");
     ExpectBFSInvariants(output, voxels, domain, connectivity, true, "two spheres");
   }
+}
+
+TEST(GeodesicBFS, SeedEveryComponentGivesTheOtherComponentItsFirstVoxel)
+{
+  vtkSmartPointer<vtkImageData> image = TwoSpheres();
+  const ImageVoxels voxels = ReadImageVoxels(image);
+  const std::set<Coord> domain = voxels.Domain(false);
+  const double xi = dig::GetFieldValue(image, dig::names::ScaleFactor, 0);
+  ASSERT_GT(xi, 0);
+  // The first voxel in cell order on each sphere: the given seed, then the added one.
+  Coord firstOnSecond{};
+  bool found = false;
+  for (const Coord& c : voxels.Coords)
+  {
+    if (!found && c[0] > 1.5 * xi)
+    {
+      firstOnSecond = c;
+      found = true;
+    }
+  }
+  ASSERT_TRUE(found);
+  vtkSmartPointer<vtkImageData> output = RunBFS(image, [](vtkGeodesicBFS*) {});
+  EXPECT_EQ(SeedVoxelsOf(output), (std::vector<Coord>{ voxels.Coords.front(), firstOnSecond }));
+  EXPECT_EQ(dig::GetFieldValue(output, "NumberOfGivenSeeds", -1), 1);
+  EXPECT_EQ(dig::GetFieldValue(output, "GeodesicConnectivity", -1), 26);
+  EXPECT_EQ(dig::GetFieldValue(output, "NumberOfUnreachedVoxels", -1), 0);
+  ExpectMatchesReference(output, voxels, domain,
+    ReferenceBFS(domain, { voxels.Coords.front(), firstOnSecond }, 26), "two spheres, two seeds");
 }
 
 TEST(GeodesicBFS, SeedsInputGivesTheMinimumOfSingleSeeds)
