@@ -10,7 +10,9 @@ set(sources
   digDIGExtract.cxx
   digGeodesicBFS.cxx
   digGracefulRepair.cxx
+  digHandleLoops.cxx
   digImageBridge.cxx
+  digLevelGraph.cxx
   digMemory.cxx
   digMeshTopology.cxx
   digParallel.cxx
@@ -24,7 +26,9 @@ set(headers
   digDisjointSets.h
   digGeodesicBFS.h
   digGracefulRepair.h
+  digHandleLoops.h
   digImageBridge.h
+  digLevelGraph.h
   digMemory.h
   digMeshTopology.h
   digParallel.h

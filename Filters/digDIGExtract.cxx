@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <sstream>
 
 namespace dig
 {
@@ -75,6 +76,11 @@ int BlockIndex(const std::array<int, 3>& d)
   return (d[0] + 1) + 3 * (d[1] + 1) + 9 * (d[2] + 1);
 }
 } // namespace
+
+int DIGExtractor::EffectiveEventPersistence() const
+{
+  return this->EventPersistence >= 0 ? this->EventPersistence : 2 * std::max(1, this->Tau);
+}
 
 std::vector<std::pair<int, int>> DIGExtractor::Levels(int maximum) const
 {
@@ -172,398 +178,388 @@ bool DIGExtractor::IsZeroMinimal(const VoxelIndex& index, const std::vector<Voxe
   return true;
 }
 
-DIG_POPCOUNT_CLONES
-bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_t>& distances,
-  DIGExtractResult& result, const ProgressHooks& hooks) const
+/// What the passes share.
+struct DIGExtractor::Context
 {
-  result = DIGExtractResult();
-  const std::size_t n = voxels.Size();
-  if (n == 0 || distances.size() != n)
+  Context(const VoxelSet& voxels, const std::vector<std::int32_t>& distances,
+    DIGExtractResult& result, const ProgressHooks& hooks)
+    : Voxels(voxels)
+    , Distances(distances)
+    , Result(result)
+    , Hooks(hooks)
+    , Index(MakeIndex(voxels.Keys))
+    , Linear(&this->Index.GetLinearPositions())
+    , Hood(this->Index)
   {
-    return true;
   }
-  const int maximum = *std::max_element(distances.begin(), distances.end());
-  const auto levels = this->Levels(maximum);
-  for (const auto& level : levels)
+  static VoxelIndex MakeIndex(const std::vector<VoxelKey>& keys)
+  {
+    VoxelIndex index;
+    index.Build(keys);
+    return index;
+  }
+  const VoxelSet& Voxels;
+  const std::vector<std::int32_t>& Distances;
+  DIGExtractResult& Result;
+  const ProgressHooks& Hooks;
+  const VoxelIndex Index;
+  const std::vector<std::int64_t>* Linear;
+  const Neighbourhood Hood;
+  int Maximum = 0;
+  std::vector<std::pair<int, int>> Levels;
+  std::vector<int> Layer;          ///< per voxel
+  std::vector<std::uint8_t> InDIG; ///< per voxel, for the DIG being built
+  std::vector<std::uint8_t> Visited;
+
+  std::int64_t Neighbour(std::int64_t v, std::int64_t offset) const
+  {
+    return this->Index.FindLinear((*this->Linear)[std::size_t(v)] + offset);
+  }
+};
+
+void DIGExtractor::AssignLayers(Context& context) const
+{
+  DIGExtractResult& result = context.Result;
+  context.Maximum = *std::max_element(context.Distances.begin(), context.Distances.end());
+  context.Levels = this->Levels(context.Maximum);
+  for (const auto& level : context.Levels)
   {
     result.LevelNumbers.push_back(level.first);
     result.Distances.push_back(level.second);
   }
-  const int K = int(levels.size());
-
+  const int K = int(context.Levels.size());
   // Layer of every distance: 2i + 1 for L_(i+1), even layers for the bands around them.
-  std::vector<int> layerOfDistance(std::size_t(maximum) + 1, 0);
+  std::vector<int> layerOfDistance(std::size_t(context.Maximum) + 1, 0);
+  int i = 0;
+  for (int d = 0; d <= context.Maximum; ++d)
   {
-    int i = 0;
-    for (int d = 0; d <= maximum; ++d)
+    while (i < K && context.Levels[std::size_t(i)].second < d)
     {
-      while (i < K && levels[std::size_t(i)].second < d)
-      {
-        ++i;
-      }
-      layerOfDistance[std::size_t(d)] =
-        (i < K && levels[std::size_t(i)].second == d) ? 2 * i + 1 : 2 * i;
+      ++i;
     }
+    layerOfDistance[std::size_t(d)] =
+      (i < K && context.Levels[std::size_t(i)].second == d) ? 2 * i + 1 : 2 * i;
   }
-  std::vector<int> layer(n);
-  for (std::size_t v = 0; v < n; ++v)
+  context.Layer.resize(context.Voxels.Size());
+  for (std::size_t v = 0; v < context.Voxels.Size(); ++v)
   {
-    layer[v] = layerOfDistance[std::size_t(distances[v])];
+    context.Layer[v] = layerOfDistance[std::size_t(context.Distances[v])];
   }
+}
 
-  VoxelIndex index;
-  index.Build(voxels.Keys);
-  const Neighbourhood hood(index);
-  const std::vector<std::int64_t>& linear = index.GetLinearPositions();
-  hooks.Progress(0.1);
+void DIGExtractor::BuildLevelGraph(Context& context) const
+{
+  DIGExtractResult& result = context.Result;
+  LevelGraphBuilder::Build(
+    context.Index, context.Voxels.Keys, context.Layer, context.Distances, result.Graph);
+  result.CycleRank = result.Graph.CycleRank;
+  result.Genus = result.Graph.Exact ? result.Graph.Genus() : -1;
+  result.DIGOfNode.assign(result.Graph.Nodes.size(), -1);
+  result.NodeLevel.resize(result.Graph.Nodes.size());
+  for (std::size_t i = 0; i < result.Graph.Nodes.size(); ++i)
+  {
+    const int l = result.Graph.Nodes[i].Layer;
+    result.NodeLevel[i] = l % 2 == 1 ? context.Levels[std::size_t(l / 2)].first
+                                     : (l == 0 ? 0 : context.Levels[std::size_t(l / 2 - 1)].first);
+  }
+}
 
-  // Nodes: 26-components of each layer.
-  DisjointSets sets(n);
-  for (std::size_t v = 0; v < n; ++v)
+void DIGExtractor::FindEvents(Context& context) const
+{
+  DIGExtractResult& result = context.Result;
+  result.EventPersistence = this->EffectiveEventPersistence();
+  result.Events = LevelGraphBuilder::SimplifyEvents(result.Graph, result.EventPersistence);
+  result.SplitEvents = result.Events.SplitEvents;
+  result.MergeEvents = result.Events.MergeEvents;
+  for (std::size_t i = 0; i < result.Graph.Nodes.size(); ++i)
   {
-    for (std::int64_t offset : hood.Linear)
+    const int splits = std::max(0, result.Events.UpBranches[i] - 1);
+    const int merges = std::max(0, result.Events.DownBranches[i] - 1);
+    if (splits + merges > 0)
     {
-      if (offset >= 0)
-      {
-        continue; // each pair once, from its later voxel
-      }
-      const std::int64_t u = index.FindLinear(linear[v] + offset);
-      if (u >= 0 && layer[std::size_t(u)] == layer[v])
-      {
-        sets.Unite(std::uint32_t(u), std::uint32_t(v));
-      }
+      result.Articulation.push_back({ int(i), result.Graph.Nodes[i].Distance, splits, merges });
+      result.ArticulationDistances.push_back(result.Graph.Nodes[i].Distance);
     }
   }
-  std::vector<int> nodeOf(n, -1);
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    const std::uint32_t root = sets.Find(std::uint32_t(v));
-    if (nodeOf[root] < 0)
-    {
-      nodeOf[root] = int(result.Nodes.size());
-      LevelGraphNode node;
-      node.Layer = layer[v];
-      node.Level = layer[v] % 2 == 1 ? levels[std::size_t(layer[v] / 2)].first
-                                     : (layer[v] == 0 ? 0 : levels[std::size_t(layer[v] / 2 - 1)].first);
-      node.Distance = distances[v];
-      result.Nodes.push_back(node);
-    }
-    nodeOf[v] = nodeOf[root];
-    LevelGraphNode& node = result.Nodes[std::size_t(nodeOf[v])];
-    const auto c = UnpackVoxel(voxels.Keys[v]);
-    for (int a = 0; a < 3; ++a)
-    {
-      node.Centroid[a] += c[a];
-    }
-    ++node.Size;
-    node.Distance = std::min(node.Distance, int(distances[v]));
-  }
-  for (auto& node : result.Nodes)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      node.Centroid[a] /= double(node.Size);
-    }
-  }
-  hooks.Progress(0.3);
-  if (hooks.Aborted())
-  {
-    return false;
-  }
+  auto& distances = result.ArticulationDistances;
+  std::sort(distances.begin(), distances.end());
+  distances.erase(std::unique(distances.begin(), distances.end()), distances.end());
+}
 
-  // Edges between nodes of touching voxels.
-  std::vector<std::pair<int, int>> edges;
-  for (std::size_t v = 0; v < n; ++v)
+DIG_POPCOUNT_CLONES
+void DIGExtractor::ThinDIG(
+  Context& context, DIGCurve& dig, const std::vector<std::int64_t>& members) const
+{
+  const Neighbourhood& hood = context.Hood;
+  for (bool changed = true; changed;)
   {
-    for (std::int64_t offset : hood.Linear)
+    changed = false;
+    for (std::int64_t v : members)
     {
-      const std::int64_t u = index.FindLinear(linear[v] + offset);
-      if (u >= 0 && layer[std::size_t(u)] < layer[v])
-      {
-        edges.push_back({ nodeOf[std::size_t(u)], nodeOf[v] });
-      }
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  result.Edges = edges;
-  DisjointSets graph(result.Nodes.size());
-  long long unions = 0;
-  std::vector<int> up(result.Nodes.size(), 0), down(result.Nodes.size(), 0);
-  for (const auto& e : edges)
-  {
-    unions += graph.Unite(std::uint32_t(e.first), std::uint32_t(e.second)) ? 1 : 0;
-    ++up[std::size_t(e.first)];
-    ++down[std::size_t(e.second)];
-  }
-  result.GraphComponents = (long long)result.Nodes.size() - unions;
-  result.Genus = (long long)edges.size() - (long long)result.Nodes.size() + result.GraphComponents;
-  std::vector<int> articulation;
-  for (std::size_t i = 0; i < result.Nodes.size(); ++i)
-  {
-    const int l = result.Nodes[i].Layer;
-    if (up[i] >= 2)
-    {
-      result.SplitEvents += up[i] - 1;
-      // The two branches show at the next DIG level above the node.
-      const int next = (l % 2 == 1 ? l + 2 : l + 1) / 2;
-      if (next < K)
-      {
-        articulation.push_back(levels[std::size_t(next)].second);
-      }
-    }
-    if (down[i] >= 2)
-    {
-      result.MergeEvents += down[i] - 1;
-      const int at = (l % 2 == 1 ? l : l + 1) / 2;
-      if (at < K)
-      {
-        articulation.push_back(levels[std::size_t(at)].second);
-      }
-    }
-  }
-  std::sort(articulation.begin(), articulation.end());
-  articulation.erase(std::unique(articulation.begin(), articulation.end()), articulation.end());
-  result.ArticulationDistances = articulation;
-  hooks.Progress(0.5);
-
-  // DIGs: the nodes of odd layers, thinned, walked and measured.
-  std::vector<std::vector<std::int64_t>> members(result.Nodes.size());
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    if (layer[v] % 2 == 1)
-    {
-      members[std::size_t(nodeOf[v])].push_back(std::int64_t(v));
-    }
-  }
-  std::vector<std::uint8_t> inDIG(n, 0);
-  std::vector<std::uint8_t> visited(n, 0);
-  for (std::size_t node = 0; node < result.Nodes.size(); ++node)
-  {
-    if (result.Nodes[node].Layer % 2 == 0)
-    {
-      continue;
-    }
-    DIGCurve dig;
-    dig.Level = result.Nodes[node].Level;
-    dig.Distance = result.Nodes[node].Distance;
-    dig.LevelSetVoxels = members[node].size();
-    std::vector<std::int64_t>& kept = members[node];
-    for (std::int64_t v : kept)
-    {
-      inDIG[std::size_t(v)] = 1;
-    }
-    // Thinning.
-    for (bool changed = true; changed;)
-    {
-      changed = false;
-      for (std::int64_t v : kept)
-      {
-        if (!inDIG[std::size_t(v)])
-        {
-          continue;
-        }
-        bool present[27] = { false };
-        bool needed = false;
-        int neighbours = 0;
-        for (std::size_t k = 0; k < hood.Linear.size(); ++k)
-        {
-          const std::int64_t u = index.FindLinear(linear[std::size_t(v)] + hood.Linear[k]);
-          if (u < 0)
-          {
-            continue;
-          }
-          needed = needed || distances[std::size_t(u)] == dig.Distance + 1;
-          if (inDIG[std::size_t(u)])
-          {
-            present[BlockIndex(hood.Offsets[k])] = true;
-            ++neighbours;
-          }
-        }
-        if (!needed && neighbours >= 2 && BlockConnected(present))
-        {
-          inDIG[std::size_t(v)] = 0;
-          changed = true;
-        }
-      }
-    }
-    // Lemma 2 (Steiner repair), as far as it keeps the DIG connected: a naive voxel that is
-    // simple in its projection, next to a Steiner voxel of the DIG that forms a tandem with one
-    // of its DIG neighbours, is replaced by that tandem (the Steiner voxel is in the DIG
-    // already, at the same distance), unless it is an end point or holds the DIG together.
-    for (std::int64_t v : kept)
-    {
-      if (!inDIG[std::size_t(v)] || voxels.Labels[std::size_t(v)] != NaiveLabel ||
-        !IsSimpleInProjection(index, voxels.Keys, voxels.Axes, inDIG, v))
+      if (!context.InDIG[std::size_t(v)])
       {
         continue;
       }
       bool present[27] = { false };
+      bool needed = false;
       int neighbours = 0;
-      bool tandem = false;
       for (std::size_t k = 0; k < hood.Linear.size(); ++k)
       {
-        const std::int64_t u = index.FindLinear(linear[std::size_t(v)] + hood.Linear[k]);
-        if (u < 0 || !inDIG[std::size_t(u)])
+        const std::int64_t u = context.Neighbour(v, hood.Linear[k]);
+        if (u < 0)
         {
           continue;
         }
-        present[BlockIndex(hood.Offsets[k])] = true;
-        ++neighbours;
-        if (voxels.Labels[std::size_t(u)] != SteinerLabel)
+        needed = needed || context.Distances[std::size_t(u)] == dig.Distance + 1;
+        if (context.InDIG[std::size_t(u)])
         {
-          continue;
-        }
-        // u forms a tandem with a DIG neighbour p of v: p and u are face neighbours along p's
-        // functional axis (they project to one pixel of F(p)).
-        const std::uint8_t axis = voxels.Axes[std::size_t(u)];
-        for (int side = -1; side <= 1 && !tandem; side += 2)
-        {
-          auto c = UnpackVoxel(voxels.Keys[std::size_t(u)]);
-          c[axis % 3] += side;
-          const std::int64_t p = index.Find(c[0], c[1], c[2]);
-          tandem = p >= 0 && p != v && inDIG[std::size_t(p)] &&
-            std::abs(c[0] - UnpackVoxel(voxels.Keys[std::size_t(v)])[0]) <= 1 &&
-            std::abs(c[1] - UnpackVoxel(voxels.Keys[std::size_t(v)])[1]) <= 1 &&
-            std::abs(c[2] - UnpackVoxel(voxels.Keys[std::size_t(v)])[2]) <= 1;
+          present[BlockIndex(hood.Offsets[k])] = true;
+          ++neighbours;
         }
       }
-      if (tandem && neighbours >= 2 && BlockConnected(present))
+      if (!needed && neighbours >= 2 && BlockConnected(present))
       {
-        inDIG[std::size_t(v)] = 0;
-        ++dig.SteinerReplacements;
+        context.InDIG[std::size_t(v)] = 0;
+        changed = true;
       }
     }
-    for (std::int64_t v : kept)
+  }
+}
+
+DIG_POPCOUNT_CLONES
+void DIGExtractor::ReplaceByTandems(
+  Context& context, DIGCurve& dig, const std::vector<std::int64_t>& members) const
+{
+  const VoxelSet& voxels = context.Voxels;
+  const Neighbourhood& hood = context.Hood;
+  for (std::int64_t v : members)
+  {
+    if (!context.InDIG[std::size_t(v)] || voxels.Labels[std::size_t(v)] != NaiveLabel ||
+      !IsSimpleInProjection(context.Index, voxels.Keys, voxels.Axes, context.InDIG, v))
     {
-      if (inDIG[std::size_t(v)])
+      continue;
+    }
+    bool present[27] = { false };
+    int neighbours = 0;
+    bool tandem = false;
+    const auto cv = UnpackVoxel(voxels.Keys[std::size_t(v)]);
+    for (std::size_t k = 0; k < hood.Linear.size(); ++k)
+    {
+      const std::int64_t u = context.Neighbour(v, hood.Linear[k]);
+      if (u < 0 || !context.InDIG[std::size_t(u)])
+      {
+        continue;
+      }
+      present[BlockIndex(hood.Offsets[k])] = true;
+      ++neighbours;
+      if (voxels.Labels[std::size_t(u)] != SteinerLabel)
+      {
+        continue;
+      }
+      // u forms a tandem with a DIG neighbour p of v: p and u are face neighbours along p's
+      // functional axis (they project to one pixel of F(p)).
+      const std::uint8_t axis = voxels.Axes[std::size_t(u)];
+      for (int side = -1; side <= 1 && !tandem; side += 2)
+      {
+        auto c = UnpackVoxel(voxels.Keys[std::size_t(u)]);
+        c[axis % 3] += side;
+        const std::int64_t p = context.Index.Find(c[0], c[1], c[2]);
+        tandem = p >= 0 && p != v && context.InDIG[std::size_t(p)] && std::abs(c[0] - cv[0]) <= 1 &&
+          std::abs(c[1] - cv[1]) <= 1 && std::abs(c[2] - cv[2]) <= 1;
+      }
+    }
+    if (tandem && neighbours >= 2 && BlockConnected(present))
+    {
+      context.InDIG[std::size_t(v)] = 0;
+      ++dig.SteinerReplacements;
+    }
+  }
+}
+
+DIG_POPCOUNT_CLONES
+void DIGExtractor::WalkDIG(Context& context, DIGCurve& dig) const
+{
+  const Neighbourhood& hood = context.Hood;
+  std::vector<std::uint8_t>& inDIG = context.InDIG;
+  std::vector<std::uint8_t>& visited = context.Visited;
+  auto digNeighbours = [&](std::int64_t v, bool unvisitedOnly)
+  {
+    int count = 0;
+    for (std::int64_t offset : hood.Linear)
+    {
+      const std::int64_t u = context.Neighbour(v, offset);
+      count +=
+        (u >= 0 && inDIG[std::size_t(u)] && !(unvisitedOnly && visited[std::size_t(u)])) ? 1 : 0;
+    }
+    return count;
+  };
+  auto walkFrom = [&](std::int64_t start, std::vector<std::int64_t>& walk)
+  {
+    std::int64_t current = start;
+    visited[std::size_t(current)] = 1;
+    walk.push_back(current);
+    for (;;)
+    {
+      std::int64_t best = -1;
+      int bestOrder = 4, bestFree = 27;
+      for (std::size_t k = 0; k < hood.Linear.size(); ++k)
+      {
+        const std::int64_t u = context.Neighbour(current, hood.Linear[k]);
+        if (u < 0 || !inDIG[std::size_t(u)] || visited[std::size_t(u)])
+        {
+          continue;
+        }
+        const int order = hood.Order[k];
+        const int free = digNeighbours(u, true);
+        if (order < bestOrder ||
+          (order == bestOrder && (free < bestFree || (free == bestFree && u < best))))
+        {
+          best = u;
+          bestOrder = order;
+          bestFree = free;
+        }
+      }
+      if (best < 0)
+      {
+        return;
+      }
+      current = best;
+      visited[std::size_t(current)] = 1;
+      walk.push_back(current);
+    }
+  };
+  std::int64_t start = -1;
+  int fewest = 27;
+  for (std::int64_t v : dig.Voxels)
+  {
+    const int count = digNeighbours(v, false);
+    if (count < fewest)
+    {
+      fewest = count;
+      start = v;
+    }
+  }
+  dig.Walks.emplace_back();
+  walkFrom(start, dig.Walks.back());
+  const std::vector<VoxelKey>& keys = context.Voxels.Keys;
+  const std::vector<std::int64_t>& main = dig.Walks.front();
+  const auto first = UnpackVoxel(keys[std::size_t(main.front())]);
+  const auto last = UnpackVoxel(keys[std::size_t(main.back())]);
+  dig.WalkClosed = main.size() >= 4 && std::abs(first[0] - last[0]) <= 1 &&
+    std::abs(first[1] - last[1]) <= 1 && std::abs(first[2] - last[2]) <= 1;
+  for (bool more = true; more;)
+  {
+    more = false;
+    for (std::int64_t v : dig.Voxels)
+    {
+      if (visited[std::size_t(v)])
+      {
+        continue;
+      }
+      // A branch: start next to the visited part so that the polyline attaches.
+      std::int64_t anchor = -1;
+      for (std::int64_t offset : hood.Linear)
+      {
+        const std::int64_t u = context.Neighbour(v, offset);
+        if (u >= 0 && inDIG[std::size_t(u)] && visited[std::size_t(u)])
+        {
+          anchor = u;
+          break;
+        }
+      }
+      if (anchor < 0)
+      {
+        continue;
+      }
+      std::vector<std::int64_t> walk{ anchor };
+      walkFrom(v, walk);
+      dig.Walks.push_back(walk);
+      more = true;
+    }
+  }
+}
+
+bool DIGExtractor::ExtractDIGs(Context& context) const
+{
+  DIGExtractResult& result = context.Result;
+  const std::size_t n = context.Voxels.Size();
+  std::vector<std::vector<std::int64_t>> members(result.Graph.Nodes.size());
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (context.Layer[v] % 2 == 1)
+    {
+      members[std::size_t(result.Graph.NodeOfVoxel[v])].push_back(std::int64_t(v));
+    }
+  }
+  context.InDIG.assign(n, 0);
+  context.Visited.assign(n, 0);
+  for (std::size_t node = 0; node < result.Graph.Nodes.size(); ++node)
+  {
+    if (result.Graph.Nodes[node].Layer % 2 == 0)
+    {
+      continue;
+    }
+    if (context.Hooks.Aborted())
+    {
+      return false;
+    }
+    DIGCurve dig;
+    dig.Level = result.NodeLevel[node];
+    dig.Distance = result.Graph.Nodes[node].Distance;
+    dig.Node = int(node);
+    dig.LevelSetVoxels = members[node].size();
+    for (std::int64_t v : members[node])
+    {
+      context.InDIG[std::size_t(v)] = 1;
+    }
+    this->ThinDIG(context, dig, members[node]);
+    this->ReplaceByTandems(context, dig, members[node]);
+    for (std::int64_t v : members[node])
+    {
+      if (context.InDIG[std::size_t(v)])
       {
         dig.Voxels.push_back(v);
       }
     }
-
-    // Walks.
-    auto digNeighbours = [&](std::int64_t v, bool unvisitedOnly) {
-      int count = 0;
-      for (std::int64_t offset : hood.Linear)
-      {
-        const std::int64_t u = index.FindLinear(linear[std::size_t(v)] + offset);
-        count += (u >= 0 && inDIG[std::size_t(u)] && !(unvisitedOnly && visited[std::size_t(u)])) ? 1 : 0;
-      }
-      return count;
-    };
-    auto walkFrom = [&](std::int64_t start, std::vector<std::int64_t>& walk) {
-      std::int64_t current = start;
-      visited[std::size_t(current)] = 1;
-      walk.push_back(current);
-      for (;;)
-      {
-        std::int64_t best = -1;
-        int bestOrder = 4, bestFree = 27;
-        for (std::size_t k = 0; k < hood.Linear.size(); ++k)
-        {
-          const std::int64_t u = index.FindLinear(linear[std::size_t(current)] + hood.Linear[k]);
-          if (u < 0 || !inDIG[std::size_t(u)] || visited[std::size_t(u)])
-          {
-            continue;
-          }
-          const int order = hood.Order[k];
-          const int free = digNeighbours(u, true);
-          if (order < bestOrder || (order == bestOrder && (free < bestFree || (free == bestFree && u < best))))
-          {
-            best = u;
-            bestOrder = order;
-            bestFree = free;
-          }
-        }
-        if (best < 0)
-        {
-          return;
-        }
-        current = best;
-        visited[std::size_t(current)] = 1;
-        walk.push_back(current);
-      }
-    };
-    std::int64_t start = -1;
-    int fewest = 27;
-    for (std::int64_t v : dig.Voxels)
-    {
-      const int count = digNeighbours(v, false);
-      if (count < fewest)
-      {
-        fewest = count;
-        start = v;
-      }
-    }
-    dig.Walks.emplace_back();
-    walkFrom(start, dig.Walks.back());
-    const std::vector<std::int64_t>& main = dig.Walks.front();
-    const auto first = UnpackVoxel(voxels.Keys[std::size_t(main.front())]);
-    const auto last = UnpackVoxel(voxels.Keys[std::size_t(main.back())]);
-    dig.WalkClosed = main.size() >= 4 && std::abs(first[0] - last[0]) <= 1 &&
-      std::abs(first[1] - last[1]) <= 1 && std::abs(first[2] - last[2]) <= 1;
+    this->WalkDIG(context, dig);
     // B1 = B0 + B2 - chi with B0 = 1 (a DIG is connected) and B2 = 0 (a level set of a surface
     // distance encloses no cavity): the DIG holds a loop when chi <= 0.
-    dig.Closed = VoxelTopology::EulerCharacteristicOfSubset(index, inDIG, dig.Voxels) <= 0;
-    for (bool more = true; more;)
+    dig.Closed =
+      VoxelTopology::EulerCharacteristicOfSubset(context.Index, context.InDIG, dig.Voxels) <= 0;
+    dig.ZeroMinimal = IsZeroMinimal(
+      context.Index, context.Voxels.Keys, context.Voxels.Axes, context.InDIG, dig.Voxels);
+    for (std::int64_t v : members[node])
     {
-      more = false;
-      for (std::int64_t v : dig.Voxels)
-      {
-        if (visited[std::size_t(v)])
-        {
-          continue;
-        }
-        // A branch: start next to the visited part so that the polyline attaches.
-        std::int64_t anchor = -1;
-        for (std::int64_t offset : hood.Linear)
-        {
-          const std::int64_t u = index.FindLinear(linear[std::size_t(v)] + offset);
-          if (u >= 0 && inDIG[std::size_t(u)] && visited[std::size_t(u)])
-          {
-            anchor = u;
-            break;
-          }
-        }
-        if (anchor < 0)
-        {
-          continue;
-        }
-        std::vector<std::int64_t> walk{ anchor };
-        walkFrom(v, walk);
-        dig.Walks.push_back(walk);
-        more = true;
-      }
+      context.InDIG[std::size_t(v)] = 0;
     }
-    dig.ZeroMinimal = IsZeroMinimal(index, voxels.Keys, voxels.Axes, inDIG, dig.Voxels);
-    for (std::int64_t v : kept)
-    {
-      inDIG[std::size_t(v)] = 0;
-    }
-    result.Nodes[node].DIG = int(result.DIGs.size());
+    result.DIGOfNode[node] = int(result.DIGs.size());
     result.DIGs.push_back(std::move(dig));
   }
-  hooks.Progress(0.8);
-  if (hooks.Aborted())
-  {
-    return false;
-  }
+  return true;
+}
 
-  // The paper's handle rule: pairs of DIGs of level L joined within L .. L + 2 tau, counted at
-  // the farthest level where the pair is still two DIGs.
+DIG_POPCOUNT_CLONES
+void DIGExtractor::ApplyPaperHandleRule(Context& context) const
+{
+  // Pairs of DIGs of level L joined within L .. L + 2 tau, counted at the farthest level where
+  // the pair is still two DIGs.
+  DIGExtractResult& result = context.Result;
+  const std::size_t n = context.Voxels.Size();
+  const int K = int(context.Levels.size());
+  const int maximum = context.Maximum;
   const int tau = std::max(1, this->Tau);
+  const Neighbourhood& hood = context.Hood;
   std::vector<int> digOf(n, -1);
   for (std::size_t v = 0; v < n; ++v)
   {
-    if (layer[v] % 2 == 1)
+    if (context.Layer[v] % 2 == 1)
     {
-      digOf[v] = result.Nodes[std::size_t(nodeOf[v])].DIG;
+      digOf[v] = result.DIGOfNode[std::size_t(result.Graph.NodeOfVoxel[v])];
     }
   }
   // Voxels bucketed by distance, so that each slab costs only its own voxels.
   std::vector<std::size_t> bucketStart(std::size_t(maximum) + 2, 0);
-  for (std::int32_t d : distances)
+  for (std::int32_t d : context.Distances)
   {
     ++bucketStart[std::size_t(d) + 1];
   }
@@ -576,16 +572,17 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_
     std::vector<std::size_t> fill(bucketStart.begin(), bucketStart.end() - 1);
     for (std::size_t v = 0; v < n; ++v)
     {
-      byDistance[fill[std::size_t(distances[v])]++] = std::uint32_t(v);
+      byDistance[fill[std::size_t(context.Distances[v])]++] = std::uint32_t(v);
     }
   }
   DisjointSets slab(n);
   for (int i = 0; i < K; ++i)
   {
-    const int low = levels[std::size_t(i)].second;
+    const int low = context.Levels[std::size_t(i)].second;
     const int high = std::min(maximum, low + 2 * tau);
-    const int next = i + 1 < K ? levels[std::size_t(i + 1)].second : -1;
-    const std::size_t begin = bucketStart[std::size_t(low)], end = bucketStart[std::size_t(high) + 1];
+    const int next = i + 1 < K ? context.Levels[std::size_t(i + 1)].second : -1;
+    const std::size_t begin = bucketStart[std::size_t(low)],
+                      end = bucketStart[std::size_t(high) + 1];
     for (std::size_t b = begin; b < end; ++b)
     {
       slab.Isolate(byDistance[b]);
@@ -595,9 +592,9 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_
       const std::uint32_t v = byDistance[b];
       for (std::int64_t offset : hood.Linear)
       {
-        const std::int64_t u = index.FindLinear(linear[v] + offset);
-        if (u >= 0 && u < std::int64_t(v) && distances[std::size_t(u)] >= low &&
-          distances[std::size_t(u)] <= high)
+        const std::int64_t u = context.Neighbour(v, offset);
+        if (u >= 0 && u < std::int64_t(v) && context.Distances[std::size_t(u)] >= low &&
+          context.Distances[std::size_t(u)] <= high)
         {
           slab.Unite(std::uint32_t(u), v);
         }
@@ -620,14 +617,152 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_
     }
     for (auto& entry : holds)
     {
-      auto distinct = [](std::vector<int>& list) {
+      auto distinct = [](std::vector<int>& list)
+      {
         std::sort(list.begin(), list.end());
         list.erase(std::unique(list.begin(), list.end()), list.end());
         return (long long)list.size();
       };
       const long long here = distinct(entry.second.first);
       const long long after = distinct(entry.second.second);
-      result.PaperHandles += std::max(0LL, (here - 1) - std::max(0LL, after - 1));
+      const long long handles = std::max(0LL, (here - 1) - std::max(0LL, after - 1));
+      if (handles > 0)
+      {
+        const int pair = int(result.HandlePairDistances.size());
+        result.HandlePairDistances.push_back(low);
+        for (int d : entry.second.first)
+        {
+          result.DIGs[std::size_t(d)].HandlePair = pair;
+        }
+        result.PaperHandles += handles;
+      }
+    }
+  }
+}
+
+long long DIGExtractor::ReadGenus(
+  const VoxelSet& voxels, const std::vector<std::int32_t>& distances) const
+{
+  if (voxels.Empty() || distances.size() != voxels.Size())
+  {
+    return -1;
+  }
+  DIGExtractResult result;
+  const ProgressHooks none;
+  Context context(voxels, distances, result, none);
+  this->AssignLayers(context);
+  this->BuildLevelGraph(context);
+  return result.Distances.empty() ? -1 : result.Genus;
+}
+
+TopologyVerdict JudgeTopology(const TopologyEvidence& evidence)
+{
+  TopologyVerdict verdict;
+  std::ostringstream note;
+  const DIGExtractResult& digs = *evidence.DIGs;
+  if (digs.Genus < 0)
+  {
+    verdict.Note = "the distances are not 26-path lengths (26-adjacent voxels differ by more "
+                   "than one, as with GeodesicBFS Connectivity 6 or 18): the level graph's "
+                   "pieces overlap and its genus rule does not apply";
+    return verdict;
+  }
+  if (digs.Distances.empty())
+  {
+    note << "no DIG level lies within the geodesic distances 0 .. " << evidence.MaximumDistance
+         << " (Tau " << evidence.Tau << "): there are no DIGs to read a genus from";
+    verdict.Note = note.str();
+    return verdict;
+  }
+  if (evidence.HasMesh && !evidence.Mesh.HasGenus())
+  {
+    verdict.Note = "the mesh has no genus: " + evidence.Mesh.Note;
+    return verdict;
+  }
+  if (evidence.AnalysedComponents < evidence.WholeSet.B0)
+  {
+    note << "only " << evidence.AnalysedComponents << " of " << evidence.WholeSet.B0
+         << " voxel components were reached in full (" << evidence.Reached.NumberOfVoxels << " of "
+         << evidence.WholeSet.NumberOfVoxels << " voxels): the DIGs read genus " << digs.Genus
+         << " on the reached part, whose voxel genus is " << evidence.Reached.Genus
+         << "; give every component a seed (GeodesicBFS SeedEveryComponent) and no "
+            "MaximumDistance to analyse the whole set";
+    verdict.Note = note.str();
+    return verdict;
+  }
+  if (evidence.Reached.Genus < 0)
+  {
+    verdict.Note = "the voxel set is not a union of closed shells (" + evidence.Reached.GenusNote +
+      "): the DIGs bound no closed surface, so they read no genus";
+    return verdict;
+  }
+  verdict.Genus = digs.Genus;
+  if (digs.Genus != evidence.Reached.Genus)
+  {
+    note << "the DIGs read genus " << digs.Genus << " but the voxel set's Betti numbers give "
+         << evidence.Reached.Genus << " (B1 " << evidence.Reached.B1 << ")";
+    verdict.Agrees = 0;
+    verdict.Note = note.str();
+    return verdict;
+  }
+  const TopologyComparison comparison = evidence.HasMesh
+    ? MeshTopology::Compare(evidence.Mesh, evidence.Reached)
+    : TopologyComparison();
+  if (evidence.HasMesh && (evidence.TopologyPreserved == 0 || comparison.Preserved == 0))
+  {
+    note << "the voxel set does not have the mesh's topology ("
+         << (evidence.TopologyPreservedNote.empty() ? comparison.Note
+                                                    : evidence.TopologyPreservedNote)
+         << "): genus " << digs.Genus << " is the voxel set's, the mesh has genus "
+         << evidence.Mesh.Genus;
+    verdict.Agrees = 0;
+    verdict.Note = note.str();
+    return verdict;
+  }
+  note << "genus " << digs.Genus << " (level-graph cycle rank " << digs.CycleRank
+       << ", nodes' own genus " << digs.Genus - digs.CycleRank << ") equals the voxel set's B1 / 2"
+       << (evidence.HasMesh ? " and the mesh's genus" : "");
+  verdict.Agrees = 1;
+  verdict.Note = note.str();
+  return verdict;
+}
+
+bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_t>& distances,
+  DIGExtractResult& result, const ProgressHooks& hooks) const
+{
+  result = DIGExtractResult();
+  if (voxels.Empty() || distances.size() != voxels.Size())
+  {
+    return true;
+  }
+  Context context(voxels, distances, result, hooks);
+  this->AssignLayers(context);
+  hooks.Progress(0.05);
+  this->BuildLevelGraph(context);
+  this->FindEvents(context);
+  hooks.Progress(0.3);
+  if (hooks.Aborted() || !this->ExtractDIGs(context))
+  {
+    return false;
+  }
+  hooks.Progress(0.6);
+  this->ApplyPaperHandleRule(context);
+  hooks.Progress(0.7);
+  if (hooks.Aborted())
+  {
+    return false;
+  }
+  if (this->ComputeHandleLoops && result.Genus > 0)
+  {
+    HandleLoopFinder finder;
+    ProgressHooks loopHooks{ [&hooks](double p) { hooks.Progress(0.7 + 0.3 * p); }, hooks.Abort };
+    // Every distance its own layer: the levels are 1, 2, ..., the largest distance.
+    const bool everyDistance = context.Levels.size() == std::size_t(context.Maximum) &&
+      (context.Levels.empty() || context.Levels.front().second == 1);
+    if (!finder.Find(context.Index, voxels.Keys, result.Graph, distances, result.Genus,
+          everyDistance, result.HandleLoops, loopHooks))
+    {
+      return false;
     }
   }
   hooks.Progress(1.0);

@@ -2,57 +2,79 @@
 /**
  * @file digDIGExtract.h
  * @brief Discrete iso-contour geodesics Pi(S, xi, s, k tau), the level graph they span, and the
- * topology read from it (DIG paper, sections 3 and 4; DESIGN.md section 3).
+ * topology read from it (DIG paper, sections 3 and 4).
  *
- * Levels: the distances k * Tau for k = FirstLevel .. LastLevel (LastLevel < 0: up to the
- * largest distance), or an explicit list. The voxels of a level, B_k = {v : d_g(s, v) = L_k},
- * split into 26-connected components; each component is one DIG.
+ * DIGExtractor::Execute runs these passes, in this order:
  *
- * Layers: every reached voxel falls in one layer of the sequence
- *   {d < L_1}, {d = L_1}, {L_1 < d < L_2}, {d = L_2}, ..., {d = L_K}, {d > L_K},
- * i.e. the DIG levels and the bands between them. The 26-components of each layer are the
- * nodes of the level graph; two nodes are joined when a voxel of one is 26-adjacent to a voxel
- * of the other (only consecutive layers can touch, since d changes by at most one per step).
- * The graph is a discrete Reeb graph of d_g: its cycle rank E - V + C is the genus read from the
- * DIGs. A node with two or more edges up is a split, with two or more edges down a merge.
+ * 1. Layers. Levels: the distances k * Tau for k = FirstLevel .. LastLevel (LastLevel < 0: up to
+ *    the largest distance), or an explicit list. Every reached voxel falls in one layer of
+ *      {d < L_1}, {d = L_1}, {L_1 < d < L_2}, {d = L_2}, ..., {d = L_K}, {d > L_K},
+ *    numbered 0, 1, 2, ...: the odd layers are the DIG levels B_k = {v : d_g(s, v) = L_k}, the
+ *    even ones the bands between them.
  *
- * Thinning (documented rule): a voxel of B_k is needed for separation when it has a neighbour
- * at distance L_k + 1 (it has one at L_k - 1 by construction, so removing it would open a
- * 26-path across the level). The other voxels are removed one at a time in key order, in passes
- * until none changes, when they have at least two DIG neighbours and those neighbours stay
- * 26-connected inside the 3x3x3 block without it: connectivity and end points are never lost.
+ * 2. Level graph (digLevelGraph.h). Nodes: the 26-components of each layer; the components of
+ *    an odd layer are the DIGs. Edges: one per connected contact between two nodes (a
+ *    multigraph). Genus = CycleRank + the nodes' own genus, exact on closed separating voxel sets
+ *    by Mayer-Vietoris, whatever the seed and Tau: the level graph is a discrete Reeb graph of
+ *    d_g, and a handle whose two ends fall in the same pair of layers is a double edge, a cycle;
+ *    a handle inside one node (a band wider than the handle is long) is that node's own genus.
+ *    The genus is computed from the layers, never from the thinned DIGs.
  *
- * Steiner repair (Lemma 2), after thinning, as far as it keeps the DIG connected: a naive DIG
- * voxel that is simple in its functional-plane projection and is 26-adjacent to a Steiner voxel
- * of the DIG forming a tandem with another DIG neighbour (face neighbours along that one's
- * functional axis) is dropped: the tandem takes its place. End points and voxels that hold the
- * DIG together (3x3x3 test) stay.
+ * 3. Events. Split and merge events of the level graph after removing leaf branches that live
+ *    less than EventPersistence distance units (default 2 Tau, two levels: the paper's own
+ *    window "within 2 tau"), as LevelGraphBuilder::SimplifyEvents documents. Their nodes are the
+ *    articulation points; ArticulationDistances lists their smallest distances.
  *
- * Walk: from the voxel with the fewest DIG neighbours (lowest key on ties), repeatedly to the
- * unvisited neighbour that shares a face, else an edge, else a corner, fewest unvisited
- * neighbours first, lowest key last; voxels a walk leaves (thick spots, branches) start further
- * walks. A DIG is closed when it goes around a loop: its voxels, as a union of closed cubes,
- * have B1 >= 1, i.e. chi <= 0 (B0 = 1, and B2 = 0 for a level set of a surface distance). The first walk is drawn closed when it ends next to its start.
+ * 4. Thinning (per DIG). A voxel of B_k is needed for separation when it has a neighbour at
+ *    distance L_k + 1 (it has one at L_k - 1 by construction, so removing it would open a
+ *    26-path across the level). The other voxels are removed one at a time in key order, in
+ *    passes until none changes, when they have at least two DIG neighbours and those neighbours
+ *    stay 26-connected inside the 3x3x3 block without it: connectivity and end points are never
+ *    lost.
  *
- * 0-minimality (Theorem 2), measured per DIG voxel q on the functional plane F of q's
- * triangle: the DIG voxels of q's 26-neighbourhood are projected on F; q is simple when the
- * uncovered pixels of the 3x3 window around q (centre excluded) form at most one 8-connected
- * set, i.e. removing q would not let a 0-path cross the projected curve. A DIG is 0-minimal
- * when none of its voxels is simple.
+ * 5. Lemma 2 replacement, after thinning, as far as it keeps the DIG connected: a naive DIG
+ *    voxel that is simple in its functional-plane projection and is 26-adjacent to a Steiner
+ *    voxel of the DIG forming a tandem with another DIG neighbour (face neighbours along that
+ *    one's functional axis) is dropped: the tandem takes its place. End points and voxels that
+ *    hold the DIG together (3x3x3 test) stay.
  *
- * The paper's handle rule (section 4), as the authors describe it: DIGs of one level are paired
- * (equidistant from s); a pair whose members are connected within the voxels of geodesic
- * distance L to L + 2 tau is a handle pair; counted once, at the farthest level where the pair
- * is still two DIGs.
+ * 6. Walks. From the voxel with the fewest DIG neighbours (lowest key on ties), repeatedly to the
+ *    unvisited neighbour that shares a face, else an edge, else a corner, fewest unvisited
+ *    neighbours first, lowest key last; voxels a walk leaves (thick spots, branches) start
+ *    further walks. A DIG is closed when it goes around a loop: its voxels, as a union of closed
+ *    cubes, have B1 >= 1, i.e. chi <= 0 (B0 = 1, and B2 = 0 for a level set of a surface
+ *    distance). The first walk is drawn closed when it ends next to its start.
+ *
+ *    0-minimality (Theorem 2), measured per DIG voxel q on the functional plane F of q's
+ *    triangle: the DIG voxels of q's 26-neighbourhood are projected on F; q is simple when the
+ *    uncovered pixels of the 3x3 window around q (centre excluded) form at most one 8-connected
+ *    set, i.e. removing q would not let a 0-path cross the projected curve. A DIG is 0-minimal
+ *    when none of its voxels is simple.
+ *
+ * 7. The paper's handle rule (section 4), as the authors describe it: DIGs of one level are
+ *    paired (equidistant from s); DIGs of level L whose voxels are connected within the voxels
+ *    of geodesic distance L to L + 2 tau form a handle group, counted (number of DIGs - 1 minus
+ *    what the next level still holds apart) at the farthest level where they are still apart.
+ *    Each counted group gets a HandlePair id; PaperHandles sums them. It is a heuristic: it
+ *    reads one handle where two handles' ends share a slab, and none where a handle is shorter
+ *    than 2 tau; the level graph reading (Genus) does not depend on either.
+ *
+ * 8. Handle loops (digHandleLoops.h): one closed 26-path per unit of genus, from the level
+ *    graph's cycles (and, where a handle hides inside a node, from further seeds' graphs).
  */
 #ifndef digDIGExtract_h
 #define digDIGExtract_h
 
+#include "digHandleLoops.h"
+#include "digLevelGraph.h"
+#include "digMeshTopology.h"
 #include "digTriangleSoup.h"
 #include "digVoxelSet.h"
+#include "digVoxelTopology.h"
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace dig
@@ -60,41 +82,86 @@ namespace dig
 
 struct DIGCurve
 {
-  int Level = 0;     ///< k of k * Tau, or the 1-based position in an explicit list
-  int Distance = 0;  ///< the geodesic distance of its voxels
-  std::size_t LevelSetVoxels = 0;              ///< |component of B_k| before thinning
-  std::vector<std::int64_t> Voxels;            ///< list positions after thinning, key order
+  int Level = 0;                    ///< k of k * Tau, or the 1-based position in an explicit list
+  int Distance = 0;                 ///< the geodesic distance of its voxels
+  int Node = -1;                    ///< its level-graph node
+  std::size_t LevelSetVoxels = 0;   ///< |component of B_k| before thinning
+  std::vector<std::int64_t> Voxels; ///< list positions after thinning, key order
   std::vector<std::vector<std::int64_t>> Walks; ///< polylines; the first is the longest walk
-  std::size_t SteinerReplacements = 0;         ///< naive voxels Lemma 2 replaced by a tandem
+  std::size_t SteinerReplacements = 0;          ///< naive voxels Lemma 2 replaced by a tandem
   bool Closed = false;     ///< the DIG goes around: its voxels hold a loop (B1 >= 1)
   bool WalkClosed = false; ///< the first walk ends next to its start (drawn as a closed line)
   bool ZeroMinimal = false;
+  int HandlePair = -1; ///< the paper's handle group it belongs to, -1 for none
 };
 
-struct LevelGraphNode
+/// A split or merge event of the simplified level graph.
+struct ArticulationEvent
 {
-  int Layer = 0;      ///< position in the layer sequence (odd: a DIG level)
-  int Level = 0;      ///< DIG nodes: their level; band nodes: the level below (0 before L_1)
-  int Distance = 0;   ///< DIG nodes: L_k; band nodes: the smallest distance of their voxels
-  int DIG = -1;       ///< index into DIGs for DIG nodes
-  std::size_t Size = 0;
-  std::array<double, 3> Centroid{ { 0, 0, 0 } }; ///< lattice coordinates
+  int Node = -1;
+  int Distance = 0; ///< the node's smallest distance
+  int Splits = 0;   ///< branches up - 1
+  int Merges = 0;   ///< branches down - 1
 };
 
 struct DIGExtractResult
 {
-  std::vector<int> Distances;   ///< L_1 < L_2 < ... actually used
+  std::vector<int> Distances;    ///< L_1 < L_2 < ... actually used
   std::vector<int> LevelNumbers; ///< k of each used distance
   std::vector<DIGCurve> DIGs;
-  std::vector<LevelGraphNode> Nodes;
-  std::vector<std::pair<int, int>> Edges; ///< node pairs, lower layer first
-  long long GraphComponents = 0;
-  long long Genus = 0; ///< cycle rank E - V + C of the level graph
+  LevelGraph Graph;
+  std::vector<int> DIGOfNode; ///< per node: index into DIGs, -1 for band nodes
+  std::vector<int> NodeLevel; ///< per node: its level (band nodes: the level below, 0 first)
+  /// Graph.Genus() when the graph is exact (26-path distances), -1 otherwise. Whether it is the
+  /// genus of the voxel set depends on the set being closed shells: the caller checks that.
+  long long Genus = -1;
+  long long CycleRank = 0;
+  int EventPersistence = 0;
+  LevelGraphEvents Events;
+  std::vector<ArticulationEvent> Articulation;
   long long SplitEvents = 0;
   long long MergeEvents = 0;
-  std::vector<int> ArticulationDistances; ///< levels where the number of DIGs changes by events
+  std::vector<int> ArticulationDistances; ///< distinct distances of the events, ascending
   long long PaperHandles = 0;
+  std::vector<int> HandlePairDistances; ///< per HandlePair id: the distance of its DIGs
+  std::vector<HandleLoop> HandleLoops;
 };
+
+/// What the genus read from the DIGs is checked against, and what the check gives.
+struct TopologyEvidence
+{
+  const DIGExtractResult* DIGs = nullptr;
+  int MaximumDistance = 0;
+  int Tau = 1;
+  VoxelTopologyResult Reached;      ///< the voxels with a distance (the DIGs' domain)
+  VoxelTopologyResult WholeSet;     ///< every voxel of the input
+  long long AnalysedComponents = 0; ///< components of the whole set reached in full
+  bool HasMesh = false;             ///< the Mesh* field values were present
+  MeshTopologyResult Mesh;
+  int TopologyPreserved = -2; ///< GracefulRepair's verdict (1, 0, -1), -2 when absent
+  std::string TopologyPreservedNote;
+};
+
+struct TopologyVerdict
+{
+  long long Genus = -1; ///< -1: unknown
+  int Agrees = -1;      ///< 1 verified, 0 disagrees, -1 unknown
+  std::string Note;     ///< why unknown, what disagrees, or what was verified
+};
+
+/**
+ * The genus the table reports and whether it is verified, in this order of reasons:
+ * - the distances are not 26-path lengths (the level graph is not exact): unknown;
+ * - there is no DIG level within the distances: unknown;
+ * - the mesh has no genus (open, non-manifold, non-orientable): unknown;
+ * - part of the voxel set was not reached (a component without a seed, or a cut-off): unknown,
+ *   the reached part's numbers beside the whole set's;
+ * - the reached voxels are not closed shells (B0 != B2 or B1 odd): unknown;
+ * - otherwise Genus = CycleRank + NodeGenus, and Agrees is 0 when it differs from the voxel
+ *   set's genus, or when the voxel set's topology is not the mesh's (GracefulRepair's
+ *   TopologyPreserved 0, or Betti numbers that differ from the mesh's), else 1.
+ */
+DIGFILTERS_EXPORT TopologyVerdict JudgeTopology(const TopologyEvidence& evidence);
 
 class DIGFILTERS_EXPORT DIGExtractor
 {
@@ -103,14 +170,23 @@ public:
   int FirstLevel = 1;
   int LastLevel = -1;
   std::vector<int> ExplicitDistances; ///< used instead of the Tau levels when not empty
+  int EventPersistence = -1;          ///< distance units; negative: 2 * Tau
+  bool ComputeHandleLoops = true;
 
   /// `voxels` are the reached voxels (sorted keys) with their distances (>= 0). Returns false
   /// when aborted.
   bool Execute(const VoxelSet& voxels, const std::vector<std::int32_t>& distances,
     DIGExtractResult& result, const ProgressHooks& hooks = {}) const;
 
+  /// The level graph's genus only (passes 1 and 2): -1 when the graph is not exact. For the
+  /// genus from further seeds.
+  long long ReadGenus(const VoxelSet& voxels, const std::vector<std::int32_t>& distances) const;
+
   /// The levels this extractor uses for a largest distance `maximum`: (k, L_k) pairs.
   std::vector<std::pair<int, int>> Levels(int maximum) const;
+
+  /// The event persistence in use (EventPersistence, or 2 * Tau when negative).
+  int EffectiveEventPersistence() const;
 
   /// Is voxel q (list position) of the DIG marked in `inDIG` simple in its functional-plane
   /// projection? `axes` are the voxels' functional axes.
@@ -122,6 +198,18 @@ public:
   static bool IsZeroMinimal(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
     const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG,
     const std::vector<std::int64_t>& dig);
+
+private:
+  struct Context;
+  void AssignLayers(Context& context) const;
+  void BuildLevelGraph(Context& context) const;
+  void FindEvents(Context& context) const;
+  void ThinDIG(Context& context, DIGCurve& dig, const std::vector<std::int64_t>& members) const;
+  void ReplaceByTandems(
+    Context& context, DIGCurve& dig, const std::vector<std::int64_t>& members) const;
+  void WalkDIG(Context& context, DIGCurve& dig) const;
+  bool ExtractDIGs(Context& context) const;
+  void ApplyPaperHandleRule(Context& context) const;
 };
 
 } // namespace dig

@@ -2,6 +2,7 @@
 #include "vtkDIGExtract.h"
 
 #include "digDIGExtract.h"
+#include "digGeodesicBFS.h"
 #include "digImageBridge.h"
 #include "digParallel.h"
 #include "digVoxelTopology.h"
@@ -9,6 +10,8 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDemandDrivenPipeline.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
@@ -28,10 +31,89 @@
 
 vtkStandardNewMacro(vtkDIGExtract);
 
+namespace
+{
+/// Output ports.
+enum Port
+{
+  DIGsPort = 0,
+  LevelGraphPort = 1,
+  TopologyPort = 2,
+  HandleLoopsPort = 3,
+  ArticulationPort = 4,
+  NumberOfPorts = 5
+};
+
+// Field values GracefulRepair writes: whether the repaired set has the mesh's topology.
+constexpr const char* TopologyPreservedField = "TopologyPreserved";
+constexpr const char* TopologyPreservedNoteField = "TopologyPreservedNote";
+// Field values GeodesicBFS writes: the seeds (given ones first) and the path connectivity.
+constexpr const char* SeedVoxelsField = "SeedVoxels";
+constexpr const char* GivenSeedsField = "NumberOfGivenSeeds";
+constexpr const char* ConnectivityField = "GeodesicConnectivity";
+
+template <typename ArrayType>
+vtkSmartPointer<ArrayType> NamedArray(const char* name)
+{
+  auto array = vtkSmartPointer<ArrayType>::New();
+  array->SetName(name);
+  return array;
+}
+
+/// Adds the arrays to point, cell or row data, in this order.
+void AddArrays(vtkFieldData* data, std::initializer_list<vtkAbstractArray*> arrays)
+{
+  for (vtkAbstractArray* array : arrays)
+  {
+    data->AddArray(array);
+  }
+}
+
+std::string Join(const std::vector<long long>& values)
+{
+  std::ostringstream text;
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    text << (i ? "," : "") << values[i];
+  }
+  return text.str();
+}
+
+/// A world point at a lattice position (voxel centre, or a centroid).
+void InsertLatticePoint(vtkPoints* points, const double c[3], double xi)
+{
+  points->InsertNextPoint(c[0] / xi, c[1] / xi, c[2] / xi);
+}
+
+void InsertVoxelCentre(vtkPoints* points, dig::VoxelKey key, double xi)
+{
+  const auto c = dig::UnpackVoxel(key);
+  const double lattice[3] = { double(c[0]), double(c[1]), double(c[2]) };
+  InsertLatticePoint(points, lattice, xi);
+}
+
+std::string FieldString(vtkDataObject* data, const char* name)
+{
+  vtkAbstractArray* array = data->GetFieldData()->GetAbstractArray(name);
+  return array && array->GetNumberOfValues() > 0 ? array->GetVariantValue(0).ToString()
+                                                 : std::string();
+}
+} // namespace
+
+/// The voxels DIGExtract works on.
+struct vtkDIGExtract::Input
+{
+  dig::VoxelSet All;
+  std::vector<std::int32_t> AllDistances;
+  dig::VoxelSet Reached;
+  std::vector<std::int32_t> Distances;
+  double ScaleFactor = 0.0;
+};
+
 vtkDIGExtract::vtkDIGExtract()
 {
   this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(3);
+  this->SetNumberOfOutputPorts(NumberOfPorts);
 }
 
 void vtkDIGExtract::AddDistance(int distance)
@@ -51,17 +133,27 @@ void vtkDIGExtract::RemoveAllDistances()
 
 vtkPolyData* vtkDIGExtract::GetDIGs()
 {
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(DIGsPort));
 }
 
 vtkPolyData* vtkDIGExtract::GetLevelGraph()
 {
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(LevelGraphPort));
 }
 
 vtkTable* vtkDIGExtract::GetTopology()
 {
-  return vtkTable::SafeDownCast(this->GetOutputDataObject(2));
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(TopologyPort));
+}
+
+vtkPolyData* vtkDIGExtract::GetHandleLoops()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(HandleLoopsPort));
+}
+
+vtkPolyData* vtkDIGExtract::GetArticulationPoints()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(ArticulationPort));
 }
 
 int vtkDIGExtract::FillInputPortInformation(int, vtkInformation* info)
@@ -72,7 +164,7 @@ int vtkDIGExtract::FillInputPortInformation(int, vtkInformation* info)
 
 int vtkDIGExtract::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 2 ? "vtkTable" : "vtkPolyData");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == TopologyPort ? "vtkTable" : "vtkPolyData");
   return 1;
 }
 
@@ -91,73 +183,420 @@ vtkTypeBool vtkDIGExtract::ProcessRequest(
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
 
-namespace
+bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
 {
-template <typename ArrayType>
-vtkSmartPointer<ArrayType> NamedArray(const char* name)
-{
-  auto array = vtkSmartPointer<ArrayType>::New();
-  array->SetName(name);
-  return array;
+  std::string error;
+  if (!dig::ReadVoxelSet(data, input.All, input.ScaleFactor, error))
+  {
+    vtkErrorMacro("DIGExtract: " << error << ".");
+    return false;
+  }
+  if (!dig::GatherVoxelValues(
+        data, dig::names::GeodesicDistance, input.All.Keys, input.AllDistances))
+  {
+    vtkErrorMacro("DIGExtract: the input has no int32 cell array 'GeodesicDistance': apply "
+                  "GeodesicBFS first.");
+    return false;
+  }
+  // The DIGs live on the reached voxels.
+  for (std::size_t i = 0; i < input.All.Size(); ++i)
+  {
+    if (input.AllDistances[i] >= 0)
+    {
+      input.Reached.PushBack(
+        input.All.Keys[i], input.All.Labels[i], input.All.TriangleIds[i], input.All.Axes[i]);
+      input.Distances.push_back(input.AllDistances[i]);
+    }
+  }
+  if (input.Reached.Empty())
+  {
+    vtkErrorMacro(
+      "DIGExtract: no voxel has a geodesic distance (GeodesicDistance is -1 everywhere).");
+    return false;
+  }
+  return true;
 }
-} // namespace
+
+void vtkDIGExtract::FillDIGs(
+  const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output)
+{
+  const double xi = input.ScaleFactor;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts, lines;
+  auto level = NamedArray<vtkIntArray>("Level");
+  auto distance = NamedArray<vtkIntArray>("Distance");
+  auto component = NamedArray<vtkIntArray>("ComponentId");
+  auto label = NamedArray<vtkUnsignedCharArray>("VoxelLabel");
+  auto cellLevel = NamedArray<vtkIntArray>("Level");
+  auto cellComponent = NamedArray<vtkIntArray>("ComponentId");
+  auto cellClosed = NamedArray<vtkUnsignedCharArray>("IsClosed");
+  auto cellMinimal = NamedArray<vtkUnsignedCharArray>("IsZeroMinimal");
+  auto cellSize = NamedArray<vtkIdTypeArray>("NumberOfVoxels");
+  auto cellReplacements = NamedArray<vtkIdTypeArray>("SteinerReplacements");
+  auto cellPair = NamedArray<vtkIntArray>("HandlePair");
+  std::vector<vtkIdType> pointOf(input.Reached.Size(), -1);
+  auto addCellValues = [&](const dig::DIGCurve& dig, int id)
+  {
+    cellLevel->InsertNextValue(dig.Level);
+    cellComponent->InsertNextValue(id);
+    cellClosed->InsertNextValue(dig.Closed ? 1 : 0);
+    cellMinimal->InsertNextValue(dig.ZeroMinimal ? 1 : 0);
+    cellSize->InsertNextValue(vtkIdType(dig.Voxels.size()));
+    cellReplacements->InsertNextValue(vtkIdType(dig.SteinerReplacements));
+    cellPair->InsertNextValue(dig.HandlePair);
+  };
+  for (std::size_t d = 0; d < result.DIGs.size(); ++d)
+  {
+    const dig::DIGCurve& dig = result.DIGs[d];
+    for (std::int64_t v : dig.Voxels)
+    {
+      InsertVoxelCentre(points, input.Reached.Keys[std::size_t(v)], xi);
+      const vtkIdType p = points->GetNumberOfPoints() - 1;
+      pointOf[std::size_t(v)] = p;
+      level->InsertNextValue(dig.Level);
+      distance->InsertNextValue(dig.Distance);
+      component->InsertNextValue(int(d));
+      label->InsertNextValue(input.Reached.Labels[std::size_t(v)]);
+      verts->InsertNextCell(1, &p);
+      addCellValues(dig, int(d));
+    }
+  }
+  // Lines come after the vertices in vtkPolyData's cell order.
+  for (std::size_t d = 0; d < result.DIGs.size(); ++d)
+  {
+    const dig::DIGCurve& dig = result.DIGs[d];
+    for (std::size_t w = 0; w < dig.Walks.size(); ++w)
+    {
+      const auto& walk = dig.Walks[w];
+      const bool close = w == 0 && dig.WalkClosed;
+      if (walk.size() < 2)
+      {
+        continue;
+      }
+      lines->InsertNextCell(vtkIdType(walk.size() + (close ? 1 : 0)));
+      for (std::int64_t v : walk)
+      {
+        lines->InsertCellPoint(pointOf[std::size_t(v)]);
+      }
+      if (close)
+      {
+        lines->InsertCellPoint(pointOf[std::size_t(walk.front())]);
+      }
+      addCellValues(dig, int(d));
+    }
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->SetLines(lines);
+  AddArrays(output->GetPointData(), { level, distance, component, label });
+  output->GetPointData()->SetActiveScalars("Level");
+  AddArrays(output->GetCellData(),
+    { cellLevel, cellComponent, cellClosed, cellMinimal, cellSize, cellReplacements, cellPair });
+}
+
+void vtkDIGExtract::FillLevelGraph(
+  const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output)
+{
+  const dig::LevelGraph& graph = result.Graph;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto level = NamedArray<vtkIntArray>("Level");
+  auto distance = NamedArray<vtkIntArray>("Distance");
+  auto size = NamedArray<vtkIdTypeArray>("Size");
+  auto kind = NamedArray<vtkUnsignedCharArray>("NodeKind");
+  auto euler = NamedArray<vtkIntArray>("EulerCharacteristic");
+  auto genus = NamedArray<vtkDoubleArray>("NodeGenus");
+  auto component = NamedArray<vtkIntArray>("GraphComponent");
+  auto pruned = NamedArray<vtkUnsignedCharArray>("Pruned");
+  auto splits = NamedArray<vtkIntArray>("Splits");
+  auto merges = NamedArray<vtkIntArray>("Merges");
+  for (std::size_t i = 0; i < graph.Nodes.size(); ++i)
+  {
+    const dig::LevelGraphNode& node = graph.Nodes[i];
+    InsertLatticePoint(points, node.Centroid.data(), input.ScaleFactor);
+    level->InsertNextValue(result.NodeLevel[i]);
+    distance->InsertNextValue(node.Distance);
+    size->InsertNextValue(vtkIdType(node.Size));
+    kind->InsertNextValue(result.DIGOfNode[i] >= 0 ? 0 : 1);
+    euler->InsertNextValue(int(node.EulerCharacteristic));
+    genus->InsertNextValue(node.Genus);
+    component->InsertNextValue(node.Component);
+    pruned->InsertNextValue(result.Events.Pruned[i]);
+    splits->InsertNextValue(std::max(0, result.Events.UpBranches[i] - 1));
+    merges->InsertNextValue(std::max(0, result.Events.DownBranches[i] - 1));
+  }
+  auto contactEuler = NamedArray<vtkIntArray>("ContactEulerCharacteristic");
+  auto contactPoints = NamedArray<vtkIdTypeArray>("ContactPoints");
+  for (const auto& edge : graph.Edges)
+  {
+    const vtkIdType ids[2] = { edge.Lower, edge.Upper };
+    lines->InsertNextCell(2, ids);
+    contactEuler->InsertNextValue(int(edge.EulerCharacteristic));
+    contactPoints->InsertNextValue(vtkIdType(edge.Vertices));
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  AddArrays(output->GetPointData(),
+    { level, distance, size, kind, euler, genus, component, pruned, splits, merges });
+  output->GetPointData()->SetActiveScalars("Level"); // ParaView colours it by Level on Show
+  AddArrays(output->GetCellData(), { contactEuler, contactPoints });
+}
+
+void vtkDIGExtract::FillHandleLoops(
+  const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto pointHandle = NamedArray<vtkIntArray>("HandleId");
+  auto handle = NamedArray<vtkIntArray>("HandleId");
+  auto length = NamedArray<vtkIdTypeArray>("Length");
+  auto source = NamedArray<vtkIntArray>("Source");
+  for (std::size_t h = 0; h < result.HandleLoops.size(); ++h)
+  {
+    const auto& loop = result.HandleLoops[h].Voxels;
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (std::int64_t v : loop)
+    {
+      InsertVoxelCentre(points, input.Reached.Keys[std::size_t(v)], input.ScaleFactor);
+      pointHandle->InsertNextValue(int(h));
+    }
+    lines->InsertNextCell(vtkIdType(loop.size() + 1));
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      lines->InsertCellPoint(first + vtkIdType(i));
+    }
+    lines->InsertCellPoint(first); // closed
+    handle->InsertNextValue(int(h));
+    length->InsertNextValue(vtkIdType(loop.size()));
+    source->InsertNextValue(result.HandleLoops[h].Source);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(pointHandle);
+  output->GetPointData()->SetActiveScalars("HandleId");
+  AddArrays(output->GetCellData(), { handle, length, source });
+}
+
+void vtkDIGExtract::FillArticulationPoints(
+  const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts;
+  auto distance = NamedArray<vtkIntArray>("Distance");
+  auto level = NamedArray<vtkIntArray>("Level");
+  auto splits = NamedArray<vtkIntArray>("Splits");
+  auto merges = NamedArray<vtkIntArray>("Merges");
+  auto node = NamedArray<vtkIntArray>("NodeId");
+  for (const auto& event : result.Articulation)
+  {
+    InsertLatticePoint(
+      points, result.Graph.Nodes[std::size_t(event.Node)].Centroid.data(), input.ScaleFactor);
+    const vtkIdType p = points->GetNumberOfPoints() - 1;
+    verts->InsertNextCell(1, &p);
+    distance->InsertNextValue(event.Distance);
+    level->InsertNextValue(result.NodeLevel[std::size_t(event.Node)]);
+    splits->InsertNextValue(event.Splits);
+    merges->InsertNextValue(event.Merges);
+    node->InsertNextValue(event.Node);
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  AddArrays(output->GetPointData(), { distance, level, splits, merges, node });
+  output->GetPointData()->SetActiveScalars("Level");
+}
+
+void vtkDIGExtract::FillTopology(
+  vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result, vtkTable* table)
+{
+  dig::TopologyEvidence evidence;
+  evidence.DIGs = &result;
+  evidence.MaximumDistance = *std::max_element(input.Distances.begin(), input.Distances.end());
+  evidence.Tau = this->Tau;
+  evidence.Reached = dig::VoxelTopology().Compute(input.Reached);
+  const bool everything = input.Reached.Size() == input.All.Size();
+  evidence.WholeSet = everything ? evidence.Reached : dig::VoxelTopology().Compute(input.All);
+  if (everything)
+  {
+    evidence.AnalysedComponents = evidence.WholeSet.B0;
+  }
+  else
+  {
+    // A component of the whole set counts when every one of its voxels was reached.
+    dig::VoxelIndex index;
+    index.Build(input.All.Keys);
+    std::vector<std::int32_t> componentOf;
+    const long long components =
+      dig::VoxelTopology::CountComponents(input.All.Keys, index, &componentOf);
+    std::vector<std::uint8_t> partial(std::size_t(components), 0);
+    for (std::size_t v = 0; v < input.All.Size(); ++v)
+    {
+      partial[std::size_t(componentOf[v])] |= input.AllDistances[v] < 0 ? 1 : 0;
+    }
+    evidence.AnalysedComponents =
+      components - std::count(partial.begin(), partial.end(), std::uint8_t(1));
+  }
+  evidence.HasMesh = dig::GetMeshTopologyFields(data, evidence.Mesh);
+  evidence.TopologyPreserved = int(dig::GetFieldValue(data, TopologyPreservedField, -2));
+  evidence.TopologyPreservedNote = FieldString(data, TopologyPreservedNoteField);
+  dig::TopologyVerdict verdict = dig::JudgeTopology(evidence);
+
+  // The genus read from each given seed alone (its component), beside its component's genus.
+  const std::vector<long long> componentGenera = result.Graph.ComponentGenera();
+  std::vector<long long> bySeed;
+  vtkDataArray* seeds = data->GetFieldData()->GetArray(SeedVoxelsField);
+  const vtkIdType givenSeeds = vtkIdType(
+    dig::GetFieldValue(data, GivenSeedsField, seeds ? double(seeds->GetNumberOfTuples()) : 0.0));
+  if (seeds && seeds->GetNumberOfComponents() == 3 && givenSeeds > 1 && result.Genus >= 0)
+  {
+    dig::VoxelIndex index;
+    index.Build(input.Reached.Keys);
+    dig::GeodesicBFS bfs;
+    bfs.Connectivity = int(dig::GetFieldValue(data, ConnectivityField, 26));
+    dig::DIGExtractor extractor;
+    extractor.Tau = this->Tau;
+    extractor.FirstLevel = this->FirstLevel;
+    extractor.LastLevel = this->LastLevel;
+    extractor.ExplicitDistances = this->Distances;
+    for (vtkIdType s = 0; s < std::min(givenSeeds, seeds->GetNumberOfTuples()); ++s)
+    {
+      const std::int64_t seed = index.Find(std::int32_t(seeds->GetComponent(s, 0)),
+        std::int32_t(seeds->GetComponent(s, 1)), std::int32_t(seeds->GetComponent(s, 2)));
+      dig::GeodesicBFSResult fromSeed;
+      if (seed < 0 || !bfs.Execute(index, input.Reached.Size(), { seed }, fromSeed))
+      {
+        bySeed.push_back(-1);
+        continue;
+      }
+      dig::VoxelSet part;
+      std::vector<std::int32_t> distances;
+      for (std::size_t v = 0; v < input.Reached.Size(); ++v)
+      {
+        if (fromSeed.Distances[v] >= 0)
+        {
+          part.PushBack(input.Reached.Keys[v], input.Reached.Labels[v],
+            input.Reached.TriangleIds[v], input.Reached.Axes[v]);
+          distances.push_back(fromSeed.Distances[v]);
+        }
+      }
+      bySeed.push_back(extractor.ReadGenus(part, distances));
+      const int node = result.Graph.NodeOfVoxel[std::size_t(seed)];
+      const long long expected =
+        componentGenera[std::size_t(result.Graph.Nodes[std::size_t(node)].Component)];
+      if (verdict.Agrees == 1 && bySeed.back() != expected)
+      {
+        std::ostringstream note;
+        note << "seed " << s + 1 << " alone reads genus " << bySeed.back()
+             << " on its component, the DIGs of all seeds " << expected;
+        verdict.Agrees = 0;
+        verdict.Note = note.str();
+      }
+    }
+  }
+
+  auto addCount = [table](const char* name, long long value)
+  {
+    auto column = NamedArray<vtkIdTypeArray>(name);
+    column->InsertNextValue(vtkIdType(value));
+    table->AddColumn(column);
+  };
+  auto addText = [table](const char* name, const std::string& value)
+  {
+    auto column = NamedArray<vtkStringArray>(name);
+    column->InsertNextValue(value);
+    table->AddColumn(column);
+  };
+  std::vector<long long> articulation(
+    result.ArticulationDistances.begin(), result.ArticulationDistances.end());
+  std::vector<long long> pairLevels(
+    result.HandlePairDistances.begin(), result.HandlePairDistances.end());
+  addCount("Genus", verdict.Genus);
+  addCount("LevelGraphCycleRank", result.CycleRank);
+  addCount("NodeGenus", result.Genus >= 0 ? result.Genus - result.CycleRank : -1);
+  addCount("Handles", result.PaperHandles);
+  addText("HandlePairLevels", Join(pairLevels));
+  addCount("HandleLoops", (long long)result.HandleLoops.size());
+  addCount("SplitEvents", result.SplitEvents);
+  addCount("MergeEvents", result.MergeEvents);
+  addText("ArticulationLevels", Join(articulation));
+  addCount("EventPersistence", result.EventPersistence);
+  addCount("NumberOfLevels", (long long)result.Distances.size());
+  addCount("NumberOfDIGs", (long long)result.DIGs.size());
+  if (!bySeed.empty())
+  {
+    addText("GenusBySeed", Join(bySeed));
+  }
+  addCount("Components", evidence.WholeSet.B0);
+  addCount("AnalysedComponents", evidence.AnalysedComponents);
+  addText("GenusByComponent", Join(componentGenera));
+  dig::AppendTopologyRow(table, evidence.Reached, "VoxelGenus");
+  addCount("WholeSetVoxels", (long long)evidence.WholeSet.NumberOfVoxels);
+  addCount("WholeSetEulerCharacteristic", evidence.WholeSet.EulerCharacteristic);
+  addCount("WholeSetB0", evidence.WholeSet.B0);
+  addCount("WholeSetB1", evidence.WholeSet.B1);
+  addCount("WholeSetB2", evidence.WholeSet.B2);
+  addCount("WholeSetGenus", evidence.WholeSet.Genus);
+  if (evidence.HasMesh)
+  {
+    addCount(dig::names::MeshEulerCharacteristic, evidence.Mesh.EulerCharacteristic);
+    addCount(dig::names::MeshComponents, evidence.Mesh.Components);
+    addCount(dig::names::MeshIsClosed, evidence.Mesh.IsClosed ? 1 : 0);
+    addCount(dig::names::MeshIsManifold, evidence.Mesh.IsManifold ? 1 : 0);
+    addCount(dig::names::MeshGenus, evidence.Mesh.Genus);
+    addText(dig::names::MeshTopologyNote, evidence.Mesh.Note);
+  }
+  if (evidence.TopologyPreserved != -2)
+  {
+    addCount(TopologyPreservedField, evidence.TopologyPreserved);
+    addText(TopologyPreservedNoteField, evidence.TopologyPreservedNote);
+  }
+  auto agrees = NamedArray<vtkIntArray>("Agrees");
+  agrees->InsertNextValue(verdict.Agrees);
+  table->AddColumn(agrees);
+  addText("TopologyNote", verdict.Note);
+  this->Genus = int(verdict.Genus);
+}
 
 int vtkDIGExtract::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkDataSet* image = vtkDataSet::GetData(inputVector[0]);
-  vtkPolyData* digsOut = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* graphOut = vtkPolyData::GetData(outputVector, 1);
-  vtkTable* table = vtkTable::GetData(outputVector, 2);
-  digsOut->Initialize();
-  graphOut->Initialize();
-  table->Initialize();
-  this->Genus = this->Handles = this->NumberOfLevels = this->NumberOfDIGs = -1;
+  vtkDataSet* data = vtkDataSet::GetData(inputVector[0]);
+  vtkPolyData* digsOut = vtkPolyData::GetData(outputVector, DIGsPort);
+  vtkPolyData* graphOut = vtkPolyData::GetData(outputVector, LevelGraphPort);
+  vtkTable* table = vtkTable::GetData(outputVector, TopologyPort);
+  vtkPolyData* loopsOut = vtkPolyData::GetData(outputVector, HandleLoopsPort);
+  vtkPolyData* articulationOut = vtkPolyData::GetData(outputVector, ArticulationPort);
+  for (vtkDataObject* output : { static_cast<vtkDataObject*>(digsOut),
+         static_cast<vtkDataObject*>(graphOut), static_cast<vtkDataObject*>(table),
+         static_cast<vtkDataObject*>(loopsOut), static_cast<vtkDataObject*>(articulationOut) })
+  {
+    output->Initialize();
+  }
+  this->Genus = this->Handles = this->NumberOfLevels = this->NumberOfDIGs =
+    this->NumberOfHandleLoops = -1;
   if (dig::IsQuietEmptyRank())
   {
     return 1; // rank 0 holds the voxels of a distributed run (digParallel.h)
   }
 
-  dig::VoxelSet all;
-  double xi = 0.0;
-  std::string error;
-  if (!dig::ReadVoxelSet(image, all, xi, error))
+  Input input;
+  if (!this->ReadInput(data, input))
   {
-    vtkErrorMacro("DIGExtract: " << error << ".");
     return 1;
   }
-  std::vector<std::int32_t> allDistances;
-  if (!dig::GatherVoxelValues(image, dig::names::GeodesicDistance, all.Keys, allDistances))
-  {
-    vtkErrorMacro("DIGExtract: the input has no int32 cell array 'GeodesicDistance': apply "
-                  "GeodesicBFS first.");
-    return 1;
-  }
-  // The DIGs live on the reached voxels.
-  dig::VoxelSet reached;
-  std::vector<std::int32_t> distances;
-  for (std::size_t i = 0; i < all.Size(); ++i)
-  {
-    if (allDistances[i] >= 0)
-    {
-      reached.PushBack(all.Keys[i], all.Labels[i], all.TriangleIds[i], all.Axes[i]);
-      distances.push_back(allDistances[i]);
-    }
-  }
-  if (reached.Empty())
-  {
-    vtkErrorMacro("DIGExtract: no voxel has a geodesic distance (GeodesicDistance is -1 everywhere).");
-    return 1;
-  }
-
   dig::DIGExtractor extractor;
   extractor.Tau = this->Tau;
   extractor.FirstLevel = this->FirstLevel;
   extractor.LastLevel = this->LastLevel;
   extractor.ExplicitDistances = this->Distances;
+  extractor.EventPersistence = this->EventPersistence;
+  extractor.ComputeHandleLoops = this->ComputeHandleLoops != 0;
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.8);
   dig::DIGExtractResult result;
-  if (!extractor.Execute(reached, distances, result, hooks))
+  if (!extractor.Execute(input.Reached, input.Distances, result, hooks))
   {
     vtkWarningMacro("DIGExtract: aborted.");
     return 1;
@@ -165,159 +604,19 @@ int vtkDIGExtract::RequestData(
   if (result.Distances.empty())
   {
     vtkWarningMacro("DIGExtract: no level lies within the geodesic distances 0 .. "
-      << *std::max_element(distances.begin(), distances.end()) << " (Tau " << this->Tau << ").");
+      << *std::max_element(input.Distances.begin(), input.Distances.end()) << " (Tau " << this->Tau
+      << ").");
   }
-
-  // Port 0: DIG voxels and walks.
-  {
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> verts, lines;
-    auto level = NamedArray<vtkIntArray>("Level");
-    auto distance = NamedArray<vtkIntArray>("Distance");
-    auto component = NamedArray<vtkIntArray>("ComponentId");
-    auto label = NamedArray<vtkUnsignedCharArray>("VoxelLabel");
-    auto cellLevel = NamedArray<vtkIntArray>("Level");
-    auto cellComponent = NamedArray<vtkIntArray>("ComponentId");
-    auto cellClosed = NamedArray<vtkUnsignedCharArray>("IsClosed");
-    auto cellMinimal = NamedArray<vtkUnsignedCharArray>("IsZeroMinimal");
-    auto cellSize = NamedArray<vtkIdTypeArray>("NumberOfVoxels");
-    auto cellReplacements = NamedArray<vtkIdTypeArray>("SteinerReplacements");
-    std::vector<vtkIdType> pointOf(reached.Size(), -1);
-    auto addCellValues = [&](const dig::DIGCurve& dig, int id) {
-      cellLevel->InsertNextValue(dig.Level);
-      cellComponent->InsertNextValue(id);
-      cellClosed->InsertNextValue(dig.Closed ? 1 : 0);
-      cellMinimal->InsertNextValue(dig.ZeroMinimal ? 1 : 0);
-      cellSize->InsertNextValue(vtkIdType(dig.Voxels.size()));
-      cellReplacements->InsertNextValue(vtkIdType(dig.SteinerReplacements));
-    };
-    for (std::size_t d = 0; d < result.DIGs.size(); ++d)
-    {
-      const dig::DIGCurve& dig = result.DIGs[d];
-      for (std::int64_t v : dig.Voxels)
-      {
-        const auto c = dig::UnpackVoxel(reached.Keys[std::size_t(v)]);
-        const vtkIdType p = points->InsertNextPoint(c[0] / xi, c[1] / xi, c[2] / xi);
-        pointOf[std::size_t(v)] = p;
-        level->InsertNextValue(dig.Level);
-        distance->InsertNextValue(dig.Distance);
-        component->InsertNextValue(int(d));
-        label->InsertNextValue(reached.Labels[std::size_t(v)]);
-        verts->InsertNextCell(1, &p);
-        addCellValues(dig, int(d));
-      }
-    }
-    // Lines come after the vertices in vtkPolyData's cell order.
-    for (std::size_t d = 0; d < result.DIGs.size(); ++d)
-    {
-      const dig::DIGCurve& dig = result.DIGs[d];
-      for (std::size_t w = 0; w < dig.Walks.size(); ++w)
-      {
-        const auto& walk = dig.Walks[w];
-        const bool close = w == 0 && dig.WalkClosed;
-        if (walk.size() < 2)
-        {
-          continue;
-        }
-        lines->InsertNextCell(vtkIdType(walk.size() + (close ? 1 : 0)));
-        for (std::int64_t v : walk)
-        {
-          lines->InsertCellPoint(pointOf[std::size_t(v)]);
-        }
-        if (close)
-        {
-          lines->InsertCellPoint(pointOf[std::size_t(walk.front())]);
-        }
-        addCellValues(dig, int(d));
-      }
-    }
-    digsOut->SetPoints(points);
-    digsOut->SetVerts(verts);
-    digsOut->SetLines(lines);
-    digsOut->GetPointData()->AddArray(level);
-    digsOut->GetPointData()->AddArray(distance);
-    digsOut->GetPointData()->AddArray(component);
-    digsOut->GetPointData()->AddArray(label);
-    digsOut->GetPointData()->SetActiveScalars("Level");
-    for (vtkDataArray* a : { static_cast<vtkDataArray*>(cellLevel), static_cast<vtkDataArray*>(cellComponent),
-           static_cast<vtkDataArray*>(cellClosed), static_cast<vtkDataArray*>(cellMinimal),
-           static_cast<vtkDataArray*>(cellSize), static_cast<vtkDataArray*>(cellReplacements) })
-    {
-      digsOut->GetCellData()->AddArray(a);
-    }
-  }
-
-  // Port 1: the level graph.
-  {
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> lines;
-    auto level = NamedArray<vtkIntArray>("Level");
-    auto distance = NamedArray<vtkIntArray>("Distance");
-    auto size = NamedArray<vtkIdTypeArray>("Size");
-    auto kind = NamedArray<vtkUnsignedCharArray>("NodeKind");
-    for (const auto& node : result.Nodes)
-    {
-      points->InsertNextPoint(node.Centroid[0] / xi, node.Centroid[1] / xi, node.Centroid[2] / xi);
-      level->InsertNextValue(node.Level);
-      distance->InsertNextValue(node.Distance);
-      size->InsertNextValue(vtkIdType(node.Size));
-      kind->InsertNextValue(node.DIG >= 0 ? 0 : 1);
-    }
-    for (const auto& edge : result.Edges)
-    {
-      const vtkIdType ids[2] = { edge.first, edge.second };
-      lines->InsertNextCell(2, ids);
-    }
-    graphOut->SetPoints(points);
-    graphOut->SetLines(lines);
-    graphOut->GetPointData()->AddArray(level);
-    graphOut->GetPointData()->AddArray(distance);
-    graphOut->GetPointData()->AddArray(size);
-    graphOut->GetPointData()->AddArray(kind);
-    graphOut->GetPointData()->SetActiveScalars("Level"); // ParaView colours it by Level on Show
-  }
-
-  // Port 2: the topology table, with the independent check beside it.
-  {
-    const dig::VoxelTopologyResult voxelTopology = dig::VoxelTopology().Compute(reached);
-    std::ostringstream levels;
-    for (std::size_t i = 0; i < result.ArticulationDistances.size(); ++i)
-    {
-      levels << (i ? "," : "") << result.ArticulationDistances[i];
-    }
-    auto addColumn = [table](vtkAbstractArray* column) { table->AddColumn(column); };
-    auto genus = NamedArray<vtkIdTypeArray>("Genus");
-    genus->InsertNextValue(vtkIdType(result.Genus));
-    auto handles = NamedArray<vtkIdTypeArray>("Handles");
-    handles->InsertNextValue(vtkIdType(result.PaperHandles));
-    auto splits = NamedArray<vtkIdTypeArray>("SplitEvents");
-    splits->InsertNextValue(vtkIdType(result.SplitEvents));
-    auto merges = NamedArray<vtkIdTypeArray>("MergeEvents");
-    merges->InsertNextValue(vtkIdType(result.MergeEvents));
-    auto articulation = NamedArray<vtkStringArray>("ArticulationLevels");
-    articulation->InsertNextValue(levels.str());
-    auto levelCount = NamedArray<vtkIdTypeArray>("NumberOfLevels");
-    levelCount->InsertNextValue(vtkIdType(result.Distances.size()));
-    auto digCount = NamedArray<vtkIdTypeArray>("NumberOfDIGs");
-    digCount->InsertNextValue(vtkIdType(result.DIGs.size()));
-    for (vtkAbstractArray* column : { static_cast<vtkAbstractArray*>(genus),
-           static_cast<vtkAbstractArray*>(handles), static_cast<vtkAbstractArray*>(splits),
-           static_cast<vtkAbstractArray*>(merges), static_cast<vtkAbstractArray*>(articulation),
-           static_cast<vtkAbstractArray*>(levelCount), static_cast<vtkAbstractArray*>(digCount) })
-    {
-      addColumn(column);
-    }
-    dig::AppendTopologyRow(table, voxelTopology, "VoxelGenus");
-    auto agrees = NamedArray<vtkIntArray>("Agrees");
-    agrees->InsertNextValue(voxelTopology.Genus >= 0 && voxelTopology.Genus == result.Genus ? 1 : 0);
-    addColumn(agrees);
-  }
-  this->Genus = int(result.Genus);
+  this->FillDIGs(input, result, digsOut);
+  this->FillLevelGraph(input, result, graphOut);
+  this->FillHandleLoops(input, result, loopsOut);
+  this->FillArticulationPoints(input, result, articulationOut);
+  this->UpdateProgress(0.85);
+  this->FillTopology(data, input, result, table);
   this->Handles = int(result.PaperHandles);
   this->NumberOfLevels = int(result.Distances.size());
   this->NumberOfDIGs = int(result.DIGs.size());
+  this->NumberOfHandleLoops = int(result.HandleLoops.size());
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -334,8 +633,11 @@ void vtkDIGExtract::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << d;
   }
   os << "\n";
+  os << indent << "EventPersistence: " << this->EventPersistence << "\n";
+  os << indent << "ComputeHandleLoops: " << this->ComputeHandleLoops << "\n";
   os << indent << "Genus: " << this->Genus << "\n";
   os << indent << "Handles: " << this->Handles << "\n";
   os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
   os << indent << "NumberOfDIGs: " << this->NumberOfDIGs << "\n";
+  os << indent << "NumberOfHandleLoops: " << this->NumberOfHandleLoops << "\n";
 }

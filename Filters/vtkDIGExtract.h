@@ -2,24 +2,48 @@
 /**
  * @class vtkDIGExtract
  * @brief Discrete iso-contour geodesics of a GeodesicBFS output, their level graph and the
- * topology they reveal (genus, the paper's handles, split and merge events).
+ * topology they reveal (genus, handle loops, the paper's handle pairs, articulation points).
  *
- * Input: a vtkGeodesicBFS output (cell arrays GeodesicDistance, VoxelLabel, FunctionalAxis).
+ * Input: a vtkGeodesicBFS output (voxel arrays GeodesicDistance, VoxelLabel, FunctionalAxis).
  * Levels: k * `Tau` for k = `FirstLevel` .. `LastLevel` (-1: up to the largest distance), or
- * the explicit `Distances` when any are given. See dig::DIGExtractor for the exact rules of
- * components, thinning, walks, 0-minimality and the level graph.
+ * the explicit `Distances` when any are given. See dig::DIGExtractor (digDIGExtract.h) for the
+ * passes: layers, level graph, events, thinning, Lemma 2 replacement, walks, the paper's handle
+ * rule, handle loops.
  *
- * Output port 0, vtkPolyData of DIGs: a point per DIG voxel (its centre), a vertex cell per
+ * Output port 0 (`DIGs`), vtkPolyData: a point per DIG voxel (its centre), a vertex cell per
  * voxel and a polyline per walk (closed DIGs repeat their first point). Point arrays `Level`,
  * `Distance`, `ComponentId`, `VoxelLabel`; cell arrays `Level`, `ComponentId`, `IsClosed`,
- * `IsZeroMinimal`, `NumberOfVoxels`, `SteinerReplacements` (Lemma 2) on vertices and lines alike.
- * Output port 1, vtkPolyData level graph: a point per node at its voxels' centroid, a line per
- * edge; point arrays `Level`, `Distance`, `Size`, `NodeKind` (0 DIG, 1 band). On both polydata
- * outputs `Level` is the active point scalars, so ParaView colours them by level on Show.
- * Output port 2, vtkTable, one row: `Genus` (cycle rank of the level graph), `Handles` (the
- * paper's rule), `SplitEvents`, `MergeEvents`, `ArticulationLevels` (distances, text),
- * `NumberOfLevels`, `NumberOfDIGs`, then `B0`, `B1`, `B2`, `EulerCharacteristic` and `VoxelGenus`
- * of VoxelTopology on the same (reached) voxels, and `Agrees` (Genus == VoxelGenus).
+ * `IsZeroMinimal`, `NumberOfVoxels`, `SteinerReplacements` (Lemma 2) and `HandlePair` (the
+ * paper's handle group, -1 for none) on vertices and lines alike.
+ *
+ * Output port 1 (`LevelGraph`), vtkPolyData: a point per node at its voxels' centroid, a line
+ * per edge (one per connected contact, so two nodes may have several). Point arrays `Level`,
+ * `Distance`, `Size`, `NodeKind` (0 DIG, 1 band), `EulerCharacteristic`, `NodeGenus` (the
+ * node's own genus), `GraphComponent`, `Pruned` (on a branch that EventPersistence removed),
+ * `Splits`, `Merges`; cell arrays `ContactEulerCharacteristic`, `ContactPoints`.
+ *
+ * Output port 2 (`Topology`), vtkTable, one row: `Genus` (-1 unknown) = `LevelGraphCycleRank` +
+ * `NodeGenus`; `Handles` (the paper's rule) and `HandlePairLevels`; `HandleLoops` (how many);
+ * `SplitEvents`, `MergeEvents`, `ArticulationLevels` (their distances), `EventPersistence`;
+ * `NumberOfLevels`, `NumberOfDIGs`; `GenusBySeed` when more than one seed was given (the genus
+ * read from each seed alone); `Components` (of the whole voxel set), `AnalysedComponents`
+ * (reached in full), `GenusByComponent`; VoxelTopology's `NumberOfVoxels`,
+ * `EulerCharacteristic`, `B0`, `B1`, `B2`, `VoxelGenus`, ... of the reached voxels and
+ * `WholeSet*` of all voxels; the mesh's own topology (`Mesh*`) and GracefulRepair's
+ * `TopologyPreserved` when the input carries them; `Agrees` (1 verified, 0 disagrees, -1
+ * unknown) and `TopologyNote` (why, per dig::JudgeTopology).
+ *
+ * Output port 3 (`HandleLoops`), vtkPolyData: one closed polyline of voxel centres per unit of
+ * genus (dig::HandleLoopFinder), the first point repeated at the end; cell arrays `HandleId`,
+ * `Length` (voxels, i.e. 26-steps around the loop) and `Source` (0: the DIGs' level graph, 1: the
+ * same seed at Tau 1, k >= 2: further seed k - 1); point array `HandleId`.
+ *
+ * Output port 4 (`ArticulationPoints`), vtkPolyData: a vertex per split or merge event node of
+ * the simplified level graph, at its centroid; point arrays `Distance`, `Level`, `Splits`,
+ * `Merges`, `NodeId`.
+ *
+ * On the polydata outputs `Level` (`HandleId` on the loops) is the active point scalars.
+ * @sa dig::DIGExtractor
  */
 #ifndef vtkDIGExtract_h
 #define vtkDIGExtract_h
@@ -30,8 +54,14 @@
 
 #include <vector>
 
+class vtkDataSet;
 class vtkPolyData;
 class vtkTable;
+
+namespace dig
+{
+struct DIGExtractResult;
+}
 
 class DIGFILTERS_EXPORT vtkDIGExtract : public vtkAlgorithm
 {
@@ -65,20 +95,38 @@ public:
   int GetNumberOfDistances() const { return int(this->Distances.size()); }
   ///@}
 
+  ///@{
+  /// A split event counts only when the branch it opens lives at least this many distance
+  /// units; -1 (default) for 2 * Tau.
+  vtkSetClampMacro(EventPersistence, int, -1, VTK_INT_MAX);
+  vtkGetMacro(EventPersistence, int);
+  ///@}
+
+  ///@{
+  /// Build the handle loops (port 3). Default on.
+  vtkSetMacro(ComputeHandleLoops, vtkTypeBool);
+  vtkGetMacro(ComputeHandleLoops, vtkTypeBool);
+  vtkBooleanMacro(ComputeHandleLoops, vtkTypeBool);
+  ///@}
+
   /// The GeodesicBFS output to read, without a pipeline connection.
   void SetInputData(vtkDataObject* input) { this->SetInputDataObject(0, input); }
 
   vtkPolyData* GetDIGs();
   vtkPolyData* GetLevelGraph();
   vtkTable* GetTopology();
+  vtkPolyData* GetHandleLoops();
+  vtkPolyData* GetArticulationPoints();
 
   ///@{
   /// Key numbers of the Topology table of the last execution, for ParaView's information-only
-  /// properties (the panel cannot show a table cell); -1 before a successful execution.
+  /// properties (the panel cannot show a table cell); -1 before a successful execution (and
+  /// Genus -1 when unknown).
   vtkGetMacro(Genus, int);
   vtkGetMacro(Handles, int);
   vtkGetMacro(NumberOfLevels, int);
   vtkGetMacro(NumberOfDIGs, int);
+  vtkGetMacro(NumberOfHandleLoops, int);
   ///@}
 
 protected:
@@ -87,22 +135,37 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkTypeBool ProcessRequest(
+    vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   int Tau = 5;
   int FirstLevel = 1;
   int LastLevel = -1;
   std::vector<int> Distances;
+  int EventPersistence = -1;
+  vtkTypeBool ComputeHandleLoops = 1;
 
   int Genus = -1;
   int Handles = -1;
   int NumberOfLevels = -1;
   int NumberOfDIGs = -1;
+  int NumberOfHandleLoops = -1;
 
 private:
   vtkDIGExtract(const vtkDIGExtract&) = delete;
   void operator=(const vtkDIGExtract&) = delete;
+
+  struct Input;
+  bool ReadInput(vtkDataSet* data, Input& input);
+  void FillDIGs(const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output);
+  void FillLevelGraph(const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output);
+  void FillHandleLoops(
+    const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output);
+  void FillArticulationPoints(
+    const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output);
+  void FillTopology(
+    vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result, vtkTable* table);
 };
 
 #endif

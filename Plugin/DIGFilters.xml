@@ -323,11 +323,16 @@
         thinned (voxels not needed to separate the levels are removed while connectivity and end
         points are kept), walked into polylines, and measured: IsClosed (it goes around a loop),
         IsZeroMinimal (its projection on the functional planes has no simple pixel). The level
-        graph joins the DIG components and the components of the bands between levels that
-        touch; its cycle rank is the Genus of the table (port 2), beside the paper's handle rule
-        (Handles), the split and merge events, the articulation levels and the voxel set's own
-        Betti numbers (B0, B1, B2, EulerCharacteristic, VoxelGenus, Agrees). Genus, Handles
-        and NumberOfLevels (NumberOfDIGs under advanced) are also shown, read only, in the
+        graph (port 1) has a node per piece of every level and of every band between levels and
+        an edge per connected contact between two pieces. The Topology table (port 2) gives the
+        Genus (the level graph's cycle rank plus the pieces' own genus, exact on a closed voxel
+        shell from any seed and Tau; -1 with the reason in TopologyNote where it is unknown),
+        the paper's handle rule (Handles, and HandlePair on the DIGs it pairs), split and merge
+        events after removing branches shorter than EventPersistence, the voxel set's own Betti
+        numbers, the mesh's topology, and Agrees (1 verified, 0 disagrees, -1 unknown). Port 3
+        holds one closed loop of voxels per unit of genus (HandleLoops), port 4 the level-graph
+        nodes of the split and merge events (ArticulationPoints). Genus, Handles and
+        NumberOfLevels (NumberOfDIGs under advanced) are also shown, read only, in the
         Properties panel after Apply. The DIGs and the level graph are coloured by Level.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -362,6 +367,19 @@
         <Documentation>
           Explicit level distances; when any are given they replace the Tau levels.
         </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="EventPersistence" command="SetEventPersistence"
+        number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1" />
+        <Documentation>
+          A split event counts only when the branch it opens lives at least this many distance
+          units (branches that meet again, the handles, always count); -1 for 2 * Tau.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeHandleLoops" command="SetComputeHandleLoops"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Build the HandleLoops output (port 3): one closed loop per unit of genus.</Documentation>
       </IntVectorProperty>
       <!-- The table's key numbers in the Properties panel: information-only properties are
            hidden unless panel_visibility is given (5.11 vtkSMProperty::ReadXMLAttributes
@@ -403,8 +421,16 @@
       <OutputPort name="DIGs" index="0" />
       <OutputPort name="LevelGraph" index="1" />
       <OutputPort name="Topology" index="2" />
+      <OutputPort name="HandleLoops" index="3" />
+      <OutputPort name="ArticulationPoints" index="4" />
       <Hints>
         <ShowInMenu category="DIG" />
+        <!-- The handle loops as thick lines in a colour of their own, the articulation points
+             as large points (Plugin/vtkDIGPipelineController.h applies these on Show). -->
+        <DIGRepresentation port="3" ColorArrayName="" LineWidth="5" RenderLinesAsTubes="1"
+          AmbientColor="0.85 0.1 0.65" DiffuseColor="0.85 0.1 0.65" />
+        <DIGRepresentation port="4" ColorArrayName="" PointSize="12" RenderPointsAsSpheres="1"
+          AmbientColor="1.0 0.6 0.0" DiffuseColor="1.0 0.6 0.0" />
         <!-- GUI: the Topology table opens in a spreadsheet; DIGs and level graph stay in the
              render view. -->
         <View type="SpreadSheetView" port="2" />

@@ -46,6 +46,61 @@ void MakeVoxelLabelCategorical(vtkSMProxy* representation)
   lut->UpdateVTKObjects();
 }
 
+// `<DIGRepresentation port="N" LineWidth="5" .../>` hints: display properties for the
+// representations of output port N (the handle loops as thick lines of their own colour).
+// ColorArrayName="" turns scalar colouring off, so the solid colours show.
+void ApplyRepresentationHints(vtkSMProxy* representation)
+{
+  vtkSMProperty* input = representation->GetProperty("Input");
+  vtkSMProxy* producer = input ? vtkSMPropertyHelper(input).GetAsProxy() : nullptr;
+  vtkPVXMLElement* hints = producer ? producer->GetHints() : nullptr;
+  if (!hints)
+  {
+    return;
+  }
+  const unsigned int port = vtkSMPropertyHelper(input).GetOutputPort();
+  for (unsigned int i = 0; i < hints->GetNumberOfNestedElements(); ++i)
+  {
+    vtkPVXMLElement* hint = hints->GetNestedElement(i);
+    int hintPort = -1;
+    if (std::strcmp(hint->GetName(), "DIGRepresentation") != 0 ||
+      !hint->GetScalarAttribute("port", &hintPort) || hintPort != int(port))
+    {
+      continue;
+    }
+    const char* colorArray = hint->GetAttribute("ColorArrayName");
+    if (colorArray && !*colorArray)
+    {
+      vtkSMPVRepresentationProxy::SetScalarColoring(representation, nullptr, 0);
+    }
+    for (const char* name : { "LineWidth", "PointSize" })
+    {
+      double value;
+      if (representation->GetProperty(name) && hint->GetScalarAttribute(name, &value))
+      {
+        vtkSMPropertyHelper(representation, name).Set(value);
+      }
+    }
+    for (const char* name : { "RenderLinesAsTubes", "RenderPointsAsSpheres" })
+    {
+      int value;
+      if (representation->GetProperty(name) && hint->GetScalarAttribute(name, &value))
+      {
+        vtkSMPropertyHelper(representation, name).Set(value);
+      }
+    }
+    for (const char* name : { "AmbientColor", "DiffuseColor" })
+    {
+      double colour[3];
+      if (representation->GetProperty(name) && hint->GetVectorAttribute(name, 3, colour) == 3)
+      {
+        vtkSMPropertyHelper(representation, name).Set(colour, 3);
+      }
+    }
+    representation->UpdateVTKObjects();
+  }
+}
+
 // Registered when the plugin library is loaded (GUI, pvpython, pvbatch alike).
 class vtkDIGControllerFactory : public vtkObjectFactory
 {
@@ -97,6 +152,7 @@ bool vtkDIGPipelineController::RegisterRepresentationProxy(vtkSMProxy* proxy)
   {
     return false;
   }
+  ApplyRepresentationHints(proxy);
   if (dig && vtkSMPVRepresentationProxy::GetUsingScalarColoring(proxy))
   {
     const char* array = vtkSMPropertyHelper(proxy, "ColorArrayName").GetInputArrayNameToProcess();

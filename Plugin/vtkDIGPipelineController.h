@@ -12,6 +12,12 @@
  * active-scalars default once the representation type is final, and makes the `VoxelLabel`
  * colour map categorical (naive, Steiner) the first time it is made.
  *
+ * Producers may also give display properties per output port with
+ * `<DIGRepresentation port="N" LineWidth="5" RenderLinesAsTubes="1" AmbientColor="r g b"
+ * DiffuseColor="r g b" PointSize="12" RenderPointsAsSpheres="1" ColorArrayName=""/>` (any
+ * subset; ColorArrayName="" for a solid colour): DIGExtract's handle loops show as thick lines
+ * of their own colour.
+ *
  * The plugin installs it as an object-factory override of
  * vtkSMParaViewPipelineControllerWithRendering, which the GUI's Apply (pqApplyBehavior) and
  * paraview.simple.Show both instantiate: the same colouring in both.

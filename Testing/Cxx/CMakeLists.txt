@@ -32,7 +32,22 @@ target_link_libraries(MakeDataMeshes PRIVATE DIGTestSupport)
 dig_add_test(TestMeshes TestMeshes.cxx)
 dig_add_test(TestPipeline TestPipeline.cxx LIBRARIES VTK::IOXML VTK::IOGeometry)
 dig_add_test(TestGeodesicBFS TestGeodesicBFS.cxx)
-dig_add_test(TestDIGExtract TestDIGExtract.cxx)
+# The DIGExtract tests share the chain runner and the handle shapes (implicit surfaces).
+add_library(DIGExtractTestSupport STATIC digDIGTestChain.cxx digHandleShapes.cxx)
+target_link_libraries(DIGExtractTestSupport PUBLIC DIGTestSupport GTest::gtest)
+dig_add_test(TestDIGExtract TestDIGExtract.cxx LIBRARIES DIGExtractTestSupport)
+dig_add_test(TestHandleLoops TestHandleLoops.cxx LIBRARIES DIGExtractTestSupport)
+dig_add_test(TestArticulation TestArticulation.cxx LIBRARIES DIGExtractTestSupport)
+# The genus from every seed (issue 12's acceptance): one ctest test per shape, so that they
+# spread over the cores.
+add_executable(TestDIGGenus TestDIGGenus.cxx)
+target_link_libraries(TestDIGGenus PRIVATE DIGExtractTestSupport GTest::gtest_main)
+foreach (shape TwoHandlesSideBySide DoubleTorusWithBothHolesEquidistant GenusThreePretzel
+    GenusFourWithHandlesOfDifferentSizes MugWithAShortThickHandle)
+  add_test(NAME TestDIGGenus.${shape} COMMAND TestDIGGenus --gtest_filter=DIGGenus.${shape})
+  set_tests_properties(TestDIGGenus.${shape} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
+endforeach ()
 
 # dig::GatherPolyData and friends (Filters/digParallel.h): serially (no controller, dummy
 # controller) and on 2 MPI ranks (mpiexec; OpenMPI refuses root without the two variables).

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // DIGExtract: iso-contour geodesics on hand-worked sets, the genus they reveal on closed meshes
-// of known genus, and the paper's figures.
+// of known genus, the paper's figures, and what the topology table says where a genus means
+// nothing or only part of the object was analysed.
+#include "digDIGExtract.h"
+#include "digDIGTestChain.h"
 #include "digImageBridge.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
@@ -9,15 +12,21 @@
 #include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
 
+#include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 #include <vtkVariant.h>
 
 #include <gtest/gtest.h>
@@ -28,104 +37,10 @@
 
 namespace
 {
-struct ChainRun
-{
-  vtkSmartPointer<vtkImageData> Distances;
-  vtkSmartPointer<vtkPolyData> DIGs;
-  vtkSmartPointer<vtkPolyData> Graph;
-  vtkSmartPointer<vtkTable> Table;
-  long long Value(const char* column) const
-  {
-    return this->Table->GetValueByName(0, column).ToLongLong();
-  }
-};
-
-/// The repaired voxel image of a mesh.
-vtkSmartPointer<vtkImageData> Repaired(vtkPolyData* mesh, int resolution, double scaleFactor = 0)
-{
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputData(mesh);
-  if (scaleFactor > 0)
-  {
-    voxelize->SetSizingModeToScaleFactor();
-    voxelize->SetScaleFactor(scaleFactor);
-  }
-  else
-  {
-    voxelize->SetResolution(resolution);
-  }
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceData(mesh);
-  repair->Update();
-  return repair->GetImageDataOutput();
-}
-
-ChainRun Extract(vtkImageData* voxels, const std::array<int, 3>& seed, int tau,
-  const std::vector<int>& distances = {})
-{
-  vtkNew<vtkGeodesicBFS> bfs;
-  bfs->SetInputData(voxels);
-  bfs->SetSeedMode(vtkGeodesicBFS::VOXEL);
-  bfs->SetSeedVoxel(seed[0], seed[1], seed[2]);
-  vtkNew<vtkDIGExtract> extract;
-  extract->SetInputConnection(bfs->GetOutputPort());
-  extract->SetTau(tau);
-  for (int d : distances)
-  {
-    extract->AddDistance(d);
-  }
-  extract->Update();
-  ChainRun run;
-  run.Distances = bfs->GetImageDataOutput();
-  run.DIGs = extract->GetDIGs();
-  run.Graph = extract->GetLevelGraph();
-  run.Table = extract->GetTopology();
-  return run;
-}
-
-/// Four seeds spread over the object by farthest-point sampling: the voxel of least x, then
-/// each time the voxel farthest (Euclidean) from the seeds so far.
-std::vector<std::array<int, 3>> SpreadSeeds(vtkImageData* voxels)
-{
-  dig::VoxelSet set;
-  double xi;
-  std::string error;
-  EXPECT_TRUE(dig::ReadVoxelSet(voxels, set, xi, error));
-  std::vector<std::array<int, 3>> seeds;
-  std::array<int, 3> first{ { std::numeric_limits<int>::max(), 0, 0 } };
-  for (auto key : set.Keys)
-  {
-    const auto c = dig::UnpackVoxel(key);
-    if (c[0] < first[0])
-    {
-      first = { c[0], c[1], c[2] };
-    }
-  }
-  seeds.push_back(first);
-  while (seeds.size() < 4)
-  {
-    double farthest = -1;
-    std::array<int, 3> next{};
-    for (auto key : set.Keys)
-    {
-      const auto c = dig::UnpackVoxel(key);
-      double nearest = std::numeric_limits<double>::max();
-      for (const auto& s : seeds)
-      {
-        const double dx = c[0] - s[0], dy = c[1] - s[1], dz = c[2] - s[2];
-        nearest = std::min(nearest, dx * dx + dy * dy + dz * dz);
-      }
-      if (nearest > farthest)
-      {
-        farthest = nearest;
-        next = { c[0], c[1], c[2] };
-      }
-    }
-    seeds.push_back(next);
-  }
-  return seeds;
-}
+using digtest::ChainRun;
+using digtest::Extract;
+using digtest::Repaired;
+using digtest::SpreadSeeds;
 
 /// Per DIG (ComponentId): its voxel centres in lattice coordinates.
 std::map<int, std::vector<std::array<int, 3>>> DIGVoxels(vtkPolyData* digs, double xi)
@@ -220,7 +135,12 @@ TEST(DIGExtract, PlanarSquareGivesChebyshevRings)
   {
     EXPECT_EQ(entry.second, 1) << "one DIG at level " << entry.first;
   }
-  EXPECT_EQ(run.Value("Genus"), 0);
+  // An open square has no genus: the table says so instead of printing one.
+  EXPECT_EQ(run.Value("Genus"), -1);
+  EXPECT_EQ(run.Value("Agrees"), -1);
+  EXPECT_EQ(run.Value("MeshIsClosed"), 0);
+  EXPECT_NE(run.Text("TopologyNote").find("the mesh has no genus"), std::string::npos)
+    << run.Text("TopologyNote");
 }
 
 TEST(DIGExtract, LevelGraphGenusOfClosedMeshes)
@@ -245,6 +165,7 @@ TEST(DIGExtract, LevelGraphGenusOfClosedMeshes)
           resolution, seedText, tau, genus, run.Value("Handles"), run.Value("SplitEvents"),
           run.Value("MergeEvents"), run.Value("NumberOfDIGs"));
         EXPECT_EQ(run.Value("VoxelGenus"), known.Genus) << known.Name;
+        EXPECT_EQ(run.Value("LevelGraphCycleRank") + run.Value("NodeGenus"), genus);
         if (tau <= 2)
         {
           EXPECT_EQ(genus, known.Genus) << known.Name << " seed " << seedText << " tau " << tau;
@@ -294,7 +215,8 @@ TEST(DIGExtract, DIGVoxelsLieOnTheirLevelAndStayConnected)
       }
       for (const auto& dig : DIGVoxels(run.DIGs, xi))
       {
-        ASSERT_TRUE(Connected26(dig.second)) << known.Name << " tau " << tau << " DIG " << dig.first;
+        ASSERT_TRUE(Connected26(dig.second))
+          << known.Name << " tau " << tau << " DIG " << dig.first;
       }
     }
   }
@@ -341,7 +263,8 @@ TEST(DIGExtract, IcosahedronFigure4OneClosedDIGPerLevelUntilTheFarSide)
           cd->GetArray("NumberOfVoxels")->GetTuple1(c);
       }
     }
-    std::printf("   (count, c closed, m 0-minimal); Lemma 2 replaced %.0f naive voxels\n", replaced);
+    std::printf(
+      "   (count, c closed, m 0-minimal); Lemma 2 replaced %.0f naive voxels\n", replaced);
     // "Until the far side": every level at least one tau short of the largest distance.
     for (int k = 1; (k + 1) * tau <= maximum; ++k)
     {
@@ -413,4 +336,254 @@ TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
     EXPECT_EQ(table->GetValueByName(0, "Genus").ToInt(), 1);
   }
   EXPECT_EQ(results["vtkImageData"], results["vtkPolyData"]);
+}
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, double dx, double dy, double dz)
+{
+  vtkNew<vtkTransform> shift;
+  shift->Translate(dx, dy, dz);
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(mesh);
+  move->SetTransform(shift);
+  move->Update();
+  return move->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> Together(vtkPolyData* a, vtkPolyData* b)
+{
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(a);
+  append->AddInputData(b);
+  append->Update();
+  return append->GetOutput();
+}
+
+/// The voxel of least key (the first in cell order) of an image.
+std::array<int, 3> FirstVoxel(vtkImageData* voxels)
+{
+  const auto c = dig::UnpackVoxel(digtest::ReadVoxels(voxels).Set.Keys.front());
+  return { c[0], c[1], c[2] };
+}
+} // namespace
+
+TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
+{
+  // A sphere and a torus in one mesh; the seed on the sphere. GeodesicBFS seeds the torus too
+  // (SeedEveryComponent), and the DIGs of both give genus 0 + 1.
+  const auto mesh = Together(digtest::MakeSphere(), Translated(digtest::MakeTorus(), 4, 0, 0));
+  const auto voxels = Repaired(mesh, 96);
+  const ChainRun run = Extract(voxels, FirstVoxel(voxels), 2);
+  EXPECT_EQ(run.Value("Genus"), 1);
+  EXPECT_EQ(run.Value("Components"), 2);
+  EXPECT_EQ(run.Value("AnalysedComponents"), 2);
+  EXPECT_EQ(run.Text("GenusByComponent"), "0,1");
+  EXPECT_EQ(run.Value("MeshGenus"), 1);
+  EXPECT_EQ(run.Value("Agrees"), 1) << run.Text("TopologyNote");
+  EXPECT_EQ(run.Value("HandleLoops"), 1);
+  // Two tori: genus 2, one per torus.
+  const auto tori =
+    Repaired(Together(digtest::MakeTorus(), Translated(digtest::MakeTorus(), 4, 0, 0)), 96);
+  const ChainRun both = Extract(tori, FirstVoxel(tori), 2);
+  EXPECT_EQ(both.Value("Genus"), 2);
+  EXPECT_EQ(both.Text("GenusByComponent"), "1,1");
+  EXPECT_EQ(both.Value("Agrees"), 1) << both.Text("TopologyNote");
+}
+
+TEST(DIGExtractPieces, APartAnalysedIsNeverVerified)
+{
+  const auto mesh = Together(digtest::MakeTorus(), Translated(digtest::MakeTorus(), 4, 0, 0));
+  const auto voxels = Repaired(mesh, 96);
+  // One seed, and no seed for the other torus: the DIGs cover one torus only.
+  vtkNew<vtkGeodesicBFS> bfs;
+  bfs->SetInputData(voxels);
+  bfs->SeedEveryComponentOff();
+  vtkNew<vtkDIGExtract> extract;
+  extract->SetInputConnection(bfs->GetOutputPort());
+  extract->SetTau(2);
+  extract->Update();
+  vtkTable* table = extract->GetTopology();
+  EXPECT_EQ(table->GetValueByName(0, "Genus").ToInt(), -1);
+  EXPECT_EQ(table->GetValueByName(0, "Agrees").ToInt(), -1);
+  EXPECT_EQ(table->GetValueByName(0, "Components").ToInt(), 2);
+  EXPECT_EQ(table->GetValueByName(0, "AnalysedComponents").ToInt(), 1);
+  // The reached part's numbers beside the whole set's.
+  EXPECT_EQ(table->GetValueByName(0, "VoxelGenus").ToInt(), 1);
+  EXPECT_EQ(table->GetValueByName(0, "WholeSetGenus").ToInt(), 2);
+  const std::string note = table->GetValueByName(0, "TopologyNote").ToString();
+  EXPECT_NE(note.find("only 1 of 2 voxel components"), std::string::npos) << note;
+  EXPECT_EQ(extract->GetGenus(), -1);
+  // A cut-off leaves part of the one component without distances: not verified either.
+  const auto torus = Repaired(digtest::MakeTorus(), 96);
+  vtkNew<vtkGeodesicBFS> cut;
+  cut->SetInputData(torus);
+  cut->SetMaximumDistance(30);
+  extract->SetInputConnection(cut->GetOutputPort());
+  extract->Update();
+  EXPECT_EQ(extract->GetTopology()->GetValueByName(0, "Genus").ToInt(), -1);
+  EXPECT_EQ(extract->GetTopology()->GetValueByName(0, "AnalysedComponents").ToInt(), 0);
+}
+
+TEST(DIGExtractUnknown, NoGenusWhereItMeansNothing)
+{
+  const auto torus = Repaired(digtest::MakeTorus(), 64);
+  const auto seed = FirstVoxel(torus);
+  // No level at all.
+  const ChainRun none = Extract(torus, seed, 100000);
+  EXPECT_EQ(none.Value("NumberOfLevels"), 0);
+  EXPECT_EQ(none.Value("Genus"), -1);
+  EXPECT_EQ(none.Value("Agrees"), -1);
+  EXPECT_NE(none.Text("TopologyNote").find("no DIG level"), std::string::npos);
+  EXPECT_EQ(none.Value("VoxelGenus"), 1);
+
+  // Distances that are not 26-path lengths (6-paths): levels of non-consecutive layers touch.
+  vtkNew<vtkGeodesicBFS> bfs;
+  bfs->SetInputData(torus);
+  bfs->SetConnectivity(6);
+  vtkNew<vtkDIGExtract> extract;
+  extract->SetInputConnection(bfs->GetOutputPort());
+  extract->SetTau(1);
+  extract->Update();
+  EXPECT_EQ(extract->GetTopology()->GetValueByName(0, "Genus").ToInt(), -1);
+  EXPECT_NE(extract->GetTopology()->GetValueByName(0, "TopologyNote").ToString().find("26-path"),
+    std::string::npos);
+
+  // An open sphere (a cap cut off) and a non-manifold mesh (a fin on a sphere's edge).
+  auto sphere = digtest::MakeSphere(2000);
+  vtkNew<vtkCellArray> kept;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < sphere->GetNumberOfCells(); ++c)
+  {
+    sphere->GetCellPoints(c, ids);
+    double p[3];
+    sphere->GetPoint(ids->GetId(0), p);
+    if (p[2] < 0.9)
+    {
+      kept->InsertNextCell(ids);
+    }
+  }
+  vtkNew<vtkPolyData> open;
+  open->SetPoints(sphere->GetPoints());
+  open->SetPolys(kept);
+  vtkNew<vtkPolyData> finned;
+  finned->DeepCopy(sphere);
+  sphere->GetCellPoints(0, ids);
+  double a[3], b[3];
+  sphere->GetPoint(ids->GetId(0), a);
+  sphere->GetPoint(ids->GetId(1), b);
+  const vtkIdType tip =
+    finned->GetPoints()->InsertNextPoint(2 * a[0] - 0.5 * (a[0] + b[0]) + 0.0, 2 * a[1], 2 * a[2]);
+  const vtkIdType fin[3] = { ids->GetId(0), ids->GetId(1), tip };
+  finned->GetPolys()->InsertNextCell(3, fin);
+  for (vtkPolyData* mesh : { static_cast<vtkPolyData*>(open), static_cast<vtkPolyData*>(finned) })
+  {
+    const auto voxels = Repaired(mesh, 64);
+    const ChainRun run = Extract(voxels, FirstVoxel(voxels), 2);
+    EXPECT_EQ(run.Value("Genus"), -1);
+    EXPECT_EQ(run.Value("Agrees"), -1);
+    EXPECT_EQ(run.Value("MeshGenus"), -1);
+    EXPECT_NE(run.Text("TopologyNote").find("the mesh has no genus"), std::string::npos)
+      << run.Text("TopologyNote");
+  }
+}
+
+TEST(DIGExtractUnknown, JudgeTopologyInOrderOfReasons)
+{
+  dig::DIGExtractResult digs;
+  digs.Distances = { 2, 4 };
+  digs.Genus = 1;
+  digs.CycleRank = 1;
+  dig::TopologyEvidence evidence;
+  evidence.DIGs = &digs;
+  evidence.Reached.B0 = evidence.Reached.B2 = 1;
+  evidence.Reached.B1 = 2;
+  evidence.Reached.Genus = 1;
+  evidence.WholeSet = evidence.Reached;
+  evidence.AnalysedComponents = 1;
+  EXPECT_EQ(dig::JudgeTopology(evidence).Agrees, 1);
+  EXPECT_EQ(dig::JudgeTopology(evidence).Genus, 1);
+  // The mesh's topology: the same (verified), then GracefulRepair says it was not preserved.
+  evidence.HasMesh = true;
+  evidence.Mesh.Components = 1;
+  evidence.Mesh.Genus = 1;
+  evidence.Mesh.EulerCharacteristic = 0;
+  evidence.Reached.EulerCharacteristic = 0;
+  EXPECT_EQ(dig::JudgeTopology(evidence).Agrees, 1) << dig::JudgeTopology(evidence).Note;
+  evidence.TopologyPreserved = 0;
+  evidence.TopologyPreservedNote = "B1 2 where the mesh gives 2, B2 2 where the mesh gives 1";
+  dig::TopologyVerdict verdict = dig::JudgeTopology(evidence);
+  EXPECT_EQ(verdict.Agrees, 0);
+  EXPECT_EQ(verdict.Genus, 1);
+  EXPECT_NE(verdict.Note.find("B2 2 where the mesh gives 1"), std::string::npos) << verdict.Note;
+  evidence.TopologyPreserved = 1;
+  // A mesh of another genus than the voxel set's: disagrees even without GracefulRepair's say.
+  evidence.Mesh.Genus = 2;
+  evidence.Mesh.EulerCharacteristic = -2;
+  EXPECT_EQ(dig::JudgeTopology(evidence).Agrees, 0);
+  evidence.Mesh.Genus = 1;
+  evidence.Mesh.EulerCharacteristic = 0;
+  // The DIGs reading another genus than the voxel set's.
+  digs.Genus = 2;
+  EXPECT_EQ(dig::JudgeTopology(evidence).Agrees, 0);
+  digs.Genus = 1;
+  // Unknown: voxel set not closed shells, part unreached, open mesh, no level, not exact.
+  evidence.Reached.Genus = -1;
+  EXPECT_EQ(dig::JudgeTopology(evidence).Genus, -1);
+  evidence.AnalysedComponents = 0;
+  EXPECT_NE(dig::JudgeTopology(evidence).Note.find("only 0 of 1"), std::string::npos);
+  evidence.Mesh.Genus = -1;
+  evidence.Mesh.Note = "3 boundary edges";
+  EXPECT_NE(dig::JudgeTopology(evidence).Note.find("3 boundary edges"), std::string::npos);
+  digs.Distances.clear();
+  EXPECT_NE(dig::JudgeTopology(evidence).Note.find("no DIG level"), std::string::npos);
+  digs.Genus = -1;
+  const dig::TopologyVerdict inexact = dig::JudgeTopology(evidence);
+  EXPECT_EQ(inexact.Agrees, -1);
+  EXPECT_NE(inexact.Note.find("26-path"), std::string::npos);
+}
+
+TEST(DIGExtract, GenusBySeedWhenSeveralSeedsAreGiven)
+{
+  const auto voxels = Repaired(digtest::MakeMug(), 96);
+  const auto seeds = SpreadSeeds(voxels);
+  const ChainRun run = Extract(voxels, seeds, 3);
+  EXPECT_EQ(run.Value("Genus"), 1);
+  EXPECT_EQ(run.Text("GenusBySeed"), "1,1,1,1");
+  EXPECT_EQ(run.Value("Agrees"), 1) << run.Text("TopologyNote");
+  // One seed: no such column.
+  EXPECT_FALSE(Extract(voxels, seeds.front(), 3).Has("GenusBySeed"));
+}
+
+TEST(DIGExtract, HandlePairsMarkThePaperRulesDIGs)
+{
+  const auto voxels = Repaired(digtest::MakeMug(), 128);
+  for (const auto& seed : SpreadSeeds(voxels))
+  {
+    const ChainRun run = Extract(voxels, seed, 5);
+    vtkCellData* cd = run.DIGs->GetCellData();
+    std::map<int, std::set<int>> digsOfPair;
+    std::map<int, std::set<int>> levelsOfPair;
+    for (vtkIdType c = 0; c < run.DIGs->GetNumberOfCells(); ++c)
+    {
+      const int pair = int(cd->GetArray("HandlePair")->GetTuple1(c));
+      if (pair >= 0)
+      {
+        digsOfPair[pair].insert(int(cd->GetArray("ComponentId")->GetTuple1(c)));
+        levelsOfPair[pair].insert(int(cd->GetArray("Level")->GetTuple1(c)));
+      }
+    }
+    // One group per counted handle here (the mug's one handle), two or more DIGs of one level
+    // each, and its distance in HandlePairLevels.
+    EXPECT_EQ((long long)digsOfPair.size(), run.Value("Handles"));
+    std::string levels;
+    for (const auto& entry : digsOfPair)
+    {
+      EXPECT_GE(entry.second.size(), 2u);
+      ASSERT_EQ(levelsOfPair[entry.first].size(), 1u);
+      levels +=
+        (levels.empty() ? "" : ",") + std::to_string(5 * *levelsOfPair[entry.first].begin());
+    }
+    EXPECT_EQ(run.Text("HandlePairLevels"), levels);
+  }
 }

@@ -13,6 +13,7 @@ dig_add_python_test(TestNaiveVoxelizePython)
 dig_add_python_test(TestRepairChainPython)
 dig_add_python_test(TestGeodesicChainPython)
 dig_add_python_test(TestFullChainPython)
+dig_add_python_test(TestDIGExtractOutputsPython)
 
 
 # The GUI hints of Plugin/DIGFilters.xml (point widget, sliders, spreadsheet port), as loaded.

@@ -21,7 +21,9 @@ from paraview.simple import *  # noqa: F401,F403
 support.load()
 mesh = OpenDataFile(support.data("icosahedron.vtp"))
 naive = NaiveVoxelize(Input=mesh, Resolution=32)
-bfs = GeodesicBFS(Input=naive)
+# Repaired: DIGExtract reads a genus only where the voxels are a closed shell (naive voxels
+# alone leak, and their genus is unknown, -1).
+bfs = GeodesicBFS(Input=GracefulRepair(Input=naive, Source=mesh))
 digs = DIGExtract(Input=bfs)
 
 
