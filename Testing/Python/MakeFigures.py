@@ -12,6 +12,8 @@ folder):
 - fig5-mug-1.png .. fig5-mug-4.png: the DIGs (green) on the mug Data/mug.vtp from four seeds
   (red) spread over it: the mesh vertices of least x (the body's back), greatest x (the
   handle), least y (the body's side) and greatest z (the rim), each seen from its seed's side;
+  the handle loop (DIGExtract port 3) as a magenta tube, and the DIGs the paper's handle rule
+  pairs (HandlePair >= 0) in blue;
 - fig5-mug.png: the four panels in one 2 x 2 image of the same size.
 
 The surface is the voxel set (GracefulRepair output, Threshold VoxelLabel >= 1) as light-grey
@@ -22,7 +24,8 @@ must have the requested size, a background, red (seed) and green (DIG) pixels; t
 1 otherwise.
 
 The README's images are Documentation/fig4-icosahedron.png and Documentation/fig5-mug.png,
-copied from an output folder of this script.
+copied from an output folder of this script. Each Fig. 5 panel must also show the handle loop
+(magenta) and the handle pair (blue).
 """
 import argparse
 import os
@@ -149,7 +152,7 @@ def mug_figure(args, out):
         chain = dig_scene.Chain(mesh_source, resolution=args.mug_resolution, tau=args.tau,
                                 seed_point=seed)
         view = new_view(args)
-        dig_scene.show(chain, view)
+        dig_scene.show(chain, view, handles=True)
         seed_world = chain.seed_world()
         # From the seed's side of the mug, turned a little towards -y so the handle (at +x)
         # shows in three-quarter view, and raised (more for the seed on the rim).
@@ -220,8 +223,11 @@ def main():
         return 0
     ok = True
     for image in images:
+        mug_panel = os.path.basename(image).startswith("fig5-mug-")
         ok &= dig_image_check.check(image, size=(args.width, args.height), min_red=0.0005,
-                                    min_green=0.01, min_foreground=0.15)
+                                    min_green=0.01, min_foreground=0.15,
+                                    min_magenta=0.0003 if mug_panel else 0.0,
+                                    min_blue=0.0003 if mug_panel else 0.0)
     return 0 if ok else 1
 
 

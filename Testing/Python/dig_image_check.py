@@ -48,6 +48,8 @@ def measure(path, background=None):
     foreground = difference > 12
     red = (r >= 140) & (g <= 0.45 * r) & (b <= 0.45 * r)
     green = (g >= 90) & (r <= 0.6 * g) & (b <= 0.6 * g)
+    magenta = (r >= 120) & (b >= 0.45 * r) & (g <= 0.45 * r)   # handle loops
+    blue = (b >= 110) & (r <= 0.5 * b) & (g <= 0.65 * b)       # the paper's handle pairs
     total = float(width * height)
     return {
         "path": path,
@@ -57,6 +59,8 @@ def measure(path, background=None):
         "foreground": foreground.sum() / total,
         "red": red.sum() / total,
         "green": green.sum() / total,
+        "magenta": magenta.sum() / total,
+        "blue": blue.sum() / total,
         "distinct_colours": len(numpy.unique(rgb.reshape(-1, 3)[::7], axis=0)),
         "bytes": os.path.getsize(path),
     }
@@ -64,12 +68,14 @@ def measure(path, background=None):
 
 def describe(m):
     return ("%s: %dx%d, %d bytes, background %s, foreground %.1f%%, red %.2f%%, green %.2f%%, "
-            "%d colours (sampled)" % (os.path.basename(m["path"]), m["width"], m["height"],
-                                      m["bytes"], m["background"], 100 * m["foreground"],
-                                      100 * m["red"], 100 * m["green"], m["distinct_colours"]))
+            "magenta %.2f%%, blue %.2f%%, %d colours (sampled)"
+            % (os.path.basename(m["path"]), m["width"], m["height"], m["bytes"], m["background"],
+               100 * m["foreground"], 100 * m["red"], 100 * m["green"], 100 * m["magenta"],
+               100 * m["blue"], m["distinct_colours"]))
 
 
-def failures(m, size=None, min_red=0.0, min_green=0.0, min_foreground=0.0, max_foreground=0.995):
+def failures(m, size=None, min_red=0.0, min_green=0.0, min_foreground=0.0, max_foreground=0.995,
+             min_magenta=0.0, min_blue=0.0):
     """The reasons the measured image is not the picture expected (empty list: it is)."""
     problems = []
     if size is not None and (m["width"], m["height"]) != tuple(size):
@@ -84,6 +90,12 @@ def failures(m, size=None, min_red=0.0, min_green=0.0, min_foreground=0.0, max_f
         problems.append("red (seed) pixels %.3f%% < %.3f%%" % (100 * m["red"], 100 * min_red))
     if m["green"] < min_green:
         problems.append("green (DIG) pixels %.3f%% < %.3f%%" % (100 * m["green"], 100 * min_green))
+    if m["magenta"] < min_magenta:
+        problems.append("magenta (handle loop) pixels %.3f%% < %.3f%%"
+                        % (100 * m["magenta"], 100 * min_magenta))
+    if m["blue"] < min_blue:
+        problems.append("blue (handle pair) pixels %.3f%% < %.3f%%"
+                        % (100 * m["blue"], 100 * min_blue))
     if m["distinct_colours"] < 8:
         problems.append("only %d distinct colours: not a shaded rendering" % m["distinct_colours"])
     return problems

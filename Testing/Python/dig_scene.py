@@ -12,6 +12,8 @@ GREY = [0.82, 0.82, 0.82]
 GREEN = [0.0, 0.72, 0.0]
 RED = [0.95, 0.0, 0.0]
 WHITE = [1.0, 1.0, 1.0]
+MAGENTA = [0.85, 0.1, 0.65]  # handle loops (the DIGRepresentation hint's colour)
+BLUE = [0.1, 0.3, 0.95]      # the DIGs of the paper's handle pairs
 
 
 def _filter(name):
@@ -81,8 +83,10 @@ def _solid(display, colour, specular=0.0, ambient=0.0):
     display.Diffuse = 1.0 - ambient
 
 
-def show(chain, view, dig_scale=1.12, seed_radius=2.6):
-    """Shows voxels, DIGs and seed of the chain in the render view; returns the new proxies."""
+def show(chain, view, dig_scale=1.12, seed_radius=2.6, handles=False):
+    """Shows voxels, DIGs and seed of the chain in the render view; with handles, also the
+    handle loops (DIGExtract port 3) as magenta tubes and the DIGs of the paper's handle pairs
+    (HandlePair >= 0) in blue. Returns the new proxies."""
     xi = chain.scale_factor()
     voxels = simple.Threshold(Input=chain.bfs, Scalars=["CELLS", "VoxelLabel"])
     voxels.LowerThreshold = 0.5
@@ -106,7 +110,25 @@ def show(chain, view, dig_scale=1.12, seed_radius=2.6):
                          ThetaResolution=32, PhiResolution=32)
     seed_display = simple.Show(seed, view)
     _solid(seed_display, RED, specular=0.3)
-    return {"voxels": voxels, "cubes": cubes, "seed": seed}
+    proxies = {"voxels": voxels, "cubes": cubes, "seed": seed}
+    if handles:
+        # The paired DIGs' voxels: a little larger again, so they cover the green cubes.
+        paired = simple.Threshold(Input=simple.OutputPort(chain.digs, 0),
+                                  Scalars=["CELLS", "HandlePair"])
+        paired.LowerThreshold = 0
+        paired.UpperThreshold = 1.0e9
+        paired.ThresholdMethod = "Between"
+        pair_cubes = simple.Glyph(Input=paired, GlyphType="Box")
+        pair_cubes.OrientationArray = ["POINTS", "No orientation array"]
+        pair_cubes.ScaleArray = ["POINTS", "No scale array"]
+        pair_cubes.ScaleFactor = (dig_scale + 0.06) / xi
+        pair_cubes.GlyphMode = "All Points"
+        _solid(simple.Show(pair_cubes, view), BLUE, ambient=0.15)
+        loops = simple.Tube(Input=simple.OutputPort(chain.digs, 3), Radius=0.9 / xi,
+                            NumberofSides=12)
+        _solid(simple.Show(loops, view), MAGENTA, specular=0.2, ambient=0.2)
+        proxies.update({"pairs": pair_cubes, "loops": loops})
+    return proxies
 
 
 def white_background(view):
