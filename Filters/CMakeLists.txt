@@ -7,6 +7,7 @@ set(classes
   vtkVoxelTopology)
 
 set(sources
+  digDIGCurves.cxx
   digDIGExtract.cxx
   digGeodesicBFS.cxx
   digGracefulRepair.cxx
@@ -22,6 +23,7 @@ set(sources
 
 # Plain C++ headers: installed, not wrapped for ParaView's client-server layer.
 set(headers
+  digDIGCurves.h
   digDIGExtract.h
   digDisjointSets.h
   digGeodesicBFS.h

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digDIGExtract.h"
 
+#include "digDIGCurves.h"
 #include "digDisjointSets.h"
 #include "digVoxelTopology.h"
 
@@ -13,68 +14,15 @@ namespace dig
 
 namespace
 {
-/// The 26 neighbour offsets and their adjacency order (1 face, 2 edge, 3 corner).
+/// The linear offsets of the 26 neighbours in the index box.
 struct Neighbourhood
 {
-  std::vector<std::array<int, 3>> Offsets = NeighbourhoodOffsets(26);
   std::vector<std::int64_t> Linear;
-  std::vector<int> Order;
   explicit Neighbourhood(const VoxelIndex& index)
     : Linear(index.NeighbourOffsets(26))
   {
-    for (const auto& d : this->Offsets)
-    {
-      this->Order.push_back((d[0] != 0) + (d[1] != 0) + (d[2] != 0));
-    }
   }
 };
-
-/// Are the marked cells of a 3x3x3 block (centre excluded) 26-connected among themselves?
-bool BlockConnected(const bool present[27])
-{
-  int first = -1, count = 0;
-  for (int i = 0; i < 27; ++i)
-  {
-    if (i != 13 && present[i])
-    {
-      first = first < 0 ? i : first;
-      ++count;
-    }
-  }
-  if (count <= 1)
-  {
-    return true;
-  }
-  bool seen[27] = { false };
-  int stack[27], top = 0, reached = 1;
-  stack[top++] = first;
-  seen[first] = true;
-  while (top > 0)
-  {
-    const int c = stack[--top];
-    const int cx = c % 3, cy = (c / 3) % 3, cz = c / 9;
-    for (int n = 0; n < 27; ++n)
-    {
-      if (n == 13 || seen[n] || !present[n])
-      {
-        continue;
-      }
-      const int nx = n % 3, ny = (n / 3) % 3, nz = n / 9;
-      if (std::abs(nx - cx) <= 1 && std::abs(ny - cy) <= 1 && std::abs(nz - cz) <= 1)
-      {
-        seen[n] = true;
-        stack[top++] = n;
-        ++reached;
-      }
-    }
-  }
-  return reached == count;
-}
-
-int BlockIndex(const std::array<int, 3>& d)
-{
-  return (d[0] + 1) + 3 * (d[1] + 1) + 9 * (d[2] + 1);
-}
 } // namespace
 
 int DIGExtractor::EffectiveEventPersistence() const
@@ -109,75 +57,6 @@ std::vector<std::pair<int, int>> DIGExtractor::Levels(int maximum) const
   return levels;
 }
 
-bool DIGExtractor::IsSimpleInProjection(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
-  const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG, std::int64_t q)
-{
-  static const auto offsets = NeighbourhoodOffsets(26);
-  const auto c = UnpackVoxel(keys[std::size_t(q)]);
-  const int f = axes[std::size_t(q)] % 3;
-  const int a0 = f == 0 ? 1 : 0, a1 = f == 2 ? 1 : 2;
-  bool covered[3][3] = { { false } };
-  for (const auto& d : offsets)
-  {
-    const std::int64_t n = index.Find(c[0] + d[0], c[1] + d[1], c[2] + d[2]);
-    if (n >= 0 && inDIG[std::size_t(n)])
-    {
-      covered[d[a0] + 1][d[a1] + 1] = true;
-    }
-  }
-  // 8-components of the uncovered window pixels, centre excluded.
-  bool seen[3][3] = { { false } };
-  int components = 0;
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      if ((i == 1 && j == 1) || covered[i][j] || seen[i][j])
-      {
-        continue;
-      }
-      ++components;
-      int stack[9][2], top = 0;
-      stack[top][0] = i;
-      stack[top++][1] = j;
-      seen[i][j] = true;
-      while (top > 0)
-      {
-        --top;
-        const int ci = stack[top][0], cj = stack[top][1];
-        for (int ni = std::max(0, ci - 1); ni <= std::min(2, ci + 1); ++ni)
-        {
-          for (int nj = std::max(0, cj - 1); nj <= std::min(2, cj + 1); ++nj)
-          {
-            if ((ni == 1 && nj == 1) || covered[ni][nj] || seen[ni][nj])
-            {
-              continue;
-            }
-            seen[ni][nj] = true;
-            stack[top][0] = ni;
-            stack[top++][1] = nj;
-          }
-        }
-      }
-    }
-  }
-  return components <= 1;
-}
-
-bool DIGExtractor::IsZeroMinimal(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
-  const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG,
-  const std::vector<std::int64_t>& dig)
-{
-  for (std::int64_t q : dig)
-  {
-    if (IsSimpleInProjection(index, keys, axes, inDIG, q))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 /// What the passes share.
 struct DIGExtractor::Context
 {
@@ -207,9 +86,7 @@ struct DIGExtractor::Context
   const Neighbourhood Hood;
   int Maximum = 0;
   std::vector<std::pair<int, int>> Levels;
-  std::vector<int> Layer;          ///< per voxel
-  std::vector<std::uint8_t> InDIG; ///< per voxel, for the DIG being built
-  std::vector<std::uint8_t> Visited;
+  std::vector<int> Layer; ///< per voxel
 
   std::int64_t Neighbour(std::int64_t v, std::int64_t offset) const
   {
@@ -286,199 +163,6 @@ void DIGExtractor::FindEvents(Context& context) const
   distances.erase(std::unique(distances.begin(), distances.end()), distances.end());
 }
 
-DIG_POPCOUNT_CLONES
-void DIGExtractor::ThinDIG(
-  Context& context, DIGCurve& dig, const std::vector<std::int64_t>& members) const
-{
-  const Neighbourhood& hood = context.Hood;
-  for (bool changed = true; changed;)
-  {
-    changed = false;
-    for (std::int64_t v : members)
-    {
-      if (!context.InDIG[std::size_t(v)])
-      {
-        continue;
-      }
-      bool present[27] = { false };
-      bool needed = false;
-      int neighbours = 0;
-      for (std::size_t k = 0; k < hood.Linear.size(); ++k)
-      {
-        const std::int64_t u = context.Neighbour(v, hood.Linear[k]);
-        if (u < 0)
-        {
-          continue;
-        }
-        needed = needed || context.Distances[std::size_t(u)] == dig.Distance + 1;
-        if (context.InDIG[std::size_t(u)])
-        {
-          present[BlockIndex(hood.Offsets[k])] = true;
-          ++neighbours;
-        }
-      }
-      if (!needed && neighbours >= 2 && BlockConnected(present))
-      {
-        context.InDIG[std::size_t(v)] = 0;
-        changed = true;
-      }
-    }
-  }
-}
-
-DIG_POPCOUNT_CLONES
-void DIGExtractor::ReplaceByTandems(
-  Context& context, DIGCurve& dig, const std::vector<std::int64_t>& members) const
-{
-  const VoxelSet& voxels = context.Voxels;
-  const Neighbourhood& hood = context.Hood;
-  for (std::int64_t v : members)
-  {
-    if (!context.InDIG[std::size_t(v)] || voxels.Labels[std::size_t(v)] != NaiveLabel ||
-      !IsSimpleInProjection(context.Index, voxels.Keys, voxels.Axes, context.InDIG, v))
-    {
-      continue;
-    }
-    bool present[27] = { false };
-    int neighbours = 0;
-    bool tandem = false;
-    const auto cv = UnpackVoxel(voxels.Keys[std::size_t(v)]);
-    for (std::size_t k = 0; k < hood.Linear.size(); ++k)
-    {
-      const std::int64_t u = context.Neighbour(v, hood.Linear[k]);
-      if (u < 0 || !context.InDIG[std::size_t(u)])
-      {
-        continue;
-      }
-      present[BlockIndex(hood.Offsets[k])] = true;
-      ++neighbours;
-      if (voxels.Labels[std::size_t(u)] != SteinerLabel)
-      {
-        continue;
-      }
-      // u forms a tandem with a DIG neighbour p of v: p and u are face neighbours along p's
-      // functional axis (they project to one pixel of F(p)).
-      const std::uint8_t axis = voxels.Axes[std::size_t(u)];
-      for (int side = -1; side <= 1 && !tandem; side += 2)
-      {
-        auto c = UnpackVoxel(voxels.Keys[std::size_t(u)]);
-        c[axis % 3] += side;
-        const std::int64_t p = context.Index.Find(c[0], c[1], c[2]);
-        tandem = p >= 0 && p != v && context.InDIG[std::size_t(p)] && std::abs(c[0] - cv[0]) <= 1 &&
-          std::abs(c[1] - cv[1]) <= 1 && std::abs(c[2] - cv[2]) <= 1;
-      }
-    }
-    if (tandem && neighbours >= 2 && BlockConnected(present))
-    {
-      context.InDIG[std::size_t(v)] = 0;
-      ++dig.SteinerReplacements;
-    }
-  }
-}
-
-DIG_POPCOUNT_CLONES
-void DIGExtractor::WalkDIG(Context& context, DIGCurve& dig) const
-{
-  const Neighbourhood& hood = context.Hood;
-  std::vector<std::uint8_t>& inDIG = context.InDIG;
-  std::vector<std::uint8_t>& visited = context.Visited;
-  auto digNeighbours = [&](std::int64_t v, bool unvisitedOnly)
-  {
-    int count = 0;
-    for (std::int64_t offset : hood.Linear)
-    {
-      const std::int64_t u = context.Neighbour(v, offset);
-      count +=
-        (u >= 0 && inDIG[std::size_t(u)] && !(unvisitedOnly && visited[std::size_t(u)])) ? 1 : 0;
-    }
-    return count;
-  };
-  auto walkFrom = [&](std::int64_t start, std::vector<std::int64_t>& walk)
-  {
-    std::int64_t current = start;
-    visited[std::size_t(current)] = 1;
-    walk.push_back(current);
-    for (;;)
-    {
-      std::int64_t best = -1;
-      int bestOrder = 4, bestFree = 27;
-      for (std::size_t k = 0; k < hood.Linear.size(); ++k)
-      {
-        const std::int64_t u = context.Neighbour(current, hood.Linear[k]);
-        if (u < 0 || !inDIG[std::size_t(u)] || visited[std::size_t(u)])
-        {
-          continue;
-        }
-        const int order = hood.Order[k];
-        const int free = digNeighbours(u, true);
-        if (order < bestOrder ||
-          (order == bestOrder && (free < bestFree || (free == bestFree && u < best))))
-        {
-          best = u;
-          bestOrder = order;
-          bestFree = free;
-        }
-      }
-      if (best < 0)
-      {
-        return;
-      }
-      current = best;
-      visited[std::size_t(current)] = 1;
-      walk.push_back(current);
-    }
-  };
-  std::int64_t start = -1;
-  int fewest = 27;
-  for (std::int64_t v : dig.Voxels)
-  {
-    const int count = digNeighbours(v, false);
-    if (count < fewest)
-    {
-      fewest = count;
-      start = v;
-    }
-  }
-  dig.Walks.emplace_back();
-  walkFrom(start, dig.Walks.back());
-  const std::vector<VoxelKey>& keys = context.Voxels.Keys;
-  const std::vector<std::int64_t>& main = dig.Walks.front();
-  const auto first = UnpackVoxel(keys[std::size_t(main.front())]);
-  const auto last = UnpackVoxel(keys[std::size_t(main.back())]);
-  dig.WalkClosed = main.size() >= 4 && std::abs(first[0] - last[0]) <= 1 &&
-    std::abs(first[1] - last[1]) <= 1 && std::abs(first[2] - last[2]) <= 1;
-  for (bool more = true; more;)
-  {
-    more = false;
-    for (std::int64_t v : dig.Voxels)
-    {
-      if (visited[std::size_t(v)])
-      {
-        continue;
-      }
-      // A branch: start next to the visited part so that the polyline attaches.
-      std::int64_t anchor = -1;
-      for (std::int64_t offset : hood.Linear)
-      {
-        const std::int64_t u = context.Neighbour(v, offset);
-        if (u >= 0 && inDIG[std::size_t(u)] && visited[std::size_t(u)])
-        {
-          anchor = u;
-          break;
-        }
-      }
-      if (anchor < 0)
-      {
-        continue;
-      }
-      std::vector<std::int64_t> walk{ anchor };
-      walkFrom(v, walk);
-      dig.Walks.push_back(walk);
-      more = true;
-    }
-  }
-}
-
 bool DIGExtractor::ExtractDIGs(Context& context) const
 {
   DIGExtractResult& result = context.Result;
@@ -491,11 +175,13 @@ bool DIGExtractor::ExtractDIGs(Context& context) const
       members[std::size_t(result.Graph.NodeOfVoxel[v])].push_back(std::int64_t(v));
     }
   }
-  context.InDIG.assign(n, 0);
-  context.Visited.assign(n, 0);
+  const DIGCurveBuilder builder(
+    context.Index, context.Voxels.Keys, context.Voxels.Labels, context.Voxels.Axes);
+  std::vector<std::uint8_t> inDIG(n, 0);
   for (std::size_t node = 0; node < result.Graph.Nodes.size(); ++node)
   {
-    if (result.Graph.Nodes[node].Layer % 2 == 0)
+    const LevelGraphNode& piece = result.Graph.Nodes[node];
+    if (piece.Layer % 2 == 0)
     {
       continue;
     }
@@ -505,33 +191,34 @@ bool DIGExtractor::ExtractDIGs(Context& context) const
     }
     DIGCurve dig;
     dig.Level = result.NodeLevel[node];
-    dig.Distance = result.Graph.Nodes[node].Distance;
+    dig.Distance = piece.Distance;
     dig.Node = int(node);
     dig.LevelSetVoxels = members[node].size();
-    for (std::int64_t v : members[node])
+    DIGPaths paths = builder.Build(members[node], piece.EulerCharacteristic);
+    dig.Walks = std::move(paths.Walks);
+    dig.WalksClosed = std::move(paths.WalkClosed);
+    dig.SteinerReplacements = paths.SteinerReplacements;
+    dig.Replacements = std::move(paths.Replacements);
+    dig.SimplePixels = paths.SimplePixels;
+    dig.Simple = std::move(paths.Simple);
+    for (const auto& walk : dig.Walks)
     {
-      context.InDIG[std::size_t(v)] = 1;
+      dig.Voxels.insert(dig.Voxels.end(), walk.begin(), walk.end());
     }
-    this->ThinDIG(context, dig, members[node]);
-    this->ReplaceByTandems(context, dig, members[node]);
-    for (std::int64_t v : members[node])
+    std::sort(dig.Voxels.begin(), dig.Voxels.end());
+    dig.Voxels.erase(std::unique(dig.Voxels.begin(), dig.Voxels.end()), dig.Voxels.end());
+    // B1 = B0 + B2 - chi with B0 = 1 (a DIG is connected) and B2 = 0 (a curve encloses no
+    // cavity): the DIG holds a loop when chi <= 0.
+    for (std::int64_t v : dig.Voxels)
     {
-      if (context.InDIG[std::size_t(v)])
-      {
-        dig.Voxels.push_back(v);
-      }
+      inDIG[std::size_t(v)] = 1;
     }
-    this->WalkDIG(context, dig);
-    // B1 = B0 + B2 - chi with B0 = 1 (a DIG is connected) and B2 = 0 (a level set of a surface
-    // distance encloses no cavity): the DIG holds a loop when chi <= 0.
-    dig.Closed =
-      VoxelTopology::EulerCharacteristicOfSubset(context.Index, context.InDIG, dig.Voxels) <= 0;
-    dig.ZeroMinimal = IsZeroMinimal(
-      context.Index, context.Voxels.Keys, context.Voxels.Axes, context.InDIG, dig.Voxels);
-    for (std::int64_t v : members[node])
+    dig.Closed = VoxelTopology::EulerCharacteristicOfSubset(context.Index, inDIG, dig.Voxels) <= 0;
+    for (std::int64_t v : dig.Voxels)
     {
-      context.InDIG[std::size_t(v)] = 0;
+      inDIG[std::size_t(v)] = 0;
     }
+    dig.ZeroMinimal = dig.SimplePixels == 0;
     result.DIGOfNode[node] = int(result.DIGs.size());
     result.DIGs.push_back(std::move(dig));
   }

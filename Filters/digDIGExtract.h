@@ -18,40 +18,26 @@
  *    by Mayer-Vietoris, whatever the seed and Tau: the level graph is a discrete Reeb graph of
  *    d_g, and a handle whose two ends fall in the same pair of layers is a double edge, a cycle;
  *    a handle inside one node (a band wider than the handle is long) is that node's own genus.
- *    The genus is computed from the layers, never from the thinned DIGs.
+ *    The genus is computed from the layers, never from the DIG curves drawn in them.
  *
  * 3. Events. Split and merge events of the level graph after removing leaf branches that live
  *    less than EventPersistence distance units (default 2 Tau, two levels: the paper's own
  *    window "within 2 tau"), as LevelGraphBuilder::SimplifyEvents documents. Their nodes are the
  *    articulation points; ArticulationDistances lists their smallest distances.
  *
- * 4. Thinning (per DIG). A voxel of B_k is needed for separation when it has a neighbour at
- *    distance L_k + 1 (it has one at L_k - 1 by construction, so removing it would open a
- *    26-path across the level). The other voxels are removed one at a time in key order, in
- *    passes until none changes, when they have at least two DIG neighbours and those neighbours
- *    stay 26-connected inside the 3x3x3 block without it: connectivity and end points are never
- *    lost.
+ * 4. DIG curves (per DIG, digDIGCurves.h): the DIG Pi(S, xi, s, L) of a component of B_L is a
+ *    subset of it: where the component goes around, the shortest closed 26-path that goes
+ *    around once (simple, no chord: every DIG voxel has exactly two DIG neighbours), built on
+ *    the naive voxels first and then repaired by Lemma 2 (a voxel pair replaced by the Steiner
+ *    voxel of a tandem, at the same distance, wherever the projection has a simple pixel);
+ *    elsewhere a shortest path between two far voxels; at branch levels one such loop per cut.
+ *    Each walk's projection on the functional planes is 0-minimal in Lemma 1's sense wherever
+ *    a subset of B can be; SimplePixels counts the voxels where it is not. A DIG is closed
+ *    when it goes around a loop: its voxels, as a union of closed cubes, have B1 >= 1, i.e.
+ *    chi <= 0. The level graph and the genus are computed before, from the layers: the curves
+ *    change neither.
  *
- * 5. Lemma 2 replacement, after thinning, as far as it keeps the DIG connected: a naive DIG
- *    voxel that is simple in its functional-plane projection and is 26-adjacent to a Steiner
- *    voxel of the DIG forming a tandem with another DIG neighbour (face neighbours along that
- *    one's functional axis) is dropped: the tandem takes its place. End points and voxels that
- *    hold the DIG together (3x3x3 test) stay.
- *
- * 6. Walks. From the voxel with the fewest DIG neighbours (lowest key on ties), repeatedly to the
- *    unvisited neighbour that shares a face, else an edge, else a corner, fewest unvisited
- *    neighbours first, lowest key last; voxels a walk leaves (thick spots, branches) start
- *    further walks. A DIG is closed when it goes around a loop: its voxels, as a union of closed
- *    cubes, have B1 >= 1, i.e. chi <= 0 (B0 = 1, and B2 = 0 for a level set of a surface
- *    distance). The first walk is drawn closed when it ends next to its start.
- *
- *    0-minimality (Theorem 2), measured per DIG voxel q on the functional plane F of q's
- *    triangle: the DIG voxels of q's 26-neighbourhood are projected on F; q is simple when the
- *    uncovered pixels of the 3x3 window around q (centre excluded) form at most one 8-connected
- *    set, i.e. removing q would not let a 0-path cross the projected curve. A DIG is 0-minimal
- *    when none of its voxels is simple.
- *
- * 7. The paper's handle rule (section 4), as the authors describe it: DIGs of one level are
+ * 5. The paper's handle rule (section 4), as the authors describe it: DIGs of one level are
  *    paired (equidistant from s); DIGs of level L whose voxels are connected within the voxels
  *    of geodesic distance L to L + 2 tau form a handle group, counted (number of DIGs - 1 minus
  *    what the next level still holds apart) at the farthest level where they are still apart.
@@ -59,7 +45,7 @@
  *    reads one handle where two handles' ends share a slab, and none where a handle is shorter
  *    than 2 tau; the level graph reading (Genus) does not depend on either.
  *
- * 8. Handle loops (digHandleLoops.h): one closed 26-path per unit of genus, from the level
+ * 6. Handle loops (digHandleLoops.h): one closed 26-path per unit of genus, from the level
  *    graph's cycles (and, where a handle hides inside a node, from further seeds' graphs).
  */
 #ifndef digDIGExtract_h
@@ -85,14 +71,17 @@ struct DIGCurve
   int Level = 0;                    ///< k of k * Tau, or the 1-based position in an explicit list
   int Distance = 0;                 ///< the geodesic distance of its voxels
   int Node = -1;                    ///< its level-graph node
-  std::size_t LevelSetVoxels = 0;   ///< |component of B_k| before thinning
-  std::vector<std::int64_t> Voxels; ///< list positions after thinning, key order
-  std::vector<std::vector<std::int64_t>> Walks; ///< polylines; the first is the longest walk
-  std::size_t SteinerReplacements = 0;          ///< naive voxels Lemma 2 replaced by a tandem
-  bool Closed = false;     ///< the DIG goes around: its voxels hold a loop (B1 >= 1)
-  bool WalkClosed = false; ///< the first walk ends next to its start (drawn as a closed line)
-  bool ZeroMinimal = false;
-  int HandlePair = -1; ///< the paper's handle group it belongs to, -1 for none
+  std::size_t LevelSetVoxels = 0;   ///< |component of B_k|
+  std::vector<std::int64_t> Voxels; ///< list positions of the walks' voxels
+  std::vector<std::vector<std::int64_t>> Walks; ///< simple 26-paths (digDIGCurves.h)
+  std::vector<std::uint8_t> WalksClosed;        ///< per walk: its last voxel joins its first
+  std::size_t SteinerReplacements = 0;          ///< Lemma 2: pairs replaced by a Steiner voxel
+  std::vector<std::int64_t> Replacements;       ///< those Steiner voxels
+  std::size_t SimplePixels = 0;                 ///< voxels simple by Lemma 1 after Lemma 2
+  std::vector<std::int64_t> Simple;             ///< those voxels, sorted
+  bool Closed = false;      ///< the DIG goes around: its voxels hold a loop (B1 >= 1)
+  bool ZeroMinimal = false; ///< no simple voxel (Lemma 1)
+  int HandlePair = -1;      ///< the paper's handle group it belongs to, -1 for none
 };
 
 /// A split or merge event of the simplified level graph.
@@ -188,26 +177,11 @@ public:
   /// The event persistence in use (EventPersistence, or 2 * Tau when negative).
   int EffectiveEventPersistence() const;
 
-  /// Is voxel q (list position) of the DIG marked in `inDIG` simple in its functional-plane
-  /// projection? `axes` are the voxels' functional axes.
-  static bool IsSimpleInProjection(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
-    const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG, std::int64_t q);
-
-  /// The measurement of the header: true when no voxel of `dig` (list positions) is simple in
-  /// its functional-plane projection.
-  static bool IsZeroMinimal(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
-    const std::vector<std::uint8_t>& axes, const std::vector<std::uint8_t>& inDIG,
-    const std::vector<std::int64_t>& dig);
-
 private:
   struct Context;
   void AssignLayers(Context& context) const;
   void BuildLevelGraph(Context& context) const;
   void FindEvents(Context& context) const;
-  void ThinDIG(Context& context, DIGCurve& dig, const std::vector<std::int64_t>& members) const;
-  void ReplaceByTandems(
-    Context& context, DIGCurve& dig, const std::vector<std::int64_t>& members) const;
-  void WalkDIG(Context& context, DIGCurve& dig) const;
   bool ExtractDIGs(Context& context) const;
   void ApplyPaperHandleRule(Context& context) const;
 };

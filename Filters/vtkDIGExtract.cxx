@@ -228,12 +228,15 @@ void vtkDIGExtract::FillDIGs(
   auto distance = NamedArray<vtkIntArray>("Distance");
   auto component = NamedArray<vtkIntArray>("ComponentId");
   auto label = NamedArray<vtkUnsignedCharArray>("VoxelLabel");
+  auto simple = NamedArray<vtkUnsignedCharArray>("IsSimplePixel");
+  auto replacement = NamedArray<vtkUnsignedCharArray>("IsSteinerReplacement");
   auto cellLevel = NamedArray<vtkIntArray>("Level");
   auto cellComponent = NamedArray<vtkIntArray>("ComponentId");
   auto cellClosed = NamedArray<vtkUnsignedCharArray>("IsClosed");
   auto cellMinimal = NamedArray<vtkUnsignedCharArray>("IsZeroMinimal");
   auto cellSize = NamedArray<vtkIdTypeArray>("NumberOfVoxels");
   auto cellReplacements = NamedArray<vtkIdTypeArray>("SteinerReplacements");
+  auto cellSimple = NamedArray<vtkIdTypeArray>("SimplePixels");
   auto cellPair = NamedArray<vtkIntArray>("HandlePair");
   std::vector<vtkIdType> pointOf(input.Reached.Size(), -1);
   auto addCellValues = [&](const dig::DIGCurve& dig, int id)
@@ -244,6 +247,7 @@ void vtkDIGExtract::FillDIGs(
     cellMinimal->InsertNextValue(dig.ZeroMinimal ? 1 : 0);
     cellSize->InsertNextValue(vtkIdType(dig.Voxels.size()));
     cellReplacements->InsertNextValue(vtkIdType(dig.SteinerReplacements));
+    cellSimple->InsertNextValue(vtkIdType(dig.SimplePixels));
     cellPair->InsertNextValue(dig.HandlePair);
   };
   for (std::size_t d = 0; d < result.DIGs.size(); ++d)
@@ -258,6 +262,11 @@ void vtkDIGExtract::FillDIGs(
       distance->InsertNextValue(dig.Distance);
       component->InsertNextValue(int(d));
       label->InsertNextValue(input.Reached.Labels[std::size_t(v)]);
+      simple->InsertNextValue(std::binary_search(dig.Simple.begin(), dig.Simple.end(), v) ? 1 : 0);
+      replacement->InsertNextValue(
+        std::find(dig.Replacements.begin(), dig.Replacements.end(), v) != dig.Replacements.end()
+          ? 1
+          : 0);
       verts->InsertNextCell(1, &p);
       addCellValues(dig, int(d));
     }
@@ -269,7 +278,7 @@ void vtkDIGExtract::FillDIGs(
     for (std::size_t w = 0; w < dig.Walks.size(); ++w)
     {
       const auto& walk = dig.Walks[w];
-      const bool close = w == 0 && dig.WalkClosed;
+      const bool close = dig.WalksClosed[w] != 0;
       if (walk.size() < 2)
       {
         continue;
@@ -289,10 +298,11 @@ void vtkDIGExtract::FillDIGs(
   output->SetPoints(points);
   output->SetVerts(verts);
   output->SetLines(lines);
-  AddArrays(output->GetPointData(), { level, distance, component, label });
+  AddArrays(output->GetPointData(), { level, distance, component, label, simple, replacement });
   output->GetPointData()->SetActiveScalars("Level");
   AddArrays(output->GetCellData(),
-    { cellLevel, cellComponent, cellClosed, cellMinimal, cellSize, cellReplacements, cellPair });
+    { cellLevel, cellComponent, cellClosed, cellMinimal, cellSize, cellReplacements, cellSimple,
+      cellPair });
 }
 
 void vtkDIGExtract::FillLevelGraph(

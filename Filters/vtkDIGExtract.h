@@ -7,13 +7,15 @@
  * Input: a vtkGeodesicBFS output (voxel arrays GeodesicDistance, VoxelLabel, FunctionalAxis).
  * Levels: k * `Tau` for k = `FirstLevel` .. `LastLevel` (-1: up to the largest distance), or
  * the explicit `Distances` when any are given. See dig::DIGExtractor (digDIGExtract.h) for the
- * passes: layers, level graph, events, thinning, Lemma 2 replacement, walks, the paper's handle
- * rule, handle loops.
+ * passes: layers, level graph, events, DIG curves (digDIGCurves.h: shortest paths in the level
+ * sets, Lemma 2 replacements), the paper's handle rule, handle loops.
  *
  * Output port 0 (`DIGs`), vtkPolyData: a point per DIG voxel (its centre), a vertex cell per
- * voxel and a polyline per walk (closed DIGs repeat their first point). Point arrays `Level`,
- * `Distance`, `ComponentId`, `VoxelLabel`; cell arrays `Level`, `ComponentId`, `IsClosed`,
- * `IsZeroMinimal`, `NumberOfVoxels`, `SteinerReplacements` (Lemma 2) and `HandlePair` (the
+ * voxel and a polyline per walk (closed walks repeat their first point); each DIG is a subset
+ * of its level set, a simple 26-path without chords (digDIGCurves.h). Point arrays `Level`,
+ * `Distance`, `ComponentId`, `VoxelLabel`, `IsSimplePixel` (Lemma 1), `IsSteinerReplacement`
+ * (put in by Lemma 2); cell arrays `Level`, `ComponentId`, `IsClosed`, `IsZeroMinimal` (no
+ * simple pixel), `NumberOfVoxels`, `SteinerReplacements`, `SimplePixels` and `HandlePair` (the
  * paper's handle group, -1 for none) on vertices and lines alike.
  *
  * Output port 1 (`LevelGraph`), vtkPolyData: a point per node at its voxels' centroid, a line

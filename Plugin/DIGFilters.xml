@@ -318,11 +318,13 @@
       <Documentation
         long_help="Discrete iso-contour geodesics of a geodesic distance field, their level graph and the topology they reveal."
         short_help="Iso-contour geodesics (DIGs), level graph and genus.">
-        The DIGs are the 26-connected components of the voxel sets at geodesic distance
-        k * Tau (k = FirstLevel .. LastLevel, -1: all), or at the explicit Distances. Each DIG is
-        thinned (voxels not needed to separate the levels are removed while connectivity and end
-        points are kept), walked into polylines, and measured: IsClosed (it goes around a loop),
-        IsZeroMinimal (its projection on the functional planes has no simple pixel). The level
+        The voxels at geodesic distance k * Tau (k = FirstLevel .. LastLevel, -1: all), or at
+        the explicit Distances, split into 26-connected pieces; each piece gives one DIG, a
+        subset of it: the shortest closed 26-path that goes around the piece (simple, no chord),
+        repaired by the paper's Lemma 2 (a voxel pair replaced by a Steiner voxel), or a path
+        across a piece that does not go around. IsClosed: it goes around a loop; IsZeroMinimal:
+        its projection on the functional planes has no simple pixel (Lemma 1); SimplePixels
+        and SteinerReplacements count per DIG. The level
         graph (port 1) has a node per piece of every level and of every band between levels and
         an edge per connected contact between two pieces. The Topology table (port 2) gives the
         Genus (the level graph's cycle rank plus the pieces' own genus, exact on a closed voxel

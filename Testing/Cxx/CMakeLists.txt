@@ -38,6 +38,7 @@ target_link_libraries(DIGExtractTestSupport PUBLIC DIGTestSupport GTest::gtest)
 dig_add_test(TestDIGExtract TestDIGExtract.cxx LIBRARIES DIGExtractTestSupport)
 dig_add_test(TestHandleLoops TestHandleLoops.cxx LIBRARIES DIGExtractTestSupport)
 dig_add_test(TestArticulation TestArticulation.cxx LIBRARIES DIGExtractTestSupport)
+dig_add_test(TestDIGCurves TestDIGCurves.cxx LIBRARIES DIGExtractTestSupport)
 # The genus from every seed (issue 12's acceptance): one ctest test per shape, so that they
 # spread over the cores.
 add_executable(TestDIGGenus TestDIGGenus.cxx)

@@ -82,9 +82,11 @@ bool Connected26(const std::vector<std::array<int, 3>>& voxels)
 }
 } // namespace
 
-TEST(DIGExtract, PlanarSquareGivesChebyshevRings)
+TEST(DIGExtract, PlanarSquareGivesChebyshevRingsWithoutCorners)
 {
-  // The lattice square [-10, 10]^2 at z = 0, seed at its centre.
+  // The lattice square [-10, 10]^2 at z = 0, seed at its centre. The voxels at distance d are
+  // the Chebyshev ring of radius d (8d of them); by Lemma 1 its four corners are simple (their
+  // neighbours on the ring are 0-adjacent), so the DIG, 0-minimal, has 8d - 4 voxels.
   vtkNew<vtkPoints> points;
   points->InsertNextPoint(-10, -10, 0);
   points->InsertNextPoint(10, -10, 0);
@@ -112,12 +114,13 @@ TEST(DIGExtract, PlanarSquareGivesChebyshevRings)
     vtkIdType n;
     const vtkIdType* ids;
     run.DIGs->GetCellPoints(c, n, ids);
-    EXPECT_EQ(cd->GetArray("NumberOfVoxels")->GetTuple1(c), 8 * level) << "level " << level;
-    EXPECT_EQ(n, 8 * level + 1) << "closed polyline through 8d voxels";
+    EXPECT_EQ(cd->GetArray("NumberOfVoxels")->GetTuple1(c), 8 * level - 4) << "level " << level;
+    EXPECT_EQ(n, 8 * level - 3) << "closed polyline through 8d - 4 voxels";
     EXPECT_EQ(ids[0], ids[n - 1]);
     EXPECT_EQ(cd->GetArray("IsClosed")->GetTuple1(c), 1);
     EXPECT_EQ(cd->GetArray("IsZeroMinimal")->GetTuple1(c), 1);
-    // Every voxel of the ring of Chebyshev radius d, consecutive ones 26-adjacent.
+    EXPECT_EQ(cd->GetArray("SimplePixels")->GetTuple1(c), 0);
+    // Voxels of the ring of Chebyshev radius d but its corners, consecutive ones 26-adjacent.
     std::set<std::pair<int, int>> ring;
     for (vtkIdType i = 0; i + 1 < n; ++i)
     {
@@ -125,10 +128,11 @@ TEST(DIGExtract, PlanarSquareGivesChebyshevRings)
       run.DIGs->GetPoint(ids[i], p);
       run.DIGs->GetPoint(ids[i + 1], q);
       EXPECT_EQ(std::max(std::fabs(p[0]), std::fabs(p[1])), level);
+      EXPECT_FALSE(std::fabs(p[0]) == level && std::fabs(p[1]) == level) << "a corner";
       EXPECT_LE(std::max(std::fabs(p[0] - q[0]), std::fabs(p[1] - q[1])), 1.0);
       ring.insert({ int(p[0]), int(p[1]) });
     }
-    EXPECT_EQ(int(ring.size()), 8 * level);
+    EXPECT_EQ(int(ring.size()), 8 * level - 4);
   }
   EXPECT_EQ(linesPerLevel.size(), 9u);
   for (const auto& entry : linesPerLevel)

@@ -173,6 +173,18 @@ std::vector<std::array<int, 3>> SeedVoxels(vtkImageData* voxels,
   return seeds;
 }
 
+std::array<int, 3> NearestVoxel(vtkImageData* voxels, const std::array<double, 3>& point)
+{
+  const ImageVoxelSet read = ReadVoxels(voxels);
+  dig::VoxelIndex index;
+  index.Build(read.Set.Keys);
+  const double xi = read.ScaleFactor;
+  const std::int64_t nearest = dig::GeodesicBFS::NearestVoxel(index, read.Set.Keys,
+    { { point[0] * xi, point[1] * xi, point[2] * xi } }, std::numeric_limits<double>::max());
+  const auto c = dig::UnpackVoxel(read.Set.Keys[std::size_t(std::max<std::int64_t>(nearest, 0))]);
+  return { { c[0], c[1], c[2] } };
+}
+
 std::vector<std::array<int, 3>> SpreadSeeds(vtkImageData* voxels)
 {
   const dig::VoxelSet set = ReadVoxels(voxels).Set;

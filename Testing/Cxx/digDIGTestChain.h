@@ -66,6 +66,9 @@ ImageVoxelSet ReadVoxels(vtkImageData* voxels);
 std::vector<std::array<int, 3>> SeedVoxels(vtkImageData* voxels,
   const std::vector<std::array<double, 3>>& points, std::size_t count, unsigned randomSeed);
 
+/// The voxel nearest to a world point.
+std::array<int, 3> NearestVoxel(vtkImageData* voxels, const std::array<double, 3>& point);
+
 /// Four seeds by farthest-point sampling: the voxel of least x, then each time the voxel
 /// farthest (Euclidean) from the seeds so far.
 std::vector<std::array<int, 3>> SpreadSeeds(vtkImageData* voxels);
