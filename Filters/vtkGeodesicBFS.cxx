@@ -17,6 +17,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointSet.h>
 
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkGeodesicBFS);
@@ -176,6 +177,12 @@ bool vtkGeodesicBFS::FindGivenSeeds(vtkPointSet* seedPoints, const dig::VoxelInd
 {
   auto seedFromWorld = [&](const double world[3]) -> bool
   {
+    if (!std::isfinite(world[0]) || !std::isfinite(world[1]) || !std::isfinite(world[2]))
+    {
+      vtkErrorMacro("GeodesicBFS: the seed (" << world[0] << ", " << world[1] << ", " << world[2]
+                                             << ") has a NaN or infinite coordinate.");
+      return false;
+    }
     const dig::Point3 scaled{ { world[0] * xi, world[1] * xi, world[2] * xi } };
     const std::int64_t at =
       dig::GeodesicBFS::NearestVoxel(index, keys, scaled, this->SeedTolerance);
