@@ -201,8 +201,10 @@ TEST(ArticulationEvents, SphereTorusMugAndTwoArmedBodyFromSeveralSeeds)
           maxima = PersistentMaxima(set.Set, distances, 2 * tau);
           EXPECT_EQ(splits, merges + maxima - 1) << where;
         }
-        if (shape.Name == "sphere")
+        if (shape.Name == "sphere" && tau >= 2)
         {
+          // One maximum, opposite the seed; at Tau 1 (persistence 2) a voxel-scale second
+          // maximum can survive, and the oracle above counts it too.
           EXPECT_EQ(splits, 0) << where;
         }
         if (shape.Name == "two-armed")
