@@ -8,10 +8,13 @@ set(classes
   vtkVoxelTopology)
 
 set(sources
+  digDIGCurves.cxx
   digDIGExtract.cxx
   digGeodesicBFS.cxx
   digGracefulRepair.cxx
+  digHandleLoops.cxx
   digImageBridge.cxx
+  digLevelGraph.cxx
   digMemory.cxx
   digMeshTopology.cxx
   digObjectSurface.cxx
@@ -25,11 +28,14 @@ set(sources
 
 # Plain C++ headers: installed, not wrapped for ParaView's client-server layer.
 set(headers
+  digDIGCurves.h
   digDIGExtract.h
   digDisjointSets.h
   digGeodesicBFS.h
   digGracefulRepair.h
+  digHandleLoops.h
   digImageBridge.h
+  digLevelGraph.h
   digMemory.h
   digMeshTopology.h
   digObjectSurface.h

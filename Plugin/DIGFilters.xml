@@ -439,6 +439,15 @@
         <IntRangeDomain name="range" min="-1" />
         <Documentation>Stop after this distance; -1 for no cut-off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SeedEveryComponent" command="SetSeedEveryComponent"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Give every connected piece of the voxel set without a seed its first voxel as a
+          seed, so that DIGExtract analyses the whole object (one seed per piece). Off, such
+          pieces stay unreached and DIGExtract reports the genus as unknown.
+        </Documentation>
+      </IntVectorProperty>
       <!-- GUI: SeedPoint as a point widget in the render view (drag it onto the surface),
            shown in Point mode only; placed from the Input's bounds. -->
       <PropertyGroup label="Seed Point" panel_widget="InteractiveHandle">
@@ -465,16 +474,23 @@
       <Documentation
         long_help="Discrete iso-contour geodesics of a geodesic distance field, their level graph and the topology they reveal."
         short_help="Iso-contour geodesics (DIGs), level graph and genus.">
-        The DIGs are the 26-connected components of the voxel sets at geodesic distance
-        k * Tau (k = FirstLevel .. LastLevel, -1: all), or at the explicit Distances. Each DIG is
-        thinned (voxels not needed to separate the levels are removed while connectivity and end
-        points are kept), walked into polylines, and measured: IsClosed (it goes around a loop),
-        IsZeroMinimal (its projection on the functional planes has no simple pixel). The level
-        graph joins the DIG components and the components of the bands between levels that
-        touch; its cycle rank is the Genus of the table (port 2), beside the paper's handle rule
-        (Handles), the split and merge events, the articulation levels and the voxel set's own
-        Betti numbers (B0, B1, B2, EulerCharacteristic, VoxelGenus, Agrees). Genus, Handles
-        and NumberOfLevels (NumberOfDIGs under advanced) are also shown, read only, in the
+        The voxels at geodesic distance k * Tau (k = FirstLevel .. LastLevel, -1: all), or at
+        the explicit Distances, split into 26-connected pieces; each piece gives one DIG, a
+        subset of it: the shortest closed 26-path that goes around the piece (simple, no chord),
+        repaired by the paper's Lemma 2 (a voxel pair replaced by a Steiner voxel), or a path
+        across a piece that does not go around. IsClosed: it goes around a loop; IsZeroMinimal:
+        its projection on the functional planes has no simple pixel (Lemma 1); SimplePixels
+        and SteinerReplacements count per DIG. The level
+        graph (port 1) has a node per piece of every level and of every band between levels and
+        an edge per connected contact between two pieces. The Topology table (port 2) gives the
+        Genus (the level graph's cycle rank plus the pieces' own genus, exact on a closed voxel
+        shell from any seed and Tau; -1 with the reason in TopologyNote where it is unknown),
+        the paper's handle rule (Handles, and HandlePair on the DIGs it pairs), split and merge
+        events after removing branches shorter than EventPersistence, the voxel set's own Betti
+        numbers, the mesh's topology, and Agrees (1 verified, 0 disagrees, -1 unknown). Port 3
+        holds one closed loop of voxels per unit of genus (HandleLoops), port 4 the level-graph
+        nodes of the split and merge events (ArticulationPoints). Genus, Handles and
+        NumberOfLevels (NumberOfDIGs under advanced) are also shown, read only, in the
         Properties panel, as unknown until the filter has run on its current settings and
         input. The DIGs and the level graph are coloured by Level.
       </Documentation>
@@ -510,6 +526,19 @@
         <Documentation>
           Explicit level distances; when any are given they replace the Tau levels.
         </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="EventPersistence" command="SetEventPersistence"
+        number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1" />
+        <Documentation>
+          A split event counts only when the branch it opens lives at least this many distance
+          units (branches that meet again, the handles, always count); -1 for 2 * Tau.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeHandleLoops" command="SetComputeHandleLoops"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Build the HandleLoops output (port 3): one closed loop per unit of genus.</Documentation>
       </IntVectorProperty>
       <!-- The table's key numbers in the Properties panel. Information-only properties are
            hidden unless panel_visibility is given (5.11 vtkSMProperty::ReadXMLAttributes
@@ -572,8 +601,16 @@
       <OutputPort name="DIGs" index="0" />
       <OutputPort name="LevelGraph" index="1" />
       <OutputPort name="Topology" index="2" />
+      <OutputPort name="HandleLoops" index="3" />
+      <OutputPort name="ArticulationPoints" index="4" />
       <Hints>
         <ShowInMenu category="DIG" show_in_toolbar="1" icon=":/DIG/Icons/DIGExtract.svg" />
+        <!-- The handle loops as thick lines in a colour of their own, the articulation points
+             as large points (Plugin/vtkDIGPipelineController.h applies these on Show). -->
+        <DIGRepresentation port="3" ColorArrayName="" LineWidth="5" RenderLinesAsTubes="1"
+          AmbientColor="0.85 0.1 0.65" DiffuseColor="0.85 0.1 0.65" />
+        <DIGRepresentation port="4" ColorArrayName="" PointSize="12" RenderPointsAsSpheres="1"
+          AmbientColor="1.0 0.6 0.0" DiffuseColor="1.0 0.6 0.0" />
         <!-- GUI: the Topology table opens in a spreadsheet; DIGs and level graph stay in the
              render view. -->
         <View type="SpreadSheetView" port="2" />

@@ -280,9 +280,10 @@ TEST(DigExitStatus, NoLevelIsUnknown)
   EXPECT_HAS(run.Err, "--tau");
 }
 
-TEST(DigExitStatus, SeveralPiecesAreNotVerified)
+TEST(DigExitStatus, EveryPieceIsAnalysed)
 {
-  // A sphere and a torus side by side: the seed's piece alone cannot stand for both.
+  // A sphere and a torus side by side: GeodesicBFS seeds the piece without the given seed too,
+  // so the genus is the sum over both pieces and is verified against the voxels and the mesh.
   vtkNew<vtkAppendPolyData> both;
   both->AddInputData(digtest::MakeSphere(2000));
   vtkSmartPointer<vtkPolyData> torus = digtest::MakeTorus();
@@ -298,9 +299,11 @@ TEST(DigExitStatus, SeveralPiecesAreNotVerified)
   both->Update();
   const std::string mesh = WritePolyData(both->GetOutput(), "sphere-and-torus.vtp");
   const DigRun run = RunDig({ mesh, "--resolution", "64", "--output", Folder("pieces") });
-  EXPECT_TRUE(run.ExitCode == 3 || run.ExitCode == 4) << run;
-  EXPECT_EQ(CountLines(run.Err, "^dig: topology (disagrees|unknown): "), 1) << run;
-  EXPECT_EQ(run.Out.find("Topology verified"), std::string::npos) << run;
+  EXPECT_EQ(run.ExitCode, 0) << run;
+  EXPECT_EQ(CountLines(run.Out, "^  AnalysedComponents +2$"), 1) << run;
+  EXPECT_EQ(CountLines(run.Out, "^  GenusByComponent +0,1$"), 1) << run;
+  EXPECT_EQ(CountLines(run.Out, "^  Genus +1$"), 1) << run;
+  EXPECT_EQ(CountLines(run.Out, "^Topology verified$"), 1) << run;
 }
 
 // --- Reading ---------------------------------------------------------------------------------

@@ -153,6 +153,9 @@ TEST(PropertyRanges, TheXMLRangesAreTheClassRanges)
         true } },
     { "DIGExtract.LastLevel",
       { double(extract->GetLastLevelMinValue()), double(extract->GetLastLevelMaxValue()), true } },
+    { "DIGExtract.EventPersistence",
+      { double(extract->GetEventPersistenceMinValue()),
+        double(extract->GetEventPersistenceMaxValue()), true } },
   };
   // Not clamped: the execution refuses any other value with an error.
   const std::vector<std::string> refused = { "GeodesicBFS.Connectivity" };
