@@ -59,14 +59,41 @@ std::size_t EstimateNaiveVoxels(const TriangleSoup& soup, std::size_t stride)
   return std::size_t(std::min(total * double(stride), 1e12));
 }
 
+namespace
+{
+/// Sorts the entries of one row (z, y): insertion sort, as a row holds a few entries.
+void SortRow(VoxelEntry* begin, VoxelEntry* end)
+{
+  if (end - begin > 32)
+  {
+    std::sort(begin, end);
+    return;
+  }
+  for (VoxelEntry* i = begin + 1; i < end; ++i)
+  {
+    const VoxelEntry value = *i;
+    VoxelEntry* j = i;
+    for (; j > begin && value < *(j - 1); --j)
+    {
+      *j = *(j - 1);
+    }
+    *j = value;
+  }
+}
+
+} // namespace
+
 void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
 {
   output.Clear();
   std::size_t total = 0;
+  std::int64_t minY = MaximumCoordinate, maxY = MinimumCoordinate;
   std::int64_t minZ = MaximumCoordinate, maxZ = MinimumCoordinate;
   for (const VoxelSink* sink : sinks)
   {
     total += sink->Entries.size();
+    minY = std::min(minY, sink->MinY);
+    maxY = std::max(maxY, sink->MaxY);
     minZ = std::min(minZ, sink->MinZ);
     maxZ = std::max(maxZ, sink->MaxZ);
   }
@@ -74,36 +101,47 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
   {
     return;
   }
-  // Slabs of 2^shift z values, no more of them than a sixteenth of the entries (a sparse set
-  // spread over a huge z range must not get a huge histogram).
+  // Buckets in key order: the rows (z, y) of the entries' bounding box when there are no more
+  // of them than entries, so that a bucket is one row, sorted by insertion; otherwise slabs of
+  // 2^shift z values, no more of them than a sixteenth of the entries (a sparse set spread over
+  // a huge range must not get a huge histogram), each sorted by std::sort.
+  const std::uint64_t yBase = std::uint64_t(minY - MinimumCoordinate);
+  const std::uint64_t zBase = std::uint64_t(minZ - MinimumCoordinate);
+  const std::uint64_t rowsPerZ = std::uint64_t(maxY - minY + 1);
+  const bool byRow = double(rowsPerZ) * double(maxZ - minZ + 1) <= double(std::max<std::size_t>(1024, total));
   int shift = 0;
-  while (((maxZ - minZ) >> shift) + 1 > std::int64_t(std::max<std::size_t>(1024, total / 16)))
+  while (!byRow &&
+    ((maxZ - minZ) >> shift) + 1 > std::int64_t(std::max<std::size_t>(1024, total / 16)))
   {
     ++shift;
   }
-  const std::size_t slabs = std::size_t(((maxZ - minZ) >> shift) + 1);
-  const std::uint64_t zBase = std::uint64_t(minZ - MinimumCoordinate);
-  auto slabOf = [zBase, shift](const VoxelEntry& e) {
-    return std::size_t(((e.Key() >> (2 * CoordinateBits)) - zBase) >> shift);
+  const std::size_t buckets = byRow ? std::size_t(rowsPerZ * std::uint64_t(maxZ - minZ + 1))
+                                    : std::size_t(((maxZ - minZ) >> shift) + 1);
+  constexpr VoxelKey coordinateMask = (VoxelKey(1) << CoordinateBits) - 1;
+  auto bucketOf = [=](const VoxelEntry& e) {
+    const VoxelKey key = e.Key();
+    const VoxelKey z = (key >> (2 * CoordinateBits)) - zBase;
+    return byRow ? std::size_t(z * rowsPerZ + (((key >> CoordinateBits) & coordinateMask) - yBase))
+                 : std::size_t(z >> shift);
   };
 
-  // Per sink and slab: how many entries, then where they go.
+  // Per sink and bucket: how many entries, then where they go.
   const vtkIdType numberOfSinks = vtkIdType(sinks.size());
-  std::vector<std::vector<std::size_t>> start(sinks.size(), std::vector<std::size_t>(slabs + 1, 0));
+  std::vector<std::vector<std::size_t>> start(sinks.size(), std::vector<std::size_t>(buckets + 1, 0));
   vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)
     {
       for (const VoxelEntry& e : sinks[std::size_t(s)]->Entries)
       {
-        ++start[std::size_t(s)][slabOf(e)];
+        ++start[std::size_t(s)][bucketOf(e)];
       }
     }
   });
-  std::vector<std::size_t> slabStart(slabs + 1, 0);
+  std::vector<std::size_t> bucketStart(buckets + 1, 0);
   std::size_t running = 0;
-  for (std::size_t b = 0; b < slabs; ++b)
+  for (std::size_t b = 0; b < buckets; ++b)
   {
-    slabStart[b] = running;
+    bucketStart[b] = running;
     for (auto& sinkStart : start)
     {
       const std::size_t count = sinkStart[b];
@@ -111,7 +149,7 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
       running += count;
     }
   }
-  slabStart[slabs] = running;
+  bucketStart[buckets] = running;
 
   std::unique_ptr<VoxelEntry[], decltype(&std::free)> entries(
     static_cast<VoxelEntry*>(AllocateBuffer(total * sizeof(VoxelEntry))), &std::free);
@@ -121,20 +159,30 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
       std::vector<std::size_t>& next = start[std::size_t(s)];
       for (const VoxelEntry& e : sinks[std::size_t(s)]->Entries)
       {
-        entries[next[slabOf(e)]++] = e;
+        entries[next[bucketOf(e)]++] = e;
       }
       decltype(VoxelSink::Entries)().swap(sinks[std::size_t(s)]->Entries);
     }
   });
+  start.clear();
 
-  // Sort every slab and count its distinct keys; then every slab writes its own part.
-  std::vector<std::size_t> firstOutput(slabs + 1, 0);
-  vtkSMPTools::For(0, vtkIdType(slabs), 16, [&](vtkIdType first, vtkIdType last) {
+  // Sort every bucket and count its distinct keys; then every bucket writes its own part. A
+  // task takes many buckets: rows hold a few entries each.
+  const vtkIdType grain = vtkIdType(std::max<std::size_t>(16, buckets / 1024));
+  std::vector<std::size_t> firstOutput(buckets + 1, 0);
+  vtkSMPTools::For(0, vtkIdType(buckets), grain, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType b = first; b < last; ++b)
     {
-      VoxelEntry* begin = entries.get() + slabStart[std::size_t(b)];
-      VoxelEntry* end = entries.get() + slabStart[std::size_t(b) + 1];
-      std::sort(begin, end);
+      VoxelEntry* begin = entries.get() + bucketStart[std::size_t(b)];
+      VoxelEntry* end = entries.get() + bucketStart[std::size_t(b) + 1];
+      if (byRow)
+      {
+        SortRow(begin, end);
+      }
+      else
+      {
+        std::sort(begin, end);
+      }
       std::size_t distinct = 0;
       for (VoxelEntry* it = begin; it != end; ++it)
       {
@@ -143,32 +191,30 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
       firstOutput[std::size_t(b) + 1] = distinct;
     }
   });
-  for (std::size_t b = 0; b < slabs; ++b)
+  for (std::size_t b = 0; b < buckets; ++b)
   {
     firstOutput[b + 1] += firstOutput[b];
   }
-  const std::size_t size = firstOutput[slabs];
+  const std::size_t size = firstOutput[buckets];
   output.Keys.resize(size);
   output.Labels.resize(size);
   output.TriangleIds.resize(size);
   output.Axes.resize(size);
-  vtkSMPTools::For(0, vtkIdType(slabs), 16, [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType b = first; b < last; ++b)
+  vtkSMPTools::For(0, vtkIdType(buckets), grain, [&](vtkIdType first, vtkIdType last) {
+    std::size_t out = firstOutput[std::size_t(first)];
+    for (std::size_t i = bucketStart[std::size_t(first)]; i < bucketStart[std::size_t(last)]; ++i)
     {
-      std::size_t out = firstOutput[std::size_t(b)];
-      for (std::size_t i = slabStart[std::size_t(b)]; i < slabStart[std::size_t(b) + 1]; ++i)
+      // Buckets hold disjoint keys: the first entry of each key run is kept.
+      const VoxelEntry& e = entries[i];
+      if (i > bucketStart[std::size_t(first)] && entries[i - 1].Key() == e.Key())
       {
-        const VoxelEntry& e = entries[i];
-        if (i > slabStart[std::size_t(b)] && entries[i - 1].Key() == e.Key())
-        {
-          continue;
-        }
-        output.Keys[out] = e.Key();
-        output.Labels[out] = e.Label();
-        output.TriangleIds[out] = e.TriangleId();
-        output.Axes[out] = e.Axis();
-        ++out;
+        continue;
       }
+      output.Keys[out] = e.Key();
+      output.Labels[out] = e.Label();
+      output.TriangleIds[out] = e.TriangleId();
+      output.Axes[out] = e.Axis();
+      ++out;
     }
   });
 }

@@ -75,12 +75,16 @@ struct VoxelSink
   std::size_t Events = 0;               ///< a count the producer may keep (e.g. jumps found)
   std::size_t Degenerate = 0;           ///< zero-area triangles met (skipped)
   std::vector<std::int32_t> Scratch;    ///< reusable per-thread buffer for the producer
-  std::int64_t MinZ = MaximumCoordinate; ///< z range of the entries, for MergeSinkEntries
+  std::int64_t MinY = MaximumCoordinate; ///< y and z ranges of the entries, for MergeSinkEntries
+  std::int64_t MaxY = MinimumCoordinate;
+  std::int64_t MinZ = MaximumCoordinate;
   std::int64_t MaxZ = MinimumCoordinate;
 
   void Emit(const std::array<std::int64_t, 3>& c, std::int32_t triangleId, std::uint8_t label,
     std::uint8_t axis)
   {
+    this->MinY = std::min(this->MinY, c[1]);
+    this->MaxY = std::max(this->MaxY, c[1]);
     this->MinZ = std::min(this->MinZ, c[2]);
     this->MaxZ = std::max(this->MaxZ, c[2]);
     this->Entries.emplace_back(
@@ -106,11 +110,16 @@ struct ProgressHooks
 
 /**
  * Sorts the entries of all sinks by (key, label, triangle id) and keeps the first entry of each
- * key, emptying the sinks. Entries are first distributed by z (the key's most significant part,
- * so the slabs come out in key order), then every slab is sorted on its own: cache-sized sorts,
- * in parallel.
+ * key, emptying the sinks. Entries are first distributed into buckets in key order, rows (z, y)
+ * or, for a sparse set, slabs of z values; then every bucket is sorted on its own, in parallel.
  */
 DIGFILTERS_EXPORT void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output);
+
+/// The prefilter of CollectVoxels that lets every triangle through.
+struct EveryTriangle
+{
+  bool operator()(const Point3&, const Point3&, const Point3&) const { return true; }
+};
 
 /**
  * Runs produce(triangleId, triangle, sink) for every non-degenerate triangle that
@@ -122,12 +131,6 @@ DIGFILTERS_EXPORT void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet
  * `expectedEntries`, an upper estimate of all entries, is reserved in every thread's sink: only
  * the pages a thread writes become memory, and no sink is copied as it grows.
  */
-/// The prefilter of CollectVoxels that lets every triangle through.
-struct EveryTriangle
-{
-  bool operator()(const Point3&, const Point3&, const Point3&) const { return true; }
-};
-
 template <typename Producer, typename Prefilter = EveryTriangle>
 bool CollectVoxels(const TriangleSoup& soup, Producer&& produce, const ProgressHooks& hooks,
   VoxelSet& output, std::size_t expectedEntries = 0, std::size_t* events = nullptr,

@@ -21,8 +21,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -697,4 +699,76 @@ TEST(NaiveVoxelize, TriangleSoupIsTheSameForEveryStorage)
   EXPECT_EQ(dig::ComputePointBounds(bad->GetPoints(), bounds), 1);
   EXPECT_EQ(bounds[1], 4.0);
   EXPECT_EQ(bounds[5], 4.0); // points 4, 5 and 6 still have z = 4
+}
+
+// MergeSinkEntries against std::sort and a first-of-each-key scan, on random entries spread
+// so that every bucketing is taken: rows of a small box, z slabs of a sparse set (one slab per
+// z, and several z per slab), a single row; duplicate keys with other labels and triangles.
+TEST(NaiveVoxelize, MergeSinkEntriesAgreesWithASortOnEveryBucketing)
+{
+  std::mt19937 random(181215u);
+  struct Spread
+  {
+    const char* Name;
+    std::int32_t Range[3]; // x, y, z extents of the random coordinates
+    std::size_t Entries;
+  };
+  const Spread spreads[] = {
+    { "dense box", { 40, 30, 20 }, 20000 },
+    { "sparse, a slab per z", { 200000, 200000, 500 }, 3000 },
+    { "sparse, slabs of several z", { 1000, 1000, 900000 }, 3000 },
+    { "one row", { 5000, 1, 1 }, 4000 },
+    { "one voxel", { 1, 1, 1 }, 100 },
+  };
+  for (const Spread& spread : spreads)
+  {
+    for (int sinkCount : { 1, 3 })
+    {
+      SCOPED_TRACE(std::string(spread.Name) + ", " + std::to_string(sinkCount) + " sinks");
+      std::vector<dig::VoxelSink> sinks(static_cast<std::size_t>(sinkCount));
+      std::vector<dig::VoxelEntry> all;
+      for (std::size_t i = 0; i < spread.Entries; ++i)
+      {
+        std::array<std::int64_t, 3> c;
+        for (int a = 0; a < 3; ++a)
+        {
+          c[std::size_t(a)] = std::int64_t(random() % std::uint32_t(spread.Range[a])) - spread.Range[a] / 2;
+        }
+        // Some entries repeat a voxel with another label or triangle.
+        const int copies = random() % 4 == 0 ? 3 : 1;
+        for (int k = 0; k < copies; ++k)
+        {
+          const std::int32_t triangle = std::int32_t(random() % 1000);
+          const std::uint8_t label = std::uint8_t(1 + random() % 3), axis = std::uint8_t(random() % 3);
+          sinks[random() % sinks.size()].Emit(c, triangle, label, axis);
+          all.emplace_back(dig::PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])),
+            triangle, label, axis);
+        }
+      }
+      std::vector<dig::VoxelSink*> pointers;
+      for (auto& sink : sinks)
+      {
+        pointers.push_back(&sink);
+      }
+      dig::VoxelSet merged;
+      dig::MergeSinkEntries(pointers, merged);
+      std::sort(all.begin(), all.end());
+      dig::VoxelSet expected;
+      for (std::size_t i = 0; i < all.size(); ++i)
+      {
+        if (i == 0 || all[i - 1].Key() != all[i].Key())
+        {
+          expected.PushBack(all[i].Key(), all[i].Label(), all[i].TriangleId(), all[i].Axis());
+        }
+      }
+      EXPECT_EQ(merged.Keys, expected.Keys);
+      EXPECT_EQ(merged.Labels, expected.Labels);
+      EXPECT_EQ(merged.TriangleIds, expected.TriangleIds);
+      EXPECT_EQ(merged.Axes, expected.Axes);
+      for (const auto& sink : sinks)
+      {
+        EXPECT_TRUE(sink.Entries.empty());
+      }
+    }
+  }
 }
