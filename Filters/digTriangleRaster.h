@@ -176,15 +176,24 @@ struct CanonicalTriangle
       {
         continue;
       }
-      const std::int64_t vBegin = std::max(firstV, CeilToInteger(lo) - 1);
-      const std::int64_t vEnd = std::min(lastV, FloorToInteger(hi) + 1);
-      for (std::int64_t v = vBegin; v <= vEnd; ++v)
+      // The inside columns of the row are one run: for a fixed u each computed edge function is
+      // monotone in v (a difference, a product and a difference, each rounded monotonically),
+      // so each test holds on a half-line of v. The exact test finds the run's two ends; the
+      // columns between them pass it too.
+      const double du = double(u);
+      std::int64_t vFirst = std::max(firstV, CeilToInteger(lo) - 1);
+      std::int64_t vLast = std::min(lastV, FloorToInteger(hi) + 1);
+      while (vFirst <= vLast && !this->InsideProjection(axes, s, du, double(vFirst)))
       {
-        const double du = double(u), dv = double(v);
-        if (this->InsideProjection(axes, s, du, dv))
-        {
-          visit(u, v, this->HeightInRange(axis, du, dv, minW, maxW));
-        }
+        ++vFirst;
+      }
+      while (vLast > vFirst && !this->InsideProjection(axes, s, du, double(vLast)))
+      {
+        --vLast;
+      }
+      for (std::int64_t v = vFirst; v <= vLast; ++v)
+      {
+        visit(u, v, this->HeightInRange(axis, du, double(v), minW, maxW));
       }
     }
   }

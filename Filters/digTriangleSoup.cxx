@@ -87,20 +87,44 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
 {
   output.Clear();
   std::size_t total = 0;
-  std::int64_t minY = MaximumCoordinate, maxY = MinimumCoordinate;
-  std::int64_t minZ = MaximumCoordinate, maxZ = MinimumCoordinate;
   for (const VoxelSink* sink : sinks)
   {
     total += sink->Entries.size();
-    minY = std::min(minY, sink->MinY);
-    maxY = std::max(maxY, sink->MaxY);
-    minZ = std::min(minZ, sink->MinZ);
-    maxZ = std::max(maxZ, sink->MaxZ);
   }
   if (total == 0)
   {
     return;
   }
+  // The y and z ranges of the entries (a pass over them costs less than tracking every Emit).
+  const vtkIdType numberOfSinks = vtkIdType(sinks.size());
+  std::vector<std::array<VoxelKey, 4>> ranges(sinks.size(), { { ~VoxelKey(0), 0, ~VoxelKey(0), 0 } });
+  vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType s = first; s < last; ++s)
+    {
+      VoxelKey lowZ = ~VoxelKey(0), highZ = 0, lowY = ~VoxelKey(0), highY = 0;
+      for (const VoxelEntry& e : sinks[std::size_t(s)]->Entries)
+      {
+        const VoxelKey key = e.Key();
+        const VoxelKey z = key >> (2 * CoordinateBits);
+        const VoxelKey y = (key >> CoordinateBits) & ((VoxelKey(1) << CoordinateBits) - 1);
+        lowZ = std::min(lowZ, z);
+        highZ = std::max(highZ, z);
+        lowY = std::min(lowY, y);
+        highY = std::max(highY, y);
+      }
+      ranges[std::size_t(s)] = { { lowY, highY, lowZ, highZ } };
+    }
+  });
+  VoxelKey lowY = ~VoxelKey(0), highY = 0, lowZ = ~VoxelKey(0), highZ = 0;
+  for (const auto& range : ranges)
+  {
+    lowY = std::min(lowY, range[0]);
+    highY = std::max(highY, range[1]);
+    lowZ = std::min(lowZ, range[2]);
+    highZ = std::max(highZ, range[3]);
+  }
+  const std::int64_t minY = std::int64_t(lowY) + MinimumCoordinate, maxY = std::int64_t(highY) + MinimumCoordinate;
+  const std::int64_t minZ = std::int64_t(lowZ) + MinimumCoordinate, maxZ = std::int64_t(highZ) + MinimumCoordinate;
   // Buckets in key order: the rows (z, y) of the entries' bounding box when there are no more
   // of them than entries, so that a bucket is one row, sorted by insertion; otherwise slabs of
   // 2^shift z values, no more of them than a sixteenth of the entries (a sparse set spread over
@@ -126,7 +150,6 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
   };
 
   // Per sink and bucket: how many entries, then where they go.
-  const vtkIdType numberOfSinks = vtkIdType(sinks.size());
   std::vector<std::vector<std::size_t>> start(sinks.size(), std::vector<std::size_t>(buckets + 1, 0));
   vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)

@@ -75,18 +75,10 @@ struct VoxelSink
   std::size_t Events = 0;               ///< a count the producer may keep (e.g. jumps found)
   std::size_t Degenerate = 0;           ///< zero-area triangles met (skipped)
   std::vector<std::int32_t> Scratch;    ///< reusable per-thread buffer for the producer
-  std::int64_t MinY = MaximumCoordinate; ///< y and z ranges of the entries, for MergeSinkEntries
-  std::int64_t MaxY = MinimumCoordinate;
-  std::int64_t MinZ = MaximumCoordinate;
-  std::int64_t MaxZ = MinimumCoordinate;
 
   void Emit(const std::array<std::int64_t, 3>& c, std::int32_t triangleId, std::uint8_t label,
     std::uint8_t axis)
   {
-    this->MinY = std::min(this->MinY, c[1]);
-    this->MaxY = std::max(this->MaxY, c[1]);
-    this->MinZ = std::min(this->MinZ, c[2]);
-    this->MaxZ = std::max(this->MaxZ, c[2]);
     this->Entries.emplace_back(
       PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])), triangleId, label, axis);
   }

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <tuple>
@@ -771,4 +772,93 @@ TEST(NaiveVoxelize, MergeSinkEntriesAgreesWithASortOnEveryBucketing)
       }
     }
   }
+}
+
+// The raster visits exactly the columns that pass its own closed test, no more, no fewer, with
+// the height of HeightInRange: every lattice point of the bounding box of the projection is
+// tested by brute force, on 20000 random triangles (tiny, medium, long slivers, vertices on
+// lattice and half-integer points, nearly axis-aligned, far from the origin), on all three
+// axes. The row run (only its ends tested) relies on the tests being monotone along a row.
+TEST(NaiveVoxelize, RasterVisitsExactlyTheColumnsThatPassItsTest)
+{
+  std::mt19937_64 random(1812u);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t visitedColumns = 0, rowsWithGaps = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const int kind = trial % 5;
+    const double size = kind == 0 ? 1.5 : (kind == 1 ? 20.0 : 60.0);
+    const double offset = kind == 4 ? 1e5 : 0.0;
+    std::array<dig::Point3, 3> p;
+    for (auto& point : p)
+    {
+      for (double& x : point)
+      {
+        x = offset + size * unit(random);
+        if (kind == 3)
+        {
+          x = std::round(2.0 * x) / 2.0; // lattice and half-integer points
+        }
+      }
+    }
+    if (kind == 2)
+    {
+      // A sliver: the third vertex near the segment of the first two.
+      const double t = unit(random);
+      for (int a = 0; a < 3; ++a)
+      {
+        p[2][a] = p[0][a] + t * (p[1][a] - p[0][a]) + 0.01 * (unit(random) - 0.5);
+      }
+    }
+    if (trial % 7 == 0)
+    {
+      p[1][trial % 3] = p[0][trial % 3]; // an edge orthogonal to an axis
+    }
+    const dig::CanonicalTriangle triangle(p[0], p[1], p[2]);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double s = triangle.ProjectionSign(axis);
+      const auto axes = dig::PlaneAxes(axis);
+      std::map<std::pair<std::int64_t, std::int64_t>, double> visited;
+      triangle.ForEachColumn(axis, [&](std::int64_t u, std::int64_t v, double height) {
+        EXPECT_TRUE(visited.emplace(std::make_pair(u, v), height).second) << "column visited twice";
+      });
+      visitedColumns += visited.size();
+      if (s == 0.0)
+      {
+        EXPECT_TRUE(visited.empty());
+        continue;
+      }
+      const auto rangeU = triangle.Range(axes[0]), rangeV = triangle.Range(axes[1]);
+      const auto rangeW = triangle.Range(axis);
+      std::size_t inside = 0;
+      for (std::int64_t u = std::int64_t(std::floor(rangeU[0])) - 1; u <= std::int64_t(std::ceil(rangeU[1])) + 1; ++u)
+      {
+        bool seen = false, ended = false;
+        for (std::int64_t v = std::int64_t(std::floor(rangeV[0])) - 1; v <= std::int64_t(std::ceil(rangeV[1])) + 1; ++v)
+        {
+          const bool in = triangle.InsideProjection(axes, s, double(u), double(v));
+          rowsWithGaps += in && ended ? 1 : 0;
+          ended = ended || (seen && !in);
+          seen = seen || in;
+          if (!in)
+          {
+            EXPECT_EQ(visited.count({ u, v }), 0u) << "axis " << axis << ": column (" << u << ", " << v << ") fails the test";
+            continue;
+          }
+          ++inside;
+          const auto it = visited.find({ u, v });
+          if (it == visited.end())
+          {
+            ADD_FAILURE() << "trial " << trial << ", axis " << axis << ": column (" << u << ", " << v << ") passes the test but is not visited";
+            continue;
+          }
+          EXPECT_EQ(it->second, triangle.HeightInRange(axis, double(u), double(v), rangeW[0], rangeW[1]));
+        }
+      }
+      EXPECT_EQ(inside, visited.size());
+    }
+  }
+  EXPECT_EQ(rowsWithGaps, 0u); // the monotonicity the row run relies on
+  EXPECT_GT(visitedColumns, 1000000u);
 }
