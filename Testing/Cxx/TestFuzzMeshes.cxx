@@ -9,7 +9,7 @@
 //
 //   TestFuzzMeshes [--seed S] [--cases N] [--seconds T] [--keep DIR]
 // Seeded: the same seed runs the same cases. It stops after N cases or T seconds, whichever
-// comes first, and fails when fewer than --minimum-cases ran.
+// comes first, but not before --minimum-cases ran; it fails when those take more than 4 T.
 #include "digChain.h"
 #include "digImageBridge.h"
 #include "digMeshReader.h"
@@ -316,8 +316,13 @@ int main(int argc, char** argv)
   auto elapsed = [&]() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  // The time limit ends the run once the minimum is reached: a loaded machine takes longer for
+  // the same cases, and fewer cases would test less. Only four times the limit without reaching
+  // the minimum is a failure (a case that takes seconds is a defect of its own).
   int cases = 0, failures = 0;
-  for (; cases < maximumCases && elapsed() < seconds; ++cases)
+  for (; cases < maximumCases && (elapsed() < seconds || cases < minimumCases) &&
+       elapsed() < 4 * seconds;
+       ++cases)
   {
     const Seed& source = corpus[std::size_t(mutator.Below(corpus.size()))];
     std::string bytes = source.Bytes;
@@ -433,7 +438,7 @@ int main(int argc, char** argv)
   if (cases < minimumCases)
   {
     std::fprintf(
-      stderr, "FAIL: only %d cases in %.0f s (at least %d wanted)\n", cases, seconds, minimumCases);
+      stderr, "FAIL: only %d cases in %.0f s (at least %d wanted)\n", cases, elapsed(), minimumCases);
     return 1;
   }
   if (failures > 0)
