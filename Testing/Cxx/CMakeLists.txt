@@ -83,7 +83,8 @@ dig_add_test(TestMeshReaders TestMeshReaders.cxx
 # The filters on bad input: missing points, no memory, scale factor, NaN seed, abort, one error.
 dig_add_test(TestRobustness TestRobustness.cxx LIBRARIES DIGApplication)
 # Fuzz test: dig's readers and chain on thousands of corrupted copies of the shipped meshes,
-# seeded, 40 s (longer on a loaded machine until 2000 cases ran); no crash, no hang, a clear error or a result (TestFuzzMeshes.cxx).
+# seeded, 40 s (longer on a loaded machine, until 2000 cases ran); no crash, no hang, a clear
+# error or a result (TestFuzzMeshes.cxx).
 add_executable(TestFuzzMeshes TestFuzzMeshes.cxx)
 target_link_libraries(TestFuzzMeshes PRIVATE DIGTestSupport DIGApplication VTK::FiltersCore)
 add_test(NAME TestFuzzMeshes COMMAND TestFuzzMeshes --seconds 40 --minimum-cases 2000)
