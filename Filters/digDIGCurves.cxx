@@ -394,10 +394,10 @@ bool DIGCurveBuilder::IsSimple(
   const int axis = this->Axes[std::size_t(walk[i])] % 3;
   const auto own = this->Pixel(walk[i], axis);
   // The nearest walk voxels before and after q with another pixel of F(q), in q's piece (the
-  // run of walk voxels on q's functional plane): a tandem (walk neighbours on one pixel) is one
-  // pixel of the projected path, and a voxel whose neighbour lies on another plane ends its
+  // run of walk voxels on q's functional plane): a tandem (walk neighbors on one pixel) is one
+  // pixel of the projected path, and a voxel whose neighbor lies on another plane ends its
   // piece, like an end of an open walk.
-  auto neighbour = [&](int direction, std::array<int, 2>& pixel)
+  auto neighbor = [&](int direction, std::array<int, 2>& pixel)
   {
     for (std::size_t step = 1; step < n; ++step)
     {
@@ -419,7 +419,7 @@ bool DIGCurveBuilder::IsSimple(
     return false;
   };
   std::array<int, 2> before{}, after{};
-  if (n < 3 || !neighbour(-1, before) || !neighbour(+1, after))
+  if (n < 3 || !neighbor(-1, before) || !neighbor(+1, after))
   {
     return false;
   }

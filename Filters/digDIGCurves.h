@@ -6,11 +6,11 @@
  * Theorem 2).
  *
  * Lemma 1, as measured (IsSimple). The walk is cut into pieces: maximal runs of voxels on one
- * functional plane (FunctionalAxis). In its piece, voxel q's neighbours are the nearest walk
+ * functional plane (FunctionalAxis). In its piece, voxel q's neighbors are the nearest walk
  * voxels before and after it with another pixel of that plane (a tandem, two walk voxels on
  * one pixel, is one pixel of the projected path, as in the paper); q is *simple* when those two
  * pixels are 0-adjacent: q' could be removed from the projected 0-path. The ends of a piece (a
- * neighbour on another plane) and of an open walk are not simple. The paper's pieces are per
+ * neighbor on another plane) and of an open walk are not simple. The paper's pieces are per
  * triangle; runs on one plane are stricter (on a fine mesh most runs cross triangle edges).
  * A DIG is 0-minimal when no voxel is simple.
  *
@@ -24,14 +24,14 @@
  *   path is a breadth-first search in the double cover of C's 26-graph (the sheet flips on those
  *   edges), from each ball voxel next to that component back to its copy. Being shortest, it is
  *   simple and has no chord (a chord would split it into two closed paths, one of them odd and
- *   shorter): every DIG voxel has exactly two DIG neighbours. It is built on C's naive voxels
+ *   shorter): every DIG voxel has exactly two DIG neighbors. It is built on C's naive voxels
  *   first when they go around by themselves, as the paper builds the DIG from N(S), and on all
  *   of C otherwise. A ring too small for any ball to cut (up to 40 voxels, e.g. the 8 voxels
  *   around a voxel of a plane) is searched exhaustively: the shortest chordless cycle that is
  *   not a sum of triangle boundaries of the 26-graph (mod-2 elimination).
  *
- * - Lemma 2, on every simple voxel q between walk neighbours p and r: a Steiner voxel u of C in
- *   tandem with p (u and p face neighbours along p's functional axis, one pixel of F(p)), or
+ * - Lemma 2, on every simple voxel q between walk neighbors p and r: a Steiner voxel u of C in
+ *   tandem with p (u and p face neighbors along p's functional axis, one pixel of F(p)), or
  *   with r, that touches both p and r takes q's place; where it also touches the voxel before p
  *   (after r), it takes p's (r's) place too: the paper's replacement of a voxel pair by one
  *   Steiner voxel. u is a voxel of C, so at the DIG's distance (Theorem 2's containment in B).
@@ -51,7 +51,7 @@
  *   paths so far, as long as each new path shares fewer than half its voxels with the earlier
  *   ones, at most B1 paths, and shortest paths joining those that do not meet. Each is simple
  *   and chordless on its own; where two meet, the common voxels have more than two DIG
- *   neighbours.
+ *   neighbors.
  *
  * What stays simple (SimplePixels) is where no subset of B can do better. The smallest case
  * found is a jump across an edge shared by two triangles of one functional plane: each
@@ -93,7 +93,7 @@ public:
   DIGPaths Build(const std::vector<std::int64_t>& component, long long euler) const;
 
   /// Lemma 1: is the voxel at position i of the walk (list positions) simple? A tandem (walk
-  /// neighbours on one pixel of F(q)) counts as one pixel.
+  /// neighbors on one pixel of F(q)) counts as one pixel.
   bool IsSimple(const std::vector<std::int64_t>& walk, std::size_t i, bool closed) const;
 
   /// The simple voxels of a walk (closed: every voxel; open: the interior ones).

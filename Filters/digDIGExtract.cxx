@@ -14,11 +14,11 @@ namespace dig
 
 namespace
 {
-/// The linear offsets of the 26 neighbours in the index box.
-struct Neighbourhood
+/// The linear offsets of the 26 neighbors in the index box.
+struct Neighborhood
 {
   std::vector<std::int64_t> Linear;
-  explicit Neighbourhood(const VoxelIndex& index)
+  explicit Neighborhood(const VoxelIndex& index)
     : Linear(index.NeighbourOffsets(26))
   {
   }
@@ -83,12 +83,12 @@ struct DIGExtractor::Context
   const ProgressHooks& Hooks;
   const VoxelIndex Index;
   const std::vector<std::int64_t>* Linear;
-  const Neighbourhood Hood;
+  const Neighborhood Hood;
   int Maximum = 0;
   std::vector<std::pair<int, int>> Levels;
   std::vector<int> Layer; ///< per voxel
 
-  std::int64_t Neighbour(std::int64_t v, std::int64_t offset) const
+  std::int64_t Neighbor(std::int64_t v, std::int64_t offset) const
   {
     return this->Index.FindLinear((*this->Linear)[std::size_t(v)] + offset);
   }
@@ -235,7 +235,7 @@ void DIGExtractor::ApplyPaperHandleRule(Context& context) const
   const int K = int(context.Levels.size());
   const int maximum = context.Maximum;
   const int tau = std::max(1, this->Tau);
-  const Neighbourhood& hood = context.Hood;
+  const Neighborhood& hood = context.Hood;
   std::vector<int> digOf(n, -1);
   for (std::size_t v = 0; v < n; ++v)
   {
@@ -279,7 +279,7 @@ void DIGExtractor::ApplyPaperHandleRule(Context& context) const
       const std::uint32_t v = byDistance[b];
       for (std::int64_t offset : hood.Linear)
       {
-        const std::int64_t u = context.Neighbour(v, offset);
+        const std::int64_t u = context.Neighbor(v, offset);
         if (u >= 0 && u < std::int64_t(v) && context.Distances[std::size_t(u)] >= low &&
           context.Distances[std::size_t(u)] <= high)
         {

@@ -27,7 +27,7 @@
  *
  * 4. DIG curves (per DIG, digDIGCurves.h): the DIG Pi(S, xi, s, L) of a component of B_L is a
  *    subset of it: where the component goes around, the shortest closed 26-path that goes
- *    around once (simple, no chord: every DIG voxel has exactly two DIG neighbours), built on
+ *    around once (simple, no chord: every DIG voxel has exactly two DIG neighbors), built on
  *    the naive voxels first and then repaired by Lemma 2 (a voxel pair replaced by the Steiner
  *    voxel of a tandem, at the same distance, wherever the projection has a simple pixel);
  *    elsewhere a shortest path between two far voxels; at branch levels one such loop per cut.

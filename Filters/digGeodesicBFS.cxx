@@ -18,7 +18,7 @@ namespace
 #define DIG_ALWAYS_INLINE inline
 #endif
 
-// The neighbourhood is walked as 9 rows along x, row r = 3 (dz + 1) + (dy + 1) starting at the
+// The neighborhood is walked as 9 rows along x, row r = 3 (dz + 1) + (dy + 1) starting at the
 // cell (x - 1, y + dy, z + dz): RowCells(c)[r] says which of its cells x - 1, x, x + 1 (bits 0,
 // 1, 2) connectivity c takes.
 constexpr std::array<unsigned, 9> RowCells(int connectivity)
@@ -104,7 +104,7 @@ struct Search
     this->Next[this->NextSize++] = linear;
   }
 
-  // Settles the unvisited neighbours of the voxels [first, last) at distance `next`. Templated
+  // Settles the unvisited neighbors of the voxels [first, last) at distance `next`. Templated
   // on the connectivity so that each row's cell mask is a constant. An empty row costs one
   // look-up; the rank and the visited bits are read only for rows with members.
   template <int Connectivity>
@@ -193,7 +193,7 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
   {
     std::swap(frontier, next);
     const std::size_t size = search.NextSize;
-    // Each voxel settles at most Connectivity neighbours, and no more than are unreached.
+    // Each voxel settles at most Connectivity neighbors, and no more than are unreached.
     next.Reserve(std::min(size * std::size_t(this->Connectivity), numberOfVoxels - reached));
     search.Next = next.Data();
     search.NextSize = 0;

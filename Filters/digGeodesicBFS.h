@@ -2,11 +2,11 @@
 /**
  * @file digGeodesicBFS.h
  * @brief Geodesic distance d_g(s, v) on a voxel set: the length of the shortest k-path (k = 26,
- * 18 or 6 neighbours; the paper uses 26) from the nearest seed to v inside the set.
+ * 18 or 6 neighbors; the paper uses 26) from the nearest seed to v inside the set.
  *
- * Breadth-first search over the list of a VoxelSet, level by level, with neighbours found through
- * VoxelIndex (bit mask and rank, no hashing): the 26-neighbourhood as 9 rows of 3 cells, one mask
- * look-up per row, and a visited bit per list position, so that a neighbour's rank and distance
+ * Breadth-first search over the list of a VoxelSet, level by level, with neighbors found through
+ * VoxelIndex (bit mask and rank, no hashing): the 26-neighborhood as 9 rows of 3 cells, one mask
+ * look-up per row, and a visited bit per list position, so that a neighbor's rank and distance
  * are touched only when it is new. Linear time; memory: the distances (4 bytes per voxel), n / 8
  * bytes of visited bits and two levels of the frontier, no allocation per voxel.
  */

@@ -6,7 +6,7 @@
  *
  * Two kinds of Steiner voxel, both inside the supercover of the triangle that causes them:
  * - Jump voxels (paper, section 3; label SteinerLabel): inside one naive triangle N(t), two
- *   voxels p, q whose columns on F(t) are diagonal neighbours but whose functional coordinates
+ *   voxels p, q whose columns on F(t) are diagonal neighbors but whose functional coordinates
  *   differ by 2 form a jump. One Steiner voxel at the middle height is added on the column of p
  *   (a tandem with p, 0-adjacent to q) or on the column of q; the one whose centre is nearer the
  *   triangle's plane along the functional axis wins, ties going to the column of p, p being the

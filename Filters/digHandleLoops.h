@@ -15,7 +15,7 @@
  * and a simple loop that is not zero there does not separate the surface.
  *
  * Acceptance. A candidate is kept when the voxel set without the tubes of the loops kept so far
- * and of the candidate (a tube: a loop's voxels and their 26-neighbours) has no more
+ * and of the candidate (a tube: a loop's voxels and their 26-neighbors) has no more
  * 26-components than the voxel set: the loops are jointly non-separating, so no two go around
  * the same handle.
  *
@@ -68,7 +68,7 @@ public:
   static long long CountComponentsLeft(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
     const std::vector<std::uint8_t>& removed);
 
-  /// Flags the loop's voxels and their 26-neighbours in `removed`.
+  /// Flags the loop's voxels and their 26-neighbors in `removed`.
   static void MarkTube(const VoxelIndex& index, const std::vector<std::int64_t>& loop,
     std::vector<std::uint8_t>& removed);
 };

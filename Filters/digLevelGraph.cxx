@@ -53,7 +53,7 @@ std::vector<CubeElement> MakeCubeElements()
         e.Delta = { dx, dy, dz };
         e.Dimension = (dx == 0) + (dy == 0) + (dz == 0);
         e.Sign = e.Dimension % 2 == 0 ? 1 : -1;
-        // Cubes holding it: along an axis where Delta is +-1, the voxel and its neighbour on
+        // Cubes holding it: along an axis where Delta is +-1, the voxel and its neighbor on
         // that side; where Delta is 0, the voxel's own coordinate.
         for (int oz = std::min(0, dz); oz <= std::max(0, dz); ++oz)
         {

@@ -90,7 +90,7 @@ struct Corner
 
 /// True when the star is one closed fan of consistently oriented faces: walking from a face to
 /// the one whose Previous is its Next visits every face once and comes back, with one
-/// candidate at every step. Then every neighbour is the Next of one face and the Previous of
+/// candidate at every step. Then every neighbor is the Next of one face and the Previous of
 /// another (its edge has two faces, traversed both ways), and the star has one fan. This is the
 /// star of almost every vertex of a valid mesh, checked here without sorting.
 bool IsOrientedClosedFan(const Corner* corners, std::uint32_t degree)
@@ -125,8 +125,8 @@ bool IsOrientedClosedFan(const Corner* corners, std::uint32_t degree)
 class StarScan
 {
 public:
-  /// Neighbour uses of the star: (neighbour << 32) | (corner << 1) | (1 when the face runs from
-  /// v to the neighbour), sorted, so that the uses of one edge are adjacent.
+  /// Neighbor uses of the star: (neighbor << 32) | (corner << 1) | (1 when the face runs from
+  /// v to the neighbor), sorted, so that the uses of one edge are adjacent.
   void Sort(const Corner* corners, std::uint32_t degree)
   {
     this->Uses.resize(2 * std::size_t(degree));
@@ -155,7 +155,7 @@ public:
     }
   }
 
-  /// Calls edge(neighbour, first use, use count) once per edge of the star.
+  /// Calls edge(neighbor, first use, use count) once per edge of the star.
   template <typename EdgeFunction>
   void ForEachEdge(EdgeFunction&& edge) const
   {
@@ -327,24 +327,24 @@ MeshTopologyResult MeshTopology::Compute(
     {
       for (std::uint32_t c = 0; c < degree; ++c)
       {
-        const std::uint32_t neighbour = starCorners[c].Next;
-        if (neighbour > v)
+        const std::uint32_t neighbor = starCorners[c].Next;
+        if (neighbor > v)
         {
           ++higherEdges[v];
-          vertexSets.Unite(v, neighbour);
+          vertexSets.Unite(v, neighbor);
         }
       }
       result.Edges += higherEdges[v];
       continue;
     }
     star.Sort(starCorners, degree);
-    star.ForEachEdge([&](std::uint32_t neighbour, std::size_t first, std::size_t count) {
+    star.ForEachEdge([&](std::uint32_t neighbor, std::size_t first, std::size_t count) {
       if (count == 2)
       {
         oriented = oriented &&
           StarScan::RunsOut(star.Uses[first]) != StarScan::RunsOut(star.Uses[first + 1]);
       }
-      if (neighbour < v)
+      if (neighbor < v)
       {
         return;
       }
@@ -352,7 +352,7 @@ MeshTopologyResult MeshTopology::Compute(
       ++higherEdges[v];
       result.BoundaryEdges += count == 1 ? 1 : 0;
       result.NonManifoldEdges += count > 2 ? 1 : 0;
-      vertexSets.Unite(v, neighbour);
+      vertexSets.Unite(v, neighbor);
     });
     result.NonManifoldVertices += star.CountFans(degree) > 1 ? 1 : 0;
   }
@@ -368,8 +368,8 @@ MeshTopologyResult MeshTopology::Compute(
     {
       const Corner* starCorners = corners.data() + starStart[v];
       star.Sort(starCorners, starStart[v + 1] - starStart[v]);
-      star.ForEachEdge([&](std::uint32_t neighbour, std::size_t first, std::size_t count) {
-        if (count != 2 || neighbour < v)
+      star.ForEachEdge([&](std::uint32_t neighbor, std::size_t first, std::size_t count) {
+        if (count != 2 || neighbor < v)
         {
           return;
         }

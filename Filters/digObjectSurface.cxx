@@ -44,7 +44,7 @@ std::string ObjectGrid::Describe(bool linear) const
     text << " to ";
     triple(this->Dimensions);
     text << " of spacing " << this->Spacing
-         << (linear ? " (trilinear interpolation, then the threshold)" : " (nearest neighbour)");
+         << (linear ? " (trilinear interpolation, then the threshold)" : " (nearest neighbor)");
   }
   else
   {
@@ -139,13 +139,13 @@ struct LayerShape
   }
 };
 
-/// Word i of the row shifted so that each bit holds its x + 1 neighbour (the row's words are
+/// Word i of the row shifted so that each bit holds its x + 1 neighbor (the row's words are
 /// followed by at least one more word or the end of the row is margin).
 inline Word NextBits(const Word* row, std::int64_t i, std::int64_t words)
 {
   return (row[i] >> 1) | (i + 1 < words ? row[i + 1] << 63 : 0);
 }
-/// Word i of the row shifted so that each bit holds its x - 1 neighbour.
+/// Word i of the row shifted so that each bit holds its x - 1 neighbor.
 inline Word PreviousBits(const Word* row, std::int64_t i)
 {
   return (row[i] << 1) | (i > 0 ? row[i - 1] >> 63 : 0);
@@ -157,7 +157,7 @@ inline long long CountBits(Word w)
 }
 
 /// Population count of row | (row >> 1): the positions between x - 1 and x (x = 0 .. Nx) where
-/// either neighbour is set, i.e. the present elements at the half-integer x positions.
+/// either neighbor is set, i.e. the present elements at the half-integer x positions.
 inline long long CountPairs(const Word* row, std::int64_t words)
 {
   long long count = 0;
@@ -172,7 +172,7 @@ inline long long CountPairs(const Word* row, std::int64_t words)
  * The Euler characteristic of a union of closed cubes, layer by layer. An element of the cubical
  * complex (vertex, edge, face, cube) is present when any of the 1, 2, 4 or 8 voxels around it is;
  * sorting the elements by whether they sit at a voxel or between two voxels on each axis, every
- * kind is a population count of ORs of neighbouring rows and layers. Elements inside layer z
+ * kind is a population count of ORs of neighboring rows and layers. Elements inside layer z
  * (cubes, faces normal to x or y, edges along z) are counted by InLayer; elements between
  * layers z and z + 1 (faces normal to z, edges along x or y, vertices) by BetweenLayers.
  */
@@ -288,7 +288,7 @@ void AppendRuns(const Word* layer, const LayerShape& shape, RunLayer& runs)
 }
 
 /**
- * Components of runs, one z-layer at a time: runs of neighbouring rows (row y - 1 of the same
+ * Components of runs, one z-layer at a time: runs of neighboring rows (row y - 1 of the same
  * layer; rows y - 1 .. y + 1 (26-adjacency) or row y (6-adjacency) of the layer below) that
  * touch are joined. Only two layers are held: each finished layer is renumbered by set, so
  * memory follows the largest layer's runs. Components = runs - successful unions.
@@ -544,7 +544,7 @@ void SampleLayer(const T* values, const std::array<std::int64_t, 3>& dims, const
   }
 }
 
-/// The interior of layer z: object voxels whose 6 neighbours are object voxels.
+/// The interior of layer z: object voxels whose 6 neighbors are object voxels.
 void InteriorLayer(const Word* below, const Word* layer, const Word* above, const LayerShape& shape, Word* interior)
 {
   const std::int64_t w = shape.WordsPerRow;
@@ -577,7 +577,7 @@ void Dilate26(const Word* below, const Word* layer, const Word* above, const Lay
     {
       row[i] = merged[(r - 1) * w + i] | merged[r * w + i] | merged[(r + 1) * w + i];
     }
-    // Along x, from a copy of the row's words (the shifts read the neighbouring words).
+    // Along x, from a copy of the row's words (the shifts read the neighboring words).
     Word carry = 0;
     for (std::int64_t i = 0; i < w; ++i)
     {
@@ -591,7 +591,7 @@ void Dilate26(const Word* below, const Word* layer, const Word* above, const Lay
 
 /// The functional axis of surface voxel (x, y) of the middle layer: the largest component of
 /// the mask's 3-D Sobel gradient; ties to the lowest axis; a zero gradient falls back to the axis
-/// with the most background face neighbours.
+/// with the most background face neighbors.
 std::uint8_t SurfaceAxis(const Word* const layers[3], const LayerShape& shape, std::int64_t x, std::int64_t y)
 {
   // Per 3-bit row pattern (bits x - 1, x, x + 1): the difference and the (1, 2, 1) smoothing.
@@ -744,7 +744,7 @@ void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid, const std::
     AppendRuns(o, shape, objectRuns[std::size_t(z)]);
     AppendRuns(surface.data(), shape, surfaceRuns[std::size_t(z)]);
 
-    const Word* neighbourhood[3] = { objectLayer(z - 1), o, objectLayer(z + 1) };
+    const Word* neighborhood[3] = { objectLayer(z - 1), o, objectLayer(z + 1) };
     for (std::int64_t y = 0; y < shape.Ny; ++y)
     {
       const Word* row = surface.data() + (y + 1) * w;
@@ -757,7 +757,7 @@ void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid, const std::
           bits &= bits - 1;
           out.Keys.push_back(PackVoxel(grid.FirstVoxel[0] + std::int32_t(x),
             grid.FirstVoxel[1] + std::int32_t(y), grid.FirstVoxel[2] + std::int32_t(z)));
-          out.Axes.push_back(SurfaceAxis(neighbourhood, shape, x, y));
+          out.Axes.push_back(SurfaceAxis(neighborhood, shape, x, y));
         }
       }
     }
@@ -827,7 +827,7 @@ void ObjectSurfaceExtractor::ClassifyShell(ObjectSurfaceResult& result)
   if (result.ThinVoxels > 0)
   {
     thin << result.ThinVoxels
-         << " surface voxels have no interior voxel among their 26 neighbours (the object is under "
+         << " surface voxels have no interior voxel among their 26 neighbors (the object is under "
             "3 voxels thick there: a sheet, a thin handle, a sharp edge or a bump)";
   }
   if (relationHolds)

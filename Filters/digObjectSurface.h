@@ -10,8 +10,8 @@
  * half-space with normal (a, b, c), |a| the largest, S is the naive plane of that normal, the
  * model the rest of the suite works in; every surface voxel gets VoxelLabel 1, TriangleId -1
  * (there is no mesh) and as FunctionalAxis the axis of the largest component of the mask's
- * gradient (3-D Sobel weights over the 26 neighbours; ties to the lowest axis; a zero gradient,
- * as on a one-voxel sheet, falls back to the axis with the most background face neighbours).
+ * gradient (3-D Sobel weights over the 26 neighbors; ties to the lowest axis; a zero gradient,
+ * as on a one-voxel sheet, falls back to the axis with the most background face neighbors).
  *
  * Adjacency. The solid is read, like every voxel set of the suite (digVoxelTopology.h), as the
  * union of its closed unit cubes: 26-adjacency for the object, 6-adjacency for the background.
@@ -32,12 +32,12 @@
  *   SolidB1 (the two conditions and chi = 2 B0 - 2 genus give it) and Genus is given; otherwise
  *   Genus is -1 and GenusNote says which condition failed. The solid's own numbers are exact in
  *   every case.
- * - ThinVoxels: surface voxels with no interior voxel (an object voxel whose 6 neighbours are all
- *   object voxels) among their 26 neighbours, where the object is under 3 voxels thick (a sheet,
+ * - ThinVoxels: surface voxels with no interior voxel (an object voxel whose 6 neighbors are all
+ *   object voxels) among their 26 neighbors, where the object is under 3 voxels thick (a sheet,
  *   a handle one voxel thick, a sharp edge, a bump). Thin parts make the surface voxels fail to
  *   be a separating shell where they change its topology (a one-voxel sheet has no inside; a
  *   handle one voxel thick adds one loop to the surface, not two), and then the relation fails;
- *   where they do not (a fin, a bump, the sharp ridges nearest-neighbour resampling leaves) the
+ *   where they do not (a fin, a bump, the sharp ridges nearest-neighbor resampling leaves) the
  *   counts still match and GenusNote names the thin voxels.
  * - Parts that touch through a face, an edge or a corner, or a neck too narrow to hold an
  *   interior voxel, leave one surface component around two interiors: B2(S) > B0(S).
@@ -53,7 +53,7 @@
  *
  * Resampling. Volumes whose spacing differs from the target spacing h on some axis (CT:
  * 0.62 x 0.62 x 1.33 mm) are resampled onto a grid of spacing h (TargetSpacing, or the smallest
- * spacing of the volume when 0) from the first voxel centre on: nearest neighbour for labels,
+ * spacing of the volume when 0) from the first voxel centre on: nearest neighbor for labels,
  * trilinear interpolation and then the threshold for a threshold range. The resampled grid is
  * never stored: each layer is sampled when it is needed.
  *
@@ -85,7 +85,7 @@ struct ObjectSelection
   enum Modes
   {
     Threshold = 0, ///< Lower <= value <= Upper (NaN is background); trilinear resampling
-    Label = 1      ///< value == LabelValue; nearest-neighbour resampling
+    Label = 1      ///< value == LabelValue; nearest-neighbor resampling
   };
   int Mode = Threshold;
   double Lower = 0.5;

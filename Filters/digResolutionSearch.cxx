@@ -436,7 +436,7 @@ double ResolutionSearch::NarrowestFeature(const TriangleSoup& world)
       {
         c /= length;
       }
-      // Triangles that share a vertex with t (by position) are its own neighbourhood.
+      // Triangles that share a vertex with t (by position) are its own neighborhood.
       auto skip = [&](std::uint32_t s) {
         if (s == std::uint32_t(t))
         {

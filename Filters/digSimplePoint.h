@@ -2,14 +2,14 @@
 /**
  * @file digSimplePoint.h
  * @brief Simple voxels of a voxel set (26-adjacency for the set, 6 for its complement), on a
- * 27-bit neighbourhood mask.
+ * 27-bit neighborhood mask.
  *
  * A voxel p of X is simple when removing it (or, for p outside X, adding it) changes no
  * topology: not the components of X, not those of its complement, not the tunnels. Bertrand and
  * Malandain's local characterization decides it from the 3x3x3 block around p alone:
- *   T26(p, X) = number of 26-components of X in the 26-neighbourhood of p (p excluded),
- *   T6(p, X^c) = number of 6-components of the complement in the 18-neighbourhood of p (p
- *                excluded) that contain a 6-neighbour of p;
+ *   T26(p, X) = number of 26-components of X in the 26-neighborhood of p (p excluded),
+ *   T6(p, X^c) = number of 6-components of the complement in the 18-neighborhood of p (p
+ *                excluded) that contain a 6-neighbor of p;
  * p is simple if and only if T26 = 1 and T6 = 1. Removing only simple voxels, one at a time,
  * is a homotopic thinning: the union of closed cubes keeps its homotopy type, and so do its
  * Betti numbers and those of its complement.
@@ -26,10 +26,10 @@
 namespace dig
 {
 
-constexpr int NeighbourhoodCentreBit = 13;
+constexpr int NeighborhoodCentreBit = 13;
 
 /// The bit of offset (dx, dy, dz), each in {-1, 0, 1}.
-constexpr int NeighbourhoodBit(int dx, int dy, int dz)
+constexpr int NeighborhoodBit(int dx, int dy, int dz)
 {
   return (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
 }
@@ -38,10 +38,10 @@ namespace detail
 {
 struct SimplePointTables
 {
-  std::array<std::uint32_t, 27> Adjacent26{}; ///< per bit: its 26-neighbours in the block
-  std::array<std::uint32_t, 27> Adjacent6{};  ///< per bit: its 6-neighbours in the block
-  std::uint32_t Neighbourhood18 = 0;          ///< the 18-neighbours of the centre
-  std::uint32_t Faces6 = 0;                   ///< the 6-neighbours of the centre
+  std::array<std::uint32_t, 27> Adjacent26{}; ///< per bit: its 26-neighbors in the block
+  std::array<std::uint32_t, 27> Adjacent6{};  ///< per bit: its 6-neighbors in the block
+  std::uint32_t Neighborhood18 = 0;          ///< the 18-neighbors of the centre
+  std::uint32_t Faces6 = 0;                   ///< the 6-neighbors of the centre
   std::uint32_t All26 = 0;                    ///< every bit but the centre
 
   SimplePointTables()
@@ -50,10 +50,10 @@ struct SimplePointTables
     {
       const int ax = a % 3, ay = (a / 3) % 3, az = a / 9;
       const int order = (ax != 1) + (ay != 1) + (az != 1);
-      if (a != NeighbourhoodCentreBit)
+      if (a != NeighborhoodCentreBit)
       {
         this->All26 |= 1u << a;
-        this->Neighbourhood18 |= order <= 2 ? 1u << a : 0u;
+        this->Neighborhood18 |= order <= 2 ? 1u << a : 0u;
         this->Faces6 |= order == 1 ? 1u << a : 0u;
       }
       for (int b = 0; b < 27; ++b)
@@ -108,23 +108,23 @@ inline int CountComponentsUpToTwo(
 } // namespace detail
 
 /// T26(p, X) of the header, counted up to 2, for the 27-bit mask of X around p.
-inline int TopologicalNumber26(std::uint32_t neighbourhood)
+inline int TopologicalNumber26(std::uint32_t neighborhood)
 {
   const detail::SimplePointTables& t = detail::GetSimplePointTables();
-  return detail::CountComponentsUpToTwo(neighbourhood & t.All26, t.Adjacent26, t.All26);
+  return detail::CountComponentsUpToTwo(neighborhood & t.All26, t.Adjacent26, t.All26);
 }
 
 /// T6(p, X^c) of the header, counted up to 2, for the 27-bit mask of X around p.
-inline int TopologicalNumber6(std::uint32_t neighbourhood)
+inline int TopologicalNumber6(std::uint32_t neighborhood)
 {
   const detail::SimplePointTables& t = detail::GetSimplePointTables();
-  return detail::CountComponentsUpToTwo(~neighbourhood & t.Neighbourhood18, t.Adjacent6, t.Faces6);
+  return detail::CountComponentsUpToTwo(~neighborhood & t.Neighborhood18, t.Adjacent6, t.Faces6);
 }
 
 /// Is the centre of the 27-bit mask of X simple (26/6)? Its own bit is ignored.
-inline bool IsSimpleVoxel(std::uint32_t neighbourhood)
+inline bool IsSimpleVoxel(std::uint32_t neighborhood)
 {
-  return TopologicalNumber26(neighbourhood) == 1 && TopologicalNumber6(neighbourhood) == 1;
+  return TopologicalNumber26(neighborhood) == 1 && TopologicalNumber6(neighborhood) == 1;
 }
 
 } // namespace dig

@@ -7,7 +7,7 @@
  * surface spread over a large lattice costs what its voxels cost. A tile stores one 64-bit word
  * per z-layer, bit x + 8 y, so a row of 8 voxels along x is one byte and a 3-voxel window is a
  * shift. Tiles never move once created (their index is stable), and every tile can cache the
- * indices of its 26 neighbours for the 3x3x3 look-ups of the hot loops.
+ * indices of its 26 neighbors for the 3x3x3 look-ups of the hot loops.
  */
 #ifndef digTileMask_h
 #define digTileMask_h
@@ -110,43 +110,43 @@ public:
   Layers& TileBits(std::int32_t tile) { return this->Bits[std::size_t(tile)]; }
   const Layers& TileBits(std::int32_t tile) const { return this->Bits[std::size_t(tile)]; }
 
-  /// Fills the neighbour cache of every tile that exists now (tiles created later have none
-  /// until this is called again): Neighbour(tile, d) for d in {-1, 0, 1}^3.
-  void CacheNeighbours()
+  /// Fills the neighbor cache of every tile that exists now (tiles created later have none
+  /// until this is called again): Neighbor(tile, d) for d in {-1, 0, 1}^3.
+  void CacheNeighbors()
   {
-    this->Neighbours.resize(this->Keys.size());
+    this->Neighbors.resize(this->Keys.size());
     for (std::size_t tile = 0; tile < this->Keys.size(); ++tile)
     {
       const auto& c = this->Coordinates[tile];
       for (int k = 0; k < 27; ++k)
       {
-        this->Neighbours[tile][std::size_t(k)] =
+        this->Neighbors[tile][std::size_t(k)] =
           this->Find({ { c[0] + k % 3 - 1, c[1] + (k / 3) % 3 - 1, c[2] + k / 9 - 1 } });
       }
     }
   }
-  /// The cached neighbour of `tile` at tile offset (dx, dy, dz), or Absent.
-  std::int32_t Neighbour(std::int32_t tile, int dx, int dy, int dz) const
+  /// The cached neighbor of `tile` at tile offset (dx, dy, dz), or Absent.
+  std::int32_t Neighbor(std::int32_t tile, int dx, int dy, int dz) const
   {
-    return this->Neighbours[std::size_t(tile)][std::size_t((dx + 1) + 3 * (dy + 1) + 9 * (dz + 1))];
+    return this->Neighbors[std::size_t(tile)][std::size_t((dx + 1) + 3 * (dy + 1) + 9 * (dz + 1))];
   }
-  bool HasNeighbourCache(std::int32_t tile) const
+  bool HasNeighborCache(std::int32_t tile) const
   {
-    return std::size_t(tile) < this->Neighbours.size();
+    return std::size_t(tile) < this->Neighbors.size();
   }
 
   /**
-   * The 27-bit neighbourhood of voxel (x, y, z) (bit layout of digSimplePoint.h), from the
-   * cached neighbours of `tile`, the voxel's own tile.
+   * The 27-bit neighborhood of voxel (x, y, z) (bit layout of digSimplePoint.h), from the
+   * cached neighbors of `tile`, the voxel's own tile.
    */
-  std::uint32_t Neighbourhood(std::int32_t tile, std::int32_t x, std::int32_t y, std::int32_t z) const
+  std::uint32_t Neighborhood(std::int32_t tile, std::int32_t x, std::int32_t y, std::int32_t z) const
   {
-    return this->NeighbourhoodIn(this->Bits, tile, x, y, z);
+    return this->NeighborhoodIn(this->Bits, tile, x, y, z);
   }
   /// The same over other bits laid out by this mask's tiles: `bits[tile]` for every tile index
   /// (a second set that lives on the same tiles).
   template <typename TileBitsVector>
-  std::uint32_t NeighbourhoodIn(const TileBitsVector& bits, std::int32_t tile, std::int32_t x,
+  std::uint32_t NeighborhoodIn(const TileBitsVector& bits, std::int32_t tile, std::int32_t x,
     std::int32_t y, std::int32_t z) const
   {
     const int lx = x & 7, ly = y & 7, lz = z & 7;
@@ -179,7 +179,7 @@ public:
     return mask;
   }
 
-  /// Row ry of layer rz of the neighbour (tx, ty, tz) of `tile` (0 when that tile is absent).
+  /// Row ry of layer rz of the neighbor (tx, ty, tz) of `tile` (0 when that tile is absent).
   unsigned Row3(std::int32_t tile, int tx, int ty, int tz, int ry, int rz) const
   {
     return this->RowIn(this->Bits, tile, tx, ty, tz, ry, rz);
@@ -188,7 +188,7 @@ public:
   unsigned RowIn(const TileBitsVector& bits, std::int32_t tile, int tx, int ty, int tz, int ry,
     int rz) const
   {
-    const std::int32_t n = this->Neighbour(tile, tx, ty, tz);
+    const std::int32_t n = this->Neighbor(tile, tx, ty, tz);
     return n == Absent ? 0u : unsigned((bits[std::size_t(n)][std::size_t(rz)] >> (8 * ry)) & 0xFFu);
   }
 
@@ -228,7 +228,7 @@ private:
   std::vector<std::uint64_t> Keys;
   std::vector<std::array<std::int32_t, 3>> Coordinates;
   std::vector<Layers> Bits;
-  std::vector<std::array<std::int32_t, 27>> Neighbours;
+  std::vector<std::array<std::int32_t, 27>> Neighbors;
 };
 
 } // namespace dig

@@ -198,7 +198,7 @@ struct PaddedTile
     const TileMask::Layers* around[27];
     for (int k = 0; k < 27; ++k)
     {
-      const std::int32_t n = mask.Neighbour(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
+      const std::int32_t n = mask.Neighbor(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
       around[k] = n == TileMask::Absent ? nullptr : &mask.TileBits(n);
     }
     auto row = [&around](int tx, int ty, int tz, int ry, int rz) {
@@ -252,7 +252,7 @@ TileMask::Layers SliverMask(const PaddedTile& p)
 /**
  * The voxels of `tile` within L-infinity distance `radius` (1..4) of the voxels that
  * `bitsOf(tileIndex)` (a pointer to a tile's layers, or null) holds, over the tile and its 26
- * neighbours: rows padded by `radius` on every side, dilated along x, y and z in turn.
+ * neighbors: rows padded by `radius` on every side, dilated along x, y and z in turn.
  */
 template <typename BitsOf>
 TileMask::Layers DilateAround(const TileMask& mask, std::int32_t tile, int radius, BitsOf&& bitsOf)
@@ -260,7 +260,7 @@ TileMask::Layers DilateAround(const TileMask& mask, std::int32_t tile, int radiu
   const TileMask::Layers* around[27];
   for (int k = 0; k < 27; ++k)
   {
-    const std::int32_t n = mask.Neighbour(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
+    const std::int32_t n = mask.Neighbor(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
     around[k] = n == TileMask::Absent ? nullptr : bitsOf(n);
   }
   const int size = 8 + 2 * radius;
@@ -422,7 +422,7 @@ std::vector<TileMask::Layers> ComponentsInTile(TileMask::Layers rest)
 /**
  * The 64 voxels of a tile face as bits: the face orthogonal to `axis` at local coordinate 7
  * (`upper`) or 0, bit a + 8 b for the face's two other coordinates in axis order. A tile's
- * upper face and its neighbour's lower face put the voxels that touch on the same bit.
+ * upper face and its neighbor's lower face put the voxels that touch on the same bit.
  */
 std::uint64_t FaceBits(const TileMask::Layers& mask, int axis, bool upper)
 {
@@ -493,7 +493,7 @@ void ForEachCornerPinch(const PaddedTile& p, Visitor&& visit)
 /// A 6-component of the empty voxels of the zone (the complement, cut at the zone's border).
 struct ComplementPart
 {
-  bool Open = false;  ///< it has an empty 6-neighbour outside the zone
+  bool Open = false;  ///< it has an empty 6-neighbor outside the zone
   bool Thick = false; ///< it holds an empty 2 x 2 x 2 block (a voxel that is no sliver)
   std::size_t Size = 0;
   std::array<std::int32_t, 3> Representative{ { 0, 0, 0 } }; ///< its first voxel in zone order
@@ -580,9 +580,9 @@ private:
 
   /**
    * Step 1: the zone, voxel by voxel: the voxels within ZoneMargin of a point that has voxels
-   * of two classes within SeamReach. Found in the tiles whose 3 x 3 x 3 tile neighbourhood
+   * of two classes within SeamReach. Found in the tiles whose 3 x 3 x 3 tile neighborhood
    * holds two classes (no other tile can have zone voxels); those tiles are created in the
-   * mask and every tile's neighbours are cached. False for an empty zone.
+   * mask and every tile's neighbors are cached. False for an empty zone.
    */
   bool BuildZone()
   {
@@ -614,7 +614,7 @@ private:
     {
       nearTiles.push_back(this->Occupied.Insert(t));
     }
-    this->Occupied.CacheNeighbours();
+    this->Occupied.CacheNeighbors();
     this->ClassBits.resize(this->Occupied.NumberOfTiles());
     this->TileClasses.resize(this->Occupied.NumberOfTiles(), 0);
 
@@ -627,7 +627,7 @@ private:
         std::uint8_t present = 0;
         for (int k = 0; k < 27; ++k)
         {
-          const std::int32_t n = this->Occupied.Neighbour(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
+          const std::int32_t n = this->Occupied.Neighbor(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
           present |= n == TileMask::Absent ? 0 : this->TileClasses[std::size_t(n)];
         }
         TileMask::Layers once{}, twice{};
@@ -913,7 +913,7 @@ private:
     }
     DisjointSets sets(nodes);
     std::vector<std::uint8_t> open(nodes, 0);
-    // Across the six faces of every zone tile: join with a zone neighbour's components where
+    // Across the six faces of every zone tile: join with a zone neighbor's components where
     // their face voxels touch, and mark the component open where an empty voxel outside the
     // zone touches it (in the tile, or across a face).
     for (std::size_t i = 0; i < tiles; ++i)
@@ -930,15 +930,15 @@ private:
         {
           int offset[3] = { 0, 0, 0 };
           offset[axis] = upper ? 1 : -1;
-          const std::int32_t neighbour = this->Occupied.Neighbour(tile, offset[0], offset[1], offset[2]);
-          const std::int32_t neighbourZone = this->ZoneIndex(neighbour);
+          const std::int32_t neighbor = this->Occupied.Neighbor(tile, offset[0], offset[1], offset[2]);
+          const std::int32_t neighborZone = this->ZoneIndex(neighbor);
           std::uint64_t outsideEmpty = ~std::uint64_t(0);
-          if (neighbour != TileMask::Absent)
+          if (neighbor != TileMask::Absent)
           {
-            outsideEmpty = ~FaceBits(this->Occupied.TileBits(neighbour), axis, !upper);
-            if (neighbourZone >= 0)
+            outsideEmpty = ~FaceBits(this->Occupied.TileBits(neighbor), axis, !upper);
+            if (neighborZone >= 0)
             {
-              outsideEmpty &= ~FaceBits(this->ZoneBits[std::size_t(neighbourZone)], axis, !upper);
+              outsideEmpty &= ~FaceBits(this->ZoneBits[std::size_t(neighborZone)], axis, !upper);
             }
           }
           for (std::size_t k = 0; k < here.Masks.size(); ++k)
@@ -949,11 +949,11 @@ private:
               continue;
             }
             open[here.Nodes[k]] |= (face & outsideEmpty) != 0 ? 1 : 0;
-            if (neighbourZone < 0 || !upper)
+            if (neighborZone < 0 || !upper)
             {
-              continue; // zone neighbours are joined from their lower side
+              continue; // zone neighbors are joined from their lower side
             }
-            const TileComponents& there = components[std::size_t(neighbourZone)];
+            const TileComponents& there = components[std::size_t(neighborZone)];
             for (std::size_t m = 0; m < there.Masks.size(); ++m)
             {
               if ((face & FaceBits(there.Masks[m], axis, false)) != 0)
@@ -1113,7 +1113,7 @@ private:
       queue.push(std::int64_t(i));
     }
     // The candidates that are present and not queued, on the mask's tiles: a removal finds the
-    // neighbours to check again with one neighbourhood look-up.
+    // neighbors to check again with one neighborhood look-up.
     std::vector<TileMask::Layers> waiting(this->Occupied.NumberOfTiles(), TileMask::Layers{});
     auto setWaiting = [&waiting](const Candidate& c, bool on) {
       const auto v = UnpackVoxel(c.Key);
@@ -1133,25 +1133,25 @@ private:
       Candidate& candidate = candidates[std::size_t(i)];
       candidate.Queued = false;
       const auto c = UnpackVoxel(candidate.Key);
-      if (!IsSimpleVoxel(this->Occupied.Neighbourhood(candidate.Tile, c[0], c[1], c[2])))
+      if (!IsSimpleVoxel(this->Occupied.Neighborhood(candidate.Tile, c[0], c[1], c[2])))
       {
         setWaiting(candidate, true);
         continue;
       }
       candidate.Present = false;
       this->Occupied.Clear(c[0], c[1], c[2]);
-      // Its neighbours' neighbourhoods changed: check the waiting candidates among them again.
-      std::uint32_t again = this->Occupied.NeighbourhoodIn(waiting, candidate.Tile, c[0], c[1], c[2]);
-      again &= ~(1u << NeighbourhoodCentreBit);
+      // Its neighbors' neighborhoods changed: check the waiting candidates among them again.
+      std::uint32_t again = this->Occupied.NeighborhoodIn(waiting, candidate.Tile, c[0], c[1], c[2]);
+      again &= ~(1u << NeighborhoodCentreBit);
       while (again)
       {
         const int bit = __builtin_ctz(again);
         again &= again - 1;
         const std::int64_t j = positions.Find(
           PackVoxel(c[0] + bit % 3 - 1, c[1] + (bit / 3) % 3 - 1, c[2] + bit / 9 - 1));
-        Candidate& neighbour = candidates[std::size_t(j)];
-        neighbour.Queued = true;
-        setWaiting(neighbour, false);
+        Candidate& neighbor = candidates[std::size_t(j)];
+        neighbor.Queued = true;
+        setWaiting(neighbor, false);
         queue.push(j);
       }
     }
@@ -1159,7 +1159,7 @@ private:
     return true;
   }
 
-  /// The voxels that stay, in key order; filled and pinch voxels take a neighbour's triangle.
+  /// The voxels that stay, in key order; filled and pinch voxels take a neighbor's triangle.
   void Output(VoxelSet& added) const
   {
     std::vector<std::int64_t> kept;

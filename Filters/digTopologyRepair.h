@@ -83,7 +83,7 @@ public:
   /**
    * `surface` is N(S) with the jump voxels (sorted, as GracefulRepairer makes it); `added`
    * receives the topology voxels (sorted, label TopologySteinerLabel, TriangleId the nearest
-   * triangle whose cube test put them in the band, or a neighbour's for filled voxels). Returns
+   * triangle whose cube test put them in the band, or a neighbor's for filled voxels). Returns
    * false when aborted.
    */
   bool Execute(const TriangleSoup& soup, const VoxelSet& surface, VoxelSet& added,

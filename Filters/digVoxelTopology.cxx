@@ -17,10 +17,10 @@ namespace dig
 namespace
 {
 
-/// The 26-neighbours that come before a voxel in key order: x-1, the y-1 row of its own layer,
-/// and the whole z-1 layer. Bit k of a neighbourhood mask stands for EarlierOffsets()[k]. The
+/// The 26-neighbors that come before a voxel in key order: x-1, the y-1 row of its own layer,
+/// and the whole z-1 layer. Bit k of a neighborhood mask stands for EarlierOffsets()[k]. The
 /// nearest come first so that x-1, the previous entry of the list, is the usual representative
-/// (see NeighbourhoodTable) and needs no rank look-up.
+/// (see NeighborhoodTable) and needs no rank look-up.
 constexpr int EarlierCount = 13;
 constexpr int MaskCount = 1 << EarlierCount;
 
@@ -59,19 +59,19 @@ std::array<std::int64_t, EarlierCount> EarlierLinearOffsets(const VoxelIndex& in
   return linear;
 }
 
-/// What a voxel contributes, as a function of which earlier neighbours are present.
-struct NeighbourhoodTable
+/// What a voxel contributes, as a function of which earlier neighbors are present.
+struct NeighborhoodTable
 {
   /// Signed count of the cube elements the voxel owns: (-1)^dim over the corners, edges, faces
   /// and the cube itself that no earlier present voxel shares.
   std::array<std::int8_t, MaskCount> Euler;
-  /// One neighbour (lowest bit) per group of present earlier neighbours that are 26-adjacent to
-  /// each other: such neighbours were joined when the later of them was scanned, so joining the
+  /// One neighbor (lowest bit) per group of present earlier neighbors that are 26-adjacent to
+  /// each other: such neighbors were joined when the later of them was scanned, so joining the
   /// voxel to one of each group is enough.
   std::array<std::uint16_t, MaskCount> Representatives;
 };
 
-NeighbourhoodTable BuildNeighbourhoodTable()
+NeighborhoodTable BuildNeighborhoodTable()
 {
   const auto offsets = EarlierOffsets();
   auto bitOf = [&](int dx, int dy, int dz) {
@@ -86,7 +86,7 @@ NeighbourhoodTable BuildNeighbourhoodTable()
   };
 
   // For each element of the cube (offset d in doubled coordinates from its centre), the earlier
-  // neighbours that share it: the voxels e != 0 with e_a in {0, d_a} on every axis.
+  // neighbors that share it: the voxels e != 0 with e_a in {0, d_a} on every axis.
   std::array<std::uint16_t, 27> sharers{};
   std::array<int, 27> sign{};
   for (int dz = -1, element = 0; dz <= 1; ++dz)
@@ -132,7 +132,7 @@ NeighbourhoodTable BuildNeighbourhoodTable()
     }
   }
 
-  NeighbourhoodTable table;
+  NeighborhoodTable table;
   for (int mask = 0; mask < MaskCount; ++mask)
   {
     int euler = 0;
@@ -151,7 +151,7 @@ NeighbourhoodTable BuildNeighbourhoodTable()
     {
       const int seed = __builtin_ctz(unvisited);
       representatives |= std::uint16_t(1u << seed);
-      // Flood the group of `seed` among the present neighbours.
+      // Flood the group of `seed` among the present neighbors.
       std::uint16_t group = std::uint16_t(1u << seed);
       std::uint16_t frontier = group;
       while (frontier)
@@ -169,9 +169,9 @@ NeighbourhoodTable BuildNeighbourhoodTable()
   return table;
 }
 
-const NeighbourhoodTable& GetNeighbourhoodTable()
+const NeighborhoodTable& GetNeighborhoodTable()
 {
-  static const NeighbourhoodTable table = BuildNeighbourhoodTable();
+  static const NeighborhoodTable table = BuildNeighborhoodTable();
   return table;
 }
 
@@ -183,7 +183,7 @@ void CheckIndexable(std::size_t count, const char* what)
   }
 }
 
-/// Joins every voxel to its earlier neighbours in one union-find over the whole list: needed
+/// Joins every voxel to its earlier neighbors in one union-find over the whole list: needed
 /// when the caller wants a component id per voxel.
 class ListComponents
 {
@@ -200,7 +200,7 @@ public:
   DisjointSets Sets;
 };
 
-/// The same joins, with a union-find that holds only two z-layers: the earlier neighbours of a
+/// The same joins, with a union-find that holds only two z-layers: the earlier neighbors of a
 /// voxel lie in its own layer or the one below, so each finished layer is renumbered by set and
 /// the rest forgotten. Memory follows the largest layer rather than the list, which avoids
 /// faulting in a list-sized array (DESIGN.md section 7). Components = voxels - unions.
@@ -270,14 +270,14 @@ struct NoComponents
   void Join(std::size_t, std::size_t) {}
 };
 
-/// One pass over the list for chi and the 26-components: each voxel's earlier-neighbour mask is
+/// One pass over the list for chi and the 26-components: each voxel's earlier-neighbor mask is
 /// built once and serves both.
 template <typename Components>
-long long ScanNeighbourhoods(
+long long ScanNeighborhoods(
   const std::vector<VoxelKey>& keys, const VoxelIndex& index, Components& components)
 {
   constexpr bool joining = !std::is_same<Components, NoComponents>::value;
-  const NeighbourhoodTable& table = GetNeighbourhoodTable();
+  const NeighborhoodTable& table = GetNeighborhoodTable();
   static_assert(EarlierCount == 13, "bit 0 is x-1, the previous entry of the list");
   const auto linearOffsets = EarlierLinearOffsets(index);
   const std::vector<std::int64_t>& positions = index.GetLinearPositions();
@@ -320,14 +320,14 @@ long long VoxelTopology::EulerCharacteristic(
   const std::vector<VoxelKey>& keys, const VoxelIndex& index)
 {
   NoComponents none;
-  return ScanNeighbourhoods(keys, index, none);
+  return ScanNeighborhoods(keys, index, none);
 }
 
 DIG_POPCOUNT_CLONES
 long long VoxelTopology::EulerCharacteristicOfSubset(const VoxelIndex& index,
   const std::vector<std::uint8_t>& member, const std::vector<std::int64_t>& subset)
 {
-  const NeighbourhoodTable& table = GetNeighbourhoodTable();
+  const NeighborhoodTable& table = GetNeighborhoodTable();
   const auto linearOffsets = EarlierLinearOffsets(index);
   const std::vector<std::int64_t>& positions = index.GetLinearPositions();
   long long euler = 0;
@@ -337,8 +337,8 @@ long long VoxelTopology::EulerCharacteristicOfSubset(const VoxelIndex& index,
     unsigned mask = 0;
     for (int k = 0; k < EarlierCount; ++k)
     {
-      const std::int64_t neighbour = index.FindLinear(linear + linearOffsets[k]);
-      mask |= unsigned(neighbour >= 0 && member[std::size_t(neighbour)]) << k;
+      const std::int64_t neighbor = index.FindLinear(linear + linearOffsets[k]);
+      mask |= unsigned(neighbor >= 0 && member[std::size_t(neighbor)]) << k;
     }
     euler += table.Euler[mask];
   }
@@ -352,11 +352,11 @@ long long VoxelTopology::CountComponents(const std::vector<VoxelKey>& keys, cons
   if (!componentIds)
   {
     LayeredComponents components;
-    ScanNeighbourhoods(keys, index, components);
+    ScanNeighborhoods(keys, index, components);
     return components.Components(keys.size());
   }
   ListComponents components(keys.size());
-  ScanNeighbourhoods(keys, index, components);
+  ScanNeighborhoods(keys, index, components);
   // Roots are the lowest index of their set, so each is met before the rest of its component.
   componentIds->assign(keys.size(), -1);
   std::int32_t next = 0;
@@ -518,7 +518,7 @@ VoxelTopologyResult VoxelTopology::Compute(
   {
     CheckIndexable(keys.size(), "voxels");
     LayeredComponents components;
-    result.EulerCharacteristic = ScanNeighbourhoods(keys, index, components);
+    result.EulerCharacteristic = ScanNeighborhoods(keys, index, components);
     result.B0 = components.Components(keys.size());
     result.ComplementComponents = CountComplementComponents(keys, index);
   }

@@ -11,9 +11,9 @@
  *
  * - chi = V - E + F - C. Every vertex, edge and face of the union is counted once, by the first
  *   voxel (in key order) that has it. Whether a voxel owns an element depends only on which of its
- *   13 earlier 26-neighbours are present, so an 8192-entry table gives each voxel's contribution.
- * - b0 = 26-components: union-find, each voxel joined to its earlier neighbours. The same table
- *   lists one representative per group of mutually adjacent earlier neighbours (those are already
+ *   13 earlier 26-neighbors are present, so an 8192-entry table gives each voxel's contribution.
+ * - b0 = 26-components: union-find, each voxel joined to its earlier neighbors. The same table
+ *   lists one representative per group of mutually adjacent earlier neighbors (those are already
  *   joined), so a voxel of a shell usually costs a single union.
  * - b2 = 6-components of the complement inside the index box (the bounding box padded by the
  *   index margin) minus one. The empty cells of each x-row form intervals between the set's voxels;

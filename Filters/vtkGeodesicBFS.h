@@ -108,7 +108,7 @@ public:
   ///@}
 
   ///@{
-  /// Neighbourhood of a path step: 26 (default), 18 or 6; other values are refused at execution.
+  /// Neighborhood of a path step: 26 (default), 18 or 6; other values are refused at execution.
   vtkSetMacro(Connectivity, int);
   vtkGetMacro(Connectivity, int);
   ///@}

@@ -121,7 +121,7 @@
         FunctionalAxis from the mask's gradient), on the suite's lattice: voxel (i, j, k) at
         (i, j, k) h, h the spacing, the input translated by less than half a voxel onto it
         (field data LatticeTranslation). Anisotropic volumes are resampled to TargetSpacing (0:
-        the smallest spacing), nearest neighbour for labels, trilinear then the threshold for a
+        the smallest spacing), nearest neighbor for labels, trilinear then the threshold for a
         range; what was done is printed and kept (Resampling). The Topology table (port 1)
         gives the surface voxel set's NumberOfVoxels, EulerCharacteristic, B0, B1, B2, Genus,
         GenusNote, IsSeparating and ComplementComponents beside the solid's own SolidVoxels,
@@ -432,7 +432,7 @@
           <Entry value="18" text="18" />
           <Entry value="6" text="6" />
         </EnumerationDomain>
-        <Documentation>Neighbourhood of one path step (26: the paper's 0-paths).</Documentation>
+        <Documentation>Neighborhood of one path step (26: the paper's 0-paths).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumDistance" command="SetMaximumDistance"
         number_of_elements="1" default_values="-1" panel_visibility="advanced">

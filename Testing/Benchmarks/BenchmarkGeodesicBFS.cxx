@@ -74,7 +74,7 @@ double Median(std::vector<double> values)
 }
 
 // The reference: textbook BFS, domain in a std::unordered_set of packed keys, distances in a
-// std::unordered_map, a vector as the FIFO. Neighbour keys are formed by adding the packed
+// std::unordered_map, a vector as the FIFO. Neighbor keys are formed by adding the packed
 // offset (every coordinate field holds x - MinimumCoordinate > 0, so +-1 never borrows across
 // fields for the coordinates a mesh produces).
 struct HashBFSResult
@@ -115,10 +115,10 @@ HashBFSResult HashBFS(const std::unordered_set<dig::VoxelKey>& domain, dig::Voxe
     const int next = distance[current] + 1;
     for (dig::VoxelKey offset : offsets)
     {
-      const dig::VoxelKey neighbour = current + offset;
-      if (domain.count(neighbour) && distance.emplace(neighbour, next).second)
+      const dig::VoxelKey neighbor = current + offset;
+      if (domain.count(neighbor) && distance.emplace(neighbor, next).second)
       {
-        queue.push_back(neighbour);
+        queue.push_back(neighbor);
       }
     }
   }

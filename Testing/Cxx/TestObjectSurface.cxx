@@ -564,10 +564,10 @@ TEST(ObjectSurface, AnisotropicLabelsAreResampledByNearestNeighbour)
   EXPECT_NE(Text(run.Table(), "GenusNote").find("the solid's all the same"), std::string::npos);
   // What was done is printed, and kept in the table and the field data.
   EXPECT_NE(window->Text.find("resampled 25 x 25 x 11 voxels of spacing 0.62 x 0.62 x 1.33 to "
-                              "25 x 25 x 22 of spacing 0.62 (nearest neighbour)"),
+                              "25 x 25 x 22 of spacing 0.62 (nearest neighbor)"),
     std::string::npos)
     << window->Text;
-  EXPECT_NE(Text(run.Table(), "Resampling").find("nearest neighbour"), std::string::npos);
+  EXPECT_NE(Text(run.Table(), "Resampling").find("nearest neighbor"), std::string::npos);
   EXPECT_EQ(dig::GetFieldString(run.Filter->GetOutput(), "Resampling"), Text(run.Table(), "Resampling"));
   EXPECT_TRUE(run.Messages->Errors.empty() && run.Messages->Warnings.empty());
 }

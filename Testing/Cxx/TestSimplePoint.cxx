@@ -59,7 +59,7 @@ bool KongSimple(std::uint32_t mask)
   for (std::size_t i = 0; i < n; ++i)
   {
     const auto& d = cells[i];
-    if (mask >> dig::NeighbourhoodBit(d[0], d[1], d[2]) & 1u)
+    if (mask >> dig::NeighborhoodBit(d[0], d[1], d[2]) & 1u)
     {
       for (std::size_t j = 0; j < n; ++j)
       {
@@ -123,14 +123,14 @@ dig::VoxelTopologyResult TopologyOf(const std::vector<std::array<int, 3>>& voxel
 
 TEST(SimplePoint, HandWorkedNeighbourhoods)
 {
-  const std::uint32_t centre = 1u << dig::NeighbourhoodCentreBit;
+  const std::uint32_t centre = 1u << dig::NeighborhoodCentreBit;
   // Isolated voxel: removing it loses a component.
   EXPECT_FALSE(dig::IsSimpleVoxel(centre));
   // The end of a line: simple.
-  EXPECT_TRUE(dig::IsSimpleVoxel(centre | 1u << dig::NeighbourhoodBit(1, 0, 0)));
+  EXPECT_TRUE(dig::IsSimpleVoxel(centre | 1u << dig::NeighborhoodBit(1, 0, 0)));
   // The middle of a line: removing it splits the line.
-  EXPECT_FALSE(dig::IsSimpleVoxel(centre | 1u << dig::NeighbourhoodBit(1, 0, 0) |
-    1u << dig::NeighbourhoodBit(-1, 0, 0)));
+  EXPECT_FALSE(dig::IsSimpleVoxel(centre | 1u << dig::NeighborhoodBit(1, 0, 0) |
+    1u << dig::NeighborhoodBit(-1, 0, 0)));
   // Inside a full block: removing it opens a cavity (T6 = 0).
   EXPECT_FALSE(dig::IsSimpleVoxel((1u << 27) - 1));
   // On a flat face of a full half-space below: simple.
@@ -138,18 +138,18 @@ TEST(SimplePoint, HandWorkedNeighbourhoods)
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
       for (int dz = -1; dz <= 0; ++dz)
-        below |= 1u << dig::NeighbourhoodBit(dx, dy, dz);
+        below |= 1u << dig::NeighborhoodBit(dx, dy, dz);
   EXPECT_TRUE(dig::IsSimpleVoxel(below));
   // A voxel of a one-voxel-thick plane: removing it punches a hole (T6 = 2).
   std::uint32_t plane = 0;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
-      plane |= 1u << dig::NeighbourhoodBit(dx, dy, 0);
+      plane |= 1u << dig::NeighborhoodBit(dx, dy, 0);
   EXPECT_EQ(dig::TopologicalNumber6(plane), 2);
   EXPECT_FALSE(dig::IsSimpleVoxel(plane));
   // Two opposite corners only: the centre joins two components (T26 = 2).
-  EXPECT_EQ(dig::TopologicalNumber26(1u << dig::NeighbourhoodBit(-1, -1, -1) |
-              1u << dig::NeighbourhoodBit(1, 1, 1)),
+  EXPECT_EQ(dig::TopologicalNumber26(1u << dig::NeighborhoodBit(-1, -1, -1) |
+              1u << dig::NeighborhoodBit(1, 1, 1)),
     2);
 }
 
@@ -208,7 +208,7 @@ TEST(SimplePoint, RemovingASimpleVoxelKeepsTheBettiNumbers)
             voxels.push_back({ x, y, z });
             if (std::abs(x - 2) <= 1 && std::abs(y - 2) <= 1 && std::abs(z - 2) <= 1)
             {
-              mask |= 1u << dig::NeighbourhoodBit(x - 2, y - 2, z - 2);
+              mask |= 1u << dig::NeighborhoodBit(x - 2, y - 2, z - 2);
             }
           }
         }

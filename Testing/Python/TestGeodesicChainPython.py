@@ -54,7 +54,7 @@ for name, vertex in (("torus.stl", 37), ("mug.vtp", 123)):
     support.check(support.field(image, "NumberOfReachedVoxels") == voxels.sum(),
                   "%s: NumberOfReachedVoxels is the number of voxels" % name)
     support.check(bool((distance[~voxels] == -1).all()), "%s: empty cells are -1" % name)
-    # 26-neighbours differ by at most 1: compare each voxel with its neighbours along the grid.
+    # 26-neighbors differ by at most 1: compare each voxel with its neighbors along the grid.
     grid = distance.reshape(nz, ny, nx)
     worst = 0
     for dz in (-1, 0, 1):
@@ -67,4 +67,4 @@ for name, vertex in (("torus.stl", 37), ("mug.vtp", 123)):
                 both = (a >= 0) & (b >= 0)
                 if both.any():
                     worst = max(worst, int(numpy.abs(a[both] - b[both]).max()))
-    support.check(worst == 1, "%s: 26-neighbours differ by at most 1" % name)
+    support.check(worst == 1, "%s: 26-neighbors differ by at most 1" % name)

@@ -7,7 +7,7 @@ as a user would script it; also an example of the filter's pvpython API.
 - label 2 (a ball with a cavity): two shells, SolidB2 1 (one cavity), genus 0;
 - label 3 (a ball with a handle one voxel thick): SolidB1 1, but the surface voxels are no
   separating shell there: IsSeparating 0, Genus -1 and a note;
-- the volume was resampled to 0.62 isotropic (nearest neighbour for labels), as Resampling says.
+- the volume was resampled to 0.62 isotropic (nearest neighbor for labels), as Resampling says.
 """
 import dig_test_support as support
 from paraview import servermanager
@@ -38,7 +38,7 @@ support.check(solid["IsSeparating"] == "1" and solid["Genus"] == "2",
 support.check(int(solid["EulerCharacteristic"]) == 2 * int(solid["SolidEulerCharacteristic"]),
               "chi(surface) = 2 chi(solid)")
 support.check("resampled 96 x 64 x 32" in solid["Resampling"] and "nearest" in solid["Resampling"],
-              "the anisotropic volume was resampled by nearest neighbour")
+              "the anisotropic volume was resampled by nearest neighbor")
 read = table_values(digs, 2)
 print("DIGExtract on it:", read)
 support.check(read["Genus"] == "2" and read["Agrees"] == "1", "DIGExtract reads genus 2 from the DIGs")
