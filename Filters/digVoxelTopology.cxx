@@ -308,6 +308,154 @@ long long ScanNeighborhoods(
   return euler;
 }
 
+/// The 6-components of the complement inside the index box, from the empty runs of its x-rows:
+/// the cells of a row between the set's voxels. Runs only meet runs of the same layer (row y-1)
+/// and of the layer below (row y), so two layers are kept, and the union-find holds only the sets
+/// still open below plus this layer's runs: memory follows one layer, not the box. Components are
+/// counted as runs minus successful unions, so sets that close off need no bookkeeping.
+class ComplementRuns
+{
+public:
+  explicit ComplementRuns(const VoxelIndex& index)
+    : Positions(index.GetLinearPositions().data())
+    , RowLength(index.Dimensions[0])
+    , Rows(index.Dimensions[1])
+    , Layers(index.Dimensions[2])
+  {
+  }
+
+  /// The components; `numberOfVoxels` is the size of the index's list.
+  long long Count(std::size_t numberOfVoxels)
+  {
+    std::size_t voxel = 0;
+    std::int64_t rowLinear = 0;
+    for (std::int64_t z = 0; z < this->Layers; ++z)
+    {
+      this->Layer.Clear();
+      this->Sets.Reset(this->OpenSets);
+      for (std::int64_t y = 0; y < this->Rows; ++y, rowLinear += this->RowLength)
+      {
+        const std::uint32_t begin = this->Layer.Size();
+        this->Layer.RowBegin.push_back(begin);
+        voxel = this->AddRowRuns(voxel, numberOfVoxels, rowLinear);
+        const std::uint32_t end = this->Layer.Size();
+        if (y > 0)
+        {
+          this->JoinRows(this->Layer, this->Layer.RowBegin[std::size_t(y - 1)], begin, begin, end);
+        }
+        if (z > 0)
+        {
+          this->JoinRows(this->Below, this->Below.RowBegin[std::size_t(y)],
+            this->Below.RowBegin[std::size_t(y + 1)], begin, end);
+        }
+      }
+      this->Layer.RowBegin.push_back(this->Layer.Size());
+      this->RunCount += std::int64_t(this->Layer.Size());
+      this->EndLayer();
+    }
+    return this->RunCount - this->Unions;
+  }
+
+private:
+  /// The empty runs of one z-layer.
+  struct RunLayer
+  {
+    std::vector<std::int32_t> Start;
+    std::vector<std::int32_t> End;       // inclusive
+    std::vector<std::uint32_t> Node;     // union-find node while building, set id afterwards
+    std::vector<std::uint32_t> RowBegin; // rows + 1 entries
+    std::uint32_t Size() const { return std::uint32_t(this->Start.size()); }
+    void Clear()
+    {
+      this->Start.clear();
+      this->End.clear();
+      this->Node.clear();
+      this->RowBegin.clear();
+    }
+  };
+
+  /// Adds the empty runs of the row that starts at `rowLinear`, reading the voxels from
+  /// `voxel` on; returns the first voxel after the row.
+  std::size_t AddRowRuns(std::size_t voxel, std::size_t numberOfVoxels, std::int64_t rowLinear)
+  {
+    const std::int64_t* positions = this->Positions;
+    std::int32_t cursor = 0;
+    const std::int64_t rowEnd = rowLinear + this->RowLength;
+    for (; voxel < numberOfVoxels && positions[voxel] < rowEnd; ++voxel)
+    {
+      const std::int32_t x = std::int32_t(positions[voxel] - rowLinear);
+      if (x > cursor)
+      {
+        this->AddRun(cursor, x - 1);
+      }
+      cursor = x + 1;
+    }
+    if (cursor < this->RowLength)
+    {
+      this->AddRun(cursor, std::int32_t(this->RowLength - 1));
+    }
+    return voxel;
+  }
+
+  void AddRun(std::int32_t start, std::int32_t end)
+  {
+    this->Layer.Start.push_back(start);
+    this->Layer.End.push_back(end);
+    this->Layer.Node.push_back(this->Sets.Add());
+  }
+
+  /// Joins the runs a..aEnd of `first` and b..bEnd of this layer where they share an x: a merge
+  /// of two sorted interval lists.
+  void JoinRows(const RunLayer& first, std::uint32_t a, std::uint32_t aEnd, std::uint32_t b,
+    std::uint32_t bEnd)
+  {
+    const RunLayer& layer = this->Layer;
+    while (a < aEnd && b < bEnd)
+    {
+      if (first.Start[a] <= layer.End[b] && layer.Start[b] <= first.End[a])
+      {
+        this->Unions += this->Sets.Unite(first.Node[a], layer.Node[b]);
+      }
+      if (first.End[a] < layer.End[b])
+      {
+        ++a;
+      }
+      else
+      {
+        ++b;
+      }
+    }
+  }
+
+  /// Renumbers this layer's runs by set, 0 .. OpenSets - 1, and makes it the layer below.
+  void EndLayer()
+  {
+    const std::uint32_t unset = std::numeric_limits<std::uint32_t>::max();
+    this->CompactIds.assign(this->Sets.Size(), unset);
+    this->OpenSets = 0;
+    for (std::uint32_t& node : this->Layer.Node)
+    {
+      std::uint32_t& id = this->CompactIds[this->Sets.Find(node)];
+      if (id == unset)
+      {
+        id = this->OpenSets++;
+      }
+      node = id;
+    }
+    std::swap(this->Below, this->Layer);
+  }
+
+  const std::int64_t* Positions;
+  const std::int64_t RowLength, Rows, Layers;
+  RunLayer Below;
+  RunLayer Layer;
+  DisjointSets Sets{ 0 };
+  std::vector<std::uint32_t> CompactIds;
+  std::uint32_t OpenSets = 0; // sets of the layer below, numbered 0 .. OpenSets - 1
+  long long RunCount = 0;
+  long long Unions = 0;
+};
+
 bool IsStrictlySorted(const std::vector<VoxelKey>& keys)
 {
   return std::adjacent_find(
@@ -372,117 +520,7 @@ long long VoxelTopology::CountComponents(const std::vector<VoxelKey>& keys, cons
 long long VoxelTopology::CountComplementComponents(
   const std::vector<VoxelKey>& keys, const VoxelIndex& index)
 {
-  const std::int64_t dx = index.Dimensions[0];
-  const std::int64_t dy = index.Dimensions[1];
-  const std::int64_t dz = index.Dimensions[2];
-  const std::vector<std::int64_t>& positions = index.GetLinearPositions();
-
-  // The empty runs of one z-layer. Runs only meet runs of the same layer (row y-1) and of the
-  // layer below (row y), so two layers are kept, and the union-find holds only the sets still
-  // open below plus this layer's runs: memory follows one layer, not the box. Components are
-  // counted as runs minus successful unions, so sets that close off need no bookkeeping.
-  struct RunLayer
-  {
-    std::vector<std::int32_t> Start;
-    std::vector<std::int32_t> End;       // inclusive
-    std::vector<std::uint32_t> Node;     // union-find node while building, set id afterwards
-    std::vector<std::uint32_t> RowBegin; // dy + 1 entries
-    void Clear()
-    {
-      this->Start.clear();
-      this->End.clear();
-      this->Node.clear();
-      this->RowBegin.clear();
-    }
-  };
-  RunLayer below;
-  RunLayer layer;
-  DisjointSets sets(0);
-  std::vector<std::uint32_t> compactIds;
-  std::uint32_t openSets = 0; // sets of the layer below, numbered 0 .. openSets - 1
-  long long runCount = 0;
-  long long unions = 0;
-
-  // Joins the runs a..aEnd and b..bEnd of two rows that share an x: a merge of two sorted
-  // interval lists.
-  auto joinRows = [&](const RunLayer& first, std::uint32_t a, std::uint32_t aEnd, std::uint32_t b,
-                    std::uint32_t bEnd) {
-    while (a < aEnd && b < bEnd)
-    {
-      if (first.Start[a] <= layer.End[b] && layer.Start[b] <= first.End[a])
-      {
-        unions += sets.Unite(first.Node[a], layer.Node[b]);
-      }
-      if (first.End[a] < layer.End[b])
-      {
-        ++a;
-      }
-      else
-      {
-        ++b;
-      }
-    }
-  };
-
-  std::size_t voxel = 0;
-  std::int64_t rowLinear = 0;
-  for (std::int64_t z = 0; z < dz; ++z)
-  {
-    layer.Clear();
-    sets.Reset(openSets);
-    for (std::int64_t y = 0; y < dy; ++y, rowLinear += dx)
-    {
-      const std::uint32_t begin = std::uint32_t(layer.Start.size());
-      layer.RowBegin.push_back(begin);
-      auto addRun = [&](std::int32_t start, std::int32_t end) {
-        layer.Start.push_back(start);
-        layer.End.push_back(end);
-        layer.Node.push_back(sets.Add());
-      };
-      std::int32_t cursor = 0;
-      const std::int64_t rowEnd = rowLinear + dx;
-      for (; voxel < keys.size() && positions[voxel] < rowEnd; ++voxel)
-      {
-        const std::int32_t x = std::int32_t(positions[voxel] - rowLinear);
-        if (x > cursor)
-        {
-          addRun(cursor, x - 1);
-        }
-        cursor = x + 1;
-      }
-      if (cursor < dx)
-      {
-        addRun(cursor, std::int32_t(dx - 1));
-      }
-      const std::uint32_t end = std::uint32_t(layer.Start.size());
-      if (y > 0)
-      {
-        joinRows(layer, layer.RowBegin[std::size_t(y - 1)], begin, begin, end);
-      }
-      if (z > 0)
-      {
-        joinRows(
-          below, below.RowBegin[std::size_t(y)], below.RowBegin[std::size_t(y + 1)], begin, end);
-      }
-    }
-    layer.RowBegin.push_back(std::uint32_t(layer.Start.size()));
-    runCount += std::int64_t(layer.Start.size());
-
-    // Renumber this layer's runs by set, 0 .. openSets - 1, for the next layer.
-    compactIds.assign(sets.Size(), std::numeric_limits<std::uint32_t>::max());
-    openSets = 0;
-    for (std::uint32_t& node : layer.Node)
-    {
-      std::uint32_t& id = compactIds[sets.Find(node)];
-      if (id == std::numeric_limits<std::uint32_t>::max())
-      {
-        id = openSets++;
-      }
-      node = id;
-    }
-    std::swap(below, layer);
-  }
-  return runCount - unions;
+  return ComplementRuns(index).Count(keys.size());
 }
 
 void VoxelTopology::ClassifyGenus(VoxelTopologyResult& result)
