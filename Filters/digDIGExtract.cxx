@@ -30,7 +30,7 @@ int DIGExtractor::EffectiveEventPersistence() const
   return this->EventPersistence >= 0 ? this->EventPersistence : 2 * std::max(1, this->Tau);
 }
 
-std::vector<std::pair<int, int>> DIGExtractor::Levels(int maximum) const
+std::vector<std::pair<int, int>> DIGExtractor::Levels(int largestDistance) const
 {
   std::vector<std::pair<int, int>> levels;
   if (!this->ExplicitDistances.empty())
@@ -41,7 +41,7 @@ std::vector<std::pair<int, int>> DIGExtractor::Levels(int maximum) const
     int position = 0;
     for (int d : sorted)
     {
-      if (d >= 0 && d <= maximum)
+      if (d >= 0 && d <= largestDistance)
       {
         levels.push_back({ ++position, d });
       }
@@ -49,7 +49,8 @@ std::vector<std::pair<int, int>> DIGExtractor::Levels(int maximum) const
     return levels;
   }
   const int tau = std::max(1, this->Tau);
-  const int last = this->LastLevel < 0 ? maximum / tau : std::min(this->LastLevel, maximum / tau);
+  const int last = this->LastLevel < 0 ? largestDistance / tau
+                                        : std::min(this->LastLevel, largestDistance / tau);
   for (int k = std::max(0, this->FirstLevel); k <= last; ++k)
   {
     levels.push_back({ k, k * tau });
@@ -84,7 +85,7 @@ struct DIGExtractor::Context
   const VoxelIndex Index;
   const std::vector<std::int64_t>* Linear;
   const Neighborhood Hood;
-  int Maximum = 0;
+  int LargestDistance = 0;
   std::vector<std::pair<int, int>> Levels;
   std::vector<int> Layer; ///< per voxel
 
@@ -97,18 +98,18 @@ struct DIGExtractor::Context
 void DIGExtractor::AssignLayers(Context& context) const
 {
   DIGExtractResult& result = context.Result;
-  context.Maximum = *std::max_element(context.Distances.begin(), context.Distances.end());
-  context.Levels = this->Levels(context.Maximum);
+  context.LargestDistance = *std::max_element(context.Distances.begin(), context.Distances.end());
+  context.Levels = this->Levels(context.LargestDistance);
   for (const auto& level : context.Levels)
   {
     result.LevelNumbers.push_back(level.first);
-    result.Distances.push_back(level.second);
+    result.LevelDistances.push_back(level.second);
   }
   const int K = int(context.Levels.size());
   // Layer of every distance: 2i + 1 for L_(i+1), even layers for the bands around them.
-  std::vector<int> layerOfDistance(std::size_t(context.Maximum) + 1, 0);
+  std::vector<int> layerOfDistance(std::size_t(context.LargestDistance) + 1, 0);
   int i = 0;
-  for (int d = 0; d <= context.Maximum; ++d)
+  for (int d = 0; d <= context.LargestDistance; ++d)
   {
     while (i < K && context.Levels[std::size_t(i)].second < d)
     {
@@ -225,7 +226,69 @@ bool DIGExtractor::ExtractDIGs(Context& context) const
   return true;
 }
 
+namespace
+{
+/// The voxels ordered by distance: those at distance d are Voxels[Start[d] .. Start[d + 1]), so
+/// that a slab of distances costs only its own voxels.
+struct DistanceBuckets
+{
+  std::vector<std::size_t> Start;
+  std::vector<std::uint32_t> Voxels;
+
+  DistanceBuckets(const std::vector<std::int32_t>& distances, int largestDistance)
+    : Start(std::size_t(largestDistance) + 2, 0)
+    , Voxels(distances.size())
+  {
+    for (std::int32_t d : distances)
+    {
+      ++this->Start[std::size_t(d) + 1];
+    }
+    for (std::size_t d = 1; d < this->Start.size(); ++d)
+    {
+      this->Start[d] += this->Start[d - 1];
+    }
+    std::vector<std::size_t> fill(this->Start.begin(), this->Start.end() - 1);
+    for (std::size_t v = 0; v < distances.size(); ++v)
+    {
+      this->Voxels[fill[std::size_t(distances[v])]++] = std::uint32_t(v);
+    }
+  }
+  std::size_t Begin(int distance) const { return this->Start[std::size_t(distance)]; }
+  std::size_t End(int distance) const { return this->Start[std::size_t(distance) + 1]; }
+};
+
+/// Number of distinct values of `list`, which it leaves sorted and unique.
+long long CountDistinct(std::vector<int>& list)
+{
+  std::sort(list.begin(), list.end());
+  list.erase(std::unique(list.begin(), list.end()), list.end());
+  return (long long)list.size();
+}
+} // namespace
+
 DIG_POPCOUNT_CLONES
+void DIGExtractor::UniteSlab(const Context& context, const std::uint32_t* first,
+  const std::uint32_t* last, int low, int high, DisjointSets& slab)
+{
+  for (const std::uint32_t* b = first; b != last; ++b)
+  {
+    slab.Isolate(*b);
+  }
+  for (const std::uint32_t* b = first; b != last; ++b)
+  {
+    const std::uint32_t v = *b;
+    for (std::int64_t offset : context.Hood.Linear)
+    {
+      const std::int64_t u = context.Neighbor(v, offset);
+      if (u >= 0 && u < std::int64_t(v) && context.Distances[std::size_t(u)] >= low &&
+        context.Distances[std::size_t(u)] <= high)
+      {
+        slab.Unite(std::uint32_t(u), v);
+      }
+    }
+  }
+}
+
 void DIGExtractor::ApplyPaperHandleRule(Context& context) const
 {
   // Pairs of DIGs of level L joined within L .. L + 2 tau, counted at the farthest level where
@@ -233,9 +296,7 @@ void DIGExtractor::ApplyPaperHandleRule(Context& context) const
   DIGExtractResult& result = context.Result;
   const std::size_t n = context.Voxels.Size();
   const int K = int(context.Levels.size());
-  const int maximum = context.Maximum;
   const int tau = std::max(1, this->Tau);
-  const Neighborhood& hood = context.Hood;
   std::vector<int> digOf(n, -1);
   for (std::size_t v = 0; v < n; ++v)
   {
@@ -244,49 +305,15 @@ void DIGExtractor::ApplyPaperHandleRule(Context& context) const
       digOf[v] = result.DIGOfNode[std::size_t(result.Graph.NodeOfVoxel[v])];
     }
   }
-  // Voxels bucketed by distance, so that each slab costs only its own voxels.
-  std::vector<std::size_t> bucketStart(std::size_t(maximum) + 2, 0);
-  for (std::int32_t d : context.Distances)
-  {
-    ++bucketStart[std::size_t(d) + 1];
-  }
-  for (std::size_t d = 1; d < bucketStart.size(); ++d)
-  {
-    bucketStart[d] += bucketStart[d - 1];
-  }
-  std::vector<std::uint32_t> byDistance(n);
-  {
-    std::vector<std::size_t> fill(bucketStart.begin(), bucketStart.end() - 1);
-    for (std::size_t v = 0; v < n; ++v)
-    {
-      byDistance[fill[std::size_t(context.Distances[v])]++] = std::uint32_t(v);
-    }
-  }
+  const DistanceBuckets buckets(context.Distances, context.LargestDistance);
   DisjointSets slab(n);
   for (int i = 0; i < K; ++i)
   {
     const int low = context.Levels[std::size_t(i)].second;
-    const int high = std::min(maximum, low + 2 * tau);
+    const int high = std::min(context.LargestDistance, low + 2 * tau);
     const int next = i + 1 < K ? context.Levels[std::size_t(i + 1)].second : -1;
-    const std::size_t begin = bucketStart[std::size_t(low)],
-                      end = bucketStart[std::size_t(high) + 1];
-    for (std::size_t b = begin; b < end; ++b)
-    {
-      slab.Isolate(byDistance[b]);
-    }
-    for (std::size_t b = begin; b < end; ++b)
-    {
-      const std::uint32_t v = byDistance[b];
-      for (std::int64_t offset : hood.Linear)
-      {
-        const std::int64_t u = context.Neighbor(v, offset);
-        if (u >= 0 && u < std::int64_t(v) && context.Distances[std::size_t(u)] >= low &&
-          context.Distances[std::size_t(u)] <= high)
-        {
-          slab.Unite(std::uint32_t(u), v);
-        }
-      }
-    }
+    UniteSlab(context, buckets.Voxels.data() + buckets.Begin(low),
+      buckets.Voxels.data() + buckets.End(high), low, high, slab);
     // Per slab component: the DIGs of level L and of the next level it holds.
     std::map<std::uint32_t, std::pair<std::vector<int>, std::vector<int>>> holds;
     for (int d : { low, next })
@@ -295,23 +322,17 @@ void DIGExtractor::ApplyPaperHandleRule(Context& context) const
       {
         continue;
       }
-      for (std::size_t b = bucketStart[std::size_t(d)]; b < bucketStart[std::size_t(d) + 1]; ++b)
+      for (std::size_t b = buckets.Begin(d); b < buckets.End(d); ++b)
       {
-        const std::uint32_t v = byDistance[b];
+        const std::uint32_t v = buckets.Voxels[b];
         auto& entry = holds[slab.Find(v)];
         (d == low ? entry.first : entry.second).push_back(digOf[v]);
       }
     }
     for (auto& entry : holds)
     {
-      auto distinct = [](std::vector<int>& list)
-      {
-        std::sort(list.begin(), list.end());
-        list.erase(std::unique(list.begin(), list.end()), list.end());
-        return (long long)list.size();
-      };
-      const long long here = distinct(entry.second.first);
-      const long long after = distinct(entry.second.second);
+      const long long here = CountDistinct(entry.second.first);
+      const long long after = CountDistinct(entry.second.second);
       const long long handles = std::max(0LL, (here - 1) - std::max(0LL, after - 1));
       if (handles > 0)
       {
@@ -339,7 +360,7 @@ long long DIGExtractor::ReadGenus(
   Context context(voxels, distances, result, none);
   this->AssignLayers(context);
   this->BuildLevelGraph(context);
-  return result.Distances.empty() ? -1 : result.Genus;
+  return result.LevelDistances.empty() ? -1 : result.Genus;
 }
 
 TopologyVerdict JudgeTopology(const TopologyEvidence& evidence)
@@ -354,9 +375,9 @@ TopologyVerdict JudgeTopology(const TopologyEvidence& evidence)
                    "pieces overlap and its genus rule does not apply";
     return verdict;
   }
-  if (digs.Distances.empty())
+  if (digs.LevelDistances.empty())
   {
-    note << "no DIG level lies within the geodesic distances 0 .. " << evidence.MaximumDistance
+    note << "no DIG level lies within the geodesic distances 0 .. " << evidence.LargestDistance
          << " (Tau " << evidence.Tau << "): there are no DIGs to read a genus from";
     verdict.Note = note.str();
     return verdict;
@@ -444,7 +465,7 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_
     HandleLoopFinder finder;
     ProgressHooks loopHooks{ [&hooks](double p) { hooks.Progress(0.7 + 0.3 * p); }, hooks.Abort };
     // Every distance its own layer: the levels are 1, 2, ..., the largest distance.
-    const bool everyDistance = context.Levels.size() == std::size_t(context.Maximum) &&
+    const bool everyDistance = context.Levels.size() == std::size_t(context.LargestDistance) &&
       (context.Levels.empty() || context.Levels.front().second == 1);
     if (!finder.Find(context.Index, voxels.Keys, result.Graph, distances, result.Genus,
           everyDistance, result.HandleLoops, loopHooks))

@@ -66,6 +66,63 @@
 namespace dig
 {
 
+class DisjointSets;
+
+/// The arrays and table columns of DIGExtract's outputs (vtkDIGExtract.h says what each holds).
+/// NumberOfVoxels, EulerCharacteristic and Genus are VoxelTopology's columns (dig::names).
+namespace names
+{
+// DIGs and articulation points (point and cell arrays); level-graph nodes and edges.
+constexpr const char* Level = "Level";
+constexpr const char* Distance = "Distance";
+constexpr const char* ComponentId = "ComponentId";
+constexpr const char* IsSimplePixel = "IsSimplePixel";
+constexpr const char* IsSteinerReplacement = "IsSteinerReplacement";
+constexpr const char* IsClosed = "IsClosed";
+constexpr const char* IsZeroMinimal = "IsZeroMinimal";
+constexpr const char* SteinerReplacements = "SteinerReplacements";
+constexpr const char* SimplePixels = "SimplePixels";
+constexpr const char* HandlePair = "HandlePair";
+constexpr const char* Size = "Size";
+constexpr const char* NodeKind = "NodeKind";
+constexpr const char* NodeGenus = "NodeGenus";
+constexpr const char* GraphComponent = "GraphComponent";
+constexpr const char* Pruned = "Pruned";
+constexpr const char* Splits = "Splits";
+constexpr const char* Merges = "Merges";
+constexpr const char* NodeId = "NodeId";
+constexpr const char* ContactEulerCharacteristic = "ContactEulerCharacteristic";
+constexpr const char* ContactPoints = "ContactPoints";
+// Handle loops.
+constexpr const char* HandleId = "HandleId";
+constexpr const char* Length = "Length";
+constexpr const char* Source = "Source";
+// The Topology table.
+constexpr const char* LevelGraphCycleRank = "LevelGraphCycleRank";
+constexpr const char* PaperHandles = "PaperHandles";
+constexpr const char* HandlePairDistances = "HandlePairDistances";
+constexpr const char* HandleLoops = "HandleLoops";
+constexpr const char* SplitEvents = "SplitEvents";
+constexpr const char* MergeEvents = "MergeEvents";
+constexpr const char* ArticulationDistances = "ArticulationDistances";
+constexpr const char* EventPersistence = "EventPersistence";
+constexpr const char* NumberOfLevels = "NumberOfLevels";
+constexpr const char* NumberOfDIGs = "NumberOfDIGs";
+constexpr const char* GenusBySeed = "GenusBySeed";
+constexpr const char* Components = "Components";
+constexpr const char* AnalysedComponents = "AnalysedComponents";
+constexpr const char* GenusByComponent = "GenusByComponent";
+constexpr const char* VoxelGenus = "VoxelGenus";
+constexpr const char* WholeSetVoxels = "WholeSetVoxels";
+constexpr const char* WholeSetEulerCharacteristic = "WholeSetEulerCharacteristic";
+constexpr const char* WholeSetB0 = "WholeSetB0";
+constexpr const char* WholeSetB1 = "WholeSetB1";
+constexpr const char* WholeSetB2 = "WholeSetB2";
+constexpr const char* WholeSetGenus = "WholeSetGenus";
+constexpr const char* Agrees = "Agrees";
+constexpr const char* TopologyNote = "TopologyNote";
+}
+
 struct DIGCurve
 {
   int Level = 0;                    ///< k of k * Tau, or the 1-based position in an explicit list
@@ -95,8 +152,8 @@ struct ArticulationEvent
 
 struct DIGExtractResult
 {
-  std::vector<int> Distances;    ///< L_1 < L_2 < ... actually used
-  std::vector<int> LevelNumbers; ///< k of each used distance
+  std::vector<int> LevelDistances; ///< L_1 < L_2 < ... actually used
+  std::vector<int> LevelNumbers;   ///< k of each used distance
   std::vector<DIGCurve> DIGs;
   LevelGraph Graph;
   std::vector<int> DIGOfNode; ///< per node: index into DIGs, -1 for band nodes
@@ -120,7 +177,7 @@ struct DIGExtractResult
 struct TopologyEvidence
 {
   const DIGExtractResult* DIGs = nullptr;
-  int MaximumDistance = 0;
+  int LargestDistance = 0; ///< the largest geodesic distance of the reached voxels
   int Tau = 1;
   VoxelTopologyResult Reached;      ///< the voxels with a distance (the DIGs' domain)
   VoxelTopologyResult WholeSet;     ///< every voxel of the input
@@ -171,8 +228,8 @@ public:
   /// genus from further seeds.
   long long ReadGenus(const VoxelSet& voxels, const std::vector<std::int32_t>& distances) const;
 
-  /// The levels this extractor uses for a largest distance `maximum`: (k, L_k) pairs.
-  std::vector<std::pair<int, int>> Levels(int maximum) const;
+  /// The levels this extractor uses for a largest distance `largestDistance`: (k, L_k) pairs.
+  std::vector<std::pair<int, int>> Levels(int largestDistance) const;
 
   /// The event persistence in use (EventPersistence, or 2 * Tau when negative).
   int EffectiveEventPersistence() const;
@@ -184,6 +241,10 @@ private:
   void FindEvents(Context& context) const;
   bool ExtractDIGs(Context& context) const;
   void ApplyPaperHandleRule(Context& context) const;
+  /// Joins, in `slab`, each voxel of [first, last) to its earlier 26-neighbors whose distances
+  /// lie in [low, high].
+  static void UniteSlab(const Context& context, const std::uint32_t* first,
+    const std::uint32_t* last, int low, int high, DisjointSets& slab);
 };
 
 } // namespace dig

@@ -156,7 +156,7 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
 {
   // Reset, keeping the capacity of Distances: a caller that reuses the result reuses its pages.
   result.Distances.clear();
-  result.MaximumDistance = -1;
+  result.LargestDistanceReached = -1;
   result.Reached = 0;
   if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
   {
@@ -184,12 +184,12 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
     }
   }
   std::size_t reached = search.NextSize;
-  result.MaximumDistance = reached > 0 ? 0 : -1;
+  result.LargestDistanceReached = reached > 0 ? 0 : -1;
   // A level is expanded in chunks that end where a progress report is due.
   const std::size_t reportEvery = std::max<std::size_t>(numberOfVoxels / 20, 65536);
   std::size_t expanded = 0, nextReport = reportEvery;
-  for (std::int32_t level = 0; search.NextSize > 0 && (this->CutOff < 0 || level < this->CutOff);
-       ++level)
+  for (std::int32_t level = 0;
+       search.NextSize > 0 && (this->MaximumDistance < 0 || level < this->MaximumDistance); ++level)
   {
     std::swap(frontier, next);
     const std::size_t size = search.NextSize;
@@ -228,7 +228,7 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
     reached += search.NextSize;
     if (search.NextSize > 0)
     {
-      result.MaximumDistance = level + 1;
+      result.LargestDistanceReached = level + 1;
     }
   }
   result.Reached = reached;

@@ -22,18 +22,31 @@
 namespace dig
 {
 
+namespace names
+{
+/// Field values of a GeodesicBFS output: the seeds (lattice coordinates, one tuple per seed, the
+/// given ones first), how many were given, the path connectivity, the largest distance reached,
+/// and how many domain voxels were reached and not.
+constexpr const char* SeedVoxels = "SeedVoxels";
+constexpr const char* NumberOfGivenSeeds = "NumberOfGivenSeeds";
+constexpr const char* GeodesicConnectivity = "GeodesicConnectivity";
+constexpr const char* LargestGeodesicDistance = "LargestGeodesicDistance";
+constexpr const char* NumberOfReachedVoxels = "NumberOfReachedVoxels";
+constexpr const char* NumberOfUnreachedVoxels = "NumberOfUnreachedVoxels";
+}
+
 struct GeodesicBFSResult
 {
-  std::vector<std::int32_t> Distances; ///< per voxel of the list; -1 where unreached
-  std::int32_t MaximumDistance = -1;   ///< largest distance reached (-1 when nothing was)
+  std::vector<std::int32_t> Distances;      ///< per voxel of the list; -1 where unreached
+  std::int32_t LargestDistanceReached = -1; ///< -1 when nothing was reached
   std::size_t Reached = 0;
 };
 
 class DIGFILTERS_EXPORT GeodesicBFS
 {
 public:
-  int Connectivity = 26;        ///< 6, 18 or 26
-  std::int32_t CutOff = -1;     ///< stop after this distance; negative: no cut-off
+  int Connectivity = 26;             ///< 6, 18 or 26
+  std::int32_t MaximumDistance = -1; ///< the cut-off: stop after this distance; negative: none
 
   /// Distances from `seeds` (positions in the voxel list; all at distance 0). `index` must have
   /// been built from exactly these keys. Returns false when aborted or the connectivity is not

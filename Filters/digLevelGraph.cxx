@@ -182,7 +182,7 @@ void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKe
       graph.NodeOfVoxel[root] = int(graph.Nodes.size());
       LevelGraphNode node;
       node.Layer = layer[v];
-      node.Distance = node.MaximumDistance = distances[v];
+      node.Distance = node.LargestDistance = distances[v];
       node.FirstVoxel = std::int64_t(v);
       graph.Nodes.push_back(node);
     }
@@ -196,7 +196,7 @@ void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKe
     }
     ++node.Size;
     node.Distance = std::min(node.Distance, int(distances[v]));
-    node.MaximumDistance = std::max(node.MaximumDistance, int(distances[v]));
+    node.LargestDistance = std::max(node.LargestDistance, int(distances[v]));
   }
   for (auto& node : graph.Nodes)
   {
@@ -414,7 +414,7 @@ LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int 
   std::vector<int> reach(count);
   for (int i : byLayer)
   {
-    reach[std::size_t(i)] = graph.Nodes[std::size_t(i)].MaximumDistance;
+    reach[std::size_t(i)] = graph.Nodes[std::size_t(i)].LargestDistance;
     for (int e : up[std::size_t(i)])
     {
       reach[std::size_t(i)] =
@@ -449,8 +449,8 @@ LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int 
     const int split = branch(leaf, nodes);
     if (split >= 0)
     {
-      queue.push({ graph.Nodes[std::size_t(leaf)].MaximumDistance -
-          graph.Nodes[std::size_t(split)].MaximumDistance,
+      queue.push({ graph.Nodes[std::size_t(leaf)].LargestDistance -
+          graph.Nodes[std::size_t(split)].LargestDistance,
         leaf });
     }
   };
@@ -472,8 +472,8 @@ LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int 
     const int split = branch(leaf, nodes);
     if (split < 0 ||
       life !=
-        graph.Nodes[std::size_t(leaf)].MaximumDistance -
-          graph.Nodes[std::size_t(split)].MaximumDistance)
+        graph.Nodes[std::size_t(leaf)].LargestDistance -
+          graph.Nodes[std::size_t(split)].LargestDistance)
     {
       continue; // stale: the branch changed since it was queued (and was queued again)
     }

@@ -50,7 +50,7 @@ struct LevelGraphNode
 {
   int Layer = 0;           ///< the layer number (DIGExtract: odd layers are DIG levels)
   int Distance = 0;        ///< smallest distance of its voxels
-  int MaximumDistance = 0; ///< largest distance of its voxels
+  int LargestDistance = 0; ///< largest distance of its voxels
   std::size_t Size = 0;    ///< voxels
   std::array<double, 3> Centroid{ { 0, 0, 0 } }; ///< lattice coordinates
   std::int64_t FirstVoxel = -1;                  ///< its first voxel (list position, key order)

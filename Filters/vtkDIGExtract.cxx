@@ -33,6 +33,8 @@ vtkStandardNewMacro(vtkDIGExtract);
 
 namespace
 {
+namespace names = dig::names;
+
 /// Output ports.
 enum Port
 {
@@ -43,11 +45,6 @@ enum Port
   ArticulationPort = 4,
   NumberOfPorts = 5
 };
-
-// Field values GeodesicBFS writes: the seeds (given ones first) and the path connectivity.
-constexpr const char* SeedVoxelsField = "SeedVoxels";
-constexpr const char* GivenSeedsField = "NumberOfGivenSeeds";
-constexpr const char* ConnectivityField = "GeodesicConnectivity";
 
 template <typename ArrayType>
 vtkSmartPointer<ArrayType> NamedArray(const char* name)
@@ -88,13 +85,6 @@ void InsertVoxelCentre(vtkPoints* points, dig::VoxelKey key, double xi)
   const double lattice[3] = { double(c[0]), double(c[1]), double(c[2]) };
   InsertLatticePoint(points, lattice, xi);
 }
-
-std::string FieldString(vtkDataObject* data, const char* name)
-{
-  vtkAbstractArray* array = data->GetFieldData()->GetAbstractArray(name);
-  return array && array->GetNumberOfValues() > 0 ? array->GetVariantValue(0).ToString()
-                                                 : std::string();
-}
 } // namespace
 
 /// The voxels DIGExtract works on.
@@ -113,17 +103,17 @@ vtkDIGExtract::vtkDIGExtract()
   this->SetNumberOfOutputPorts(NumberOfPorts);
 }
 
-void vtkDIGExtract::AddDistance(int distance)
+void vtkDIGExtract::AddExplicitDistance(int distance)
 {
-  this->Distances.push_back(distance);
+  this->ExplicitDistances.push_back(distance);
   this->Modified();
 }
 
-void vtkDIGExtract::RemoveAllDistances()
+void vtkDIGExtract::RemoveAllExplicitDistances()
 {
-  if (!this->Distances.empty())
+  if (!this->ExplicitDistances.empty())
   {
-    this->Distances.clear();
+    this->ExplicitDistances.clear();
     this->Modified();
   }
 }
@@ -172,7 +162,7 @@ vtkTypeBool vtkDIGExtract::ProcessRequest(
   {
     // Unknown until this execution says otherwise, also when the guard skips it (a stage
     // upstream failed): the panel must never show the previous execution's numbers.
-    this->Genus = this->Handles = this->NumberOfLevels = this->NumberOfDIGs = -1;
+    this->Genus = this->PaperHandles = this->NumberOfLevels = this->NumberOfDIGs = -1;
   }
   return dig::GuardedProcessRequest(this, "DIGExtract", request, inputVector, outputVector,
     [&]() -> vtkTypeBool {
@@ -198,7 +188,7 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
     return false;
   }
   if (!dig::GatherVoxelValues(
-        data, dig::names::GeodesicDistance, input.All.Keys, input.AllDistances))
+        data, names::GeodesicDistance, input.All.Keys, input.AllDistances))
   {
     vtkErrorMacro("DIGExtract: the input has no int32 cell array 'GeodesicDistance': apply "
                   "GeodesicBFS first.");
@@ -230,20 +220,20 @@ void vtkDIGExtract::FillDIGs(
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> verts, lines;
-  auto level = NamedArray<vtkIntArray>("Level");
-  auto distance = NamedArray<vtkIntArray>("Distance");
-  auto component = NamedArray<vtkIntArray>("ComponentId");
-  auto label = NamedArray<vtkUnsignedCharArray>("VoxelLabel");
-  auto simple = NamedArray<vtkUnsignedCharArray>("IsSimplePixel");
-  auto replacement = NamedArray<vtkUnsignedCharArray>("IsSteinerReplacement");
-  auto cellLevel = NamedArray<vtkIntArray>("Level");
-  auto cellComponent = NamedArray<vtkIntArray>("ComponentId");
-  auto cellClosed = NamedArray<vtkUnsignedCharArray>("IsClosed");
-  auto cellMinimal = NamedArray<vtkUnsignedCharArray>("IsZeroMinimal");
-  auto cellSize = NamedArray<vtkIdTypeArray>("NumberOfVoxels");
-  auto cellReplacements = NamedArray<vtkIdTypeArray>("SteinerReplacements");
-  auto cellSimple = NamedArray<vtkIdTypeArray>("SimplePixels");
-  auto cellPair = NamedArray<vtkIntArray>("HandlePair");
+  auto level = NamedArray<vtkIntArray>(names::Level);
+  auto distance = NamedArray<vtkIntArray>(names::Distance);
+  auto component = NamedArray<vtkIntArray>(names::ComponentId);
+  auto label = NamedArray<vtkUnsignedCharArray>(names::VoxelLabel);
+  auto simple = NamedArray<vtkUnsignedCharArray>(names::IsSimplePixel);
+  auto replacement = NamedArray<vtkUnsignedCharArray>(names::IsSteinerReplacement);
+  auto cellLevel = NamedArray<vtkIntArray>(names::Level);
+  auto cellComponent = NamedArray<vtkIntArray>(names::ComponentId);
+  auto cellClosed = NamedArray<vtkUnsignedCharArray>(names::IsClosed);
+  auto cellMinimal = NamedArray<vtkUnsignedCharArray>(names::IsZeroMinimal);
+  auto cellSize = NamedArray<vtkIdTypeArray>("NumberOfVoxels"); // VoxelTopology's column name
+  auto cellReplacements = NamedArray<vtkIdTypeArray>(names::SteinerReplacements);
+  auto cellSimple = NamedArray<vtkIdTypeArray>(names::SimplePixels);
+  auto cellPair = NamedArray<vtkIntArray>(names::HandlePair);
   std::vector<vtkIdType> pointOf(input.Reached.Size(), -1);
   auto addCellValues = [&](const dig::DIGCurve& dig, int id)
   {
@@ -305,7 +295,7 @@ void vtkDIGExtract::FillDIGs(
   output->SetVerts(verts);
   output->SetLines(lines);
   AddArrays(output->GetPointData(), { level, distance, component, label, simple, replacement });
-  output->GetPointData()->SetActiveScalars("Level");
+  output->GetPointData()->SetActiveScalars(names::Level);
   AddArrays(output->GetCellData(),
     { cellLevel, cellComponent, cellClosed, cellMinimal, cellSize, cellReplacements, cellSimple,
       cellPair });
@@ -318,16 +308,16 @@ void vtkDIGExtract::FillLevelGraph(
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  auto level = NamedArray<vtkIntArray>("Level");
-  auto distance = NamedArray<vtkIntArray>("Distance");
-  auto size = NamedArray<vtkIdTypeArray>("Size");
-  auto kind = NamedArray<vtkUnsignedCharArray>("NodeKind");
-  auto euler = NamedArray<vtkIntArray>("EulerCharacteristic");
-  auto genus = NamedArray<vtkDoubleArray>("NodeGenus");
-  auto component = NamedArray<vtkIntArray>("GraphComponent");
-  auto pruned = NamedArray<vtkUnsignedCharArray>("Pruned");
-  auto splits = NamedArray<vtkIntArray>("Splits");
-  auto merges = NamedArray<vtkIntArray>("Merges");
+  auto level = NamedArray<vtkIntArray>(names::Level);
+  auto distance = NamedArray<vtkIntArray>(names::Distance);
+  auto size = NamedArray<vtkIdTypeArray>(names::Size);
+  auto kind = NamedArray<vtkUnsignedCharArray>(names::NodeKind);
+  auto euler = NamedArray<vtkIntArray>("EulerCharacteristic"); // VoxelTopology's column name
+  auto genus = NamedArray<vtkDoubleArray>(names::NodeGenus);
+  auto component = NamedArray<vtkIntArray>(names::GraphComponent);
+  auto pruned = NamedArray<vtkUnsignedCharArray>(names::Pruned);
+  auto splits = NamedArray<vtkIntArray>(names::Splits);
+  auto merges = NamedArray<vtkIntArray>(names::Merges);
   for (std::size_t i = 0; i < graph.Nodes.size(); ++i)
   {
     const dig::LevelGraphNode& node = graph.Nodes[i];
@@ -343,8 +333,8 @@ void vtkDIGExtract::FillLevelGraph(
     splits->InsertNextValue(std::max(0, result.Events.UpBranches[i] - 1));
     merges->InsertNextValue(std::max(0, result.Events.DownBranches[i] - 1));
   }
-  auto contactEuler = NamedArray<vtkIntArray>("ContactEulerCharacteristic");
-  auto contactPoints = NamedArray<vtkIdTypeArray>("ContactPoints");
+  auto contactEuler = NamedArray<vtkIntArray>(names::ContactEulerCharacteristic);
+  auto contactPoints = NamedArray<vtkIdTypeArray>(names::ContactPoints);
   for (const auto& edge : graph.Edges)
   {
     const vtkIdType ids[2] = { edge.Lower, edge.Upper };
@@ -356,7 +346,7 @@ void vtkDIGExtract::FillLevelGraph(
   output->SetLines(lines);
   AddArrays(output->GetPointData(),
     { level, distance, size, kind, euler, genus, component, pruned, splits, merges });
-  output->GetPointData()->SetActiveScalars("Level"); // ParaView colours it by Level on Show
+  output->GetPointData()->SetActiveScalars(names::Level); // ParaView colours it by Level on Show
   AddArrays(output->GetCellData(), { contactEuler, contactPoints });
 }
 
@@ -366,10 +356,10 @@ void vtkDIGExtract::FillHandleLoops(
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  auto pointHandle = NamedArray<vtkIntArray>("HandleId");
-  auto handle = NamedArray<vtkIntArray>("HandleId");
-  auto length = NamedArray<vtkIdTypeArray>("Length");
-  auto source = NamedArray<vtkIntArray>("Source");
+  auto pointHandle = NamedArray<vtkIntArray>(names::HandleId);
+  auto handle = NamedArray<vtkIntArray>(names::HandleId);
+  auto length = NamedArray<vtkIdTypeArray>(names::Length);
+  auto source = NamedArray<vtkIntArray>(names::Source);
   for (std::size_t h = 0; h < result.HandleLoops.size(); ++h)
   {
     const auto& loop = result.HandleLoops[h].Voxels;
@@ -392,7 +382,7 @@ void vtkDIGExtract::FillHandleLoops(
   output->SetPoints(points);
   output->SetLines(lines);
   output->GetPointData()->AddArray(pointHandle);
-  output->GetPointData()->SetActiveScalars("HandleId");
+  output->GetPointData()->SetActiveScalars(names::HandleId);
   AddArrays(output->GetCellData(), { handle, length, source });
 }
 
@@ -402,11 +392,11 @@ void vtkDIGExtract::FillArticulationPoints(
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> verts;
-  auto distance = NamedArray<vtkIntArray>("Distance");
-  auto level = NamedArray<vtkIntArray>("Level");
-  auto splits = NamedArray<vtkIntArray>("Splits");
-  auto merges = NamedArray<vtkIntArray>("Merges");
-  auto node = NamedArray<vtkIntArray>("NodeId");
+  auto distance = NamedArray<vtkIntArray>(names::Distance);
+  auto level = NamedArray<vtkIntArray>(names::Level);
+  auto splits = NamedArray<vtkIntArray>(names::Splits);
+  auto merges = NamedArray<vtkIntArray>(names::Merges);
+  auto node = NamedArray<vtkIntArray>(names::NodeId);
   for (const auto& event : result.Articulation)
   {
     InsertLatticePoint(
@@ -422,96 +412,118 @@ void vtkDIGExtract::FillArticulationPoints(
   output->SetPoints(points);
   output->SetVerts(verts);
   AddArrays(output->GetPointData(), { distance, level, splits, merges, node });
-  output->GetPointData()->SetActiveScalars("Level");
+  output->GetPointData()->SetActiveScalars(names::Level);
+}
+
+dig::DIGExtractor vtkDIGExtract::MakeExtractor() const
+{
+  dig::DIGExtractor extractor;
+  extractor.Tau = this->Tau;
+  extractor.FirstLevel = this->FirstLevel;
+  extractor.LastLevel = this->LastLevel;
+  extractor.ExplicitDistances = this->ExplicitDistances;
+  extractor.EventPersistence = this->EventPersistence;
+  extractor.ComputeHandleLoops = this->ComputeHandleLoops != 0;
+  return extractor;
+}
+
+namespace
+{
+/// The components of the whole voxel set every voxel of which was reached.
+long long CountAnalysedComponents(const dig::VoxelSet& all, const std::vector<std::int32_t>& distances)
+{
+  dig::VoxelIndex index;
+  index.Build(all.Keys);
+  std::vector<std::int32_t> componentOf;
+  const long long components = dig::VoxelTopology::CountComponents(all.Keys, index, &componentOf);
+  std::vector<std::uint8_t> partial(std::size_t(components), 0);
+  for (std::size_t v = 0; v < all.Size(); ++v)
+  {
+    partial[std::size_t(componentOf[v])] |= distances[v] < 0 ? 1 : 0;
+  }
+  return components - std::count(partial.begin(), partial.end(), std::uint8_t(1));
+}
+} // namespace
+
+dig::TopologyEvidence vtkDIGExtract::GatherEvidence(
+  vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result) const
+{
+  dig::TopologyEvidence evidence;
+  evidence.DIGs = &result;
+  evidence.LargestDistance = *std::max_element(input.Distances.begin(), input.Distances.end());
+  evidence.Tau = this->Tau;
+  evidence.Reached = dig::VoxelTopology().Compute(input.Reached);
+  const bool everything = input.Reached.Size() == input.All.Size();
+  evidence.WholeSet = everything ? evidence.Reached : dig::VoxelTopology().Compute(input.All);
+  evidence.AnalysedComponents =
+    everything ? evidence.WholeSet.B0 : CountAnalysedComponents(input.All, input.AllDistances);
+  evidence.HasMesh = dig::GetMeshTopologyFields(data, evidence.Mesh);
+  evidence.TopologyPreserved = int(dig::GetFieldValue(data, names::TopologyPreserved, -2));
+  evidence.TopologyPreservedNote = dig::GetFieldString(data, names::TopologyPreservedNote);
+  return evidence;
+}
+
+std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const Input& input,
+  const dig::DIGExtractResult& result, dig::TopologyVerdict& verdict) const
+{
+  std::vector<long long> bySeed;
+  vtkDataArray* seeds = data->GetFieldData()->GetArray(names::SeedVoxels);
+  const vtkIdType givenSeeds = vtkIdType(dig::GetFieldValue(
+    data, names::NumberOfGivenSeeds, seeds ? double(seeds->GetNumberOfTuples()) : 0.0));
+  if (!seeds || seeds->GetNumberOfComponents() != 3 || givenSeeds <= 1 || result.Genus < 0)
+  {
+    return bySeed;
+  }
+  const std::vector<long long> componentGenera = result.Graph.ComponentGenera();
+  dig::VoxelIndex index;
+  index.Build(input.Reached.Keys);
+  dig::GeodesicBFS bfs;
+  bfs.Connectivity = int(dig::GetFieldValue(data, names::GeodesicConnectivity, 26));
+  const dig::DIGExtractor extractor = this->MakeExtractor();
+  for (vtkIdType s = 0; s < std::min(givenSeeds, seeds->GetNumberOfTuples()); ++s)
+  {
+    const std::int64_t seed = index.Find(std::int32_t(seeds->GetComponent(s, 0)),
+      std::int32_t(seeds->GetComponent(s, 1)), std::int32_t(seeds->GetComponent(s, 2)));
+    dig::GeodesicBFSResult fromSeed;
+    if (seed < 0 || !bfs.Execute(index, input.Reached.Size(), { seed }, fromSeed))
+    {
+      bySeed.push_back(-1);
+      continue;
+    }
+    dig::VoxelSet part;
+    std::vector<std::int32_t> distances;
+    for (std::size_t v = 0; v < input.Reached.Size(); ++v)
+    {
+      if (fromSeed.Distances[v] >= 0)
+      {
+        part.PushBack(input.Reached.Keys[v], input.Reached.Labels[v],
+          input.Reached.TriangleIds[v], input.Reached.Axes[v]);
+        distances.push_back(fromSeed.Distances[v]);
+      }
+    }
+    bySeed.push_back(extractor.ReadGenus(part, distances));
+    const int node = result.Graph.NodeOfVoxel[std::size_t(seed)];
+    const long long expected =
+      componentGenera[std::size_t(result.Graph.Nodes[std::size_t(node)].Component)];
+    if (verdict.Agrees == 1 && bySeed.back() != expected)
+    {
+      std::ostringstream note;
+      note << "seed " << s + 1 << " alone reads genus " << bySeed.back()
+           << " on its component, the DIGs of all seeds " << expected;
+      verdict.Agrees = 0;
+      verdict.Note = note.str();
+    }
+  }
+  return bySeed;
 }
 
 void vtkDIGExtract::FillTopology(
   vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result, vtkTable* table)
 {
-  dig::TopologyEvidence evidence;
-  evidence.DIGs = &result;
-  evidence.MaximumDistance = *std::max_element(input.Distances.begin(), input.Distances.end());
-  evidence.Tau = this->Tau;
-  evidence.Reached = dig::VoxelTopology().Compute(input.Reached);
-  const bool everything = input.Reached.Size() == input.All.Size();
-  evidence.WholeSet = everything ? evidence.Reached : dig::VoxelTopology().Compute(input.All);
-  if (everything)
-  {
-    evidence.AnalysedComponents = evidence.WholeSet.B0;
-  }
-  else
-  {
-    // A component of the whole set counts when every one of its voxels was reached.
-    dig::VoxelIndex index;
-    index.Build(input.All.Keys);
-    std::vector<std::int32_t> componentOf;
-    const long long components =
-      dig::VoxelTopology::CountComponents(input.All.Keys, index, &componentOf);
-    std::vector<std::uint8_t> partial(std::size_t(components), 0);
-    for (std::size_t v = 0; v < input.All.Size(); ++v)
-    {
-      partial[std::size_t(componentOf[v])] |= input.AllDistances[v] < 0 ? 1 : 0;
-    }
-    evidence.AnalysedComponents =
-      components - std::count(partial.begin(), partial.end(), std::uint8_t(1));
-  }
-  evidence.HasMesh = dig::GetMeshTopologyFields(data, evidence.Mesh);
-  evidence.TopologyPreserved = int(dig::GetFieldValue(data, dig::names::TopologyPreserved, -2));
-  evidence.TopologyPreservedNote = FieldString(data, dig::names::TopologyPreservedNote);
+  const dig::TopologyEvidence evidence = this->GatherEvidence(data, input, result);
   dig::TopologyVerdict verdict = dig::JudgeTopology(evidence);
-
   // The genus read from each given seed alone (its component), beside its component's genus.
-  const std::vector<long long> componentGenera = result.Graph.ComponentGenera();
-  std::vector<long long> bySeed;
-  vtkDataArray* seeds = data->GetFieldData()->GetArray(SeedVoxelsField);
-  const vtkIdType givenSeeds = vtkIdType(
-    dig::GetFieldValue(data, GivenSeedsField, seeds ? double(seeds->GetNumberOfTuples()) : 0.0));
-  if (seeds && seeds->GetNumberOfComponents() == 3 && givenSeeds > 1 && result.Genus >= 0)
-  {
-    dig::VoxelIndex index;
-    index.Build(input.Reached.Keys);
-    dig::GeodesicBFS bfs;
-    bfs.Connectivity = int(dig::GetFieldValue(data, ConnectivityField, 26));
-    dig::DIGExtractor extractor;
-    extractor.Tau = this->Tau;
-    extractor.FirstLevel = this->FirstLevel;
-    extractor.LastLevel = this->LastLevel;
-    extractor.ExplicitDistances = this->Distances;
-    for (vtkIdType s = 0; s < std::min(givenSeeds, seeds->GetNumberOfTuples()); ++s)
-    {
-      const std::int64_t seed = index.Find(std::int32_t(seeds->GetComponent(s, 0)),
-        std::int32_t(seeds->GetComponent(s, 1)), std::int32_t(seeds->GetComponent(s, 2)));
-      dig::GeodesicBFSResult fromSeed;
-      if (seed < 0 || !bfs.Execute(index, input.Reached.Size(), { seed }, fromSeed))
-      {
-        bySeed.push_back(-1);
-        continue;
-      }
-      dig::VoxelSet part;
-      std::vector<std::int32_t> distances;
-      for (std::size_t v = 0; v < input.Reached.Size(); ++v)
-      {
-        if (fromSeed.Distances[v] >= 0)
-        {
-          part.PushBack(input.Reached.Keys[v], input.Reached.Labels[v],
-            input.Reached.TriangleIds[v], input.Reached.Axes[v]);
-          distances.push_back(fromSeed.Distances[v]);
-        }
-      }
-      bySeed.push_back(extractor.ReadGenus(part, distances));
-      const int node = result.Graph.NodeOfVoxel[std::size_t(seed)];
-      const long long expected =
-        componentGenera[std::size_t(result.Graph.Nodes[std::size_t(node)].Component)];
-      if (verdict.Agrees == 1 && bySeed.back() != expected)
-      {
-        std::ostringstream note;
-        note << "seed " << s + 1 << " alone reads genus " << bySeed.back()
-             << " on its component, the DIGs of all seeds " << expected;
-        verdict.Agrees = 0;
-        verdict.Note = note.str();
-      }
-    }
-  }
+  const std::vector<long long> bySeed = this->ReadGenusBySeed(data, input, result, verdict);
 
   auto addCount = [table](const char* name, long long value)
   {
@@ -525,54 +537,54 @@ void vtkDIGExtract::FillTopology(
     column->InsertNextValue(value);
     table->AddColumn(column);
   };
-  std::vector<long long> articulation(
+  const std::vector<long long> articulation(
     result.ArticulationDistances.begin(), result.ArticulationDistances.end());
-  std::vector<long long> pairLevels(
+  const std::vector<long long> pairDistances(
     result.HandlePairDistances.begin(), result.HandlePairDistances.end());
-  addCount("Genus", verdict.Genus);
-  addCount("LevelGraphCycleRank", result.CycleRank);
-  addCount("NodeGenus", result.Genus >= 0 ? result.Genus - result.CycleRank : -1);
-  addCount("Handles", result.PaperHandles);
-  addText("HandlePairLevels", Join(pairLevels));
-  addCount("HandleLoops", (long long)result.HandleLoops.size());
-  addCount("SplitEvents", result.SplitEvents);
-  addCount("MergeEvents", result.MergeEvents);
-  addText("ArticulationLevels", Join(articulation));
-  addCount("EventPersistence", result.EventPersistence);
-  addCount("NumberOfLevels", (long long)result.Distances.size());
-  addCount("NumberOfDIGs", (long long)result.DIGs.size());
+  addCount("Genus", verdict.Genus); // VoxelTopology's column name
+  addCount(names::LevelGraphCycleRank, result.CycleRank);
+  addCount(names::NodeGenus, result.Genus >= 0 ? result.Genus - result.CycleRank : -1);
+  addCount(names::PaperHandles, result.PaperHandles);
+  addText(names::HandlePairDistances, Join(pairDistances));
+  addCount(names::HandleLoops, (long long)result.HandleLoops.size());
+  addCount(names::SplitEvents, result.SplitEvents);
+  addCount(names::MergeEvents, result.MergeEvents);
+  addText(names::ArticulationDistances, Join(articulation));
+  addCount(names::EventPersistence, result.EventPersistence);
+  addCount(names::NumberOfLevels, (long long)result.LevelDistances.size());
+  addCount(names::NumberOfDIGs, (long long)result.DIGs.size());
   if (!bySeed.empty())
   {
-    addText("GenusBySeed", Join(bySeed));
+    addText(names::GenusBySeed, Join(bySeed));
   }
-  addCount("Components", evidence.WholeSet.B0);
-  addCount("AnalysedComponents", evidence.AnalysedComponents);
-  addText("GenusByComponent", Join(componentGenera));
-  dig::AppendTopologyRow(table, evidence.Reached, "VoxelGenus");
-  addCount("WholeSetVoxels", (long long)evidence.WholeSet.NumberOfVoxels);
-  addCount("WholeSetEulerCharacteristic", evidence.WholeSet.EulerCharacteristic);
-  addCount("WholeSetB0", evidence.WholeSet.B0);
-  addCount("WholeSetB1", evidence.WholeSet.B1);
-  addCount("WholeSetB2", evidence.WholeSet.B2);
-  addCount("WholeSetGenus", evidence.WholeSet.Genus);
+  addCount(names::Components, evidence.WholeSet.B0);
+  addCount(names::AnalysedComponents, evidence.AnalysedComponents);
+  addText(names::GenusByComponent, Join(result.Graph.ComponentGenera()));
+  dig::AppendTopologyRow(table, evidence.Reached, names::VoxelGenus);
+  addCount(names::WholeSetVoxels, (long long)evidence.WholeSet.NumberOfVoxels);
+  addCount(names::WholeSetEulerCharacteristic, evidence.WholeSet.EulerCharacteristic);
+  addCount(names::WholeSetB0, evidence.WholeSet.B0);
+  addCount(names::WholeSetB1, evidence.WholeSet.B1);
+  addCount(names::WholeSetB2, evidence.WholeSet.B2);
+  addCount(names::WholeSetGenus, evidence.WholeSet.Genus);
   if (evidence.HasMesh)
   {
-    addCount(dig::names::MeshEulerCharacteristic, evidence.Mesh.EulerCharacteristic);
-    addCount(dig::names::MeshComponents, evidence.Mesh.Components);
-    addCount(dig::names::MeshIsClosed, evidence.Mesh.IsClosed ? 1 : 0);
-    addCount(dig::names::MeshIsManifold, evidence.Mesh.IsManifold ? 1 : 0);
-    addCount(dig::names::MeshGenus, evidence.Mesh.Genus);
-    addText(dig::names::MeshTopologyNote, evidence.Mesh.Note);
+    addCount(names::MeshEulerCharacteristic, evidence.Mesh.EulerCharacteristic);
+    addCount(names::MeshComponents, evidence.Mesh.Components);
+    addCount(names::MeshIsClosed, evidence.Mesh.IsClosed ? 1 : 0);
+    addCount(names::MeshIsManifold, evidence.Mesh.IsManifold ? 1 : 0);
+    addCount(names::MeshGenus, evidence.Mesh.Genus);
+    addText(names::MeshTopologyNote, evidence.Mesh.Note);
   }
   if (evidence.TopologyPreserved != -2)
   {
-    addCount(dig::names::TopologyPreserved, evidence.TopologyPreserved);
-    addText(dig::names::TopologyPreservedNote, evidence.TopologyPreservedNote);
+    addCount(names::TopologyPreserved, evidence.TopologyPreserved);
+    addText(names::TopologyPreservedNote, evidence.TopologyPreservedNote);
   }
-  auto agrees = NamedArray<vtkIntArray>("Agrees");
+  auto agrees = NamedArray<vtkIntArray>(names::Agrees);
   agrees->InsertNextValue(verdict.Agrees);
   table->AddColumn(agrees);
-  addText("TopologyNote", verdict.Note);
+  addText(names::TopologyNote, verdict.Note);
   this->Genus = int(verdict.Genus);
 }
 
@@ -591,7 +603,7 @@ int vtkDIGExtract::RequestData(
   {
     output->Initialize();
   }
-  this->Genus = this->Handles = this->NumberOfLevels = this->NumberOfDIGs =
+  this->Genus = this->PaperHandles = this->NumberOfLevels = this->NumberOfDIGs =
     this->NumberOfHandleLoops = -1;
   if (dig::IsQuietEmptyRank())
   {
@@ -603,13 +615,7 @@ int vtkDIGExtract::RequestData(
   {
     return 1;
   }
-  dig::DIGExtractor extractor;
-  extractor.Tau = this->Tau;
-  extractor.FirstLevel = this->FirstLevel;
-  extractor.LastLevel = this->LastLevel;
-  extractor.ExplicitDistances = this->Distances;
-  extractor.EventPersistence = this->EventPersistence;
-  extractor.ComputeHandleLoops = this->ComputeHandleLoops != 0;
+  const dig::DIGExtractor extractor = this->MakeExtractor();
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.8);
   dig::DIGExtractResult result;
   if (!extractor.Execute(input.Reached, input.Distances, result, hooks))
@@ -617,7 +623,7 @@ int vtkDIGExtract::RequestData(
     vtkWarningMacro("DIGExtract: aborted.");
     return 1;
   }
-  if (result.Distances.empty())
+  if (result.LevelDistances.empty())
   {
     vtkWarningMacro("DIGExtract: no level lies within the geodesic distances 0 .. "
       << *std::max_element(input.Distances.begin(), input.Distances.end()) << " (Tau " << this->Tau
@@ -629,8 +635,8 @@ int vtkDIGExtract::RequestData(
   this->FillArticulationPoints(input, result, articulationOut);
   this->UpdateProgress(0.85);
   this->FillTopology(data, input, result, table);
-  this->Handles = int(result.PaperHandles);
-  this->NumberOfLevels = int(result.Distances.size());
+  this->PaperHandles = int(result.PaperHandles);
+  this->NumberOfLevels = int(result.LevelDistances.size());
   this->NumberOfDIGs = int(result.DIGs.size());
   this->NumberOfHandleLoops = int(result.HandleLoops.size());
   this->UpdateProgress(1.0);
@@ -643,8 +649,8 @@ void vtkDIGExtract::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tau: " << this->Tau << "\n";
   os << indent << "FirstLevel: " << this->FirstLevel << "\n";
   os << indent << "LastLevel: " << this->LastLevel << "\n";
-  os << indent << "Distances:";
-  for (int d : this->Distances)
+  os << indent << "ExplicitDistances:";
+  for (int d : this->ExplicitDistances)
   {
     os << " " << d;
   }
@@ -652,7 +658,7 @@ void vtkDIGExtract::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EventPersistence: " << this->EventPersistence << "\n";
   os << indent << "ComputeHandleLoops: " << this->ComputeHandleLoops << "\n";
   os << indent << "Genus: " << this->Genus << "\n";
-  os << indent << "Handles: " << this->Handles << "\n";
+  os << indent << "PaperHandles: " << this->PaperHandles << "\n";
   os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
   os << indent << "NumberOfDIGs: " << this->NumberOfDIGs << "\n";
   os << indent << "NumberOfHandleLoops: " << this->NumberOfHandleLoops << "\n";

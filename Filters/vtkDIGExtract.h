@@ -6,7 +6,7 @@
  *
  * Input: a vtkGeodesicBFS output (voxel arrays GeodesicDistance, VoxelLabel, FunctionalAxis).
  * Levels: k * `Tau` for k = `FirstLevel` .. `LastLevel` (-1: up to the largest distance), or
- * the explicit `Distances` when any are given. See dig::DIGExtractor (digDIGExtract.h) for the
+ * the `ExplicitDistances` when any are given. See dig::DIGExtractor (digDIGExtract.h) for the
  * passes: layers, level graph, events, DIG curves (digDIGCurves.h: shortest paths in the level
  * sets, Lemma 2 replacements), the paper's handle rule, handle loops.
  *
@@ -25,8 +25,8 @@
  * `Splits`, `Merges`; cell arrays `ContactEulerCharacteristic`, `ContactPoints`.
  *
  * Output port 2 (`Topology`), vtkTable, one row: `Genus` (-1 unknown) = `LevelGraphCycleRank` +
- * `NodeGenus`; `Handles` (the paper's rule) and `HandlePairLevels`; `HandleLoops` (how many);
- * `SplitEvents`, `MergeEvents`, `ArticulationLevels` (their distances), `EventPersistence`;
+ * `NodeGenus`; `PaperHandles` (the paper's rule) and `HandlePairDistances`; `HandleLoops` (how
+ * many); `SplitEvents`, `MergeEvents`, `ArticulationDistances`, `EventPersistence`;
  * `NumberOfLevels`, `NumberOfDIGs`; `GenusBySeed` when more than one seed was given (the genus
  * read from each seed alone); `Components` (of the whole voxel set), `AnalysedComponents`
  * (reached in full), `GenusByComponent`; VoxelTopology's `NumberOfVoxels`,
@@ -62,7 +62,10 @@ class vtkTable;
 
 namespace dig
 {
+class DIGExtractor;
 struct DIGExtractResult;
+struct TopologyEvidence;
+struct TopologyVerdict;
 }
 
 class DIGFILTERS_EXPORT vtkDIGExtract : public vtkAlgorithm
@@ -92,9 +95,9 @@ public:
 
   ///@{
   /// Explicit level distances; when any are set they replace the Tau levels.
-  void AddDistance(int distance);
-  void RemoveAllDistances();
-  int GetNumberOfDistances() const { return int(this->Distances.size()); }
+  void AddExplicitDistance(int distance);
+  void RemoveAllExplicitDistances();
+  int GetNumberOfExplicitDistances() const { return int(this->ExplicitDistances.size()); }
   ///@}
 
   ///@{
@@ -125,7 +128,7 @@ public:
   /// properties (the panel cannot show a table cell); -1 before a successful execution (and
   /// Genus -1 when unknown).
   vtkGetMacro(Genus, int);
-  vtkGetMacro(Handles, int);
+  vtkGetMacro(PaperHandles, int);
   vtkGetMacro(NumberOfLevels, int);
   vtkGetMacro(NumberOfDIGs, int);
   vtkGetMacro(NumberOfHandleLoops, int);
@@ -144,12 +147,12 @@ protected:
   int Tau = 5;
   int FirstLevel = 1;
   int LastLevel = -1;
-  std::vector<int> Distances;
+  std::vector<int> ExplicitDistances;
   int EventPersistence = -1;
   vtkTypeBool ComputeHandleLoops = 1;
 
   int Genus = -1;
-  int Handles = -1;
+  int PaperHandles = -1;
   int NumberOfLevels = -1;
   int NumberOfDIGs = -1;
   int NumberOfHandleLoops = -1;
@@ -159,6 +162,8 @@ private:
   void operator=(const vtkDIGExtract&) = delete;
 
   struct Input;
+  /// The extractor with this filter's levels and settings.
+  dig::DIGExtractor MakeExtractor() const;
   bool ReadInput(vtkDataSet* data, Input& input);
   void FillDIGs(const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output);
   void FillLevelGraph(const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output);
@@ -166,6 +171,13 @@ private:
     const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output);
   void FillArticulationPoints(
     const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output);
+  /// What the genus is checked against: the voxels' topology, the mesh's, the repair's verdict.
+  dig::TopologyEvidence GatherEvidence(
+    vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result) const;
+  /// With more than one given seed, the genus each reads alone (-1 where it cannot); sets
+  /// `verdict` to disagree where one differs from its component's genus.
+  std::vector<long long> ReadGenusBySeed(vtkDataSet* data, const Input& input,
+    const dig::DIGExtractResult& result, dig::TopologyVerdict& verdict) const;
   void FillTopology(
     vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result, vtkTable* table);
 };

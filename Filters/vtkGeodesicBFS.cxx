@@ -69,6 +69,86 @@ vtkTypeBool vtkGeodesicBFS::ProcessRequest(
     [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
 }
 
+namespace
+{
+/// Adds a seed to every component of the domain that holds none: its first voxel in cell order.
+void SeedUnseededComponents(const dig::VoxelSet& domain, const dig::VoxelIndex& index,
+  std::vector<std::int64_t>& seeds)
+{
+  std::vector<std::int32_t> componentOf;
+  const long long components = dig::VoxelTopology::CountComponents(domain.Keys, index, &componentOf);
+  std::vector<std::uint8_t> seeded(std::size_t(components), 0);
+  for (std::int64_t seed : seeds)
+  {
+    seeded[std::size_t(componentOf[std::size_t(seed)])] = 1;
+  }
+  for (std::size_t v = 0; v < domain.Size(); ++v)
+  {
+    if (!seeded[std::size_t(componentOf[v])])
+    {
+      seeded[std::size_t(componentOf[v])] = 1;
+      seeds.push_back(std::int64_t(v));
+    }
+  }
+}
+
+/// The input with the distances (active scalars) and the search's field values.
+void WriteDistances(vtkDataSet* image, const dig::VoxelSet& domain,
+  const std::vector<std::int64_t>& seeds, std::size_t givenSeeds, int connectivity,
+  const dig::GeodesicBFSResult& result, vtkDataSet* output)
+{
+  output->ShallowCopy(image);
+  vtkNew<vtkIntArray> distances;
+  distances->SetName(dig::names::GeodesicDistance);
+  dig::ScatterVoxelValues(domain.Keys, result.Distances, -1, output, distances);
+  dig::VoxelAttributes(output)->AddArray(distances);
+  dig::VoxelAttributes(output)->SetActiveScalars(dig::names::GeodesicDistance);
+
+  vtkNew<vtkIntArray> seedVoxels;
+  seedVoxels->SetName(dig::names::SeedVoxels);
+  seedVoxels->SetNumberOfComponents(3);
+  for (std::int64_t seed : seeds)
+  {
+    const auto c = dig::UnpackVoxel(domain.Keys[std::size_t(seed)]);
+    seedVoxels->InsertNextTypedTuple(c.data());
+  }
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->ShallowCopy(image->GetFieldData());
+  output->SetFieldData(fieldData);
+  output->GetFieldData()->AddArray(seedVoxels);
+  dig::SetFieldCount(output, dig::names::NumberOfGivenSeeds, vtkIdType(givenSeeds));
+  dig::SetFieldCount(output, dig::names::GeodesicConnectivity, connectivity);
+  dig::SetFieldCount(output, dig::names::LargestGeodesicDistance, result.LargestDistanceReached);
+  dig::SetFieldCount(output, dig::names::NumberOfReachedVoxels, vtkIdType(result.Reached));
+  dig::SetFieldCount(
+    output, dig::names::NumberOfUnreachedVoxels, vtkIdType(domain.Size() - result.Reached));
+}
+} // namespace
+
+bool vtkGeodesicBFS::ReadDomain(vtkDataSet* image, dig::VoxelSet& domain, double& xi)
+{
+  if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
+  {
+    vtkErrorMacro(
+      "GeodesicBFS: Connectivity must be 6, 18 or 26 (got " << this->Connectivity << ").");
+    return false;
+  }
+  dig::VoxelSet all;
+  std::string error;
+  if (!dig::ReadVoxelSet(image, all, xi, error))
+  {
+    vtkErrorMacro("GeodesicBFS: " << error << ".");
+    return false;
+  }
+  domain = all.Select(this->Domain == vtkVoxelTopology::NAIVE_ONLY);
+  if (domain.Empty())
+  {
+    vtkErrorMacro("GeodesicBFS: the input has no voxels in the domain.");
+    return false;
+  }
+  return true;
+}
+
 int vtkGeodesicBFS::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -82,25 +162,10 @@ int vtkGeodesicBFS::RequestData(
   {
     return 1; // rank 0 holds the voxels of a distributed run (digParallel.h)
   }
-
-  if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
-  {
-    vtkErrorMacro(
-      "GeodesicBFS: Connectivity must be 6, 18 or 26 (got " << this->Connectivity << ").");
-    return 1;
-  }
-  dig::VoxelSet all;
+  dig::VoxelSet domain;
   double xi = 0.0;
-  std::string error;
-  if (!dig::ReadVoxelSet(image, all, xi, error))
+  if (!this->ReadDomain(image, domain, xi))
   {
-    vtkErrorMacro("GeodesicBFS: " << error << ".");
-    return 1;
-  }
-  const dig::VoxelSet domain = all.Select(this->Domain == NAIVE_ONLY);
-  if (domain.Empty())
-  {
-    vtkErrorMacro("GeodesicBFS: the input has no voxels in the domain.");
     return 1;
   }
   dig::VoxelIndex index;
@@ -116,65 +181,22 @@ int vtkGeodesicBFS::RequestData(
 
   dig::GeodesicBFS bfs;
   bfs.Connectivity = this->Connectivity;
-  bfs.CutOff = this->MaximumDistance;
+  bfs.MaximumDistance = this->MaximumDistance;
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.1, 0.9);
   dig::GeodesicBFSResult result;
-  if (!bfs.Execute(index, domain.Size(), seeds, result, hooks))
+  bool finished = bfs.Execute(index, domain.Size(), seeds, result, hooks);
+  if (finished && this->SeedEveryComponent && result.Reached < domain.Size())
+  {
+    // One more search from all seeds gives every component its distances.
+    SeedUnseededComponents(domain, index, seeds);
+    finished = bfs.Execute(index, domain.Size(), seeds, result, hooks);
+  }
+  if (!finished)
   {
     vtkWarningMacro("GeodesicBFS: aborted.");
     return 1;
   }
-  if (this->SeedEveryComponent && result.Reached < domain.Size())
-  {
-    // Components without a seed: their first voxel (cell order) is their seed, and one more
-    // search from all seeds gives every component its distances.
-    std::vector<std::int32_t> componentOf;
-    const long long components =
-      dig::VoxelTopology::CountComponents(domain.Keys, index, &componentOf);
-    std::vector<std::uint8_t> seeded(std::size_t(components), 0);
-    for (std::int64_t seed : seeds)
-    {
-      seeded[std::size_t(componentOf[std::size_t(seed)])] = 1;
-    }
-    for (std::size_t v = 0; v < domain.Size(); ++v)
-    {
-      if (!seeded[std::size_t(componentOf[v])])
-      {
-        seeded[std::size_t(componentOf[v])] = 1;
-        seeds.push_back(std::int64_t(v));
-      }
-    }
-    if (!bfs.Execute(index, domain.Size(), seeds, result, hooks))
-    {
-      vtkWarningMacro("GeodesicBFS: aborted.");
-      return 1;
-    }
-  }
-
-  output->ShallowCopy(image);
-  vtkNew<vtkIntArray> distances;
-  distances->SetName(dig::names::GeodesicDistance);
-  dig::ScatterVoxelValues(domain.Keys, result.Distances, -1, output, distances);
-  dig::VoxelAttributes(output)->AddArray(distances);
-  dig::VoxelAttributes(output)->SetActiveScalars(dig::names::GeodesicDistance);
-
-  vtkNew<vtkIntArray> seedVoxels;
-  seedVoxels->SetName("SeedVoxels");
-  seedVoxels->SetNumberOfComponents(3);
-  for (std::int64_t seed : seeds)
-  {
-    const auto c = dig::UnpackVoxel(domain.Keys[std::size_t(seed)]);
-    seedVoxels->InsertNextTypedTuple(c.data());
-  }
-  vtkNew<vtkFieldData> fieldData;
-  fieldData->ShallowCopy(image->GetFieldData());
-  output->SetFieldData(fieldData);
-  output->GetFieldData()->AddArray(seedVoxels);
-  dig::SetFieldCount(output, "NumberOfGivenSeeds", vtkIdType(givenSeeds));
-  dig::SetFieldCount(output, "GeodesicConnectivity", this->Connectivity);
-  dig::SetFieldCount(output, "MaximumGeodesicDistance", result.MaximumDistance);
-  dig::SetFieldCount(output, "NumberOfReachedVoxels", vtkIdType(result.Reached));
-  dig::SetFieldCount(output, "NumberOfUnreachedVoxels", vtkIdType(domain.Size() - result.Reached));
+  WriteDistances(image, domain, seeds, givenSeeds, this->Connectivity, result, output);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -247,7 +269,7 @@ void vtkGeodesicBFS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeedVoxel: (" << this->SeedVoxel[0] << ", " << this->SeedVoxel[1] << ", "
      << this->SeedVoxel[2] << ")\n";
   os << indent << "SeedTolerance: " << this->SeedTolerance << "\n";
-  os << indent << "Domain: " << (this->Domain == NAIVE_ONLY ? "naive only" : "all voxels") << "\n";
+  os << indent << "Domain: " << (this->Domain == vtkVoxelTopology::NAIVE_ONLY ? "naive only" : "all voxels") << "\n";
   os << indent << "Connectivity: " << this->Connectivity << "\n";
   os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
   os << indent << "SeedEveryComponent: " << this->SeedEveryComponent << "\n";

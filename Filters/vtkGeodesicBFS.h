@@ -22,13 +22,14 @@
  * its first voxel in cell order, so that every component has distances and DIGExtract analyses
  * the whole object (one seed per component); off, such components stay unreached (-1).
  *
- * `Domain`: ALL_VOXELS (VoxelLabel != 0, default) or NAIVE_ONLY. `Connectivity` 26 (default, the
+ * `Domain` (vtkVoxelTopology::VoxelDomain, as VoxelTopology's): ALL_VOXELS (VoxelLabel != 0,
+ * default) or NAIVE_ONLY. `Connectivity` 26 (default, the
  * paper), 18 or 6. `MaximumDistance` >= 0 stops the search after that distance (-1: none).
  *
  * Output: the input plus the voxel array `GeodesicDistance` (int32; -1 where empty, outside
  * the domain or unreached). Field data: `SeedVoxels` (lattice coordinates, one tuple per seed:
  * the given seeds, then those SeedEveryComponent added), `NumberOfGivenSeeds`,
- * `GeodesicConnectivity`, `MaximumGeodesicDistance`, `NumberOfReachedVoxels`,
+ * `GeodesicConnectivity`, `LargestGeodesicDistance`, `NumberOfReachedVoxels`,
  * `NumberOfUnreachedVoxels` (domain voxels). Linear time and memory in the number of domain
  * voxels (plus one component labelling when some voxel is left unreached).
  * @sa dig::GeodesicBFS
@@ -37,6 +38,7 @@
 #define vtkGeodesicBFS_h
 
 #include "DIGFiltersModule.h"
+#include "vtkVoxelTopology.h" // for VoxelDomain
 
 #include <vtkDataSetAlgorithm.h>
 
@@ -49,6 +51,7 @@ class vtkPointSet;
 namespace dig
 {
 class VoxelIndex;
+class VoxelSet;
 }
 
 class DIGFILTERS_EXPORT vtkGeodesicBFS : public vtkDataSetAlgorithm
@@ -63,11 +66,6 @@ public:
     AUTOMATIC = 0,
     POINT = 1,
     VOXEL = 2
-  };
-  enum Domains
-  {
-    ALL_VOXELS = 0,
-    NAIVE_ONLY = 1
   };
 
   ///@{
@@ -102,8 +100,8 @@ public:
   ///@}
 
   ///@{
-  /// Which voxels the paths may use. Default ALL_VOXELS.
-  vtkSetClampMacro(Domain, int, ALL_VOXELS, NAIVE_ONLY);
+  /// Which voxels the paths may use (vtkVoxelTopology::VoxelDomain). Default ALL_VOXELS.
+  vtkSetClampMacro(Domain, int, vtkVoxelTopology::ALL_VOXELS, vtkVoxelTopology::NAIVE_ONLY);
   vtkGetMacro(Domain, int);
   ///@}
 
@@ -137,12 +135,15 @@ protected:
   double SeedPoint[3] = { 0.0, 0.0, 0.0 };
   int SeedVoxel[3] = { 0, 0, 0 };
   double SeedTolerance = 2.0;
-  int Domain = ALL_VOXELS;
+  int Domain = vtkVoxelTopology::ALL_VOXELS;
   int Connectivity = 26;
   int MaximumDistance = -1;
   vtkTypeBool SeedEveryComponent = 1;
 
 private:
+  /// The input's voxels of the Domain (false, with an error, when there are none or the
+  /// Connectivity is not 6, 18 or 26).
+  bool ReadDomain(vtkDataSet* image, dig::VoxelSet& domain, double& xi);
   /// The given seeds as positions in the domain list (false, with an error, when one is not
   /// on the domain).
   bool FindGivenSeeds(vtkPointSet* seedPoints, const dig::VoxelIndex& index,

@@ -52,7 +52,7 @@ int vtkVoxelTopology::RequestData(
     return 1;
   }
   this->UpdateProgress(0.2);
-  const dig::VoxelSet selected = voxels.Select(this->Labels == NAIVE_ONLY);
+  const dig::VoxelSet selected = voxels.Select(this->Domain == NAIVE_ONLY);
   const dig::VoxelTopologyResult result = dig::VoxelTopology().Compute(selected);
   dig::AppendTopologyRow(output, result);
   // Beside it, the topology of the mesh the voxels came from, where the input carries it.
@@ -68,5 +68,5 @@ int vtkVoxelTopology::RequestData(
 void vtkVoxelTopology::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Labels: " << (this->Labels == NAIVE_ONLY ? "naive only" : "all voxels") << "\n";
+  os << indent << "Domain: " << (this->Domain == NAIVE_ONLY ? "naive only" : "all voxels") << "\n";
 }

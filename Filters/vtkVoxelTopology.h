@@ -4,7 +4,7 @@
  * @brief Euler characteristic and Betti numbers of a voxel image of the suite: the independent
  * check of every topological claim the suite makes.
  *
- * The voxels (cells with VoxelLabel != 0, or == 1 with `Labels` = NAIVE_ONLY) are read as a union
+ * The voxels (cells with VoxelLabel != 0, or == 1 with `Domain` = NAIVE_ONLY) are read as a union
  * of closed unit cubes: 26-adjacency for the set, 6-adjacency for the complement. The output is a
  * one-row vtkTable: `NumberOfVoxels`, `EulerCharacteristic` (V - E + F - C), `B0` (26-components),
  * `B1` (B0 + B2 - chi), `B2` (6-components of the padded complement minus one), `Genus` (B1/2 for
@@ -30,7 +30,9 @@ public:
   vtkTypeMacro(vtkVoxelTopology, vtkTableAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum LabelSelection
+  /// Which voxels of a suite voxel set a filter reads: this filter's and vtkGeodesicBFS's
+  /// `Domain`.
+  enum VoxelDomain
   {
     ALL_VOXELS = 0, ///< naive and Steiner voxels (VoxelLabel != 0)
     NAIVE_ONLY = 1  ///< VoxelLabel == 1
@@ -38,8 +40,8 @@ public:
 
   ///@{
   /// Which voxels make the set. Default ALL_VOXELS.
-  vtkSetClampMacro(Labels, int, ALL_VOXELS, NAIVE_ONLY);
-  vtkGetMacro(Labels, int);
+  vtkSetClampMacro(Domain, int, ALL_VOXELS, NAIVE_ONLY);
+  vtkGetMacro(Domain, int);
   ///@}
 
 protected:
@@ -52,7 +54,7 @@ protected:
   /// Every request through dig::GuardedProcessRequest (digImageBridge.h).
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Labels = ALL_VOXELS;
+  int Domain = ALL_VOXELS;
 
 private:
   vtkVoxelTopology(const vtkVoxelTopology&) = delete;

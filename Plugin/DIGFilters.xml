@@ -323,7 +323,7 @@
         <DIGInputDomain name="voxel_set" kind="voxels" />
         <Documentation>A voxel image of the suite.</Documentation>
       </InputProperty>
-      <IntVectorProperty name="Labels" command="SetLabels" number_of_elements="1"
+      <IntVectorProperty name="Domain" command="SetDomain" number_of_elements="1"
         default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="All voxels" />
@@ -348,7 +348,7 @@
         domain voxel in cell order, lowest z then y then x), Point (SeedPoint in world
         coordinates, the nearest domain voxel within SeedTolerance voxels), Voxel (SeedVoxel,
         lattice coordinates), or the points of the optional Seeds input (all of them: the
-        distance to the nearest). Field data: SeedVoxels, MaximumGeodesicDistance,
+        distance to the nearest). Field data: SeedVoxels, LargestGeodesicDistance,
         NumberOfReachedVoxels, NumberOfUnreachedVoxels.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
@@ -409,12 +409,14 @@
         </Hints>
         <Documentation>The seed voxel, lattice coordinates (i, j, k) (Voxel mode).</Documentation>
       </IntVectorProperty>
+      <!-- As for DIGExtract's Tau: the slider's range is practical, narrower than
+           vtkGeodesicBFS's clamp (0 .. 1e6), and a larger typed value is used as it is. -->
       <DoubleVectorProperty name="SeedTolerance" command="SetSeedTolerance"
         number_of_elements="1" default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100" />
         <Documentation>
           Largest distance, in voxels, from a world seed to its voxel; a seed farther from the
-          surface is an error.
+          surface is an error. The slider goes to 100; a larger value (up to 1e6) can be typed.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Domain" command="SetDomain" number_of_elements="1"
@@ -475,7 +477,7 @@
         long_help="Discrete iso-contour geodesics of a geodesic distance field, their level graph and the topology they reveal."
         short_help="Iso-contour geodesics (DIGs), level graph and genus.">
         The voxels at geodesic distance k * Tau (k = FirstLevel .. LastLevel, -1: all), or at
-        the explicit Distances, split into 26-connected pieces; each piece gives one DIG, a
+        the ExplicitDistances, split into 26-connected pieces; each piece gives one DIG, a
         subset of it: the shortest closed 26-path that goes around the piece (simple, no chord),
         repaired by the paper's Lemma 2 (a voxel pair replaced by a Steiner voxel), or a path
         across a piece that does not go around. IsClosed: it goes around a loop; IsZeroMinimal:
@@ -485,11 +487,11 @@
         an edge per connected contact between two pieces. The Topology table (port 2) gives the
         Genus (the level graph's cycle rank plus the pieces' own genus, exact on a closed voxel
         shell from any seed and Tau; -1 with the reason in TopologyNote where it is unknown),
-        the paper's handle rule (Handles, and HandlePair on the DIGs it pairs), split and merge
-        events after removing branches shorter than EventPersistence, the voxel set's own Betti
-        numbers, the mesh's topology, and Agrees (1 verified, 0 disagrees, -1 unknown). Port 3
+        the paper's handle rule (PaperHandles, and HandlePair on the DIGs it pairs), split and
+        merge events after removing branches shorter than EventPersistence (at the
+        ArticulationDistances), the voxel set's own Betti numbers, the mesh's topology, and Agrees (1 verified, 0 disagrees, -1 unknown). Port 3
         holds one closed loop of voxels per unit of genus (HandleLoops), port 4 the level-graph
-        nodes of the split and merge events (ArticulationPoints). Genus, Handles and
+        nodes of the split and merge events (ArticulationPoints). Genus, PaperHandles and
         NumberOfLevels (NumberOfDIGs under advanced) are also shown, read only, in the
         Properties panel, as unknown until the filter has run on its current settings and
         input. The DIGs and the level graph are coloured by Level.
@@ -506,9 +508,16 @@
         <DIGInputDomain name="voxel_set" kind="voxels" array="GeodesicDistance" />
         <Documentation>A GeodesicBFS output.</Documentation>
       </InputProperty>
+      <!-- The slider's range is narrower than vtkDIGExtract's clamp (1 .. 1000000) on purpose:
+           a ParaView slider needs a practical range, and a larger Tau typed in the box is used
+           as it is (Testing/Cxx/TestPropertyRanges.cxx checks the slider stays within the
+           clamp). -->
       <IntVectorProperty name="Tau" command="SetTau" number_of_elements="1" default_values="5">
         <IntRangeDomain name="range" min="1" max="50" />
-        <Documentation>Spacing of the levels, in voxels of geodesic distance.</Documentation>
+        <Documentation>
+          Spacing of the levels, in voxels of geodesic distance. The slider goes to 50; a larger
+          value (up to 1000000) can be typed.
+        </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FirstLevel" command="SetFirstLevel" number_of_elements="1"
         default_values="1" panel_visibility="advanced">
@@ -520,7 +529,8 @@
         <IntRangeDomain name="range" min="-1" />
         <Documentation>Last k of the levels; -1 for all levels up to the largest distance.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Distances" command="AddDistance" clean_command="RemoveAllDistances"
+      <IntVectorProperty name="ExplicitDistances" command="AddExplicitDistance"
+        clean_command="RemoveAllExplicitDistances"
         repeat_command="1" number_of_elements_per_command="1" use_index="0"
         number_of_elements="0" panel_visibility="advanced">
         <Documentation>
@@ -558,15 +568,15 @@
           input.
         </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Handles" command="GetHandles" information_only="1"
+      <IntVectorProperty name="PaperHandles" command="GetPaperHandles" information_only="1"
         number_of_elements="1" default_values="-1" panel_visibility="default">
         <SimpleIntInformationHelper />
         <Hints>
           <ExecutionResult />
         </Hints>
         <Documentation>
-          Read only: the Handles of the Topology table (the paper's handle rule); -1 (unknown)
-          until DIGExtract has run on the current settings and input.
+          Read only: the PaperHandles of the Topology table (the paper's handle rule); -1
+          (unknown) until DIGExtract has run on the current settings and input.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfLevels" command="GetNumberOfLevels"
@@ -594,7 +604,7 @@
       </IntVectorProperty>
       <PropertyGroup label="Topology (read only)" panel_widget="dig_results">
         <Property name="Genus" />
-        <Property name="Handles" />
+        <Property name="PaperHandles" />
         <Property name="NumberOfLevels" />
         <Property name="NumberOfDIGs" />
       </PropertyGroup>

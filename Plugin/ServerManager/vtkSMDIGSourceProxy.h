@@ -4,7 +4,7 @@
  * @brief Source proxy whose read-only results are those of the current execution, or unknown.
  *
  * The results are the information-only properties whose hints hold `<ExecutionResult/>`
- * (DIGExtract's Genus, Handles, NumberOfLevels, NumberOfDIGs); their XML default value (-1)
+ * (DIGExtract's Genus, PaperHandles, NumberOfLevels, NumberOfDIGs); their XML default value (-1)
  * means "unknown". XML tag: `<DIGSourceProxy>` instead of `<SourceProxy>`.
  *
  * ParaView 5.11 pulls information-only properties only in UpdatePipelineInformation, which the

@@ -40,7 +40,7 @@ endif ()
 # The table, line by line as dig prints it (the mug has one handle).
 foreach (line IN ITEMS
     "\nTopology read from the DIGs \\(and the repaired voxel set's Betti numbers\\):\n"
-    "\n  Genus +1\n" "\n  Handles +1\n" "\n  Agrees +1\n" "\n  DIGExtract +[0-9.]+ s\n")
+    "\n  Genus +1\n" "\n  PaperHandles +1\n" "\n  Agrees +1\n" "\n  DIGExtract +[0-9.]+ s\n")
   if (NOT out MATCHES "${line}")
     message(FATAL_ERROR "stdout lacks the line matching '${line}'")
   endif ()

@@ -9,8 +9,9 @@
 // - VoxelIndex build and unordered_set build (each BFS's domain structure, built once per set);
 // - GeodesicBFS::Execute, the whole call: allocating and initialising the distances and the
 //   visited bits, then the search (the same result object each run, so its memory is reused);
-// - its set-up alone (Execute with CutOff 0: every allocation and initialisation, no search), and
-//   the search alone = Execute - set-up: the voxels settled per second of the BFS proper;
+// - its set-up alone (Execute with MaximumDistance 0: every allocation and initialisation, no
+//   search), and the search alone = Execute - set-up: the voxels settled per second of the
+//   BFS proper;
 // - the first Execute of the process (its result memory may be fresh: DESIGN.md section 7);
 // - the hash-set reference BFS, and vtkGeodesicBFS (the whole filter on the repaired image:
 //   reading the voxels from the image, the index, the BFS and the output array) for context.
@@ -80,7 +81,7 @@ double Median(std::vector<double> values)
 struct HashBFSResult
 {
   std::size_t Reached = 0;
-  int MaximumDistance = -1;
+  int LargestDistanceReached = -1;
   long long DistanceSum = 0;
 };
 
@@ -125,7 +126,7 @@ HashBFSResult HashBFS(const std::unordered_set<dig::VoxelKey>& domain, dig::Voxe
   result.Reached = queue.size();
   for (const auto& entry : distance)
   {
-    result.MaximumDistance = std::max(result.MaximumDistance, entry.second);
+    result.LargestDistanceReached = std::max(result.LargestDistanceReached, entry.second);
     result.DistanceSum += entry.second;
   }
   return result;
@@ -181,7 +182,7 @@ int main(int argc, char* argv[])
   const std::vector<std::int64_t> seeds = { 0 };
   dig::GeodesicBFS bfs; // 26-connectivity, no cut-off
   dig::GeodesicBFS setUp;
-  setUp.CutOff = 0; // the seed only: allocation and initialisation, no search
+  setUp.MaximumDistance = 0; // the seed only: allocation and initialisation, no search
   dig::GeodesicBFSResult result, seedOnly;
   HashBFSResult reference;
   bool agree = true;
@@ -208,7 +209,8 @@ int main(int argc, char* argv[])
       sum += distance;
     }
     agree = agree && reference.Reached == result.Reached &&
-      reference.MaximumDistance == result.MaximumDistance && reference.DistanceSum == sum;
+      reference.LargestDistanceReached == result.LargestDistanceReached &&
+      reference.DistanceSum == sum;
     if (run == 0)
     {
       firstCall = Seconds(a, b); // the first touch of the result's memory
@@ -239,7 +241,7 @@ int main(int argc, char* argv[])
   const double bfsMedian = Median(bfsTimes), hashMedian = Median(hashTimes);
   const double searchMedian = bfsMedian - Median(setUpTimes);
   std::printf("reached %zu of %zu voxels, maximum distance %d; hash reference %s\n",
-    result.Reached, voxels.Size(), result.MaximumDistance,
+    result.Reached, voxels.Size(), result.LargestDistanceReached,
     agree ? "agrees (reached, maximum, sum of distances)" : "DISAGREES");
   auto line = [&](const char* what, const std::vector<double>& times, bool rate) {
     std::printf("  %-34s %8.2f ms (%.2f .. %.2f)", what, 1e3 * Median(times),
@@ -260,7 +262,7 @@ int main(int argc, char* argv[])
   line("GeodesicBFS::Execute (whole call)", bfsTimes, true);
   std::printf("  %-34s %8.2f ms                %7.2f M voxels/s per CPU second\n",
     "  the same, CPU time", 1e3 * Median(bfsCpuTimes), settled / Median(bfsCpuTimes) / 1e6);
-  line("  set-up alone (CutOff 0)", setUpTimes, false);
+  line("  set-up alone (MaximumDistance 0)", setUpTimes, false);
   std::printf("  %-34s %8.2f ms                %7.2f M voxels/s\n",
     "  search alone (call - set-up)", 1e3 * searchMedian, settled / searchMedian / 1e6);
   line("hash-set reference BFS", hashTimes, true);

@@ -32,7 +32,7 @@ dig::LevelGraph MakeGraph(
     dig::LevelGraphNode node;
     node.Layer = n[0];
     node.Distance = n[1];
-    node.MaximumDistance = n[2];
+    node.LargestDistance = n[2];
     graph.Nodes.push_back(node);
   }
   for (const auto& e : edges)
@@ -227,7 +227,7 @@ TEST(ArticulationEvents, SphereTorusMugAndTwoArmedBodyFromSeveralSeeds)
         }
         std::printf("%-10s %-16s %3d | %6lld %6lld | %lld, %s\n", shape.Name.c_str(),
           digtest::Format(seed).c_str(), tau, splits, merges, maxima,
-          run.Text("ArticulationLevels").c_str());
+          run.Text("ArticulationDistances").c_str());
       }
     }
   }

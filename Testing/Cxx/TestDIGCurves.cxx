@@ -441,7 +441,7 @@ TEST(DIGCurves, IcosahedronFigure4DIGsAreSimpleClosedAndZeroMinimal)
   {
     const digtest::ChainRun run = digtest::Extract(voxels, seed, tau);
     const VoxelFacts facts = ReadFacts(run.Distances);
-    const int maximum = int(dig::GetFieldValue(run.Distances, "MaximumGeodesicDistance", -1));
+    const int maximum = int(dig::GetFieldValue(run.Distances, "LargestGeodesicDistance", -1));
     const auto digs = DIGsOf(run.DIGs);
     std::map<int, int> walksOfDIG;
     std::size_t voxelCount = 0, forced = 0;

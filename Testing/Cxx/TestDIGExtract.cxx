@@ -166,7 +166,7 @@ TEST(DIGExtract, LevelGraphGenusOfClosedMeshes)
         char seedText[64];
         std::snprintf(seedText, sizeof(seedText), "(%d,%d,%d)", seed[0], seed[1], seed[2]);
         std::printf("%-12s %4d %-16s %3d | %5lld %7lld %6lld %6lld %5lld\n", known.Name.c_str(),
-          resolution, seedText, tau, genus, run.Value("Handles"), run.Value("SplitEvents"),
+          resolution, seedText, tau, genus, run.Value("PaperHandles"), run.Value("SplitEvents"),
           run.Value("MergeEvents"), run.Value("NumberOfDIGs"));
         EXPECT_EQ(run.Value("VoxelGenus"), known.Genus) << known.Name;
         EXPECT_EQ(run.Value("LevelGraphCycleRank") + run.Value("NodeGenus"), genus);
@@ -233,7 +233,7 @@ TEST(DIGExtract, IcosahedronFigure4OneClosedDIGPerLevelUntilTheFarSide)
   for (int tau : { 5, 10, 15 })
   {
     const ChainRun run = Extract(voxels, seed, tau);
-    const int maximum = int(dig::GetFieldValue(run.Distances, "MaximumGeodesicDistance", -1));
+    const int maximum = int(dig::GetFieldValue(run.Distances, "LargestGeodesicDistance", -1));
     // Per level: the DIGs (ComponentId), closed ones, 0-minimal ones.
     std::map<int, std::set<int>> digsAt, closedAt, minimalAt;
     vtkCellData* cd = run.DIGs->GetCellData();
@@ -286,10 +286,10 @@ TEST(DIGExtract, MugFigure5HandleFromFourSeeds)
   {
     const ChainRun run = Extract(voxels, seed, 5);
     std::printf("mug seed (%d,%d,%d): genus %lld, paper handles %lld, articulation levels %s\n",
-      seed[0], seed[1], seed[2], run.Value("Genus"), run.Value("Handles"),
-      run.Table->GetValueByName(0, "ArticulationLevels").ToString().c_str());
+      seed[0], seed[1], seed[2], run.Value("Genus"), run.Value("PaperHandles"),
+      run.Table->GetValueByName(0, "ArticulationDistances").ToString().c_str());
     EXPECT_EQ(run.Value("Genus"), 1);
-    EXPECT_EQ(run.Value("Handles"), 1);
+    EXPECT_EQ(run.Value("PaperHandles"), 1);
   }
 }
 
@@ -330,13 +330,13 @@ TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
     std::vector<double>& row = results[bfs->GetOutput()->GetClassName()];
     vtkTable* table = extract->GetTopology();
     ASSERT_EQ(table->GetNumberOfRows(), 1);
-    for (const char* column : { "Genus", "Handles", "SplitEvents", "MergeEvents", "NumberOfDIGs",
+    for (const char* column : { "Genus", "PaperHandles", "SplitEvents", "MergeEvents", "NumberOfDIGs",
            "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2" })
     {
       row.push_back(table->GetValueByName(0, column).ToDouble());
     }
     row.push_back(double(extract->GetDIGs()->GetNumberOfPoints()));
-    row.push_back(dig::GetFieldValue(bfs->GetOutput(), "MaximumGeodesicDistance", -1));
+    row.push_back(dig::GetFieldValue(bfs->GetOutput(), "LargestGeodesicDistance", -1));
     EXPECT_EQ(table->GetValueByName(0, "Genus").ToInt(), 1);
   }
   EXPECT_EQ(results["vtkImageData"], results["vtkPolyData"]);
@@ -495,7 +495,7 @@ TEST(DIGExtractUnknown, NoGenusWhereItMeansNothing)
 TEST(DIGExtractUnknown, JudgeTopologyInOrderOfReasons)
 {
   dig::DIGExtractResult digs;
-  digs.Distances = { 2, 4 };
+  digs.LevelDistances = { 2, 4 };
   digs.Genus = 1;
   digs.CycleRank = 1;
   dig::TopologyEvidence evidence;
@@ -539,7 +539,7 @@ TEST(DIGExtractUnknown, JudgeTopologyInOrderOfReasons)
   evidence.Mesh.Genus = -1;
   evidence.Mesh.Note = "3 boundary edges";
   EXPECT_NE(dig::JudgeTopology(evidence).Note.find("3 boundary edges"), std::string::npos);
-  digs.Distances.clear();
+  digs.LevelDistances.clear();
   EXPECT_NE(dig::JudgeTopology(evidence).Note.find("no DIG level"), std::string::npos);
   digs.Genus = -1;
   const dig::TopologyVerdict inexact = dig::JudgeTopology(evidence);
@@ -578,8 +578,8 @@ TEST(DIGExtract, HandlePairsMarkThePaperRulesDIGs)
       }
     }
     // One group per counted handle here (the mug's one handle), two or more DIGs of one level
-    // each, and its distance in HandlePairLevels.
-    EXPECT_EQ((long long)digsOfPair.size(), run.Value("Handles"));
+    // each, and its distance in HandlePairDistances.
+    EXPECT_EQ((long long)digsOfPair.size(), run.Value("PaperHandles"));
     std::string levels;
     for (const auto& entry : digsOfPair)
     {
@@ -588,6 +588,6 @@ TEST(DIGExtract, HandlePairsMarkThePaperRulesDIGs)
       levels +=
         (levels.empty() ? "" : ",") + std::to_string(5 * *levelsOfPair[entry.first].begin());
     }
-    EXPECT_EQ(run.Text("HandlePairLevels"), levels);
+    EXPECT_EQ(run.Text("HandlePairDistances"), levels);
   }
 }

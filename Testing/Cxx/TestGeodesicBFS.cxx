@@ -259,7 +259,7 @@ void ExpectMatchesReference(vtkImageData* output, const ImageVoxels& voxels,
   }
   EXPECT_EQ(mismatches, 0u);
   EXPECT_EQ(nonEmptyReached, vtkIdType(reference.size())) << "reached cells outside the voxels";
-  EXPECT_EQ(dig::GetFieldValue(output, "MaximumGeodesicDistance", -2), maximum);
+  EXPECT_EQ(dig::GetFieldValue(output, "LargestGeodesicDistance", -2), maximum);
   EXPECT_EQ(dig::GetFieldValue(output, "NumberOfReachedVoxels", -2), double(reference.size()));
   EXPECT_EQ(dig::GetFieldValue(output, "NumberOfUnreachedVoxels", -2),
     double(domain.size() - reference.size()));
@@ -497,7 +497,7 @@ void ExpectResultMatches(const RandomSet& set, const dig::GeodesicBFSResult& res
   }
   EXPECT_EQ(mismatches, 0u);
   EXPECT_EQ(result.Reached, reference.size());
-  EXPECT_EQ(result.MaximumDistance, maximum);
+  EXPECT_EQ(result.LargestDistanceReached, maximum);
 }
 } // namespace
 
@@ -540,7 +540,7 @@ TEST(GeodesicBFS, EqualsBruteForceOnRandomVoxelSets)
             {
               dig::GeodesicBFS bfs;
               bfs.Connectivity = connectivity;
-              bfs.CutOff = cutOff;
+              bfs.MaximumDistance = cutOff;
               dig::GeodesicBFSResult result;
               ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), seeds, result));
               const DistanceMap reference = ReferenceBFS(set.Domain, seedCoords, connectivity, cutOff);
@@ -591,7 +591,7 @@ TEST(GeodesicBFS, EqualsBruteForceOnShellsAndLargeSetsWithAReusedResult)
       {
         dig::GeodesicBFS bfs;
         bfs.Connectivity = connectivity;
-        bfs.CutOff = cutOff;
+        bfs.MaximumDistance = cutOff;
         ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), seeds, result));
         const DistanceMap reference = ReferenceBFS(set.Domain, seedCoords, connectivity, cutOff);
         ExpectResultMatches(set, result, reference,
@@ -776,7 +776,7 @@ TEST(GeodesicBFS, FilterEqualsBruteForceOnVoxelizedMeshes)
         EXPECT_EQ(SeedVoxelsOf(output), std::vector<Coord>{ voxels.Coords.front() });
         std::printf("%-10s %4d %7zu | %5d %8zu %8zu %6d%s\n", c.Name.c_str(), c.Resolution,
           voxels.Coords.size(), connectivity, reference.size(), domain.size() - reference.size(),
-          int(dig::GetFieldValue(output, "MaximumGeodesicDistance", -2)),
+          int(dig::GetFieldValue(output, "LargestGeodesicDistance", -2)),
           repair ? " (repaired)" : " (naive)");
 
         // A seed voxel from the middle of the list (Voxel mode).
@@ -1077,7 +1077,7 @@ TEST(GeodesicBFSLemma3, FlatSquareMeshThroughTheChainIsChebyshev)
         EXPECT_GE(d, Chebyshev(c[0] - seed[0], c[1] - seed[1]));
       }
     }
-    EXPECT_EQ(dig::GetFieldValue(output, "MaximumGeodesicDistance", -1),
+    EXPECT_EQ(dig::GetFieldValue(output, "LargestGeodesicDistance", -1),
       automatic ? 20 : 13); // from (-10, -10) to (10, 10); from (3, -2) to (-10, *)
   }
 }
@@ -1469,7 +1469,7 @@ TEST(GeodesicBFSFilter, MaximumDistanceCutsOffAndKeepsTheRest)
   {
     vtkSmartPointer<vtkImageData> uncut =
       RunBFS(t.Image, [&](vtkGeodesicBFS* f) { f->SetConnectivity(connectivity); });
-    const int maximum = int(dig::GetFieldValue(uncut, "MaximumGeodesicDistance", -1));
+    const int maximum = int(dig::GetFieldValue(uncut, "LargestGeodesicDistance", -1));
     ASSERT_GT(maximum, 10);
     for (int cut : { 0, 1, maximum / 3, maximum - 1, maximum, maximum + 5 })
     {
@@ -1492,7 +1492,7 @@ TEST(GeodesicBFSFilter, MaximumDistanceCutsOffAndKeepsTheRest)
         largest = std::max(largest, got);
       }
       EXPECT_EQ(largest, std::min(cut, maximum));
-      EXPECT_EQ(dig::GetFieldValue(output, "MaximumGeodesicDistance", -2), largest);
+      EXPECT_EQ(dig::GetFieldValue(output, "LargestGeodesicDistance", -2), largest);
       EXPECT_EQ(dig::GetFieldValue(output, "NumberOfReachedVoxels", -2), double(reached));
       EXPECT_EQ(dig::GetFieldValue(output, "NumberOfUnreachedVoxels", -2),
         double(t.Domain.size() - reached));
@@ -1523,7 +1523,7 @@ TEST(GeodesicBFSFilter, NaiveOnlyDomainIgnoresSteinerVoxels)
   for (int connectivity : { 18, 26 })
   {
     vtkSmartPointer<vtkImageData> output = RunBFS(t.Image, [&](vtkGeodesicBFS* f) {
-      f->SetDomain(vtkGeodesicBFS::NAIVE_ONLY);
+      f->SetDomain(vtkVoxelTopology::NAIVE_ONLY);
       f->SetConnectivity(connectivity);
     });
     vtkIntArray* distance = DistanceArray(output);
@@ -1545,7 +1545,7 @@ TEST(GeodesicBFSFilter, NaiveOnlyDomainIgnoresSteinerVoxels)
   vtkNew<digtest::MessageCapture> capture;
   vtkSmartPointer<vtkImageData> output = RunBFS(t.Image,
     [&](vtkGeodesicBFS* f) {
-      f->SetDomain(vtkGeodesicBFS::NAIVE_ONLY);
+      f->SetDomain(vtkVoxelTopology::NAIVE_ONLY);
       f->SetSeedMode(vtkGeodesicBFS::VOXEL);
       f->SetSeedVoxel(aSteiner[0], aSteiner[1], aSteiner[2]);
     },

@@ -473,7 +473,7 @@ TEST(VoxelTopologyFilter, TableOfARepairedTorus)
   EXPECT_EQ(table->GetValueByName(0, "MeshEulerCharacteristic").ToInt(), 0);
   EXPECT_EQ(table->GetValueByName(0, "TopologyPreserved").ToInt(), 1);
   // Naive only: the same image read with Labels = naive leaks.
-  topology->SetLabels(vtkVoxelTopology::NAIVE_ONLY);
+  topology->SetDomain(vtkVoxelTopology::NAIVE_ONLY);
   topology->Update();
   EXPECT_LT(table->GetValueByName(0, "NumberOfVoxels").ToInt(),
     int(dig::GetFieldValue(repair->GetImageDataOutput(), "NumberOfVoxels", 0)));

@@ -87,7 +87,7 @@ ChainRun Extract(vtkImageData* voxels, const std::vector<std::array<int, 3>>& se
   extract->SetTau(tau);
   for (int d : distances)
   {
-    extract->AddDistance(d);
+    extract->AddExplicitDistance(d);
   }
   if (configure)
   {

@@ -1,4 +1,4 @@
-"""pvpython: DIGExtract's read-only results (Genus, Handles, NumberOfLevels, NumberOfDIGs, the
+"""pvpython: DIGExtract's read-only results (Genus, PaperHandles, NumberOfLevels, NumberOfDIGs, the
 information-only properties the Properties panel shows) are the current execution's, or -1
 (unknown); never a previous execution's numbers.
 
@@ -20,7 +20,7 @@ from paraview.simple import *  # noqa: F401,F403
 
 support.load()
 mesh = OpenDataFile(support.data("mug.vtp"))
-RESULTS = ("Genus", "Handles", "NumberOfLevels", "NumberOfDIGs")
+RESULTS = ("Genus", "PaperHandles", "NumberOfLevels", "NumberOfDIGs")
 
 
 def results(digs):

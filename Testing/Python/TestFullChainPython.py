@@ -19,8 +19,8 @@ for name, genus in (("mug.vtp", 1), ("icosahedron.vtp", 0)):
     def value(column):
         return table.GetColumnByName(column).GetValue(0)
 
-    print("%s: Genus %d Handles %d Splits %d Merges %d DIGs %d levels %d | voxel B0 %d B1 %d B2 %d chi %d"
-          % (name, value("Genus"), value("Handles"), value("SplitEvents"), value("MergeEvents"),
+    print("%s: Genus %d PaperHandles %d Splits %d Merges %d DIGs %d levels %d | voxel B0 %d B1 %d B2 %d chi %d"
+          % (name, value("Genus"), value("PaperHandles"), value("SplitEvents"), value("MergeEvents"),
              value("NumberOfDIGs"), value("NumberOfLevels"), value("B0"), value("B1"), value("B2"),
              value("EulerCharacteristic")))
     support.check(value("Genus") == genus, "%s: genus %d read from the DIGs" % (name, genus))

@@ -7,7 +7,7 @@
   or is needed for that); the same holds for NaiveVoxelize's Resolution and Padding;
 - DIGExtract: the Topology port (2) prefers a spreadsheet view (View hint with port="2"),
   the DIGs and the level graph stay in the view at hand;
-- DIGExtract: Genus, Handles, NumberOfLevels are information-only properties that the
+- DIGExtract: Genus, PaperHandles, NumberOfLevels are information-only properties that the
   Properties panel shows (panel_visibility given: 5.11 hides information-only properties by
   default) and that follow the Topology table once the pipeline has run;
 - default colouring on Show (the controller paraview.simple and the GUI's Apply share): voxel
@@ -89,7 +89,7 @@ support.check(((ghosts == 32) == (labels == 0)).all() and ((ghosts == 0) == (lab
               "empty cells, and only they, are blanked (HIDDENCELL)")
 
 # Key numbers in the Properties panel: information-only, visible, equal to the table's row.
-for name in ("Genus", "Handles", "NumberOfLevels"):
+for name in ("Genus", "PaperHandles", "NumberOfLevels"):
     prop = digs.SMProxy.GetProperty(name)
     support.check(prop is not None and prop.GetInformationOnly()
                   and prop.GetPanelVisibility() == "default",
@@ -100,7 +100,7 @@ support.check(digs.Genus == -1, "Genus reads -1 before the filter has run (%s)" 
 digs.UpdatePipeline()
 digs.UpdatePipelineInformation()  # what the panel's Apply does after showing the outputs
 table = servermanager.Fetch(digs, idx=2)
-for name in ("Genus", "Handles", "NumberOfLevels", "NumberOfDIGs"):
+for name in ("Genus", "PaperHandles", "NumberOfLevels", "NumberOfDIGs"):
     expected = table.GetColumnByName(name).GetValue(0)
     value = digs.GetPropertyValue(name)
     support.check(value == expected, "%s information %s == the Topology table's %s"

@@ -100,10 +100,10 @@ def readme_snippet():
 def expected_chain(output_type_name):
     tables = chain_tables({"Image": 0, "Voxel list": 1}[output_type_name])
     for tau, table in sorted(tables.items()):
-        print("pvpython, %s, Tau %d: Genus %s, Handles %s, NumberOfLevels %s"
-              % (output_type_name, tau, table["Genus"], table["Handles"],
+        print("pvpython, %s, Tau %d: Genus %s, PaperHandles %s, NumberOfLevels %s"
+              % (output_type_name, tau, table["Genus"], table["PaperHandles"],
                  table["NumberOfLevels"]))
-        check(table["Genus"] == "1" and table["Handles"] == "1",
+        check(table["Genus"] == "1" and table["PaperHandles"] == "1",
               "pvpython's chain finds the mug's genus 1 and one handle at Tau %d" % tau)
     return {"OUTPUT_TYPE": output_type_name, "LEVELS_TAU5": tables[5]["NumberOfLevels"],
             "LEVELS_TAU6": tables[6]["NumberOfLevels"]}
@@ -303,7 +303,7 @@ def main():
         load_plugin()
         check(table5["Genus"] == "1", "the README snippet finds genus 1 in pvpython")
         name, text = "GUIPythonShell.xml", configure("GUIPythonShell.xml", {
-            "SNIPPET_GENUS": table5["Genus"], "SNIPPET_HANDLES": table5["Handles"],
+            "SNIPPET_GENUS": table5["Genus"], "SNIPPET_HANDLES": table5["PaperHandles"],
             "SNIPPET_LEVELS": table5["NumberOfLevels"],
             "SNIPPET_LEVELS_TAU6": table6["NumberOfLevels"]})
     elif scenario == "StateFile":

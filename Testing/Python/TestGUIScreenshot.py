@@ -8,7 +8,7 @@ screenshot, and exits (--exit). --dr keeps the user's settings (and their dialog
 Checks: paraview finished within the time limit, the script's status file says it ran to the
 end with the plugin loaded by the GUI, no Python traceback in paraview's output, the default
 displays (voxels coloured by VoxelLabel, DIGs and level graph by Level) and preferred views the
-XML hints ask for, DIGExtract's information-only properties (Genus, Handles, NumberOfLevels:
+XML hints ask for, DIGExtract's information-only properties (Genus, PaperHandles, NumberOfLevels:
 what the Properties panel shows) equal to its table, and the screenshot itself: the requested
 size, a background and a measurable share of foreground, green (DIG) and red (seed) pixels.
 """
@@ -105,7 +105,7 @@ print(dig_scene.format_topology("Topology table from the GUI (mug, seed at the h
                                 status["topology"]))
 topology = dict(status["topology"])
 print("DIGExtract panel information:", status["panel_information"])
-for name in ("Genus", "Handles", "NumberOfLevels"):
+for name in ("Genus", "PaperHandles", "NumberOfLevels"):
     value, visibility = status["panel_information"][name]
     check(str(value) == topology.get(name) and visibility == "default",
           "the Properties panel's %s (%s) is the table's" % (name, value))

@@ -46,8 +46,8 @@ for name, vertex in (("torus.stl", 37), ("mug.vtp", 123)):
                   "%s: SeedVoxels names that voxel" % name)
 
     maximum = int(distance.max())
-    support.check(maximum > 0 and maximum == support.field(image, "MaximumGeodesicDistance"),
-                  "%s: maximum distance %d > 0 equals MaximumGeodesicDistance" % (name, maximum))
+    support.check(maximum > 0 and maximum == support.field(image, "LargestGeodesicDistance"),
+                  "%s: maximum distance %d > 0 equals LargestGeodesicDistance" % (name, maximum))
     support.check(support.field(image, "NumberOfUnreachedVoxels") == 0 and
                   bool((distance[voxels] >= 0).all()),
                   "%s: every voxel of the connected surface is reached" % name)

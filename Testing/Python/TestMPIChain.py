@@ -20,14 +20,14 @@ from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403
 
 # The table columns the issue names; every column of the table is compared, these must exist.
-TOPOLOGY = ("Genus", "Handles", "SplitEvents", "MergeEvents", "B0", "B1", "B2",
+TOPOLOGY = ("Genus", "PaperHandles", "SplitEvents", "MergeEvents", "B0", "B1", "B2",
             "EulerCharacteristic")
 # Field data of the voxel outputs that shows the whole mesh was used exactly once.
 FIELDS = {
     "naive": ("NumberOfVoxels", "NumberOfTriangles", "NumberOfDegenerateTriangles"),
     "repaired": ("NumberOfVoxels", "NumberOfSteinerVoxels", "NumberOfJumpSteinerVoxels",
                  "NumberOfTunnelSteinerVoxels"),
-    "distance": ("MaximumGeodesicDistance", "NumberOfReachedVoxels", "NumberOfUnreachedVoxels"),
+    "distance": ("LargestGeodesicDistance", "NumberOfReachedVoxels", "NumberOfUnreachedVoxels"),
 }
 OUTPUT_TYPES = ("Image", "Voxel list")
 RESOLUTION = 96

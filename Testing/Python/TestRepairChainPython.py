@@ -8,7 +8,7 @@ for name, genus in (("torus.stl", 1), ("mug.vtp", 1)):
     naive = NaiveVoxelize(Input=mesh, Resolution=96)
     repaired = GracefulRepair(Input=naive, Source=mesh)
     topology = VoxelTopology(Input=repaired)
-    naive_topology = VoxelTopology(Input=repaired, Labels="Naive only")
+    naive_topology = VoxelTopology(Input=repaired, Domain="Naive only")
     table = support.fetch(topology)
     naive_table = support.fetch(naive_topology)
 

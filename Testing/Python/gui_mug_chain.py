@@ -91,7 +91,7 @@ def main():
     status["panel_information"] = {
         name: [chain.digs.GetPropertyValue(name),
                chain.digs.SMProxy.GetProperty(name).GetPanelVisibility()]
-        for name in ("Genus", "Handles", "NumberOfLevels")}
+        for name in ("Genus", "PaperHandles", "NumberOfLevels")}
     status["seconds"] = round(time.time() - start, 2)
     status["ok"] = True
 

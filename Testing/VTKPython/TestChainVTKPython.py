@@ -67,8 +67,8 @@ for name, genus in (("mug.vtp", 1), ("icosahedron.vtp", 0), ("torus.stl", 1)):
 
         def value(column):
             return table.GetColumnByName(column).GetValue(0)
-        print("%s: Genus %d Handles %d DIGs %d levels %d | voxel B0 %d B1 %d B2 %d chi %d"
-              % (case, value("Genus"), value("Handles"), value("NumberOfDIGs"),
+        print("%s: Genus %d PaperHandles %d DIGs %d levels %d | voxel B0 %d B1 %d B2 %d chi %d"
+              % (case, value("Genus"), value("PaperHandles"), value("NumberOfDIGs"),
                  value("NumberOfLevels"), value("B0"), value("B1"), value("B2"),
                  value("EulerCharacteristic")))
         check(value("Genus") == genus and extract.GetGenus() == genus,

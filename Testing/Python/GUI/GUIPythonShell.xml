@@ -13,7 +13,7 @@
   <pqevent object="pqClientMainWindow" command="process_events" arguments="1000" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Tau/IntRangeWidget/LineEdit" property="text" arguments="5" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/dig_results/Genus" property="text" arguments="@SNIPPET_GENUS@" />
-  <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/dig_results/Handles" property="text" arguments="@SNIPPET_HANDLES@" />
+  <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/dig_results/PaperHandles" property="text" arguments="@SNIPPET_HANDLES@" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/dig_results/NumberOfLevels" property="text" arguments="@SNIPPET_LEVELS@" />
 
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="digs.Tau = 6" />
