@@ -2,9 +2,30 @@
 // dig <mesh> [--resolution N | --resolution auto [--maximum-resolution M] | --scale-factor XI]
 //     [--padding P] [--tau T] [--seed x,y,z] [--memory-limit MIB] [--voxel-list] [--timings]
 //     [--output DIR]
+// dig <volume> [--threshold LO,HI | --label V] [--target-spacing H] [--array NAME]
+//     [--padding P] [--tau T] [--seed x,y,z] [--memory-limit MIB] [--voxel-list] [--timings]
+//     [--output DIR]
+// dig --help (or -h)
 // Runs the whole chain NaiveVoxelize -> GracefulRepair -> GeodesicBFS -> DIGExtract on a mesh
-// file (.vtp .vtk .vtu .stl .obj .ply .off, any case), writes the outputs and prints the
-// topology table.
+// file (.vtp .vtk .vtu .stl .obj .ply .off, any case), or ObjectSurface -> GeodesicBFS ->
+// DIGExtract on a volume (.vti .mha .mhd .nrrd .nhdr .nii .nii.gz; digVolumeInput.h), writes
+// the outputs and prints the topology table. Each option once:
+//   --resolution N        voxels along the longest bounding-box side (default 128); "auto": the
+//                         smallest that keeps the mesh's topology, up to --maximum-resolution M
+//                         (default 1024)
+//   --scale-factor XI     voxels per world unit instead of a resolution
+//   --padding P           empty voxels around the surface (default 2)
+//   --tau T               spacing of the DIG levels, in voxels (default 5)
+//   --seed x,y,z          the geodesic seed, a world point (default: the first voxel)
+//   --memory-limit MIB    refuse an input whose voxels would need more memory (default 4096)
+//   --voxel-list          voxels.vtp (one point per voxel) instead of the image voxels.vti
+//   --timings             each stage's seconds on stdout
+//   --output DIR          the folder of voxels.vti, digs.vtp, levelgraph.vtp (default .)
+//   --threshold LO,HI     volumes: the object is the values in [LO, HI] (default >= 0.5)
+//   --label V             volumes: the object is the values equal to V
+//   --target-spacing H    volumes: resample to this voxel size (default the smallest spacing)
+//   --array NAME          volumes: the array to read (default the active scalars)
+// The ranges of the numbers are the filters' own (vtkNaiveVoxelize, vtkDIGExtract).
 //
 // Exit status (scripts read the topology's worth from it):
 //   0  the topology was verified: the DIGs' genus agrees with the voxel set's Betti numbers,
@@ -17,6 +38,8 @@
 //      at this tau; the reason is on stderr)
 // Errors and warnings go to stderr, each once; the chain stops at the first error.
 #include "digChain.h"
+#include "digGeodesicBFS.h" // names of its field values
+#include "digImageBridge.h" // names of the voxel set's field values
 #include "digMeshReader.h"
 #include "digMessages.h"
 #include "digVolumeInput.h"
@@ -51,6 +74,7 @@
 #include <cstdio>
 #include <memory>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <set>
 #include <string>
@@ -187,117 +211,98 @@ std::array<double, 3> ParseSeed(const std::string& text)
   return seed;
 }
 
-Options ParseOptions(int argc, char* argv[])
+/// One command-line word `arg` (an option, with `value()` reading the next word, or the input).
+/// The ranges are the filters' own.
+void ParseArgument(const std::string& arg, const std::function<std::string()>& value,
+  vtkNaiveVoxelize* voxelize, vtkDIGExtract* extract, Options& options)
 {
-  Options options;
-  vtkNew<vtkNaiveVoxelize> voxelize; // the ranges are the filters' own
-  vtkNew<vtkDIGExtract> extract;
-  std::set<std::string> seen;
-  for (int i = 1; i < argc; ++i)
+  if (arg == "--resolution")
   {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h")
+    const std::string text = value();
+    if (text == "auto")
     {
-      options.Help = true;
-      return options;
-    }
-    if (arg.size() > 1 && arg[0] == '-')
-    {
-      if (!seen.insert(arg).second)
-      {
-        throw UsageError{ arg + " is given twice" };
-      }
-    }
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        throw UsageError{ arg + " needs a value" };
-      }
-      return argv[++i];
-    };
-    if (arg == "--resolution")
-    {
-      const std::string text = value();
-      if (text == "auto")
-      {
-        options.Chain.AutomaticResolution = true;
-      }
-      else
-      {
-        options.Chain.Resolution = int(ParseInteger(
-          arg, text, voxelize->GetResolutionMinValue(), voxelize->GetResolutionMaxValue()));
-      }
-    }
-    else if (arg == "--maximum-resolution")
-    {
-      options.Chain.MaximumResolution = int(ParseInteger(arg, value(),
-        voxelize->GetMaximumResolutionMinValue(), voxelize->GetMaximumResolutionMaxValue()));
-    }
-    else if (arg == "--scale-factor")
-    {
-      options.Chain.ScaleFactor = ParseReal(
-        arg, value(), voxelize->GetScaleFactorMinValue(), voxelize->GetScaleFactorMaxValue());
-    }
-    else if (arg == "--padding")
-    {
-      options.Chain.Padding = int(
-        ParseInteger(arg, value(), voxelize->GetPaddingMinValue(), voxelize->GetPaddingMaxValue()));
-    }
-    else if (arg == "--tau")
-    {
-      options.Chain.Tau =
-        int(ParseInteger(arg, value(), extract->GetTauMinValue(), extract->GetTauMaxValue()));
-    }
-    else if (arg == "--memory-limit")
-    {
-      options.Chain.MemoryLimit = ParseReal(
-        arg, value(), voxelize->GetMemoryLimitMinValue(), voxelize->GetMemoryLimitMaxValue());
-    }
-    else if (arg == "--seed")
-    {
-      options.Chain.Seed = ParseSeed(value());
-      options.Chain.HasSeed = true;
-    }
-    else if (arg == "--voxel-list")
-    {
-      options.Chain.VoxelList = true;
-    }
-    else if (arg == "--timings")
-    {
-      options.Timings = true;
-    }
-    else if (arg == "--output")
-    {
-      options.OutputDir = value();
-      if (options.OutputDir.empty() || options.OutputDir.rfind("--", 0) == 0)
-      {
-        throw UsageError{ "--output needs a folder (got " +
-          (options.OutputDir.empty() ? std::string("an empty name")
-                                     : "the option " + options.OutputDir) +
-          ")" };
-      }
-    }
-    else if (digvolume::IsVolumeOption(arg))
-    {
-      std::string error;
-      if (!digvolume::ParseVolumeOption(arg, value(), options.Chain.Volume, error))
-      {
-        throw UsageError{ error };
-      }
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError{ "unknown option " + arg };
-    }
-    else if (!options.Input.empty())
-    {
-      throw UsageError{ "one mesh at a time (got " + options.Input + " and " + arg + ")" };
+      options.Chain.AutomaticResolution = true;
     }
     else
     {
-      options.Input = arg;
+      options.Chain.Resolution = int(ParseInteger(
+        arg, text, voxelize->GetResolutionMinValue(), voxelize->GetResolutionMaxValue()));
     }
   }
+  else if (arg == "--maximum-resolution")
+  {
+    options.Chain.MaximumResolution = int(ParseInteger(arg, value(),
+      voxelize->GetMaximumResolutionMinValue(), voxelize->GetMaximumResolutionMaxValue()));
+  }
+  else if (arg == "--scale-factor")
+  {
+    options.Chain.ScaleFactor = ParseReal(
+      arg, value(), voxelize->GetScaleFactorMinValue(), voxelize->GetScaleFactorMaxValue());
+  }
+  else if (arg == "--padding")
+  {
+    options.Chain.Padding = int(
+      ParseInteger(arg, value(), voxelize->GetPaddingMinValue(), voxelize->GetPaddingMaxValue()));
+  }
+  else if (arg == "--tau")
+  {
+    options.Chain.Tau =
+      int(ParseInteger(arg, value(), extract->GetTauMinValue(), extract->GetTauMaxValue()));
+  }
+  else if (arg == "--memory-limit")
+  {
+    options.Chain.MemoryLimit = ParseReal(
+      arg, value(), voxelize->GetMemoryLimitMinValue(), voxelize->GetMemoryLimitMaxValue());
+  }
+  else if (arg == "--seed")
+  {
+    options.Chain.Seed = ParseSeed(value());
+    options.Chain.HasSeed = true;
+  }
+  else if (arg == "--voxel-list")
+  {
+    options.Chain.VoxelList = true;
+  }
+  else if (arg == "--timings")
+  {
+    options.Timings = true;
+  }
+  else if (arg == "--output")
+  {
+    options.OutputDir = value();
+    if (options.OutputDir.empty() || options.OutputDir.rfind("--", 0) == 0)
+    {
+      throw UsageError{ "--output needs a folder (got " +
+        (options.OutputDir.empty() ? std::string("an empty name")
+                                   : "the option " + options.OutputDir) +
+        ")" };
+    }
+  }
+  else if (digvolume::IsVolumeOption(arg))
+  {
+    std::string error;
+    if (!digvolume::ParseVolumeOption(arg, value(), options.Chain.Volume, error))
+    {
+      throw UsageError{ error };
+    }
+  }
+  else if (arg.size() > 1 && arg[0] == '-')
+  {
+    throw UsageError{ "unknown option " + arg };
+  }
+  else if (!options.Input.empty())
+  {
+    throw UsageError{ "one mesh at a time (got " + options.Input + " and " + arg + ")" };
+  }
+  else
+  {
+    options.Input = arg;
+  }
+}
+
+/// The options that exclude each other, or that do not fit the kind of input.
+void CheckOptionCombinations(const Options& options, const std::set<std::string>& seen)
+{
   if (seen.count("--resolution") && seen.count("--scale-factor"))
   {
     throw UsageError{ "--resolution and --scale-factor exclude each other: give one" };
@@ -342,6 +347,40 @@ Options ParseOptions(int argc, char* argv[])
       " (accepted, in any case: " + dig::AcceptedMeshExtensions() +
       ", and the volumes .vti .mha .mhd .nrrd .nhdr .nii .nii.gz)" };
   }
+}
+
+Options ParseOptions(int argc, char* argv[])
+{
+  Options options;
+  vtkNew<vtkNaiveVoxelize> voxelize; // the ranges are the filters' own
+  vtkNew<vtkDIGExtract> extract;
+  std::set<std::string> seen;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h")
+    {
+      options.Help = true;
+      return options;
+    }
+    if (arg.size() > 1 && arg[0] == '-')
+    {
+      if (!seen.insert(arg).second)
+      {
+        throw UsageError{ arg + " is given twice" };
+      }
+    }
+    auto value = [&]() -> std::string
+    {
+      if (i + 1 >= argc)
+      {
+        throw UsageError{ arg + " needs a value" };
+      }
+      return argv[++i];
+    };
+    ParseArgument(arg, value, voxelize, extract, options);
+  }
+  CheckOptionCombinations(options, seen);
   return options;
 }
 
@@ -533,97 +572,89 @@ bool WriteOutputs(std::vector<OutputFile>& files, const std::string& dir, const 
   }
   return true;
 }
-} // namespace
 
-int main(int argc, char* argv[])
+/// What every stage of a run reports through: VTK's messages (each said once, in dig's terms,
+/// between the progress lines), the progress line, and each stage's seconds.
+struct RunReport
 {
-  Options options;
-  try
-  {
-    options = ParseOptions(argc, argv);
-  }
-  catch (const UsageError& usage)
-  {
-    std::fprintf(stderr, "dig: %s\nRun 'dig --help' for the options.\n", usage.Message.c_str());
-    return 2;
-  }
-  if (options.Help)
-  {
-    std::fputs(UsageText, stdout);
-    return 0;
-  }
-  const std::string& input = options.Input;
-  const std::string& outputDir = options.OutputDir;
-  if (!IsDirectory(outputDir))
-  {
-    std::fprintf(stderr, "dig: error: the output folder %s does not exist (or is not a folder)\n",
-      outputDir.c_str());
-    return 1;
-  }
+  dig::ScopedMessageCapture Capture;
+  dig::MessageCollector* Messages = Capture.Collector();
+  ProgressLine Line;
+  vtkNew<vtkCallbackCommand> Progress;
+  std::vector<std::pair<const char*, double>> Seconds;
 
-  // Every VTK message is collected and said once, in dig's terms, between the progress lines.
-  dig::ScopedMessageCapture capture;
-  dig::MessageCollector* messages = capture.Collector();
-  ProgressLine progressLine;
-  vtkNew<vtkCallbackCommand> progress;
-  progress->SetCallback(OnProgress);
-  progress->SetClientData(&progressLine);
-  std::vector<std::pair<const char*, double>> seconds;
+  RunReport()
+  {
+    this->Progress->SetCallback(OnProgress);
+    this->Progress->SetClientData(&this->Line);
+  }
+  void Watch(vtkObject* algorithm) { algorithm->AddObserver(vtkCommand::ProgressEvent, this->Progress); }
+};
 
-  progressLine.Begin("read");
+/// The mesh, or the reader of the volume, that the chain starts from.
+struct ChainInput
+{
+  vtkSmartPointer<vtkAlgorithm> VolumeReader;
+  vtkSmartPointer<vtkPolyData> Mesh;
+};
+
+/// Reads the input file (stage "read"); false, with the error said, when it cannot be read.
+bool ReadChainInput(const std::string& path, RunReport& report, ChainInput& input)
+{
+  report.Line.Begin("read");
   std::string readError;
   std::vector<std::string> readWarnings;
-  // A volume goes through ObjectSurface instead of NaiveVoxelize and GracefulRepair.
-  const bool volume = digvolume::IsVolumeFile(input);
-  vtkSmartPointer<vtkAlgorithm> volumeReader;
-  vtkSmartPointer<vtkPolyData> mesh;
+  const bool volume = digvolume::IsVolumeFile(path);
   if (volume)
   {
-    volumeReader = digvolume::MakeVolumeReader(input);
-    volumeReader->AddObserver(vtkCommand::ProgressEvent, progress);
-    volumeReader->Update();
-    if (!vtkImageData::SafeDownCast(volumeReader->GetOutputDataObject(0)) ||
-      vtkImageData::SafeDownCast(volumeReader->GetOutputDataObject(0))->GetNumberOfPoints() == 0)
+    input.VolumeReader = digvolume::MakeVolumeReader(path);
+    report.Watch(input.VolumeReader);
+    input.VolumeReader->Update();
+    auto* image = vtkImageData::SafeDownCast(input.VolumeReader->GetOutputDataObject(0));
+    if (!image || image->GetNumberOfPoints() == 0)
     {
-      readError = messages->Errors.empty() ? std::string("no image in the file")
-                                           : InDigTerms(messages->Errors.front());
+      readError = report.Messages->Errors.empty() ? std::string("no image in the file")
+                                                  : InDigTerms(report.Messages->Errors.front());
     }
   }
   else
   {
-    mesh = dig::ReadMesh(input, readError, &readWarnings);
+    input.Mesh = dig::ReadMesh(path, readError, &readWarnings);
   }
-  seconds.emplace_back("read", progressLine.Elapsed());
-  if (volume ? !readError.empty() : !mesh)
+  report.Seconds.emplace_back("read", report.Line.Elapsed());
+  if (volume ? !readError.empty() : !input.Mesh)
   {
-    progressLine.Fail();
-    std::fprintf(stderr, "dig: error: cannot read %s: %s\n", input.c_str(), readError.c_str());
-    return 1;
+    report.Line.Fail();
+    std::fprintf(stderr, "dig: error: cannot read %s: %s\n", path.c_str(), readError.c_str());
+    return false;
   }
-  progressLine.End();
+  report.Line.End();
   for (const std::string& warning : readWarnings)
   {
-    std::fprintf(stderr, "dig: warning: %s: %s\n", input.c_str(), warning.c_str());
+    std::fprintf(stderr, "dig: warning: %s: %s\n", path.c_str(), warning.c_str());
   }
+  return true;
+}
 
-  std::unique_ptr<dig::Chain> chainOwner(volume ? new dig::Chain(volumeReader.Get(), options.Chain)
-                                                : new dig::Chain(mesh, options.Chain));
-  dig::Chain& chain = *chainOwner;
+/// Updates the stages in order; false at the first that fails, its errors said.
+bool RunStages(const dig::Chain& chain, RunReport& report)
+{
+  const dig::MessageCollector* messages = report.Messages;
   for (const dig::Chain::Stage& stage : chain.Stages())
   {
-    stage.Algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
+    report.Watch(stage.Algorithm);
     const std::size_t errors = messages->Errors.size(), warnings = messages->Warnings.size();
-    progressLine.Begin(stage.Name);
+    report.Line.Begin(stage.Name);
     stage.Algorithm->Update();
-    seconds.emplace_back(stage.Name, progressLine.Elapsed());
+    report.Seconds.emplace_back(stage.Name, report.Line.Elapsed());
     const bool failed = dig::Chain::Failed(stage) || messages->Errors.size() > errors;
     if (failed)
     {
-      progressLine.Fail();
+      report.Line.Fail();
     }
     else
     {
-      progressLine.End();
+      report.Line.End();
     }
     if (ReportMessages(messages, errors, warnings) == 0 && failed)
     {
@@ -631,16 +662,15 @@ int main(int argc, char* argv[])
     }
     if (failed)
     {
-      return 1;
+      return false;
     }
   }
-  const dig::TopologyVerdict verdict = chain.Verdict();
-  for (const std::string& warning : verdict.Warnings)
-  {
-    std::fprintf(stderr, "dig: warning: %s\n", warning.c_str());
-  }
+  return true;
+}
 
-  const bool voxelList = options.Chain.VoxelList;
+/// The files dig writes: the voxels (image or voxel list), the DIGs and the level graph.
+std::vector<OutputFile> ChainOutputFiles(const dig::Chain& chain, bool voxelList, RunReport& report)
+{
   std::vector<OutputFile> files(3);
   files[0].Name = voxelList ? "voxels.vtp" : "voxels.vti";
   if (voxelList)
@@ -660,46 +690,54 @@ int main(int argc, char* argv[])
   files[2].Writer->SetInputDataObject(chain.LevelGraph());
   for (OutputFile& file : files)
   {
-    file.Writer->AddObserver(vtkCommand::ProgressEvent, progress);
+    report.Watch(file.Writer);
   }
-  progressLine.Begin("write");
+  return files;
+}
+
+/// Writes the files (stage "write"); false, with the error said, when one could not be.
+bool WriteChainOutputs(
+  std::vector<OutputFile>& files, const std::string& dir, bool voxelList, RunReport& report)
+{
+  report.Line.Begin("write");
   std::string writeError;
-  const bool wrote = WriteOutputs(
-    files, outputDir, voxelList ? "voxels.vti" : "voxels.vtp", progressLine, writeError);
-  seconds.emplace_back("write", progressLine.Elapsed());
+  const bool wrote =
+    WriteOutputs(files, dir, voxelList ? "voxels.vti" : "voxels.vtp", report.Line, writeError);
+  report.Seconds.emplace_back("write", report.Line.Elapsed());
   if (wrote)
   {
-    progressLine.End();
+    report.Line.End();
   }
   else
   {
-    progressLine.Fail();
+    report.Line.Fail();
     std::fprintf(stderr, "dig: error: %s\n", writeError.c_str());
   }
+  return wrote;
+}
 
-  if (options.Timings)
-  {
-    for (const auto& stage : seconds)
-    {
-      std::printf("  %-22s %8.3f s\n", stage.first, stage.second);
-    }
-  }
+/// On stdout: what was read and made (the lattice, the voxels, the chosen resolution, the
+/// seed), then the first topology table and the DIGs' one.
+void PrintSummary(const Options& options, const ChainInput& input, const dig::Chain& chain)
+{
   vtkDataSet* voxels = chain.Voxels();
   vtkFieldData* fd = voxels->GetFieldData();
-  auto field = [fd](const char* name) {
+  auto field = [fd](const char* name)
+  {
     vtkAbstractArray* a = fd->GetAbstractArray(name);
     return a ? a->GetVariantValue(0).ToString() : std::string("?");
   };
   if (chain.IsVolume())
   {
     digvolume::PrintVolumeSummary(
-      stdout, input, volumeReader, chain.ObjectSurface(), chain.SelectionNote());
+      stdout, options.Input, input.VolumeReader, chain.ObjectSurface(), chain.SelectionNote());
   }
   else
   {
-    std::printf("dig: %s\n", input.c_str());
-    std::printf("  scale factor %s, %s triangles (%s degenerate)", field("ScaleFactor").c_str(),
-      field("NumberOfTriangles").c_str(), field("NumberOfDegenerateTriangles").c_str());
+    std::printf("dig: %s\n", options.Input.c_str());
+    std::printf("  scale factor %s, %s triangles (%s degenerate)",
+      field(dig::names::ScaleFactor).c_str(), field("NumberOfTriangles").c_str(),
+      field("NumberOfDegenerateTriangles").c_str());
     if (auto* image = vtkImageData::SafeDownCast(voxels))
     {
       std::printf(", grid %d x %d x %d", image->GetDimensions()[0] - 1,
@@ -710,7 +748,8 @@ int main(int argc, char* argv[])
                 "mesh's topology kept: %s (%s)\n",
       field("NumberOfVoxels").c_str(), field("NumberOfSteinerVoxels").c_str(),
       field("NumberOfJumpSteinerVoxels").c_str(), field("NumberOfTopologySteinerVoxels").c_str(),
-      field("TopologyPreserved").c_str(), field("TopologyPreservedNote").c_str());
+      field(dig::names::TopologyPreserved).c_str(),
+      field(dig::names::TopologyPreservedNote).c_str());
   }
   if (options.Chain.AutomaticResolution)
   {
@@ -726,12 +765,12 @@ int main(int argc, char* argv[])
     }
     std::printf(" (+ keeps the topology)\n");
   }
-  vtkDataArray* seeds = fd->GetArray("SeedVoxels");
+  vtkDataArray* seeds = fd->GetArray(dig::names::SeedVoxels);
   if (seeds && seeds->GetNumberOfTuples() > 0 && seeds->GetNumberOfComponents() == 3)
   {
     std::printf("  seed voxel (%g, %g, %g), largest geodesic distance %s, tau %d\n",
       seeds->GetComponent(0, 0), seeds->GetComponent(0, 1), seeds->GetComponent(0, 2),
-      field("MaximumGeodesicDistance").c_str(), options.Chain.Tau);
+      field(dig::names::LargestGeodesicDistance).c_str(), options.Chain.Tau);
   }
   if (chain.IsVolume())
   {
@@ -746,30 +785,93 @@ int main(int argc, char* argv[])
     std::printf("Topology read from the DIGs (and the repaired voxel set's Betti numbers):\n");
   }
   PrintRow(chain.Topology());
-  if (!wrote)
-  {
-    return 1;
-  }
-  std::printf(
-    "Wrote %s, %s, %s\n", files[0].Path.c_str(), files[1].Path.c_str(), files[2].Path.c_str());
+}
 
+/// The verdict on stdout, its reasons on stderr; returns the exit status it stands for.
+int ReportVerdict(const dig::ChainVerdict& verdict)
+{
   switch (verdict.Result)
   {
-    case dig::TopologyVerdict::Verified:
+    case dig::ChainVerdict::Verified:
       std::printf("Topology verified\n");
       break;
-    case dig::TopologyVerdict::Disagrees:
+    case dig::ChainVerdict::Disagrees:
       std::printf("Topology NOT verified: the readings disagree (exit status 3)\n");
       break;
-    case dig::TopologyVerdict::Unknown:
+    case dig::ChainVerdict::Unknown:
       std::printf("Topology NOT verified: unknown (exit status 4)\n");
       break;
   }
   for (const std::string& reason : verdict.Reasons)
   {
     std::fprintf(stderr, "dig: topology %s: %s\n",
-      verdict.Result == dig::TopologyVerdict::Disagrees ? "disagrees" : "unknown",
+      verdict.Result == dig::ChainVerdict::Disagrees ? "disagrees" : "unknown",
       InDigTerms(reason).c_str());
   }
   return int(verdict.Result);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  try
+  {
+    options = ParseOptions(argc, argv);
+  }
+  catch (const UsageError& usage)
+  {
+    std::fprintf(stderr, "dig: %s\nRun 'dig --help' for the options.\n", usage.Message.c_str());
+    return 2;
+  }
+  if (options.Help)
+  {
+    std::fputs(UsageText, stdout);
+    return 0;
+  }
+  if (!IsDirectory(options.OutputDir))
+  {
+    std::fprintf(stderr, "dig: error: the output folder %s does not exist (or is not a folder)\n",
+      options.OutputDir.c_str());
+    return 1;
+  }
+
+  RunReport report;
+  ChainInput input;
+  if (!ReadChainInput(options.Input, report, input))
+  {
+    return 1;
+  }
+  // A volume goes through ObjectSurface instead of NaiveVoxelize and GracefulRepair.
+  const std::unique_ptr<dig::Chain> chain(input.VolumeReader
+      ? new dig::Chain(input.VolumeReader.Get(), options.Chain)
+      : new dig::Chain(input.Mesh, options.Chain));
+  if (!RunStages(*chain, report))
+  {
+    return 1;
+  }
+  const dig::ChainVerdict verdict = chain->Verdict();
+  for (const std::string& warning : verdict.Warnings)
+  {
+    std::fprintf(stderr, "dig: warning: %s\n", warning.c_str());
+  }
+
+  const bool voxelList = options.Chain.VoxelList;
+  std::vector<OutputFile> files = ChainOutputFiles(*chain, voxelList, report);
+  const bool wrote = WriteChainOutputs(files, options.OutputDir, voxelList, report);
+  if (options.Timings)
+  {
+    for (const auto& stage : report.Seconds)
+    {
+      std::printf("  %-22s %8.3f s\n", stage.first, stage.second);
+    }
+  }
+  PrintSummary(options, input, *chain);
+  if (!wrote)
+  {
+    return 1;
+  }
+  std::printf(
+    "Wrote %s, %s, %s\n", files[0].Path.c_str(), files[1].Path.c_str(), files[2].Path.c_str());
+  return ReportVerdict(verdict);
 }

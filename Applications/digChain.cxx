@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digChain.h"
 
+#include "digDIGExtract.h" // names of the topology table
 #include "digImageBridge.h"
 #include "digMeshTopology.h"
 #include "digVoxelTopology.h"
@@ -137,33 +138,43 @@ std::string TableText(vtkTable* table, const char* column)
 }
 } // namespace
 
-TopologyVerdict Chain::Verdict() const
+ChainVerdict Chain::Verdict() const
 {
-  return JudgeTopology(this->Topology(), this->Voxels(), this->Surface ? this->FirstTopology() : nullptr);
+  return JudgeChain(
+    this->Topology(), this->Voxels(), this->Surface ? this->FirstTopology() : nullptr);
 }
 
-TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels, vtkTable* objectSurface)
+namespace
 {
-  TopologyVerdict verdict;
-  std::vector<std::string> disagreements, unknowns;
+/// Why a chain's topology is not verified, gathered before the verdict is given.
+struct Findings
+{
+  std::vector<std::string> Disagreements;
+  std::vector<std::string> Unknowns;
+  std::string MeshHasNoGenus; ///< not empty: the object has no genus, whatever the voxels say
+  std::vector<std::string> Warnings;
+};
 
+/// What DIGExtract's own check (Agrees, TopologyNote) says.
+void ReadDIGVerdict(vtkTable* topology, Findings& findings)
+{
   long long agrees = -1, genus = -1, voxelGenus = -1, levels = -1;
-  const bool hasAgrees = TableNumber(topology, "Agrees", agrees);
+  const bool hasAgrees = TableNumber(topology, names::Agrees, agrees);
   TableNumber(topology, "Genus", genus);
-  TableNumber(topology, "VoxelGenus", voxelGenus);
-  const bool hasLevels = TableNumber(topology, "NumberOfLevels", levels);
-  const std::string note = TableText(topology, "TopologyNote");
+  TableNumber(topology, names::VoxelGenus, voxelGenus);
+  const bool hasLevels = TableNumber(topology, names::NumberOfLevels, levels);
+  const std::string note = TableText(topology, names::TopologyNote);
   if (hasLevels && levels == 0)
   {
     // Without a level the DIGs say nothing: a genus read from them is no disagreement.
-    unknowns.push_back("no level lies within the geodesic distances (Tau is larger than the "
-                       "largest distance)" +
+    findings.Unknowns.push_back("no level lies within the geodesic distances (Tau is larger "
+                                "than the largest distance)" +
       (note.empty() ? std::string() : ": " + note));
   }
   else if (hasAgrees && agrees == 0 && voxelGenus < 0)
   {
     // The voxel set's own genus is undefined (not closed shells): nothing to disagree with.
-    unknowns.push_back("the voxel set has no genus to check the DIGs' against" +
+    findings.Unknowns.push_back("the voxel set has no genus to check the DIGs' against" +
       (note.empty() ? std::string() : ": " + note));
   }
   else if (hasAgrees && agrees == 0)
@@ -171,16 +182,21 @@ TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels, vtkTabl
     std::ostringstream reason;
     reason << "the genus read from the DIGs (" << genus << ") is not the voxel set's ("
            << voxelGenus << ")";
-    disagreements.push_back(note.empty() ? reason.str() : note);
+    findings.Disagreements.push_back(note.empty() ? reason.str() : note);
   }
   else if (!hasAgrees || agrees != 1)
   {
-    unknowns.push_back(
+    findings.Unknowns.push_back(
       note.empty() ? "the topology table does not say that its genus was checked" : note);
   }
+}
 
+/// Whether the voxel set stands for the input: the mesh's topology (the Mesh* field values of
+/// `voxels`), or for a volume ObjectSurface's table.
+void CompareWithInput(
+  vtkTable* topology, vtkDataObject* voxels, vtkTable* objectSurface, Findings& findings)
+{
   MeshTopologyResult mesh;
-  std::string meshHasNoGenus;
   long long surfaceGenus = -1;
   if (objectSurface)
   {
@@ -188,7 +204,7 @@ TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels, vtkTabl
     if (!TableNumber(objectSurface, "Genus", surfaceGenus) || surfaceGenus < 0)
     {
       const std::string why = TableText(objectSurface, "GenusNote");
-      unknowns.push_back("the object's surface voxels give no genus" +
+      findings.Unknowns.push_back("the object's surface voxels give no genus" +
         (why.empty() ? std::string() : ": " + why));
     }
   }
@@ -196,11 +212,11 @@ TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels, vtkTabl
   {
     if (!mesh.IsClosed || !mesh.IsManifold || !mesh.HasGenus())
     {
-      meshHasNoGenus = "the mesh has no genus: " +
+      findings.MeshHasNoGenus = "the mesh has no genus: " +
         (mesh.Note.empty() ? std::string(mesh.IsClosed ? "it is not manifold" : "it is open")
                            : mesh.Note);
-      verdict.Warnings.push_back(
-        meshHasNoGenus + "; the numbers read from its voxels are not the object's");
+      findings.Warnings.push_back(
+        findings.MeshHasNoGenus + "; the numbers read from its voxels are not the object's");
     }
     else
     {
@@ -216,41 +232,50 @@ TopologyVerdict JudgeTopology(vtkTable* topology, vtkDataObject* voxels, vtkTabl
         const TopologyComparison comparison = MeshTopology::Compare(mesh, voxelTopology);
         if (comparison.Preserved == 0)
         {
-          disagreements.push_back("the voxel set does not have the mesh's topology (" +
+          findings.Disagreements.push_back("the voxel set does not have the mesh's topology (" +
             comparison.Note + "; the mesh has genus " + std::to_string(mesh.Genus) +
             "): raise the resolution");
         }
       }
       else
       {
-        unknowns.push_back("the topology table lacks the voxel set's Betti numbers");
+        findings.Unknowns.push_back("the topology table lacks the voxel set's Betti numbers");
       }
     }
   }
   else
   {
-    unknowns.push_back("the voxel set does not carry its mesh's topology");
+    findings.Unknowns.push_back("the voxel set does not carry its mesh's topology");
   }
+}
+} // namespace
 
-  if (!meshHasNoGenus.empty())
+ChainVerdict JudgeChain(vtkTable* topology, vtkDataObject* voxels, vtkTable* objectSurface)
+{
+  Findings findings;
+  ReadDIGVerdict(topology, findings);
+  CompareWithInput(topology, voxels, objectSurface, findings);
+  ChainVerdict verdict;
+  verdict.Warnings = findings.Warnings;
+  if (!findings.MeshHasNoGenus.empty())
   {
     // Whatever the voxels say, the object's genus is not defined.
-    verdict.Result = TopologyVerdict::Unknown;
-    verdict.Reasons.push_back(meshHasNoGenus);
+    verdict.Result = ChainVerdict::Unknown;
+    verdict.Reasons.push_back(findings.MeshHasNoGenus);
   }
-  else if (!disagreements.empty())
+  else if (!findings.Disagreements.empty())
   {
-    verdict.Result = TopologyVerdict::Disagrees;
-    verdict.Reasons = disagreements;
+    verdict.Result = ChainVerdict::Disagrees;
+    verdict.Reasons = findings.Disagreements;
   }
-  else if (!unknowns.empty())
+  else if (!findings.Unknowns.empty())
   {
-    verdict.Result = TopologyVerdict::Unknown;
-    verdict.Reasons = unknowns;
+    verdict.Result = ChainVerdict::Unknown;
+    verdict.Reasons = findings.Unknowns;
   }
   else
   {
-    verdict.Result = TopologyVerdict::Verified;
+    verdict.Result = ChainVerdict::Verified;
   }
   return verdict;
 }

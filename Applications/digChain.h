@@ -31,7 +31,7 @@ class vtkVoxelTopology;
 namespace dig
 {
 
-struct TopologyVerdict;
+struct ChainVerdict;
 
 struct ChainSettings
 {
@@ -82,8 +82,8 @@ public:
   /// The table printed before the DIGs': VoxelTopology of NaiveVoxelize's output for a mesh,
   /// ObjectSurface's surface and solid topology for a volume.
   vtkTable* FirstTopology() const;
-  /// JudgeTopology of this chain's tables.
-  TopologyVerdict Verdict() const;
+  /// JudgeChain of this chain's tables.
+  ChainVerdict Verdict() const;
 
 private:
   vtkNew<vtkNaiveVoxelize> Voxelize;
@@ -99,7 +99,7 @@ private:
 };
 
 /// What the topology table of a chain is worth. Scripts read it from dig's exit status.
-struct TopologyVerdict
+struct ChainVerdict
 {
   enum Status
   {
@@ -127,7 +127,7 @@ struct TopologyVerdict
  * Unknown, with its note, when it gives no genus (the surface voxels are no separating shell,
  * or the solid and its surface do not match).
  */
-TopologyVerdict JudgeTopology(
+ChainVerdict JudgeChain(
   vtkTable* topology, vtkDataObject* voxels, vtkTable* objectSurface = nullptr);
 
 } // namespace dig

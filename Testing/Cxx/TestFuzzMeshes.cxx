@@ -239,7 +239,7 @@ struct Tally
   int Cases = 0;
   int ReadErrors = 0;
   std::map<std::string, int> StageErrors;
-  std::map<int, int> Verdicts; // TopologyVerdict::Status
+  std::map<int, int> Verdicts; // ChainVerdict::Status
   std::set<std::string> SampleErrors;
 };
 
@@ -392,10 +392,10 @@ int main(int argc, char** argv)
     if (completed)
     {
       vtkTable* table = chain.Topology();
-      const dig::TopologyVerdict verdict = dig::JudgeTopology(table, chain.Voxels());
+      const dig::ChainVerdict verdict = dig::JudgeChain(table, chain.Voxels());
       ++tally.Verdicts[int(verdict.Result)];
       if (table->GetNumberOfRows() != 1 ||
-        (verdict.Result != dig::TopologyVerdict::Verified && verdict.Reasons.empty()))
+        (verdict.Result != dig::ChainVerdict::Verified && verdict.Reasons.empty()))
       {
         std::fprintf(stderr, "FAIL: a result without its table row or reason in %s\n", CurrentCase);
         ++failures;
@@ -423,8 +423,8 @@ int main(int argc, char** argv)
       return found == t.Verdicts.end() ? 0 : found->second;
     };
     std::printf("%-6s %6d %11d %40s %9d %9d %9d\n", entry.first.c_str(), t.Cases, t.ReadErrors,
-      stages.str().c_str(), verdicts(dig::TopologyVerdict::Verified),
-      verdicts(dig::TopologyVerdict::Disagrees), verdicts(dig::TopologyVerdict::Unknown));
+      stages.str().c_str(), verdicts(dig::ChainVerdict::Verified),
+      verdicts(dig::ChainVerdict::Disagrees), verdicts(dig::ChainVerdict::Unknown));
     for (const std::string& sample : t.SampleErrors)
     {
       std::printf("         e.g. %s\n", sample.c_str());
