@@ -379,8 +379,9 @@ private:
   std::size_t AddRowRuns(std::size_t voxel, std::size_t numberOfVoxels, std::int64_t rowLinear)
   {
     const std::int64_t* positions = this->Positions;
+    const std::int64_t rowLength = this->RowLength;
     std::int32_t cursor = 0;
-    const std::int64_t rowEnd = rowLinear + this->RowLength;
+    const std::int64_t rowEnd = rowLinear + rowLength;
     for (; voxel < numberOfVoxels && positions[voxel] < rowEnd; ++voxel)
     {
       const std::int32_t x = std::int32_t(positions[voxel] - rowLinear);
@@ -390,9 +391,9 @@ private:
       }
       cursor = x + 1;
     }
-    if (cursor < this->RowLength)
+    if (cursor < rowLength)
     {
-      this->AddRun(cursor, std::int32_t(this->RowLength - 1));
+      this->AddRun(cursor, std::int32_t(rowLength - 1));
     }
     return voxel;
   }
@@ -409,14 +410,20 @@ private:
   void JoinRows(const RunLayer& first, std::uint32_t a, std::uint32_t aEnd, std::uint32_t b,
     std::uint32_t bEnd)
   {
-    const RunLayer& layer = this->Layer;
+    // Plain pointers and a local count: the unions write memory the compiler cannot tell from
+    // the runs' vectors.
+    const std::int32_t *firstStart = first.Start.data(), *firstEnd = first.End.data();
+    const std::uint32_t* firstNode = first.Node.data();
+    const std::int32_t *start = this->Layer.Start.data(), *end = this->Layer.End.data();
+    const std::uint32_t* node = this->Layer.Node.data();
+    long long unions = 0;
     while (a < aEnd && b < bEnd)
     {
-      if (first.Start[a] <= layer.End[b] && layer.Start[b] <= first.End[a])
+      if (firstStart[a] <= end[b] && start[b] <= firstEnd[a])
       {
-        this->Unions += this->Sets.Unite(first.Node[a], layer.Node[b]);
+        unions += this->Sets.Unite(firstNode[a], node[b]);
       }
-      if (first.End[a] < layer.End[b])
+      if (firstEnd[a] < end[b])
       {
         ++a;
       }
@@ -425,6 +432,7 @@ private:
         ++b;
       }
     }
+    this->Unions += unions;
   }
 
   /// Renumbers this layer's runs by set, 0 .. OpenSets - 1, and makes it the layer below.
