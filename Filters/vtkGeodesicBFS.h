@@ -23,8 +23,8 @@
  * the whole object (one seed per component); off, such components stay unreached (-1).
  *
  * `Domain` (vtkVoxelTopology::VoxelDomain, as VoxelTopology's): ALL_VOXELS (VoxelLabel != 0,
- * default) or NAIVE_ONLY. `Connectivity` 26 (default, the
- * paper), 18 or 6. `MaximumDistance` >= 0 stops the search after that distance (-1: none).
+ * default) or NAIVE_ONLY. `Connectivity` 26 (default, the paper), 18 or 6. `MaximumDistance`
+ * >= 0 stops the search after that distance (-1: none).
  *
  * Output: the input plus the voxel array `GeodesicDistance` (int32; -1 where empty, outside
  * the domain or unreached). Field data: `SeedVoxels` (lattice coordinates, one tuple per seed:
