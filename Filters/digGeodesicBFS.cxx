@@ -18,7 +18,7 @@ namespace
 #define DIG_ALWAYS_INLINE inline
 #endif
 
-// The neighbourhood is walked as 9 rows along x, row r = 3 (dz + 1) + (dy + 1) starting at the
+// The neighborhood is walked as 9 rows along x, row r = 3 (dz + 1) + (dy + 1) starting at the
 // cell (x - 1, y + dy, z + dz): RowCells(c)[r] says which of its cells x - 1, x, x + 1 (bits 0,
 // 1, 2) connectivity c takes.
 constexpr std::array<unsigned, 9> RowCells(int connectivity)
@@ -104,7 +104,7 @@ struct Search
     this->Next[this->NextSize++] = linear;
   }
 
-  // Settles the unvisited neighbours of the voxels [first, last) at distance `next`. Templated
+  // Settles the unvisited neighbors of the voxels [first, last) at distance `next`. Templated
   // on the connectivity so that each row's cell mask is a constant. An empty row costs one
   // look-up; the rank and the visited bits are read only for rows with members.
   template <int Connectivity>
@@ -156,7 +156,7 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
 {
   // Reset, keeping the capacity of Distances: a caller that reuses the result reuses its pages.
   result.Distances.clear();
-  result.MaximumDistance = -1;
+  result.LargestDistanceReached = -1;
   result.Reached = 0;
   if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
   {
@@ -184,16 +184,16 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
     }
   }
   std::size_t reached = search.NextSize;
-  result.MaximumDistance = reached > 0 ? 0 : -1;
+  result.LargestDistanceReached = reached > 0 ? 0 : -1;
   // A level is expanded in chunks that end where a progress report is due.
   const std::size_t reportEvery = std::max<std::size_t>(numberOfVoxels / 20, 65536);
   std::size_t expanded = 0, nextReport = reportEvery;
-  for (std::int32_t level = 0; search.NextSize > 0 && (this->CutOff < 0 || level < this->CutOff);
-       ++level)
+  for (std::int32_t level = 0;
+       search.NextSize > 0 && (this->MaximumDistance < 0 || level < this->MaximumDistance); ++level)
   {
     std::swap(frontier, next);
     const std::size_t size = search.NextSize;
-    // Each voxel settles at most Connectivity neighbours, and no more than are unreached.
+    // Each voxel settles at most Connectivity neighbors, and no more than are unreached.
     next.Reserve(std::min(size * std::size_t(this->Connectivity), numberOfVoxels - reached));
     search.Next = next.Data();
     search.NextSize = 0;
@@ -228,7 +228,7 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
     reached += search.NextSize;
     if (search.NextSize > 0)
     {
-      result.MaximumDistance = level + 1;
+      result.LargestDistanceReached = level + 1;
     }
   }
   result.Reached = reached;

@@ -2,11 +2,11 @@
 /**
  * @file digGeodesicBFS.h
  * @brief Geodesic distance d_g(s, v) on a voxel set: the length of the shortest k-path (k = 26,
- * 18 or 6 neighbours; the paper uses 26) from the nearest seed to v inside the set.
+ * 18 or 6 neighbors; the paper uses 26) from the nearest seed to v inside the set.
  *
- * Breadth-first search over the list of a VoxelSet, level by level, with neighbours found through
- * VoxelIndex (bit mask and rank, no hashing): the 26-neighbourhood as 9 rows of 3 cells, one mask
- * look-up per row, and a visited bit per list position, so that a neighbour's rank and distance
+ * Breadth-first search over the list of a VoxelSet, level by level, with neighbors found through
+ * VoxelIndex (bit mask and rank, no hashing): the 26-neighborhood as 9 rows of 3 cells, one mask
+ * look-up per row, and a visited bit per list position, so that a neighbor's rank and distance
  * are touched only when it is new. Linear time; memory: the distances (4 bytes per voxel), n / 8
  * bytes of visited bits and two levels of the frontier, no allocation per voxel.
  */
@@ -22,18 +22,31 @@
 namespace dig
 {
 
+namespace names
+{
+/// Field values of a GeodesicBFS output: the seeds (lattice coordinates, one tuple per seed, the
+/// given ones first), how many were given, the path connectivity, the largest distance reached,
+/// and how many domain voxels were reached and not.
+constexpr const char* SeedVoxels = "SeedVoxels";
+constexpr const char* NumberOfGivenSeeds = "NumberOfGivenSeeds";
+constexpr const char* GeodesicConnectivity = "GeodesicConnectivity";
+constexpr const char* LargestGeodesicDistance = "LargestGeodesicDistance";
+constexpr const char* NumberOfReachedVoxels = "NumberOfReachedVoxels";
+constexpr const char* NumberOfUnreachedVoxels = "NumberOfUnreachedVoxels";
+}
+
 struct GeodesicBFSResult
 {
-  std::vector<std::int32_t> Distances; ///< per voxel of the list; -1 where unreached
-  std::int32_t MaximumDistance = -1;   ///< largest distance reached (-1 when nothing was)
+  std::vector<std::int32_t> Distances;      ///< per voxel of the list; -1 where unreached
+  std::int32_t LargestDistanceReached = -1; ///< -1 when nothing was reached
   std::size_t Reached = 0;
 };
 
 class DIGFILTERS_EXPORT GeodesicBFS
 {
 public:
-  int Connectivity = 26;        ///< 6, 18 or 26
-  std::int32_t CutOff = -1;     ///< stop after this distance; negative: no cut-off
+  int Connectivity = 26;             ///< 6, 18 or 26
+  std::int32_t MaximumDistance = -1; ///< the cut-off: stop after this distance; negative: none
 
   /// Distances from `seeds` (positions in the voxel list; all at distance 0). `index` must have
   /// been built from exactly these keys. Returns false when aborted or the connectivity is not

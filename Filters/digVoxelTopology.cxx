@@ -17,10 +17,10 @@ namespace dig
 namespace
 {
 
-/// The 26-neighbours that come before a voxel in key order: x-1, the y-1 row of its own layer,
-/// and the whole z-1 layer. Bit k of a neighbourhood mask stands for EarlierOffsets()[k]. The
+/// The 26-neighbors that come before a voxel in key order: x-1, the y-1 row of its own layer,
+/// and the whole z-1 layer. Bit k of a neighborhood mask stands for EarlierOffsets()[k]. The
 /// nearest come first so that x-1, the previous entry of the list, is the usual representative
-/// (see NeighbourhoodTable) and needs no rank look-up.
+/// (see NeighborhoodTable) and needs no rank look-up.
 constexpr int EarlierCount = 13;
 constexpr int MaskCount = 1 << EarlierCount;
 
@@ -59,19 +59,19 @@ std::array<std::int64_t, EarlierCount> EarlierLinearOffsets(const VoxelIndex& in
   return linear;
 }
 
-/// What a voxel contributes, as a function of which earlier neighbours are present.
-struct NeighbourhoodTable
+/// What a voxel contributes, as a function of which earlier neighbors are present.
+struct NeighborhoodTable
 {
   /// Signed count of the cube elements the voxel owns: (-1)^dim over the corners, edges, faces
   /// and the cube itself that no earlier present voxel shares.
   std::array<std::int8_t, MaskCount> Euler;
-  /// One neighbour (lowest bit) per group of present earlier neighbours that are 26-adjacent to
-  /// each other: such neighbours were joined when the later of them was scanned, so joining the
+  /// One neighbor (lowest bit) per group of present earlier neighbors that are 26-adjacent to
+  /// each other: such neighbors were joined when the later of them was scanned, so joining the
   /// voxel to one of each group is enough.
   std::array<std::uint16_t, MaskCount> Representatives;
 };
 
-NeighbourhoodTable BuildNeighbourhoodTable()
+NeighborhoodTable BuildNeighborhoodTable()
 {
   const auto offsets = EarlierOffsets();
   auto bitOf = [&](int dx, int dy, int dz) {
@@ -86,7 +86,7 @@ NeighbourhoodTable BuildNeighbourhoodTable()
   };
 
   // For each element of the cube (offset d in doubled coordinates from its centre), the earlier
-  // neighbours that share it: the voxels e != 0 with e_a in {0, d_a} on every axis.
+  // neighbors that share it: the voxels e != 0 with e_a in {0, d_a} on every axis.
   std::array<std::uint16_t, 27> sharers{};
   std::array<int, 27> sign{};
   for (int dz = -1, element = 0; dz <= 1; ++dz)
@@ -132,7 +132,7 @@ NeighbourhoodTable BuildNeighbourhoodTable()
     }
   }
 
-  NeighbourhoodTable table;
+  NeighborhoodTable table;
   for (int mask = 0; mask < MaskCount; ++mask)
   {
     int euler = 0;
@@ -151,7 +151,7 @@ NeighbourhoodTable BuildNeighbourhoodTable()
     {
       const int seed = __builtin_ctz(unvisited);
       representatives |= std::uint16_t(1u << seed);
-      // Flood the group of `seed` among the present neighbours.
+      // Flood the group of `seed` among the present neighbors.
       std::uint16_t group = std::uint16_t(1u << seed);
       std::uint16_t frontier = group;
       while (frontier)
@@ -169,9 +169,9 @@ NeighbourhoodTable BuildNeighbourhoodTable()
   return table;
 }
 
-const NeighbourhoodTable& GetNeighbourhoodTable()
+const NeighborhoodTable& GetNeighborhoodTable()
 {
-  static const NeighbourhoodTable table = BuildNeighbourhoodTable();
+  static const NeighborhoodTable table = BuildNeighborhoodTable();
   return table;
 }
 
@@ -183,7 +183,7 @@ void CheckIndexable(std::size_t count, const char* what)
   }
 }
 
-/// Joins every voxel to its earlier neighbours in one union-find over the whole list: needed
+/// Joins every voxel to its earlier neighbors in one union-find over the whole list: needed
 /// when the caller wants a component id per voxel.
 class ListComponents
 {
@@ -200,7 +200,7 @@ public:
   DisjointSets Sets;
 };
 
-/// The same joins, with a union-find that holds only two z-layers: the earlier neighbours of a
+/// The same joins, with a union-find that holds only two z-layers: the earlier neighbors of a
 /// voxel lie in its own layer or the one below, so each finished layer is renumbered by set and
 /// the rest forgotten. Memory follows the largest layer rather than the list, which avoids
 /// faulting in a list-sized array (DESIGN.md section 7). Components = voxels - unions.
@@ -270,14 +270,14 @@ struct NoComponents
   void Join(std::size_t, std::size_t) {}
 };
 
-/// One pass over the list for chi and the 26-components: each voxel's earlier-neighbour mask is
+/// One pass over the list for chi and the 26-components: each voxel's earlier-neighbor mask is
 /// built once and serves both.
 template <typename Components>
-long long ScanNeighbourhoods(
+long long ScanNeighborhoods(
   const std::vector<VoxelKey>& keys, const VoxelIndex& index, Components& components)
 {
   constexpr bool joining = !std::is_same<Components, NoComponents>::value;
-  const NeighbourhoodTable& table = GetNeighbourhoodTable();
+  const NeighborhoodTable& table = GetNeighborhoodTable();
   static_assert(EarlierCount == 13, "bit 0 is x-1, the previous entry of the list");
   const auto linearOffsets = EarlierLinearOffsets(index);
   const std::vector<std::int64_t>& positions = index.GetLinearPositions();
@@ -308,6 +308,162 @@ long long ScanNeighbourhoods(
   return euler;
 }
 
+/// The 6-components of the complement inside the index box, from the empty runs of its x-rows:
+/// the cells of a row between the set's voxels. Runs only meet runs of the same layer (row y-1)
+/// and of the layer below (row y), so two layers are kept, and the union-find holds only the sets
+/// still open below plus this layer's runs: memory follows one layer, not the box. Components are
+/// counted as runs minus successful unions, so sets that close off need no bookkeeping.
+class ComplementRuns
+{
+public:
+  explicit ComplementRuns(const VoxelIndex& index)
+    : Positions(index.GetLinearPositions().data())
+    , RowLength(index.Dimensions[0])
+    , Rows(index.Dimensions[1])
+    , Layers(index.Dimensions[2])
+  {
+  }
+
+  /// The components; `numberOfVoxels` is the size of the index's list.
+  long long Count(std::size_t numberOfVoxels)
+  {
+    std::size_t voxel = 0;
+    std::int64_t rowLinear = 0;
+    for (std::int64_t z = 0; z < this->Layers; ++z)
+    {
+      this->Layer.Clear();
+      this->Sets.Reset(this->OpenSets);
+      for (std::int64_t y = 0; y < this->Rows; ++y, rowLinear += this->RowLength)
+      {
+        const std::uint32_t begin = this->Layer.Size();
+        this->Layer.RowBegin.push_back(begin);
+        voxel = this->AddRowRuns(voxel, numberOfVoxels, rowLinear);
+        const std::uint32_t end = this->Layer.Size();
+        if (y > 0)
+        {
+          this->JoinRows(this->Layer, this->Layer.RowBegin[std::size_t(y - 1)], begin, begin, end);
+        }
+        if (z > 0)
+        {
+          this->JoinRows(this->Below, this->Below.RowBegin[std::size_t(y)],
+            this->Below.RowBegin[std::size_t(y + 1)], begin, end);
+        }
+      }
+      this->Layer.RowBegin.push_back(this->Layer.Size());
+      this->RunCount += std::int64_t(this->Layer.Size());
+      this->EndLayer();
+    }
+    return this->RunCount - this->Unions;
+  }
+
+private:
+  /// The empty runs of one z-layer.
+  struct RunLayer
+  {
+    std::vector<std::int32_t> Start;
+    std::vector<std::int32_t> End;       // inclusive
+    std::vector<std::uint32_t> Node;     // union-find node while building, set id afterwards
+    std::vector<std::uint32_t> RowBegin; // rows + 1 entries
+    std::uint32_t Size() const { return std::uint32_t(this->Start.size()); }
+    void Clear()
+    {
+      this->Start.clear();
+      this->End.clear();
+      this->Node.clear();
+      this->RowBegin.clear();
+    }
+  };
+
+  /// Adds the empty runs of the row that starts at `rowLinear`, reading the voxels from
+  /// `voxel` on; returns the first voxel after the row.
+  std::size_t AddRowRuns(std::size_t voxel, std::size_t numberOfVoxels, std::int64_t rowLinear)
+  {
+    const std::int64_t* positions = this->Positions;
+    const std::int64_t rowLength = this->RowLength;
+    std::int32_t cursor = 0;
+    const std::int64_t rowEnd = rowLinear + rowLength;
+    for (; voxel < numberOfVoxels && positions[voxel] < rowEnd; ++voxel)
+    {
+      const std::int32_t x = std::int32_t(positions[voxel] - rowLinear);
+      if (x > cursor)
+      {
+        this->AddRun(cursor, x - 1);
+      }
+      cursor = x + 1;
+    }
+    if (cursor < rowLength)
+    {
+      this->AddRun(cursor, std::int32_t(rowLength - 1));
+    }
+    return voxel;
+  }
+
+  void AddRun(std::int32_t start, std::int32_t end)
+  {
+    this->Layer.Start.push_back(start);
+    this->Layer.End.push_back(end);
+    this->Layer.Node.push_back(this->Sets.Add());
+  }
+
+  /// Joins the runs a..aEnd of `first` and b..bEnd of this layer where they share an x: a merge
+  /// of two sorted interval lists.
+  void JoinRows(const RunLayer& first, std::uint32_t a, std::uint32_t aEnd, std::uint32_t b,
+    std::uint32_t bEnd)
+  {
+    // Plain pointers and a local count: the unions write memory the compiler cannot tell from
+    // the runs' vectors.
+    const std::int32_t *firstStart = first.Start.data(), *firstEnd = first.End.data();
+    const std::uint32_t* firstNode = first.Node.data();
+    const std::int32_t *start = this->Layer.Start.data(), *end = this->Layer.End.data();
+    const std::uint32_t* node = this->Layer.Node.data();
+    long long unions = 0;
+    while (a < aEnd && b < bEnd)
+    {
+      if (firstStart[a] <= end[b] && start[b] <= firstEnd[a])
+      {
+        unions += this->Sets.Unite(firstNode[a], node[b]);
+      }
+      if (firstEnd[a] < end[b])
+      {
+        ++a;
+      }
+      else
+      {
+        ++b;
+      }
+    }
+    this->Unions += unions;
+  }
+
+  /// Renumbers this layer's runs by set, 0 .. OpenSets - 1, and makes it the layer below.
+  void EndLayer()
+  {
+    const std::uint32_t unset = std::numeric_limits<std::uint32_t>::max();
+    this->CompactIds.assign(this->Sets.Size(), unset);
+    this->OpenSets = 0;
+    for (std::uint32_t& node : this->Layer.Node)
+    {
+      std::uint32_t& id = this->CompactIds[this->Sets.Find(node)];
+      if (id == unset)
+      {
+        id = this->OpenSets++;
+      }
+      node = id;
+    }
+    std::swap(this->Below, this->Layer);
+  }
+
+  const std::int64_t* Positions;
+  const std::int64_t RowLength, Rows, Layers;
+  RunLayer Below;
+  RunLayer Layer;
+  DisjointSets Sets{ 0 };
+  std::vector<std::uint32_t> CompactIds;
+  std::uint32_t OpenSets = 0; // sets of the layer below, numbered 0 .. OpenSets - 1
+  long long RunCount = 0;
+  long long Unions = 0;
+};
+
 bool IsStrictlySorted(const std::vector<VoxelKey>& keys)
 {
   return std::adjacent_find(
@@ -320,14 +476,14 @@ long long VoxelTopology::EulerCharacteristic(
   const std::vector<VoxelKey>& keys, const VoxelIndex& index)
 {
   NoComponents none;
-  return ScanNeighbourhoods(keys, index, none);
+  return ScanNeighborhoods(keys, index, none);
 }
 
 DIG_POPCOUNT_CLONES
 long long VoxelTopology::EulerCharacteristicOfSubset(const VoxelIndex& index,
   const std::vector<std::uint8_t>& member, const std::vector<std::int64_t>& subset)
 {
-  const NeighbourhoodTable& table = GetNeighbourhoodTable();
+  const NeighborhoodTable& table = GetNeighborhoodTable();
   const auto linearOffsets = EarlierLinearOffsets(index);
   const std::vector<std::int64_t>& positions = index.GetLinearPositions();
   long long euler = 0;
@@ -337,8 +493,8 @@ long long VoxelTopology::EulerCharacteristicOfSubset(const VoxelIndex& index,
     unsigned mask = 0;
     for (int k = 0; k < EarlierCount; ++k)
     {
-      const std::int64_t neighbour = index.FindLinear(linear + linearOffsets[k]);
-      mask |= unsigned(neighbour >= 0 && member[std::size_t(neighbour)]) << k;
+      const std::int64_t neighbor = index.FindLinear(linear + linearOffsets[k]);
+      mask |= unsigned(neighbor >= 0 && member[std::size_t(neighbor)]) << k;
     }
     euler += table.Euler[mask];
   }
@@ -352,11 +508,11 @@ long long VoxelTopology::CountComponents(const std::vector<VoxelKey>& keys, cons
   if (!componentIds)
   {
     LayeredComponents components;
-    ScanNeighbourhoods(keys, index, components);
+    ScanNeighborhoods(keys, index, components);
     return components.Components(keys.size());
   }
   ListComponents components(keys.size());
-  ScanNeighbourhoods(keys, index, components);
+  ScanNeighborhoods(keys, index, components);
   // Roots are the lowest index of their set, so each is met before the rest of its component.
   componentIds->assign(keys.size(), -1);
   std::int32_t next = 0;
@@ -372,117 +528,7 @@ long long VoxelTopology::CountComponents(const std::vector<VoxelKey>& keys, cons
 long long VoxelTopology::CountComplementComponents(
   const std::vector<VoxelKey>& keys, const VoxelIndex& index)
 {
-  const std::int64_t dx = index.Dimensions[0];
-  const std::int64_t dy = index.Dimensions[1];
-  const std::int64_t dz = index.Dimensions[2];
-  const std::vector<std::int64_t>& positions = index.GetLinearPositions();
-
-  // The empty runs of one z-layer. Runs only meet runs of the same layer (row y-1) and of the
-  // layer below (row y), so two layers are kept, and the union-find holds only the sets still
-  // open below plus this layer's runs: memory follows one layer, not the box. Components are
-  // counted as runs minus successful unions, so sets that close off need no bookkeeping.
-  struct RunLayer
-  {
-    std::vector<std::int32_t> Start;
-    std::vector<std::int32_t> End;       // inclusive
-    std::vector<std::uint32_t> Node;     // union-find node while building, set id afterwards
-    std::vector<std::uint32_t> RowBegin; // dy + 1 entries
-    void Clear()
-    {
-      this->Start.clear();
-      this->End.clear();
-      this->Node.clear();
-      this->RowBegin.clear();
-    }
-  };
-  RunLayer below;
-  RunLayer layer;
-  DisjointSets sets(0);
-  std::vector<std::uint32_t> compactIds;
-  std::uint32_t openSets = 0; // sets of the layer below, numbered 0 .. openSets - 1
-  long long runCount = 0;
-  long long unions = 0;
-
-  // Joins the runs a..aEnd and b..bEnd of two rows that share an x: a merge of two sorted
-  // interval lists.
-  auto joinRows = [&](const RunLayer& first, std::uint32_t a, std::uint32_t aEnd, std::uint32_t b,
-                    std::uint32_t bEnd) {
-    while (a < aEnd && b < bEnd)
-    {
-      if (first.Start[a] <= layer.End[b] && layer.Start[b] <= first.End[a])
-      {
-        unions += sets.Unite(first.Node[a], layer.Node[b]);
-      }
-      if (first.End[a] < layer.End[b])
-      {
-        ++a;
-      }
-      else
-      {
-        ++b;
-      }
-    }
-  };
-
-  std::size_t voxel = 0;
-  std::int64_t rowLinear = 0;
-  for (std::int64_t z = 0; z < dz; ++z)
-  {
-    layer.Clear();
-    sets.Reset(openSets);
-    for (std::int64_t y = 0; y < dy; ++y, rowLinear += dx)
-    {
-      const std::uint32_t begin = std::uint32_t(layer.Start.size());
-      layer.RowBegin.push_back(begin);
-      auto addRun = [&](std::int32_t start, std::int32_t end) {
-        layer.Start.push_back(start);
-        layer.End.push_back(end);
-        layer.Node.push_back(sets.Add());
-      };
-      std::int32_t cursor = 0;
-      const std::int64_t rowEnd = rowLinear + dx;
-      for (; voxel < keys.size() && positions[voxel] < rowEnd; ++voxel)
-      {
-        const std::int32_t x = std::int32_t(positions[voxel] - rowLinear);
-        if (x > cursor)
-        {
-          addRun(cursor, x - 1);
-        }
-        cursor = x + 1;
-      }
-      if (cursor < dx)
-      {
-        addRun(cursor, std::int32_t(dx - 1));
-      }
-      const std::uint32_t end = std::uint32_t(layer.Start.size());
-      if (y > 0)
-      {
-        joinRows(layer, layer.RowBegin[std::size_t(y - 1)], begin, begin, end);
-      }
-      if (z > 0)
-      {
-        joinRows(
-          below, below.RowBegin[std::size_t(y)], below.RowBegin[std::size_t(y + 1)], begin, end);
-      }
-    }
-    layer.RowBegin.push_back(std::uint32_t(layer.Start.size()));
-    runCount += std::int64_t(layer.Start.size());
-
-    // Renumber this layer's runs by set, 0 .. openSets - 1, for the next layer.
-    compactIds.assign(sets.Size(), std::numeric_limits<std::uint32_t>::max());
-    openSets = 0;
-    for (std::uint32_t& node : layer.Node)
-    {
-      std::uint32_t& id = compactIds[sets.Find(node)];
-      if (id == std::numeric_limits<std::uint32_t>::max())
-      {
-        id = openSets++;
-      }
-      node = id;
-    }
-    std::swap(below, layer);
-  }
-  return runCount - unions;
+  return ComplementRuns(index).Count(keys.size());
 }
 
 void VoxelTopology::ClassifyGenus(VoxelTopologyResult& result)
@@ -518,7 +564,7 @@ VoxelTopologyResult VoxelTopology::Compute(
   {
     CheckIndexable(keys.size(), "voxels");
     LayeredComponents components;
-    result.EulerCharacteristic = ScanNeighbourhoods(keys, index, components);
+    result.EulerCharacteristic = ScanNeighborhoods(keys, index, components);
     result.B0 = components.Components(keys.size());
     result.ComplementComponents = CountComplementComponents(keys, index);
   }
