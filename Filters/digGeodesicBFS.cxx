@@ -7,17 +7,17 @@
 #include <cstring>
 #include <memory>
 
-namespace dig
-{
-
-namespace
-{
 #if defined(__GNUC__)
 #define DIG_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define DIG_ALWAYS_INLINE inline
 #endif
 
+namespace dig
+{
+
+namespace
+{
 // The neighbourhood is walked as 9 rows along x, row r = 3 (dz + 1) + (dy + 1) starting at the
 // cell (x - 1, y + dy, z + dz): RowCells(c)[r] says which of its cells x - 1, x, x + 1 (bits 0,
 // 1, 2) connectivity c takes.
