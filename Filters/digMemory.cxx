@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digMemory.h"
 
+#include <cstdio>
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -33,6 +35,20 @@ void* AllocateBuffer(std::size_t bytes)
   madvise(p, rounded, MADV_HUGEPAGE); // a hint: without huge pages the memory still works
 #endif
   return p;
+}
+
+std::string FormatBytes(double bytes)
+{
+  const char* units[] = { "B", "KiB", "MiB", "GiB", "TiB", "PiB" };
+  int unit = 0;
+  while (bytes >= 1024.0 && unit < 5)
+  {
+    bytes /= 1024.0;
+    ++unit;
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.1f %s", bytes, units[unit]);
+  return buffer;
 }
 
 } // namespace dig

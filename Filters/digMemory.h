@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file digMemory.h
- * @brief Big buffers backed by transparent huge pages.
+ * @brief Big buffers backed by transparent huge pages, and byte counts for messages.
  *
  * On the machines this suite is measured on (DESIGN.md section 7), memory touched for the first
  * time costs about 13 us per 4 KiB page fault, i.e. 0.1-0.3 GB/s, and the kernel grants huge
@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <string>
 
 namespace dig
 {
@@ -54,6 +55,9 @@ struct BufferAllocator
     return false;
   }
 };
+
+/// A byte count in human-readable form ("3.2 GiB"), for error messages.
+DIGFILTERS_EXPORT std::string FormatBytes(double bytes);
 
 } // namespace dig
 

@@ -2,7 +2,6 @@
 #include "digVoxelSet.h"
 
 #include <algorithm>
-#include <cstdio>
 
 namespace dig
 {
@@ -163,20 +162,6 @@ std::vector<std::array<int, 3>> NeighbourhoodOffsets(int connectivity)
     }
   }
   return result;
-}
-
-std::string FormatBytes(double bytes)
-{
-  const char* units[] = { "B", "KiB", "MiB", "GiB", "TiB", "PiB" };
-  int unit = 0;
-  while (bytes >= 1024.0 && unit < 5)
-  {
-    bytes /= 1024.0;
-    ++unit;
-  }
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.1f %s", bytes, units[unit]);
-  return buffer;
 }
 
 } // namespace dig

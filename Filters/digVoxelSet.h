@@ -20,9 +20,9 @@
 #include "digMemory.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <string>
 #include <vector>
 
 /// Hot loops that call VoxelIndex::FindLinear get a clone built for the POPCNT instruction,
@@ -116,7 +116,7 @@ public:
   /// Number of voxels with the given label.
   std::size_t CountLabel(std::uint8_t label) const;
 
-  /// The subset whose label passes `keep` (labels in {1, 2} by default: all non-empty voxels).
+  /// The voxels labelled NaiveLabel when `naiveOnly`, otherwise a copy of the whole set.
   VoxelSet Select(bool naiveOnly) const;
 };
 
@@ -193,9 +193,6 @@ private:
 /// The lattice offsets of the 6-, 18- or 26-neighbourhood (faces first, then edges, then
 /// corners), or an empty list for any other connectivity.
 DIGFILTERS_EXPORT std::vector<std::array<int, 3>> NeighbourhoodOffsets(int connectivity);
-
-/// A byte count in human-readable form ("3.2 GiB"), for error messages.
-DIGFILTERS_EXPORT std::string FormatBytes(double bytes);
 
 } // namespace dig
 
