@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digChain.h"
 
-#include "digImageBridge.h"
 #include "digMeshTopology.h"
+#include "digPipelineHelpers.h"
+#include "digVoxelDataIO.h"
 #include "digVoxelTopology.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"

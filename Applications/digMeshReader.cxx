@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digMeshReader.h"
 
-#include "digImageBridge.h"
+#include "digMeshInput.h"
 #include "digMessages.h"
 
 #include <vtkCellArray.h>

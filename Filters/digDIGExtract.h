@@ -51,16 +51,18 @@
 #ifndef digDIGExtract_h
 #define digDIGExtract_h
 
+#include "DIGFiltersModule.h"
 #include "digHandleLoops.h"
 #include "digLevelGraph.h"
 #include "digMeshTopology.h"
-#include "digTriangleSoup.h"
+#include "digProgressHooks.h"
 #include "digVoxelSet.h"
 #include "digVoxelTopology.h"
 
-#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dig

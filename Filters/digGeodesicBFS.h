@@ -13,9 +13,12 @@
 #ifndef digGeodesicBFS_h
 #define digGeodesicBFS_h
 
-#include "digTriangleSoup.h"
+#include "DIGFiltersModule.h"
+#include "digProgressHooks.h"
+#include "digTriangleRaster.h"
 #include "digVoxelSet.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

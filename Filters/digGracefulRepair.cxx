@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digGracefulRepair.h"
 
+#include "digCollectVoxels.h"
+#include "digNaiveVoxelize.h"
+
 namespace dig
 {
 

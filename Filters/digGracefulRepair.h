@@ -20,10 +20,19 @@
 #ifndef digGracefulRepair_h
 #define digGracefulRepair_h
 
+#include "DIGFiltersModule.h"
+#include "digProgressHooks.h"
 #include "digTopologyRepair.h"
+#include "digTriangleRaster.h"
 #include "digTriangleSoup.h"
+#include "digVoxelSet.h"
 
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace dig
 {

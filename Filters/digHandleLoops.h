@@ -30,7 +30,7 @@
 
 #include "DIGFiltersModule.h"
 #include "digLevelGraph.h"
-#include "digTriangleSoup.h"
+#include "digProgressHooks.h"
 #include "digVoxelSet.h"
 
 #include <cstdint>

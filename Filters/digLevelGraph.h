@@ -39,7 +39,9 @@
 #include "digVoxelSet.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace dig

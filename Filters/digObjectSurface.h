@@ -44,7 +44,7 @@
  * The complement of S is always the background plus the interior of O (an interior voxel is
  * never 6-adjacent to the background), so B2(S) = B2(O) + the 6-components of the interior.
  *
- * Lattice. The voxel set lives on the suite's lattice (digImageBridge.h): voxel (i, j, k) is
+ * Lattice. The voxel set lives on the suite's lattice (digVoxelDataIO.h): voxel (i, j, k) is
  * centred at (i, j, k) h, h the (resampled) spacing, scale factor 1 / h, the lattice anchored at
  * the world origin. A volume whose voxel centres are not on that lattice is translated onto it,
  * not interpolated: the translation is the shift of its first voxel centre c0 to the nearest
@@ -67,11 +67,12 @@
 #define digObjectSurface_h
 
 #include "DIGFiltersModule.h"
-#include "digTriangleSoup.h"
+#include "digProgressHooks.h"
 #include "digVoxelSet.h"
 #include "digVoxelTopology.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>

@@ -2,6 +2,8 @@
 #include "digResolutionSearch.h"
 
 #include "digGracefulRepair.h"
+#include "digMemory.h"
+#include "digNaiveVoxelize.h"
 
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>

@@ -36,7 +36,9 @@
 #ifndef digResolutionSearch_h
 #define digResolutionSearch_h
 
+#include "DIGFiltersModule.h"
 #include "digMeshTopology.h"
+#include "digProgressHooks.h"
 #include "digTriangleSoup.h"
 #include "digVoxelTopology.h"
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digTopologyRepair.h"
 
+#include "digCollectVoxels.h"
 #include "digDisjointSets.h"
 #include "digMeshTopology.h"
 #include "digRegionLocator.h"

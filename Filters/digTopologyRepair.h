@@ -56,8 +56,14 @@
 #ifndef digTopologyRepair_h
 #define digTopologyRepair_h
 
+#include "DIGFiltersModule.h"
+#include "digProgressHooks.h"
 #include "digTriangleSoup.h"
 #include "digVoxelSet.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace dig
 {

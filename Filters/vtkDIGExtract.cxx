@@ -3,7 +3,11 @@
 
 #include "digDIGExtract.h"
 #include "digGeodesicBFS.h"
-#include "digImageBridge.h"
+#include "digNames.h"
+#include "digPipelineHelpers.h"
+#include "digProgressHooks.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digParallel.h"
 #include "digVoxelTopology.h"
 

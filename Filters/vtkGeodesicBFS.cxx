@@ -2,7 +2,11 @@
 #include "vtkGeodesicBFS.h"
 
 #include "digGeodesicBFS.h"
-#include "digImageBridge.h"
+#include "digNames.h"
+#include "digPipelineHelpers.h"
+#include "digProgressHooks.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digParallel.h"
 #include "digVoxelTopology.h"
 

@@ -2,10 +2,16 @@
 #include "vtkGracefulRepair.h"
 
 #include "digGracefulRepair.h"
-#include "digImageBridge.h"
+#include "digMeshInput.h"
 #include "digMeshTopology.h"
-#include "digVoxelTopology.h"
+#include "digNaiveVoxelize.h"
+#include "digNames.h"
 #include "digParallel.h"
+#include "digPipelineHelpers.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
+#include "digVoxelTopology.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>

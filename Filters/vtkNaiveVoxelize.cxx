@@ -1,10 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNaiveVoxelize.h"
 
-#include "digImageBridge.h"
+#include "digMemory.h"
+#include "digMeshInput.h"
+#include "digMeshTopology.h"
+#include "digNaiveVoxelize.h"
+#include "digNames.h"
 #include "digParallel.h"
+#include "digPipelineHelpers.h"
+#include "digProgressHooks.h"
 #include "digResolutionSearch.h"
 #include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>

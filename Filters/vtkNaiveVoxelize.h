@@ -80,7 +80,7 @@ public:
   enum OutputTypes
   {
     IMAGE = 0,     ///< dense vtkImageData, cells = voxels
-    VOXEL_LIST = 1 ///< sparse vtkPolyData, one point per voxel (see digImageBridge.h)
+    VOXEL_LIST = 1 ///< sparse vtkPolyData, one point per voxel (see digVoxelDataIO.h)
   };
 
   ///@{
@@ -158,7 +158,7 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// Every request through dig::GuardedProcessRequest (digImageBridge.h).
+  /// Every request through dig::GuardedProcessRequest (digPipelineHelpers.h).
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int OutputType = IMAGE;

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObjectSurface.h"
 
-#include "digImageBridge.h"
+#include "digMemory.h"
 #include "digObjectSurface.h"
 #include "digParallel.h"
+#include "digPipelineHelpers.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
+#include "digVoxelTopology.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>

@@ -63,7 +63,7 @@ public:
   enum OutputTypes
   {
     IMAGE = 0,     ///< dense vtkImageData, cells = voxels
-    VOXEL_LIST = 1 ///< sparse vtkPolyData, one point per voxel (see digImageBridge.h)
+    VOXEL_LIST = 1 ///< sparse vtkPolyData, one point per voxel (see digVoxelDataIO.h)
   };
 
   ///@{

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkVoxelTopology.h"
 
-#include "digImageBridge.h"
+#include "digMeshTopology.h"
 #include "digParallel.h"
+#include "digPipelineHelpers.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digVoxelTopology.h"
 
 #include <vtkImageData.h>

@@ -49,7 +49,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// Every request through dig::GuardedProcessRequest (digImageBridge.h).
+  /// Every request through dig::GuardedProcessRequest (digPipelineHelpers.h).
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Labels = ALL_VOXELS;

@@ -19,8 +19,9 @@
 // average is printed before and after. Everything runs on one thread except the voxelization set
 // up before it (vtkSMPTools as configured, VTK_SMP_BACKEND_IN_USE).
 #include "digGeodesicBFS.h"
-#include "digImageBridge.h"
 #include "digTestMeshes.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"

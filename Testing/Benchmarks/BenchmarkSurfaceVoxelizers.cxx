@@ -25,8 +25,11 @@
 // Each configuration runs in a forked child (digBenchmarkSupport.h): one cold run, then the
 // warm runs; the table shows warm medians, the ratios are of warm medians in this one run.
 #include "digBenchmarkSupport.h"
-#include "digImageBridge.h"
+#include "digMeshInput.h"
+#include "digNaiveVoxelize.h"
 #include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "vtkNaiveVoxelize.h"
 
 #include <vtkPolyData.h>

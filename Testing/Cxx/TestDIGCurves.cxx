@@ -3,7 +3,9 @@
 // simple 26-paths without chords, whose piecewise projections on the functional planes are
 // 0-minimal; checked here with a Lemma 1 test of the test's own on the DIGExtract output.
 #include "digDIGTestChain.h"
-#include "digImageBridge.h"
+#include "digNames.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
 

@@ -4,7 +4,8 @@
 // nothing or only part of the object was analysed.
 #include "digDIGExtract.h"
 #include "digDIGTestChain.h"
-#include "digImageBridge.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "vtkDIGExtract.h"

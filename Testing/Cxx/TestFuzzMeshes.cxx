@@ -11,7 +11,6 @@
 // Seeded: the same seed runs the same cases. It stops after N cases or T seconds, whichever
 // comes first, but not before --minimum-cases ran; it fails when those take more than 4 T.
 #include "digChain.h"
-#include "digImageBridge.h"
 #include "digMeshReader.h"
 #include "digMessages.h"
 #include "digTestMeshes.h"

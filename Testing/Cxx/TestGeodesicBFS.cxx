@@ -7,7 +7,12 @@
 // and errors.
 #include "digGeodesicBFS.h"
 #include "digGracefulRepair.h"
-#include "digImageBridge.h"
+#include "digNaiveVoxelize.h"
+#include "digNames.h"
+#include "digProgressHooks.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "vtkGeodesicBFS.h"

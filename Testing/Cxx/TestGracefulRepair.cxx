@@ -2,7 +2,12 @@
 // GracefulRepair: the repaired voxel set of a closed mesh is separating and has the mesh's
 // topology (checked by VoxelTopology), Steiner voxels meet their triangles, jumps are joined.
 #include "digGracefulRepair.h"
-#include "digImageBridge.h"
+#include "digMeshInput.h"
+#include "digMeshTopology.h"
+#include "digNames.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "digVoxelTopology.h"

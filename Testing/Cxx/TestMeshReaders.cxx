@@ -2,7 +2,8 @@
 // dig's mesh readers (Applications/digMeshReader.h): every format reads back the shipped meshes
 // with their triangles and topology, hand-made files give exactly their cells, and broken
 // files give an error that says where and what, never a crash or a different mesh.
-#include "digImageBridge.h"
+#include "digMeshInput.h"
+#include "digTriangleSoup.h"
 #include "digMeshReader.h"
 #include "digMeshTopology.h"
 #include "digTestMeshes.h"

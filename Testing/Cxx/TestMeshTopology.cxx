@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // dig::MeshTopology: welded V - E + F, components, closed / manifold / orientable, genus, on
 // meshes built by hand (known answers) and against the test support's own oracle.
-#include "digImageBridge.h"
+#include "digMeshInput.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
 #include "digMeshTopology.h"
 #include "digTestMeshes.h"
-#include "digTriangleSoup.h"
 #include "digVoxelTopology.h"
 #include "vtkNaiveVoxelize.h"
 

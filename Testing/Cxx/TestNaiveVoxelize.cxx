@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // NaiveVoxelize: hand-worked cases, per-triangle properties on generated closed meshes,
 // invariance (orientation, order, threads), and bad input.
-#include "digImageBridge.h"
+#include "digCollectVoxels.h"
+#include "digMeshInput.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
-#include "digTriangleSoup.h"
 #include "vtkNaiveVoxelize.h"
 
 #include <vtkCallbackCommand.h>

@@ -5,7 +5,8 @@
 // the relation chi(surface) = 2 chi(solid) where the surface is a union of closed shells, and
 // its refusal where it is not; the lattice rule, resampling, array selection, memory limit, bad
 // input, and GeodesicBFS / DIGExtract / VoxelTopology downstream.
-#include "digImageBridge.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digObjectSurface.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"

@@ -3,7 +3,9 @@
 // fine lattice, the search's answer keeps the mesh's topology, the resolution just below it
 // does not, those above it up to twice it do (resolutions below it may be right by luck: they
 // are counted and printed), and the bound computed from the mesh alone keeps it too.
-#include "digImageBridge.h"
+#include "digMeshInput.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
 #include "digMeshTopology.h"
 #include "digResolutionSearch.h"
 #include "digTestErrors.h"

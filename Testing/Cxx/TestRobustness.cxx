@@ -5,7 +5,11 @@
 // would crash or eat memory on a defect run in a child process (gtest death-test machinery)
 // with a limit on its address space.
 #include "digChain.h"
-#include "digImageBridge.h"
+#include "digNames.h"
+#include "digPipelineHelpers.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
+#include "digVoxelTopology.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "vtkDIGExtract.h"

@@ -4,7 +4,10 @@
 // independent brute-force count, on the meshes where the suite was once found wrong
 // (Testing/Data/GracefulRepair) and on seeded random families.
 #include "digGracefulRepair.h"
-#include "digImageBridge.h"
+#include "digMeshInput.h"
+#include "digNaiveVoxelize.h"
+#include "digTriangleSoup.h"
+#include "digVoxelSet.h"
 #include "digMeshTopology.h"
 #include "digTestMeshes.h"
 #include "digTestTopology.h"

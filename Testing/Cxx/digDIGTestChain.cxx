@@ -2,7 +2,9 @@
 #include "digDIGTestChain.h"
 
 #include "digGeodesicBFS.h"
-#include "digImageBridge.h"
+#include "digNames.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"

@@ -1,279 +1,37 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "digImageBridge.h"
+#include "digVoxelDataIO.h"
 
 #include "digMemory.h"
-#include "digParallel.h"
+#include "digNames.h"
+#include "digPointCoordinates.h"
 
-#include <vtkPointData.h>
-#include <vtkDataSetAttributes.h>
-#include <algorithm>
-#include <vtkAlgorithm.h>
+#include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
-#include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
-#include <vtkTypeInt32Array.h>
 #include <vtkImageData.h>
-#include <vtkInformation.h>
-#include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolygon.h>
+#include <vtkSMPTools.h>
 #include <vtkSignedCharArray.h>
 #include <vtkStringArray.h>
-#include <vtkTable.h>
-#include <vtkDemandDrivenPipeline.h>
-#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
-#include <sstream>
-#include <system_error>
 
 namespace dig
 {
-namespace
-{
-/// Calls `use(xyz)` with the points' coordinates as one contiguous array: the array itself when
-/// it holds floats or doubles (no virtual call per coordinate), a copy otherwise.
-template <typename Use>
-void WithCoordinates(vtkPoints* points, Use&& use)
-{
-  vtkDataArray* data = points->GetData();
-  if (auto* floats = vtkFloatArray::FastDownCast(data))
-  {
-    use(floats->GetPointer(0));
-  }
-  else if (auto* doubles = vtkDoubleArray::FastDownCast(data))
-  {
-    use(doubles->GetPointer(0));
-  }
-  else
-  {
-    const vtkIdType n = points->GetNumberOfPoints();
-    std::vector<double> xyz(std::size_t(3 * n));
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      points->GetPoint(i, &xyz[std::size_t(3 * i)]);
-    }
-    use(static_cast<const double*>(xyz.data()));
-  }
-}
-
-/// Calls `use(connectivity, offsets)` with the cell array's own storage (32- or 64-bit ids).
-template <typename Use>
-void WithCellStorage(vtkCellArray* cells, Use&& use)
-{
-  if (cells->IsStorage64Bit())
-  {
-    use(static_cast<const vtkTypeInt64*>(cells->GetConnectivityArray64()->GetPointer(0)),
-      static_cast<const vtkTypeInt64*>(cells->GetOffsetsArray64()->GetPointer(0)));
-  }
-  else
-  {
-    use(static_cast<const vtkTypeInt32*>(cells->GetConnectivityArray32()->GetPointer(0)),
-      static_cast<const vtkTypeInt32*>(cells->GetOffsetsArray32()->GetPointer(0)));
-  }
-}
-} // namespace
-
-vtkIdType ComputePointBounds(vtkPoints* points, double bounds[6])
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    bounds[2 * a] = std::numeric_limits<double>::infinity();
-    bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
-  }
-  vtkIdType nonFinite = 0;
-  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
-  if (n == 0)
-  {
-    return 0;
-  }
-  WithCoordinates(points, [&](const auto* xyz) {
-    double lo[3] = { bounds[0], bounds[2], bounds[4] }, hi[3] = { bounds[1], bounds[3], bounds[5] };
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const double p[3] = { double(xyz[3 * i]), double(xyz[3 * i + 1]), double(xyz[3 * i + 2]) };
-      if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
-      {
-        ++nonFinite;
-        continue;
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        lo[a] = std::min(lo[a], p[a]);
-        hi[a] = std::max(hi[a], p[a]);
-      }
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] = lo[a];
-      bounds[2 * a + 1] = hi[a];
-    }
-  });
-  return nonFinite;
-}
-
-std::string CheckCellPointIds(
-  vtkCellArray* cells, vtkIdType numberOfPoints, vtkIdType firstCellId, const char* kind)
-{
-  if (!cells)
-  {
-    return std::string();
-  }
-  if (!cells->IsValid())
-  {
-    return std::string("the ") + (kind ? std::string(kind) + " " : std::string()) +
-      "cell array is inconsistent (its offsets do not run from 0 up to the size of its "
-      "connectivity)";
-  }
-  // One scan of the connectivity finds whether any id is bad; only then is the cell looked for.
-  bool allValid = true;
-  WithCellStorage(cells, [&](const auto* connectivity, const auto* offsets) {
-    const vtkIdType size = vtkIdType(offsets[cells->GetNumberOfCells()]);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      allValid = allValid && connectivity[k] >= 0 && vtkIdType(connectivity[k]) < numberOfPoints;
-    }
-  });
-  if (allValid)
-  {
-    return std::string();
-  }
-  vtkIdType cell = 0;
-  auto it = vtk::TakeSmartPointer(cells->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    it->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= numberOfPoints)
-      {
-        std::ostringstream message;
-        message << "cell " << firstCellId + cell;
-        if (kind)
-        {
-          message << " (" << kind << " " << cell << ")";
-        }
-        message << " names point " << ids[k] << ", but the mesh has " << numberOfPoints << " points";
-        if (numberOfPoints > 0)
-        {
-          message << " (ids 0 .. " << numberOfPoints - 1 << ")";
-        }
-        return message.str();
-      }
-    }
-  }
-  return std::string();
-}
-
-void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupReport& report)
-{
-  soup = TriangleSoup();
-  report = SoupReport();
-  if (!mesh || !mesh->GetPoints())
-  {
-    return;
-  }
-  const vtkIdType numberOfPoints = mesh->GetNumberOfPoints();
-  soup.Points.resize(std::size_t(numberOfPoints));
-  vtkPoints* points = mesh->GetPoints();
-  WithCoordinates(points, [&](const auto* xyz) {
-    for (vtkIdType i = 0; i < numberOfPoints; ++i)
-    {
-      const double p[3] = { double(xyz[3 * i]), double(xyz[3 * i + 1]), double(xyz[3 * i + 2]) };
-      report.NonFinitePoints +=
-        std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) ? 0 : 1;
-      soup.Points[std::size_t(i)] = { { xi * p[0], xi * p[1], xi * p[2] } };
-    }
-  });
-  report.Lines = mesh->GetNumberOfLines();
-  report.Vertices = mesh->GetNumberOfVerts();
-  report.Polygons = mesh->GetNumberOfPolys();
-  report.Strips = mesh->GetNumberOfStrips();
-
-  // Ids past the point list would read other memory (or crash) in every algorithm that follows.
-  // VTK numbers cells vertices first, then lines, polygons, strips.
-  const vtkIdType firstPolygon = report.Vertices + report.Lines;
-  report.BadCell = CheckCellPointIds(mesh->GetPolys(), numberOfPoints, firstPolygon, "polygon");
-  if (report.BadCell.empty())
-  {
-    report.BadCell = CheckCellPointIds(
-      mesh->GetStrips(), numberOfPoints, firstPolygon + report.Polygons, "triangle strip");
-  }
-  if (!report.BadCell.empty())
-  {
-    return;
-  }
-
-  // A polygon of n points gives n - 2 triangles, a strip of n points too.
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkCellArray* strips = mesh->GetStrips();
-  soup.Triangles.reserve(std::size_t(std::max<vtkIdType>(0,
-    polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells() +
-      strips->GetNumberOfConnectivityIds() - 2 * strips->GetNumberOfCells())));
-  vtkNew<vtkPolygon> polygon;
-  vtkNew<vtkIdList> triangleIds;
-  std::vector<vtkIdType> polygonIds;
-  WithCellStorage(polys, [&](const auto* connectivity, const auto* offsets) {
-    for (vtkIdType cell = 0; cell < polys->GetNumberOfCells(); ++cell)
-    {
-      const auto* ids = connectivity + offsets[cell];
-      const vtkIdType size = vtkIdType(offsets[cell + 1] - offsets[cell]);
-      if (size < 3)
-      {
-        continue;
-      }
-      if (size == 3)
-      {
-        soup.Triangles.push_back({ { std::int64_t(ids[0]), std::int64_t(ids[1]), std::int64_t(ids[2]) } });
-        continue;
-      }
-      polygonIds.assign(ids, ids + size);
-      polygon->Initialize(int(size), polygonIds.data(), points);
-      if (polygon->Triangulate(triangleIds) && triangleIds->GetNumberOfIds() >= 3)
-      {
-        // Triangulate() returns indices into the polygon's own point list.
-        for (vtkIdType k = 0; k + 2 < triangleIds->GetNumberOfIds(); k += 3)
-        {
-          soup.Triangles.push_back({ { polygonIds[std::size_t(triangleIds->GetId(k))],
-            polygonIds[std::size_t(triangleIds->GetId(k + 1))],
-            polygonIds[std::size_t(triangleIds->GetId(k + 2))] } });
-        }
-      }
-      else
-      {
-        for (vtkIdType k = 1; k + 1 < size; ++k)
-        {
-          soup.Triangles.push_back({ { std::int64_t(ids[0]), std::int64_t(ids[k]), std::int64_t(ids[k + 1]) } });
-        }
-      }
-    }
-  });
-  WithCellStorage(strips, [&](const auto* connectivity, const auto* offsets) {
-    for (vtkIdType cell = 0; cell < strips->GetNumberOfCells(); ++cell)
-    {
-      const auto* ids = connectivity + offsets[cell];
-      const vtkIdType size = vtkIdType(offsets[cell + 1] - offsets[cell]);
-      for (vtkIdType k = 0; k + 2 < size; ++k)
-      {
-        soup.Triangles.push_back({ { std::int64_t(ids[k]), std::int64_t(ids[k + 1]), std::int64_t(ids[k + 2]) } });
-      }
-    }
-  });
-}
 
 std::array<std::int64_t, 6> LatticeBoundsOfMesh(const double worldBounds[6], double xi, int padding)
 {
@@ -438,26 +196,6 @@ bool IsVoxelList(vtkDataObject* data)
   return vtkPolyData::SafeDownCast(data) != nullptr;
 }
 
-void EnsureVoxelOutput(vtkInformation* outInfo, bool voxelList)
-{
-  vtkDataObject* current = outInfo->Get(vtkDataObject::DATA_OBJECT());
-  const bool matches = voxelList ? vtkPolyData::SafeDownCast(current) != nullptr
-                                 : vtkImageData::SafeDownCast(current) != nullptr;
-  if (!matches)
-  {
-    vtkSmartPointer<vtkDataObject> created;
-    if (voxelList)
-    {
-      created = vtkSmartPointer<vtkPolyData>::New();
-    }
-    else
-    {
-      created = vtkSmartPointer<vtkImageData>::New();
-    }
-    outInfo->Set(vtkDataObject::DATA_OBJECT(), created);
-  }
-}
-
 void ScatterVoxelValues(const std::vector<VoxelKey>& keys, const std::vector<std::int32_t>& values,
   std::int32_t fill, vtkDataSet* output, vtkIntArray* array)
 {
@@ -596,8 +334,8 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
   }
   if (!(xi > 0.0))
   {
-    error = "the input has no positive 'ScaleFactor' field value: it is not a voxel set of the "
-            "DIG suite (NaiveVoxelize output)";
+    error = std::string("the input has no positive '") + names::ScaleFactor +
+      "' field value: it is not a voxel set of the DIG suite (NaiveVoxelize output)";
     return false;
   }
   vtkDataSetAttributes* attributes = VoxelAttributes(data);
@@ -605,8 +343,9 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
   auto* labels = vtkUnsignedCharArray::SafeDownCast(attributes->GetArray(names::VoxelLabel));
   if (!labels || labels->GetNumberOfTuples() != tuples)
   {
-    error = list ? "the voxel list has no uint8 point array 'VoxelLabel' with one value per point"
-                 : "the image has no uint8 cell array 'VoxelLabel' with one value per cell";
+    error = std::string(list ? "the voxel list has no uint8 point array '"
+                             : "the image has no uint8 cell array '") +
+      names::VoxelLabel + (list ? "' with one value per point" : "' with one value per cell");
     return false;
   }
   auto* triangles = vtkIntArray::SafeDownCast(attributes->GetArray(names::TriangleId));
@@ -686,178 +425,6 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
     }
   }
   return true;
-}
-
-namespace
-{
-template <typename ArrayType, typename Value>
-void SetColumnValue(vtkTable* table, const std::string& name, Value value)
-{
-  auto* column = ArrayType::SafeDownCast(table->GetColumnByName(name.c_str()));
-  if (!column)
-  {
-    vtkNew<ArrayType> created;
-    created->SetName(name.c_str());
-    created->SetNumberOfValues(std::max<vtkIdType>(1, table->GetNumberOfRows()));
-    table->AddColumn(created);
-    column = created;
-  }
-  column->SetValue(0, value);
-}
-} // namespace
-
-void AppendTopologyRow(vtkTable* table, const VoxelTopologyResult& result, const std::string& genusName)
-{
-  SetColumnValue<vtkIdTypeArray>(table, "NumberOfVoxels", vtkIdType(result.NumberOfVoxels));
-  SetColumnValue<vtkIdTypeArray>(table, "EulerCharacteristic", vtkIdType(result.EulerCharacteristic));
-  SetColumnValue<vtkIdTypeArray>(table, "B0", vtkIdType(result.B0));
-  SetColumnValue<vtkIdTypeArray>(table, "B1", vtkIdType(result.B1));
-  SetColumnValue<vtkIdTypeArray>(table, "B2", vtkIdType(result.B2));
-  SetColumnValue<vtkIdTypeArray>(table, genusName, vtkIdType(result.Genus));
-  SetColumnValue<vtkStringArray>(table, genusName + "Note", vtkStdString(result.GenusNote));
-  SetColumnValue<vtkIntArray>(table, "IsSeparating", result.IsSeparating ? 1 : 0);
-  SetColumnValue<vtkIdTypeArray>(
-    table, "ComplementComponents", vtkIdType(result.ComplementComponents));
-}
-
-void AppendMeshTopologyColumns(
-  vtkTable* table, const MeshTopologyResult& mesh, const VoxelTopologyResult& voxels)
-{
-  SetColumnValue<vtkIdTypeArray>(table, names::MeshEulerCharacteristic, vtkIdType(mesh.EulerCharacteristic));
-  SetColumnValue<vtkIdTypeArray>(table, names::MeshComponents, vtkIdType(mesh.Components));
-  SetColumnValue<vtkIntArray>(table, names::MeshIsClosed, mesh.IsClosed ? 1 : 0);
-  SetColumnValue<vtkIntArray>(table, names::MeshIsManifold, mesh.IsManifold ? 1 : 0);
-  SetColumnValue<vtkIdTypeArray>(table, names::MeshGenus, vtkIdType(mesh.Genus));
-  SetColumnValue<vtkStringArray>(table, names::MeshTopologyNote, vtkStdString(mesh.Note));
-  const TopologyComparison comparison = MeshTopology::Compare(mesh, voxels);
-  SetColumnValue<vtkIntArray>(table, names::TopologyPreserved, comparison.Preserved);
-  SetColumnValue<vtkStringArray>(table, names::TopologyPreservedNote, vtkStdString(comparison.Note));
-}
-
-ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end)
-{
-  ProgressHooks hooks;
-  hooks.Report = [filter, begin, end](double p) { filter->UpdateProgress(begin + (end - begin) * p); };
-  hooks.Abort = [filter]() { return filter->CheckAbort(); };
-  return hooks;
-}
-
-std::string FailedStageOf(vtkDataObject* data)
-{
-  auto* stage = data && data->GetFieldData()
-    ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(names::FailedStage))
-    : nullptr;
-  return stage && stage->GetNumberOfValues() > 0 ? stage->GetValue(0) : std::string();
-}
-
-namespace
-{
-bool IsEmptyOutput(vtkDataObject* data)
-{
-  if (auto* table = vtkTable::SafeDownCast(data))
-  {
-    return table->GetNumberOfRows() == 0;
-  }
-  auto* set = vtkDataSet::SafeDownCast(data);
-  return !set || (set->GetNumberOfPoints() == 0 && set->GetNumberOfCells() == 0);
-}
-
-void MarkFailed(vtkInformationVector* outputVector, const std::string& stage, bool empty)
-{
-  for (int i = 0; i < outputVector->GetNumberOfInformationObjects(); ++i)
-  {
-    vtkDataObject* output = outputVector->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT());
-    if (!output)
-    {
-      continue;
-    }
-    if (empty)
-    {
-      output->Initialize();
-    }
-    vtkNew<vtkStringArray> marker;
-    marker->SetName(names::FailedStage);
-    marker->InsertNextValue(stage);
-    output->GetFieldData()->AddArray(marker);
-  }
-}
-} // namespace
-
-vtkTypeBool GuardedProcessRequest(vtkAlgorithm* filter, const char* stage, vtkInformation* request,
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector,
-  const std::function<vtkTypeBool()>& process)
-{
-  const bool data = request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()) != 0;
-  if (data)
-  {
-    for (int port = 0; port < filter->GetNumberOfInputPorts(); ++port)
-    {
-      for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
-      {
-        const std::string failed =
-          FailedStageOf(inputVector[port]->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
-        if (!failed.empty())
-        {
-          MarkFailed(outputVector, failed, true);
-          return 1;
-        }
-      }
-    }
-  }
-  std::string failure;
-  try
-  {
-    const vtkTypeBool result = process();
-    if (data && !IsQuietEmptyRank())
-    {
-      bool empty = true;
-      for (int i = 0; i < outputVector->GetNumberOfInformationObjects() && empty; ++i)
-      {
-        empty = IsEmptyOutput(outputVector->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
-      }
-      if (empty)
-      {
-        MarkFailed(outputVector, stage, false);
-      }
-    }
-    return result;
-  }
-  catch (const std::bad_alloc&)
-  {
-    failure = "out of memory: the system could not give this execution the memory it needs "
-              "(a finer lattice, or voxels spread over a huge box, need more). Lower the "
-              "Resolution (or ScaleFactor), or MemoryLimit so that NaiveVoxelize refuses such "
-              "sizes before it starts";
-  }
-  catch (const std::system_error& exception)
-  {
-    failure = std::string("the system refused a resource (") + exception.what() +
-      "): memory or threads are short";
-  }
-  catch (const std::exception& exception)
-  {
-    failure = std::string("internal error: ") + exception.what();
-  }
-  vtkErrorWithObjectMacro(filter, << stage << ": " << failure << ".");
-  MarkFailed(outputVector, stage, true);
-  return 1;
-}
-
-void RequestWholeInput(vtkInformation* info)
-{
-  if (!info)
-  {
-    return;
-  }
-  if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    int extent[6];
-    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
-  }
-  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
 }
 
 void SetFieldValue(vtkDataObject* data, const char* name, double value)
