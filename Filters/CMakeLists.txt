@@ -30,38 +30,47 @@ set(sources
   digVoxelSet.cxx
   digVoxelTopology.cxx)
 
-# Plain C++ headers: installed, not wrapped for ParaView's client-server layer.
+# Plain C++ headers, not wrapped for ParaView's client-server layer. Installed: what a C++ user
+# of the algorithms calls, the dig::X class behind each vtkX filter and the types of their
+# signatures, and nothing an installed header does not include (TestInstall checks that every
+# installed header's includes are installed too). The array names (digNames.h) come along, for
+# reading the filters' outputs.
 set(headers
-  digCollectVoxels.h
-  digDIGCurves.h
   digDIGExtract.h
-  digDisjointSets.h
   digGeodesicBFS.h
   digGracefulRepair.h
   digHandleLoops.h
   digLevelGraph.h
   digMemory.h
-  digMeshInput.h
   digMeshTopology.h
   digNaiveVoxelize.h
   digNames.h
   digObjectSurface.h
-  digParallel.h
-  digPipelineHelpers.h
-  digPointCoordinates.h
   digProgressHooks.h
-  digRegionLocator.h
   digResolutionSearch.h
-  digSimplePoint.h
-  digTileMask.h
   digTopologyRepair.h
   digTriangleRaster.h
   digTriangleSoup.h
-  digVoxelDataIO.h
   digVoxelSet.h
   digVoxelTopology.h)
+
+# Not installed: the algorithms' own building blocks, and the bridges between the algorithms and
+# VTK's data objects and pipeline that the vtkX filters use.
+set(private_headers
+  digCollectVoxels.h
+  digDIGCurves.h
+  digDisjointSets.h
+  digMeshInput.h
+  digParallel.h
+  digPipelineHelpers.h
+  digPointCoordinates.h
+  digRegionLocator.h
+  digSimplePoint.h
+  digTileMask.h
+  digVoxelDataIO.h)
 
 vtk_module_add_module(DIG::Filters
   CLASSES ${classes}
   SOURCES ${sources}
-  NOWRAP_HEADERS ${headers})
+  NOWRAP_HEADERS ${headers}
+  PRIVATE_HEADERS ${private_headers})

@@ -1,7 +1,8 @@
 # cmake -P TestInstall.cmake (variables from Testing/Install/CMakeLists.txt):
 #  1. cmake --install the build into WORK_DIR/stage, then move it to WORK_DIR/prefix: everything
 #     installed must be relative to its prefix;
-#  2. check the files the package promises, and that no CMake file or RUNPATH names the build;
+#  2. check the files the package promises, that every installed header's includes are installed,
+#     and that no CMake file or RUNPATH names the build;
 #  3. configure, build and run Examples/DIGChain against the moved prefix (find_package(DIG)) on
 #     Data/mug.vtp: the topology table must say Genus 1;
 #  4. the installed dig starts; with the plugin, pvpython loads the installed plugin and runs a
@@ -57,6 +58,19 @@ foreach (file IN LISTS expected)
   if (NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "not installed: ${file}")
   endif ()
+endforeach ()
+# Compile-closed: every header of the module that an installed header includes is installed too.
+file(GLOB installed_headers "${prefix}/${HEADERS_DIR}/*.h")
+foreach (header IN LISTS installed_headers)
+  file(STRINGS "${header}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+  foreach (line IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]+)[>\"].*" "\\1" included "${line}")
+    if (EXISTS "${DIG_SOURCE_DIR}/Filters/${included}" AND
+        NOT EXISTS "${prefix}/${HEADERS_DIR}/${included}")
+      get_filename_component(name "${header}" NAME)
+      message(FATAL_ERROR "the installed ${name} includes ${included}, which is not installed")
+    endif ()
+  endforeach ()
 endforeach ()
 file(GLOB cmake_files "${prefix}/lib/cmake/DIG/*.cmake")
 foreach (file IN LISTS cmake_files)
