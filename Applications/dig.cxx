@@ -38,10 +38,9 @@
 //      at this tau; the reason is on stderr)
 // Errors and warnings go to stderr, each once; the chain stops at the first error.
 #include "digChain.h"
-#include "digGeodesicBFS.h" // names of its field values
-#include "digImageBridge.h" // names of the voxel set's field values
 #include "digMeshReader.h"
 #include "digMessages.h"
+#include "digNames.h"
 #include "digVolumeInput.h"
 
 #include "vtkDIGExtract.h"

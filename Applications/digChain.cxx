@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digChain.h"
 
-#include "digDIGExtract.h" // names of the topology table
-#include "digImageBridge.h"
 #include "digMeshTopology.h"
+#include "digNames.h"
+#include "digPipelineHelpers.h"
+#include "digVoxelDataIO.h"
 #include "digVoxelTopology.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
@@ -160,7 +161,7 @@ void ReadDIGVerdict(vtkTable* topology, Findings& findings)
 {
   long long agrees = -1, genus = -1, voxelGenus = -1, levels = -1;
   const bool hasAgrees = TableNumber(topology, names::Agrees, agrees);
-  TableNumber(topology, "Genus", genus);
+  TableNumber(topology, names::Genus, genus);
   TableNumber(topology, names::VoxelGenus, voxelGenus);
   const bool hasLevels = TableNumber(topology, names::NumberOfLevels, levels);
   const std::string note = TableText(topology, names::TopologyNote);
@@ -201,7 +202,7 @@ void CompareWithInput(
   if (objectSurface)
   {
     // A volume: ObjectSurface says whether its surface voxels stand for the solid.
-    if (!TableNumber(objectSurface, "Genus", surfaceGenus) || surfaceGenus < 0)
+    if (!TableNumber(objectSurface, names::Genus, surfaceGenus) || surfaceGenus < 0)
     {
       const std::string why = TableText(objectSurface, "GenusNote");
       findings.Unknowns.push_back("the object's surface voxels give no genus" +
@@ -222,8 +223,8 @@ void CompareWithInput(
     {
       VoxelTopologyResult voxelTopology;
       long long b0, b1, b2, chi;
-      if (TableNumber(topology, "B0", b0) && TableNumber(topology, "B1", b1) &&
-        TableNumber(topology, "B2", b2) && TableNumber(topology, "EulerCharacteristic", chi))
+      if (TableNumber(topology, names::B0, b0) && TableNumber(topology, names::B1, b1) &&
+        TableNumber(topology, names::B2, b2) && TableNumber(topology, names::EulerCharacteristic, chi))
       {
         voxelTopology.B0 = b0;
         voxelTopology.B1 = b1;

@@ -51,16 +51,18 @@
 #ifndef digDIGExtract_h
 #define digDIGExtract_h
 
+#include "DIGFiltersModule.h"
 #include "digHandleLoops.h"
 #include "digLevelGraph.h"
 #include "digMeshTopology.h"
-#include "digTriangleSoup.h"
+#include "digProgressHooks.h"
 #include "digVoxelSet.h"
 #include "digVoxelTopology.h"
 
-#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dig
@@ -70,59 +72,6 @@ class DisjointSets;
 
 /// The arrays and table columns of DIGExtract's outputs (vtkDIGExtract.h says what each holds).
 /// NumberOfVoxels, EulerCharacteristic and Genus are VoxelTopology's columns (dig::names).
-namespace names
-{
-// DIGs and articulation points (point and cell arrays); level-graph nodes and edges.
-constexpr const char* Level = "Level";
-constexpr const char* Distance = "Distance";
-constexpr const char* ComponentId = "ComponentId";
-constexpr const char* IsSimplePixel = "IsSimplePixel";
-constexpr const char* IsSteinerReplacement = "IsSteinerReplacement";
-constexpr const char* IsClosed = "IsClosed";
-constexpr const char* IsZeroMinimal = "IsZeroMinimal";
-constexpr const char* SteinerReplacements = "SteinerReplacements";
-constexpr const char* SimplePixels = "SimplePixels";
-constexpr const char* HandlePair = "HandlePair";
-constexpr const char* Size = "Size";
-constexpr const char* NodeKind = "NodeKind";
-constexpr const char* NodeGenus = "NodeGenus";
-constexpr const char* GraphComponent = "GraphComponent";
-constexpr const char* Pruned = "Pruned";
-constexpr const char* Splits = "Splits";
-constexpr const char* Merges = "Merges";
-constexpr const char* NodeId = "NodeId";
-constexpr const char* ContactEulerCharacteristic = "ContactEulerCharacteristic";
-constexpr const char* ContactPoints = "ContactPoints";
-// Handle loops.
-constexpr const char* HandleId = "HandleId";
-constexpr const char* Length = "Length";
-constexpr const char* Source = "Source";
-// The Topology table.
-constexpr const char* LevelGraphCycleRank = "LevelGraphCycleRank";
-constexpr const char* PaperHandles = "PaperHandles";
-constexpr const char* HandlePairDistances = "HandlePairDistances";
-constexpr const char* HandleLoops = "HandleLoops";
-constexpr const char* SplitEvents = "SplitEvents";
-constexpr const char* MergeEvents = "MergeEvents";
-constexpr const char* ArticulationDistances = "ArticulationDistances";
-constexpr const char* EventPersistence = "EventPersistence";
-constexpr const char* NumberOfLevels = "NumberOfLevels";
-constexpr const char* NumberOfDIGs = "NumberOfDIGs";
-constexpr const char* GenusBySeed = "GenusBySeed";
-constexpr const char* Components = "Components";
-constexpr const char* AnalysedComponents = "AnalysedComponents";
-constexpr const char* GenusByComponent = "GenusByComponent";
-constexpr const char* VoxelGenus = "VoxelGenus";
-constexpr const char* WholeSetVoxels = "WholeSetVoxels";
-constexpr const char* WholeSetEulerCharacteristic = "WholeSetEulerCharacteristic";
-constexpr const char* WholeSetB0 = "WholeSetB0";
-constexpr const char* WholeSetB1 = "WholeSetB1";
-constexpr const char* WholeSetB2 = "WholeSetB2";
-constexpr const char* WholeSetGenus = "WholeSetGenus";
-constexpr const char* Agrees = "Agrees";
-constexpr const char* TopologyNote = "TopologyNote";
-}
-
 struct DIGCurve
 {
   int Level = 0;                    ///< k of k * Tau, or the 1-based position in an explicit list

@@ -13,27 +13,17 @@
 #ifndef digGeodesicBFS_h
 #define digGeodesicBFS_h
 
-#include "digTriangleSoup.h"
+#include "DIGFiltersModule.h"
+#include "digProgressHooks.h"
+#include "digTriangleRaster.h"
 #include "digVoxelSet.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace dig
 {
-
-namespace names
-{
-/// Field values of a GeodesicBFS output: the seeds (lattice coordinates, one tuple per seed, the
-/// given ones first), how many were given, the path connectivity, the largest distance reached,
-/// and how many domain voxels were reached and not.
-constexpr const char* SeedVoxels = "SeedVoxels";
-constexpr const char* NumberOfGivenSeeds = "NumberOfGivenSeeds";
-constexpr const char* GeodesicConnectivity = "GeodesicConnectivity";
-constexpr const char* LargestGeodesicDistance = "LargestGeodesicDistance";
-constexpr const char* NumberOfReachedVoxels = "NumberOfReachedVoxels";
-constexpr const char* NumberOfUnreachedVoxels = "NumberOfUnreachedVoxels";
-}
 
 struct GeodesicBFSResult
 {

@@ -3,7 +3,11 @@
 
 #include "digDIGExtract.h"
 #include "digGeodesicBFS.h"
-#include "digImageBridge.h"
+#include "digNames.h"
+#include "digPipelineHelpers.h"
+#include "digProgressHooks.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digParallel.h"
 #include "digVoxelTopology.h"
 
@@ -230,7 +234,7 @@ void vtkDIGExtract::FillDIGs(
   auto cellComponent = NamedArray<vtkIntArray>(names::ComponentId);
   auto cellClosed = NamedArray<vtkUnsignedCharArray>(names::IsClosed);
   auto cellMinimal = NamedArray<vtkUnsignedCharArray>(names::IsZeroMinimal);
-  auto cellSize = NamedArray<vtkIdTypeArray>("NumberOfVoxels"); // VoxelTopology's column name
+  auto cellSize = NamedArray<vtkIdTypeArray>(names::NumberOfVoxels);
   auto cellReplacements = NamedArray<vtkIdTypeArray>(names::SteinerReplacements);
   auto cellSimple = NamedArray<vtkIdTypeArray>(names::SimplePixels);
   auto cellPair = NamedArray<vtkIntArray>(names::HandlePair);
@@ -312,7 +316,7 @@ void vtkDIGExtract::FillLevelGraph(
   auto distance = NamedArray<vtkIntArray>(names::Distance);
   auto size = NamedArray<vtkIdTypeArray>(names::Size);
   auto kind = NamedArray<vtkUnsignedCharArray>(names::NodeKind);
-  auto euler = NamedArray<vtkIntArray>("EulerCharacteristic"); // VoxelTopology's column name
+  auto euler = NamedArray<vtkIntArray>(names::EulerCharacteristic);
   auto genus = NamedArray<vtkDoubleArray>(names::NodeGenus);
   auto component = NamedArray<vtkIntArray>(names::GraphComponent);
   auto pruned = NamedArray<vtkUnsignedCharArray>(names::Pruned);
@@ -541,7 +545,7 @@ void vtkDIGExtract::FillTopology(
     result.ArticulationDistances.begin(), result.ArticulationDistances.end());
   const std::vector<long long> pairDistances(
     result.HandlePairDistances.begin(), result.HandlePairDistances.end());
-  addCount("Genus", verdict.Genus); // VoxelTopology's column name
+  addCount(names::Genus, verdict.Genus);
   addCount(names::LevelGraphCycleRank, result.CycleRank);
   addCount(names::NodeGenus, result.Genus >= 0 ? result.Genus - result.CycleRank : -1);
   addCount(names::PaperHandles, result.PaperHandles);

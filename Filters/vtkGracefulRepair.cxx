@@ -2,10 +2,16 @@
 #include "vtkGracefulRepair.h"
 
 #include "digGracefulRepair.h"
-#include "digImageBridge.h"
+#include "digMeshInput.h"
 #include "digMeshTopology.h"
-#include "digVoxelTopology.h"
+#include "digNaiveVoxelize.h"
+#include "digNames.h"
 #include "digParallel.h"
+#include "digPipelineHelpers.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
+#include "digVoxelTopology.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>
@@ -171,7 +177,7 @@ int vtkGracefulRepair::RequestData(
   }
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
   dig::WriteVoxelArrays(repaired, output, xi);
-  dig::SetFieldCount(output, "NumberOfVoxels", vtkIdType(repaired.Size()));
+  dig::SetFieldCount(output, dig::names::NumberOfVoxels, vtkIdType(repaired.Size()));
   dig::SetFieldCount(output, "NumberOfJumps", vtkIdType(statistics.Jumps));
   dig::SetFieldCount(output, "NumberOfSteinerVoxels", vtkIdType(statistics.SteinerVoxels()));
   dig::SetFieldCount(output, "NumberOfJumpSteinerVoxels", vtkIdType(statistics.JumpSteinerVoxels));

@@ -1,10 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNaiveVoxelize.h"
 
-#include "digImageBridge.h"
+#include "digMemory.h"
+#include "digMeshInput.h"
+#include "digMeshTopology.h"
+#include "digNaiveVoxelize.h"
+#include "digNames.h"
 #include "digParallel.h"
+#include "digPipelineHelpers.h"
+#include "digProgressHooks.h"
 #include "digResolutionSearch.h"
 #include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>
@@ -359,7 +367,7 @@ int vtkNaiveVoxelize::RequestData(
     return 1;
   }
   dig::WriteVoxelArrays(voxels, output, xi);
-  dig::SetFieldCount(output, "NumberOfVoxels", vtkIdType(voxels.Size()));
+  dig::SetFieldCount(output, dig::names::NumberOfVoxels, vtkIdType(voxels.Size()));
   dig::SetFieldCount(output, "NumberOfTriangles", vtkIdType(soup.Size()));
   dig::SetFieldCount(output, "NumberOfDegenerateTriangles", vtkIdType(degenerate));
   dig::SetFieldCount(output, dig::names::MeshFingerprint, vtkIdType(dig::Fingerprint(soup)));

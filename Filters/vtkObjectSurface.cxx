@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObjectSurface.h"
 
-#include "digImageBridge.h"
+#include "digMemory.h"
+#include "digNames.h"
 #include "digObjectSurface.h"
 #include "digParallel.h"
+#include "digPipelineHelpers.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
+#include "digVoxelTopology.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellData.h>
@@ -395,7 +400,7 @@ int vtkObjectSurface::RequestData(
     return 1;
   }
   dig::WriteVoxelArrays(surface, output, xi);
-  dig::SetFieldCount(output, "NumberOfVoxels", vtkIdType(surface.Size()));
+  dig::SetFieldCount(output, dig::names::NumberOfVoxels, vtkIdType(surface.Size()));
   dig::SetFieldCount(output, "NumberOfObjectVoxels", vtkIdType(result.SolidTopology.NumberOfVoxels));
   vtkNew<vtkDoubleArray> translation;
   translation->SetName("LatticeTranslation");
