@@ -18,7 +18,7 @@ source_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build_dir="${DIG_BUILD_DIR:-$source_dir/build}"
 
 # ParaView 5.11's SDK and what find_package(ParaView) needs beyond paraview-dev's own
-# dependencies (DESIGN.md section 6), the test tools, OpenVDB (the surface-voxelizer
+# dependencies (Documentation/Design.md section 11), the test tools, OpenVDB (the surface-voxelizer
 # benchmark's nearest outside alternative), and Xvfb for the GUI test.
 packages=(
   build-essential cmake ninja-build pkg-config

@@ -3,7 +3,7 @@
  * @file digMemory.h
  * @brief Big buffers backed by transparent huge pages, and byte counts for messages.
  *
- * On the machines this suite is measured on (DESIGN.md section 7), memory touched for the first
+ * On the machines this suite is measured on (Documentation/Design.md section 9), memory touched for the first
  * time costs about 13 us per 4 KiB page fault, i.e. 0.1-0.3 GB/s, and the kernel grants huge
  * pages only to regions that ask for them (/sys/kernel/mm/transparent_hugepage/enabled says
  * "madvise"). A 2 MiB-aligned region marked MADV_HUGEPAGE takes one fault per 2 MiB: measured

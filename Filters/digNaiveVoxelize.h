@@ -22,7 +22,7 @@ namespace dig
 /// CollectVoxels' expectedEntries.
 DIGFILTERS_EXPORT std::size_t EstimateNaiveVoxels(const TriangleSoup& soup, std::size_t stride = 1);
 
-/// N(S): the naive voxelization of every triangle of the soup (DESIGN.md section 2).
+/// N(S): the naive voxelization of every triangle of the soup (Documentation/Design.md section 3).
 class DIGFILTERS_EXPORT NaiveVoxelizer
 {
 public:

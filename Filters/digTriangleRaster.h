@@ -4,7 +4,7 @@
  * @brief Lattice columns of a triangle in scaled space: the one raster both NaiveVoxelizer and
  * GracefulRepairer use.
  *
- * Rules (DESIGN.md section 2), fixed here once:
+ * Rules (Documentation/Design.md section 3), fixed here once:
  * - The triangle's vertices are put in lexicographic (x, y, z) order before anything is
  *   computed, so the voxels of a triangle do not depend on its vertex order or orientation, and
  *   two triangles sharing an edge evaluate that edge with bit-identical arithmetic.

@@ -4,7 +4,7 @@
  * @brief The suite's voxel sets as VTK data: lattice images and voxel lists, their per-voxel
  * arrays, and the field values they carry.
  *
- * Image layout (DESIGN.md section 5): the cells of a vtkImageData are the voxels. Cell (i, j, k)
+ * Image layout (Documentation/Design.md sections 2 and 5): the cells of a vtkImageData are the voxels. Cell (i, j, k)
  * of the structured extent is lattice voxel (i, j, k): origin = -1/(2 xi) on every axis, spacing
  * 1/xi, so the cell's centre is the world point (i, j, k) / xi and the lattice is anchored at the
  * world origin whatever the mesh.

@@ -3,7 +3,7 @@
  * @file digVoxelSet.h
  * @brief The compact voxel list every DIG algorithm works on, and a bit-mask index over it.
  *
- * Voxels live on the integer lattice of scaled space (DESIGN.md section 2): voxel (x, y, z) is
+ * Voxels live on the integer lattice of scaled space (Documentation/Design.md section 2): voxel (x, y, z) is
  * the closed unit cube centred at (x, y, z). A VoxelSet keeps them as a sorted list of packed
  * keys plus per-voxel attributes (struct of arrays). The key order is z-major, then y, then x,
  * which is the cell order of vtkImageData, so building an image or a bit mask from the list is
@@ -11,7 +11,7 @@
  *
  * VoxelIndex answers "is (x, y, z) in the set, and at which position of the list" in O(1) with
  * one bit per cell of the bounding box plus one 32-bit prefix count per 64 cells, instead of a
- * dense int32 grid (DESIGN.md section 7: first-touch memory is the bottleneck here).
+ * dense int32 grid (Documentation/Design.md section 9: first-touch memory is the bottleneck here).
  */
 #ifndef digVoxelSet_h
 #define digVoxelSet_h

@@ -203,7 +203,7 @@ public:
 /// The same joins, with a union-find that holds only two z-layers: the earlier neighbors of a
 /// voxel lie in its own layer or the one below, so each finished layer is renumbered by set and
 /// the rest forgotten. Memory follows the largest layer rather than the list, which avoids
-/// faulting in a list-sized array (DESIGN.md section 7). Components = voxels - unions.
+/// faulting in a list-sized array (Documentation/Design.md section 9). Components = voxels - unions.
 class LayeredComponents
 {
 public:

@@ -2,7 +2,7 @@
 /**
  * @file digVoxelTopology.h
  * @brief Euler characteristic and Betti numbers of a voxel set: the independent ground truth the
- * DIG topology is checked against (DESIGN.md section 4).
+ * DIG topology is checked against (Documentation/Design.md section 6).
  *
  * The voxel set is read as the union of the closed unit cubes centred on its lattice points, so
  * the set is 26-connected and its complement 6-connected. Everything is linear in the number of
