@@ -47,6 +47,8 @@
  *
  * 6. Handle loops (digHandleLoops.h): one closed 26-path per unit of genus, from the level
  *    graph's cycles (and, where a handle hides inside a node, from further seeds' graphs).
+ *
+ * @sa vtkDIGExtract
  */
 #ifndef digDIGExtract_h
 #define digDIGExtract_h

@@ -9,6 +9,8 @@
  * look-up per row, and a visited bit per list position, so that a neighbor's rank and distance
  * are touched only when it is new. Linear time; memory: the distances (4 bytes per voxel), n / 8
  * bytes of visited bits and two levels of the frontier, no allocation per voxel.
+ *
+ * @sa vtkGeodesicBFS
  */
 #ifndef digGeodesicBFS_h
 #define digGeodesicBFS_h

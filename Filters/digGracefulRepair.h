@@ -16,6 +16,8 @@
  *   meet, the voxels a homotopic thinning of a supercover band keeps so that the set has the
  *   surface's topology: no 6-tunnel, no false cavity, no false handle (digTopologyRepair.h,
  *   which states the guarantee and its condition).
+ *
+ * @sa vtkGracefulRepair
  */
 #ifndef digGracefulRepair_h
 #define digGracefulRepair_h

@@ -2,6 +2,8 @@
 /**
  * @file digNaiveVoxelize.h
  * @brief N(S), the naive voxelization of a triangle soup: the algorithm of vtkNaiveVoxelize.
+ *
+ * @sa vtkNaiveVoxelize
  */
 #ifndef digNaiveVoxelize_h
 #define digNaiveVoxelize_h

@@ -62,6 +62,8 @@
  * surface along x (at most one per surface voxel) and the union-finds over them are what grows.
  * So beyond the input the memory follows the object's surface, not the grid; the Euler
  * characteristics are population counts of those bit masks.
+ *
+ * @sa vtkObjectSurface
  */
 #ifndef digObjectSurface_h
 #define digObjectSurface_h

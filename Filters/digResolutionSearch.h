@@ -32,6 +32,8 @@
  * estimate is then larger than the feature, the bound too small), and a wedge sharper than
  * 15 degrees counts as a feature (the bound is then larger than needed). The tests measure it
  * against the search.
+ *
+ * @sa vtkNaiveVoxelize (SizingMode Automatic)
  */
 #ifndef digResolutionSearch_h
 #define digResolutionSearch_h

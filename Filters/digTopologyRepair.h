@@ -52,6 +52,8 @@
  * solids thinner than 2 voxels whose inside holds no voxel the surface does not take.
  * GracefulRepair checks every result against the mesh's own topology (dig::MeshTopology) and
  * reports TopologyPreserved.
+ *
+ * @sa vtkGracefulRepair
  */
 #ifndef digTopologyRepair_h
 #define digTopologyRepair_h

@@ -21,6 +21,8 @@
  * Both union-finds keep only two z-layers and count components as elements minus successful
  * unions, so their memory follows the largest layer, not the set or the box.
  * - b1 = b0 + b2 - chi (Alexander duality in R^3).
+ *
+ * @sa vtkVoxelTopology
  */
 #ifndef digVoxelTopology_h
 #define digVoxelTopology_h

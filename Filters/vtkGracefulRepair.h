@@ -26,6 +26,7 @@
  * dig::SetMeshTopologyFields). Also `NumberOfJumps`, `NumberOfSteinerVoxels`,
  * `NumberOfJumpSteinerVoxels`, `NumberOfTopologySteinerVoxels`; `NumberOfVoxels` counts naive
  * and Steiner voxels.
+ * @sa dig::GracefulRepairer dig::TopologyRepairer
  */
 #ifndef vtkGracefulRepair_h
 #define vtkGracefulRepair_h

@@ -50,6 +50,7 @@
  *
  * The image extent depends on the mesh bounds, which the pipeline only knows once the input
  * has executed; RequestInformation therefore updates the input before it reports the extent.
+ * @sa dig::NaiveVoxelizer dig::ResolutionSearch
  */
 #ifndef vtkNaiveVoxelize_h
 #define vtkNaiveVoxelize_h

@@ -33,6 +33,7 @@
  * the filter prints what it did (vtkOutputWindow text). A dense image output whose cell arrays
  * would pass `MemoryLimit` is refused with the grid and the size; the voxel list's size follows
  * the surface.
+ * @sa dig::ObjectSurfaceExtractor
  */
 #ifndef vtkObjectSurface_h
 #define vtkObjectSurface_h

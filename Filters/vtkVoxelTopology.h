@@ -15,6 +15,7 @@
  * `MeshIsManifold`, `MeshGenus`, `MeshTopologyNote`) with `TopologyPreserved` (1 when the
  * voxels have the mesh's B0, B1, B2 and Euler characteristic, 0 when not, -1 when the mesh is
  * open or not manifold) and `TopologyPreservedNote`, the reason.
+ * @sa dig::VoxelTopology
  */
 #ifndef vtkVoxelTopology_h
 #define vtkVoxelTopology_h
