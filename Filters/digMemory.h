@@ -3,12 +3,12 @@
  * @file digMemory.h
  * @brief Big buffers backed by transparent huge pages, and byte counts for messages.
  *
- * On the machines this suite is measured on (Documentation/Design.md section 9), memory touched for the first
- * time costs about 13 us per 4 KiB page fault, i.e. 0.1-0.3 GB/s, and the kernel grants huge
- * pages only to regions that ask for them (/sys/kernel/mm/transparent_hugepage/enabled says
- * "madvise"). A 2 MiB-aligned region marked MADV_HUGEPAGE takes one fault per 2 MiB: measured
- * here, a 512 MiB memset runs at 0.6-11 GB/s instead of 0.1-0.2 GB/s. Every buffer the suite
- * sizes by the grid or by the voxels (image arrays, bit masks, voxel entries) is allocated here.
+ * Why: memory touched for the first time is slow on virtual machines (a page fault per 4 KiB),
+ * and kernels whose transparent huge pages are set to "madvise" grant them only to regions that
+ * ask. A 2 MiB-aligned region marked MADV_HUGEPAGE takes one fault per 2 MiB instead (the
+ * measurements are in Documentation/Design.md section 9 and Testing/Benchmarks/RESULTS.md).
+ * Every buffer the suite sizes by the grid or by the voxels (image arrays, bit masks, voxel
+ * entries) is allocated here.
  * The memory is released with std::free, so VTK arrays can own it (VTK_DATA_ARRAY_FREE).
  */
 #ifndef digMemory_h
