@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 
-# Helpers shared by the tests: generated meshes with known topology and independent oracles.
-add_library(DIGTestSupport STATIC digTestMeshes.cxx digTestTopology.cxx)
+# Helpers shared by the tests: generated meshes with known topology and independent oracles,
+# the GeodesicBFS tests' brute-force BFS and checks (which use GoogleTest's assertions).
+add_library(DIGTestSupport STATIC digTestMeshes.cxx digTestTopology.cxx digTestGeodesicBFS.cxx)
 target_include_directories(DIGTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(DIGTestSupport PUBLIC DIG::Filters VTK::CommonCore VTK::CommonDataModel
+target_link_libraries(DIGTestSupport PUBLIC DIG::Filters GTest::gtest VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::ImagingCore VTK::CommonTransforms)
 target_compile_definitions(DIGTestSupport PUBLIC "DIG_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
   "DIG_TESTING_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data\"")
@@ -36,7 +37,10 @@ target_link_libraries(MakeDataMeshes PRIVATE DIGTestSupport)
 
 dig_add_test(TestMeshes TestMeshes.cxx)
 dig_add_test(TestPipeline TestPipeline.cxx LIBRARIES VTK::IOXML VTK::IOGeometry)
+# The GeodesicBFS tests by suite: the algorithm against a brute-force BFS, Lemma 3, the filter.
 dig_add_test(TestGeodesicBFS TestGeodesicBFS.cxx)
+dig_add_test(TestGeodesicBFSLemma3 TestGeodesicBFSLemma3.cxx)
+dig_add_test(TestGeodesicBFSFilter TestGeodesicBFSFilter.cxx)
 # The DIGExtract tests share the chain runner and the handle shapes (implicit surfaces).
 add_library(DIGExtractTestSupport STATIC digDIGTestChain.cxx digHandleShapes.cxx)
 target_link_libraries(DIGExtractTestSupport PUBLIC DIGTestSupport GTest::gtest)
