@@ -1,8 +1,10 @@
 find_package(GTest REQUIRED)
 
 # Helpers shared by the tests: generated meshes with known topology and independent oracles,
-# the GeodesicBFS tests' brute-force BFS and checks (which use GoogleTest's assertions).
-add_library(DIGTestSupport STATIC digTestMeshes.cxx digTestTopology.cxx digTestGeodesicBFS.cxx)
+# the chain runner (digTestChain.h), the GeodesicBFS tests' brute-force BFS and checks (which
+# use GoogleTest's assertions).
+add_library(DIGTestSupport STATIC digTestMeshes.cxx digTestTopology.cxx digTestChain.cxx
+  digTestGeodesicBFS.cxx)
 target_include_directories(DIGTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(DIGTestSupport PUBLIC DIG::Filters GTest::gtest VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::ImagingCore VTK::CommonTransforms)
@@ -41,9 +43,9 @@ dig_add_test(TestPipeline TestPipeline.cxx LIBRARIES VTK::IOXML VTK::IOGeometry)
 dig_add_test(TestGeodesicBFS TestGeodesicBFS.cxx)
 dig_add_test(TestGeodesicBFSLemma3 TestGeodesicBFSLemma3.cxx)
 dig_add_test(TestGeodesicBFSFilter TestGeodesicBFSFilter.cxx)
-# The DIGExtract tests share the chain runner and the handle shapes (implicit surfaces).
-add_library(DIGExtractTestSupport STATIC digDIGTestChain.cxx digHandleShapes.cxx)
-target_link_libraries(DIGExtractTestSupport PUBLIC DIGTestSupport GTest::gtest)
+# The DIGExtract tests share the handle shapes (implicit surfaces).
+add_library(DIGExtractTestSupport STATIC digHandleShapes.cxx)
+target_link_libraries(DIGExtractTestSupport PUBLIC DIGTestSupport)
 dig_add_test(TestDIGExtract TestDIGExtract.cxx LIBRARIES DIGExtractTestSupport)
 dig_add_test(TestHandleLoops TestHandleLoops.cxx LIBRARIES DIGExtractTestSupport)
 dig_add_test(TestArticulation TestArticulation.cxx LIBRARIES DIGExtractTestSupport)

@@ -3,7 +3,7 @@
 // counts on hand-made level graphs, then on a sphere, a torus, the mug and a two-armed body from
 // several seeds, against a voxel-level oracle: the persistence of the superlevel sets of the
 // distance on the voxels' 26-graph, which knows nothing of level graphs.
-#include "digDIGTestChain.h"
+#include "digTestChain.h"
 #include "digDisjointSets.h"
 #include "digHandleShapes.h"
 #include "digImageBridge.h"

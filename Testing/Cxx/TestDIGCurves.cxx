@@ -2,7 +2,7 @@
 // The DIGs as the paper defines them (Lemmas 1 and 2, Theorem 2): subsets of the level sets B,
 // simple 26-paths without chords, whose piecewise projections on the functional planes are
 // 0-minimal; checked here with a Lemma 1 test of the test's own on the DIGExtract output.
-#include "digDIGTestChain.h"
+#include "digTestChain.h"
 #include "digImageBridge.h"
 #include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
@@ -34,7 +34,7 @@ struct VoxelFacts
   double ScaleFactor = 0;
 };
 
-VoxelFacts ReadFacts(vtkImageData* image)
+VoxelFacts ReadFacts(vtkDataSet* image)
 {
   VoxelFacts facts;
   const digtest::ImageVoxelSet read = digtest::ReadVoxels(image);

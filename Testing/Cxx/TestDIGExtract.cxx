@@ -3,13 +3,12 @@
 // of known genus, the paper's figures, and what the topology table says where a genus means
 // nothing or only part of the object was analysed.
 #include "digDIGExtract.h"
-#include "digDIGTestChain.h"
+#include "digTestChain.h"
 #include "digImageBridge.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
-#include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
 
 #include <vtkAppendPolyData.h>
@@ -312,31 +311,23 @@ TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
   std::map<std::string, std::vector<double>> results;
   for (int type : { vtkNaiveVoxelize::IMAGE, vtkNaiveVoxelize::VOXEL_LIST })
   {
-    vtkNew<vtkNaiveVoxelize> voxelize;
-    voxelize->SetInputData(mesh);
-    voxelize->SetResolution(96);
-    voxelize->SetOutputType(type);
-    vtkNew<vtkGracefulRepair> repair;
-    repair->SetInputConnection(voxelize->GetOutputPort());
-    repair->SetSourceData(mesh);
-    vtkNew<vtkGeodesicBFS> bfs;
-    bfs->SetInputConnection(repair->GetOutputPort());
-    vtkNew<vtkDIGExtract> extract;
-    extract->SetInputConnection(bfs->GetOutputPort());
-    extract->SetTau(3);
-    extract->Update();
-    EXPECT_EQ(std::string(bfs->GetOutput()->GetClassName()),
+    digtest::ChainSettings settings;
+    settings.Resolution = 96;
+    settings.OutputType = type;
+    settings.Tau = 3;
+    const ChainRun run = digtest::RunChain(mesh, settings);
+    EXPECT_EQ(std::string(run.Distances->GetClassName()),
       type == vtkNaiveVoxelize::IMAGE ? "vtkImageData" : "vtkPolyData");
-    std::vector<double>& row = results[bfs->GetOutput()->GetClassName()];
-    vtkTable* table = extract->GetTopology();
+    std::vector<double>& row = results[run.Distances->GetClassName()];
+    vtkTable* table = run.Table;
     ASSERT_EQ(table->GetNumberOfRows(), 1);
     for (const char* column : { "Genus", "Handles", "SplitEvents", "MergeEvents", "NumberOfDIGs",
            "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2" })
     {
       row.push_back(table->GetValueByName(0, column).ToDouble());
     }
-    row.push_back(double(extract->GetDIGs()->GetNumberOfPoints()));
-    row.push_back(dig::GetFieldValue(bfs->GetOutput(), "MaximumGeodesicDistance", -1));
+    row.push_back(double(run.DIGs->GetNumberOfPoints()));
+    row.push_back(dig::GetFieldValue(run.Distances, "MaximumGeodesicDistance", -1));
     EXPECT_EQ(table->GetValueByName(0, "Genus").ToInt(), 1);
   }
   EXPECT_EQ(results["vtkImageData"], results["vtkPolyData"]);
@@ -442,15 +433,12 @@ TEST(DIGExtractUnknown, NoGenusWhereItMeansNothing)
   EXPECT_EQ(none.Value("VoxelGenus"), 1);
 
   // Distances that are not 26-path lengths (6-paths): levels of non-consecutive layers touch.
-  vtkNew<vtkGeodesicBFS> bfs;
-  bfs->SetInputData(torus);
-  bfs->SetConnectivity(6);
-  vtkNew<vtkDIGExtract> extract;
-  extract->SetInputConnection(bfs->GetOutputPort());
-  extract->SetTau(1);
-  extract->Update();
-  EXPECT_EQ(extract->GetTopology()->GetValueByName(0, "Genus").ToInt(), -1);
-  EXPECT_NE(extract->GetTopology()->GetValueByName(0, "TopologyNote").ToString().find("26-path"),
+  digtest::ChainSettings sixPaths;
+  sixPaths.Tau = 1;
+  sixPaths.ConfigureBFS = [](vtkGeodesicBFS* bfs) { bfs->SetConnectivity(6); };
+  const ChainRun six = digtest::RunAnalysis(torus, sixPaths);
+  EXPECT_EQ(six.Table->GetValueByName(0, "Genus").ToInt(), -1);
+  EXPECT_NE(six.Table->GetValueByName(0, "TopologyNote").ToString().find("26-path"),
     std::string::npos);
 
   // An open sphere (a cap cut off) and a non-manifold mesh (a fin on a sphere's edge).

@@ -4,10 +4,9 @@
 #include "digGeodesicBFS.h"
 #include "digGracefulRepair.h"
 #include "digImageBridge.h"
+#include "digTestChain.h"
 #include "digTestGeodesicBFS.h"
 #include "vtkGeodesicBFS.h"
-#include "vtkGracefulRepair.h"
-#include "vtkNaiveVoxelize.h"
 
 #include <vtkCellArray.h>
 #include <vtkIntArray.h>
@@ -102,15 +101,7 @@ TEST(GeodesicBFSLemma3, FlatSquareMeshThroughTheChainIsChebyshev)
   square->SetPoints(points);
   square->SetPolys(triangles);
 
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputData(square);
-  voxelize->SetSizingModeToScaleFactor();
-  voxelize->SetScaleFactor(1.0);
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceData(square);
-  repair->Update();
-  vtkImageData* image = repair->GetImageDataOutput();
+  const vtkSmartPointer<vtkImageData> image = digtest::Repaired(square, 0, 1.0);
   const ImageVoxels voxels = ReadImageVoxels(image);
   std::size_t naive = 0;
   for (std::size_t i = 0; i < voxels.Coords.size(); ++i)

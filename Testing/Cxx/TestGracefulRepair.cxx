@@ -3,6 +3,7 @@
 // topology (checked by VoxelTopology), Steiner voxels meet their triangles, jumps are joined.
 #include "digGracefulRepair.h"
 #include "digImageBridge.h"
+#include "digTestChain.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "digVoxelTopology.h"
@@ -27,26 +28,26 @@ namespace
 {
 struct Chain
 {
-  vtkSmartPointer<vtkImageData> Naive;
-  vtkSmartPointer<vtkImageData> Repaired;
+  vtkSmartPointer<vtkDataSet> Naive;
+  vtkSmartPointer<vtkDataSet> Repaired;
   dig::VoxelSet NaiveVoxels, RepairedVoxels;
   double ScaleFactor = 0;
 };
 
-Chain RunChain(vtkPolyData* mesh, int resolution, bool repairJumps = true, bool closeTunnels = true)
+/// NaiveVoxelize -> GracefulRepair, both outputs and their voxels.
+Chain Voxelize(vtkPolyData* mesh, int resolution, bool repairJumps = true, bool closeTunnels = true)
 {
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputData(mesh);
-  voxelize->SetResolution(resolution);
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceData(mesh);
-  repair->SetRepairJumps(repairJumps);
-  repair->SetCloseTunnels(closeTunnels);
-  repair->Update();
+  digtest::ChainSettings settings;
+  settings.Last = digtest::ChainStage::GracefulRepair;
+  settings.Resolution = resolution;
+  settings.ConfigureRepair = [&](vtkGracefulRepair* repair) {
+    repair->SetRepairJumps(repairJumps);
+    repair->SetCloseTunnels(closeTunnels);
+  };
+  const digtest::ChainRun run = digtest::RunChain(mesh, settings);
   Chain chain;
-  chain.Naive = voxelize->GetImageDataOutput();
-  chain.Repaired = repair->GetImageDataOutput();
+  chain.Naive = run.Naive;
+  chain.Repaired = run.Voxels;
   std::string error;
   EXPECT_TRUE(dig::ReadVoxelSet(chain.Naive, chain.NaiveVoxels, chain.ScaleFactor, error)) << error;
   EXPECT_TRUE(dig::ReadVoxelSet(chain.Repaired, chain.RepairedVoxels, chain.ScaleFactor, error))
@@ -82,7 +83,7 @@ TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
       {
         const std::string name = known.Name + (rotation ? "-rot" + std::to_string(rotation) : "");
         SCOPED_TRACE(name + " at resolution " + std::to_string(resolution));
-        const Chain chain = RunChain(mesh, resolution);
+        const Chain chain = Voxelize(mesh, resolution);
         const dig::VoxelTopologyResult naive = dig::VoxelTopology().Compute(chain.NaiveVoxels);
         const dig::VoxelTopologyResult repaired =
           dig::VoxelTopology().Compute(chain.RepairedVoxels);
@@ -137,7 +138,7 @@ TEST(GracefulRepair, EveryPathGivesTheSameSetAndTheJumpRuleHolds)
       vtkSmartPointer<vtkPolyData> mesh =
         rotation == 0 ? known.Mesh : digtest::Rotate(known.Mesh, 100 + rotation);
       SCOPED_TRACE(known.Name + " rotation " + std::to_string(rotation));
-      const Chain chain = RunChain(mesh, 64);
+      const Chain chain = Voxelize(mesh, 64);
       dig::TriangleSoup soup;
       dig::SoupReport report;
       dig::BuildTriangleSoup(mesh, chain.ScaleFactor, soup, report);
@@ -225,7 +226,7 @@ TEST(GracefulRepair, SteinerVoxelsStayInTheirBands)
     for (unsigned seed : { 7u, 8u, 9u })
     {
       auto mesh = digtest::Rotate(known.Mesh, seed);
-      const Chain chain = RunChain(mesh, 96);
+      const Chain chain = Voxelize(mesh, 96);
       dig::TriangleSoup soup;
       dig::SoupReport report;
       dig::BuildTriangleSoup(mesh, chain.ScaleFactor, soup, report);
@@ -284,7 +285,7 @@ TEST(GracefulRepair, DiagonalNeighboursInsideATriangleAreJoined)
     for (unsigned seed : { 3u, 5u })
     {
       auto mesh = digtest::Rotate(known.Mesh, seed);
-      const Chain chain = RunChain(mesh, 128);
+      const Chain chain = Voxelize(mesh, 128);
       dig::VoxelIndex index;
       index.Build(chain.RepairedVoxels.Keys);
       dig::TriangleSoup soup;
@@ -358,14 +359,14 @@ TEST(GracefulRepair, DiagonalNeighboursInsideATriangleAreJoined)
 TEST(GracefulRepair, OptionsSelectTheCauses)
 {
   auto mesh = digtest::Rotate(digtest::MakeIcosahedron(), 2);
-  const Chain none = RunChain(mesh, 64, false, false);
+  const Chain none = Voxelize(mesh, 64, false, false);
   EXPECT_EQ(none.RepairedVoxels.Keys, none.NaiveVoxels.Keys);
   EXPECT_EQ(dig::GetFieldValue(none.Repaired, "NumberOfSteinerVoxels", -1), 0);
-  const Chain jumps = RunChain(mesh, 64, true, false);
+  const Chain jumps = Voxelize(mesh, 64, true, false);
   EXPECT_GT(dig::GetFieldValue(jumps.Repaired, "NumberOfJumps", -1), 0);
   EXPECT_EQ(dig::GetFieldValue(jumps.Repaired, "NumberOfTopologySteinerVoxels", -1), 0);
   EXPECT_GT(dig::GetFieldValue(jumps.Repaired, "NumberOfJumpSteinerVoxels", -1), 0);
-  const Chain topology = RunChain(mesh, 64, false, true);
+  const Chain topology = Voxelize(mesh, 64, false, true);
   EXPECT_EQ(dig::GetFieldValue(topology.Repaired, "NumberOfJumpSteinerVoxels", -1), 0);
   EXPECT_GT(dig::GetFieldValue(topology.Repaired, "NumberOfTopologySteinerVoxels", -1), 0);
 }
@@ -450,15 +451,9 @@ TEST(GracefulRepairBadInput, ImageThatIsNotAVoxelImage)
 
 TEST(VoxelTopologyFilter, TableOfARepairedTorus)
 {
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  auto torus = digtest::MakeTorus();
-  voxelize->SetInputData(torus);
-  voxelize->SetResolution(64);
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceData(torus);
+  const vtkSmartPointer<vtkImageData> repaired = digtest::Repaired(digtest::MakeTorus(), 64);
   vtkNew<vtkVoxelTopology> topology;
-  topology->SetInputConnection(repair->GetOutputPort());
+  topology->SetInputData(repaired);
   topology->Update();
   vtkTable* table = topology->GetOutput();
   ASSERT_EQ(table->GetNumberOfRows(), 1);
@@ -476,7 +471,7 @@ TEST(VoxelTopologyFilter, TableOfARepairedTorus)
   topology->SetLabels(vtkVoxelTopology::NAIVE_ONLY);
   topology->Update();
   EXPECT_LT(table->GetValueByName(0, "NumberOfVoxels").ToInt(),
-    int(dig::GetFieldValue(repair->GetImageDataOutput(), "NumberOfVoxels", 0)));
+    int(dig::GetFieldValue(repaired, "NumberOfVoxels", 0)));
   // The naive set leaks: not the mesh's topology, and the note says what differs.
   EXPECT_EQ(table->GetValueByName(0, "TopologyPreserved").ToInt(), 0);
   EXPECT_NE(table->GetValueByName(0, "TopologyPreservedNote").ToString().find("where the mesh gives"),
@@ -486,15 +481,11 @@ TEST(VoxelTopologyFilter, TableOfARepairedTorus)
 TEST(GracefulRepair, ReportsWhetherTheMeshTopologyIsPreserved)
 {
   auto run = [](vtkPolyData* mesh, int resolution, digtest::MessageCapture* capture) {
-    vtkNew<vtkNaiveVoxelize> voxelize;
-    voxelize->SetInputData(mesh);
-    voxelize->SetResolution(resolution);
-    vtkNew<vtkGracefulRepair> repair;
-    capture->Watch(repair);
-    repair->SetInputConnection(voxelize->GetOutputPort());
-    repair->SetSourceData(mesh);
-    repair->Update();
-    return vtkSmartPointer<vtkDataSet>(repair->GetOutput());
+    digtest::ChainSettings settings;
+    settings.Last = digtest::ChainStage::GracefulRepair;
+    settings.Resolution = resolution;
+    settings.Capture = capture;
+    return digtest::RunChain(mesh, settings).Voxels;
   };
   // Resolved: preserved, no warning.
   {

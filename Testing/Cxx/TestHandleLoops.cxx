@@ -2,7 +2,7 @@
 // DIGExtract's HandleLoops output (port 3): one loop per unit of genus, each a closed 26-path
 // of voxels that does not separate the surface, checked with VoxelTopology (an oracle
 // independent of the level graph), and on a torus once around the hole or once around the tube.
-#include "digDIGTestChain.h"
+#include "digTestChain.h"
 #include "digHandleLoops.h"
 #include "digHandleShapes.h"
 #include "digImageBridge.h"

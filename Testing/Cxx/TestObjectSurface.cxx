@@ -7,13 +7,12 @@
 // input, and GeodesicBFS / DIGExtract / VoxelTopology downstream.
 #include "digImageBridge.h"
 #include "digObjectSurface.h"
+#include "digTestChain.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "digTestTopology.h"
 #include "digTestVolumes.h"
 #include "digVoxelTopology.h"
-#include "vtkDIGExtract.h"
-#include "vtkGeodesicBFS.h"
 #include "vtkObjectSurface.h"
 #include "vtkVoxelTopology.h"
 
@@ -830,27 +829,24 @@ TEST(ObjectSurface, GeodesicBFSAndDIGExtractRunUnchanged)
       const LabelVolume volume = which == 0 ? digtest::SolidTorus(12.0, 4.0) : digtest::Genus3Plate();
       const long long genus = which == 0 ? 1 : 3;
       auto image = digtest::ToImage(volume, { { 0.8, 0.8, 0.8 } }, { { -3.3, 1.1, 0.0 } });
+      vtkNew<digtest::MessageCapture> messages;
       vtkNew<vtkObjectSurface> surface;
+      messages->Watch(surface);
       surface->SetInputData(image);
       surface->SetOutputType(outputType);
       surface->SetSelectionModeToLabel();
-      vtkNew<vtkGeodesicBFS> bfs;
-      bfs->SetInputConnection(surface->GetOutputPort(0));
-      vtkNew<vtkDIGExtract> extract;
-      extract->SetInputConnection(bfs->GetOutputPort());
-      extract->SetTau(2);
+      surface->Update();
+      vtkDataSet* voxels = vtkDataSet::SafeDownCast(surface->GetOutputDataObject(0));
+      digtest::ChainSettings settings;
+      settings.Tau = 2;
+      settings.Capture = messages;
+      const digtest::ChainRun run = digtest::RunAnalysis(voxels, settings);
       vtkNew<vtkVoxelTopology> topology;
-      topology->SetInputConnection(surface->GetOutputPort(0));
-      vtkNew<digtest::MessageCapture> messages;
-      for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(surface), static_cast<vtkAlgorithm*>(bfs),
-             static_cast<vtkAlgorithm*>(extract), static_cast<vtkAlgorithm*>(topology) })
-      {
-        messages->Watch(a);
-      }
-      extract->Update();
+      messages->Watch(topology);
+      topology->SetInputData(voxels);
       topology->Update();
       EXPECT_TRUE(messages->Errors.empty()) << messages->Errors;
-      vtkTable* table = extract->GetTopology();
+      vtkTable* table = run.Table;
       ASSERT_EQ(table->GetNumberOfRows(), 1);
       EXPECT_EQ(Value(table, "Genus"), genus);
       EXPECT_EQ(Value(table, "VoxelGenus"), genus);
@@ -859,8 +855,7 @@ TEST(ObjectSurface, GeodesicBFSAndDIGExtractRunUnchanged)
       EXPECT_EQ(Value(surface->GetTopology(), "Genus"), genus);
       EXPECT_EQ(Value(surface->GetTopology(), "SolidB1"), genus);
       // Every voxel is reached (one component).
-      vtkDataSet* distances = bfs->GetOutput();
-      EXPECT_EQ(dig::GetFieldValue(distances, "NumberOfUnreachedVoxels", -1), 0);
+      EXPECT_EQ(dig::GetFieldValue(run.Distances, "NumberOfUnreachedVoxels", -1), 0);
     }
   }
 }

@@ -2,10 +2,7 @@
 #include "digTestGeodesicBFS.h"
 
 #include "digImageBridge.h"
-#include "digTestErrors.h"
-#include "vtkGeodesicBFS.h"
-#include "vtkGracefulRepair.h"
-#include "vtkNaiveVoxelize.h"
+#include "digTestChain.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -160,36 +157,20 @@ vtkIntArray* DistanceArray(vtkImageData* image)
 
 vtkSmartPointer<vtkImageData> Voxelize(vtkPolyData* mesh, int resolution, bool repair)
 {
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputData(mesh);
-  voxelize->SetResolution(resolution);
-  if (!repair)
-  {
-    voxelize->Update();
-    return voxelize->GetImageDataOutput();
-  }
-  vtkNew<vtkGracefulRepair> graceful;
-  graceful->SetInputConnection(voxelize->GetOutputPort());
-  graceful->SetSourceData(mesh);
-  graceful->Update();
-  return graceful->GetImageDataOutput();
+  ChainSettings settings;
+  settings.Resolution = resolution;
+  settings.Last = repair ? ChainStage::GracefulRepair : ChainStage::NaiveVoxelize;
+  return vtkImageData::SafeDownCast(RunChain(mesh, settings).Voxels);
 }
 
 vtkSmartPointer<vtkImageData> RunBFS(vtkImageData* image,
   const std::function<void(vtkGeodesicBFS*)>& configure, MessageCapture* capture)
 {
-  vtkNew<vtkGeodesicBFS> bfs;
-  if (capture)
-  {
-    capture->Watch(bfs);
-  }
-  bfs->SetInputData(image);
-  if (configure)
-  {
-    configure(bfs);
-  }
-  bfs->Update();
-  return bfs->GetImageDataOutput();
+  ChainSettings settings;
+  settings.Last = ChainStage::GeodesicBFS;
+  settings.ConfigureBFS = configure;
+  settings.Capture = capture;
+  return vtkImageData::SafeDownCast(RunAnalysis(image, settings).Distances);
 }
 
 void ExpectMatchesReference(vtkImageData* output, const ImageVoxels& voxels,

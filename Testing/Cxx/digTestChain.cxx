@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "digDIGTestChain.h"
+#include "digTestChain.h"
 
 #include "digGeodesicBFS.h"
 #include "digImageBridge.h"
+#include "digTestErrors.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"
@@ -22,26 +23,6 @@
 namespace digtest
 {
 
-vtkSmartPointer<vtkImageData> Repaired(vtkPolyData* mesh, int resolution, double scaleFactor)
-{
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputData(mesh);
-  if (scaleFactor > 0)
-  {
-    voxelize->SetSizingModeToScaleFactor();
-    voxelize->SetScaleFactor(scaleFactor);
-  }
-  else
-  {
-    voxelize->SetResolution(resolution);
-  }
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceData(mesh);
-  repair->Update();
-  return repair->GetImageDataOutput();
-}
-
 long long ChainRun::Value(const char* column) const
 {
   EXPECT_TRUE(this->Has(column)) << "no column " << column;
@@ -60,17 +41,25 @@ bool ChainRun::Has(const char* column) const
     this->Table->GetColumnByName(column) != nullptr;
 }
 
-ChainRun Extract(vtkImageData* voxels, const std::vector<std::array<int, 3>>& seeds, int tau,
-  const std::vector<int>& distances, const std::function<void(vtkDIGExtract*)>& configure)
+namespace
 {
+/// GeodesicBFS, then DIGExtract unless the chain stops at the BFS, on `voxels`.
+void Analyse(vtkDataSet* voxels, const ChainSettings& settings, ChainRun& run)
+{
+  run.Voxels = voxels;
   vtkNew<vtkGeodesicBFS> bfs;
+  if (settings.Capture)
+  {
+    settings.Capture->Watch(bfs);
+  }
   bfs->SetInputData(voxels);
+  const auto& seeds = settings.Seeds;
   if (seeds.size() == 1)
   {
     bfs->SetSeedMode(vtkGeodesicBFS::VOXEL);
     bfs->SetSeedVoxel(seeds[0][0], seeds[0][1], seeds[0][2]);
   }
-  else
+  else if (seeds.size() > 1)
   {
     const double xi = dig::GetFieldValue(voxels, dig::names::ScaleFactor, 1.0);
     vtkNew<vtkPoints> points;
@@ -82,35 +71,121 @@ ChainRun Extract(vtkImageData* voxels, const std::vector<std::array<int, 3>>& se
     cloud->SetPoints(points);
     bfs->SetSeedsData(cloud);
   }
+  if (settings.ConfigureBFS)
+  {
+    settings.ConfigureBFS(bfs);
+  }
+  if (settings.Last == ChainStage::GeodesicBFS)
+  {
+    bfs->Update();
+    run.Distances = bfs->GetOutput();
+    return;
+  }
   vtkNew<vtkDIGExtract> extract;
+  if (settings.Capture)
+  {
+    settings.Capture->Watch(extract);
+  }
   extract->SetInputConnection(bfs->GetOutputPort());
-  extract->SetTau(tau);
-  for (int d : distances)
+  extract->SetTau(settings.Tau);
+  for (int d : settings.Distances)
   {
     extract->AddDistance(d);
   }
-  if (configure)
+  if (settings.ConfigureExtract)
   {
-    configure(extract);
+    settings.ConfigureExtract(extract);
   }
   extract->Update();
-  ChainRun run;
-  run.Distances = bfs->GetImageDataOutput();
+  run.Distances = bfs->GetOutput();
   run.DIGs = extract->GetDIGs();
   run.Graph = extract->GetLevelGraph();
   run.Table = extract->GetTopology();
   run.HandleLoops = extract->GetHandleLoops();
   run.Articulation = extract->GetArticulationPoints();
+}
+} // namespace
+
+ChainRun RunChain(vtkPolyData* mesh, const ChainSettings& settings)
+{
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  if (settings.Capture)
+  {
+    settings.Capture->Watch(voxelize);
+  }
+  voxelize->SetInputData(mesh);
+  if (settings.ScaleFactor > 0)
+  {
+    voxelize->SetSizingModeToScaleFactor();
+    voxelize->SetScaleFactor(settings.ScaleFactor);
+  }
+  else
+  {
+    voxelize->SetResolution(settings.Resolution);
+  }
+  voxelize->SetOutputType(settings.OutputType);
+  ChainRun run;
+  if (settings.Last == ChainStage::NaiveVoxelize)
+  {
+    voxelize->Update();
+    run.Naive = run.Voxels = voxelize->GetOutput();
+    return run;
+  }
+  vtkNew<vtkGracefulRepair> repair;
+  if (settings.Capture)
+  {
+    settings.Capture->Watch(repair);
+  }
+  repair->SetInputConnection(voxelize->GetOutputPort());
+  repair->SetSourceData(mesh);
+  if (settings.ConfigureRepair)
+  {
+    settings.ConfigureRepair(repair);
+  }
+  repair->Update();
+  run.Naive = voxelize->GetOutput();
+  run.Voxels = repair->GetOutput();
+  if (settings.Last != ChainStage::GracefulRepair)
+  {
+    Analyse(run.Voxels, settings, run);
+  }
   return run;
 }
 
-ChainRun Extract(vtkImageData* voxels, const std::array<int, 3>& seed, int tau,
+ChainRun RunAnalysis(vtkDataSet* voxels, const ChainSettings& settings)
+{
+  ChainRun run;
+  Analyse(voxels, settings, run);
+  return run;
+}
+
+vtkSmartPointer<vtkImageData> Repaired(vtkPolyData* mesh, int resolution, double scaleFactor)
+{
+  ChainSettings settings;
+  settings.Last = ChainStage::GracefulRepair;
+  settings.Resolution = resolution;
+  settings.ScaleFactor = scaleFactor;
+  return vtkImageData::SafeDownCast(RunChain(mesh, settings).Voxels);
+}
+
+ChainRun Extract(vtkDataSet* voxels, const std::vector<std::array<int, 3>>& seeds, int tau,
+  const std::vector<int>& distances, const std::function<void(vtkDIGExtract*)>& configure)
+{
+  ChainSettings settings;
+  settings.Seeds = seeds;
+  settings.Tau = tau;
+  settings.Distances = distances;
+  settings.ConfigureExtract = configure;
+  return RunAnalysis(voxels, settings);
+}
+
+ChainRun Extract(vtkDataSet* voxels, const std::array<int, 3>& seed, int tau,
   const std::vector<int>& distances, const std::function<void(vtkDIGExtract*)>& configure)
 {
   return Extract(voxels, std::vector<std::array<int, 3>>{ seed }, tau, distances, configure);
 }
 
-ImageVoxelSet ReadVoxels(vtkImageData* voxels)
+ImageVoxelSet ReadVoxels(vtkDataSet* voxels)
 {
   ImageVoxelSet result;
   std::string error;
@@ -118,7 +193,7 @@ ImageVoxelSet ReadVoxels(vtkImageData* voxels)
   return result;
 }
 
-std::vector<std::array<int, 3>> SeedVoxels(vtkImageData* voxels,
+std::vector<std::array<int, 3>> SeedVoxels(vtkDataSet* voxels,
   const std::vector<std::array<double, 3>>& points, std::size_t count, unsigned randomSeed)
 {
   const ImageVoxelSet read = ReadVoxels(voxels);
@@ -173,7 +248,7 @@ std::vector<std::array<int, 3>> SeedVoxels(vtkImageData* voxels,
   return seeds;
 }
 
-std::array<int, 3> NearestVoxel(vtkImageData* voxels, const std::array<double, 3>& point)
+std::array<int, 3> NearestVoxel(vtkDataSet* voxels, const std::array<double, 3>& point)
 {
   const ImageVoxelSet read = ReadVoxels(voxels);
   dig::VoxelIndex index;
@@ -185,7 +260,7 @@ std::array<int, 3> NearestVoxel(vtkImageData* voxels, const std::array<double, 3
   return { { c[0], c[1], c[2] } };
 }
 
-std::vector<std::array<int, 3>> SpreadSeeds(vtkImageData* voxels)
+std::vector<std::array<int, 3>> SpreadSeeds(vtkDataSet* voxels)
 {
   const dig::VoxelSet set = ReadVoxels(voxels).Set;
   std::vector<std::array<int, 3>> seeds;
