@@ -24,8 +24,6 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
-#include <vtkTransform.h>
-#include <vtkTransformPolyDataFilter.h>
 #include <vtkVariant.h>
 
 #include <gtest/gtest.h>
@@ -335,17 +333,6 @@ TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, double dx, double dy, double dz)
-{
-  vtkNew<vtkTransform> shift;
-  shift->Translate(dx, dy, dz);
-  vtkNew<vtkTransformPolyDataFilter> move;
-  move->SetInputData(mesh);
-  move->SetTransform(shift);
-  move->Update();
-  return move->GetOutput();
-}
-
 vtkSmartPointer<vtkPolyData> Together(vtkPolyData* a, vtkPolyData* b)
 {
   vtkNew<vtkAppendPolyData> append;
@@ -367,7 +354,7 @@ TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
 {
   // A sphere and a torus in one mesh; the seed on the sphere. GeodesicBFS seeds the torus too
   // (SeedEveryComponent), and the DIGs of both give genus 0 + 1.
-  const auto mesh = Together(digtest::MakeSphere(), Translated(digtest::MakeTorus(), 4, 0, 0));
+  const auto mesh = Together(digtest::MakeSphere(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0));
   const auto voxels = Repaired(mesh, 96);
   const ChainRun run = Extract(voxels, FirstVoxel(voxels), 2);
   EXPECT_EQ(run.Value("Genus"), 1);
@@ -379,7 +366,7 @@ TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
   EXPECT_EQ(run.Value("HandleLoops"), 1);
   // Two tori: genus 2, one per torus.
   const auto tori =
-    Repaired(Together(digtest::MakeTorus(), Translated(digtest::MakeTorus(), 4, 0, 0)), 96);
+    Repaired(Together(digtest::MakeTorus(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0)), 96);
   const ChainRun both = Extract(tori, FirstVoxel(tori), 2);
   EXPECT_EQ(both.Value("Genus"), 2);
   EXPECT_EQ(both.Text("GenusByComponent"), "1,1");
@@ -388,7 +375,7 @@ TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
 
 TEST(DIGExtractPieces, APartAnalysedIsNeverVerified)
 {
-  const auto mesh = Together(digtest::MakeTorus(), Translated(digtest::MakeTorus(), 4, 0, 0));
+  const auto mesh = Together(digtest::MakeTorus(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0));
   const auto voxels = Repaired(mesh, 96);
   // One seed, and no seed for the other torus: the DIGs cover one torus only.
   vtkNew<vtkGeodesicBFS> bfs;

@@ -15,7 +15,6 @@
 #include <vtkAppendPolyData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -40,20 +39,6 @@ using digtest::ReferenceBFS;
 using digtest::RunBFS;
 using digtest::SeedVoxelsOf;
 using digtest::Voxelize;
-
-vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, double dx, double dy, double dz)
-{
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->DeepCopy(mesh);
-  vtkPoints* points = copy->GetPoints();
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    points->GetPoint(i, p);
-    points->SetPoint(i, p[0] + dx, p[1] + dy, p[2] + dz);
-  }
-  return copy;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Random voxel sets through dig::GeodesicBFS directly.
@@ -491,7 +476,7 @@ TEST(GeodesicBFS, InvariantsHoldOnRepairedMeshes)
 vtkSmartPointer<vtkImageData> TwoSpheres()
 {
   auto first = digtest::MakeSphere(1500);
-  auto second = Translated(first, 3.0, 0.0, 0.0);
+  auto second = digtest::Translate(first, 3.0, 0.0, 0.0);
   vtkNew<vtkAppendPolyData> append;
   append->AddInputData(first);
   append->AddInputData(second);
