@@ -12,7 +12,10 @@ target_link_libraries(BenchmarkGeodesicBFS PRIVATE DIGTestSupport)
 # VTK in use has the ImagingStencil module, vtkPolyDataToImageStencil, on the same grid (run by
 # hand; see the source's header and RESULTS.md). ParaView 5.11's VTK has no ImagingStencil: the
 # stencil is then skipped.
-add_executable(BenchmarkVoxelize BenchmarkVoxelize.cxx)
+# Its parts: the runs (digVoxelizeRuns), process isolation and raw results (digVoxelizeIsolation),
+# the Markdown report (digVoxelizeReport).
+add_executable(BenchmarkVoxelize BenchmarkVoxelize.cxx digVoxelizeRuns.cxx digVoxelizeIsolation.cxx
+  digVoxelizeReport.cxx)
 target_link_libraries(BenchmarkVoxelize PRIVATE DIGBenchmarkSupport VTK::ImagingHybrid VTK::ImagingCore)
 if (TARGET VTK::ImagingStencil)
   target_link_libraries(BenchmarkVoxelize PRIVATE VTK::ImagingStencil)
