@@ -20,10 +20,9 @@
 // up before it (vtkSMPTools as configured, VTK_SMP_BACKEND_IN_USE).
 #include "digGeodesicBFS.h"
 #include "digImageBridge.h"
+#include "digTestChain.h"
 #include "digTestMeshes.h"
 #include "vtkGeodesicBFS.h"
-#include "vtkGracefulRepair.h"
-#include "vtkNaiveVoxelize.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -142,17 +141,11 @@ int main(int argc, char* argv[])
   const std::string loadBefore = LoadAverage();
   const auto t0 = Clock::now();
   auto torus = digtest::MakeTorus(1.0, 0.4, nu, nv);
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputData(torus);
-  voxelize->SetResolution(resolution);
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceData(torus);
-  repair->Update();
+  const vtkSmartPointer<vtkImageData> repaired = digtest::Repaired(torus, resolution);
   dig::VoxelSet voxels;
   double xi = 0;
   std::string error;
-  if (!dig::ReadVoxelSet(repair->GetOutput(), voxels, xi, error))
+  if (!dig::ReadVoxelSet(repaired, voxels, xi, error))
   {
     std::fprintf(stderr, "BenchmarkGeodesicBFS: %s\n", error.c_str());
     return 1;
@@ -223,7 +216,7 @@ int main(int argc, char* argv[])
   // The whole filter, for context: its time is mostly the dense image (DESIGN.md section 7).
   std::vector<double> filterTimes;
   vtkNew<vtkGeodesicBFS> filter;
-  filter->SetInputConnection(repair->GetOutputPort());
+  filter->SetInputData(repaired);
   for (int run = 0; run < runs; ++run)
   {
     filter->Modified();

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digVoxelizeRuns.h"
 
+#include "digTestChain.h"
+#include "digTestErrors.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
 
 #include <vtkBitArray.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -80,43 +80,31 @@ bool SameGrid(vtkImageData* image, const Grid& grid, std::string& why)
 }
 
 
-/// Collects the error and warning messages of the filters it watches.
-class MessageCatcher
+/// The messages of `capture` in one line: "ERROR: " or "warning: " and each message without
+/// VTK's file-and-line prefix, each followed by a space.
+std::string OneLine(const digtest::MessageCapture* capture)
 {
-public:
-  MessageCatcher()
+  std::string text;
+  for (const digtest::MessageCapture::Message& m : capture->Messages)
   {
-    this->Callback->SetClientData(&this->Text);
-    this->Callback->SetCallback(
-      [](vtkObject*, unsigned long event, void* clientData, void* callData) {
-        auto* text = static_cast<std::string*>(clientData);
-        if (callData)
-        {
-          // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message.
-          std::string message = static_cast<const char*>(callData);
-          const std::size_t at = message.find("): ");
-          if (at != std::string::npos)
-          {
-            message = message.substr(at + 3);
-          }
-          *text += event == vtkCommand::ErrorEvent ? "ERROR: " : "warning: ";
-          *text += message;
-          *text += " ";
-        }
-      });
+    // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message.
+    std::string message = m.Text;
+    const std::size_t at = message.find("): ");
+    if (at != std::string::npos)
+    {
+      message = message.substr(at + 3);
+    }
+    text += m.IsError ? "ERROR: " : "warning: ";
+    text += message;
+    text += " ";
   }
-  void Watch(vtkObject* object)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-  bool HasError() const { return this->Text.find("ERROR") != std::string::npos; }
-  const std::string& Messages() const { return this->Text; }
+  return text;
+}
 
-private:
-  std::string Text;
-  vtkNew<vtkCallbackCommand> Callback;
-};
+bool HasError(const digtest::MessageCapture* capture)
+{
+  return OneLine(capture).find("ERROR") != std::string::npos;
+}
 
 long long FieldCount(vtkDataObject* data, const char* name)
 {
@@ -160,7 +148,7 @@ JobResult RunDIG(vtkPolyData* mesh, int resolution, const Grid& grid, int output
   for (int run = 0; run < runs; ++run)
   {
     ResetPeak();
-    MessageCatcher messages;
+    vtkNew<digtest::MessageCapture> messages;
     auto naive = vtkSmartPointer<vtkNaiveVoxelize>::New();
     naive->SetInputData(mesh);
     naive->SetResolution(resolution);
@@ -180,7 +168,7 @@ JobResult RunDIG(vtkPolyData* mesh, int resolution, const Grid& grid, int output
     for (vtkObject* o : { static_cast<vtkObject*>(naive), static_cast<vtkObject*>(repair),
            static_cast<vtkObject*>(bfs), static_cast<vtkObject*>(extract) })
     {
-      messages.Watch(o);
+      messages->Watch(o);
     }
 
     RunSample sample;
@@ -189,9 +177,9 @@ JobResult RunDIG(vtkPolyData* mesh, int resolution, const Grid& grid, int output
     naive->Update();
     const auto t1 = Clock::now();
     vtkDataObject* naiveOutput = naive->GetOutputDataObject(0);
-    if (messages.HasError() || FieldCount(naiveOutput, "NumberOfVoxels") < 0)
+    if (HasError(messages) || FieldCount(naiveOutput, "NumberOfVoxels") < 0)
     {
-      result.Error = "NaiveVoxelize refused: " + messages.Messages();
+      result.Error = "NaiveVoxelize refused: " + OneLine(messages);
       return result;
     }
     std::string why;
@@ -234,9 +222,9 @@ JobResult RunDIG(vtkPolyData* mesh, int resolution, const Grid& grid, int output
     {
       sample.VoxelizeCpuSeconds = sample.CpuSeconds;
     }
-    if (messages.HasError())
+    if (HasError(messages))
     {
-      result.Error = messages.Messages();
+      result.Error = OneLine(messages);
       return result;
     }
     if (run == 0)
@@ -324,9 +312,9 @@ JobResult RunVoxelModeller(vtkPolyData* mesh, int resolution, const Grid& grid, 
   for (int run = 0; run < runs; ++run)
   {
     ResetPeak();
-    MessageCatcher messages;
+    vtkNew<digtest::MessageCapture> messages;
     auto modeller = vtkSmartPointer<vtkVoxelModeller>::New();
-    messages.Watch(modeller);
+    messages->Watch(modeller);
     modeller->SetInputData(mesh);
     modeller->SetSampleDimensions(grid.Cells(0), grid.Cells(1), grid.Cells(2));
     modeller->SetModelBounds(bounds);
@@ -334,9 +322,9 @@ JobResult RunVoxelModeller(vtkPolyData* mesh, int resolution, const Grid& grid, 
     modeller->SetMaximumDistance(grid.Spacing[0] / longest);
     modeller->SetScalarTypeToBit();
     RunSample sample = TimeAlternative(modeller);
-    if (messages.HasError())
+    if (HasError(messages))
     {
-      result.Error = messages.Messages();
+      result.Error = OneLine(messages);
       return result;
     }
     if (run == 0)
@@ -369,15 +357,12 @@ JobResult RunVoxelModeller(vtkPolyData* mesh, int resolution, const Grid& grid, 
   // (i - first cell, ...) of vtkVoxelModeller.
   if (last)
   {
-    vtkNew<vtkNaiveVoxelize> naive;
-    naive->SetInputData(mesh);
-    naive->SetResolution(resolution);
-    naive->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
-    vtkNew<vtkGracefulRepair> repair;
-    repair->SetInputConnection(naive->GetOutputPort());
-    repair->SetSourceData(mesh);
-    repair->Update();
-    auto* list = vtkPolyData::SafeDownCast(repair->GetOutputDataObject(0));
+    digtest::ChainSettings voxelList;
+    voxelList.Last = digtest::ChainStage::GracefulRepair;
+    voxelList.Resolution = resolution;
+    voxelList.OutputType = vtkNaiveVoxelize::VOXEL_LIST;
+    const digtest::ChainRun run = digtest::RunChain(mesh, voxelList);
+    auto* list = vtkPolyData::SafeDownCast(run.Voxels);
     auto* bits = vtkBitArray::SafeDownCast(last->GetPointData()->GetScalars());
     if (list && bits && list->GetNumberOfPoints() > 0)
     {
@@ -418,18 +403,18 @@ JobResult RunStencil(
   for (int run = 0; run < runs; ++run)
   {
     ResetPeak();
-    MessageCatcher messages;
+    vtkNew<digtest::MessageCapture> messages;
     auto stencil = vtkSmartPointer<vtkPolyDataToImageStencil>::New();
-    messages.Watch(stencil);
+    messages->Watch(stencil);
     stencil->SetInputData(mesh);
     stencil->SetOutputOrigin(grid.FirstCentre(0), grid.FirstCentre(1), grid.FirstCentre(2));
     stencil->SetOutputSpacing(grid.Spacing);
     stencil->SetOutputWholeExtent(grid.Extent[0], grid.Extent[1] - 1, grid.Extent[2],
       grid.Extent[3] - 1, grid.Extent[4], grid.Extent[5] - 1);
     RunSample sample = TimeAlternative(stencil);
-    if (messages.HasError())
+    if (HasError(messages))
     {
-      result.Error = messages.Messages();
+      result.Error = OneLine(messages);
       return result;
     }
     if (run == 0)

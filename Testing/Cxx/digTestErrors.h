@@ -23,6 +23,7 @@ public:
   void Execute(vtkObject*, unsigned long event, void* callData) override
   {
     const std::string text = callData ? static_cast<const char*>(callData) : "";
+    this->Messages.push_back({ event == vtkCommand::ErrorEvent, text });
     if (event == vtkCommand::ErrorEvent)
     {
       this->Errors += text + "\n";
@@ -42,9 +43,18 @@ public:
   {
     this->Errors.clear();
     this->Warnings.clear();
+    this->Messages.clear();
   }
   std::string Errors;
   std::string Warnings;
+  /// Both kinds in the order they came (VTK's text: "ERROR: In file, line N\nvtkClass (0x...):
+  /// message").
+  struct Message
+  {
+    bool IsError;
+    std::string Text;
+  };
+  std::vector<Message> Messages;
 };
 
 /// Records progress and aborts the filter once progress passes `AbortAt` (> 1: never); observe
