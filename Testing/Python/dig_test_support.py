@@ -25,7 +25,8 @@ def fetch(proxy):
 
 def field(dataset, name):
     array = dataset.GetFieldData().GetArray(name)
-    assert array is not None, "missing field array %s" % name
+    if array is None:  # an explicit check: `python -O` removes assert statements
+        raise LookupError("missing field array %s" % name)
     return array.GetValue(0)
 
 
