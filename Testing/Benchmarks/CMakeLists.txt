@@ -1,5 +1,18 @@
-# Benchmarks: executables run by hand, never by ctest (the CI runs `ctest --label-exclude
-# benchmark`; nothing here is a test).
+# Benchmarks: executables run by hand (see each source's header and RESULTS.md). Each also has a
+# ctest entry, <program>.Smoke, that runs it on a tiny case to show it still runs: labelled
+# benchmark, so that `ctest --label-exclude benchmark` (setup.sh test, the CI) leaves them out
+# and `ctest -L benchmark` runs them.
+function (dig_add_benchmark_smoke program)
+  cmake_parse_arguments(arg "" "FAIL_REGULAR_EXPRESSION" "" ${ARGN})
+  add_test(NAME ${program}.Smoke COMMAND ${program} ${arg_UNPARSED_ARGUMENTS})
+  set_tests_properties(${program}.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300
+    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
+  if (arg_FAIL_REGULAR_EXPRESSION)
+    set_tests_properties(${program}.Smoke PROPERTIES
+      FAIL_REGULAR_EXPRESSION "${arg_FAIL_REGULAR_EXPRESSION}")
+  endif ()
+endfunction ()
+
 # What the benchmark programs share (timing, peak memory, process isolation, meshes, machine).
 add_library(DIGBenchmarkSupport STATIC digBenchmarkSupport.cxx)
 target_include_directories(DIGBenchmarkSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -7,6 +20,7 @@ target_link_libraries(DIGBenchmarkSupport PUBLIC DIGTestSupport)
 
 add_executable(BenchmarkGeodesicBFS BenchmarkGeodesicBFS.cxx)
 target_link_libraries(BenchmarkGeodesicBFS PRIVATE DIGTestSupport)
+dig_add_benchmark_smoke(BenchmarkGeodesicBFS 5 32 64 32) # runs, Resolution, torus nu, nv
 
 # BenchmarkVoxelize: the DIG voxelization and whole chain against vtkVoxelModeller and, where the
 # VTK in use has the ImagingStencil module, vtkPolyDataToImageStencil, on the same grid (run by
@@ -21,11 +35,15 @@ if (TARGET VTK::ImagingStencil)
   target_link_libraries(BenchmarkVoxelize PRIVATE VTK::ImagingStencil)
   target_compile_definitions(BenchmarkVoxelize PRIVATE DIG_BENCHMARK_HAVE_STENCIL=1)
 endif ()
+# A configuration that fails or is refused is reported so (the program itself exits 0).
+dig_add_benchmark_smoke(BenchmarkVoxelize --meshes sphere-2k --resolutions 16 --runs 2 --threads 1
+  FAIL_REGULAR_EXPRESSION "failed|refused")
 
 # BenchmarkObjectSurface: a 512^3 label volume from the image to the DIGs and the genus
 # (ObjectSurface -> GeodesicBFS -> DIGExtract), 1 and 2 threads, times and memory (run by hand).
 add_executable(BenchmarkObjectSurface BenchmarkObjectSurface.cxx)
 target_link_libraries(BenchmarkObjectSurface PRIVATE DIGTestSupport)
+dig_add_benchmark_smoke(BenchmarkObjectSurface --size 32 --runs 1 --threads 1)
 
 # BenchmarkSurfaceVoxelizers: NaiveVoxelize (plain and filter) against the CPU conservative
 # surface rule and, where Debian's libopenvdb-dev is installed, OpenVDB, on the same lattice.
@@ -46,3 +64,11 @@ if (DIG_OPENVDB_INCLUDE_DIR AND DIG_IMATH_INCLUDE_DIR AND DIG_OPENVDB_LIBRARY AN
 else ()
   message(STATUS "DIG: BenchmarkSurfaceVoxelizers without OpenVDB (no libopenvdb-dev)")
 endif ()
+dig_add_benchmark_smoke(BenchmarkSurfaceVoxelizers --meshes sphere-2k --resolutions 32 --runs 2
+  --threads 1 FAIL_REGULAR_EXPRESSION "failed")
+
+# BenchmarkVoxelTopology: dig::VoxelTopology's parts on a million-voxel ball shell, timed (run
+# by hand); it exits 1 when the topology is wrong.
+add_executable(BenchmarkVoxelTopology BenchmarkVoxelTopology.cxx)
+target_link_libraries(BenchmarkVoxelTopology PRIVATE DIGBenchmarkSupport)
+dig_add_benchmark_smoke(BenchmarkVoxelTopology --radius 20)

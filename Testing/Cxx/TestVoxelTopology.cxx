@@ -8,10 +8,8 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <deque>
-#include <iostream>
 #include <random>
 #include <set>
 #include <vector>
@@ -429,60 +427,18 @@ TEST(VoxelTopology, ComponentsMergingLate)
   EXPECT_EQ(Topology({ { 0, 0, 0 }, { 0, 0, 7 } }).B0, 2);
 }
 
-TEST(VoxelTopology, SphereShellSpeed)
+TEST(VoxelTopology, SphereShellPartsAgreeWithCompute)
 {
-  // Inner boundary of a digital ball (voxels inside with a 6-neighbour outside): a closed
-  // separating shell of about a million voxels at this radius.
-  const int radius = 300;
-  const long long r2 = 1LL * radius * radius;
-  auto inside = [&](long long x, long long y, long long z) { return x * x + y * y + z * z <= r2; };
-  dig::VoxelSet shell;
-  for (int z = -radius; z <= radius; ++z)
-  {
-    for (int y = -radius; y <= radius; ++y)
-    {
-      for (int x = -radius; x <= radius; ++x)
-      {
-        if (inside(x, y, z) &&
-          (!inside(x + 1, y, z) || !inside(x - 1, y, z) || !inside(x, y + 1, z) ||
-            !inside(x, y - 1, z) || !inside(x, y, z + 1) || !inside(x, y, z - 1)))
-        {
-          shell.PushBack(dig::PackVoxel(x, y, z), dig::NaiveLabel, 0, 0);
-        }
-      }
-    }
-  }
-  ASSERT_GT(shell.Size(), 900000u);
-
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-  };
-  const auto t0 = Clock::now();
+  // A closed separating shell of genus 0 (BenchmarkVoxelTopology times the same at radius 300,
+  // about a million voxels, and checks the same).
+  const dig::VoxelSet shell = digtest::BallShell(100);
+  ASSERT_GT(shell.Size(), 90000u);
   dig::VoxelIndex index;
   index.Build(shell.Keys, 1);
-  const auto t1 = Clock::now();
   const long long chi = dig::VoxelTopology::EulerCharacteristic(shell.Keys, index);
-  const auto t2 = Clock::now();
   const long long b0 = dig::VoxelTopology::CountComponents(shell.Keys, index);
-  const auto t3 = Clock::now();
   const long long complement = dig::VoxelTopology::CountComplementComponents(shell.Keys, index);
-  const auto t4 = Clock::now();
   const auto r = dig::VoxelTopology().Compute(shell.Keys, index);
-  const auto t5 = Clock::now();
-
-  const double n = double(shell.Size());
-  std::cout << "sphere shell: " << shell.Size() << " voxels, box " << index.Dimensions[0] << "^3\n"
-            << "  index build       " << seconds(t0, t1) * 1e3 << " ms\n"
-            << "  chi               " << seconds(t1, t2) * 1e3 << " ms, "
-            << n / seconds(t1, t2) * 1e-6 << " M voxels/s\n"
-            << "  B0                " << seconds(t2, t3) * 1e3 << " ms, "
-            << n / seconds(t2, t3) * 1e-6 << " M voxels/s\n"
-            << "  complement (B2)   " << seconds(t3, t4) * 1e3 << " ms, "
-            << n / seconds(t3, t4) * 1e-6 << " M voxels/s\n"
-            << "  Compute (all)     " << seconds(t4, t5) * 1e3 << " ms, "
-            << n / seconds(t4, t5) * 1e-6 << " M voxels/s\n";
-
   EXPECT_EQ(chi, r.EulerCharacteristic);
   EXPECT_EQ(b0, r.B0);
   EXPECT_EQ(complement, r.ComplementComponents);

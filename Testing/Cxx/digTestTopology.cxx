@@ -159,4 +159,27 @@ std::vector<LatticePoint> PointsOf(const dig::VoxelSet& voxels)
   return points;
 }
 
+dig::VoxelSet BallShell(int radius)
+{
+  const long long r2 = 1LL * radius * radius;
+  auto inside = [&](long long x, long long y, long long z) { return x * x + y * y + z * z <= r2; };
+  dig::VoxelSet shell;
+  for (int z = -radius; z <= radius; ++z)
+  {
+    for (int y = -radius; y <= radius; ++y)
+    {
+      for (int x = -radius; x <= radius; ++x)
+      {
+        if (inside(x, y, z) &&
+          (!inside(x + 1, y, z) || !inside(x - 1, y, z) || !inside(x, y + 1, z) ||
+            !inside(x, y - 1, z) || !inside(x, y, z + 1) || !inside(x, y, z - 1)))
+        {
+          shell.PushBack(dig::PackVoxel(x, y, z), dig::NaiveLabel, 0, 0);
+        }
+      }
+    }
+  }
+  return shell;
+}
+
 } // namespace digtest
