@@ -84,19 +84,7 @@ TEST(DIGExtract, PlanarSquareGivesChebyshevRingsWithoutCorners)
   // The lattice square [-10, 10]^2 at z = 0, seed at its centre. The voxels at distance d are
   // the Chebyshev ring of radius d (8d of them); by Lemma 1 its four corners are simple (their
   // neighbours on the ring are 0-adjacent), so the DIG, 0-minimal, has 8d - 4 voxels.
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(-10, -10, 0);
-  points->InsertNextPoint(10, -10, 0);
-  points->InsertNextPoint(10, 10, 0);
-  points->InsertNextPoint(-10, 10, 0);
-  vtkNew<vtkCellArray> cells;
-  const vtkIdType a[3] = { 0, 1, 2 }, b[3] = { 0, 2, 3 };
-  cells->InsertNextCell(3, a);
-  cells->InsertNextCell(3, b);
-  vtkNew<vtkPolyData> square;
-  square->SetPoints(points);
-  square->SetPolys(cells);
-  const auto voxels = Repaired(square, 0, 1.0);
+  const auto voxels = Repaired(digtest::MakeSquare(10, 0), 0, 1.0);
   const ChainRun run = Extract(voxels, { 0, 0, 0 }, 1, { 1, 2, 3, 4, 5, 6, 7, 8, 9 });
   vtkCellData* cd = run.DIGs->GetCellData();
   std::map<int, int> linesPerLevel;

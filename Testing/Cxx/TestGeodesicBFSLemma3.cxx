@@ -6,13 +6,11 @@
 #include "digImageBridge.h"
 #include "digTestChain.h"
 #include "digTestGeodesicBFS.h"
+#include "digTestMeshes.h"
 #include "vtkGeodesicBFS.h"
 
-#include <vtkCellArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
 
@@ -88,20 +86,7 @@ TEST(GeodesicBFSLemma3, HandBuiltAxisAlignedSquaresAreChebyshev)
 TEST(GeodesicBFSLemma3, FlatSquareMeshThroughTheChainIsChebyshev)
 {
   // The square [-10.2, 10.2]^2 at z = 0.3 with xi = 1: naive voxels (i, j, 0), |i|, |j| <= 10.
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(-10.2, -10.2, 0.3);
-  points->InsertNextPoint(10.2, -10.2, 0.3);
-  points->InsertNextPoint(10.2, 10.2, 0.3);
-  points->InsertNextPoint(-10.2, 10.2, 0.3);
-  vtkNew<vtkCellArray> triangles;
-  const vtkIdType t0[3] = { 0, 1, 2 }, t1[3] = { 0, 2, 3 };
-  triangles->InsertNextCell(3, t0);
-  triangles->InsertNextCell(3, t1);
-  vtkNew<vtkPolyData> square;
-  square->SetPoints(points);
-  square->SetPolys(triangles);
-
-  const vtkSmartPointer<vtkImageData> image = digtest::Repaired(square, 0, 1.0);
+  const vtkSmartPointer<vtkImageData> image = digtest::Repaired(digtest::MakeSquare(10.2, 0.3), 0, 1.0);
   const ImageVoxels voxels = ReadImageVoxels(image);
   std::size_t naive = 0;
   for (std::size_t i = 0; i < voxels.Coords.size(); ++i)

@@ -867,6 +867,23 @@ vtkSmartPointer<vtkPolyData> MakeBlockShape(unsigned seed, int n, int blocks)
   }
 }
 
+vtkSmartPointer<vtkPolyData> MakeSquare(double half, double z)
+{
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(-half, -half, z);
+  points->InsertNextPoint(half, -half, z);
+  points->InsertNextPoint(half, half, z);
+  points->InsertNextPoint(-half, half, z);
+  vtkNew<vtkCellArray> triangles;
+  const vtkIdType t0[3] = { 0, 1, 2 }, t1[3] = { 0, 2, 3 };
+  triangles->InsertNextCell(3, t0);
+  triangles->InsertNextCell(3, t1);
+  auto square = vtkSmartPointer<vtkPolyData>::New();
+  square->SetPoints(points);
+  square->SetPolys(triangles);
+  return square;
+}
+
 vtkSmartPointer<vtkPolyData> Translate(vtkPolyData* mesh, double dx, double dy, double dz)
 {
   auto result = vtkSmartPointer<vtkPolyData>::New();

@@ -27,6 +27,8 @@ vtkSmartPointer<vtkPolyData> MakeTorus(double R = 1.0, double r = 0.4, int nu = 
 vtkSmartPointer<vtkPolyData> MakeMultiTorus(int genus, int samples = 96);
 /// Closed axis-aligned cube [-1, 1]^3, each face split into n x n squares, two triangles each.
 vtkSmartPointer<vtkPolyData> MakeCube(int n = 4);
+/// The square [-half, half]^2 at height `z` (normal +z), two triangles; an open mesh.
+vtkSmartPointer<vtkPolyData> MakeSquare(double half, double z);
 /// Regular icosahedron (20 equilateral triangles) with circumradius 1.
 vtkSmartPointer<vtkPolyData> MakeIcosahedron();
 /// The shipped mug (Data/mug.vtp): a closed cup with one handle, genus 1.
