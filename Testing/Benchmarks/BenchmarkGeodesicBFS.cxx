@@ -18,6 +18,7 @@
 // on a loaded machine the wall time also holds time the thread waited for a core); the load
 // average is printed before and after. Everything runs on one thread except the voxelization set
 // up before it (vtkSMPTools as configured, VTK_SMP_BACKEND_IN_USE).
+#include "digBenchmarkSupport.h"
 #include "digGeodesicBFS.h"
 #include "digImageBridge.h"
 #include "digTestChain.h"
@@ -39,37 +40,12 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
+using namespace digbench;
 
-double Seconds(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double>(b - a).count();
-}
-
+/// Process CPU time (all threads), seconds.
 double CpuSeconds()
 {
-  return double(std::clock()) / CLOCKS_PER_SEC;
-}
-
-std::string LoadAverage()
-{
-  double load[3] = { -1, -1, -1 };
-#if defined(__linux__) || defined(__APPLE__)
-  if (getloadavg(load, 3) != 3)
-  {
-    return "n/a";
-  }
-#endif
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.2f %.2f %.2f", load[0], load[1], load[2]);
-  return buffer;
-}
-
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return ProcessUsage::Now().Cpu;
 }
 
 // The reference: textbook BFS, domain in a std::unordered_set of packed keys, distances in a

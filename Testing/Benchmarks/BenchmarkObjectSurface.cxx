@@ -18,6 +18,7 @@
 // holds the input volume, the libraries and whatever the previous runs left cached, against the
 // input's own size. ObjectSurface's own peak is measured the same way, alone. The load average
 // is printed before and after: the machine may be shared.
+#include "digBenchmarkSupport.h"
 #include "digTestVolumes.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
@@ -44,62 +45,13 @@
 
 namespace
 {
-// The clocks, load average and median as BenchmarkGeodesicBFS has them (main's
-// digBenchmarkSupport gathers them for every benchmark; this program can use it once merged).
-using Clock = std::chrono::steady_clock;
+using namespace digbench;
 
-double Seconds(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double>(b - a).count();
-}
-
+/// Process CPU time (all threads), seconds.
 double CpuSeconds()
 {
-  return double(std::clock()) / CLOCKS_PER_SEC;
+  return ProcessUsage::Now().Cpu;
 }
-
-std::string LoadAverage()
-{
-  double load[3] = { -1, -1, -1 };
-  if (getloadavg(load, 3) != 3)
-  {
-    return "n/a";
-  }
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.2f %.2f %.2f", load[0], load[1], load[2]);
-  return buffer;
-}
-
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-/// A /proc/self/status value in MiB (VmRSS, VmHWM).
-double StatusMiB(const char* key)
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-  {
-    if (line.rfind(key, 0) == 0)
-    {
-      std::istringstream fields(line.substr(std::string(key).size() + 1));
-      double kib = 0.0;
-      fields >> kib;
-      return kib / 1024.0;
-    }
-  }
-  return -1.0;
-}
-
-/// Resets VmHWM to the current resident set.
-void ResetPeak()
-{
-  std::ofstream("/proc/self/clear_refs") << "5";
-}
-
 
 std::string Summary(const std::vector<double>& values)
 {
@@ -207,7 +159,7 @@ RunResult RunChain(vtkImageData* image, int tau, bool imageOutput)
   RunResult result;
   {
     // ObjectSurface alone, for its own peak.
-    const double before = StatusMiB("VmRSS:");
+    const double before = ResidentMiB();
     ResetPeak();
     vtkNew<vtkObjectSurface> surface;
     surface->SetInputData(image);
@@ -215,9 +167,9 @@ RunResult RunChain(vtkImageData* image, int tau, bool imageOutput)
     surface->SetLabelValue(1);
     surface->SetOutputType(imageOutput ? vtkObjectSurface::IMAGE : vtkObjectSurface::VOXEL_LIST);
     surface->Update();
-    result.SurfacePeakMiB = StatusMiB("VmHWM:") - before;
+    result.SurfacePeakMiB = PeakMiB() - before;
   }
-  const double before = StatusMiB("VmRSS:");
+  const double before = ResidentMiB();
   ResetPeak();
   const double cpu0 = CpuSeconds();
   const auto t0 = Clock::now();
@@ -238,7 +190,7 @@ RunResult RunChain(vtkImageData* image, int tau, bool imageOutput)
   extract->Update();
   const auto t3 = Clock::now();
   result.Cpu = CpuSeconds() - cpu0;
-  result.PeakMiB = StatusMiB("VmHWM:") - before;
+  result.PeakMiB = PeakMiB() - before;
   result.Surface = Seconds(t0, t1);
   result.BFS = Seconds(t1, t2);
   result.Extract = Seconds(t2, t3);
@@ -313,7 +265,7 @@ int main(int argc, char* argv[])
     size, double(size) * size * size / 1048576.0,
     object == "tori" ? "three fused solid tori" : "a 6 x 6 x 6 rod lattice", genus,
     imageOutput ? "image" : "voxel list", tau, runs, LoadAverage().c_str());
-  std::printf("volume made in %.2f s; resident %.0f MiB\n", Seconds(g0, Clock::now()), StatusMiB("VmRSS:"));
+  std::printf("volume made in %.2f s; resident %.0f MiB\n", Seconds(g0, Clock::now()), ResidentMiB());
   vtkSMPTools::SetBackend("STDThread");
   bool ok = true;
   for (int n : threads)

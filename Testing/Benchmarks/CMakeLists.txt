@@ -19,7 +19,7 @@ target_include_directories(DIGBenchmarkSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(DIGBenchmarkSupport PUBLIC DIGTestSupport)
 
 add_executable(BenchmarkGeodesicBFS BenchmarkGeodesicBFS.cxx)
-target_link_libraries(BenchmarkGeodesicBFS PRIVATE DIGTestSupport)
+target_link_libraries(BenchmarkGeodesicBFS PRIVATE DIGBenchmarkSupport)
 dig_add_benchmark_smoke(BenchmarkGeodesicBFS 5 32 64 32) # runs, Resolution, torus nu, nv
 
 # BenchmarkVoxelize: the DIG voxelization and whole chain against vtkVoxelModeller and, where the
@@ -42,7 +42,7 @@ dig_add_benchmark_smoke(BenchmarkVoxelize --meshes sphere-2k --resolutions 16 --
 # BenchmarkObjectSurface: a 512^3 label volume from the image to the DIGs and the genus
 # (ObjectSurface -> GeodesicBFS -> DIGExtract), 1 and 2 threads, times and memory (run by hand).
 add_executable(BenchmarkObjectSurface BenchmarkObjectSurface.cxx)
-target_link_libraries(BenchmarkObjectSurface PRIVATE DIGTestSupport)
+target_link_libraries(BenchmarkObjectSurface PRIVATE DIGBenchmarkSupport)
 dig_add_benchmark_smoke(BenchmarkObjectSurface --size 32 --runs 1 --threads 1)
 
 # BenchmarkSurfaceVoxelizers: NaiveVoxelize (plain and filter) against the CPU conservative
