@@ -19,13 +19,16 @@
 // on a loaded machine the wall time also holds time the thread waited for a core); the load
 // average is printed before and after. Everything runs on one thread except the voxelization set
 // up before it (vtkSMPTools as configured, VTK_SMP_BACKEND_IN_USE).
+#include "digBenchmarkSupport.h"
 #include "digGeodesicBFS.h"
-#include "digTestMeshes.h"
+#include "digMeshInput.h"
+#include "digNames.h"
+#include "digPipelineHelpers.h"
+#include "digTestChain.h"
 #include "digVoxelDataIO.h"
+#include "digTestMeshes.h"
 #include "digVoxelSet.h"
 #include "vtkGeodesicBFS.h"
-#include "vtkGracefulRepair.h"
-#include "vtkNaiveVoxelize.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -42,37 +45,12 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
+using namespace digbench;
 
-double Seconds(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double>(b - a).count();
-}
-
+/// Process CPU time (all threads), seconds.
 double CpuSeconds()
 {
-  return double(std::clock()) / CLOCKS_PER_SEC;
-}
-
-std::string LoadAverage()
-{
-  double load[3] = { -1, -1, -1 };
-#if defined(__linux__) || defined(__APPLE__)
-  if (getloadavg(load, 3) != 3)
-  {
-    return "n/a";
-  }
-#endif
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.2f %.2f %.2f", load[0], load[1], load[2]);
-  return buffer;
-}
-
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return ProcessUsage::Now().Cpu;
 }
 
 // The reference: textbook BFS, domain in a std::unordered_set of packed keys, distances in a
@@ -144,17 +122,11 @@ int main(int argc, char* argv[])
   const std::string loadBefore = LoadAverage();
   const auto t0 = Clock::now();
   auto torus = digtest::MakeTorus(1.0, 0.4, nu, nv);
-  vtkNew<vtkNaiveVoxelize> voxelize;
-  voxelize->SetInputData(torus);
-  voxelize->SetResolution(resolution);
-  vtkNew<vtkGracefulRepair> repair;
-  repair->SetInputConnection(voxelize->GetOutputPort());
-  repair->SetSourceData(torus);
-  repair->Update();
+  const vtkSmartPointer<vtkImageData> repaired = digtest::Repaired(torus, resolution);
   dig::VoxelSet voxels;
   double xi = 0;
   std::string error;
-  if (!dig::ReadVoxelSet(repair->GetOutput(), voxels, xi, error))
+  if (!dig::ReadVoxelSet(repaired, voxels, xi, error))
   {
     std::fprintf(stderr, "BenchmarkGeodesicBFS: %s\n", error.c_str());
     return 1;
@@ -226,7 +198,7 @@ int main(int argc, char* argv[])
   // The whole filter, for context: its time is mostly the dense image (DESIGN.md section 7).
   std::vector<double> filterTimes;
   vtkNew<vtkGeodesicBFS> filter;
-  filter->SetInputConnection(repair->GetOutputPort());
+  filter->SetInputData(repaired);
   for (int run = 0; run < runs; ++run)
   {
     filter->Modified();

@@ -2,8 +2,10 @@
 // The DIGs as the paper defines them (Lemmas 1 and 2, Theorem 2): subsets of the level sets B,
 // simple 26-paths without chords, whose piecewise projections on the functional planes are
 // 0-minimal; checked here with a Lemma 1 test of the test's own on the DIGExtract output.
-#include "digDIGTestChain.h"
+#include "digMeshInput.h"
 #include "digNames.h"
+#include "digPipelineHelpers.h"
+#include "digTestChain.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
 #include "digTestMeshes.h"
@@ -36,7 +38,7 @@ struct VoxelFacts
   double ScaleFactor = 0;
 };
 
-VoxelFacts ReadFacts(vtkImageData* image)
+VoxelFacts ReadFacts(vtkDataSet* image)
 {
   VoxelFacts facts;
   const digtest::ImageVoxelSet read = digtest::ReadVoxels(image);

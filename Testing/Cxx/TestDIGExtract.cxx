@@ -3,14 +3,16 @@
 // of known genus, the paper's figures, and what the topology table says where a genus means
 // nothing or only part of the object was analysed.
 #include "digDIGExtract.h"
-#include "digDIGTestChain.h"
+#include "digMeshInput.h"
+#include "digNames.h"
+#include "digPipelineHelpers.h"
+#include "digTestChain.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
-#include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
 
 #include <vtkAppendPolyData.h>
@@ -26,8 +28,6 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
-#include <vtkTransform.h>
-#include <vtkTransformPolyDataFilter.h>
 #include <vtkVariant.h>
 
 #include <gtest/gtest.h>
@@ -88,19 +88,7 @@ TEST(DIGExtract, PlanarSquareGivesChebyshevRingsWithoutCorners)
   // The lattice square [-10, 10]^2 at z = 0, seed at its centre. The voxels at distance d are
   // the Chebyshev ring of radius d (8d of them); by Lemma 1 its four corners are simple (their
   // neighbours on the ring are 0-adjacent), so the DIG, 0-minimal, has 8d - 4 voxels.
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(-10, -10, 0);
-  points->InsertNextPoint(10, -10, 0);
-  points->InsertNextPoint(10, 10, 0);
-  points->InsertNextPoint(-10, 10, 0);
-  vtkNew<vtkCellArray> cells;
-  const vtkIdType a[3] = { 0, 1, 2 }, b[3] = { 0, 2, 3 };
-  cells->InsertNextCell(3, a);
-  cells->InsertNextCell(3, b);
-  vtkNew<vtkPolyData> square;
-  square->SetPoints(points);
-  square->SetPolys(cells);
-  const auto voxels = Repaired(square, 0, 1.0);
+  const auto voxels = Repaired(digtest::MakeSquare(10, 0), 0, 1.0);
   const ChainRun run = Extract(voxels, { 0, 0, 0 }, 1, { 1, 2, 3, 4, 5, 6, 7, 8, 9 });
   vtkCellData* cd = run.DIGs->GetCellData();
   std::map<int, int> linesPerLevel;
@@ -313,31 +301,23 @@ TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
   std::map<std::string, std::vector<double>> results;
   for (int type : { vtkNaiveVoxelize::IMAGE, vtkNaiveVoxelize::VOXEL_LIST })
   {
-    vtkNew<vtkNaiveVoxelize> voxelize;
-    voxelize->SetInputData(mesh);
-    voxelize->SetResolution(96);
-    voxelize->SetOutputType(type);
-    vtkNew<vtkGracefulRepair> repair;
-    repair->SetInputConnection(voxelize->GetOutputPort());
-    repair->SetSourceData(mesh);
-    vtkNew<vtkGeodesicBFS> bfs;
-    bfs->SetInputConnection(repair->GetOutputPort());
-    vtkNew<vtkDIGExtract> extract;
-    extract->SetInputConnection(bfs->GetOutputPort());
-    extract->SetTau(3);
-    extract->Update();
-    EXPECT_EQ(std::string(bfs->GetOutput()->GetClassName()),
+    digtest::ChainSettings settings;
+    settings.Resolution = 96;
+    settings.OutputType = type;
+    settings.Tau = 3;
+    const ChainRun run = digtest::RunChain(mesh, settings);
+    EXPECT_EQ(std::string(run.Distances->GetClassName()),
       type == vtkNaiveVoxelize::IMAGE ? "vtkImageData" : "vtkPolyData");
-    std::vector<double>& row = results[bfs->GetOutput()->GetClassName()];
-    vtkTable* table = extract->GetTopology();
+    std::vector<double>& row = results[run.Distances->GetClassName()];
+    vtkTable* table = run.Table;
     ASSERT_EQ(table->GetNumberOfRows(), 1);
     for (const char* column : { "Genus", "PaperHandles", "SplitEvents", "MergeEvents", "NumberOfDIGs",
            "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2" })
     {
       row.push_back(table->GetValueByName(0, column).ToDouble());
     }
-    row.push_back(double(extract->GetDIGs()->GetNumberOfPoints()));
-    row.push_back(dig::GetFieldValue(bfs->GetOutput(), "LargestGeodesicDistance", -1));
+    row.push_back(double(run.DIGs->GetNumberOfPoints()));
+    row.push_back(dig::GetFieldValue(run.Distances, "LargestGeodesicDistance", -1));
     EXPECT_EQ(table->GetValueByName(0, "Genus").ToInt(), 1);
   }
   EXPECT_EQ(results["vtkImageData"], results["vtkPolyData"]);
@@ -345,17 +325,6 @@ TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, double dx, double dy, double dz)
-{
-  vtkNew<vtkTransform> shift;
-  shift->Translate(dx, dy, dz);
-  vtkNew<vtkTransformPolyDataFilter> move;
-  move->SetInputData(mesh);
-  move->SetTransform(shift);
-  move->Update();
-  return move->GetOutput();
-}
-
 vtkSmartPointer<vtkPolyData> Together(vtkPolyData* a, vtkPolyData* b)
 {
   vtkNew<vtkAppendPolyData> append;
@@ -377,7 +346,7 @@ TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
 {
   // A sphere and a torus in one mesh; the seed on the sphere. GeodesicBFS seeds the torus too
   // (SeedEveryComponent), and the DIGs of both give genus 0 + 1.
-  const auto mesh = Together(digtest::MakeSphere(), Translated(digtest::MakeTorus(), 4, 0, 0));
+  const auto mesh = Together(digtest::MakeSphere(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0));
   const auto voxels = Repaired(mesh, 96);
   const ChainRun run = Extract(voxels, FirstVoxel(voxels), 2);
   EXPECT_EQ(run.Value("Genus"), 1);
@@ -389,7 +358,7 @@ TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
   EXPECT_EQ(run.Value("HandleLoops"), 1);
   // Two tori: genus 2, one per torus.
   const auto tori =
-    Repaired(Together(digtest::MakeTorus(), Translated(digtest::MakeTorus(), 4, 0, 0)), 96);
+    Repaired(Together(digtest::MakeTorus(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0)), 96);
   const ChainRun both = Extract(tori, FirstVoxel(tori), 2);
   EXPECT_EQ(both.Value("Genus"), 2);
   EXPECT_EQ(both.Text("GenusByComponent"), "1,1");
@@ -398,7 +367,7 @@ TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
 
 TEST(DIGExtractPieces, APartAnalysedIsNeverVerified)
 {
-  const auto mesh = Together(digtest::MakeTorus(), Translated(digtest::MakeTorus(), 4, 0, 0));
+  const auto mesh = Together(digtest::MakeTorus(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0));
   const auto voxels = Repaired(mesh, 96);
   // One seed, and no seed for the other torus: the DIGs cover one torus only.
   vtkNew<vtkGeodesicBFS> bfs;
@@ -443,15 +412,12 @@ TEST(DIGExtractUnknown, NoGenusWhereItMeansNothing)
   EXPECT_EQ(none.Value("VoxelGenus"), 1);
 
   // Distances that are not 26-path lengths (6-paths): levels of non-consecutive layers touch.
-  vtkNew<vtkGeodesicBFS> bfs;
-  bfs->SetInputData(torus);
-  bfs->SetConnectivity(6);
-  vtkNew<vtkDIGExtract> extract;
-  extract->SetInputConnection(bfs->GetOutputPort());
-  extract->SetTau(1);
-  extract->Update();
-  EXPECT_EQ(extract->GetTopology()->GetValueByName(0, "Genus").ToInt(), -1);
-  EXPECT_NE(extract->GetTopology()->GetValueByName(0, "TopologyNote").ToString().find("26-path"),
+  digtest::ChainSettings sixPaths;
+  sixPaths.Tau = 1;
+  sixPaths.ConfigureBFS = [](vtkGeodesicBFS* bfs) { bfs->SetConnectivity(6); };
+  const ChainRun six = digtest::RunAnalysis(torus, sixPaths);
+  EXPECT_EQ(six.Table->GetValueByName(0, "Genus").ToInt(), -1);
+  EXPECT_NE(six.Table->GetValueByName(0, "TopologyNote").ToString().find("26-path"),
     std::string::npos);
 
   // An open sphere (a cap cut off) and a non-manifold mesh (a fin on a sphere's edge).
