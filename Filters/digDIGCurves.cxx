@@ -453,7 +453,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
   const std::size_t m = local.Global.size();
   local.Adjacent.resize(m);
   local.Naive.resize(m);
-  const auto offsets = this->Index.NeighbourOffsets(26);
+  const auto offsets = this->Index.NeighborOffsets(26);
   const std::vector<std::int64_t>& linear = this->Index.GetLinearPositions();
   for (std::size_t v = 0; v < m; ++v)
   {

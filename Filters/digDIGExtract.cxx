@@ -19,7 +19,7 @@ struct Neighborhood
 {
   std::vector<std::int64_t> Linear;
   explicit Neighborhood(const VoxelIndex& index)
-    : Linear(index.NeighbourOffsets(26))
+    : Linear(index.NeighborOffsets(26))
   {
   }
 };

@@ -109,7 +109,7 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
 
   // Breadth first from the upper voxel to the lower one; `previous` (per list position, -1
   // when unvisited) is reset on the visited voxels before returning.
-  const auto offsets = index.NeighbourOffsets(26);
+  const auto offsets = index.NeighborOffsets(26);
   const std::vector<std::int64_t>& linear = index.GetLinearPositions();
   std::vector<std::int64_t> visited{ e.UpperVoxel };
   previous[std::size_t(e.UpperVoxel)] = std::int32_t(e.UpperVoxel);
@@ -175,7 +175,7 @@ void BuildTauOneGraph(const VoxelIndex& index, const std::vector<VoxelKey>& keys
 void HandleLoopFinder::MarkTube(const VoxelIndex& index, const std::vector<std::int64_t>& loop,
   std::vector<std::uint8_t>& removed)
 {
-  const auto offsets = index.NeighbourOffsets(26);
+  const auto offsets = index.NeighborOffsets(26);
   const std::vector<std::int64_t>& linear = index.GetLinearPositions();
   for (std::int64_t v : loop)
   {

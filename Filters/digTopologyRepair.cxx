@@ -1174,7 +1174,7 @@ private:
     std::sort(kept.begin(), kept.end(), [this](std::int64_t a, std::int64_t b) {
       return this->Candidates[std::size_t(a)].Key < this->Candidates[std::size_t(b)].Key;
     });
-    const auto offsets = NeighbourhoodOffsets(26);
+    const auto offsets = NeighborhoodOffsets(26);
     added.Reserve(kept.size());
     for (std::int64_t i : kept)
     {

@@ -56,14 +56,9 @@ std::size_t VoxelSet::CountLabel(std::uint8_t label) const
   return std::size_t(std::count(this->Labels.begin(), this->Labels.end(), label));
 }
 
-VoxelSet VoxelSet::Select(bool naiveOnly) const
+VoxelSet VoxelSet::NaiveVoxels() const
 {
   VoxelSet result;
-  if (!naiveOnly)
-  {
-    result = *this;
-    return result;
-  }
   result.Reserve(this->Size());
   for (std::size_t i = 0; i < this->Size(); ++i)
   {
@@ -126,17 +121,17 @@ void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
   }
 }
 
-std::vector<std::int64_t> VoxelIndex::NeighbourOffsets(int connectivity) const
+std::vector<std::int64_t> VoxelIndex::NeighborOffsets(int connectivity) const
 {
   std::vector<std::int64_t> result;
-  for (const auto& d : NeighbourhoodOffsets(connectivity))
+  for (const auto& d : NeighborhoodOffsets(connectivity))
   {
     result.push_back((std::int64_t(d[2]) * this->Dimensions[1] + d[1]) * this->Dimensions[0] + d[0]);
   }
   return result;
 }
 
-std::vector<std::array<int, 3>> NeighbourhoodOffsets(int connectivity)
+std::vector<std::array<int, 3>> NeighborhoodOffsets(int connectivity)
 {
   std::vector<std::array<int, 3>> result;
   if (connectivity != 6 && connectivity != 18 && connectivity != 26)

@@ -116,13 +116,13 @@ public:
   /// Number of voxels with the given label.
   std::size_t CountLabel(std::uint8_t label) const;
 
-  /// The voxels labelled NaiveLabel when `naiveOnly`, otherwise a copy of the whole set.
-  VoxelSet Select(bool naiveOnly) const;
+  /// The voxels labelled NaiveLabel, with their attributes, in key order.
+  VoxelSet NaiveVoxels() const;
 };
 
 /**
  * Bit-mask membership and rank over the bounding box of a VoxelSet, grown by a margin so that
- * every 26-neighbour of a member has a valid linear position (no bounds checks in hot loops).
+ * every 26-neighbor of a member has a valid linear position (no bounds checks in hot loops).
  */
 class DIGFILTERS_EXPORT VoxelIndex
 {
@@ -159,7 +159,7 @@ public:
     return std::int64_t(this->Ranks[std::size_t(linear >> 6)]) +
       __builtin_popcountll(word & (bit - 1));
   }
-  /// Presence of the cells linear, linear + 1, linear + 2 (bits 0, 1, 2: three neighbours along
+  /// Presence of the cells linear, linear + 1, linear + 2 (bits 0, 1, 2: three neighbors along
   /// x) in one look-up and no branch (Bits has a spare last word, so reads may pass the box).
   unsigned Window3(std::int64_t linear) const { return ThreeBitsAt(this->Bits.data(), linear); }
   /// How many members precede the cell `linear`: its list position when it is a member. The
@@ -177,8 +177,8 @@ public:
   }
   /// Linear position of every list entry, in list order.
   const std::vector<std::int64_t>& GetLinearPositions() const { return this->Positions; }
-  /// The linear offsets of the 26 (or 18, 6) neighbours, in a fixed order.
-  std::vector<std::int64_t> NeighbourOffsets(int connectivity) const;
+  /// The linear offsets of the 26 (or 18, 6) neighbors, in a fixed order.
+  std::vector<std::int64_t> NeighborOffsets(int connectivity) const;
 
   std::array<std::int32_t, 3> Origin{ { 0, 0, 0 } };
   std::array<std::int64_t, 3> Dimensions{ { 0, 0, 0 } };
@@ -190,9 +190,9 @@ private:
   std::vector<std::int64_t> Positions;
 };
 
-/// The lattice offsets of the 6-, 18- or 26-neighbourhood (faces first, then edges, then
+/// The lattice offsets of the 6-, 18- or 26-neighborhood (faces first, then edges, then
 /// corners), or an empty list for any other connectivity.
-DIGFILTERS_EXPORT std::vector<std::array<int, 3>> NeighbourhoodOffsets(int connectivity);
+DIGFILTERS_EXPORT std::vector<std::array<int, 3>> NeighborhoodOffsets(int connectivity);
 
 } // namespace dig
 

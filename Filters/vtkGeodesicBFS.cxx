@@ -144,7 +144,7 @@ bool vtkGeodesicBFS::ReadDomain(vtkDataSet* image, dig::VoxelSet& domain, double
     vtkErrorMacro("GeodesicBFS: " << error << ".");
     return false;
   }
-  domain = all.Select(this->Domain == vtkVoxelTopology::NAIVE_ONLY);
+  domain = this->Domain == vtkVoxelTopology::NAIVE_ONLY ? all.NaiveVoxels() : all;
   if (domain.Empty())
   {
     vtkErrorMacro("GeodesicBFS: the input has no voxels in the domain.");

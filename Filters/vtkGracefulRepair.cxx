@@ -144,7 +144,7 @@ int vtkGracefulRepair::RequestData(
     vtkWarningMacro("GracefulRepair: aborted.");
     return 1;
   }
-  if (!named && recomputedNaive.Keys != naive.Select(true).Keys)
+  if (!named && recomputedNaive.Keys != naive.NaiveVoxels().Keys)
   {
     vtkErrorMacro("GracefulRepair: the image and the Source mesh do not belong together: at the "
                   "image's scale factor "

@@ -55,7 +55,7 @@ int vtkVoxelTopology::RequestData(
     return 1;
   }
   this->UpdateProgress(0.2);
-  const dig::VoxelSet selected = voxels.Select(this->Domain == NAIVE_ONLY);
+  const dig::VoxelSet selected = this->Domain == NAIVE_ONLY ? voxels.NaiveVoxels() : voxels;
   const dig::VoxelTopologyResult result = dig::VoxelTopology().Compute(selected);
   dig::AppendTopologyRow(output, result);
   // Beside it, the topology of the mesh the voxels came from, where the input carries it.

@@ -60,7 +60,7 @@ long long PersistentMaxima(
     [&](std::size_t a, std::size_t b) { return distances[a] > distances[b]; });
   dig::VoxelIndex index;
   index.Build(set.Keys);
-  const auto offsets = index.NeighbourOffsets(26);
+  const auto offsets = index.NeighborOffsets(26);
   const auto& linear = index.GetLinearPositions();
   dig::DisjointSets sets(n);
   std::vector<int> birth(n, 0); // per root: the largest distance of its component

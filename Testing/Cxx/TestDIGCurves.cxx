@@ -462,7 +462,7 @@ TEST(DIGCurves, IcosahedronFigure4DIGsAreSimpleClosedAndZeroMinimal)
         continue; // the far side: caps, not circles
       }
       EXPECT_TRUE(walk.Closed) << where << ": not a closed curve";
-      // Each voxel has exactly two DIG neighbours, its walk neighbours (CheckWalk: no chord).
+      // Each voxel has exactly two DIG neighbors, its walk neighbors (CheckWalk: no chord).
       for (const Voxel& v : simple)
       {
         const auto it = std::find(walk.Voxels.begin(), walk.Voxels.end(), v);

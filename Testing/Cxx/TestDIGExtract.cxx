@@ -87,7 +87,7 @@ TEST(DIGExtract, PlanarSquareGivesChebyshevRingsWithoutCorners)
 {
   // The lattice square [-10, 10]^2 at z = 0, seed at its centre. The voxels at distance d are
   // the Chebyshev ring of radius d (8d of them); by Lemma 1 its four corners are simple (their
-  // neighbours on the ring are 0-adjacent), so the DIG, 0-minimal, has 8d - 4 voxels.
+  // neighbors on the ring are 0-adjacent), so the DIG, 0-minimal, has 8d - 4 voxels.
   const auto voxels = Repaired(digtest::MakeSquare(10, 0), 0, 1.0);
   const ChainRun run = Extract(voxels, { 0, 0, 0 }, 1, { 1, 2, 3, 4, 5, 6, 7, 8, 9 });
   vtkCellData* cd = run.DIGs->GetCellData();

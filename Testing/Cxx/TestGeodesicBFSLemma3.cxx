@@ -188,7 +188,7 @@ TEST(GeodesicBFSLemma3, TiltedPlanarPatchesMeasured)
       ASSERT_TRUE(dig::NaiveVoxelizer().Execute(soup, sets[0]));
       ASSERT_TRUE(dig::GracefulRepairer().Execute(soup, sets[1], statistics));
       ASSERT_FALSE(sets[0].Empty());
-      ASSERT_EQ(sets[1].Select(true).Keys, sets[0].Keys);
+      ASSERT_EQ(sets[1].NaiveVoxels().Keys, sets[0].Keys);
       // Seeds: the naive voxels over the columns nearest four points of the quad.
       std::vector<dig::VoxelKey> seedKeys;
       {

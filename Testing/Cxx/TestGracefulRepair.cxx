@@ -112,7 +112,7 @@ TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
         EXPECT_EQ(repaired.B1, 2 * known.Genus);
         EXPECT_EQ(repaired.Genus, known.Genus);
         // The repair keeps every naive voxel and adds Steiner voxels only.
-        EXPECT_EQ(chain.RepairedVoxels.Select(true).Keys, chain.NaiveVoxels.Keys);
+        EXPECT_EQ(chain.RepairedVoxels.NaiveVoxels().Keys, chain.NaiveVoxels.Keys);
         EXPECT_EQ(dig::GetFieldValue(chain.Repaired, "NumberOfJumpSteinerVoxels", -1),
           double(chain.RepairedVoxels.CountLabel(dig::SteinerLabel)));
         EXPECT_EQ(dig::GetFieldValue(chain.Repaired, "NumberOfTopologySteinerVoxels", -1),
@@ -284,7 +284,7 @@ TEST(GracefulRepair, SteinerVoxelsStayInTheirBands)
   }
 }
 
-TEST(GracefulRepair, DiagonalNeighboursInsideATriangleAreJoined)
+TEST(GracefulRepair, DiagonalNeighborsInsideATriangleAreJoined)
 {
   for (const auto& known : digtest::KnownGenusMeshes())
   {
@@ -325,7 +325,7 @@ TEST(GracefulRepair, DiagonalNeighboursInsideATriangleAreJoined)
               continue;
             }
             // A jump: the voxel the rule picks joins p and q in the output. It is a Steiner
-            // voxel unless a neighbouring triangle has a naive voxel at that very place.
+            // voxel unless a neighboring triangle has a naive voxel at that very place.
             bool found = false;
             std::array<std::int64_t, 3> picked{};
             dig::GracefulRepairer::ForEachJump(triangle, scratch,

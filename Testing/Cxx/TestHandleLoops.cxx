@@ -57,7 +57,7 @@ bool Adjacent26(const Voxel& a, const Voxel& b)
   return d == 1;
 }
 
-/// The keys of `set` without the voxels of `loops` and their 26-neighbours.
+/// The keys of `set` without the voxels of `loops` and their 26-neighbors.
 std::vector<dig::VoxelKey> WithoutTubes(
   const dig::VoxelSet& set, const std::vector<std::vector<Voxel>>& loops)
 {

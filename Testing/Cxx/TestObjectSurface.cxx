@@ -259,7 +259,7 @@ TEST(ObjectSurface, TheFailuresSayWhy)
   }
 }
 
-/// Brute force: 6-components of the interior of `object` (its voxels whose 6 neighbours are in it).
+/// Brute force: 6-components of the interior of `object` (its voxels whose 6 neighbors are in it).
 long long InteriorComponents(const std::vector<LatticePoint>& object)
 {
   const std::vector<LatticePoint> surface = digtest::BruteForceSurface(object);
@@ -506,7 +506,7 @@ TEST(ObjectSurface, PointAndCellArraysAreSelected)
   }
 }
 
-/// Brute-force resampling of a label volume of spacing `s` to spacing h: nearest neighbour
+/// Brute-force resampling of a label volume of spacing `s` to spacing h: nearest neighbor
 /// (half-way rounds up) from the first sample on.
 LabelVolume NearestResample(const LabelVolume& in, const std::array<double, 3>& s, double h)
 {
@@ -540,7 +540,7 @@ public:
   std::string Text;
 };
 
-TEST(ObjectSurface, AnisotropicLabelsAreResampledByNearestNeighbour)
+TEST(ObjectSurface, AnisotropicLabelsAreResampledByNearestNeighbor)
 {
   const LabelVolume volume = digtest::SolidTorus(7.0, 3.0);
   const std::array<double, 3> spacing = { { 0.62, 0.62, 1.33 } };
@@ -557,7 +557,7 @@ TEST(ObjectSurface, AnisotropicLabelsAreResampledByNearestNeighbour)
   EXPECT_EQ(Value(run.Table(), "SolidB1"), oracle.SolidTopology.B1);
   Print("resampled torus", run.Table());
   EXPECT_EQ(Value(run.Table(), "Genus"), 1);
-  // Nearest neighbour leaves sharp ridges (8 voxels here) whose topology is the solid's: the
+  // Nearest neighbor leaves sharp ridges (8 voxels here) whose topology is the solid's: the
   // note names them, the genus stands.
   EXPECT_EQ(Value(run.Table(), "ThinVoxels"), (long long)oracle.ThinVoxels);
   EXPECT_GT(oracle.ThinVoxels, 0u);

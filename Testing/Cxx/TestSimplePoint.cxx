@@ -2,8 +2,8 @@
 // dig::IsSimpleVoxel against two independent oracles:
 // - Kong's characterization: p is simple in X exactly when the intersection of p's closed cube
 //   with the union of the closed cubes of X's other voxels is non-empty and contractible. That
-//   intersection is a subcomplex A of the cube's boundary (a face per 6-neighbour, an edge per
-//   18-neighbour, a corner per 26-neighbour, with their closures); a subcomplex of the 2-sphere
+//   intersection is a subcomplex A of the cube's boundary (a face per 6-neighbor, an edge per
+//   18-neighbor, a corner per 26-neighbor, with their closures); a subcomplex of the 2-sphere
 //   is contractible when it is non-empty, connected, not the whole sphere, and its complement
 //   is connected.
 // - Global Betti numbers: removing a simple voxel changes none of chi, B0, B1, B2
@@ -54,7 +54,7 @@ bool KongSimple(std::uint32_t mask)
   static const CubeBoundary boundary;
   const auto& cells = boundary.Cells;
   const std::size_t n = cells.size();
-  // A: the closure of the cell shared with every present neighbour (the cell of offset d is d).
+  // A: the closure of the cell shared with every present neighbor (the cell of offset d is d).
   std::vector<bool> inA(n, false);
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -121,7 +121,7 @@ dig::VoxelTopologyResult TopologyOf(const std::vector<std::array<int, 3>>& voxel
 }
 } // namespace
 
-TEST(SimplePoint, HandWorkedNeighbourhoods)
+TEST(SimplePoint, HandWorkedNeighborhoods)
 {
   const std::uint32_t centre = 1u << dig::NeighborhoodCentreBit;
   // Isolated voxel: removing it loses a component.
@@ -155,14 +155,14 @@ TEST(SimplePoint, HandWorkedNeighbourhoods)
 
 TEST(SimplePoint, EqualsKongsCharacterization)
 {
-  // Every mask of a structured family (the centre's 6-, 18- and 26-neighbours in all
-  // combinations of the 6 face neighbours with random rest) and a million random masks.
+  // Every mask of a structured family (the centre's 6-, 18- and 26-neighbors in all
+  // combinations of the 6 face neighbors with random rest) and a million random masks.
   std::mt19937 random(20261215);
   std::size_t simple = 0, checked = 0;
   for (int i = 0; i < 1000000; ++i)
   {
     std::uint32_t mask = random() & ((1u << 27) - 1);
-    // Vary the density so that sparse and dense neighbourhoods are both common.
+    // Vary the density so that sparse and dense neighborhoods are both common.
     const int density = i % 4;
     if (density == 1)
     {
@@ -182,7 +182,7 @@ TEST(SimplePoint, EqualsKongsCharacterization)
     simple += fast;
     ++checked;
   }
-  std::printf("%zu of %zu random neighbourhoods simple\n", simple, checked);
+  std::printf("%zu of %zu random neighborhoods simple\n", simple, checked);
   EXPECT_GT(simple, checked / 50);
   EXPECT_LT(simple, checked - checked / 50);
 }

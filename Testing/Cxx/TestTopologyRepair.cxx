@@ -79,7 +79,7 @@ TEST(TopologyRepair, SharedCasesHaveTheirMeshTopology)
     EXPECT_EQ(brute.B0, 1);
     EXPECT_EQ(brute.ComplementComponents, 2);
     // Every naive voxel stays.
-    EXPECT_EQ(r.Voxels.Select(true).Keys, r.Naive.Keys);
+    EXPECT_EQ(r.Voxels.NaiveVoxels().Keys, r.Naive.Keys);
   }
 }
 

@@ -58,7 +58,7 @@ std::vector<Point> Block(Point lo, Point hi)
   return points;
 }
 
-/// The voxels of `solid` that have a 26-neighbour outside it: hollowing a solid leaves a shell
+/// The voxels of `solid` that have a 26-neighbor outside it: hollowing a solid leaves a shell
 /// around a cavity of the solid's shape.
 std::vector<Point> Hollow(const std::vector<Point>& solid)
 {

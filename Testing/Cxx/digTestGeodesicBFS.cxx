@@ -27,7 +27,7 @@ namespace digtest
 
 namespace
 {
-bool IsNeighbourStep(int dx, int dy, int dz, int connectivity)
+bool IsNeighborStep(int dx, int dy, int dz, int connectivity)
 {
   const int nonZero = (dx != 0) + (dy != 0) + (dz != 0);
   if (nonZero == 0)
@@ -46,7 +46,7 @@ bool IsNeighbourStep(int dx, int dy, int dz, int connectivity)
 }
 } // namespace
 
-std::vector<Coord> Neighbours(const Coord& c, int connectivity)
+std::vector<Coord> Neighbors(const Coord& c, int connectivity)
 {
   std::vector<Coord> result;
   for (int dz = -1; dz <= 1; ++dz)
@@ -55,7 +55,7 @@ std::vector<Coord> Neighbours(const Coord& c, int connectivity)
     {
       for (int dx = -1; dx <= 1; ++dx)
       {
-        if (IsNeighbourStep(dx, dy, dz, connectivity))
+        if (IsNeighborStep(dx, dy, dz, connectivity))
         {
           result.push_back({ c[0] + dx, c[1] + dy, c[2] + dz });
         }
@@ -87,7 +87,7 @@ DistanceMap ReferenceBFS(
     {
       continue;
     }
-    for (const Coord& n : Neighbours(c, connectivity))
+    for (const Coord& n : Neighbors(c, connectivity))
     {
       if (domain.count(n) && !distance.count(n))
       {
@@ -237,7 +237,7 @@ void ExpectBFSInvariants(vtkImageData* output, const ImageVoxels& voxels,
     }
     zeros += d == 0;
     bool hasParent = d == 0;
-    for (const Coord& n : Neighbours(c, connectivity))
+    for (const Coord& n : Neighbors(c, connectivity))
     {
       if (!domain.count(n))
       {
@@ -246,23 +246,23 @@ void ExpectBFSInvariants(vtkImageData* output, const ImageVoxels& voxels,
       const int e = at(n);
       if (e < 0)
       {
-        // Only a cut-off search leaves a domain neighbour of a reached voxel unreached.
+        // Only a cut-off search leaves a domain neighbor of a reached voxel unreached.
         if (complete && failures++ < 5)
         {
-          ADD_FAILURE() << "reached voxel with an unreached domain neighbour";
+          ADD_FAILURE() << "reached voxel with an unreached domain neighbor";
         }
         continue;
       }
       if (std::abs(e - d) > 1 && failures++ < 5)
       {
-        ADD_FAILURE() << "neighbours at distances " << d << " and " << e;
+        ADD_FAILURE() << "neighbors at distances " << d << " and " << e;
       }
       hasParent = hasParent || e == d - 1;
     }
     if (!hasParent && failures++ < 5)
     {
       ADD_FAILURE() << "voxel (" << c[0] << ", " << c[1] << ", " << c[2] << ") at distance " << d
-                    << " has no neighbour at " << d - 1;
+                    << " has no neighbor at " << d - 1;
     }
   }
   EXPECT_EQ(failures, 0u);

@@ -31,12 +31,12 @@ using Coord = std::array<int, 3>;
 using DistanceMap = std::map<Coord, int>;
 
 // ---------------------------------------------------------------------------------------------
-// The reference: a textbook BFS over a std::set of lattice coordinates. Its neighbourhood is
-// written out here (not dig::NeighbourhoodOffsets) so that it shares nothing with the code under
+// The reference: a textbook BFS over a std::set of lattice coordinates. Its neighborhood is
+// written out here (not dig::NeighborhoodOffsets) so that it shares nothing with the code under
 // test.
 
-/// The 6-, 18- or 26-neighbours of `c`.
-std::vector<Coord> Neighbours(const Coord& c, int connectivity);
+/// The 6-, 18- or 26-neighbors of `c`.
+std::vector<Coord> Neighbors(const Coord& c, int connectivity);
 
 /// Distances from `seeds` over `domain` (the seeds outside it are ignored); the voxels beyond
 /// `cutOff` (when non-negative) are not reached.

@@ -371,7 +371,7 @@ vtkSmartPointer<vtkPolyData> MakeMultiTorus(int genus, int samples)
     throw std::invalid_argument("MakeMultiTorus: need genus >= 1 and samples >= 16");
   }
   // Each torus spans [-1, 1] in x and y and [-0.3, 0.3] in z; a pitch of 1.8 overlaps
-  // neighbours' tubes in one lens-shaped region, so the union is a row of g handles.
+  // neighbors' tubes in one lens-shaped region, so the union is a row of g handles.
   const double R = 0.7, r = 0.3, pitch = 1.8;
   const double halfRow = 0.5 * (genus - 1) * pitch;
   const double halfX = halfRow + R + r, halfY = R + r, halfZ = r;
@@ -478,11 +478,11 @@ vtkSmartPointer<vtkPolyData> MakeIcosahedron()
     points->InsertNextPoint(p.data());
   }
 
-  // The faces are the triples of mutually nearest neighbours (edge 2 before scaling; the next
+  // The faces are the triples of mutually nearest neighbors (edge 2 before scaling; the next
   // distance is 2 phi). Convex and centred: a face faces outward when its normal meets its centre.
   auto adjacent = [&](int i, int j) {
     const Vec3 d = Sub(corners[i].data(), corners[j].data());
-    return Dot(d, d) < 6.0 * scale * scale; // 4 for neighbours, 4 phi^2 ~ 10.5 otherwise
+    return Dot(d, d) < 6.0 * scale * scale; // 4 for neighbors, 4 phi^2 ~ 10.5 otherwise
   };
   vtkNew<vtkCellArray> faces;
   for (int i = 0; i < 12; ++i)
@@ -833,9 +833,9 @@ vtkSmartPointer<vtkPolyData> MakeBlockShape(unsigned seed, int n, int blocks)
       {
         for (int side = 0; side < 2; ++side)
         {
-          std::array<int, 3> neighbour = b;
-          neighbour[axis] += side ? 1 : -1;
-          if (at(neighbour[0], neighbour[1], neighbour[2]))
+          std::array<int, 3> neighbor = b;
+          neighbor[axis] += side ? 1 : -1;
+          if (at(neighbor[0], neighbor[1], neighbor[2]))
           {
             continue;
           }

@@ -45,7 +45,7 @@ double ConvexInradius(vtkPolyData* mesh);
 vtkSmartPointer<vtkPolyData> MakeGroovedBox(
   double angleDegrees, double width, double length, double height, double depth);
 /// A CAD-like solid: a union of unit cubes on an n^3 grid, grown at random from the centre by
-/// `blocks` face-neighbours (seed), whose boundary is a 2-manifold (configurations where two
+/// `blocks` face-neighbors (seed), whose boundary is a 2-manifold (configurations where two
 /// cubes meet only at an edge or a corner are rejected and regrown). Its genus follows from
 /// the growth; every wall, gap and hole is at least one unit wide.
 vtkSmartPointer<vtkPolyData> MakeBlockShape(unsigned seed, int n, int blocks);

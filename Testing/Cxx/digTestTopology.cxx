@@ -40,7 +40,7 @@ ElementCounts BruteForceElements(const std::vector<LatticePoint>& points)
 
 long long BruteForceComponents(const std::vector<LatticePoint>& points, int connectivity)
 {
-  // Neighbours: offsets with at most 1 (6), 2 (18) or 3 (26) non-zero coordinates.
+  // Neighbors: offsets with at most 1 (6), 2 (18) or 3 (26) non-zero coordinates.
   const int reach = connectivity == 6 ? 1 : connectivity == 18 ? 2 : 3;
   std::set<LatticePoint> unvisited(points.begin(), points.end());
   long long components = 0;

@@ -42,7 +42,7 @@ BruteForceTopologyResult BruteForceTopology(const std::vector<LatticePoint>& poi
 std::vector<LatticePoint> PointsOf(const dig::VoxelSet& voxels);
 
 /// The inner boundary of the digital ball of `radius` about the origin (the voxels inside with a
-/// 6-neighbour outside): a closed separating shell of genus 0, in key order (naive voxels).
+/// 6-neighbor outside): a closed separating shell of genus 0, in key order (naive voxels).
 dig::VoxelSet BallShell(int radius);
 
 } // namespace digtest

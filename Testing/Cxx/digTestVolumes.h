@@ -65,10 +65,10 @@ constexpr const char* LabelsVolumeFile = "labels.vti";
 vtkSmartPointer<vtkImageData> ToImage(const LabelVolume& volume, const std::array<double, 3>& spacing,
   const std::array<double, 3>& origin, bool cellData = false, const char* name = "Labels");
 
-/// Brute force: the voxels of `object` with a 6-neighbour outside it (sorted).
+/// Brute force: the voxels of `object` with a 6-neighbor outside it (sorted).
 std::vector<LatticePoint> BruteForceSurface(const std::vector<LatticePoint>& object);
-/// Brute force: surface voxels none of whose 26 neighbours is an interior voxel (an object voxel
-/// whose 6 neighbours are in the object).
+/// Brute force: surface voxels none of whose 26 neighbors is an interior voxel (an object voxel
+/// whose 6 neighbors are in the object).
 std::size_t BruteForceThinVoxels(const std::vector<LatticePoint>& object);
 /// Brute force: 2 x 2 squares with two diagonal voxels of one kind and two of the other, and
 /// 2 x 2 x 2 blocks with exactly two opposite-corner voxels of one kind: the configurations
