@@ -12,7 +12,7 @@
 // - its set-up alone (Execute with MaximumDistance 0: every allocation and initialisation, no
 //   search), and the search alone = Execute - set-up: the voxels settled per second of the
 //   BFS proper;
-// - the first Execute of the process (its result memory may be fresh: DESIGN.md section 7);
+// - the first Execute of the process (its result memory may be fresh: Documentation/Design.md section 9);
 // - the hash-set reference BFS, and vtkGeodesicBFS (the whole filter on the repaired image:
 //   reading the voxels from the image, the index, the BFS and the output array) for context.
 // Voxels per second are given per wall second and per CPU second (the CPU time of the process:
@@ -195,7 +195,7 @@ int main(int argc, char* argv[])
     hashTimes.push_back(Seconds(c, d));
   }
 
-  // The whole filter, for context: its time is mostly the dense image (DESIGN.md section 7).
+  // The whole filter, for context: its time is mostly the dense image (Documentation/Design.md section 9).
   std::vector<double> filterTimes;
   vtkNew<vtkGeodesicBFS> filter;
   filter->SetInputData(repaired);

@@ -504,7 +504,7 @@ std::string NotesText(const std::vector<CaseResult>& cases)
     << "- Chain CPU s: process CPU time (all threads) of a warm run; wall time well above it "
        "means waiting (the machine is shared). Page faults: minor faults of a warm run, in MiB "
        "of 4 KiB pages, i.e. memory touched for the first time (slow on these machines: "
-       "DESIGN.md section 7).\n"
+       "Documentation/Design.md section 9).\n"
     << "- Result: genus read by DIGExtract from the level graph / genus of the voxel set "
        "(VoxelTopology), and the number of levels and DIGs.\n";
   return s.str();

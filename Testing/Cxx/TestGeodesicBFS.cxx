@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GeodesicBFS: d_g equals a brute-force BFS written here (std::set of coordinates, std::queue,
 // no VoxelIndex) on random voxel sets, thin shells and voxelized meshes for 6-, 18- and
-// 26-connectivity, with progress reports and abort; the BFS invariants of DESIGN.md section 4
+// 26-connectivity, with progress reports and abort; the BFS invariants of Documentation/Design.md section 6
 // hold; Lemma 3 of the paper (d_g = d_inf of the projections on an axis-aligned square, and how
 // far tilted planar patches are from it); and the filter's seeds, domain, cut-off, field data
 // and errors.

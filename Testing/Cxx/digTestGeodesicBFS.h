@@ -75,7 +75,7 @@ vtkSmartPointer<vtkImageData> RunBFS(vtkImageData* image,
 void ExpectMatchesReference(vtkImageData* output, const ImageVoxels& voxels,
   const std::set<Coord>& domain, const DistanceMap& reference, const std::string& what);
 
-/// The BFS invariants (DESIGN.md section 4) on an output, checked on the voxels alone.
+/// The BFS invariants (Documentation/Design.md section 6) on an output, checked on the voxels alone.
 void ExpectBFSInvariants(vtkImageData* output, const ImageVoxels& voxels,
   const std::set<Coord>& domain, int connectivity, bool complete, const std::string& what);
 
