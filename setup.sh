@@ -18,8 +18,9 @@ source_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build_dir="${DIG_BUILD_DIR:-$source_dir/build}"
 
 # ParaView 5.11's SDK and what find_package(ParaView) needs beyond paraview-dev's own
-# dependencies (Documentation/Design.md section 11), the test tools, OpenVDB (the surface-voxelizer
-# benchmark's nearest outside alternative), and Xvfb for the GUI test.
+# dependencies (Documentation/Design.md section 11), the test tools (clang-format for
+# TestFormatting), OpenVDB (the surface-voxelizer benchmark's nearest outside alternative),
+# and Xvfb for the GUI test.
 packages=(
   build-essential cmake ninja-build pkg-config
   paraview paraview-dev python3-paraview
@@ -29,7 +30,7 @@ packages=(
   libgl2ps-dev libgdal-dev libfreetype-dev libavcodec-dev libavformat-dev libswscale-dev
   libavutil-dev libeigen3-dev libexpat1-dev libboost-dev mpi-default-dev python3-mpi4py
   libdouble-conversion-dev libx11-dev libgl-dev libpython3-dev
-  libgtest-dev ccache
+  libgtest-dev ccache clang-format
   libopenvdb-dev
   xvfb xauth
 )

@@ -71,10 +71,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <cstring>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <set>
 #include <string>
 #include <sys/stat.h>
@@ -319,8 +319,8 @@ void CheckOptionCombinations(const Options& options, const std::set<std::string>
   {
     if (seen.count(option) && !volume)
     {
-      throw UsageError{ std::string(option) + " selects the object of a volume; " +
-        options.Input + " is a mesh" };
+      throw UsageError{ std::string(option) + " selects the object of a volume; " + options.Input +
+        " is a mesh" };
     }
   }
   if (volume)
@@ -329,8 +329,9 @@ void CheckOptionCombinations(const Options& options, const std::set<std::string>
     {
       if (seen.count(option))
       {
-        throw UsageError{ std::string(option) + " sizes a mesh's lattice; a volume's is its own "
-                                                "(--target-spacing resamples it)" };
+        throw UsageError{ std::string(option) +
+          " sizes a mesh's lattice; a volume's is its own "
+          "(--target-spacing resamples it)" };
       }
     }
   }
@@ -369,8 +370,7 @@ Options ParseOptions(int argc, char* argv[])
         throw UsageError{ arg + " is given twice" };
       }
     }
-    auto value = [&]() -> std::string
-    {
+    auto value = [&]() -> std::string {
       if (i + 1 >= argc)
       {
         throw UsageError{ arg + " needs a value" };
@@ -386,7 +386,8 @@ Options ParseOptions(int argc, char* argv[])
 /// The filters' messages speak of their properties; dig's users set options.
 std::string InDigTerms(std::string message)
 {
-  const std::pair<const char*, const char*> terms[] = { { "SizingMode Automatic", "--resolution auto" },
+  const std::pair<const char*, const char*> terms[] = { { "SizingMode Automatic",
+                                                          "--resolution auto" },
     { "MaximumResolution", "--maximum-resolution" }, { "MemoryLimit", "--memory-limit" },
     { "ScaleFactor", "--scale-factor" }, { "Resolution", "--resolution" },
     { "Padding", "--padding" }, { "Tau", "--tau" }, { "(OutputType)", "(--voxel-list)" },
@@ -587,7 +588,10 @@ struct RunReport
     this->Progress->SetCallback(OnProgress);
     this->Progress->SetClientData(&this->Line);
   }
-  void Watch(vtkObject* algorithm) { algorithm->AddObserver(vtkCommand::ProgressEvent, this->Progress); }
+  void Watch(vtkObject* algorithm)
+  {
+    algorithm->AddObserver(vtkCommand::ProgressEvent, this->Progress);
+  }
 };
 
 /// The mesh, or the reader of the volume, that the chain starts from.
@@ -721,8 +725,7 @@ void PrintSummary(const Options& options, const ChainInput& input, const dig::Ch
 {
   vtkDataSet* voxels = chain.Voxels();
   vtkFieldData* fd = voxels->GetFieldData();
-  auto field = [fd](const char* name)
-  {
+  auto field = [fd](const char* name) {
     vtkAbstractArray* a = fd->GetAbstractArray(name);
     return a ? a->GetVariantValue(0).ToString() : std::string("?");
   };
@@ -758,8 +761,8 @@ void PrintSummary(const Options& options, const ChainInput& input, const dig::Ch
     {
       for (vtkIdType t = 0; t < trail->GetNumberOfTuples(); ++t)
       {
-        std::printf(" %d%s", int(trail->GetComponent(t, 0)),
-          trail->GetComponent(t, 1) == 1 ? "+" : "-");
+        std::printf(
+          " %d%s", int(trail->GetComponent(t, 0)), trail->GetComponent(t, 1) == 1 ? "+" : "-");
       }
     }
     std::printf(" (+ keeps the topology)\n");

@@ -205,8 +205,8 @@ void CompareWithInput(
     if (!TableNumber(objectSurface, names::Genus, surfaceGenus) || surfaceGenus < 0)
     {
       const std::string why = TableText(objectSurface, "GenusNote");
-      findings.Unknowns.push_back("the object's surface voxels give no genus" +
-        (why.empty() ? std::string() : ": " + why));
+      findings.Unknowns.push_back(
+        "the object's surface voxels give no genus" + (why.empty() ? std::string() : ": " + why));
     }
   }
   else if (GetMeshTopologyFields(voxels, mesh))
@@ -224,7 +224,8 @@ void CompareWithInput(
       VoxelTopologyResult voxelTopology;
       long long b0, b1, b2, chi;
       if (TableNumber(topology, names::B0, b0) && TableNumber(topology, names::B1, b1) &&
-        TableNumber(topology, names::B2, b2) && TableNumber(topology, names::EulerCharacteristic, chi))
+        TableNumber(topology, names::B2, b2) &&
+        TableNumber(topology, names::EulerCharacteristic, chi))
       {
         voxelTopology.B0 = b0;
         voxelTopology.B1 = b1;

@@ -36,7 +36,7 @@ struct ChainVerdict;
 struct ChainSettings
 {
   int Resolution = 128;
-  double ScaleFactor = 0.0; ///< > 0: ScaleFactor mode instead of Resolution
+  double ScaleFactor = 0.0;         ///< > 0: ScaleFactor mode instead of Resolution
   bool AutomaticResolution = false; ///< NaiveVoxelize's Automatic sizing instead of Resolution
   int MaximumResolution = 1024;     ///< its limit
   int Padding = 2;
@@ -44,7 +44,7 @@ struct ChainSettings
   bool HasSeed = false;
   std::array<double, 3> Seed{ { 0.0, 0.0, 0.0 } };
   bool VoxelList = false;
-  double MemoryLimit = 4096.0; ///< MiB, NaiveVoxelize's MemoryLimit
+  double MemoryLimit = 4096.0;     ///< MiB, NaiveVoxelize's MemoryLimit
   digvolume::VolumeOptions Volume; ///< how a volume's object is selected (volumes only)
 };
 

@@ -9,11 +9,11 @@
 #include <vtkCellType.h>
 #include <vtkDataObject.h>
 #include <vtkDataSet.h>
+#include <vtkDoubleArray.h>
 #include <vtkGenericDataObjectReader.h>
 #include <vtkGeometryFilter.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
-#include <vtkDoubleArray.h>
 #include <vtkPoints.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -25,9 +25,9 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -170,7 +170,8 @@ public:
   explicit TextReader(const std::string& text, char comment = '\0')
     : Text(text)
     , Comment(comment)
-  {}
+  {
+  }
 
   /// The next line's tokens; false at the end of the file. Comments are dropped.
   bool NextLine(std::vector<std::string_view>& tokens)
@@ -577,7 +578,8 @@ class PointWelder
 public:
   explicit PointWelder(MeshBuilder& mesh)
     : Mesh(mesh)
-  {}
+  {
+  }
   vtkIdType Add(double x, double y, double z)
   {
     std::array<std::uint64_t, 3> key;
@@ -841,7 +843,8 @@ public:
     : Bytes(bytes)
     , Position(start)
     , Format(format)
-  {}
+  {
+  }
   std::size_t Remaining() const
   {
     return this->Bytes.size() - std::min(this->Position, this->Bytes.size());
@@ -1491,7 +1494,8 @@ public:
     , Deadline(std::chrono::steady_clock::now() +
         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
           std::chrono::duration<double>(seconds)))
-  {}
+  {
+  }
   /// False at the end of the data or at the deadline (TimedOut).
   bool Read(void* data, std::size_t bytes)
   {
@@ -1675,7 +1679,8 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
   }
   int status = 0;
   while (waitpid(child, &status, 0) < 0 && errno == EINTR)
-  {}
+  {
+  }
   if (in.TimedOut)
   {
     Fail("VTK's reader did not finish within ", int(seconds), " s");

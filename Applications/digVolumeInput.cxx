@@ -25,13 +25,15 @@ namespace
 {
 std::string Lower(std::string text)
 {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(
+    text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return text;
 }
 
 bool EndsWith(const std::string& text, const std::string& suffix)
 {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return text.size() >= suffix.size() &&
+    text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 enum class VolumeType
@@ -122,7 +124,8 @@ bool IsVolumeOption(const std::string& option)
 bool ParseVolumeOption(
   const std::string& option, const std::string& value, VolumeOptions& options, std::string& error)
 {
-  if ((option == "--threshold" && options.HasLabel) || (option == "--label" && options.HasThreshold))
+  if ((option == "--threshold" && options.HasLabel) ||
+    (option == "--label" && options.HasThreshold))
   {
     error = "give --threshold or --label, not both";
     return false;
@@ -236,7 +239,8 @@ vtkSmartPointer<vtkObjectSurface> MakeObjectSurface(
     const double a = stored(lower), b = stored(upper);
     surface->SetLowerThreshold(std::min(a, b));
     surface->SetUpperThreshold(std::max(a, b));
-    text << "threshold [" << lower << ", " << upper << "]" << (options.HasThreshold ? "" : " (default)");
+    text << "threshold [" << lower << ", " << upper << "]"
+         << (options.HasThreshold ? "" : " (default)");
   }
   if (calibrated)
   {
@@ -246,8 +250,8 @@ vtkSmartPointer<vtkObjectSurface> MakeObjectSurface(
   return surface;
 }
 
-void PrintVolumeSummary(
-  std::FILE* out, const std::string& input, vtkAlgorithm* reader, vtkObjectSurface* surface, const std::string& note)
+void PrintVolumeSummary(std::FILE* out, const std::string& input, vtkAlgorithm* reader,
+  vtkObjectSurface* surface, const std::string& note)
 {
   std::fprintf(out, "dig: %s\n", input.c_str());
   if (auto* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0)))
@@ -255,8 +259,8 @@ void PrintVolumeSummary(
     const int* d = image->GetDimensions();
     const double* s = image->GetSpacing();
     const double* o = image->GetOrigin();
-    std::fprintf(out, "  volume %d x %d x %d points, spacing %g x %g x %g, origin (%g, %g, %g)\n", d[0],
-      d[1], d[2], s[0], s[1], s[2], o[0], o[1], o[2]);
+    std::fprintf(out, "  volume %d x %d x %d points, spacing %g x %g x %g, origin (%g, %g, %g)\n",
+      d[0], d[1], d[2], s[0], s[1], s[2], o[0], o[1], o[2]);
   }
   std::fprintf(out, "  object: %s\n", note.c_str());
   vtkTable* table = surface->GetTopology();

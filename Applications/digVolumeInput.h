@@ -69,8 +69,8 @@ vtkSmartPointer<vtkObjectSurface> MakeObjectSurface(
 
 /// Prints, above the topology tables, the volume's grid and what ObjectSurface did with it
 /// (resampling, translation) and the selection.
-void PrintVolumeSummary(
-  std::FILE* out, const std::string& input, vtkAlgorithm* reader, vtkObjectSurface* surface, const std::string& note);
+void PrintVolumeSummary(std::FILE* out, const std::string& input, vtkAlgorithm* reader,
+  vtkObjectSurface* surface, const std::string& note);
 
 } // namespace digvolume
 

@@ -47,7 +47,8 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
   }
   // The y and z ranges of the entries (a pass over them costs less than tracking every Emit).
   const vtkIdType numberOfSinks = vtkIdType(sinks.size());
-  std::vector<std::array<VoxelKey, 4>> ranges(sinks.size(), { { ~VoxelKey(0), 0, ~VoxelKey(0), 0 } });
+  std::vector<std::array<VoxelKey, 4>> ranges(
+    sinks.size(), { { ~VoxelKey(0), 0, ~VoxelKey(0), 0 } });
   vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)
     {
@@ -73,8 +74,10 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
     lowZ = std::min(lowZ, range[2]);
     highZ = std::max(highZ, range[3]);
   }
-  const std::int64_t minY = std::int64_t(lowY) + MinimumCoordinate, maxY = std::int64_t(highY) + MinimumCoordinate;
-  const std::int64_t minZ = std::int64_t(lowZ) + MinimumCoordinate, maxZ = std::int64_t(highZ) + MinimumCoordinate;
+  const std::int64_t minY = std::int64_t(lowY) + MinimumCoordinate,
+                     maxY = std::int64_t(highY) + MinimumCoordinate;
+  const std::int64_t minZ = std::int64_t(lowZ) + MinimumCoordinate,
+                     maxZ = std::int64_t(highZ) + MinimumCoordinate;
   // Buckets in key order: the rows (z, y) of the entries' bounding box when there are no more
   // of them than entries, so that a bucket is one row, sorted by insertion; otherwise slabs of
   // 2^shift z values, no more of them than a sixteenth of the entries (a sparse set spread over
@@ -82,10 +85,11 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
   const std::uint64_t yBase = std::uint64_t(minY - MinimumCoordinate);
   const std::uint64_t zBase = std::uint64_t(minZ - MinimumCoordinate);
   const std::uint64_t rowsPerZ = std::uint64_t(maxY - minY + 1);
-  const bool byRow = double(rowsPerZ) * double(maxZ - minZ + 1) <= double(std::max<std::size_t>(1024, total));
+  const bool byRow =
+    double(rowsPerZ) * double(maxZ - minZ + 1) <= double(std::max<std::size_t>(1024, total));
   int shift = 0;
-  while (!byRow &&
-    ((maxZ - minZ) >> shift) + 1 > std::int64_t(std::max<std::size_t>(1024, total / 16)))
+  while (
+    !byRow && ((maxZ - minZ) >> shift) + 1 > std::int64_t(std::max<std::size_t>(1024, total / 16)))
   {
     ++shift;
   }
@@ -100,7 +104,8 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
   };
 
   // Per sink and bucket: how many entries, then where they go.
-  std::vector<std::vector<std::size_t>> start(sinks.size(), std::vector<std::size_t>(buckets + 1, 0));
+  std::vector<std::vector<std::size_t>> start(
+    sinks.size(), std::vector<std::size_t>(buckets + 1, 0));
   vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)
     {

@@ -48,7 +48,10 @@ struct VoxelEntry
   }
   VoxelKey Key() const { return VoxelKey(this->Packed >> 64); }
   std::uint8_t Label() const { return std::uint8_t(std::uint64_t(this->Packed) >> 40); }
-  std::int32_t TriangleId() const { return std::int32_t(std::uint32_t(std::uint64_t(this->Packed) >> 8)); }
+  std::int32_t TriangleId() const
+  {
+    return std::int32_t(std::uint32_t(std::uint64_t(this->Packed) >> 8));
+  }
   std::uint8_t Axis() const { return std::uint8_t(this->Packed); }
 };
 
@@ -62,15 +65,16 @@ inline bool operator<(const VoxelEntry& a, const VoxelEntry& b)
 struct VoxelSink
 {
   std::vector<VoxelEntry, BufferAllocator<VoxelEntry>> Entries;
-  std::size_t Events = 0;               ///< a count the producer may keep (e.g. jumps found)
-  std::size_t Degenerate = 0;           ///< zero-area triangles met (skipped)
-  std::vector<std::int32_t> Scratch;    ///< reusable per-thread buffer for the producer
+  std::size_t Events = 0;            ///< a count the producer may keep (e.g. jumps found)
+  std::size_t Degenerate = 0;        ///< zero-area triangles met (skipped)
+  std::vector<std::int32_t> Scratch; ///< reusable per-thread buffer for the producer
 
   void Emit(const std::array<std::int64_t, 3>& c, std::int32_t triangleId, std::uint8_t label,
     std::uint8_t axis)
   {
     this->Entries.emplace_back(
-      PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])), triangleId, label, axis);
+      PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])), triangleId, label,
+      axis);
   }
 };
 

@@ -227,8 +227,7 @@ int CrossingParity(const Cut& cut, const std::vector<int>& cycle)
 std::vector<int> ShortestCycleBySearch(const std::vector<std::vector<int>>& adjacent)
 {
   const std::size_t m = adjacent.size();
-  auto isAdjacent = [&](int a, int b)
-  {
+  auto isAdjacent = [&](int a, int b) {
     return std::find(adjacent[std::size_t(a)].begin(), adjacent[std::size_t(a)].end(), b) !=
       adjacent[std::size_t(a)].end();
   };
@@ -247,10 +246,9 @@ std::vector<int> ShortestCycleBySearch(const std::vector<std::vector<int>>& adja
   }
   const std::size_t words = std::size_t(edges) / 64 + 1;
   using Vector = std::vector<std::uint64_t>;
-  auto flip = [](Vector& v, int bit)
-  { v[std::size_t(bit) / 64] ^= std::uint64_t(1) << (bit % 64); };
-  auto lowest = [](const Vector& v)
-  {
+  auto flip = [](
+                Vector& v, int bit) { v[std::size_t(bit) / 64] ^= std::uint64_t(1) << (bit % 64); };
+  auto lowest = [](const Vector& v) {
     for (std::size_t w = 0; w < v.size(); ++w)
     {
       if (v[w])
@@ -263,8 +261,7 @@ std::vector<int> ShortestCycleBySearch(const std::vector<std::vector<int>>& adja
   // Triangle boundaries reduced to a basis with distinct lowest bits.
   std::vector<Vector> basis(static_cast<std::size_t>(edges));
   std::vector<std::uint8_t> hasPivot(std::size_t(edges), 0);
-  auto reduce = [&](Vector v)
-  {
+  auto reduce = [&](Vector v) {
     for (int pivot = lowest(v); pivot >= 0 && hasPivot[std::size_t(pivot)]; pivot = lowest(v))
     {
       for (std::size_t w = 0; w < words; ++w)
@@ -300,8 +297,7 @@ std::vector<int> ShortestCycleBySearch(const std::vector<std::vector<int>>& adja
   // Chordless cycles through their lowest voxel, depth first, shortest non-boundary kept.
   std::vector<int> best, path;
   long long budget = 2000000;
-  std::function<void(int)> extend = [&](int v)
-  {
+  std::function<void(int)> extend = [&](int v) {
     if (--budget < 0 || (!best.empty() && path.size() + 1 > best.size()))
     {
       return;
@@ -352,8 +348,9 @@ std::vector<int> ShortestCycleBySearch(const std::vector<std::vector<int>>& adja
 std::vector<int> LongShortestPath(const std::vector<std::vector<int>>& adjacent,
   const std::vector<std::uint8_t>& allowed, int start)
 {
-  auto farthest = [](const std::vector<int>& distance)
-  { return int(std::max_element(distance.begin(), distance.end()) - distance.begin()); };
+  auto farthest = [](const std::vector<int>& distance) {
+    return int(std::max_element(distance.begin(), distance.end()) - distance.begin());
+  };
   const int from = farthest(Distances(adjacent, allowed, start));
   const std::vector<int> distance = Distances(adjacent, allowed, from);
   std::vector<int> path{ farthest(distance) };
@@ -397,8 +394,7 @@ bool DIGCurveBuilder::IsSimple(
   // run of walk voxels on q's functional plane): a tandem (walk neighbors on one pixel) is one
   // pixel of the projected path, and a voxel whose neighbor lies on another plane ends its
   // piece, like an end of an open walk.
-  auto neighbor = [&](int direction, std::array<int, 2>& pixel)
-  {
+  auto neighbor = [&](int direction, std::array<int, 2>& pixel) {
     for (std::size_t step = 1; step < n; ++step)
     {
       if (!closed && ((direction < 0 && step > i) || (direction > 0 && i + step >= n)))
@@ -470,15 +466,13 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
   }
   const std::vector<std::uint8_t> everything(m, 1);
   std::vector<std::uint8_t> onPath(m, 0);
-  auto adjacent = [&local](int a, int b)
-  {
+  auto adjacent = [&local](int a, int b) {
     const auto& list = local.Adjacent[std::size_t(a)];
     return std::find(list.begin(), list.end(), b) != list.end();
   };
 
   // Lemma 2, then swaps, on a walk of local ids (see the header).
-  auto globalWalk = [&local](const std::vector<int>& walk)
-  {
+  auto globalWalk = [&local](const std::vector<int>& walk) {
     std::vector<std::int64_t> global(walk.size());
     for (std::size_t i = 0; i < walk.size(); ++i)
     {
@@ -487,8 +481,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
     return global;
   };
   // Simple voxels among walk positions first - 2 .. first + 2 (cyclically when closed).
-  auto simpleAround = [&](const std::vector<int>& walk, std::size_t first, bool closed)
-  {
+  auto simpleAround = [&](const std::vector<int>& walk, std::size_t first, bool closed) {
     const std::vector<std::int64_t> global = globalWalk(walk);
     const std::size_t n = walk.size();
     int count = 0;
@@ -507,8 +500,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
     return count;
   };
   // Does voxel u (local) touch walk voxels other than the allowed ones?
-  auto touchesOthers = [&](int u, std::initializer_list<int> allowed)
-  {
+  auto touchesOthers = [&](int u, std::initializer_list<int> allowed) {
     for (int w : local.Adjacent[std::size_t(u)])
     {
       if (onPath[std::size_t(w)] && std::find(allowed.begin(), allowed.end(), w) == allowed.end())
@@ -518,8 +510,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
     }
     return false;
   };
-  auto improve = [&](std::vector<int>& walk, bool closed)
-  {
+  auto improve = [&](std::vector<int>& walk, bool closed) {
     for (int round = 0; round < 8 * int(walk.size()) + 8; ++round)
     {
       const std::size_t n = walk.size();
@@ -630,8 +621,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
   // Chebyshev distance Radius of it, that keeps the walk simple and chordless and leaves no
   // simple voxel near the change (depth first, bounded).
   constexpr int Reach = 4, Radius = 5;
-  auto reroute = [&](std::vector<int>& walk)
-  {
+  auto reroute = [&](std::vector<int>& walk) {
     for (int round = 0; round < 64; ++round)
     {
       const std::size_t n = walk.size();
@@ -649,8 +639,9 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
       {
         return;
       }
-      auto at = [&](long long j)
-      { return walk[std::size_t((j % (long long)n + (long long)n) % (long long)n)]; };
+      auto at = [&](long long j) {
+        return walk[std::size_t((j % (long long)n + (long long)n) % (long long)n)];
+      };
       const int from = at((long long)i - Reach - 1), to = at((long long)i + Reach + 1);
       std::vector<int> kept;
       for (long long j = (long long)i + Reach + 1; j <= (long long)i + (long long)n - Reach - 1;
@@ -664,16 +655,14 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
         inKept[std::size_t(v)] = 1;
       }
       const auto centre = UnpackVoxel(this->Keys[std::size_t(global[i])]);
-      auto near = [&](int v)
-      {
+      auto near = [&](int v) {
         const auto c = UnpackVoxel(this->Keys[std::size_t(local.Global[std::size_t(v)])]);
         return std::max({ std::abs(c[0] - centre[0]), std::abs(c[1] - centre[1]),
                  std::abs(c[2] - centre[2]) }) <= Radius;
       };
       std::vector<int> path, best;
       long long budget = 200000;
-      std::function<void(int)> extend = [&](int last)
-      {
+      std::function<void(int)> extend = [&](int last) {
         if (--budget < 0 || path.size() > std::size_t(2 * Reach + 4) ||
           (!best.empty() && path.size() >= best.size()))
         {
@@ -741,8 +730,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
       }
     }
   };
-  auto emit = [&](std::vector<int> walk, bool closed)
-  {
+  auto emit = [&](std::vector<int> walk, bool closed) {
     std::vector<std::int64_t> global;
     for (int v : walk)
     {
@@ -751,8 +739,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
     paths.Walks.push_back(global);
     paths.WalkClosed.push_back(closed ? 1 : 0);
   };
-  auto mark = [&](const std::vector<int>& walk, std::uint8_t value)
-  {
+  auto mark = [&](const std::vector<int>& walk, std::uint8_t value) {
     for (int v : walk)
     {
       onPath[std::size_t(v)] = value;

@@ -49,8 +49,8 @@ std::vector<std::pair<int, int>> DIGExtractor::Levels(int largestDistance) const
     return levels;
   }
   const int tau = std::max(1, this->Tau);
-  const int last = this->LastLevel < 0 ? largestDistance / tau
-                                        : std::min(this->LastLevel, largestDistance / tau);
+  const int last =
+    this->LastLevel < 0 ? largestDistance / tau : std::min(this->LastLevel, largestDistance / tau);
   for (int k = std::max(0, this->FirstLevel); k <= last; ++k)
   {
     levels.push_back({ k, k * tau });

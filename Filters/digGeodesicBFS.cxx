@@ -152,7 +152,8 @@ struct Search
 
 DIG_BFS_CLONES
 bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
-  const std::vector<std::int64_t>& seeds, GeodesicBFSResult& result, const ProgressHooks& hooks) const
+  const std::vector<std::int64_t>& seeds, GeodesicBFSResult& result,
+  const ProgressHooks& hooks) const
 {
   // Reset, keeping the capacity of Distances: a caller that reuses the result reuses its pages.
   result.Distances.clear();

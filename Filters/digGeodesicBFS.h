@@ -49,8 +49,8 @@ public:
 
   /// The list position of the voxel nearest (Euclidean, lattice units) to `point` (scaled
   /// coordinates) among those within `tolerance`, ties to the lower key; -1 when none is.
-  static std::int64_t NearestVoxel(
-    const VoxelIndex& index, const std::vector<VoxelKey>& keys, const Point3& point, double tolerance);
+  static std::int64_t NearestVoxel(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
+    const Point3& point, double tolerance);
 };
 
 } // namespace dig

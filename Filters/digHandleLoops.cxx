@@ -35,9 +35,9 @@ SpanningForest MakeSpanningForest(const LevelGraph& graph)
   {
     order[i] = int(i);
   }
-  std::stable_sort(order.begin(), order.end(),
-    [&graph](int a, int b)
-    { return graph.Nodes[std::size_t(a)].Layer < graph.Nodes[std::size_t(b)].Layer; });
+  std::stable_sort(order.begin(), order.end(), [&graph](int a, int b) {
+    return graph.Nodes[std::size_t(a)].Layer < graph.Nodes[std::size_t(b)].Layer;
+  });
   std::deque<int> queue;
   for (int root : order)
   {
@@ -83,8 +83,7 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
   int a = e.Lower, b = e.Upper;
   nodes.push_back(a);
   nodes.push_back(b);
-  auto parent = [&](int node)
-  {
+  auto parent = [&](int node) {
     const LevelGraphEdge& up = graph.Edges[std::size_t(forest.ParentEdge[std::size_t(node)])];
     return up.Lower == node ? up.Upper : up.Lower;
   };
@@ -102,10 +101,10 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   std::sort(edges.begin(), edges.end());
-  auto inCorridor = [&nodes](int node)
-  { return std::binary_search(nodes.begin(), nodes.end(), node); };
-  auto allowed = [&edges](int edge)
-  { return std::binary_search(edges.begin(), edges.end(), edge); };
+  auto inCorridor = [&nodes](
+                      int node) { return std::binary_search(nodes.begin(), nodes.end(), node); };
+  auto allowed = [&edges](
+                   int edge) { return std::binary_search(edges.begin(), edges.end(), edge); };
 
   // Breadth first from the upper voxel to the lower one; `previous` (per list position, -1
   // when unvisited) is reset on the visited voxels before returning.
@@ -226,8 +225,7 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
   std::vector<std::uint8_t> removed(n, 0);
   const long long components = CountComponentsLeft(index, keys, removed);
   // Tries every cycle of `source` until there are `genus` loops.
-  auto take = [&](const LevelGraph& source, int sourceId)
-  {
+  auto take = [&](const LevelGraph& source, int sourceId) {
     const SpanningForest forest = MakeSpanningForest(source);
     for (std::size_t e = 0; e < source.Edges.size() && (long long)loops.size() < genus; ++e)
     {

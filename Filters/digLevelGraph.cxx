@@ -218,8 +218,9 @@ void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKe
   PlaneWindow window(index.Dimensions[0] * index.Dimensions[1]);
   const std::int64_t dx = 1, dy = index.Dimensions[0],
                      dz = index.Dimensions[0] * index.Dimensions[1];
-  auto pointOf = [&](std::int64_t lowerCorner, const std::array<int, 3>& corner)
-  { return lowerCorner + corner[0] * dx + corner[1] * dy + corner[2] * dz; };
+  auto pointOf = [&](std::int64_t lowerCorner, const std::array<int, 3>& corner) {
+    return lowerCorner + corner[0] * dx + corner[1] * dy + corner[2] * dz;
+  };
   for (std::size_t v = 0; v < n; ++v)
   {
     const int own = graph.NodeOfVoxel[v];
@@ -332,13 +333,11 @@ void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKe
   {
     order[i] = int(i);
   }
-  std::stable_sort(order.begin(), order.end(),
-    [&graph](int a, int b)
-    {
-      const LevelGraphEdge& ea = graph.Edges[std::size_t(a)];
-      const LevelGraphEdge& eb = graph.Edges[std::size_t(b)];
-      return ea.Lower != eb.Lower ? ea.Lower < eb.Lower : ea.Upper < eb.Upper;
-    });
+  std::stable_sort(order.begin(), order.end(), [&graph](int a, int b) {
+    const LevelGraphEdge& ea = graph.Edges[std::size_t(a)];
+    const LevelGraphEdge& eb = graph.Edges[std::size_t(b)];
+    return ea.Lower != eb.Lower ? ea.Lower < eb.Lower : ea.Upper < eb.Upper;
+  });
   std::vector<int> rank(order.size());
   std::vector<LevelGraphEdge> sorted(order.size());
   for (std::size_t i = 0; i < order.size(); ++i)
@@ -408,9 +407,9 @@ LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int 
   {
     byLayer[i] = int(i);
   }
-  std::sort(byLayer.begin(), byLayer.end(),
-    [&graph](int a, int b)
-    { return graph.Nodes[std::size_t(a)].Layer > graph.Nodes[std::size_t(b)].Layer; });
+  std::sort(byLayer.begin(), byLayer.end(), [&graph](int a, int b) {
+    return graph.Nodes[std::size_t(a)].Layer > graph.Nodes[std::size_t(b)].Layer;
+  });
   std::vector<int> reach(count);
   for (int i : byLayer)
   {
@@ -423,8 +422,7 @@ LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int 
   }
   // The leaf branch below `leaf`: its nodes (leaf first) and the split it starts at, or -1
   // when the chain reaches a merge or a root instead.
-  auto branch = [&](int leaf, std::vector<int>& nodes)
-  {
+  auto branch = [&](int leaf, std::vector<int>& nodes) {
     nodes.assign(1, leaf);
     for (int current = leaf;;)
     {
@@ -444,8 +442,7 @@ LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int 
   using Candidate = std::pair<int, int>; // (life, leaf)
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
   std::vector<int> nodes;
-  auto push = [&](int leaf)
-  {
+  auto push = [&](int leaf) {
     const int split = branch(leaf, nodes);
     if (split >= 0)
     {

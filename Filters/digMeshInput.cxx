@@ -122,7 +122,8 @@ std::string CheckCellPointIds(
         {
           message << " (" << kind << " " << cell << ")";
         }
-        message << " names point " << ids[k] << ", but the mesh has " << numberOfPoints << " points";
+        message << " names point " << ids[k] << ", but the mesh has " << numberOfPoints
+                << " points";
         if (numberOfPoints > 0)
         {
           message << " (ids 0 .. " << numberOfPoints - 1 << ")";
@@ -193,7 +194,8 @@ void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupRep
       }
       if (size == 3)
       {
-        soup.Triangles.push_back({ { std::int64_t(ids[0]), std::int64_t(ids[1]), std::int64_t(ids[2]) } });
+        soup.Triangles.push_back(
+          { { std::int64_t(ids[0]), std::int64_t(ids[1]), std::int64_t(ids[2]) } });
         continue;
       }
       polygonIds.assign(ids, ids + size);
@@ -212,7 +214,8 @@ void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupRep
       {
         for (vtkIdType k = 1; k + 1 < size; ++k)
         {
-          soup.Triangles.push_back({ { std::int64_t(ids[0]), std::int64_t(ids[k]), std::int64_t(ids[k + 1]) } });
+          soup.Triangles.push_back(
+            { { std::int64_t(ids[0]), std::int64_t(ids[k]), std::int64_t(ids[k + 1]) } });
         }
       }
     }
@@ -224,7 +227,8 @@ void BuildTriangleSoup(vtkPolyData* mesh, double xi, TriangleSoup& soup, SoupRep
       const vtkIdType size = vtkIdType(offsets[cell + 1] - offsets[cell]);
       for (vtkIdType k = 0; k + 2 < size; ++k)
       {
-        soup.Triangles.push_back({ { std::int64_t(ids[k]), std::int64_t(ids[k + 1]), std::int64_t(ids[k + 2]) } });
+        soup.Triangles.push_back(
+          { { std::int64_t(ids[k]), std::int64_t(ids[k + 1]), std::int64_t(ids[k + 2]) } });
       }
     }
   });

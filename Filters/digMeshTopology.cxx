@@ -180,7 +180,8 @@ public:
     this->Fans.Reset(degree);
     std::uint32_t fans = degree;
     this->ForEachEdge([&](std::uint32_t, std::size_t first, std::size_t count) {
-      if (count == 2 && this->Fans.Unite(CornerOf(this->Uses[first]), CornerOf(this->Uses[first + 1])))
+      if (count == 2 &&
+        this->Fans.Unite(CornerOf(this->Uses[first]), CornerOf(this->Uses[first + 1])))
       {
         --fans;
       }
@@ -486,8 +487,8 @@ TopologyComparison MeshTopology::Compare(
   auto check = [&differences](const char* name, long long got, long long expected) {
     if (got != expected)
     {
-      differences << (differences.tellp() > 0 ? ", " : "") << name << " " << got << " where the mesh gives "
-                  << expected;
+      differences << (differences.tellp() > 0 ? ", " : "") << name << " " << got
+                  << " where the mesh gives " << expected;
     }
   };
   check("B0", voxels.B0, mesh.ExpectedB0());

@@ -39,8 +39,8 @@ struct MeshTopologyResult
 {
   long long Vertices = 0; ///< welded points used by the faces
   long long Edges = 0;
-  long long Faces = 0;           ///< triangles with three distinct welded vertices
-  long long DegenerateFaces = 0; ///< triangles with a repeated welded vertex (not in Faces)
+  long long Faces = 0;               ///< triangles with three distinct welded vertices
+  long long DegenerateFaces = 0;     ///< triangles with a repeated welded vertex (not in Faces)
   long long EulerCharacteristic = 0; ///< Vertices - Edges + Faces
   long long Components = 0;
   long long BoundaryEdges = 0;

@@ -57,8 +57,9 @@ std::string ObjectGrid::Describe(bool linear) const
   return text.str();
 }
 
-bool PlanObjectGrid(const std::array<std::int64_t, 3>& dimensions, const std::array<double, 3>& spacing,
-  const std::array<double, 3>& firstCentre, double targetSpacing, ObjectGrid& grid, std::string& error)
+bool PlanObjectGrid(const std::array<std::int64_t, 3>& dimensions,
+  const std::array<double, 3>& spacing, const std::array<double, 3>& firstCentre,
+  double targetSpacing, ObjectGrid& grid, std::string& error)
 {
   grid = ObjectGrid();
   grid.InputDimensions = dimensions;
@@ -101,7 +102,8 @@ bool PlanObjectGrid(const std::array<std::int64_t, 3>& dimensions, const std::ar
       ? std::floor(double(dimensions[a] - 1) * spacing[a] / h + 1e-9) + 1.0
       : double(dimensions[a]);
     const double first = std::floor(firstCentre[a] / h + 0.5);
-    if (!(samples < 2147483647.0) || !CoordinateFits(first) || !CoordinateFits(first + samples - 1.0))
+    if (!(samples < 2147483647.0) || !CoordinateFits(first) ||
+      !CoordinateFits(first + samples - 1.0))
     {
       std::ostringstream text;
       text << "at spacing " << h << " the volume spans lattice coordinates [" << first << ", "
@@ -203,7 +205,8 @@ long long InLayerEuler(const Word* layer, const LayerShape& shape, Word* scratch
 }
 
 /// `below` or `above` may be null (the empty layers outside the volume).
-long long BetweenLayersEuler(const Word* below, const Word* above, const LayerShape& shape, Word* scratch)
+long long BetweenLayersEuler(
+  const Word* below, const Word* above, const LayerShape& shape, Word* scratch)
 {
   const std::int64_t w = shape.WordsPerRow;
   // scratch: the OR of the two layers, row by row, then the OR of two such rows.
@@ -361,7 +364,8 @@ private:
   {
     while (a < aEnd && b < bEnd)
     {
-      if (first.Start[a] <= second.End[b] + this->Reach && second.Start[b] <= first.End[a] + this->Reach)
+      if (first.Start[a] <= second.End[b] + this->Reach &&
+        second.Start[b] <= first.End[a] + this->Reach)
       {
         this->Unions += this->Sets.Unite(aNodes[a], this->Nodes[b]);
       }
@@ -408,7 +412,8 @@ void ComplementRuns(const RunLayer* set, std::int64_t nx, std::int64_t ny, RunLa
     }
     background.RowBegin.push_back(background.Size());
     std::int32_t cursor = -1;
-    for (std::uint32_t i = set->RowBegin[std::size_t(y)]; i < set->RowBegin[std::size_t(y + 1)]; ++i)
+    for (std::uint32_t i = set->RowBegin[std::size_t(y)]; i < set->RowBegin[std::size_t(y + 1)];
+         ++i)
     {
       background.Start.push_back(cursor);
       background.End.push_back(set->Start[i] - 1);
@@ -457,7 +462,8 @@ struct AxisSampling
   std::vector<std::int64_t> Lower, Upper;
   std::vector<double> Weight;
 
-  void Build(std::int64_t samples, std::int64_t inputSamples, double ratio, bool resampled, bool linear)
+  void Build(
+    std::int64_t samples, std::int64_t inputSamples, double ratio, bool resampled, bool linear)
   {
     this->Lower.resize(std::size_t(samples));
     this->Upper.resize(std::size_t(samples));
@@ -465,7 +471,8 @@ struct AxisSampling
     for (std::int64_t m = 0; m < samples; ++m)
     {
       const double t = resampled ? double(m) * ratio : double(m);
-      std::int64_t lower = resampled ? std::int64_t(linear ? std::floor(t) : std::floor(t + 0.5)) : m;
+      std::int64_t lower =
+        resampled ? std::int64_t(linear ? std::floor(t) : std::floor(t + 0.5)) : m;
       lower = std::min(std::max<std::int64_t>(lower, 0), inputSamples - 1);
       this->Lower[std::size_t(m)] = lower;
       this->Upper[std::size_t(m)] = std::min(lower + 1, inputSamples - 1);
@@ -489,7 +496,9 @@ void SampleLayer(const T* values, const std::array<std::int64_t, 3>& dims, const
   const std::size_t zi = std::size_t(z);
   const bool nearest = !linear || !grid.Resampled();
   std::fill(layer, layer + shape.Words, Word(0));
-  auto inputRow = [&](std::int64_t iy, std::int64_t iz) { return values + (iz * dims[1] + iy) * dims[0]; };
+  auto inputRow = [&](std::int64_t iy, std::int64_t iz) {
+    return values + (iz * dims[1] + iy) * dims[0];
+  };
   for (std::int64_t y = 0; y < shape.Ny; ++y)
   {
     const std::size_t yi = std::size_t(y);
@@ -530,7 +539,8 @@ void SampleLayer(const T* values, const std::array<std::int64_t, 3>& dims, const
     const T* r11 = inputRow(axes[1].Upper[yi], axes[2].Upper[zi]);
     const double w00 = (1 - wy) * (1 - wz), w10 = wy * (1 - wz), w01 = (1 - wy) * wz, w11 = wy * wz;
     auto blended = [&](std::int64_t ix) {
-      return w00 * double(r00[ix]) + w10 * double(r10[ix]) + w01 * double(r01[ix]) + w11 * double(r11[ix]);
+      return w00 * double(r00[ix]) + w10 * double(r10[ix]) + w01 * double(r01[ix]) +
+        w11 * double(r11[ix]);
     };
     rowValues.resize(std::size_t(nx));
     for (std::int64_t x = 0; x < nx; ++x)
@@ -545,7 +555,8 @@ void SampleLayer(const T* values, const std::array<std::int64_t, 3>& dims, const
 }
 
 /// The interior of layer z: object voxels whose 6 neighbors are object voxels.
-void InteriorLayer(const Word* below, const Word* layer, const Word* above, const LayerShape& shape, Word* interior)
+void InteriorLayer(
+  const Word* below, const Word* layer, const Word* above, const LayerShape& shape, Word* interior)
 {
   const std::int64_t w = shape.WordsPerRow;
   std::fill(interior, interior + shape.Words, Word(0));
@@ -592,7 +603,8 @@ void Dilate26(const Word* below, const Word* layer, const Word* above, const Lay
 /// The functional axis of surface voxel (x, y) of the middle layer: the largest component of
 /// the mask's 3-D Sobel gradient; ties to the lowest axis; a zero gradient falls back to the axis
 /// with the most background face neighbors.
-std::uint8_t SurfaceAxis(const Word* const layers[3], const LayerShape& shape, std::int64_t x, std::int64_t y)
+std::uint8_t SurfaceAxis(
+  const Word* const layers[3], const LayerShape& shape, std::int64_t x, std::int64_t y)
 {
   // Per 3-bit row pattern (bits x - 1, x, x + 1): the difference and the (1, 2, 1) smoothing.
   static constexpr int difference[8] = { 0, -1, 0, -1, 1, 0, 1, 0 };
@@ -651,9 +663,10 @@ struct SlabOutput
 /// The per-slab work: sampling, interior, surface, thin voxels, Euler terms, runs and the
 /// surface voxels of layers z0 .. z1 - 1.
 template <typename T>
-void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid, const std::array<AxisSampling, 3>& axes,
-  bool linear, const ObjectSelection& selection, std::int64_t z0, std::int64_t z1,
-  std::vector<RunLayer>& objectRuns, std::vector<RunLayer>& surfaceRuns, SlabOutput& out)
+void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid,
+  const std::array<AxisSampling, 3>& axes, bool linear, const ObjectSelection& selection,
+  std::int64_t z0, std::int64_t z1, std::vector<RunLayer>& objectRuns,
+  std::vector<RunLayer>& surfaceRuns, SlabOutput& out)
 {
   const T* values = static_cast<const T*>(volume.Values);
   const std::int64_t nz = grid.Dimensions[2];
@@ -679,7 +692,9 @@ void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid, const std::
   auto objectLayer = [&](std::int64_t z) -> const Word* {
     return z < 0 || z >= nz ? empty.data() : object[std::size_t((z + 5) % 5)].data();
   };
-  auto interiorLayer = [&](std::int64_t z) -> Word* { return interior[std::size_t((z + 3) % 3)].data(); };
+  auto interiorLayer = [&](std::int64_t z) -> Word* {
+    return interior[std::size_t((z + 3) % 3)].data();
+  };
   auto sample = [&](std::int64_t z) {
     if (z >= 0 && z < nz)
     {
@@ -725,7 +740,8 @@ void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid, const std::
     sample(z + 2);
     computeInterior(z + 1);
     surfaceOf(z, surface.data());
-    Dilate26(interiorLayer(z - 1), interiorLayer(z), interiorLayer(z + 1), shape, scratch.data(), dilated.data());
+    Dilate26(interiorLayer(z - 1), interiorLayer(z), interiorLayer(z + 1), shape, scratch.data(),
+      dilated.data());
     const Word* o = objectLayer(z);
     for (std::int64_t i = 0; i < words; ++i)
     {
@@ -735,7 +751,8 @@ void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid, const std::
     out.ObjectEuler += InLayerEuler(o, shape, scratch.data()) +
       BetweenLayersEuler(z > 0 ? objectLayer(z - 1) : nullptr, o, shape, scratch.data());
     out.SurfaceEuler += InLayerEuler(surface.data(), shape, scratch.data()) +
-      BetweenLayersEuler(z > 0 ? surfaceBelow.data() : nullptr, surface.data(), shape, scratch.data());
+      BetweenLayersEuler(
+        z > 0 ? surfaceBelow.data() : nullptr, surface.data(), shape, scratch.data());
     if (z == nz - 1)
     {
       out.ObjectEuler += BetweenLayersEuler(o, nullptr, shape, scratch.data());
@@ -835,7 +852,8 @@ void ObjectSurfaceExtractor::ClassifyShell(ObjectSurfaceResult& result)
     surface.IsSeparating = true;
     surface.Genus = surface.B1 / 2;
     note << (surface.B0 == 1 ? "one closed shell" : std::to_string(surface.B0) + " closed shells")
-         << ", one per component and cavity of the solid: chi(surface) = 2 chi(solid), genus = SolidB1";
+         << ", one per component and cavity of the solid: chi(surface) = 2 chi(solid), genus = "
+            "SolidB1";
     if (result.ThinVoxels > 0)
     {
       note << "; " << thin.str() << ", where the shell's topology is the solid's all the same";
@@ -865,8 +883,8 @@ void ObjectSurfaceExtractor::ClassifyShell(ObjectSurfaceResult& result)
   surface.GenusNote = note.str();
 }
 
-bool ObjectSurfaceExtractor::Execute(
-  const ScalarVolume& volume, ObjectSurfaceResult& result, std::string& error, const ProgressHooks& hooks) const
+bool ObjectSurfaceExtractor::Execute(const ScalarVolume& volume, ObjectSurfaceResult& result,
+  std::string& error, const ProgressHooks& hooks) const
 {
   result = ObjectSurfaceResult();
   error.clear();
@@ -894,14 +912,15 @@ bool ObjectSurfaceExtractor::Execute(
       grid.ResampledAxes[a], linear);
   }
   const std::int64_t nz = grid.Dimensions[2];
-  std::vector<RunLayer> objectRuns(static_cast<std::size_t>(nz)), surfaceRuns(static_cast<std::size_t>(nz));
+  std::vector<RunLayer> objectRuns(static_cast<std::size_t>(nz)),
+    surfaceRuns(static_cast<std::size_t>(nz));
 
   // Slabs of layers, several per thread for balance and frequent progress, but long enough
   // that the two layers each slab samples again on either side cost little; processed in
   // waves of one slab per thread, so that progress and abort are handled on the calling thread.
   const std::int64_t threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  const std::int64_t slabLayers = std::min<std::int64_t>(
-    std::max<std::int64_t>((nz + 8 * threads - 1) / (8 * threads), 16), 128);
+  const std::int64_t slabLayers =
+    std::min<std::int64_t>(std::max<std::int64_t>((nz + 8 * threads - 1) / (8 * threads), 16), 128);
   const std::int64_t slabs = (nz + slabLayers - 1) / slabLayers;
   std::vector<SlabOutput> outputs(static_cast<std::size_t>(slabs));
   const std::int64_t wave = threads;

@@ -97,7 +97,8 @@ struct ObjectSelection
 
   bool Contains(double value) const
   {
-    return this->Mode == Label ? value == this->LabelValue : (value >= this->Lower && value <= this->Upper);
+    return this->Mode == Label ? value == this->LabelValue
+                               : (value >= this->Lower && value <= this->Upper);
   }
 };
 
@@ -130,13 +131,16 @@ struct ObjectGrid
 {
   std::array<std::int64_t, 3> InputDimensions{ { 0, 0, 0 } };
   std::array<double, 3> InputSpacing{ { 1.0, 1.0, 1.0 } };
-  double Spacing = 0.0;                                ///< h; the voxel set's ScaleFactor is 1 / h
+  double Spacing = 0.0; ///< h; the voxel set's ScaleFactor is 1 / h
   std::array<bool, 3> ResampledAxes{ { false, false, false } };
-  std::array<std::int64_t, 3> Dimensions{ { 0, 0, 0 } }; ///< voxels per axis on the grid
-  std::array<std::int32_t, 3> FirstVoxel{ { 0, 0, 0 } }; ///< lattice coordinates of grid voxel 0
+  std::array<std::int64_t, 3> Dimensions{ { 0, 0, 0 } };  ///< voxels per axis on the grid
+  std::array<std::int32_t, 3> FirstVoxel{ { 0, 0, 0 } };  ///< lattice coordinates of grid voxel 0
   std::array<double, 3> Translation{ { 0.0, 0.0, 0.0 } }; ///< world shift onto the lattice
 
-  bool Resampled() const { return this->ResampledAxes[0] || this->ResampledAxes[1] || this->ResampledAxes[2]; }
+  bool Resampled() const
+  {
+    return this->ResampledAxes[0] || this->ResampledAxes[1] || this->ResampledAxes[2];
+  }
   /// Lattice cell bounds {xmin, xmax, ymin, ymax, zmin, zmax} (inclusive) of the grid.
   std::array<std::int64_t, 6> CellBounds() const;
   double NumberOfCells() const;

@@ -57,9 +57,9 @@ DIGFILTERS_EXPORT bool IsQuietEmptyRank();
 /**
  * The whole mesh of a distributed run: every rank's `piece` (null counts as empty) without its
  * duplicate ghost cells, appended in rank order (rank 0's points and cells first, each piece's
- * order kept) into one polydata, returned on every rank. Point and cell arrays that all non-empty pieces share are kept; field
- * data is not. COLLECTIVE when there is more than one process (see the file comment); returns
- * null if the exchange fails.
+ * order kept) into one polydata, returned on every rank. Point and cell arrays that all non-empty
+ * pieces share are kept; field data is not. COLLECTIVE when there is more than one process (see the
+ * file comment); returns null if the exchange fails.
  *
  * With one process (or no controller) it returns `piece` itself: no copy, no communication.
  */

@@ -67,15 +67,18 @@ void SetColumnValue(vtkTable* table, const std::string& name, Value value)
 }
 } // namespace
 
-void AppendTopologyRow(vtkTable* table, const VoxelTopologyResult& result, const std::string& genusName)
+void AppendTopologyRow(
+  vtkTable* table, const VoxelTopologyResult& result, const std::string& genusName)
 {
   SetColumnValue<vtkIdTypeArray>(table, names::NumberOfVoxels, vtkIdType(result.NumberOfVoxels));
-  SetColumnValue<vtkIdTypeArray>(table, names::EulerCharacteristic, vtkIdType(result.EulerCharacteristic));
+  SetColumnValue<vtkIdTypeArray>(
+    table, names::EulerCharacteristic, vtkIdType(result.EulerCharacteristic));
   SetColumnValue<vtkIdTypeArray>(table, names::B0, vtkIdType(result.B0));
   SetColumnValue<vtkIdTypeArray>(table, names::B1, vtkIdType(result.B1));
   SetColumnValue<vtkIdTypeArray>(table, names::B2, vtkIdType(result.B2));
   SetColumnValue<vtkIdTypeArray>(table, genusName, vtkIdType(result.Genus));
-  SetColumnValue<vtkStringArray>(table, genusName + names::NoteSuffix, vtkStdString(result.GenusNote));
+  SetColumnValue<vtkStringArray>(
+    table, genusName + names::NoteSuffix, vtkStdString(result.GenusNote));
   SetColumnValue<vtkIntArray>(table, names::IsSeparating, result.IsSeparating ? 1 : 0);
   SetColumnValue<vtkIdTypeArray>(
     table, names::ComplementComponents, vtkIdType(result.ComplementComponents));
@@ -84,7 +87,8 @@ void AppendTopologyRow(vtkTable* table, const VoxelTopologyResult& result, const
 void AppendMeshTopologyColumns(
   vtkTable* table, const MeshTopologyResult& mesh, const VoxelTopologyResult& voxels)
 {
-  SetColumnValue<vtkIdTypeArray>(table, names::MeshEulerCharacteristic, vtkIdType(mesh.EulerCharacteristic));
+  SetColumnValue<vtkIdTypeArray>(
+    table, names::MeshEulerCharacteristic, vtkIdType(mesh.EulerCharacteristic));
   SetColumnValue<vtkIdTypeArray>(table, names::MeshComponents, vtkIdType(mesh.Components));
   SetColumnValue<vtkIntArray>(table, names::MeshIsClosed, mesh.IsClosed ? 1 : 0);
   SetColumnValue<vtkIntArray>(table, names::MeshIsManifold, mesh.IsManifold ? 1 : 0);
@@ -92,13 +96,15 @@ void AppendMeshTopologyColumns(
   SetColumnValue<vtkStringArray>(table, names::MeshTopologyNote, vtkStdString(mesh.Note));
   const TopologyComparison comparison = MeshTopology::Compare(mesh, voxels);
   SetColumnValue<vtkIntArray>(table, names::TopologyPreserved, comparison.Preserved);
-  SetColumnValue<vtkStringArray>(table, names::TopologyPreservedNote, vtkStdString(comparison.Note));
+  SetColumnValue<vtkStringArray>(
+    table, names::TopologyPreservedNote, vtkStdString(comparison.Note));
 }
 
 ProgressHooks FilterProgress(vtkAlgorithm* filter, double begin, double end)
 {
   ProgressHooks hooks;
-  hooks.Report = [filter, begin, end](double p) { filter->UpdateProgress(begin + (end - begin) * p); };
+  hooks.Report = [filter, begin, end](
+                   double p) { filter->UpdateProgress(begin + (end - begin) * p); };
   hooks.Abort = [filter]() { return filter->CheckAbort(); };
   return hooks;
 }
@@ -127,7 +133,8 @@ void MarkFailed(vtkInformationVector* outputVector, const std::string& stage, bo
 {
   for (int i = 0; i < outputVector->GetNumberOfInformationObjects(); ++i)
   {
-    vtkDataObject* output = outputVector->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT());
+    vtkDataObject* output =
+      outputVector->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT());
     if (!output)
     {
       continue;
@@ -155,8 +162,8 @@ vtkTypeBool GuardedProcessRequest(vtkAlgorithm* filter, const char* stage, vtkIn
     {
       for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
       {
-        const std::string failed =
-          FailedStageOf(inputVector[port]->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
+        const std::string failed = FailedStageOf(
+          inputVector[port]->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
         if (!failed.empty())
         {
           MarkFailed(outputVector, failed, true);
@@ -174,7 +181,8 @@ vtkTypeBool GuardedProcessRequest(vtkAlgorithm* filter, const char* stage, vtkIn
       bool empty = true;
       for (int i = 0; i < outputVector->GetNumberOfInformationObjects() && empty; ++i)
       {
-        empty = IsEmptyOutput(outputVector->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
+        empty =
+          IsEmptyOutput(outputVector->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
       }
       if (empty)
       {

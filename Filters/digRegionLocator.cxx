@@ -40,7 +40,8 @@ int EdgeSign(const Point3& p, const Point3& q, double y, double z, int& directio
 
 } // namespace
 
-RegionLocator::RegionLocator(const TriangleSoup& soup, const std::vector<std::int32_t>& shellOfTriangle)
+RegionLocator::RegionLocator(
+  const TriangleSoup& soup, const std::vector<std::int32_t>& shellOfTriangle)
   : Soup(soup)
   , ShellOfTriangle(shellOfTriangle)
 {
@@ -104,8 +105,10 @@ RegionLocator::RegionLocator(const TriangleSoup& soup, const std::vector<std::in
       const Point3& a = soup.Points[std::size_t(ids[0])];
       const Point3& b = soup.Points[std::size_t(ids[1])];
       const Point3& c = soup.Points[std::size_t(ids[2])];
-      const auto ry = binRange(std::min(a[1], std::min(b[1], c[1])), std::max(a[1], std::max(b[1], c[1])), 0);
-      const auto rz = binRange(std::min(a[2], std::min(b[2], c[2])), std::max(a[2], std::max(b[2], c[2])), 1);
+      const auto ry =
+        binRange(std::min(a[1], std::min(b[1], c[1])), std::max(a[1], std::max(b[1], c[1])), 0);
+      const auto rz =
+        binRange(std::min(a[2], std::min(b[2], c[2])), std::max(a[2], std::max(b[2], c[2])), 1);
       for (std::int64_t by = ry[0]; by <= ry[1]; ++by)
       {
         for (std::int64_t bz = rz[0]; bz <= rz[1]; ++bz)

@@ -48,7 +48,8 @@ double ResolutionSearch::EstimatedTrialBytes(const TriangleSoup& world, double x
 }
 
 bool ResolutionSearch::Trial(const TriangleSoup& world, double longest,
-  const MeshTopologyResult& mesh, int resolution, ResolutionTrial& trial, const ProgressHooks& hooks)
+  const MeshTopologyResult& mesh, int resolution, ResolutionTrial& trial,
+  const ProgressHooks& hooks)
 {
   trial = ResolutionTrial();
   trial.Resolution = resolution;
@@ -72,8 +73,8 @@ bool ResolutionSearch::Execute(const TriangleSoup& world, double longest,
   result = ResolutionSearchResult();
   if (!mesh.HasGenus())
   {
-    result.Note = "it needs a closed, manifold mesh, whose topology the voxels can keep (" +
-      mesh.Note + ")";
+    result.Note =
+      "it needs a closed, manifold mesh, whose topology the voxels can keep (" + mesh.Note + ")";
     return true;
   }
   if (!(longest > 0.0) || !std::isfinite(longest))
@@ -90,8 +91,9 @@ bool ResolutionSearch::Execute(const TriangleSoup& world, double longest,
     const double bytes = EstimatedTrialBytes(world, xi);
     if (bytes > this->MemoryLimit)
     {
-      refused << "a trial at resolution " << resolution << " would need about " << FormatBytes(bytes)
-              << ", more than the memory limit (" << FormatBytes(this->MemoryLimit) << ")";
+      refused << "a trial at resolution " << resolution << " would need about "
+              << FormatBytes(bytes) << ", more than the memory limit ("
+              << FormatBytes(this->MemoryLimit) << ")";
       return false;
     }
     ResolutionTrial trial;
@@ -206,7 +208,8 @@ bool ResolutionSearch::Execute(const TriangleSoup& world, double longest,
     found = 0;
     for (const ResolutionTrial& t : result.Trail)
     {
-      if (t.Resolution > failed && t.Comparison.Preserved == 1 && (found == 0 || t.Resolution < found))
+      if (t.Resolution > failed && t.Comparison.Preserved == 1 &&
+        (found == 0 || t.Resolution < found))
       {
         found = t.Resolution;
       }
@@ -268,8 +271,8 @@ public:
         this->Hi[a] = i == 0 ? soup.Points[i][a] : std::max(this->Hi[a], soup.Points[i][a]);
       }
     }
-    const double extent =
-      std::max(this->Hi[0] - this->Lo[0], std::max(this->Hi[1] - this->Lo[1], this->Hi[2] - this->Lo[2]));
+    const double extent = std::max(
+      this->Hi[0] - this->Lo[0], std::max(this->Hi[1] - this->Lo[1], this->Hi[2] - this->Lo[2]));
     const double perAxis = std::min(128.0, std::max(1.0, 2.0 * std::cbrt(double(soup.Size()))));
     this->Cell = std::max(extent / perAxis, 1e-12);
     for (int a = 0; a < 3; ++a)
@@ -331,7 +334,8 @@ public:
   /// The first triangle the ray from `origin` along unit `direction` meets (skipping `skip`,
   /// which returns true for triangles to ignore), and its distance; -1 when none.
   template <typename Skip>
-  std::int64_t FirstHit(const Point3& origin, const Vector& direction, Skip&& skip, double& distance) const
+  std::int64_t FirstHit(
+    const Point3& origin, const Vector& direction, Skip&& skip, double& distance) const
   {
     // 3-D DDA over the cells, nearest hit first.
     std::int64_t cell[3], step[3];
@@ -340,15 +344,19 @@ public:
     {
       cell[a] = this->CellOf(origin[a], a);
       step[a] = direction[a] > 0 ? 1 : -1;
-      const double boundary = this->Lo[a] + double(cell[a] + (direction[a] > 0 ? 1 : 0)) * this->Cell;
-      delta[a] = direction[a] != 0 ? this->Cell / std::fabs(direction[a]) : std::numeric_limits<double>::infinity();
-      next[a] = direction[a] != 0 ? (boundary - origin[a]) / direction[a] : std::numeric_limits<double>::infinity();
+      const double boundary =
+        this->Lo[a] + double(cell[a] + (direction[a] > 0 ? 1 : 0)) * this->Cell;
+      delta[a] = direction[a] != 0 ? this->Cell / std::fabs(direction[a])
+                                   : std::numeric_limits<double>::infinity();
+      next[a] = direction[a] != 0 ? (boundary - origin[a]) / direction[a]
+                                  : std::numeric_limits<double>::infinity();
     }
     double best = std::numeric_limits<double>::infinity();
     std::int64_t hit = -1;
     for (;;)
     {
-      const std::size_t c = std::size_t((cell[2] * this->Cells[1] + cell[1]) * this->Cells[0] + cell[0]);
+      const std::size_t c =
+        std::size_t((cell[2] * this->Cells[1] + cell[1]) * this->Cells[0] + cell[0]);
       for (std::uint32_t k = this->Start[c]; k < this->Start[c + 1]; ++k)
       {
         const std::uint32_t t = this->Items[k];
@@ -387,7 +395,8 @@ public:
           hit = t;
         }
       }
-      const int axis = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
+      const int axis =
+        next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
       if (best <= next[axis])
       {
         break; // nothing in a later cell comes nearer

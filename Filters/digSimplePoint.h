@@ -40,7 +40,7 @@ struct SimplePointTables
 {
   std::array<std::uint32_t, 27> Adjacent26{}; ///< per bit: its 26-neighbors in the block
   std::array<std::uint32_t, 27> Adjacent6{};  ///< per bit: its 6-neighbors in the block
-  std::uint32_t Neighborhood18 = 0;          ///< the 18-neighbors of the centre
+  std::uint32_t Neighborhood18 = 0;           ///< the 18-neighbors of the centre
   std::uint32_t Faces6 = 0;                   ///< the 6-neighbors of the centre
   std::uint32_t All26 = 0;                    ///< every bit but the centre
 

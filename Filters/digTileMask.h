@@ -85,7 +85,8 @@ public:
   void Set(std::int32_t x, std::int32_t y, std::int32_t z)
   {
     const std::int32_t tile = this->Insert(TileOf(x, y, z));
-    this->Bits[std::size_t(tile)][std::size_t(z & 7)] |= std::uint64_t(1) << ((x & 7) + 8 * (y & 7));
+    this->Bits[std::size_t(tile)][std::size_t(z & 7)] |= std::uint64_t(1)
+      << ((x & 7) + 8 * (y & 7));
   }
   void Clear(std::int32_t x, std::int32_t y, std::int32_t z)
   {
@@ -139,7 +140,8 @@ public:
    * The 27-bit neighborhood of voxel (x, y, z) (bit layout of digSimplePoint.h), from the
    * cached neighbors of `tile`, the voxel's own tile.
    */
-  std::uint32_t Neighborhood(std::int32_t tile, std::int32_t x, std::int32_t y, std::int32_t z) const
+  std::uint32_t Neighborhood(
+    std::int32_t tile, std::int32_t x, std::int32_t y, std::int32_t z) const
   {
     return this->NeighborhoodIn(this->Bits, tile, x, y, z);
   }
@@ -185,8 +187,8 @@ public:
     return this->RowIn(this->Bits, tile, tx, ty, tz, ry, rz);
   }
   template <typename TileBitsVector>
-  unsigned RowIn(const TileBitsVector& bits, std::int32_t tile, int tx, int ty, int tz, int ry,
-    int rz) const
+  unsigned RowIn(
+    const TileBitsVector& bits, std::int32_t tile, int tx, int ty, int tz, int ry, int rz) const
   {
     const std::int32_t n = this->Neighbor(tile, tx, ty, tz);
     return n == Absent ? 0u : unsigned((bits[std::size_t(n)][std::size_t(rz)] >> (8 * ry)) & 0xFFu);

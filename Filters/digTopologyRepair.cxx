@@ -148,7 +148,8 @@ public:
   }
   std::int64_t Find(VoxelKey key) const
   {
-    for (std::size_t s = Hash(key) & (this->Keys.size() - 1);; s = (s + 1) & (this->Keys.size() - 1))
+    for (std::size_t s = Hash(key) & (this->Keys.size() - 1);;
+         s = (s + 1) & (this->Keys.size() - 1))
     {
       if (this->Keys[s] == key)
       {
@@ -230,8 +231,8 @@ TileMask::Layers SliverMask(const PaddedTile& p)
   {
     for (int py = 0; py < 9; ++py)
     {
-      const unsigned o = unsigned(p.Rows[pz][py] | p.Rows[pz][py + 1] | p.Rows[pz + 1][py] |
-        p.Rows[pz + 1][py + 1]);
+      const unsigned o =
+        unsigned(p.Rows[pz][py] | p.Rows[pz][py + 1] | p.Rows[pz + 1][py] | p.Rows[pz + 1][py + 1]);
       empty[pz][py] = std::uint16_t(~(o | (o >> 1)) & 0x1FFu);
     }
   }
@@ -240,8 +241,8 @@ TileMask::Layers SliverMask(const PaddedTile& p)
   {
     for (int py = 1; py <= 8; ++py)
     {
-      const unsigned blocks = unsigned(empty[pz - 1][py - 1] | empty[pz - 1][py] |
-        empty[pz][py - 1] | empty[pz][py]);
+      const unsigned blocks =
+        unsigned(empty[pz - 1][py - 1] | empty[pz - 1][py] | empty[pz][py - 1] | empty[pz][py]);
       const unsigned covered = blocks | (blocks << 1); // the block at px - 1 covers px too
       const unsigned uncovered = ~(unsigned(p.Rows[pz][py]) | covered) & 0x1FEu; // px = 1..8
       slivers[std::size_t(pz - 1)] |= std::uint64_t(uncovered >> 1) << (8 * (py - 1));
@@ -277,8 +278,8 @@ TileMask::Layers DilateAround(const TileMask& mask, std::int32_t tile, int radiu
         const TileMask::Layers* t = around[(tx + 1) + 3 * (ty + 1) + 9 * (tz + 1)];
         return t ? std::uint32_t(((*t)[std::size_t(rz)] >> (8 * ry)) & 0xFFu) : 0u;
       };
-      std::uint32_t r = ((row(-1) >> (8 - radius)) & low) | (row(0) << radius) |
-        ((row(1) & low) << (8 + radius));
+      std::uint32_t r =
+        ((row(-1) >> (8 - radius)) & low) | (row(0) << radius) | ((row(1) & low) << (8 + radius));
       std::uint32_t d = r;
       for (int k = 1; k <= radius; ++k)
       {
@@ -382,13 +383,15 @@ TileMask::Layers FillInTile(TileMask::Layers seed, const TileMask::Layers& free)
     }
     for (int z = 1; z < 8; ++z)
     {
-      const std::uint64_t g = seed[std::size_t(z)] | (seed[std::size_t(z - 1)] & free[std::size_t(z)]);
+      const std::uint64_t g =
+        seed[std::size_t(z)] | (seed[std::size_t(z - 1)] & free[std::size_t(z)]);
       grew = grew || g != seed[std::size_t(z)];
       seed[std::size_t(z)] = g;
     }
     for (int z = 6; z >= 0; --z)
     {
-      const std::uint64_t g = seed[std::size_t(z)] | (seed[std::size_t(z + 1)] & free[std::size_t(z)]);
+      const std::uint64_t g =
+        seed[std::size_t(z)] | (seed[std::size_t(z + 1)] & free[std::size_t(z)]);
       grew = grew || g != seed[std::size_t(z)];
       seed[std::size_t(z)] = g;
     }
@@ -472,10 +475,10 @@ void ForEachCornerPinch(const PaddedTile& p, Visitor&& visit)
       const unsigned r01 = p.Rows[pz + 1][py], r11 = p.Rows[pz + 1][py + 1];
       const unsigned s00 = r00 >> 1, s10 = r10 >> 1, s01 = r01 >> 1, s11 = r11 >> 1;
       // The four pairs of opposite corners; each term is bit px of "only that pair present".
-      const unsigned a = r00 & ~s00 & ~r10 & ~s10 & ~r01 & ~s01 & ~r11 & s11;  // 000, 111
-      const unsigned b = ~r00 & s00 & ~r10 & ~s10 & ~r01 & ~s01 & r11 & ~s11;  // 100, 011
-      const unsigned c = ~r00 & ~s00 & r10 & ~s10 & ~r01 & s01 & ~r11 & ~s11;  // 010, 101
-      const unsigned d = ~r00 & ~s00 & ~r10 & s10 & r01 & ~s01 & ~r11 & ~s11;  // 110, 001
+      const unsigned a = r00 & ~s00 & ~r10 & ~s10 & ~r01 & ~s01 & ~r11 & s11; // 000, 111
+      const unsigned b = ~r00 & s00 & ~r10 & ~s10 & ~r01 & ~s01 & r11 & ~s11; // 100, 011
+      const unsigned c = ~r00 & ~s00 & r10 & ~s10 & ~r01 & s01 & ~r11 & ~s11; // 010, 101
+      const unsigned d = ~r00 & ~s00 & ~r10 & s10 & r01 & ~s01 & ~r11 & ~s11; // 110, 001
       unsigned pinches = (a | b | c | d) & 0x1FFu;
       while (pinches)
       {
@@ -489,7 +492,6 @@ void ForEachCornerPinch(const PaddedTile& p, Visitor&& visit)
     }
   }
 }
-
 
 /// A 6-component of the empty voxels of the zone (the complement, cut at the zone's border).
 struct ComplementPart
@@ -569,12 +571,13 @@ private:
       this->TileClasses.resize(this->Occupied.NumberOfTiles(), 0);
       this->ClassBits.resize(this->Occupied.NumberOfTiles());
       const std::int32_t t = this->Surface.TriangleIds[i];
-      if (t >= 0 && std::size_t(t) < this->Classes.size() && this->Classes[std::size_t(t)] != NoClass)
+      if (t >= 0 && std::size_t(t) < this->Classes.size() &&
+        this->Classes[std::size_t(t)] != NoClass)
       {
         const std::uint8_t k = this->Classes[std::size_t(t)];
         this->TileClasses[std::size_t(tile)] |= std::uint8_t(1u << k);
-        this->ClassBits[std::size_t(tile)][k][std::size_t(c[2] & 7)] |=
-          std::uint64_t(1) << ((c[0] & 7) + 8 * (c[1] & 7));
+        this->ClassBits[std::size_t(tile)][k][std::size_t(c[2] & 7)] |= std::uint64_t(1)
+          << ((c[0] & 7) + 8 * (c[1] & 7));
       }
     }
   }
@@ -628,7 +631,8 @@ private:
         std::uint8_t present = 0;
         for (int k = 0; k < 27; ++k)
         {
-          const std::int32_t n = this->Occupied.Neighbor(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
+          const std::int32_t n =
+            this->Occupied.Neighbor(tile, k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
           present |= n == TileMask::Absent ? 0 : this->TileClasses[std::size_t(n)];
         }
         TileMask::Layers once{}, twice{};
@@ -679,7 +683,8 @@ private:
   /// Is voxel v of zone tile `zone` (a zone index) in the zone?
   bool InZone(std::int32_t zone, const std::array<std::int64_t, 3>& v) const
   {
-    return TileMask::TestBit(this->ZoneBits[std::size_t(zone)], int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
+    return TileMask::TestBit(
+      this->ZoneBits[std::size_t(zone)], int(v[0] & 7), int(v[1] & 7), int(v[2] & 7));
   }
 
   /// Step 2: the zone voxels within BandRadius of a triangle, each with its nearest triangle.
@@ -702,9 +707,9 @@ private:
     {
       const auto c = UnpackVoxel(band.Keys[i]);
       this->Occupied.Set(c[0], c[1], c[2]);
-      this->Candidates.push_back(Candidate{ band.Keys[i],
-        this->Occupied.Find(TileMask::TileOf(c[0], c[1], c[2])), band.TriangleIds[i],
-        band.Labels[i], true, false });
+      this->Candidates.push_back(
+        Candidate{ band.Keys[i], this->Occupied.Find(TileMask::TileOf(c[0], c[1], c[2])),
+          band.TriangleIds[i], band.Labels[i], true, false });
     }
     return true;
   }
@@ -730,7 +735,8 @@ private:
     const double gu = -n[au] / n[aw], gv = -n[av] / n[aw];
     const double thickness = r * std::sqrt(1.0 + gu * gu + gv * gv);
     const Point3& p0 = triangle.P[0];
-    auto height = [&](double u, double v) { return p0[aw] + gu * (u - p0[au]) + gv * (v - p0[av]); };
+    auto height = [&](
+                    double u, double v) { return p0[aw] + gu * (u - p0[au]) + gv * (v - p0[av]); };
     // The w voxels that can be within r of the plane over the columns [u0, u1] x [v0, v1].
     auto columnRange = [&](std::int64_t u0, std::int64_t u1, std::int64_t v0, std::int64_t v1) {
       const double middle = height(0.5 * double(u0 + u1), 0.5 * double(v0 + v1));
@@ -749,8 +755,8 @@ private:
         const std::int64_t v0 = std::max(lo[av], tv * TileMask::Size);
         const std::int64_t v1 = std::min(hi[av], tv * TileMask::Size + 7);
         const auto tileRange = columnRange(u0, u1, v0, v1);
-        for (std::int64_t tw = tileRange[0] >> TileMask::Shift; tw <= (tileRange[1] >> TileMask::Shift);
-             ++tw)
+        for (std::int64_t tw = tileRange[0] >> TileMask::Shift;
+             tw <= (tileRange[1] >> TileMask::Shift); ++tw)
         {
           std::array<std::int32_t, 3> tileCoordinates;
           tileCoordinates[au] = std::int32_t(tu);
@@ -776,7 +782,8 @@ private:
                 voxel[au] = u;
                 voxel[av] = v;
                 voxel[aw] = h;
-                if (TileMask::TestBit(bits, int(voxel[0] & 7), int(voxel[1] & 7), int(voxel[2] & 7)) ||
+                if (TileMask::TestBit(
+                      bits, int(voxel[0] & 7), int(voxel[1] & 7), int(voxel[2] & 7)) ||
                   !this->InZone(zone, voxel))
                 {
                   continue; // a surface voxel, or outside the zone
@@ -931,7 +938,8 @@ private:
         {
           int offset[3] = { 0, 0, 0 };
           offset[axis] = upper ? 1 : -1;
-          const std::int32_t neighbor = this->Occupied.Neighbor(tile, offset[0], offset[1], offset[2]);
+          const std::int32_t neighbor =
+            this->Occupied.Neighbor(tile, offset[0], offset[1], offset[2]);
           const std::int32_t neighborZone = this->ZoneIndex(neighbor);
           std::uint64_t outsideEmpty = ~std::uint64_t(0);
           if (neighbor != TileMask::Absent)
@@ -987,7 +995,8 @@ private:
             if (mask[std::size_t(z)] != 0)
             {
               const int bit = __builtin_ctzll(mask[std::size_t(z)]);
-              created.Representative = { { t[0] * 8 + (bit & 7), t[1] * 8 + (bit >> 3), t[2] * 8 + z } };
+              created.Representative = { { t[0] * 8 + (bit & 7), t[1] * 8 + (bit >> 3),
+                t[2] * 8 + z } };
               break;
             }
           }
@@ -1027,7 +1036,8 @@ private:
       const int region = part.Region < 0 ? -int(p) - 2 : part.Region; // untold: its own region
       auto it = best.find(region);
       if (it == best.end() ||
-        std::make_pair(part.Thick, part.Size) > std::make_pair(parts[it->second].Thick, parts[it->second].Size))
+        std::make_pair(part.Thick, part.Size) >
+          std::make_pair(parts[it->second].Thick, parts[it->second].Size))
       {
         best[region] = p;
       }
@@ -1142,7 +1152,8 @@ private:
       candidate.Present = false;
       this->Occupied.Clear(c[0], c[1], c[2]);
       // Its neighbors' neighborhoods changed: check the waiting candidates among them again.
-      std::uint32_t again = this->Occupied.NeighborhoodIn(waiting, candidate.Tile, c[0], c[1], c[2]);
+      std::uint32_t again =
+        this->Occupied.NeighborhoodIn(waiting, candidate.Tile, c[0], c[1], c[2]);
       again &= ~(1u << NeighborhoodCentreBit);
       while (again)
       {
@@ -1214,8 +1225,8 @@ private:
   TileMask Occupied;
   std::vector<std::uint8_t> TileClasses;
   std::vector<std::array<TileMask::Layers, 6>> ClassBits; ///< per tile: its voxels by class
-  std::vector<std::int32_t> ZoneOfTile; ///< per tile: its zone index, -1 outside the zone
-  std::vector<std::int32_t> ZoneTiles;  ///< per zone index: the tile
+  std::vector<std::int32_t> ZoneOfTile;   ///< per tile: its zone index, -1 outside the zone
+  std::vector<std::int32_t> ZoneTiles;    ///< per zone index: the tile
   std::vector<TileMask::Layers> ZoneBits; ///< per zone index: the tile's zone voxels
   std::vector<Candidate> Candidates;
   std::unique_ptr<CandidateMap> Positions;

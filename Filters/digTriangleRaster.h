@@ -358,8 +358,8 @@ inline bool TriangleMeetsCube(const std::array<Point3, 3>& P, const Point3& cent
     const double r = half * (std::fabs(axis[0]) + std::fabs(axis[1]) + std::fabs(axis[2]));
     return std::min(p0, std::min(p1, p2)) > r || std::max(p0, std::max(p1, p2)) < -r;
   };
-  const Point3 normal{ { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
-    e[0][0] * e[1][1] - e[0][1] * e[1][0] } };
+  const Point3 normal{ { e[0][1] * e[1][2] - e[0][2] * e[1][1],
+    e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] } };
   if (separates(normal))
   {
     return false;
@@ -382,7 +382,9 @@ inline double DistanceToTriangle(const std::array<Point3, 3>& P, const Point3& q
   auto sub = [](const Point3& a, const Point3& b) {
     return Point3{ { a[0] - b[0], a[1] - b[1], a[2] - b[2] } };
   };
-  auto dot = [](const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto dot = [](const Point3& a, const Point3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
   const Point3 ab = sub(P[1], P[0]), ac = sub(P[2], P[0]), ap = sub(q, P[0]);
   auto distanceTo = [&](const Point3& c) {
     const Point3 d = sub(q, c);
@@ -425,9 +427,8 @@ inline double DistanceToTriangle(const std::array<Point3, 3>& P, const Point3& q
   }
   const double denominator = 1.0 / (va + vb + vc);
   const double v = vb * denominator, w = vc * denominator;
-  return distanceTo(
-    Point3{ { P[0][0] + ab[0] * v + ac[0] * w, P[0][1] + ab[1] * v + ac[1] * w,
-      P[0][2] + ab[2] * v + ac[2] * w } });
+  return distanceTo(Point3{ { P[0][0] + ab[0] * v + ac[0] * w, P[0][1] + ab[1] * v + ac[1] * w,
+    P[0][2] + ab[2] * v + ac[2] * w } });
 }
 
 } // namespace dig

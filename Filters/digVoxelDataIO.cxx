@@ -60,7 +60,8 @@ double NumberOfCells(const std::array<std::int64_t, 6>& cellBounds)
   return cells;
 }
 
-void SetUpLatticeImage(vtkImageData* image, const std::array<std::int64_t, 6>& cellBounds, double xi)
+void SetUpLatticeImage(
+  vtkImageData* image, const std::array<std::int64_t, 6>& cellBounds, double xi)
 {
   const std::array<int, 6> extent = PointExtentOfCells(cellBounds);
   image->SetExtent(const_cast<int*>(extent.data()));
@@ -96,7 +97,8 @@ template <typename ArrayType>
 typename ArrayType::ValueType* AllocateValues(ArrayType* array, vtkIdType values)
 {
   using Value = typename ArrayType::ValueType;
-  auto* buffer = static_cast<Value*>(AllocateBuffer(std::size_t(std::max<vtkIdType>(values, 0)) * sizeof(Value)));
+  auto* buffer = static_cast<Value*>(
+    AllocateBuffer(std::size_t(std::max<vtkIdType>(values, 0)) * sizeof(Value)));
   array->SetArray(buffer, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   return buffer;
 }
@@ -199,7 +201,8 @@ bool IsVoxelList(vtkDataObject* data)
 void ScatterVoxelValues(const std::vector<VoxelKey>& keys, const std::vector<std::int32_t>& values,
   std::int32_t fill, vtkDataSet* output, vtkIntArray* array)
 {
-  const vtkIdType tuples = IsVoxelList(output) ? output->GetNumberOfPoints() : output->GetNumberOfCells();
+  const vtkIdType tuples =
+    IsVoxelList(output) ? output->GetNumberOfPoints() : output->GetNumberOfCells();
   array->SetNumberOfComponents(1);
   int* out = AllocateValues(array, tuples);
   vtkSMPTools::Fill(out, out + tuples, fill);
@@ -353,7 +356,8 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
   const std::uint8_t* label = labels->GetPointer(0);
   const int* triangle =
     triangles && triangles->GetNumberOfTuples() == tuples ? triangles->GetPointer(0) : nullptr;
-  const signed char* axis = axes && axes->GetNumberOfTuples() == tuples ? axes->GetPointer(0) : nullptr;
+  const signed char* axis =
+    axes && axes->GetNumberOfTuples() == tuples ? axes->GetPointer(0) : nullptr;
   auto push = [&](VoxelKey key, std::int64_t at) {
     voxels.PushBack(key, label[at], triangle ? triangle[at] : -1,
       std::uint8_t(axis && axis[at] >= 0 ? axis[at] : 0));
@@ -387,8 +391,9 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
     {
       order[i] = std::int64_t(i);
     }
-    std::stable_sort(order.begin(), order.end(),
-      [&keys](std::int64_t a, std::int64_t b) { return keys[std::size_t(a)] < keys[std::size_t(b)]; });
+    std::stable_sort(order.begin(), order.end(), [&keys](std::int64_t a, std::int64_t b) {
+      return keys[std::size_t(a)] < keys[std::size_t(b)];
+    });
     for (std::int64_t at : order)
     {
       pushUnlessEmptyOrRepeated(at);

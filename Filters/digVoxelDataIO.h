@@ -4,10 +4,10 @@
  * @brief The suite's voxel sets as VTK data: lattice images and voxel lists, their per-voxel
  * arrays, and the field values they carry.
  *
- * Image layout (Documentation/Design.md sections 2 and 5): the cells of a vtkImageData are the voxels. Cell (i, j, k)
- * of the structured extent is lattice voxel (i, j, k): origin = -1/(2 xi) on every axis, spacing
- * 1/xi, so the cell's centre is the world point (i, j, k) / xi and the lattice is anchored at the
- * world origin whatever the mesh.
+ * Image layout (Documentation/Design.md sections 2 and 5): the cells of a vtkImageData are the
+ * voxels. Cell (i, j, k) of the structured extent is lattice voxel (i, j, k): origin = -1/(2 xi) on
+ * every axis, spacing 1/xi, so the cell's centre is the world point (i, j, k) / xi and the lattice
+ * is anchored at the world origin whatever the mesh.
  */
 #ifndef digVoxelDataIO_h
 #define digVoxelDataIO_h
@@ -62,7 +62,8 @@ DIGFILTERS_EXPORT std::array<std::int64_t, 6> LatticeBoundsOfMesh(
 DIGFILTERS_EXPORT void SetUpLatticeImage(
   vtkImageData* image, const std::array<std::int64_t, 6>& cellBounds, double xi);
 /// The point extent of SetUpLatticeImage, for pipeline information.
-DIGFILTERS_EXPORT std::array<int, 6> PointExtentOfCells(const std::array<std::int64_t, 6>& cellBounds);
+DIGFILTERS_EXPORT std::array<int, 6> PointExtentOfCells(
+  const std::array<std::int64_t, 6>& cellBounds);
 DIGFILTERS_EXPORT double NumberOfCells(const std::array<std::int64_t, 6>& cellBounds);
 
 /**
@@ -87,7 +88,8 @@ DIGFILTERS_EXPORT void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* outp
 /// Writes `values` (one per key) of the voxels into `array`, sized for `output` (`fill` on the
 /// empty cells of an image).
 DIGFILTERS_EXPORT void ScatterVoxelValues(const std::vector<VoxelKey>& keys,
-  const std::vector<std::int32_t>& values, std::int32_t fill, vtkDataSet* output, vtkIntArray* array);
+  const std::vector<std::int32_t>& values, std::int32_t fill, vtkDataSet* output,
+  vtkIntArray* array);
 
 /// The values of the int32 voxel array `name` at `keys`; false when there is no such array.
 DIGFILTERS_EXPORT bool GatherVoxelValues(vtkDataSet* data, const char* name,
@@ -98,7 +100,7 @@ DIGFILTERS_EXPORT bool GatherVoxelValues(vtkDataSet* data, const char* name,
 DIGFILTERS_EXPORT bool ReadVoxelSet(
   vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& error);
 
-/// Writes the mesh's topology as the field values of names::MeshEulerCharacteristic .. 
+/// Writes the mesh's topology as the field values of names::MeshEulerCharacteristic ..
 /// MeshTopologyNote.
 DIGFILTERS_EXPORT void SetMeshTopologyFields(vtkDataObject* data, const MeshTopologyResult& mesh);
 /// Reads them back (Vertices, Edges, Faces are not stored); false when `data` has none.
@@ -108,7 +110,8 @@ DIGFILTERS_EXPORT bool GetMeshTopologyFields(vtkDataObject* data, MeshTopologyRe
 DIGFILTERS_EXPORT void SetFieldValue(vtkDataObject* data, const char* name, double value);
 DIGFILTERS_EXPORT void SetFieldCount(vtkDataObject* data, const char* name, vtkIdType value);
 /// A one-value string field array.
-DIGFILTERS_EXPORT void SetFieldString(vtkDataObject* data, const char* name, const std::string& value);
+DIGFILTERS_EXPORT void SetFieldString(
+  vtkDataObject* data, const char* name, const std::string& value);
 /// The value of a one-value string field array, or `fallback` when absent.
 DIGFILTERS_EXPORT std::string GetFieldString(
   vtkDataObject* data, const char* name, const std::string& fallback = std::string());

@@ -22,7 +22,8 @@ void VoxelSet::Reserve(std::size_t n)
   this->Axes.reserve(n);
 }
 
-void VoxelSet::PushBack(VoxelKey key, std::uint8_t label, std::int32_t triangleId, std::uint8_t axis)
+void VoxelSet::PushBack(
+  VoxelKey key, std::uint8_t label, std::int32_t triangleId, std::uint8_t axis)
 {
   this->Keys.push_back(key);
   this->Labels.push_back(label);
@@ -126,7 +127,8 @@ std::vector<std::int64_t> VoxelIndex::NeighborOffsets(int connectivity) const
   std::vector<std::int64_t> result;
   for (const auto& d : NeighborhoodOffsets(connectivity))
   {
-    result.push_back((std::int64_t(d[2]) * this->Dimensions[1] + d[1]) * this->Dimensions[0] + d[0]);
+    result.push_back(
+      (std::int64_t(d[2]) * this->Dimensions[1] + d[1]) * this->Dimensions[0] + d[0]);
   }
   return result;
 }

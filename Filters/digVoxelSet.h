@@ -3,10 +3,10 @@
  * @file digVoxelSet.h
  * @brief The compact voxel list every DIG algorithm works on, and a bit-mask index over it.
  *
- * Voxels live on the integer lattice of scaled space (Documentation/Design.md section 2): voxel (x, y, z) is
- * the closed unit cube centred at (x, y, z). A VoxelSet keeps them as a sorted list of packed
- * keys plus per-voxel attributes (struct of arrays). The key order is z-major, then y, then x,
- * which is the cell order of vtkImageData, so building an image or a bit mask from the list is
+ * Voxels live on the integer lattice of scaled space (Documentation/Design.md section 2): voxel (x,
+ * y, z) is the closed unit cube centred at (x, y, z). A VoxelSet keeps them as a sorted list of
+ * packed keys plus per-voxel attributes (struct of arrays). The key order is z-major, then y, then
+ * x, which is the cell order of vtkImageData, so building an image or a bit mask from the list is
  * a single forward pass.
  *
  * VoxelIndex answers "is (x, y, z) in the set, and at which position of the list" in O(1) with

@@ -203,7 +203,8 @@ public:
 /// The same joins, with a union-find that holds only two z-layers: the earlier neighbors of a
 /// voxel lie in its own layer or the one below, so each finished layer is renumbered by set and
 /// the rest forgotten. Memory follows the largest layer rather than the list, which avoids
-/// faulting in a list-sized array (Documentation/Design.md section 9). Components = voxels - unions.
+/// faulting in a list-sized array (Documentation/Design.md section 9). Components = voxels -
+/// unions.
 class LayeredComponents
 {
 public:
@@ -407,8 +408,8 @@ private:
 
   /// Joins the runs a..aEnd of `first` and b..bEnd of this layer where they share an x: a merge
   /// of two sorted interval lists.
-  void JoinRows(const RunLayer& first, std::uint32_t a, std::uint32_t aEnd, std::uint32_t b,
-    std::uint32_t bEnd)
+  void JoinRows(
+    const RunLayer& first, std::uint32_t a, std::uint32_t aEnd, std::uint32_t b, std::uint32_t bEnd)
   {
     // Plain pointers and a local count: the unions write memory the compiler cannot tell from
     // the runs' vectors.

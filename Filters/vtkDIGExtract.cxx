@@ -4,11 +4,11 @@
 #include "digDIGExtract.h"
 #include "digGeodesicBFS.h"
 #include "digNames.h"
+#include "digParallel.h"
 #include "digPipelineHelpers.h"
 #include "digProgressHooks.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
-#include "digParallel.h"
 #include "digVoxelTopology.h"
 
 #include <vtkCellArray.h>
@@ -168,8 +168,8 @@ vtkTypeBool vtkDIGExtract::ProcessRequest(
     // upstream failed): the panel must never show the previous execution's numbers.
     this->Genus = this->PaperHandles = this->NumberOfLevels = this->NumberOfDIGs = -1;
   }
-  return dig::GuardedProcessRequest(this, "DIGExtract", request, inputVector, outputVector,
-    [&]() -> vtkTypeBool {
+  return dig::GuardedProcessRequest(
+    this, "DIGExtract", request, inputVector, outputVector, [&]() -> vtkTypeBool {
       if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
       {
         dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
@@ -191,8 +191,7 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
     vtkErrorMacro("DIGExtract: " << error << ".");
     return false;
   }
-  if (!dig::GatherVoxelValues(
-        data, names::GeodesicDistance, input.All.Keys, input.AllDistances))
+  if (!dig::GatherVoxelValues(data, names::GeodesicDistance, input.All.Keys, input.AllDistances))
   {
     vtkErrorMacro("DIGExtract: the input has no int32 cell array 'GeodesicDistance': apply "
                   "GeodesicBFS first.");
@@ -239,8 +238,7 @@ void vtkDIGExtract::FillDIGs(
   auto cellSimple = NamedArray<vtkIdTypeArray>(names::SimplePixels);
   auto cellPair = NamedArray<vtkIntArray>(names::HandlePair);
   std::vector<vtkIdType> pointOf(input.Reached.Size(), -1);
-  auto addCellValues = [&](const dig::DIGCurve& dig, int id)
-  {
+  auto addCellValues = [&](const dig::DIGCurve& dig, int id) {
     cellLevel->InsertNextValue(dig.Level);
     cellComponent->InsertNextValue(id);
     cellClosed->InsertNextValue(dig.Closed ? 1 : 0);
@@ -434,7 +432,8 @@ dig::DIGExtractor vtkDIGExtract::MakeExtractor() const
 namespace
 {
 /// The components of the whole voxel set every voxel of which was reached.
-long long CountAnalysedComponents(const dig::VoxelSet& all, const std::vector<std::int32_t>& distances)
+long long CountAnalysedComponents(
+  const dig::VoxelSet& all, const std::vector<std::int32_t>& distances)
 {
   dig::VoxelIndex index;
   index.Build(all.Keys);
@@ -500,8 +499,8 @@ std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const In
     {
       if (fromSeed.Distances[v] >= 0)
       {
-        part.PushBack(input.Reached.Keys[v], input.Reached.Labels[v],
-          input.Reached.TriangleIds[v], input.Reached.Axes[v]);
+        part.PushBack(input.Reached.Keys[v], input.Reached.Labels[v], input.Reached.TriangleIds[v],
+          input.Reached.Axes[v]);
         distances.push_back(fromSeed.Distances[v]);
       }
     }
@@ -529,14 +528,12 @@ void vtkDIGExtract::FillTopology(
   // The genus read from each given seed alone (its component), beside its component's genus.
   const std::vector<long long> bySeed = this->ReadGenusBySeed(data, input, result, verdict);
 
-  auto addCount = [table](const char* name, long long value)
-  {
+  auto addCount = [table](const char* name, long long value) {
     auto column = NamedArray<vtkIdTypeArray>(name);
     column->InsertNextValue(vtkIdType(value));
     table->AddColumn(column);
   };
-  auto addText = [table](const char* name, const std::string& value)
-  {
+  auto addText = [table](const char* name, const std::string& value) {
     auto column = NamedArray<vtkStringArray>(name);
     column->InsertNextValue(value);
     table->AddColumn(column);

@@ -3,11 +3,11 @@
 
 #include "digGeodesicBFS.h"
 #include "digNames.h"
+#include "digParallel.h"
 #include "digPipelineHelpers.h"
 #include "digProgressHooks.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
-#include "digParallel.h"
 #include "digVoxelTopology.h"
 
 #include <vtkAlgorithmOutput.h>
@@ -76,11 +76,12 @@ vtkTypeBool vtkGeodesicBFS::ProcessRequest(
 namespace
 {
 /// Adds a seed to every component of the domain that holds none: its first voxel in cell order.
-void SeedUnseededComponents(const dig::VoxelSet& domain, const dig::VoxelIndex& index,
-  std::vector<std::int64_t>& seeds)
+void SeedUnseededComponents(
+  const dig::VoxelSet& domain, const dig::VoxelIndex& index, std::vector<std::int64_t>& seeds)
 {
   std::vector<std::int32_t> componentOf;
-  const long long components = dig::VoxelTopology::CountComponents(domain.Keys, index, &componentOf);
+  const long long components =
+    dig::VoxelTopology::CountComponents(domain.Keys, index, &componentOf);
   std::vector<std::uint8_t> seeded(std::size_t(components), 0);
   for (std::int64_t seed : seeds)
   {
@@ -208,12 +209,11 @@ int vtkGeodesicBFS::RequestData(
 bool vtkGeodesicBFS::FindGivenSeeds(vtkPointSet* seedPoints, const dig::VoxelIndex& index,
   const std::vector<std::uint64_t>& keys, double xi, std::vector<std::int64_t>& seeds)
 {
-  auto seedFromWorld = [&](const double world[3]) -> bool
-  {
+  auto seedFromWorld = [&](const double world[3]) -> bool {
     if (!std::isfinite(world[0]) || !std::isfinite(world[1]) || !std::isfinite(world[2]))
     {
       vtkErrorMacro("GeodesicBFS: the seed (" << world[0] << ", " << world[1] << ", " << world[2]
-                                             << ") has a NaN or infinite coordinate.");
+                                              << ") has a NaN or infinite coordinate.");
       return false;
     }
     const dig::Point3 scaled{ { world[0] * xi, world[1] * xi, world[2] * xi } };
@@ -273,7 +273,9 @@ void vtkGeodesicBFS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeedVoxel: (" << this->SeedVoxel[0] << ", " << this->SeedVoxel[1] << ", "
      << this->SeedVoxel[2] << ")\n";
   os << indent << "SeedTolerance: " << this->SeedTolerance << "\n";
-  os << indent << "Domain: " << (this->Domain == vtkVoxelTopology::NAIVE_ONLY ? "naive only" : "all voxels") << "\n";
+  os << indent
+     << "Domain: " << (this->Domain == vtkVoxelTopology::NAIVE_ONLY ? "naive only" : "all voxels")
+     << "\n";
   os << indent << "Connectivity: " << this->Connectivity << "\n";
   os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
   os << indent << "SeedEveryComponent: " << this->SeedEveryComponent << "\n";

@@ -116,8 +116,8 @@ int vtkGracefulRepair::RequestData(
   }
   if (report.NonFinitePoints > 0)
   {
-    vtkErrorMacro("GracefulRepair: the Source mesh has " << report.NonFinitePoints
-                                                         << " points with NaN or infinite coordinates.");
+    vtkErrorMacro("GracefulRepair: the Source mesh has "
+      << report.NonFinitePoints << " points with NaN or infinite coordinates.");
     return 1;
   }
 
@@ -149,7 +149,8 @@ int vtkGracefulRepair::RequestData(
     vtkErrorMacro("GracefulRepair: the image and the Source mesh do not belong together: at the "
                   "image's scale factor "
       << xi << " the mesh gives " << recomputedNaive.Size() << " naive voxels, the image holds "
-      << naive.CountLabel(dig::NaiveLabel) << " (different voxels). Connect the mesh that NaiveVoxelize voxelized.");
+      << naive.CountLabel(dig::NaiveLabel)
+      << " (different voxels). Connect the mesh that NaiveVoxelize voxelized.");
     return 1;
   }
   if (!repairer.Repair(soup, named ? naive : recomputedNaive, repaired, statistics,
@@ -194,7 +195,8 @@ int vtkGracefulRepair::RequestData(
     dig::SetMeshTopologyFields(output, meshTopology);
   }
   const dig::VoxelTopologyResult voxelTopology = dig::VoxelTopology().Compute(repaired);
-  const dig::TopologyComparison comparison = dig::MeshTopology::Compare(meshTopology, voxelTopology);
+  const dig::TopologyComparison comparison =
+    dig::MeshTopology::Compare(meshTopology, voxelTopology);
   dig::SetFieldCount(output, dig::names::TopologyPreserved, comparison.Preserved);
   dig::SetFieldString(output, dig::names::TopologyPreservedNote, comparison.Note);
   if (comparison.Preserved == 0)

@@ -20,9 +20,9 @@
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
-#include <vtkIntArray.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <algorithm>
@@ -35,7 +35,8 @@ vtkStandardNewMacro(vtkNaiveVoxelize);
 vtkNaiveVoxelize::vtkNaiveVoxelize() = default;
 vtkNaiveVoxelize::~vtkNaiveVoxelize() = default;
 
-const dig::ResolutionSearchResult& vtkNaiveVoxelize::SearchResolution(vtkPolyData* mesh, double longest)
+const dig::ResolutionSearchResult& vtkNaiveVoxelize::SearchResolution(
+  vtkPolyData* mesh, double longest)
 {
   if (this->Search && this->SearchMesh == mesh && this->SearchMeshTime == mesh->GetMTime() &&
     this->SearchSettingsTime == this->GetMTime())
@@ -83,7 +84,7 @@ bool vtkNaiveVoxelize::ComputeLattice(
   if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
   {
     message << "the input has no polygons or triangle strips to voxelize ("
-      << mesh->GetNumberOfLines() << " lines, " << mesh->GetNumberOfVerts() << " vertices).";
+            << mesh->GetNumberOfLines() << " lines, " << mesh->GetNumberOfVerts() << " vertices).";
     error = message.str();
     return false;
   }
@@ -101,7 +102,7 @@ bool vtkNaiveVoxelize::ComputeLattice(
     if (!(longest > 0.0))
     {
       message << "the input's bounding box has zero size; Resolution mode "
-                    "cannot choose a scale factor (use ScaleFactor mode).";
+                 "cannot choose a scale factor (use ScaleFactor mode).";
       error = message.str();
       return false;
     }
@@ -148,10 +149,10 @@ bool vtkNaiveVoxelize::ComputeLattice(
   {
     if (c < dig::MinimumCoordinate || c > dig::MaximumCoordinate)
     {
-      message << "at scale factor "
-        << xi << " the mesh spans lattice coordinates [" << cells[0] << ", " << cells[1] << "] x ["
-        << cells[2] << ", " << cells[3] << "] x [" << cells[4] << ", " << cells[5]
-        << "], beyond the supported range [" << dig::MinimumCoordinate << ", "
+      message
+        << "at scale factor " << xi << " the mesh spans lattice coordinates [" << cells[0] << ", "
+        << cells[1] << "] x [" << cells[2] << ", " << cells[3] << "] x [" << cells[4] << ", "
+        << cells[5] << "], beyond the supported range [" << dig::MinimumCoordinate << ", "
         << dig::MaximumCoordinate
         << "] (huge coordinates or scale factor; the lattice is anchored at the world origin).";
       error = message.str();
@@ -161,9 +162,11 @@ bool vtkNaiveVoxelize::ComputeLattice(
   if (this->OutputType == VOXEL_LIST)
   {
     // A voxel list keeps its voxel centres as float points.
-    const double reach = std::max(std::fabs(double(cells[0])), std::fabs(double(cells[1] + 1))) / xi;
+    const double reach =
+      std::max(std::fabs(double(cells[0])), std::fabs(double(cells[1] + 1))) / xi;
     const double reachYZ = std::max({ std::fabs(double(cells[2])), std::fabs(double(cells[3] + 1)),
-                             std::fabs(double(cells[4])), std::fabs(double(cells[5] + 1)) }) / xi;
+                             std::fabs(double(cells[4])), std::fabs(double(cells[5] + 1)) }) /
+      xi;
     if (std::max(reach, reachYZ) > double(std::numeric_limits<float>::max()))
     {
       message << "the mesh reaches world coordinates of " << std::max(reach, reachYZ)
@@ -176,13 +179,13 @@ bool vtkNaiveVoxelize::ComputeLattice(
   const double needed = dig::NumberOfCells(cells) * dig::VoxelImageBytesPerCell;
   if (this->OutputType == IMAGE && needed > this->MemoryLimit * 1024.0 * 1024.0)
   {
-    message << "the output grid of "
-      << (cells[1] - cells[0] + 1) << " x " << (cells[3] - cells[2] + 1) << " x "
-      << (cells[5] - cells[4] + 1) << " voxels would need " << dig::FormatBytes(needed)
+    message
+      << "the output grid of " << (cells[1] - cells[0] + 1) << " x " << (cells[3] - cells[2] + 1)
+      << " x " << (cells[5] - cells[4] + 1) << " voxels would need " << dig::FormatBytes(needed)
       << " of cell arrays, more than MemoryLimit ("
       << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
       << "). Lower the Resolution or ScaleFactor, raise MemoryLimit, or choose the voxel list "
-               "output (OutputType), whose size follows the voxels, not the grid.";
+         "output (OutputType), whose size follows the voxels, not the grid.";
     error = message.str();
     return false;
   }
@@ -311,8 +314,9 @@ int vtkNaiveVoxelize::RequestData(
   }
   if (report.Lines + report.Vertices > 0)
   {
-    vtkWarningMacro("NaiveVoxelize: ignored " << report.Lines << " lines and " << report.Vertices
-                                              << " vertices; only polygons and strips are voxelized.");
+    vtkWarningMacro("NaiveVoxelize: ignored "
+      << report.Lines << " lines and " << report.Vertices
+      << " vertices; only polygons and strips are voxelized.");
   }
 
   // Refuse up front what the chain could not hold: the voxels, estimated from the triangles'
@@ -323,10 +327,12 @@ int vtkNaiveVoxelize::RequestData(
     (image ? dig::NumberOfCells(cells) * dig::ChainBytesPerImageCell : 0.0);
   if (chainBytes > this->MemoryLimit * 1024.0 * 1024.0)
   {
-    vtkErrorMacro("NaiveVoxelize: the " << (image ? "voxel image" : "voxel list") << " of about "
-      << estimatedVoxels << " voxels (estimated from the triangles' areas at scale factor " << xi
+    vtkErrorMacro("NaiveVoxelize: the "
+      << (image ? "voxel image" : "voxel list") << " of about " << estimatedVoxels
+      << " voxels (estimated from the triangles' areas at scale factor " << xi
       << ") would need about " << dig::FormatBytes(chainBytes)
-      << " in NaiveVoxelize and the stages after it (GracefulRepair, GeodesicBFS, DIGExtract), more "
+      << " in NaiveVoxelize and the stages after it (GracefulRepair, GeodesicBFS, DIGExtract), "
+         "more "
          "than MemoryLimit ("
       << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
       << "). Lower the Resolution or ScaleFactor, or raise MemoryLimit.");
@@ -336,7 +342,8 @@ int vtkNaiveVoxelize::RequestData(
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.9);
   dig::VoxelSet voxels;
   std::size_t degenerate = 0;
-  if (!dig::NaiveVoxelizer().Execute(soup, voxels, hooks, &degenerate, std::size_t(estimatedVoxels)))
+  if (!dig::NaiveVoxelizer().Execute(
+        soup, voxels, hooks, &degenerate, std::size_t(estimatedVoxels)))
   {
     vtkWarningMacro("NaiveVoxelize: aborted.");
     return 1;
@@ -344,8 +351,10 @@ int vtkNaiveVoxelize::RequestData(
   if (voxels.Empty())
   {
     // Every triangle has zero area at this scale (e.g. one far-away point shrinks the rest).
-    vtkErrorMacro("NaiveVoxelize: no voxel: all " << soup.Size() << " triangles have zero area at "
-                                                   "scale factor " << xi << ".");
+    vtkErrorMacro("NaiveVoxelize: no voxel: all " << soup.Size()
+                                                  << " triangles have zero area at "
+                                                     "scale factor "
+                                                  << xi << ".");
     return 1;
   }
 
@@ -359,11 +368,14 @@ int vtkNaiveVoxelize::RequestData(
                                     << dig::MaximumVoxelListSize << ".");
     return 1;
   }
-  else if (double(voxels.Size()) * dig::VoxelListBytesPerVoxel > this->MemoryLimit * 1024.0 * 1024.0)
+  else if (double(voxels.Size()) * dig::VoxelListBytesPerVoxel >
+    this->MemoryLimit * 1024.0 * 1024.0)
   {
-    vtkErrorMacro("NaiveVoxelize: the voxel list of " << voxels.Size() << " voxels would need "
+    vtkErrorMacro("NaiveVoxelize: the voxel list of "
+      << voxels.Size() << " voxels would need "
       << dig::FormatBytes(double(voxels.Size()) * dig::VoxelListBytesPerVoxel)
-      << ", more than MemoryLimit (" << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0) << ").");
+      << ", more than MemoryLimit (" << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
+      << ").");
     return 1;
   }
   dig::WriteVoxelArrays(voxels, output, xi);
@@ -400,8 +412,8 @@ int vtkNaiveVoxelize::RequestData(
   this->UsedScaleFactor = xi;
   if (degenerate > 0)
   {
-    vtkWarningMacro("NaiveVoxelize: skipped " << degenerate << " zero-area triangles of "
-                                              << soup.Size() << ".");
+    vtkWarningMacro(
+      "NaiveVoxelize: skipped " << degenerate << " zero-area triangles of " << soup.Size() << ".");
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -410,10 +422,12 @@ int vtkNaiveVoxelize::RequestData(
 void vtkNaiveVoxelize::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image") << "\n";
+  os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image")
+     << "\n";
   os << indent << "SizingMode: "
-     << (this->SizingMode == RESOLUTION ? "Resolution"
-                                        : (this->SizingMode == SCALE_FACTOR ? "ScaleFactor" : "Automatic"))
+     << (this->SizingMode == RESOLUTION
+            ? "Resolution"
+            : (this->SizingMode == SCALE_FACTOR ? "ScaleFactor" : "Automatic"))
      << "\n";
   os << indent << "MaximumResolution: " << this->MaximumResolution << "\n";
   os << indent << "ChosenResolution: " << this->ChosenResolution << "\n";

@@ -43,8 +43,8 @@ vtkObjectSurface::vtkObjectSurface()
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
   // The active point scalars, else the active cell scalars.
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS,
-    vtkDataSetAttributes::SCALARS);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, vtkDataSetAttributes::SCALARS);
 }
 
 vtkDataSet* vtkObjectSurface::GetOutput()
@@ -92,7 +92,8 @@ vtkTypeBool vtkObjectSurface::ProcessRequest(
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
 
-int vtkObjectSurface::RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkObjectSurface::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   dig::EnsureVoxelOutput(outputVector->GetInformationObject(0), this->OutputType == VOXEL_LIST);
   vtkInformation* tableInfo = outputVector->GetInformationObject(1);
@@ -122,8 +123,8 @@ namespace
 {
 /// Samples per axis and the first sample's centre of a grid of `extent` read at its points or
 /// its cells (a flat axis, one point, has one cell whose centre is that point).
-void SampleGeometry(const int extent[6], const double origin[3], const double spacing[3], int association,
-  std::array<std::int64_t, 3>& dimensions, std::array<double, 3>& firstCentre)
+void SampleGeometry(const int extent[6], const double origin[3], const double spacing[3],
+  int association, std::array<std::int64_t, 3>& dimensions, std::array<double, 3>& firstCentre)
 {
   const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
   for (int a = 0; a < 3; ++a)
@@ -166,8 +167,8 @@ void AddColumn(vtkTable* table, const char* name, Value value)
 }
 } // namespace
 
-bool vtkObjectSurface::PlanGrid(const int extent[6], const double origin[3], const double spacing[3],
-  int association, dig::ObjectGrid& grid, std::string& error)
+bool vtkObjectSurface::PlanGrid(const int extent[6], const double origin[3],
+  const double spacing[3], int association, dig::ObjectGrid& grid, std::string& error)
 {
   std::array<std::int64_t, 3> dimensions;
   std::array<double, 3> firstCentre;
@@ -187,8 +188,8 @@ bool vtkObjectSurface::PlanGrid(const int extent[6], const double origin[3], con
   {
     message << "the output grid of " << grid.Dimensions[0] << " x " << grid.Dimensions[1] << " x "
             << grid.Dimensions[2] << " voxels of spacing " << grid.Spacing
-            << (grid.Resampled() ? " (resampled)" : "") << " would need " << dig::FormatBytes(needed)
-            << " of cell arrays, more than MemoryLimit ("
+            << (grid.Resampled() ? " (resampled)" : "") << " would need "
+            << dig::FormatBytes(needed) << " of cell arrays, more than MemoryLimit ("
             << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
             << "). Choose the voxel list output (OutputType), whose size follows the surface, a "
                "larger TargetSpacing, or raise MemoryLimit.";
@@ -278,8 +279,9 @@ int vtkObjectSurface::RequestData(
   vtkDataArray* array = this->GetInputArrayToProcess(0, image, association);
   if (!array)
   {
-    vtkErrorMacro("ObjectSurface: the input has no array to read: select a point or cell array "
-                  "(SetInputArrayToProcess, ParaView's Scalars), or give the image active scalars.");
+    vtkErrorMacro(
+      "ObjectSurface: the input has no array to read: select a point or cell array "
+      "(SetInputArrayToProcess, ParaView's Scalars), or give the image active scalars.");
     return 1;
   }
   const char* name = array->GetName() ? array->GetName() : "(unnamed)";
@@ -293,10 +295,11 @@ int vtkObjectSurface::RequestData(
   const vtkIdType expected = cells ? image->GetNumberOfCells() : image->GetNumberOfPoints();
   if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != expected)
   {
-    vtkErrorMacro("ObjectSurface: the " << (cells ? "cell" : "point") << " array '" << name
-      << "' has " << array->GetNumberOfComponents() << " components and "
-      << array->GetNumberOfTuples() << " tuples; one component per " << (cells ? "cell" : "point")
-      << " (" << expected << ") is needed.");
+    vtkErrorMacro("ObjectSurface: the "
+      << (cells ? "cell" : "point") << " array '" << name << "' has "
+      << array->GetNumberOfComponents() << " components and " << array->GetNumberOfTuples()
+      << " tuples; one component per " << (cells ? "cell" : "point") << " (" << expected
+      << ") is needed.");
     return 1;
   }
   // A contiguous array of one of the usual value types (a copy if the array is implicit or
@@ -313,17 +316,17 @@ int vtkObjectSurface::RequestData(
   {
     vtkTemplateMacro(volume.Type = ValueTypeOf<VTK_TT>());
     default:
-      vtkErrorMacro("ObjectSurface: the array '" << name << "' is of type "
-                                                  << values->GetDataTypeAsString()
-                                                  << ", not a numeric type.");
+      vtkErrorMacro("ObjectSurface: the array '"
+        << name << "' is of type " << values->GetDataTypeAsString() << ", not a numeric type.");
       return 1;
   }
   if (vtkMatrix3x3* direction = image->GetDirectionMatrix())
   {
     if (!direction->IsIdentity())
     {
-      vtkWarningMacro("ObjectSurface: the image's direction matrix is not the identity; the voxel "
-                      "set lies along the image's index axes (the topology does not depend on it).");
+      vtkWarningMacro(
+        "ObjectSurface: the image's direction matrix is not the identity; the voxel "
+        "set lies along the image's index axes (the topology does not depend on it).");
     }
   }
   int extent[6];
@@ -346,8 +349,8 @@ int vtkObjectSurface::RequestData(
   if (vtkImageData::SafeDownCast(output))
   {
     const std::array<int, 6> announced = dig::PointExtentOfCells(grid.CellBounds());
-    const int* whole = outputVector->GetInformationObject(0)->Get(
-      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+    const int* whole =
+      outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
     if (!whole || !std::equal(announced.begin(), announced.end(), whole))
     {
       vtkErrorMacro("ObjectSurface: the input's grid changed since the pipeline's information "
@@ -393,7 +396,8 @@ int vtkObjectSurface::RequestData(
   else if (double(surface.Size()) >= dig::MaximumVoxelListSize ||
     double(surface.Size()) * dig::VoxelListBytesPerVoxel > this->MemoryLimit * 1024.0 * 1024.0)
   {
-    vtkErrorMacro("ObjectSurface: the voxel list of " << surface.Size() << " voxels would need "
+    vtkErrorMacro("ObjectSurface: the voxel list of "
+      << surface.Size() << " voxels would need "
       << dig::FormatBytes(double(surface.Size()) * dig::VoxelListBytesPerVoxel)
       << ", more than MemoryLimit (" << dig::FormatBytes(this->MemoryLimit * 1024.0 * 1024.0)
       << ") or the 2^31 voxels a list holds.");
@@ -401,7 +405,8 @@ int vtkObjectSurface::RequestData(
   }
   dig::WriteVoxelArrays(surface, output, xi);
   dig::SetFieldCount(output, dig::names::NumberOfVoxels, vtkIdType(surface.Size()));
-  dig::SetFieldCount(output, "NumberOfObjectVoxels", vtkIdType(result.SolidTopology.NumberOfVoxels));
+  dig::SetFieldCount(
+    output, "NumberOfObjectVoxels", vtkIdType(result.SolidTopology.NumberOfVoxels));
   vtkNew<vtkDoubleArray> translation;
   translation->SetName("LatticeTranslation");
   translation->SetNumberOfComponents(3);
@@ -412,7 +417,8 @@ int vtkObjectSurface::RequestData(
   const dig::VoxelTopologyResult& solid = result.SolidTopology;
   dig::AppendTopologyRow(table, result.SurfaceTopology);
   AddColumn<vtkIdTypeArray>(table, "SolidVoxels", vtkIdType(solid.NumberOfVoxels));
-  AddColumn<vtkIdTypeArray>(table, "SolidEulerCharacteristic", vtkIdType(solid.EulerCharacteristic));
+  AddColumn<vtkIdTypeArray>(
+    table, "SolidEulerCharacteristic", vtkIdType(solid.EulerCharacteristic));
   AddColumn<vtkIdTypeArray>(table, "SolidB0", vtkIdType(solid.B0));
   AddColumn<vtkIdTypeArray>(table, "SolidB1", vtkIdType(solid.B1));
   AddColumn<vtkIdTypeArray>(table, "SolidB2", vtkIdType(solid.B2));
@@ -429,8 +435,10 @@ int vtkObjectSurface::RequestData(
 void vtkObjectSurface::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image") << "\n";
-  os << indent << "SelectionMode: " << (this->SelectionMode == LABEL ? "label" : "threshold") << "\n";
+  os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image")
+     << "\n";
+  os << indent << "SelectionMode: " << (this->SelectionMode == LABEL ? "label" : "threshold")
+     << "\n";
   os << indent << "LowerThreshold: " << this->LowerThreshold << "\n";
   os << indent << "UpperThreshold: " << this->UpperThreshold << "\n";
   os << indent << "LabelValue: " << this->LabelValue << "\n";

@@ -53,8 +53,7 @@ pqDIGResultsWidget::pqDIGResultsWidget(
   this->Note->setWordWrap(true);
   layout->addWidget(this->Note, layout->rowCount(), 0, 1, 2);
   layout->setColumnStretch(1, 1);
-  pqCoreUtilities::connect(
-    proxy, vtkSMDIGSourceProxy::ResultsChangedEvent, this, SLOT(refresh()));
+  pqCoreUtilities::connect(proxy, vtkSMDIGSourceProxy::ResultsChangedEvent, this, SLOT(refresh()));
   this->refresh();
 }
 

@@ -67,8 +67,8 @@ int main(int argc, char* argv[])
   std::printf("Topology of %s (tau %d):\n", path.c_str(), tau);
   for (vtkIdType c = 0; c < topology->GetNumberOfColumns(); ++c)
   {
-    std::printf("  %-22s %s\n", topology->GetColumnName(c),
-      topology->GetValue(0, c).ToString().c_str());
+    std::printf(
+      "  %-22s %s\n", topology->GetColumnName(c), topology->GetValue(0, c).ToString().c_str());
   }
   return 0;
 }

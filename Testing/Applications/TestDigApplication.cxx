@@ -227,7 +227,8 @@ TEST(DigExitStatus, AutomaticResolutionIsVerifiedAndPrintsItsTrials)
   EXPECT_HAS(run.Out, "the mesh's topology kept: 1");
   EXPECT_HAS(run.Out, "Topology verified");
   // --maximum-resolution bounds the search only.
-  const DigRun misuse = RunDig({ Mug(), "--maximum-resolution", "64", "--output", Folder("automatic") });
+  const DigRun misuse =
+    RunDig({ Mug(), "--maximum-resolution", "64", "--output", Folder("automatic") });
   EXPECT_EQ(misuse.ExitCode, 2) << misuse;
   EXPECT_HAS(misuse.Err, "--maximum-resolution bounds --resolution auto only");
   // No Resolution up to the limit: an error naming what the largest trial gave.

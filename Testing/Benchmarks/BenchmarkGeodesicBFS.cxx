@@ -12,7 +12,8 @@
 // - its set-up alone (Execute with MaximumDistance 0: every allocation and initialisation, no
 //   search), and the search alone = Execute - set-up: the voxels settled per second of the
 //   BFS proper;
-// - the first Execute of the process (its result memory may be fresh: Documentation/Design.md section 9);
+// - the first Execute of the process (its result memory may be fresh: Documentation/Design.md
+// section 9);
 // - the hash-set reference BFS, and vtkGeodesicBFS (the whole filter on the repaired image:
 //   reading the voxels from the image, the index, the BFS and the output array) for context.
 // Voxels per second are given per wall second and per CPU second (the CPU time of the process:
@@ -25,8 +26,8 @@
 #include "digNames.h"
 #include "digPipelineHelpers.h"
 #include "digTestChain.h"
-#include "digVoxelDataIO.h"
 #include "digTestMeshes.h"
+#include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
 #include "vtkGeodesicBFS.h"
 
@@ -35,9 +36,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -195,7 +196,8 @@ int main(int argc, char* argv[])
     hashTimes.push_back(Seconds(c, d));
   }
 
-  // The whole filter, for context: its time is mostly the dense image (Documentation/Design.md section 9).
+  // The whole filter, for context: its time is mostly the dense image (Documentation/Design.md
+  // section 9).
   std::vector<double> filterTimes;
   vtkNew<vtkGeodesicBFS> filter;
   filter->SetInputData(repaired);
@@ -213,8 +215,8 @@ int main(int argc, char* argv[])
   const double settled = double(result.Reached);
   const double bfsMedian = Median(bfsTimes), hashMedian = Median(hashTimes);
   const double searchMedian = bfsMedian - Median(setUpTimes);
-  std::printf("reached %zu of %zu voxels, maximum distance %d; hash reference %s\n",
-    result.Reached, voxels.Size(), result.LargestDistanceReached,
+  std::printf("reached %zu of %zu voxels, maximum distance %d; hash reference %s\n", result.Reached,
+    voxels.Size(), result.LargestDistanceReached,
     agree ? "agrees (reached, maximum, sum of distances)" : "DISAGREES");
   auto line = [&](const char* what, const std::vector<double>& times, bool rate) {
     std::printf("  %-34s %8.2f ms (%.2f .. %.2f)", what, 1e3 * Median(times),
@@ -226,8 +228,8 @@ int main(int argc, char* argv[])
     }
     std::printf("\n");
   };
-  std::printf("median of %d warm runs (min .. max; the first run is left out, see below):\n",
-    runs - 1);
+  std::printf(
+    "median of %d warm runs (min .. max; the first run is left out, see below):\n", runs - 1);
   indexTimes.erase(indexTimes.begin());
   hashBuildTimes.erase(hashBuildTimes.begin());
   line("VoxelIndex build", indexTimes, false);
@@ -240,8 +242,8 @@ int main(int argc, char* argv[])
     "  search alone (call - set-up)", 1e3 * searchMedian, settled / searchMedian / 1e6);
   line("hash-set reference BFS", hashTimes, true);
   line("vtkGeodesicBFS filter (image)", filterTimes, false);
-  std::printf("  %-34s %8.2f ms (the first of the process)\n",
-    "first GeodesicBFS::Execute call", 1e3 * firstCall);
+  std::printf("  %-34s %8.2f ms (the first of the process)\n", "first GeodesicBFS::Execute call",
+    1e3 * firstCall);
   std::printf("ratio (hash time / GeodesicBFS time): %.1fx whole call, %.1fx search alone\n",
     hashMedian / bfsMedian, hashMedian / searchMedian);
   std::printf("load average before %s, after %s\n", loadBefore.c_str(), LoadAverage().c_str());

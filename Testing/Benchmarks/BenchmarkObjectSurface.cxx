@@ -10,7 +10,8 @@
 //   beside them (what a label volume also holds; it is read but not selected);
 // - lattice: a 6 x 6 x 6 lattice of round rods of radius size / 50 along the three axes, a
 //   porous solid with a large surface (about 2.6 M surface voxels at 512) whose genus is the
-//   cycle rank of the rod graph, 3 m^2 (m - 1) - m^3 + 1 = 325 for m = 6. Each configuration runs once cold (left out of the
+//   cycle rank of the rod graph, 3 m^2 (m - 1) - m^3 + 1 = 325 for m = 6. Each configuration runs
+//   once cold (left out of the
 // medians) and then `runs` times; printed: the median wall time of each stage and of the whole
 // chain (min .. max), the CPU time of the process, the genus ObjectSurface and DIGExtract read,
 // the surface and solid voxel counts, and memory: the peak resident set of the run above the
@@ -57,7 +58,8 @@ std::string Summary(const std::vector<double>& values)
 {
   char buffer[96];
   std::snprintf(buffer, sizeof(buffer), "%.3f s (%.3f .. %.3f)", Median(values),
-    *std::min_element(values.begin(), values.end()), *std::max_element(values.begin(), values.end()));
+    *std::min_element(values.begin(), values.end()),
+    *std::max_element(values.begin(), values.end()));
   return buffer;
 }
 
@@ -96,7 +98,8 @@ vtkSmartPointer<vtkImageData> MakeVolume(int n)
     {
       for (int x = int(bc[0] - b) - 1; x <= int(bc[0] + b) + 1; ++x)
       {
-        const double d2 = (x - bc[0]) * (x - bc[0]) + (y - bc[1]) * (y - bc[1]) + (z - bc[2]) * (z - bc[2]);
+        const double d2 =
+          (x - bc[0]) * (x - bc[0]) + (y - bc[1]) * (y - bc[1]) + (z - bc[2]) * (z - bc[2]);
         if (d2 <= b * b && d2 > 0.25 * b * b)
         {
           volume.Set(x, y, z, 2);
@@ -130,7 +133,8 @@ vtkSmartPointer<vtkImageData> MakeLattice(int n, long long& genus)
           {
             for (int v = int(cc - r) - 1; v <= int(cc + r) + 1; ++v)
             {
-              if ((u - cb) * (u - cb) + (v - cc) * (v - cc) <= r * r && t >= node(0) && t <= node(m - 1))
+              if ((u - cb) * (u - cb) + (v - cc) * (v - cc) <= r * r && t >= node(0) &&
+                t <= node(m - 1))
               {
                 int p[3];
                 p[a] = t;
@@ -151,7 +155,8 @@ vtkSmartPointer<vtkImageData> MakeLattice(int n, long long& genus)
 struct RunResult
 {
   double Surface = 0, BFS = 0, Extract = 0, Chain = 0, Cpu = 0, PeakMiB = 0, SurfacePeakMiB = 0;
-  long long Voxels = 0, SolidVoxels = 0, SurfaceGenus = -2, SolidB1 = -2, DIGGenus = -2, Agrees = -1;
+  long long Voxels = 0, SolidVoxels = 0, SurfaceGenus = -2, SolidB1 = -2, DIGGenus = -2,
+            Agrees = -1;
 };
 
 RunResult RunChain(vtkImageData* image, int tau, bool imageOutput)
@@ -254,18 +259,22 @@ int main(int argc, char* argv[])
   }
   if (size < 16 || runs < 1 || (object != "tori" && object != "lattice"))
   {
-    std::fprintf(stderr, "BenchmarkObjectSurface: --size >= 16, --runs >= 1, --object tori or lattice\n");
+    std::fprintf(
+      stderr, "BenchmarkObjectSurface: --size >= 16, --runs >= 1, --object tori or lattice\n");
     return 2;
   }
   long long genus = 3;
   const auto g0 = Clock::now();
-  vtkSmartPointer<vtkImageData> image = object == "tori" ? MakeVolume(size) : MakeLattice(size, genus);
-  std::printf("BenchmarkObjectSurface: %d^3 uint8 label volume (%.0f MiB), label 1 %s (genus %lld), "
-              "%s output, Tau %d, %d warm runs; load average %s\n",
+  vtkSmartPointer<vtkImageData> image =
+    object == "tori" ? MakeVolume(size) : MakeLattice(size, genus);
+  std::printf(
+    "BenchmarkObjectSurface: %d^3 uint8 label volume (%.0f MiB), label 1 %s (genus %lld), "
+    "%s output, Tau %d, %d warm runs; load average %s\n",
     size, double(size) * size * size / 1048576.0,
     object == "tori" ? "three fused solid tori" : "a 6 x 6 x 6 rod lattice", genus,
     imageOutput ? "image" : "voxel list", tau, runs, LoadAverage().c_str());
-  std::printf("volume made in %.2f s; resident %.0f MiB\n", Seconds(g0, Clock::now()), ResidentMiB());
+  std::printf(
+    "volume made in %.2f s; resident %.0f MiB\n", Seconds(g0, Clock::now()), ResidentMiB());
   vtkSMPTools::SetBackend("STDThread");
   bool ok = true;
   for (int n : threads)
@@ -292,20 +301,24 @@ int main(int argc, char* argv[])
       surfacePeak.push_back(r.SurfacePeakMiB);
     }
     const RunResult& last = results.back();
-    std::printf("threads %d (vtkSMPTools estimates %d):\n", n, vtkSMPTools::GetEstimatedNumberOfThreads());
+    std::printf(
+      "threads %d (vtkSMPTools estimates %d):\n", n, vtkSMPTools::GetEstimatedNumberOfThreads());
     std::printf("  ObjectSurface %s, GeodesicBFS %s, DIGExtract %s\n", Summary(surface).c_str(),
       Summary(bfs).c_str(), Summary(extract).c_str());
-    std::printf("  image to DIGs and genus: warm %s, cold %.3f s, CPU %.3f s\n", Summary(chain).c_str(),
-      cold.Chain, Median(cpu));
-    std::printf("  surface %lld voxels, solid %lld voxels; genus: ObjectSurface %lld (SolidB1 %lld), "
-                "DIGExtract %lld, Agrees %lld\n",
+    std::printf("  image to DIGs and genus: warm %s, cold %.3f s, CPU %.3f s\n",
+      Summary(chain).c_str(), cold.Chain, Median(cpu));
+    std::printf(
+      "  surface %lld voxels, solid %lld voxels; genus: ObjectSurface %lld (SolidB1 %lld), "
+      "DIGExtract %lld, Agrees %lld\n",
       last.Voxels, last.SolidVoxels, last.SurfaceGenus, last.SolidB1, last.DIGGenus, last.Agrees);
     std::printf("  peak above the resident set before the run: chain %.0f MiB (max over runs), "
                 "ObjectSurface alone %.0f MiB; the input volume is %.0f MiB, %.1f bytes per "
                 "surface voxel for the chain\n",
-      *std::max_element(peak.begin(), peak.end()), *std::max_element(surfacePeak.begin(), surfacePeak.end()),
+      *std::max_element(peak.begin(), peak.end()),
+      *std::max_element(surfacePeak.begin(), surfacePeak.end()),
       double(size) * size * size / 1048576.0,
-      *std::max_element(peak.begin(), peak.end()) * 1048576.0 / double(std::max<long long>(last.Voxels, 1)));
+      *std::max_element(peak.begin(), peak.end()) * 1048576.0 /
+        double(std::max<long long>(last.Voxels, 1)));
     ok = ok && last.SurfaceGenus == genus && last.SolidB1 == genus && last.DIGGenus == genus;
   }
   std::printf("load average after: %s\n", LoadAverage().c_str());

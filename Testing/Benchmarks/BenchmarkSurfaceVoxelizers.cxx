@@ -102,7 +102,8 @@ Measurement Deserialize(const std::string& text)
 Measurement Measure(const Options& options, const std::function<long long()>& once)
 {
   std::string failure;
-  const std::string text = RunIsolated(options.Timeout,
+  const std::string text = RunIsolated(
+    options.Timeout,
     [&]() {
       Measurement m;
       std::vector<double> warm;
@@ -159,14 +160,16 @@ public:
   /// Voxelizes every triangle; returns the number of voxels set.
   long long Run()
   {
-    const std::size_t words = std::size_t((this->Size[0] * this->Size[1] * this->Size[2] + 63) / 64);
+    const std::size_t words =
+      std::size_t((this->Size[0] * this->Size[1] * this->Size[2] + 63) / 64);
     this->Bits.assign(words, 0); // a plain allocation, as the reference does
-    vtkSMPTools::For(0, vtkIdType(this->Soup.Size()), 1024, [this](vtkIdType first, vtkIdType last) {
-      for (vtkIdType t = first; t < last; ++t)
-      {
-        this->Triangle(std::size_t(t));
-      }
-    });
+    vtkSMPTools::For(
+      0, vtkIdType(this->Soup.Size()), 1024, [this](vtkIdType first, vtkIdType last) {
+        for (vtkIdType t = first; t < last; ++t)
+        {
+          this->Triangle(std::size_t(t));
+        }
+      });
     long long count = 0;
     for (std::uint64_t w : this->Bits)
     {
@@ -192,13 +195,13 @@ private:
     const double e[3][3] = { { v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2] },
       { v[2][0] - v[1][0], v[2][1] - v[1][1], v[2][2] - v[1][2] },
       { v[0][0] - v[2][0], v[0][1] - v[2][1], v[0][2] - v[2][2] } };
-    const double n[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
-      e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+    const double n[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
+      e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
     // The plane test: the box's critical corners against the plane.
     const double c[3] = { n[0] > 0 ? 1.0 : 0.0, n[1] > 0 ? 1.0 : 0.0, n[2] > 0 ? 1.0 : 0.0 };
     const double d1 = n[0] * (c[0] - v[0][0]) + n[1] * (c[1] - v[0][1]) + n[2] * (c[2] - v[0][2]);
-    const double d2 = n[0] * ((1 - c[0]) - v[0][0]) + n[1] * ((1 - c[1]) - v[0][1]) +
-      n[2] * ((1 - c[2]) - v[0][2]);
+    const double d2 =
+      n[0] * ((1 - c[0]) - v[0][0]) + n[1] * ((1 - c[1]) - v[0][1]) + n[2] * ((1 - c[2]) - v[0][2]);
     // The projected edge functions on the planes xy (axes 0, 1), yz (1, 2) and zx (2, 0).
     double en[3][3][2], ed[3][3];
     for (int plane = 0; plane < 3; ++plane)
@@ -219,7 +222,8 @@ private:
       const double mn = std::min(v[0][a], std::min(v[1][a], v[2][a]));
       const double mx = std::max(v[0][a], std::max(v[1][a], v[2][a]));
       lo[a] = std::max<std::int64_t>(this->Lo[std::size_t(a)], std::int64_t(std::floor(mn)) - 1);
-      hi[a] = std::min<std::int64_t>(this->Lo[std::size_t(a)] + this->Size[a] - 1, std::int64_t(std::floor(mx)));
+      hi[a] = std::min<std::int64_t>(
+        this->Lo[std::size_t(a)] + this->Size[a] - 1, std::int64_t(std::floor(mx)));
     }
     for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
     {
@@ -245,9 +249,10 @@ private:
           if (inside)
           {
             const std::uint64_t bit = std::uint64_t(
-              ((z - this->Lo[2]) * this->Size[1] + (y - this->Lo[1])) * this->Size[0] + (x - this->Lo[0]));
-            __atomic_fetch_or(&this->Bits[std::size_t(bit >> 6)], std::uint64_t(1) << (bit & 63),
-              __ATOMIC_RELAXED);
+              ((z - this->Lo[2]) * this->Size[1] + (y - this->Lo[1])) * this->Size[0] +
+              (x - this->Lo[0]));
+            __atomic_fetch_or(
+              &this->Bits[std::size_t(bit >> 6)], std::uint64_t(1) << (bit & 63), __ATOMIC_RELAXED);
           }
         }
       }
@@ -278,9 +283,10 @@ long long RunOpenVDB(const dig::TriangleSoup& world, double xi)
   }
   const std::vector<openvdb::Vec4I> quads;
   // Voxel centres at integer multiples of 1/xi: OpenVDB's index space has them at integers.
-  openvdb::math::Transform::Ptr transform = openvdb::math::Transform::createLinearTransform(1.0 / xi);
-  openvdb::FloatGrid::Ptr grid =
-    openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(*transform, points, triangles, quads, 1.0f);
+  openvdb::math::Transform::Ptr transform =
+    openvdb::math::Transform::createLinearTransform(1.0 / xi);
+  openvdb::FloatGrid::Ptr grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
+    *transform, points, triangles, quads, 1.0f);
   return static_cast<long long>(grid->activeVoxelCount());
 }
 #endif
@@ -299,7 +305,8 @@ std::string Time(const Measurement& m)
     return "failed";
   }
   char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), m.Warm < 1 ? "%.0f ms" : "%.2f s", m.Warm < 1 ? 1e3 * m.Warm : m.Warm);
+  std::snprintf(
+    buffer, sizeof(buffer), m.Warm < 1 ? "%.0f ms" : "%.2f s", m.Warm < 1 ? 1e3 * m.Warm : m.Warm);
   return buffer;
 }
 
@@ -436,7 +443,8 @@ int main(int argc, char* argv[])
         if (options.OpenVDB)
         {
           measure("OpenVDB", [&]() {
-            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+            tbb::global_control limit(
+              tbb::global_control::max_allowed_parallelism, std::size_t(threads));
             return RunOpenVDB(world, xi);
           });
         }
@@ -453,9 +461,10 @@ int main(int argc, char* argv[])
      << ", at the end " << LoadAverage() << ".\n\n";
   const int t1 = options.Threads.front(), t2 = options.Threads.back();
   md << "| mesh | Resolution | DIG naive voxels | conservative voxels | DIG plain " << t1
-     << " thr | DIG filter " << t1 << " thr | conservative " << t1 << " thr | conservative / DIG plain | "
-     << "conservative / DIG filter | DIG plain " << t2 << "/" << t1 << " thr | DIG filter " << t2 << "/"
-     << t1 << " thr | conservative " << t2 << " thr / DIG plain " << t2 << " thr";
+     << " thr | DIG filter " << t1 << " thr | conservative " << t1
+     << " thr | conservative / DIG plain | "
+     << "conservative / DIG filter | DIG plain " << t2 << "/" << t1 << " thr | DIG filter " << t2
+     << "/" << t1 << " thr | conservative " << t2 << " thr / DIG plain " << t2 << " thr";
   if (options.OpenVDB)
   {
     md << " | OpenVDB " << t1 << " thr | OpenVDB / DIG plain";
@@ -479,10 +488,11 @@ int main(int argc, char* argv[])
     const Measurement plain1 = at("DIG plain", t1), plain2 = at("DIG plain", t2);
     const Measurement filter1 = at("DIG filter (list)", t1), filter2 = at("DIG filter (list)", t2);
     const Measurement cons1 = at("Conservative (CPU)", t1), cons2 = at("Conservative (CPU)", t2);
-    md << "| " << row.Mesh << " | " << row.Resolution << " | " << plain1.Voxels << " | " << cons1.Voxels
-       << " | " << Time(plain1) << " | " << Time(filter1) << " | " << Time(cons1) << " | "
-       << Ratio(cons1, plain1) << " | " << Ratio(cons1, filter1) << " | " << Ratio(plain1, plain2)
-       << " | " << Ratio(filter1, filter2) << " | " << Ratio(cons2, plain2);
+    md << "| " << row.Mesh << " | " << row.Resolution << " | " << plain1.Voxels << " | "
+       << cons1.Voxels << " | " << Time(plain1) << " | " << Time(filter1) << " | " << Time(cons1)
+       << " | " << Ratio(cons1, plain1) << " | " << Ratio(cons1, filter1) << " | "
+       << Ratio(plain1, plain2) << " | " << Ratio(filter1, filter2) << " | "
+       << Ratio(cons2, plain2);
     if (options.OpenVDB)
     {
       const Measurement vdb = at("OpenVDB", t1);

@@ -66,8 +66,8 @@ int main(int argc, char* argv[])
             << "  Compute (all)     " << Seconds(t4, t5) * 1e3 << " ms, "
             << n / Seconds(t4, t5) * 1e-6 << " M voxels/s\n";
 
-  const bool agree = chi == r.EulerCharacteristic && b0 == r.B0 &&
-    complement == r.ComplementComponents;
+  const bool agree =
+    chi == r.EulerCharacteristic && b0 == r.B0 && complement == r.ComplementComponents;
   const bool sphere = r.B0 == 1 && r.B2 == 1 && r.EulerCharacteristic == 2 && r.Genus == 0;
   if (!agree || !sphere)
   {

@@ -73,7 +73,8 @@ void Usage()
   std::printf(
     "BenchmarkVoxelize [--quick] [--resolutions 128,256,512,1024]\n"
     "                  [--meshes sphere-100k,sphere-1M,torus-100k,torus-1M] [--threads 1,2]\n"
-    "                  [--outputs image,list] [--runs 5] [--big-runs 3] [--alt-runs N] [--timeout SECONDS]\n"
+    "                  [--outputs image,list] [--runs 5] [--big-runs 3] [--alt-runs N] [--timeout "
+    "SECONDS]\n"
     "                  [--memory-limit MiB] [--no-alternatives] [--no-dig] [--no-chain]\n"
     "                  [--no-fork]\n"
     "                  [--markdown FILE] [--save RAW] [--load RAW1,RAW2,...]\n"
@@ -264,9 +265,8 @@ int main(int argc, char* argv[])
       for (const CaseResult& c : LoadCases(path))
       {
         // The same case from several invocations (say, DIG and alternatives apart): merge.
-        auto same = std::find_if(cases.begin(), cases.end(), [&](const CaseResult& k) {
-          return k.Mesh == c.Mesh && k.Resolution == c.Resolution;
-        });
+        auto same = std::find_if(cases.begin(), cases.end(),
+          [&](const CaseResult& k) { return k.Mesh == c.Mesh && k.Resolution == c.Resolution; });
         if (same == cases.end())
         {
           cases.push_back(c);
@@ -327,9 +327,8 @@ int main(int argc, char* argv[])
         {
           const std::string label = spec.Name + " " + std::to_string(resolution) + " DIG " +
             OutputName(o) + " " + std::to_string(t) + "T";
-          c.DIG[{ o, t }] = RunIsolated(options, [&]() {
-            return RunDIG(mesh, resolution, c.Cells, o, t, runs, options, label);
-          });
+          c.DIG[{ o, t }] = RunIsolated(options,
+            [&]() { return RunDIG(mesh, resolution, c.Cells, o, t, runs, options, label); });
           const JobResult& d = c.DIG[{ o, t }];
           if (d.Ok)
           {
@@ -351,9 +350,8 @@ int main(int argc, char* argv[])
       if (options.Alternatives)
       {
         const std::string label = spec.Name + " " + std::to_string(resolution) + " VoxelModeller";
-        c.VoxelModeller = RunIsolated(options, [&]() {
-          return RunVoxelModeller(mesh, resolution, c.Cells, altRuns, options, label);
-        });
+        c.VoxelModeller = RunIsolated(options,
+          [&]() { return RunVoxelModeller(mesh, resolution, c.Cells, altRuns, options, label); });
         const JobResult& vm = c.VoxelModeller;
         if (vm.Ok)
         {
@@ -369,10 +367,10 @@ int main(int argc, char* argv[])
 #ifdef DIG_BENCHMARK_HAVE_STENCIL
         for (int t : options.Threads)
         {
-          const std::string slabel = spec.Name + " " + std::to_string(resolution) + " Stencil " +
-            std::to_string(t) + "T";
-          c.Stencil[t] = RunIsolated(
-            options, [&]() { return RunStencil(mesh, c.Cells, t, altRuns, slabel); });
+          const std::string slabel =
+            spec.Name + " " + std::to_string(resolution) + " Stencil " + std::to_string(t) + "T";
+          c.Stencil[t] =
+            RunIsolated(options, [&]() { return RunStencil(mesh, c.Cells, t, altRuns, slabel); });
           const JobResult& st = c.Stencil[t];
           if (st.Ok)
           {

@@ -159,7 +159,8 @@ std::vector<std::string> Split(const std::string& text)
   return parts;
 }
 
-std::string RunIsolated(double timeout, const std::function<std::string()>& job, std::string& failure)
+std::string RunIsolated(
+  double timeout, const std::function<std::string()>& job, std::string& failure)
 {
   failure.clear();
   int fds[2];
@@ -239,7 +240,6 @@ std::string RunIsolated(double timeout, const std::function<std::string()>& job,
   }
   return text;
 }
-
 
 void UseThreads(int threads)
 {

@@ -54,7 +54,8 @@ std::vector<std::string> Split(const std::string& text);
  * text it returned; on a crash, a signal or a time-out the text is empty and `failure` says
  * what happened. The child inherits everything (the generated mesh) and exits without teardown.
  */
-std::string RunIsolated(double timeout, const std::function<std::string()>& job, std::string& failure);
+std::string RunIsolated(
+  double timeout, const std::function<std::string()>& job, std::string& failure);
 
 /// vtkSMPTools on the STDThread backend with `threads` threads.
 void UseThreads(int threads);

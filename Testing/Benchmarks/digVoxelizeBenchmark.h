@@ -32,19 +32,19 @@ struct Options
   /// vtkNaiveVoxelize OutputType values to run: IMAGE (dense, the default) and VOXEL_LIST.
   std::vector<int> Outputs{ vtkNaiveVoxelize::IMAGE, vtkNaiveVoxelize::VOXEL_LIST };
   int Runs = 5;
-  int BigRuns = 3;           ///< runs for grids of more than BigCells cells
-  int AlternativeRuns = -1;  ///< -1: as many as the DIG runs
+  int BigRuns = 3;          ///< runs for grids of more than BigCells cells
+  int AlternativeRuns = -1; ///< -1: as many as the DIG runs
   double BigCells = 1.0e8;
-  double Timeout = 0.0;      ///< seconds per child process, 0 = none
-  double MemoryLimit = 0.0;  ///< vtkNaiveVoxelize MemoryLimit (MiB), 0 = the filter's default
+  double Timeout = 0.0;     ///< seconds per child process, 0 = none
+  double MemoryLimit = 0.0; ///< vtkNaiveVoxelize MemoryLimit (MiB), 0 = the filter's default
   bool Alternatives = true;
   bool DIG = true;
   bool Chain = true;
   bool Fork = true;
   bool MeshesGiven = false;
   std::string Markdown;
-  std::string Save;               ///< write this invocation's raw results here
-  std::vector<std::string> Load;  ///< raw results of earlier invocations to report with
+  std::string Save;              ///< write this invocation's raw results here
+  std::vector<std::string> Load; ///< raw results of earlier invocations to report with
 };
 
 //------------------------------------------------------------------------------------------------
@@ -79,11 +79,11 @@ struct Grid
 struct RunSample
 {
   std::array<double, 5> Times{ { 0, 0, 0, 0, 0 } }; ///< naive, repair, bfs, extract, total
-  double VoxelizePeakMiB = std::nan("");           ///< after naive + repair (DIG) or the run
-  double PeakMiB = std::nan("");                   ///< after the whole run
-  double CpuSeconds = std::nan("");                ///< process CPU time of the run (all threads)
-  double VoxelizeCpuSeconds = std::nan("");        ///< the same for naive + repair (DIG)
-  double MinorFaults = std::nan("");               ///< page faults served without I/O in the run
+  double VoxelizePeakMiB = std::nan("");            ///< after naive + repair (DIG) or the run
+  double PeakMiB = std::nan("");                    ///< after the whole run
+  double CpuSeconds = std::nan("");                 ///< process CPU time of the run (all threads)
+  double VoxelizeCpuSeconds = std::nan("");         ///< the same for naive + repair (DIG)
+  double MinorFaults = std::nan("");                ///< page faults served without I/O in the run
 };
 
 struct JobResult
@@ -91,11 +91,11 @@ struct JobResult
   bool Ok = false;
   std::string Error;
   std::vector<RunSample> Runs;
-  long long Voxels = -1;        ///< DIG: naive + Steiner; VM: occupied; stencil: solid
-  long long NaiveVoxels = -1;   ///< DIG only
+  long long Voxels = -1;         ///< DIG: naive + Steiner; VM: occupied; stencil: solid
+  long long NaiveVoxels = -1;    ///< DIG only
   double BaseMiB = std::nan(""); ///< resident size of the child before its first run
-  double Agreement = -1;        ///< VM: fraction of the DIG voxels VM also marks
-  std::string Note;             ///< DIG: genus read by DIGExtract / of the voxels
+  double Agreement = -1;         ///< VM: fraction of the DIG voxels VM also marks
+  std::string Note;              ///< DIG: genus read by DIGExtract / of the voxels
   int Threads = 0;
 
   /// Warm median of a time column (runs after the first); the cold run when there is one run.
@@ -171,7 +171,7 @@ struct CaseResult
   std::map<std::pair<int, int>, JobResult> DIG; ///< by (OutputType, threads)
   JobResult VoxelModeller;
   std::map<int, JobResult> Stencil; ///< by threads
-  double Load = std::nan("");         ///< 1-minute load average when the case started
+  double Load = std::nan("");       ///< 1-minute load average when the case started
 };
 
 } // namespace digbench::voxelize

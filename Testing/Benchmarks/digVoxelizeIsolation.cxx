@@ -132,7 +132,8 @@ JobResult RunIsolated(const Options& options, const std::function<JobResult()>& 
     return job();
   }
   std::string failure;
-  const std::string text = digbench::RunIsolated(options.Timeout,
+  const std::string text = digbench::RunIsolated(
+    options.Timeout,
     [&job]() {
       try
       {

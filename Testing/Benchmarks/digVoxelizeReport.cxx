@@ -146,8 +146,6 @@ double Peak(const JobResult* r, bool voxelize)
   return r ? r->MaxPeak(voxelize) : std::nan("");
 }
 
-
-
 /// "warm (cold)" of the DIG voxelization (naive + repair).
 std::string DigCell(const JobResult* d)
 {
@@ -207,7 +205,8 @@ std::string VoxelizationTable(const std::vector<CaseResult>& cases, const Option
       }
       if (!entry.second.Ok && firstFailure.empty())
       {
-        firstFailure = std::string(OutputName(entry.first.first)) + ": " + ShortFailure(entry.second);
+        firstFailure =
+          std::string(OutputName(entry.first.first)) + ": " + ShortFailure(entry.second);
       }
     }
     if (any)
@@ -283,8 +282,7 @@ std::string VoxelizationTable(const std::vector<CaseResult>& cases, const Option
     {
       peaks += (peaks.empty() ? "" : " / ") + MiB(Peak(Find(c.DIG, o, t2), true));
     }
-    s << "(" << peaks << ") / " << MiB(Peak(vm, false)) << " / " << MiB(Peak(st2, false))
-      << " |\n";
+    s << "(" << peaks << ") / " << MiB(Peak(vm, false)) << " / " << MiB(Peak(st2, false)) << " |\n";
   }
   return s.str();
 }
@@ -312,12 +310,13 @@ std::string ChainTable(const std::vector<CaseResult>& cases, const Options& opti
           << " | ";
         if (!d.Ok)
         {
-          s << "n/a | n/a | n/a | n/a | n/a | n/a | n/a | n/a | n/a | " << ShortFailure(d) << " |\n";
+          s << "n/a | n/a | n/a | n/a | n/a | n/a | n/a | n/a | n/a | " << ShortFailure(d)
+            << " |\n";
           continue;
         }
         s << Time(d.Warm(0)) << " | " << Time(d.Warm(1)) << " | " << Time(d.Warm(2)) << " | "
-          << Time(d.Warm(3)) << " | **" << Time(d.Warm(4)) << "** | " << Time(d.Cold(4))
-          << " | " << Time(d.WarmUsage(true)) << " | "
+          << Time(d.Warm(3)) << " | **" << Time(d.Warm(4)) << "** | " << Time(d.Cold(4)) << " | "
+          << Time(d.WarmUsage(true)) << " | "
           << MiB(d.WarmUsage(false) * double(sysconf(_SC_PAGE_SIZE)) / 1048576.0) << " | "
           << MiB(d.MaxPeak(false)) << " (" << MiB(d.BaseMiB) << ") | " << d.Note << " |\n";
       }
@@ -377,10 +376,10 @@ std::string TargetsText(const std::vector<CaseResult>& cases, const Options& opt
     }
     s << "- " << OutputName(o) << " output: NaiveVoxelize + GracefulRepair at least 10x faster "
       << "than vtkVoxelModeller (" << t1 << " thread, warm medians): " << vmPassed << " of "
-      << vmChecked << " cases"
-      << (vmPassed == vmChecked ? " - met" : " - NOT met:" + vmFails.str())
-      << (vmMissing.str().empty() ? "" : "; not measured (a method failed or did not run):" +
-            vmMissing.str())
+      << vmChecked << " cases" << (vmPassed == vmChecked ? " - met" : " - NOT met:" + vmFails.str())
+      << (vmMissing.str().empty()
+             ? ""
+             : "; not measured (a method failed or did not run):" + vmMissing.str())
       << "\n";
     s << "- " << OutputName(o) << " output: faster than vtkPolyDataToImageStencil (same thread "
       << "count, warm medians): ";
@@ -413,11 +412,13 @@ std::string TargetsText(const std::vector<CaseResult>& cases, const Options& opt
       continue;
     }
     const double warm = d->Warm(4), cold = d->Cold(4), peak = d->MaxPeak(false);
-    s << "warm " << Time(warm) << " s, cold " << Time(cold) << " s, CPU " << Time(d->WarmUsage(true))
-      << " s (target < 10 s: "
-      << (std::max(warm, cold) < 10.0 ? "met" : warm < 10.0 ? "met warm, not cold" : "NOT met")
-      << "); peak " << MiB(peak) << " MiB (target < 8 GiB = 8192 MiB: "
-      << (peak < 8192.0 ? "met" : "NOT met") << ")\n";
+    s << "warm " << Time(warm) << " s, cold " << Time(cold) << " s, CPU "
+      << Time(d->WarmUsage(true)) << " s (target < 10 s: "
+      << (std::max(warm, cold) < 10.0 ? "met"
+             : warm < 10.0            ? "met warm, not cold"
+                                      : "NOT met")
+      << "); peak " << MiB(peak)
+      << " MiB (target < 8 GiB = 8192 MiB: " << (peak < 8192.0 ? "met" : "NOT met") << ")\n";
   }
   return s.str();
 }
@@ -536,7 +537,9 @@ std::string Markdown(std::vector<CaseResult> cases, const Options& options)
           "medians per stage\n\n"
        << ChainTable(cases, options) << "\n";
   }
-  md << "### Targets\n\n" << TargetsText(cases, options) << "\n" << NotesText(cases) << "\n"
+  md << "### Targets\n\n"
+     << TargetsText(cases, options) << "\n"
+     << NotesText(cases) << "\n"
      << MachineText() << "\n";
   return md.str();
 }

@@ -79,7 +79,6 @@ bool SameGrid(vtkImageData* image, const Grid& grid, std::string& why)
   return true;
 }
 
-
 /// The messages of `capture` in one line: "ERROR: " or "warning: " and each message without
 /// VTK's file-and-line prefix, each followed by a space.
 std::string OneLine(const digtest::MessageCapture* capture)

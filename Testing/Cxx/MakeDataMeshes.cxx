@@ -29,20 +29,19 @@ namespace
 {
 // Mug geometry (world units). The cup is the solid swept by revolving a U-shaped profile of
 // half-thickness `Wall` about z; the handle is the outer part of a torus standing in the xz plane.
-constexpr double Wall = 0.09;          // half the wall thickness: the wall is 0.18 thick
-constexpr double OuterRadius = 1.0;    // outside of the wall
-constexpr double Height = 2.0;         // bottom at z = 0, rounded rim at z = Height
-constexpr double HandleCentreX = 1.0;  // handle torus centre (x, 0, z), axis along y
+constexpr double Wall = 0.09;         // half the wall thickness: the wall is 0.18 thick
+constexpr double OuterRadius = 1.0;   // outside of the wall
+constexpr double Height = 2.0;        // bottom at z = 0, rounded rim at z = Height
+constexpr double HandleCentreX = 1.0; // handle torus centre (x, 0, z), axis along y
 constexpr double HandleCentreZ = 1.05;
-constexpr double HandleRadius = 0.55;  // centre line of the handle
-constexpr double HandleTube = 0.13;    // handle thickness / 2
+constexpr double HandleRadius = 0.55;            // centre line of the handle
+constexpr double HandleTube = 0.13;              // handle thickness / 2
 constexpr double HandleCut = OuterRadius - Wall; // the handle ends mid-wall
 
 double SegmentDistance(double px, double py, double ax, double ay, double bx, double by)
 {
   const double dx = bx - ax, dy = by - ay;
-  const double t =
-    std::clamp(((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  const double t = std::clamp(((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
   return std::hypot(px - ax - t * dx, py - ay - t * dy);
 }
 
@@ -68,8 +67,9 @@ double MugFunction(double x, double y, double z)
 vtkSmartPointer<vtkPolyData> SampleMug(double spacing)
 {
   const double margin = 3 * spacing;
-  const double bounds[6] = { -OuterRadius - margin, HandleCentreX + HandleRadius + HandleTube + margin,
-    -OuterRadius - margin, OuterRadius + margin, -margin, Height + margin };
+  const double bounds[6] = { -OuterRadius - margin,
+    HandleCentreX + HandleRadius + HandleTube + margin, -OuterRadius - margin, OuterRadius + margin,
+    -margin, Height + margin };
   return digtest::ExtractClosedIsosurface(MugFunction, bounds, spacing);
 }
 
@@ -107,8 +107,9 @@ bool Report(const std::string& name, vtkPolyData* mesh, long long expectedChi)
   const vtkIdType degenerate = CountDegenerateTriangles(mesh);
   double bounds[6];
   mesh->GetBounds(bounds);
-  std::printf("%-16s %7lld triangles %7lld vertices chi %3lld genus %2d boundary %d non-manifold %d "
-              "degenerate %lld volume %.4f bounds [%.3f %.3f] [%.3f %.3f] [%.3f %.3f]\n",
+  std::printf(
+    "%-16s %7lld triangles %7lld vertices chi %3lld genus %2d boundary %d non-manifold %d "
+    "degenerate %lld volume %.4f bounds [%.3f %.3f] [%.3f %.3f] [%.3f %.3f]\n",
     name.c_str(), topology.Faces, topology.Vertices, topology.EulerCharacteristic, topology.Genus,
     topology.BoundaryEdges, topology.NonManifoldEdges, static_cast<long long>(degenerate),
     digtest::SignedVolume(mesh), bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);

@@ -3,14 +3,14 @@
 // counts on hand-made level graphs, then on a sphere, a torus, the mug and a two-armed body from
 // several seeds, against a voxel-level oracle: the persistence of the superlevel sets of the
 // distance on the voxels' 26-graph, which knows nothing of level graphs.
-#include "digTestChain.h"
 #include "digDisjointSets.h"
 #include "digHandleShapes.h"
+#include "digLevelGraph.h"
 #include "digNames.h"
+#include "digTestChain.h"
+#include "digTestMeshes.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
-#include "digLevelGraph.h"
-#include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
 
 #include <vtkDataArray.h>

@@ -6,9 +6,9 @@
 #include "digNames.h"
 #include "digPipelineHelpers.h"
 #include "digTestChain.h"
+#include "digTestMeshes.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
-#include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
 
 #include <vtkCellArray.h>
@@ -110,8 +110,7 @@ bool Simple(const Walk& walk, std::size_t i, const VoxelFacts& facts)
     return std::array<int, 2>{ { v[(axis + 1) % 3], v[(axis + 2) % 3] } };
   };
   const auto own = pixel(walk.Voxels[i]);
-  auto next = [&](int direction, std::array<int, 2>& found)
-  {
+  auto next = [&](int direction, std::array<int, 2>& found) {
     for (std::size_t step = 1; step < n; ++step)
     {
       const long long j = (long long)i + direction * (long long)step;
@@ -183,8 +182,9 @@ bool CanBeAvoided(const Walk& walk, std::size_t i, int distance, const VoxelFact
   {
     return false;
   }
-  auto at = [&](long long j)
-  { return walk.Voxels[std::size_t((j % (long long)n + (long long)n) % (long long)n)]; };
+  auto at = [&](long long j) {
+    return walk.Voxels[std::size_t((j % (long long)n + (long long)n) % (long long)n)];
+  };
   const Voxel centre = walk.Voxels[i];
   const Voxel from = at((long long)i - reach - 1), to = at((long long)i + reach + 1);
   std::vector<Voxel> kept; // the walk outside the window, from `to` round to `from`
@@ -206,8 +206,7 @@ bool CanBeAvoided(const Walk& walk, std::size_t i, int distance, const VoxelFact
   }
   long long budget = 3000000;
   std::vector<Voxel> path;
-  std::function<bool(const Voxel&)> extend = [&](const Voxel& last) -> bool
-  {
+  std::function<bool(const Voxel&)> extend = [&](const Voxel& last) -> bool {
     if (--budget < 0 || path.size() > std::size_t(2 * reach + 4))
     {
       return false;
@@ -579,8 +578,7 @@ TEST(DIGCurves, TheoremTwoFailsAcrossTheSeamOfTwoTrianglesOfOnePlane)
   // yz-projection), by exhaustive search: none is 0-minimal.
   int around = 0, minimal = 0;
   std::vector<Voxel> path;
-  std::function<void()> extend = [&]()
-  {
+  std::function<void()> extend = [&]() {
     for (const Voxel& v : level)
     {
       if (v == path.front() && path.size() >= 4 && Adjacent(path.back(), v))

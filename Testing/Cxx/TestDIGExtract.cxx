@@ -7,10 +7,10 @@
 #include "digNames.h"
 #include "digPipelineHelpers.h"
 #include "digTestChain.h"
-#include "digVoxelDataIO.h"
-#include "digVoxelSet.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkNaiveVoxelize.h"
@@ -311,8 +311,8 @@ TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
     std::vector<double>& row = results[run.Distances->GetClassName()];
     vtkTable* table = run.Table;
     ASSERT_EQ(table->GetNumberOfRows(), 1);
-    for (const char* column : { "Genus", "PaperHandles", "SplitEvents", "MergeEvents", "NumberOfDIGs",
-           "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2" })
+    for (const char* column : { "Genus", "PaperHandles", "SplitEvents", "MergeEvents",
+           "NumberOfDIGs", "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2" })
     {
       row.push_back(table->GetValueByName(0, column).ToDouble());
     }
@@ -346,7 +346,8 @@ TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
 {
   // A sphere and a torus in one mesh; the seed on the sphere. GeodesicBFS seeds the torus too
   // (SeedEveryComponent), and the DIGs of both give genus 0 + 1.
-  const auto mesh = Together(digtest::MakeSphere(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0));
+  const auto mesh =
+    Together(digtest::MakeSphere(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0));
   const auto voxels = Repaired(mesh, 96);
   const ChainRun run = Extract(voxels, FirstVoxel(voxels), 2);
   EXPECT_EQ(run.Value("Genus"), 1);
@@ -367,7 +368,8 @@ TEST(DIGExtractPieces, EveryComponentIsAnalysedAndSummed)
 
 TEST(DIGExtractPieces, APartAnalysedIsNeverVerified)
 {
-  const auto mesh = Together(digtest::MakeTorus(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0));
+  const auto mesh =
+    Together(digtest::MakeTorus(), digtest::Translate(digtest::MakeTorus(), 4, 0, 0));
   const auto voxels = Repaired(mesh, 96);
   // One seed, and no seed for the other torus: the DIGs cover one torus only.
   vtkNew<vtkGeodesicBFS> bfs;
@@ -417,8 +419,8 @@ TEST(DIGExtractUnknown, NoGenusWhereItMeansNothing)
   sixPaths.ConfigureBFS = [](vtkGeodesicBFS* bfs) { bfs->SetConnectivity(6); };
   const ChainRun six = digtest::RunAnalysis(torus, sixPaths);
   EXPECT_EQ(six.Table->GetValueByName(0, "Genus").ToInt(), -1);
-  EXPECT_NE(six.Table->GetValueByName(0, "TopologyNote").ToString().find("26-path"),
-    std::string::npos);
+  EXPECT_NE(
+    six.Table->GetValueByName(0, "TopologyNote").ToString().find("26-path"), std::string::npos);
 
   // An open sphere (a cap cut off) and a non-manifold mesh (a fin on a sphere's edge).
   auto sphere = digtest::MakeSphere(2000);

@@ -4,8 +4,8 @@
 // random rotations, at Resolution 64, 128 and 192, from 16 seeds each (the six extreme voxels,
 // voxels on a handle or between handles, random voxels). At Tau 1 and 2 the two must be equal
 // on every closed separating voxel set; at Tau 5 and 10 the DIG genus must not be above.
-#include "digTestChain.h"
 #include "digHandleShapes.h"
+#include "digTestChain.h"
 #include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
 

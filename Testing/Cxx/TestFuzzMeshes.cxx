@@ -92,7 +92,8 @@ class Mutator
 public:
   explicit Mutator(std::uint64_t seed)
     : Engine(seed)
-  {}
+  {
+  }
 
   /// Applies 1 to 3 random corruptions to `bytes`; `description` says which.
   void Mutate(std::string& bytes, std::string& description)
@@ -436,8 +437,8 @@ int main(int argc, char** argv)
   }
   if (cases < minimumCases)
   {
-    std::fprintf(
-      stderr, "FAIL: only %d cases in %.0f s (at least %d wanted)\n", cases, elapsed(), minimumCases);
+    std::fprintf(stderr, "FAIL: only %d cases in %.0f s (at least %d wanted)\n", cases, elapsed(),
+      minimumCases);
     return 1;
   }
   if (failures > 0)

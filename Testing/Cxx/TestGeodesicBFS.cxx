@@ -1,18 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GeodesicBFS: d_g equals a brute-force BFS written here (std::set of coordinates, std::queue,
 // no VoxelIndex) on random voxel sets, thin shells and voxelized meshes for 6-, 18- and
-// 26-connectivity, with progress reports and abort; the BFS invariants of Documentation/Design.md section 6
-// hold; Lemma 3 of the paper (d_g = d_inf of the projections on an axis-aligned square, and how
-// far tilted planar patches are from it); and the filter's seeds, domain, cut-off, field data
-// and errors.
-// (The Lemma 3 tests are in TestGeodesicBFSLemma3.cxx, the filter's in TestGeodesicBFSFilter.cxx.)
+// 26-connectivity, with progress reports and abort; the BFS invariants of Documentation/Design.md
+// section 6 hold; Lemma 3 of the paper (d_g = d_inf of the projections on an axis-aligned square,
+// and how far tilted planar patches are from it); and the filter's seeds, domain, cut-off, field
+// data and errors. (The Lemma 3 tests are in TestGeodesicBFSLemma3.cxx, the filter's in
+// TestGeodesicBFSFilter.cxx.)
 #include "digGeodesicBFS.h"
 #include "digMeshInput.h"
 #include "digNames.h"
 #include "digPipelineHelpers.h"
-#include "digVoxelDataIO.h"
 #include "digTestGeodesicBFS.h"
 #include "digTestMeshes.h"
+#include "digVoxelDataIO.h"
 #include "vtkGeodesicBFS.h"
 
 #include <vtkAppendPolyData.h>
@@ -134,8 +134,8 @@ void ExpectResultMatches(const RandomSet& set, const dig::GeodesicBFSResult& res
     maximum = std::max(maximum, expected);
     if (result.Distances[i] != expected && mismatches++ < 5)
     {
-      ADD_FAILURE() << "voxel (" << c[0] << ", " << c[1] << ", " << c[2] << "): "
-                    << result.Distances[i] << " vs reference " << expected;
+      ADD_FAILURE() << "voxel (" << c[0] << ", " << c[1] << ", " << c[2]
+                    << "): " << result.Distances[i] << " vs reference " << expected;
     }
   }
   EXPECT_EQ(mismatches, 0u);
@@ -186,10 +186,11 @@ TEST(GeodesicBFS, EqualsBruteForceOnRandomVoxelSets)
               bfs.MaximumDistance = cutOff;
               dig::GeodesicBFSResult result;
               ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), seeds, result));
-              const DistanceMap reference = ReferenceBFS(set.Domain, seedCoords, connectivity, cutOff);
+              const DistanceMap reference =
+                ReferenceBFS(set.Domain, seedCoords, connectivity, cutOff);
               ExpectResultMatches(set, result, reference,
-                "origin " + std::to_string(o) + " density " + std::to_string(density) +
-                  " seed " + std::to_string(seed) + " seeds " + std::to_string(numberOfSeeds) +
+                "origin " + std::to_string(o) + " density " + std::to_string(density) + " seed " +
+                  std::to_string(seed) + " seeds " + std::to_string(numberOfSeeds) +
                   " connectivity " + std::to_string(connectivity) + " cut-off " +
                   std::to_string(cutOff));
               ++runs;
@@ -308,7 +309,8 @@ TEST(GeodesicBFS, MultiSeedIsTheMinimumOfSingleSeeds)
   dig::GeodesicBFS bfs;
   dig::GeodesicBFSResult once, twice;
   ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), { 5 }, once));
-  ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), { 5, 5, -1, std::int64_t(set.Keys.size()) }, twice));
+  ASSERT_TRUE(
+    bfs.Execute(index, set.Keys.size(), { 5, 5, -1, std::int64_t(set.Keys.size()) }, twice));
   EXPECT_EQ(once.Distances, twice.Distances);
   EXPECT_EQ(once.Reached, twice.Reached);
 }
@@ -429,8 +431,8 @@ TEST(GeodesicBFS, FilterEqualsBruteForceOnVoxelizedMeshes)
           f->SetSeedMode(vtkGeodesicBFS::VOXEL);
           f->SetSeedVoxel(middle[0], middle[1], middle[2]);
         });
-        ExpectMatchesReference(output, voxels, domain, ReferenceBFS(domain, { middle }, connectivity),
-          what + " voxel seed");
+        ExpectMatchesReference(output, voxels, domain,
+          ReferenceBFS(domain, { middle }, connectivity), what + " voxel seed");
       }
     }
   }

@@ -4,10 +4,10 @@
 #include "digMeshInput.h"
 #include "digNames.h"
 #include "digPipelineHelpers.h"
-#include "digVoxelDataIO.h"
 #include "digTestErrors.h"
 #include "digTestGeodesicBFS.h"
 #include "digTestMeshes.h"
+#include "digVoxelDataIO.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkVoxelTopology.h"
 
@@ -113,7 +113,8 @@ TEST(GeodesicBFSFilter, SeedPointOnTheSurface)
     const Coord expected = NearestVoxelBruteForce(t.Voxels, t.Domain, p, t.Xi, &offset);
     EXPECT_LE(offset, 1.0) << "a mesh vertex is within a voxel of the voxel set";
     vtkNew<digtest::MessageCapture> capture;
-    vtkSmartPointer<vtkImageData> output = RunBFS(t.Image,
+    vtkSmartPointer<vtkImageData> output = RunBFS(
+      t.Image,
       [&](vtkGeodesicBFS* f) {
         f->SetSeedMode(vtkGeodesicBFS::POINT);
         f->SetSeedPoint(p);
@@ -136,14 +137,16 @@ TEST(GeodesicBFSFilter, SeedPointFarFromTheSurfaceIsAnError)
   for (const auto& p : std::vector<std::array<double, 3>>{ { 0, 0, 0 }, { 50, -20, 7 } })
   {
     vtkNew<digtest::MessageCapture> capture;
-    vtkSmartPointer<vtkImageData> output = RunBFS(t.Image,
+    vtkSmartPointer<vtkImageData> output = RunBFS(
+      t.Image,
       [&](vtkGeodesicBFS* f) {
         f->SetSeedMode(vtkGeodesicBFS::POINT);
         f->SetSeedPoint(p[0], p[1], p[2]);
       },
       capture);
     EXPECT_NE(capture->Errors.find("SeedTolerance"), std::string::npos) << capture->Errors;
-    EXPECT_NE(capture->Errors.find("place it on the surface"), std::string::npos) << capture->Errors;
+    EXPECT_NE(capture->Errors.find("place it on the surface"), std::string::npos)
+      << capture->Errors;
     EXPECT_EQ(output->GetNumberOfCells(), 0);
     EXPECT_EQ(DistanceArray(output), nullptr);
   }
@@ -151,9 +154,10 @@ TEST(GeodesicBFSFilter, SeedPointFarFromTheSurfaceIsAnError)
   vtkNew<digtest::MessageCapture> capture;
   double good[3];
   t.Mesh->GetPoint(0, good);
-  vtkSmartPointer<vtkPolyData> cloud = PointCloud({ { good[0], good[1], good[2] }, { 50, 50, 50 } });
-  vtkSmartPointer<vtkImageData> output =
-    RunBFS(t.Image, [&](vtkGeodesicBFS* f) { f->SetSeedsData(cloud); }, capture);
+  vtkSmartPointer<vtkPolyData> cloud =
+    PointCloud({ { good[0], good[1], good[2] }, { 50, 50, 50 } });
+  vtkSmartPointer<vtkImageData> output = RunBFS(
+    t.Image, [&](vtkGeodesicBFS* f) { f->SetSeedsData(cloud); }, capture);
   EXPECT_NE(capture->Errors.find("SeedTolerance"), std::string::npos) << capture->Errors;
   EXPECT_EQ(output->GetNumberOfCells(), 0);
   // A larger tolerance accepts a point a few voxels off the surface.
@@ -166,7 +170,8 @@ TEST(GeodesicBFSFilter, SeedPointFarFromTheSurfaceIsAnError)
   for (double tolerance : { off - 0.01, off + 0.01 })
   {
     capture->Clear();
-    output = RunBFS(t.Image,
+    output = RunBFS(
+      t.Image,
       [&](vtkGeodesicBFS* f) {
         f->SetSeedMode(vtkGeodesicBFS::POINT);
         f->SetSeedPoint(shifted[0], shifted[1], shifted[2]);
@@ -188,7 +193,8 @@ TEST(GeodesicBFSFilter, SeedPointFarFromTheSurfaceIsAnError)
   // The largest tolerance the filter accepts takes any point to its nearest voxel, promptly.
   const double far[3] = { 50, -20, 7 };
   capture->Clear();
-  output = RunBFS(t.Image,
+  output = RunBFS(
+    t.Image,
     [&](vtkGeodesicBFS* f) {
       f->SetSeedMode(vtkGeodesicBFS::POINT);
       f->SetSeedPoint(far[0], far[1], far[2]);
@@ -210,7 +216,8 @@ TEST(GeodesicBFSFilter, SeedVoxelOutsideTheDomainIsAnError)
   for (const Coord& c : { empty, Coord{ -5000, 2, 3 } })
   {
     vtkNew<digtest::MessageCapture> capture;
-    vtkSmartPointer<vtkImageData> output = RunBFS(t.Image,
+    vtkSmartPointer<vtkImageData> output = RunBFS(
+      t.Image,
       [&](vtkGeodesicBFS* f) {
         f->SetSeedMode(vtkGeodesicBFS::VOXEL);
         f->SetSeedVoxel(c[0], c[1], c[2]);
@@ -274,7 +281,8 @@ TEST(GeodesicBFSFilter, MaximumDistanceCutsOffAndKeepsTheRest)
     ASSERT_GT(maximum, 10);
     for (int cut : { 0, 1, maximum / 3, maximum - 1, maximum, maximum + 5 })
     {
-      SCOPED_TRACE("connectivity " + std::to_string(connectivity) + " cut-off " + std::to_string(cut));
+      SCOPED_TRACE(
+        "connectivity " + std::to_string(connectivity) + " cut-off " + std::to_string(cut));
       vtkSmartPointer<vtkImageData> output = RunBFS(t.Image, [&](vtkGeodesicBFS* f) {
         f->SetConnectivity(connectivity);
         f->SetMaximumDistance(cut);
@@ -337,14 +345,15 @@ TEST(GeodesicBFSFilter, NaiveOnlyDomainIgnoresSteinerVoxels)
       }
     }
     EXPECT_EQ(SeedVoxelsOf(output), std::vector<Coord>{ firstNaive });
-    ExpectMatchesReference(output, t.Voxels, naive,
-      ReferenceBFS(naive, { firstNaive }, connectivity), "naive only");
+    ExpectMatchesReference(
+      output, t.Voxels, naive, ReferenceBFS(naive, { firstNaive }, connectivity), "naive only");
     ExpectBFSInvariants(output, t.Voxels, naive, connectivity, true, "naive only");
   }
   // A Steiner voxel is not a seed of the naive domain, but is one of the full domain.
   ASSERT_TRUE(haveSteiner);
   vtkNew<digtest::MessageCapture> capture;
-  vtkSmartPointer<vtkImageData> output = RunBFS(t.Image,
+  vtkSmartPointer<vtkImageData> output = RunBFS(
+    t.Image,
     [&](vtkGeodesicBFS* f) {
       f->SetDomain(vtkVoxelTopology::NAIVE_ONLY);
       f->SetSeedMode(vtkGeodesicBFS::VOXEL);
@@ -353,7 +362,8 @@ TEST(GeodesicBFSFilter, NaiveOnlyDomainIgnoresSteinerVoxels)
     capture);
   EXPECT_NE(capture->Errors.find("is not a domain voxel"), std::string::npos) << capture->Errors;
   capture->Clear();
-  output = RunBFS(t.Image,
+  output = RunBFS(
+    t.Image,
     [&](vtkGeodesicBFS* f) {
       f->SetSeedMode(vtkGeodesicBFS::VOXEL);
       f->SetSeedVoxel(aSteiner[0], aSteiner[1], aSteiner[2]);

@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GeodesicBFS and Lemma 3 of the paper: d_g = d_inf of the projections on an axis-aligned
 // square, and how far tilted planar patches are from it.
-#include "digNaiveVoxelize.h"
 #include "digGeodesicBFS.h"
 #include "digGracefulRepair.h"
 #include "digMeshInput.h"
+#include "digNaiveVoxelize.h"
 #include "digNames.h"
 #include "digPipelineHelpers.h"
-#include "digVoxelDataIO.h"
 #include "digTestChain.h"
 #include "digTestGeodesicBFS.h"
 #include "digTestMeshes.h"
+#include "digVoxelDataIO.h"
 #include "vtkGeodesicBFS.h"
 
 #include <vtkIntArray.h>
@@ -90,7 +90,8 @@ TEST(GeodesicBFSLemma3, HandBuiltAxisAlignedSquaresAreChebyshev)
 TEST(GeodesicBFSLemma3, FlatSquareMeshThroughTheChainIsChebyshev)
 {
   // The square [-10.2, 10.2]^2 at z = 0.3 with xi = 1: naive voxels (i, j, 0), |i|, |j| <= 10.
-  const vtkSmartPointer<vtkImageData> image = digtest::Repaired(digtest::MakeSquare(10.2, 0.3), 0, 1.0);
+  const vtkSmartPointer<vtkImageData> image =
+    digtest::Repaired(digtest::MakeSquare(10.2, 0.3), 0, 1.0);
   const ImageVoxels voxels = ReadImageVoxels(image);
   std::size_t naive = 0;
   for (std::size_t i = 0; i < voxels.Coords.size(); ++i)

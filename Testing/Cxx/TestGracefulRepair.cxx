@@ -7,11 +7,11 @@
 #include "digNames.h"
 #include "digPipelineHelpers.h"
 #include "digTestChain.h"
+#include "digTestErrors.h"
+#include "digTestMeshes.h"
 #include "digTriangleSoup.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
-#include "digTestErrors.h"
-#include "digTestMeshes.h"
 #include "digVoxelTopology.h"
 #include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
@@ -74,8 +74,8 @@ dig::VoxelKey Key(const std::array<std::int64_t, 3>& c)
 
 TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
 {
-  std::printf("%-18s %4s | %8s %6s %6s %6s | %8s %7s %7s %6s %4s %4s %4s\n", "mesh", "res",
-    "naive", "chi", "B1", "leaks", "steiner", "%jump", "%topo", "chi", "B0", "B1", "B2");
+  std::printf("%-18s %4s | %8s %6s %6s %6s | %8s %7s %7s %6s %4s %4s %4s\n", "mesh", "res", "naive",
+    "chi", "B1", "leaks", "steiner", "%jump", "%topo", "chi", "B0", "B1", "B2");
   double worstTopologyShare = 0.0;
   for (const auto& known : digtest::KnownGenusMeshes())
   {
@@ -99,7 +99,8 @@ TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
         const double topologyShare =
           dig::GetFieldValue(chain.Repaired, "NumberOfTopologySteinerVoxels", -1) / naiveCount;
         worstTopologyShare = std::max(worstTopologyShare, topologyShare);
-        std::printf("%-18s %4d | %8zu %6lld %6lld %6s | %8zu %6.2f%% %6.2f%% %6lld %4lld %4lld %4lld\n",
+        std::printf(
+          "%-18s %4d | %8zu %6lld %6lld %6s | %8zu %6.2f%% %6.2f%% %6lld %4lld %4lld %4lld\n",
           name.c_str(), resolution, chain.NaiveVoxels.Size(), naive.EulerCharacteristic, naive.B1,
           naive.IsSeparating ? "no" : "yes", chain.RepairedVoxels.Size() - chain.NaiveVoxels.Size(),
           100 * jumpShare, 100 * topologyShare, repaired.EulerCharacteristic, repaired.B0,
@@ -126,7 +127,8 @@ TEST(GracefulRepair, RepairedClosedMeshesHaveTheirGenusAndSeparate)
       }
     }
   }
-  std::printf("largest topology-voxel share: %.2f%% of the naive voxels\n", 100 * worstTopologyShare);
+  std::printf(
+    "largest topology-voxel share: %.2f%% of the naive voxels\n", 100 * worstTopologyShare);
 }
 
 TEST(GracefulRepair, EveryPathGivesTheSameSetAndTheJumpRuleHolds)
@@ -209,7 +211,8 @@ TEST(GracefulRepair, EveryPathGivesTheSameSetAndTheJumpRuleHolds)
       double xi = 0;
       std::string error;
       ASSERT_TRUE(dig::ReadVoxelSet(repair->GetImageDataOutput(), recomputed, xi, error)) << error;
-      for (const dig::VoxelSet* actual : std::vector<const dig::VoxelSet*>{ &chain.RepairedVoxels, &recomputed })
+      for (const dig::VoxelSet* actual :
+        std::vector<const dig::VoxelSet*>{ &chain.RepairedVoxels, &recomputed })
       {
         EXPECT_EQ(actual->Keys, direct.Keys);
         EXPECT_EQ(actual->Labels, direct.Labels);
@@ -250,8 +253,8 @@ TEST(GracefulRepair, SteinerVoxelsStayInTheirBands)
         const double centre[3] = { double(c[0]), double(c[1]), double(c[2]) };
         auto meets = [&](std::size_t t, double half) {
           const auto& ids = soup.Triangles[t];
-          return digtest::TriangleBoxOverlap(soup.Points[ids[0]].data(),
-            soup.Points[ids[1]].data(), soup.Points[ids[2]].data(), centre, half, 1e-9);
+          return digtest::TriangleBoxOverlap(soup.Points[ids[0]].data(), soup.Points[ids[1]].data(),
+            soup.Points[ids[2]].data(), centre, half, 1e-9);
         };
         if (label == dig::SteinerLabel)
         {
@@ -337,7 +340,8 @@ TEST(GracefulRepair, DiagonalNeighborsInsideATriangleAreJoined)
                   picked = s;
                 }
               });
-            ASSERT_TRUE(found) << known.Name << " triangle " << t << ": jump not found by the repair";
+            ASSERT_TRUE(found) << known.Name << " triangle " << t
+                               << ": jump not found by the repair";
             ASSERT_TRUE(Adjacent26(picked, p) && Adjacent26(picked, q));
             const std::int64_t at =
               index.Find(std::int32_t(picked[0]), std::int32_t(picked[1]), std::int32_t(picked[2]));
@@ -480,7 +484,8 @@ TEST(VoxelTopologyFilter, TableOfARepairedTorus)
     int(dig::GetFieldValue(repaired, "NumberOfVoxels", 0)));
   // The naive set leaks: not the mesh's topology, and the note says what differs.
   EXPECT_EQ(table->GetValueByName(0, "TopologyPreserved").ToInt(), 0);
-  EXPECT_NE(table->GetValueByName(0, "TopologyPreservedNote").ToString().find("where the mesh gives"),
+  EXPECT_NE(
+    table->GetValueByName(0, "TopologyPreservedNote").ToString().find("where the mesh gives"),
     std::string::npos);
 }
 
@@ -525,6 +530,7 @@ TEST(GracefulRepair, ReportsWhetherTheMeshTopologyIsPreserved)
     cut->RemoveDeletedCells();
     auto out = run(cut, 32, capture);
     EXPECT_EQ(dig::GetFieldValue(out, dig::names::TopologyPreserved, -2), -1);
-    EXPECT_NE(dig::GetFieldString(out, dig::names::TopologyPreservedNote).find("open"), std::string::npos);
+    EXPECT_NE(
+      dig::GetFieldString(out, dig::names::TopologyPreservedNote).find("open"), std::string::npos);
   }
 }

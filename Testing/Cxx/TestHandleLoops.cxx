@@ -2,13 +2,13 @@
 // DIGExtract's HandleLoops output (port 3): one loop per unit of genus, each a closed 26-path
 // of voxels that does not separate the surface, checked with VoxelTopology (an oracle
 // independent of the level graph), and on a torus once around the hole or once around the tube.
-#include "digTestChain.h"
 #include "digHandleLoops.h"
 #include "digHandleShapes.h"
 #include "digNames.h"
+#include "digTestChain.h"
+#include "digTestMeshes.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
-#include "digTestMeshes.h"
 #include "digVoxelTopology.h"
 #include "vtkDIGExtract.h"
 
@@ -147,8 +147,7 @@ std::array<int, 2> TorusWindings(
   }
   const std::array<double, 3> v{ { a[1] * u[2] - a[2] * u[1], a[2] * u[0] - a[0] * u[2],
     a[0] * u[1] - a[1] * u[0] } };
-  auto angles = [&](const Voxel& voxel)
-  {
+  auto angles = [&](const Voxel& voxel) {
     const double p[3] = { voxel[0] / xi - c[0], voxel[1] / xi - c[1], voxel[2] / xi - c[2] };
     const double h = p[0] * a[0] + p[1] * a[1] + p[2] * a[2];
     const double x = p[0] * u[0] + p[1] * u[1] + p[2] * u[2];

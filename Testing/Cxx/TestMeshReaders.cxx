@@ -3,10 +3,10 @@
 // with their triangles and topology, hand-made files give exactly their cells, and broken
 // files give an error that says where and what, never a crash or a different mesh.
 #include "digMeshInput.h"
-#include "digTriangleSoup.h"
 #include "digMeshReader.h"
 #include "digMeshTopology.h"
 #include "digTestMeshes.h"
+#include "digTriangleSoup.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>

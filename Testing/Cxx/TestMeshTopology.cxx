@@ -2,10 +2,10 @@
 // dig::MeshTopology: welded V - E + F, components, closed / manifold / orientable, genus, on
 // meshes built by hand (known answers) and against the test support's own oracle.
 #include "digMeshInput.h"
-#include "digTriangleSoup.h"
-#include "digVoxelDataIO.h"
 #include "digMeshTopology.h"
 #include "digTestMeshes.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
 #include "digVoxelTopology.h"
 #include "vtkNaiveVoxelize.h"
 
@@ -17,8 +17,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <array>
+#include <cstdio>
 #include <map>
 #include <numeric>
 #include <random>
@@ -30,7 +30,8 @@ namespace
 {
 using Triangle = std::array<std::int64_t, 3>;
 
-dig::TriangleSoup Soup(const std::vector<dig::Point3>& points, const std::vector<Triangle>& triangles)
+dig::TriangleSoup Soup(
+  const std::vector<dig::Point3>& points, const std::vector<Triangle>& triangles)
 {
   dig::TriangleSoup soup;
   soup.Points.assign(points.begin(), points.end());
@@ -45,7 +46,8 @@ const std::vector<Triangle> TetrahedronFaces = { { { 0, 2, 1 } }, { { 0, 1, 3 } 
   { { 1, 2, 3 } } };
 
 /// The soup of the tetrahedron with every triangle owning its three points (as in an STL file).
-dig::TriangleSoup Unshared(const std::vector<dig::Point3>& points, const std::vector<Triangle>& faces)
+dig::TriangleSoup Unshared(
+  const std::vector<dig::Point3>& points, const std::vector<Triangle>& faces)
 {
   std::vector<dig::Point3> copies;
   std::vector<Triangle> triangles;
@@ -80,7 +82,7 @@ TEST(MeshTopology, Tetrahedron)
 TEST(MeshTopology, WeldsRepeatedPointsAndNegativeZero)
 {
   dig::TriangleSoup soup = Unshared(TetrahedronPoints, TetrahedronFaces);
-  soup.Points[0][0] = -0.0; // the same point as 0.0
+  soup.Points[0][0] = -0.0;               // the same point as 0.0
   soup.Points.push_back({ { 5, 5, 5 } }); // unused: not a vertex
   const auto t = dig::MeshTopology::Compute(soup);
   EXPECT_EQ(t.Vertices, 4);
@@ -104,9 +106,9 @@ TEST(MeshTopology, OpenMeshHasBoundaryAndNoGenus)
 TEST(MeshTopology, NonManifoldEdgeAndVertex)
 {
   // Three triangles on one edge (0, 1).
-  const auto fin = dig::MeshTopology::Compute(Soup(
-    { { { 0, 0, 0 } }, { { 1, 0, 0 } }, { { 0, 1, 0 } }, { { 0, -1, 0 } }, { { 0, 0, 1 } } },
-    { { { 0, 1, 2 } }, { { 0, 1, 3 } }, { { 0, 1, 4 } } }));
+  const auto fin = dig::MeshTopology::Compute(
+    Soup({ { { 0, 0, 0 } }, { { 1, 0, 0 } }, { { 0, 1, 0 } }, { { 0, -1, 0 } }, { { 0, 0, 1 } } },
+      { { { 0, 1, 2 } }, { { 0, 1, 3 } }, { { 0, 1, 4 } } }));
   EXPECT_EQ(fin.NonManifoldEdges, 1);
   EXPECT_FALSE(fin.IsManifold);
   EXPECT_EQ(fin.Genus, -1);
@@ -250,8 +252,9 @@ TEST(MeshTopology, CompareNamesWhatDiffers)
   EXPECT_EQ(wrong.Preserved, 0);
   EXPECT_NE(wrong.Note.find("B2 3 where the mesh gives 1"), std::string::npos) << wrong.Note;
   std::vector<Triangle> open(TetrahedronFaces.begin(), TetrahedronFaces.end() - 1);
-  EXPECT_EQ(dig::MeshTopology::Compare(dig::MeshTopology::Compute(Soup(TetrahedronPoints, open)), voxels)
-              .Preserved,
+  EXPECT_EQ(
+    dig::MeshTopology::Compare(dig::MeshTopology::Compute(Soup(TetrahedronPoints, open)), voxels)
+      .Preserved,
     -1);
 }
 
@@ -278,7 +281,8 @@ TEST(MeshTopology, NaiveVoxelizeOutputCarriesTheMeshTopology)
   vtkNew<vtkCellArray> polys;
   for (std::size_t f = 0; f + 1 < TetrahedronFaces.size(); ++f)
   {
-    const vtkIdType ids[3] = { TetrahedronFaces[f][0], TetrahedronFaces[f][1], TetrahedronFaces[f][2] };
+    const vtkIdType ids[3] = { TetrahedronFaces[f][0], TetrahedronFaces[f][1],
+      TetrahedronFaces[f][2] };
     polys->InsertNextCell(3, ids);
   }
   vtkNew<vtkPolyData> open;
@@ -315,8 +319,8 @@ BruteForceTopology BruteForce(const dig::TriangleSoup& soup)
     for (int k = 0; k < 3; ++k)
     {
       const dig::Point3& p = soup.Points[std::size_t(soup.Triangles[t][std::size_t(k)])];
-      f[std::size_t(k)] = weld.emplace(std::array<double, 3>{ { p[0], p[1], p[2] } }, int(weld.size()))
-                            .first->second;
+      f[std::size_t(k)] =
+        weld.emplace(std::array<double, 3>{ { p[0], p[1], p[2] } }, int(weld.size())).first->second;
     }
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
     {
@@ -355,7 +359,8 @@ BruteForceTopology BruteForce(const dig::TriangleSoup& soup)
       oriented = oriented && e.second[0].second != e.second[1].second;
     }
   }
-  auto twoFaceEdge = [&edges](std::int64_t a, std::int64_t b) -> const std::vector<std::pair<int, bool>>* {
+  auto twoFaceEdge = [&edges](
+                       std::int64_t a, std::int64_t b) -> const std::vector<std::pair<int, bool>>* {
     const auto& uses = edges.at({ std::min(a, b), std::max(a, b) });
     return uses.size() == 2 ? &uses : nullptr;
   };
@@ -438,7 +443,8 @@ BruteForceTopology BruteForce(const dig::TriangleSoup& soup)
       queue.pop_back();
       for (int k = 0; k < 3; ++k)
       {
-        const auto* uses = twoFaceEdge(faces[std::size_t(f)][std::size_t(k)], faces[std::size_t(f)][std::size_t((k + 1) % 3)]);
+        const auto* uses = twoFaceEdge(
+          faces[std::size_t(f)][std::size_t(k)], faces[std::size_t(f)][std::size_t((k + 1) % 3)]);
         if (!uses)
         {
           continue;
@@ -536,8 +542,8 @@ TEST(MeshTopology, AgreesWithBruteForceOnDamagedSurfaces)
     {
       const int kind = int(random() % 5); // 0, 1: sphere; 2, 3: torus; 4: Klein bottle
       std::int64_t count = 0;
-      const auto shell = ClosedSurface(3 + int(random() % 4), kind < 2 ? 0 : 3 + int(random() % 4),
-        kind == 4, vertexCount, count);
+      const auto shell = ClosedSurface(
+        3 + int(random() % 4), kind < 2 ? 0 : 3 + int(random() % 4), kind == 4, vertexCount, count);
       faces.insert(faces.end(), shell.begin(), shell.end());
       vertexCount += count;
       expectedGenus = kind == 4 || expectedGenus < 0 ? -1 : expectedGenus + (kind < 2 ? 0 : 1);
@@ -550,9 +556,15 @@ TEST(MeshTopology, AgreesWithBruteForceOnDamagedSurfaces)
       const std::size_t f = random() % faces.size();
       switch (random() % 6)
       {
-        case 0: std::swap(faces[f][0], faces[f][1]); break;
-        case 1: faces.erase(faces.begin() + std::ptrdiff_t(f)); break;
-        case 2: faces.push_back(faces[f]); break;
+        case 0:
+          std::swap(faces[f][0], faces[f][1]);
+          break;
+        case 1:
+          faces.erase(faces.begin() + std::ptrdiff_t(f));
+          break;
+        case 2:
+          faces.push_back(faces[f]);
+          break;
         case 3:
           faces.push_back({ { std::int64_t(random() % std::uint64_t(vertexCount)),
             std::int64_t(random() % std::uint64_t(vertexCount)),
@@ -631,8 +643,8 @@ TEST(MeshTopology, AgreesWithBruteForceOnDamagedSurfaces)
     nonOrientable += got.IsManifold && !got.IsOrientable ? 1 : 0;
     unoriented += got.IsOrientable && !got.IsOriented ? 1 : 0;
   }
-  std::printf("%d with a genus, %d open, %d non-manifold, %d non-orientable, %d not oriented\n", withGenus,
-    open, nonManifold, nonOrientable, unoriented);
+  std::printf("%d with a genus, %d open, %d non-manifold, %d non-orientable, %d not oriented\n",
+    withGenus, open, nonManifold, nonOrientable, unoriented);
   // The trials must give every kind of answer, or the test proves little.
   EXPECT_EQ(damaged, 500);
   for (int count : { withGenus, open, nonManifold, nonOrientable, unoriented })

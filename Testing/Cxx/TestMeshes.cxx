@@ -96,8 +96,8 @@ void ExpectClosedSurface(vtkPolyData* mesh, int genus, const std::string& name)
   EXPECT_EQ(3 * topology.Faces, 2 * topology.Edges);
 }
 
-vtkSmartPointer<vtkPolyData> MeshFrom(
-  const std::vector<std::array<double, 3>>& points, const std::vector<std::vector<vtkIdType>>& faces)
+vtkSmartPointer<vtkPolyData> MeshFrom(const std::vector<std::array<double, 3>>& points,
+  const std::vector<std::vector<vtkIdType>>& faces)
 {
   vtkNew<vtkPoints> vtkpoints;
   vtkpoints->SetDataTypeToDouble();
@@ -408,7 +408,8 @@ TEST(ShuffleTriangles, PermutationIsConsistent)
   vtkIdType unmoved = 0;
   for (vtkIdType cell = 0; cell < n; ++cell)
   {
-    EXPECT_EQ(CellPoints(shuffled->GetPolys(), cell), CellPoints(mesh->GetPolys(), permutation[cell]));
+    EXPECT_EQ(
+      CellPoints(shuffled->GetPolys(), cell), CellPoints(mesh->GetPolys(), permutation[cell]));
     EXPECT_EQ(shuffledIds->GetValue(cell), permutation[cell]) << "cell data must follow the cells";
     unmoved += permutation[cell] == cell ? 1 : 0;
   }
@@ -552,8 +553,8 @@ bool ClippedTriangleIsNonEmpty(const double a[3], const double b[3], const doubl
         if ((dp < 0 && dq > 0) || (dp > 0 && dq < 0))
         {
           const double t = dp / (dp - dq);
-          kept.push_back({ p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]),
-            p[2] + t * (q[2] - p[2]) });
+          kept.push_back(
+            { p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2]) });
         }
       }
       polygon = std::move(kept);

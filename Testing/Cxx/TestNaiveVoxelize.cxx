@@ -3,11 +3,11 @@
 // invariance (orientation, order, threads), and bad input.
 #include "digCollectVoxels.h"
 #include "digMeshInput.h"
+#include "digTestErrors.h"
+#include "digTestMeshes.h"
 #include "digTriangleSoup.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
-#include "digTestErrors.h"
-#include "digTestMeshes.h"
 #include "vtkNaiveVoxelize.h"
 
 #include <vtkCallbackCommand.h>
@@ -36,8 +36,8 @@ namespace
 {
 using Voxel = std::tuple<int, int, int>;
 
-vtkSmartPointer<vtkPolyData> MakeTriangles(
-  const std::vector<std::array<double, 3>>& points, const std::vector<std::array<vtkIdType, 3>>& tris)
+vtkSmartPointer<vtkPolyData> MakeTriangles(const std::vector<std::array<double, 3>>& points,
+  const std::vector<std::array<vtkIdType, 3>>& tris)
 {
   vtkNew<vtkPoints> pts;
   for (const auto& p : points)
@@ -144,9 +144,9 @@ TEST(NaiveVoxelize, DiagonalTriangleGivesTheTwentyOneVoxelsOfItsPlane)
 TEST(NaiveVoxelize, AxisAlignedSquareGivesItsLatticePoints)
 {
   // [0.3, 4.7] x [-1.2, 2.5] at z = 1.4: lattice x 1..4, y -1..2, voxels at z = 1.
-  auto mesh = MakeTriangles({ { 0.3, -1.2, 1.4 }, { 4.7, -1.2, 1.4 }, { 4.7, 2.5, 1.4 },
-                              { 0.3, 2.5, 1.4 } },
-    { { 0, 1, 2 }, { 0, 2, 3 } });
+  auto mesh =
+    MakeTriangles({ { 0.3, -1.2, 1.4 }, { 4.7, -1.2, 1.4 }, { 4.7, 2.5, 1.4 }, { 0.3, 2.5, 1.4 } },
+      { { 0, 1, 2 }, { 0, 2, 3 } });
   const Voxelized v = Voxelize(mesh, 1.0);
   std::set<Voxel> expected;
   for (int x = 1; x <= 4; ++x)
@@ -193,16 +193,19 @@ TEST(NaiveVoxelize, HalfIntegerHeightsRoundUp)
 
   // A horizontal plane at height 0.5 goes to the voxels at z = 1; at -0.5 to z = 0.
   auto flat = MakeTriangles({ { 0, 0, 0.5 }, { 1, 0, 0.5 }, { 0, 1, 0.5 } }, { { 0, 1, 2 } });
-  EXPECT_EQ(VoxelsOf(Voxelize(flat, 1.0).Voxels), (std::set<Voxel>{ { 0, 0, 1 }, { 1, 0, 1 }, { 0, 1, 1 } }));
+  EXPECT_EQ(VoxelsOf(Voxelize(flat, 1.0).Voxels),
+    (std::set<Voxel>{ { 0, 0, 1 }, { 1, 0, 1 }, { 0, 1, 1 } }));
   auto below = MakeTriangles({ { 0, 0, -0.5 }, { 1, 0, -0.5 }, { 0, 1, -0.5 } }, { { 0, 1, 2 } });
-  EXPECT_EQ(VoxelsOf(Voxelize(below, 1.0).Voxels), (std::set<Voxel>{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
+  EXPECT_EQ(VoxelsOf(Voxelize(below, 1.0).Voxels),
+    (std::set<Voxel>{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
 }
 
 TEST(NaiveVoxelize, VertexOrderDoesNotChangeTheVoxels)
 {
   const std::vector<std::array<double, 3>> p = { { 0.13, 0.71, 0.2 }, { 7.9, 1.3, 3.3 },
     { 2.2, 6.4, -1.7 } };
-  const int orders[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
+  const int orders[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+    { 2, 1, 0 } };
   std::set<Voxel> first;
   for (const auto& o : orders)
   {
@@ -223,7 +226,7 @@ struct PropertyCase
 {
   std::string Name;
   vtkSmartPointer<vtkPolyData> Mesh;
-  bool Exact = false; ///< coordinates (scaled) are exact: lattice points on edges are exact too
+  bool Exact = false;     ///< coordinates (scaled) are exact: lattice points on edges are exact too
   double ScaleFactor = 0; ///< 0: the resolutions of the test
 };
 
@@ -257,7 +260,7 @@ TEST(NaiveVoxelize, EachTriangleHasOneVoxelPerProjectedLatticePointWithinHalfAVo
     {
       SCOPED_TRACE(c.Name + " at resolution " + std::to_string(resolution));
       const Voxelized v = c.ScaleFactor > 0 ? Voxelize(c.Mesh, c.ScaleFactor * resolution / 32.0)
-                                             : Voxelize(c.Mesh, 0, resolution);
+                                            : Voxelize(c.Mesh, 0, resolution);
       dig::TriangleSoup soup;
       dig::SoupReport report;
       dig::BuildTriangleSoup(c.Mesh, v.ScaleFactor, soup, report);
@@ -267,15 +270,18 @@ TEST(NaiveVoxelize, EachTriangleHasOneVoxelPerProjectedLatticePointWithinHalfAVo
       {
         const dig::CanonicalTriangle tri = soup.Triangle(t);
         const auto& ids = soup.Triangles[t];
-        const dig::Point3 &a = soup.Points[ids[0]], &b = soup.Points[ids[1]], &d = soup.Points[ids[2]];
+        const dig::Point3 &a = soup.Points[ids[0]], &b = soup.Points[ids[1]],
+                          &d = soup.Points[ids[2]];
         const int w = tri.FunctionalAxis;
         const auto ax = dig::PlaneAxes(w);
         // Brute-force count of lattice points in the closed projection: where a lattice point
         // lies on an edge up to rounding, either count is right, so the raster must lie between
         // the strict and the lenient count (equal on exactly representable meshes).
         std::size_t strict = 0, lenient = 0;
-        const double lo0 = std::min({ a[ax[0]], b[ax[0]], d[ax[0]] }), hi0 = std::max({ a[ax[0]], b[ax[0]], d[ax[0]] });
-        const double lo1 = std::min({ a[ax[1]], b[ax[1]], d[ax[1]] }), hi1 = std::max({ a[ax[1]], b[ax[1]], d[ax[1]] });
+        const double lo0 = std::min({ a[ax[0]], b[ax[0]], d[ax[0]] }),
+                     hi0 = std::max({ a[ax[0]], b[ax[0]], d[ax[0]] });
+        const double lo1 = std::min({ a[ax[1]], b[ax[1]], d[ax[1]] }),
+                     hi1 = std::max({ a[ax[1]], b[ax[1]], d[ax[1]] });
         for (double uu = std::ceil(lo0); uu <= hi0; ++uu)
         {
           for (double vv = std::ceil(lo1); vv <= hi1; ++vv)
@@ -292,13 +298,16 @@ TEST(NaiveVoxelize, EachTriangleHasOneVoxelPerProjectedLatticePointWithinHalfAVo
           // Isothetic distance to the plane along the functional axis.
           const double nw = tri.Normal[w];
           const double height = a[w] -
-            (tri.Normal[ax[0]] * (voxel[ax[0]] - a[ax[0]]) + tri.Normal[ax[1]] * (voxel[ax[1]] - a[ax[1]])) / nw;
+            (tri.Normal[ax[0]] * (voxel[ax[0]] - a[ax[0]]) +
+              tri.Normal[ax[1]] * (voxel[ax[1]] - a[ax[1]])) /
+              nw;
           if (std::fabs(height - double(voxel[w])) > 0.5 + 1e-9)
           {
             ++failures;
             ADD_FAILURE() << "triangle " << t << ": voxel farther than 1/2 from its plane";
           }
-          const dig::VoxelKey key = dig::PackVoxel(std::int32_t(voxel[0]), std::int32_t(voxel[1]), std::int32_t(voxel[2]));
+          const dig::VoxelKey key =
+            dig::PackVoxel(std::int32_t(voxel[0]), std::int32_t(voxel[1]), std::int32_t(voxel[2]));
           auto it = lowestTriangle.find(key);
           if (it == lowestTriangle.end() || it->second > std::int32_t(t))
           {
@@ -352,7 +361,9 @@ TEST(NaiveVoxelize, OrientationTriangleOrderAndThreadsDoNotChangeTheResult)
         const auto original = std::size_t(permutation[std::size_t(shuffled.Voxels.TriangleIds[i])]);
         bool holds = false;
         soup.Triangle(original).ForEachNaiveVoxel([&](const std::array<std::int64_t, 3>& voxel) {
-          holds = holds || dig::PackVoxel(std::int32_t(voxel[0]), std::int32_t(voxel[1]), std::int32_t(voxel[2])) == shuffled.Voxels.Keys[i];
+          holds = holds ||
+            dig::PackVoxel(std::int32_t(voxel[0]), std::int32_t(voxel[1]),
+              std::int32_t(voxel[2])) == shuffled.Voxels.Keys[i];
         });
         EXPECT_TRUE(holds) << "voxel " << i;
       }
@@ -459,7 +470,8 @@ TEST(NaiveVoxelizeBadInput, LinesBesidePolygonsAreIgnoredWithAWarning)
 
 TEST(NaiveVoxelizeBadInput, NaNAndInfiniteCoordinates)
 {
-  for (double bad : { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  for (double bad :
+    { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
     auto mesh = MakeTriangles({ { 0, 0, 0 }, { bad, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
     const BadRun run = RunBad(mesh);
@@ -518,7 +530,8 @@ TEST(NaiveVoxelizeBadInput, FlatMeshInResolutionModeNeedsAScaleFactor)
 
 TEST(NaiveVoxelizeBadInput, HugeCoordinatesAreRefused)
 {
-  auto mesh = MakeTriangles({ { 1e12, 0, 0 }, { 1e12 + 1, 0, 0 }, { 1e12, 1, 0 } }, { { 0, 1, 2 } });
+  auto mesh =
+    MakeTriangles({ { 1e12, 0, 0 }, { 1e12 + 1, 0, 0 }, { 1e12, 1, 0 } }, { { 0, 1, 2 } });
   const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
     f->SetSizingModeToScaleFactor();
     f->SetScaleFactor(4.0);
@@ -697,7 +710,8 @@ TEST(NaiveVoxelize, TriangleSoupIsTheSameForEveryStorage)
   dig::TriangleSoup soup;
   dig::SoupReport report;
   dig::BuildTriangleSoup(bad, 1.0, soup, report);
-  EXPECT_EQ(report.BadCell, "cell 6 (polygon 6) names point 9, but the mesh has 8 points (ids 0 .. 7)");
+  EXPECT_EQ(
+    report.BadCell, "cell 6 (polygon 6) names point 9, but the mesh has 8 points (ids 0 .. 7)");
   EXPECT_EQ(report.NonFinitePoints, 1);
   double bounds[6];
   EXPECT_EQ(dig::ComputePointBounds(bad->GetPoints(), bounds), 1);
@@ -736,17 +750,20 @@ TEST(NaiveVoxelize, MergeSinkEntriesAgreesWithASortOnEveryBucketing)
         std::array<std::int64_t, 3> c;
         for (int a = 0; a < 3; ++a)
         {
-          c[std::size_t(a)] = std::int64_t(random() % std::uint32_t(spread.Range[a])) - spread.Range[a] / 2;
+          c[std::size_t(a)] =
+            std::int64_t(random() % std::uint32_t(spread.Range[a])) - spread.Range[a] / 2;
         }
         // Some entries repeat a voxel with another label or triangle.
         const int copies = random() % 4 == 0 ? 3 : 1;
         for (int k = 0; k < copies; ++k)
         {
           const std::int32_t triangle = std::int32_t(random() % 1000);
-          const std::uint8_t label = std::uint8_t(1 + random() % 3), axis = std::uint8_t(random() % 3);
+          const std::uint8_t label = std::uint8_t(1 + random() % 3),
+                             axis = std::uint8_t(random() % 3);
           sinks[random() % sinks.size()].Emit(c, triangle, label, axis);
-          all.emplace_back(dig::PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])),
-            triangle, label, axis);
+          all.emplace_back(
+            dig::PackVoxel(std::int32_t(c[0]), std::int32_t(c[1]), std::int32_t(c[2])), triangle,
+            label, axis);
         }
       }
       std::vector<dig::VoxelSink*> pointers;
@@ -835,10 +852,12 @@ TEST(NaiveVoxelize, RasterVisitsExactlyTheColumnsThatPassItsTest)
       const auto rangeU = triangle.Range(axes[0]), rangeV = triangle.Range(axes[1]);
       const auto rangeW = triangle.Range(axis);
       std::size_t inside = 0;
-      for (std::int64_t u = std::int64_t(std::floor(rangeU[0])) - 1; u <= std::int64_t(std::ceil(rangeU[1])) + 1; ++u)
+      for (std::int64_t u = std::int64_t(std::floor(rangeU[0])) - 1;
+           u <= std::int64_t(std::ceil(rangeU[1])) + 1; ++u)
       {
         bool seen = false, ended = false;
-        for (std::int64_t v = std::int64_t(std::floor(rangeV[0])) - 1; v <= std::int64_t(std::ceil(rangeV[1])) + 1; ++v)
+        for (std::int64_t v = std::int64_t(std::floor(rangeV[0])) - 1;
+             v <= std::int64_t(std::ceil(rangeV[1])) + 1; ++v)
         {
           const bool in = triangle.InsideProjection(axes, s, double(u), double(v));
           rowsWithGaps += in && ended ? 1 : 0;
@@ -846,17 +865,20 @@ TEST(NaiveVoxelize, RasterVisitsExactlyTheColumnsThatPassItsTest)
           seen = seen || in;
           if (!in)
           {
-            EXPECT_EQ(visited.count({ u, v }), 0u) << "axis " << axis << ": column (" << u << ", " << v << ") fails the test";
+            EXPECT_EQ(visited.count({ u, v }), 0u)
+              << "axis " << axis << ": column (" << u << ", " << v << ") fails the test";
             continue;
           }
           ++inside;
           const auto it = visited.find({ u, v });
           if (it == visited.end())
           {
-            ADD_FAILURE() << "trial " << trial << ", axis " << axis << ": column (" << u << ", " << v << ") passes the test but is not visited";
+            ADD_FAILURE() << "trial " << trial << ", axis " << axis << ": column (" << u << ", "
+                          << v << ") passes the test but is not visited";
             continue;
           }
-          EXPECT_EQ(it->second, triangle.HeightInRange(axis, double(u), double(v), rangeW[0], rangeW[1]));
+          EXPECT_EQ(
+            it->second, triangle.HeightInRange(axis, double(u), double(v), rangeW[0], rangeW[1]));
         }
       }
       EXPECT_EQ(inside, visited.size());

@@ -5,14 +5,14 @@
 // the relation chi(surface) = 2 chi(solid) where the surface is a union of closed shells, and
 // its refusal where it is not; the lattice rule, resampling, array selection, memory limit, bad
 // input, and GeodesicBFS / DIGExtract / VoxelTopology downstream.
-#include "digVoxelDataIO.h"
-#include "digVoxelSet.h"
 #include "digObjectSurface.h"
 #include "digTestChain.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "digTestTopology.h"
 #include "digTestVolumes.h"
+#include "digVoxelDataIO.h"
+#include "digVoxelSet.h"
 #include "digVoxelTopology.h"
 #include "vtkObjectSurface.h"
 #include "vtkVoxelTopology.h"
@@ -45,8 +45,8 @@
 namespace
 {
 
-using digtest::LatticePoint;
 using digtest::LabelVolume;
+using digtest::LatticePoint;
 
 long long Value(vtkTable* table, const char* column)
 {
@@ -77,7 +77,8 @@ struct SurfaceRun
     std::string error;
     if (this->Filter->GetOutput()->GetNumberOfPoints() > 0)
     {
-      EXPECT_TRUE(dig::ReadVoxelSet(this->Filter->GetOutput(), this->Voxels, this->Xi, error)) << error;
+      EXPECT_TRUE(dig::ReadVoxelSet(this->Filter->GetOutput(), this->Voxels, this->Xi, error))
+        << error;
     }
   }
   explicit SurfaceRun(vtkImageData* image)
@@ -93,7 +94,8 @@ std::vector<LatticePoint> Sorted(std::vector<LatticePoint> points)
   return points;
 }
 
-std::vector<LatticePoint> PointsOf(const dig::VoxelSet& voxels, const LatticePoint& shift = { 0, 0, 0 })
+std::vector<LatticePoint> PointsOf(
+  const dig::VoxelSet& voxels, const LatticePoint& shift = { 0, 0, 0 })
 {
   std::vector<LatticePoint> points = digtest::PointsOf(voxels);
   for (LatticePoint& p : points)
@@ -123,7 +125,8 @@ struct Oracle
   }
   bool ClosedShells() const
   {
-    return this->SurfaceTopology.B0 == this->SurfaceTopology.B2 && this->SurfaceTopology.B1 % 2 == 0;
+    return this->SurfaceTopology.B0 == this->SurfaceTopology.B2 &&
+      this->SurfaceTopology.B1 % 2 == 0;
   }
   bool Relation() const
   {
@@ -164,8 +167,8 @@ void Print(const std::string& name, vtkTable* t)
             << " " << Value(t, "B2") << " genus " << Value(t, "Genus") << " separating "
             << Value(t, "IsSeparating") << "; solid " << Value(t, "SolidVoxels") << " voxels chi "
             << Value(t, "SolidEulerCharacteristic") << " B " << Value(t, "SolidB0") << " "
-            << Value(t, "SolidB1") << " " << Value(t, "SolidB2") << "; thin " << Value(t, "ThinVoxels")
-            << "\n  " << Text(t, "GenusNote") << "\n";
+            << Value(t, "SolidB1") << " " << Value(t, "SolidB2") << "; thin "
+            << Value(t, "ThinVoxels") << "\n  " << Text(t, "GenusNote") << "\n";
 }
 
 vtkSmartPointer<vtkImageData> UnitImage(const LabelVolume& volume, bool cellData = false)
@@ -245,8 +248,8 @@ TEST(ObjectSurface, TheFailuresSayWhy)
     EXPECT_EQ(Value(run.Table(), "SolidB1"), 1);
     EXPECT_NE(Text(run.Table(), "GenusNote").find("genus unknown"), std::string::npos);
   }
-  for (const std::array<int, 3>& offset :
-    { std::array<int, 3>{ { 11, 0, 0 } }, std::array<int, 3>{ { 11, 1, 0 } }, std::array<int, 3>{ { 11, 1, 1 } } })
+  for (const std::array<int, 3>& offset : { std::array<int, 3>{ { 11, 0, 0 } },
+         std::array<int, 3>{ { 11, 1, 0 } }, std::array<int, 3>{ { 11, 1, 1 } } })
   {
     SurfaceRun run(UnitImage(digtest::TwoBalls(5.0, offset)));
     vtkTable* t = run.Table();
@@ -277,7 +280,8 @@ TEST(ObjectSurface, RandomSolidsAgainstBruteForce)
 {
   std::mt19937 random(20261216u);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  int cases = 0, relation = 0, thin = 0, relationThin = 0, wellComposedThick = 0, relationWellComposedThick = 0;
+  int cases = 0, relation = 0, thin = 0, relationThin = 0, wellComposedThick = 0,
+      relationWellComposedThick = 0;
   for (int c = 0; c < 120; ++c)
   {
     SCOPED_TRACE(c);
@@ -295,7 +299,8 @@ TEST(ObjectSurface, RandomSolidsAgainstBruteForce)
         bool in = false;
         for (const auto& s : spheres)
         {
-          const double d2 = (x - s[0]) * (x - s[0]) + (y - s[1]) * (y - s[1]) + (z - s[2]) * (z - s[2]);
+          const double d2 =
+            (x - s[0]) * (x - s[0]) + (y - s[1]) * (y - s[1]) + (z - s[2]) * (z - s[2]);
           in = in || d2 <= s[3] * s[3];
         }
         const double dc = (x - 11) * (x - 11) + (y - 11) * (y - 11) + (z - 11) * (z - 11);
@@ -344,7 +349,8 @@ TEST(ObjectSurface, AgreesWithVoxelTopologyAndThreads)
     vtkNew<vtkVoxelTopology> topology;
     topology->SetInputConnection(run.Filter->GetOutputPort(0));
     topology->Update();
-    for (const char* column : { "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2", "ComplementComponents" })
+    for (const char* column :
+      { "NumberOfVoxels", "EulerCharacteristic", "B0", "B1", "B2", "ComplementComponents" })
     {
       EXPECT_EQ(Value(topology->GetOutput(), column), Value(run.Table(), column)) << column;
     }
@@ -407,7 +413,8 @@ TEST(ObjectSurface, FunctionalAxisFollowsTheNormal)
     for (std::size_t i = 0; i < run.Voxels.Size(); ++i)
     {
       const auto c = dig::UnpackVoxel(run.Voxels.Keys[i]);
-      const bool awayFromSides = c[0] >= 4 && c[1] >= 4 && c[2] >= 4 && c[0] <= 19 && c[1] <= 19 && c[2] <= 19;
+      const bool awayFromSides =
+        c[0] >= 4 && c[1] >= 4 && c[2] >= 4 && c[0] <= 19 && c[1] <= 19 && c[2] <= 19;
       if (!awayFromSides)
       {
         continue;
@@ -447,7 +454,8 @@ TEST(ObjectSurface, OffLatticeOriginIsTranslatedOntoTheLattice)
       EXPECT_TRUE(run.Messages->Errors.empty()) << run.Messages->Errors;
       EXPECT_DOUBLE_EQ(run.Xi, 1.0 / h);
       EXPECT_EQ(PointsOf(run.Voxels, { 20, -7, 0 }), oracle.Surface);
-      vtkDataArray* translation = run.Filter->GetOutput()->GetFieldData()->GetArray("LatticeTranslation");
+      vtkDataArray* translation =
+        run.Filter->GetOutput()->GetFieldData()->GetArray("LatticeTranslation");
       ASSERT_NE(translation, nullptr);
       EXPECT_NEAR(translation->GetComponent(0, 0), 10.0 - 10.13, 1e-12);
       EXPECT_NEAR(translation->GetComponent(0, 1), -3.5 + 3.37, 1e-12);
@@ -480,7 +488,9 @@ TEST(ObjectSurface, PointAndCellArraysAreSelected)
   const LabelVolume torus = digtest::SolidTorus(6.0, 2.5);
   auto image = UnitImage(torus);
   LabelVolume ball(torus.Dimensions[0] - 1, torus.Dimensions[1] - 1, torus.Dimensions[2] - 1);
-  ball.Paint([&](double x, double y, double z) { return (x - 8) * (x - 8) + (y - 8) * (y - 8) + (z - 4) * (z - 4) <= 9; }, 7);
+  ball.Paint([&](double x, double y,
+               double z) { return (x - 8) * (x - 8) + (y - 8) * (y - 8) + (z - 4) * (z - 4) <= 9; },
+    7);
   vtkNew<vtkUnsignedCharArray> cells;
   cells->SetName("Ball");
   cells->SetNumberOfValues(vtkIdType(ball.Values.size()));
@@ -522,10 +532,12 @@ LabelVolume NearestResample(const LabelVolume& in, const std::array<double, 3>& 
     {
       for (int x = 0; x < dims[0]; ++x)
       {
-        const int ix = int(std::floor(x * h / s[0] + 0.5)), iy = int(std::floor(y * h / s[1] + 0.5)),
+        const int ix = int(std::floor(x * h / s[0] + 0.5)),
+                  iy = int(std::floor(y * h / s[1] + 0.5)),
                   iz = int(std::floor(z * h / s[2] + 0.5));
-        out.Set(x, y, z, in.Get(std::min(ix, in.Dimensions[0] - 1), std::min(iy, in.Dimensions[1] - 1),
-                           std::min(iz, in.Dimensions[2] - 1)));
+        out.Set(x, y, z,
+          in.Get(std::min(ix, in.Dimensions[0] - 1), std::min(iy, in.Dimensions[1] - 1),
+            std::min(iz, in.Dimensions[2] - 1)));
       }
     }
   }
@@ -568,7 +580,8 @@ TEST(ObjectSurface, AnisotropicLabelsAreResampledByNearestNeighbor)
     std::string::npos)
     << window->Text;
   EXPECT_NE(Text(run.Table(), "Resampling").find("nearest neighbor"), std::string::npos);
-  EXPECT_EQ(dig::GetFieldString(run.Filter->GetOutput(), "Resampling"), Text(run.Table(), "Resampling"));
+  EXPECT_EQ(
+    dig::GetFieldString(run.Filter->GetOutput(), "Resampling"), Text(run.Table(), "Resampling"));
   EXPECT_TRUE(run.Messages->Errors.empty() && run.Messages->Warnings.empty());
 }
 
@@ -654,7 +667,10 @@ TEST(ObjectSurface, TargetSpacingAndNoResampling)
   const LabelVolume volume = digtest::SolidTorus(5.0, 2.0);
   auto image = UnitImage(volume);
   {
-    SurfaceRun run(image, [](vtkObjectSurface* f) { f->SetTargetSpacing(0.5); f->SetSelectionModeToLabel(); });
+    SurfaceRun run(image, [](vtkObjectSurface* f) {
+      f->SetTargetSpacing(0.5);
+      f->SetSelectionModeToLabel();
+    });
     auto* out = vtkImageData::SafeDownCast(run.Filter->GetOutput());
     ASSERT_NE(out, nullptr);
     EXPECT_EQ(out->GetDimensions()[0] - 1, 2 * (volume.Dimensions[0] - 1) + 1);
@@ -705,8 +721,13 @@ TEST(ObjectSurface, MemoryLimitRefusesOnlyTheImageThatPassesIt)
   auto image = UnitImage(volume);
   {
     // 0.25 spacing: 225 x 225 x 65 cells, 7 bytes each: 23 MB > 16 MiB.
-    SurfaceRun run(image, [](vtkObjectSurface* f) { f->SetTargetSpacing(0.25); f->SetMemoryLimit(16); });
-    EXPECT_NE(run.Messages->Errors.find("225 x 225 x 65 voxels of spacing 0.25 (resampled) would need"), std::string::npos)
+    SurfaceRun run(image, [](vtkObjectSurface* f) {
+      f->SetTargetSpacing(0.25);
+      f->SetMemoryLimit(16);
+    });
+    EXPECT_NE(
+      run.Messages->Errors.find("225 x 225 x 65 voxels of spacing 0.25 (resampled) would need"),
+      std::string::npos)
       << run.Messages->Errors;
     EXPECT_NE(run.Messages->Errors.find("MemoryLimit"), std::string::npos);
     EXPECT_EQ(run.Filter->GetOutput()->GetNumberOfPoints(), 0);
@@ -736,7 +757,8 @@ TEST(ObjectSurface, BadInputIsRefusedClearly)
     auto image = UnitImage(volume);
     image->GetPointData()->SetScalars(nullptr);
     SurfaceRun run(image);
-    EXPECT_NE(run.Messages->Errors.find("no array to read"), std::string::npos) << run.Messages->Errors;
+    EXPECT_NE(run.Messages->Errors.find("no array to read"), std::string::npos)
+      << run.Messages->Errors;
     EXPECT_EQ(run.Filter->GetOutput()->GetNumberOfPoints(), 0);
   }
   {
@@ -750,22 +772,29 @@ TEST(ObjectSurface, BadInputIsRefusedClearly)
     SurfaceRun run(image, [](vtkObjectSurface* f) {
       f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Vectors");
     });
-    EXPECT_NE(run.Messages->Errors.find("has 3 components"), std::string::npos) << run.Messages->Errors;
+    EXPECT_NE(run.Messages->Errors.find("has 3 components"), std::string::npos)
+      << run.Messages->Errors;
   }
   {
     auto image = digtest::ToImage(volume, { { 1.0, 0.0, 1.0 } }, { { 0, 0, 0 } });
     SurfaceRun run(image);
-    EXPECT_NE(run.Messages->Errors.find("spacing must be positive"), std::string::npos) << run.Messages->Errors;
+    EXPECT_NE(run.Messages->Errors.find("spacing must be positive"), std::string::npos)
+      << run.Messages->Errors;
   }
   {
     auto image = digtest::ToImage(volume, { { 1e-9, 1e-9, 1e-9 } }, { { 5.0, 0, 0 } });
-    SurfaceRun run(image, [](vtkObjectSurface* f) { f->SetOutputType(vtkObjectSurface::VOXEL_LIST); });
-    EXPECT_NE(run.Messages->Errors.find("beyond the supported range"), std::string::npos) << run.Messages->Errors;
+    SurfaceRun run(
+      image, [](vtkObjectSurface* f) { f->SetOutputType(vtkObjectSurface::VOXEL_LIST); });
+    EXPECT_NE(run.Messages->Errors.find("beyond the supported range"), std::string::npos)
+      << run.Messages->Errors;
   }
   {
     // Nothing selected: an empty voxel set, and the table says so.
     auto image = UnitImage(volume);
-    SurfaceRun run(image, [](vtkObjectSurface* f) { f->SetSelectionModeToLabel(); f->SetLabelValue(9); });
+    SurfaceRun run(image, [](vtkObjectSurface* f) {
+      f->SetSelectionModeToLabel();
+      f->SetLabelValue(9);
+    });
     EXPECT_TRUE(run.Messages->Errors.empty()) << run.Messages->Errors;
     EXPECT_EQ(Value(run.Table(), "NumberOfVoxels"), 0);
     EXPECT_EQ(Value(run.Table(), "Genus"), -1);
@@ -788,7 +817,11 @@ TEST(ObjectSurface, BadInputIsRefusedClearly)
 TEST(ObjectSurface, ReportsProgressAndHonoursAbort)
 {
   LabelVolume volume(20, 20, 400);
-  volume.Paint([](double x, double y, double z) { return z > 1 && z < 398 && (x - 9.5) * (x - 9.5) + (y - 9.5) * (y - 9.5) < 40; }, 1);
+  volume.Paint(
+    [](double x, double y, double z) {
+      return z > 1 && z < 398 && (x - 9.5) * (x - 9.5) + (y - 9.5) * (y - 9.5) < 40;
+    },
+    1);
   auto image = UnitImage(volume);
   std::size_t fullRunEvents = 0;
   for (double abortAt : { 2.0, 0.3 })
@@ -799,7 +832,8 @@ TEST(ObjectSurface, ReportsProgressAndHonoursAbort)
     vtkNew<vtkCallbackCommand> observer;
     observer->SetCallback(digtest::ProgressWatch::Callback);
     observer->SetClientData(&watch);
-    SurfaceRun run(image, [&](vtkObjectSurface* f) { f->AddObserver(vtkCommand::ProgressEvent, observer); });
+    SurfaceRun run(
+      image, [&](vtkObjectSurface* f) { f->AddObserver(vtkCommand::ProgressEvent, observer); });
     EXPECT_TRUE(std::is_sorted(watch.Values.begin(), watch.Values.end()));
     if (abortAt > 1.0)
     {
@@ -810,7 +844,8 @@ TEST(ObjectSurface, ReportsProgressAndHonoursAbort)
     }
     else
     {
-      EXPECT_NE(run.Messages->Warnings.find("aborted"), std::string::npos) << run.Messages->Warnings;
+      EXPECT_NE(run.Messages->Warnings.find("aborted"), std::string::npos)
+        << run.Messages->Warnings;
       EXPECT_EQ(run.Filter->GetOutput()->GetNumberOfPoints(), 0);
       EXPECT_EQ(run.Table()->GetNumberOfRows(), 0);
       EXPECT_LT(watch.Values.size(), fullRunEvents);
@@ -827,7 +862,8 @@ TEST(ObjectSurface, GeodesicBFSAndDIGExtractRunUnchanged)
     for (int which = 0; which < 2; ++which)
     {
       SCOPED_TRACE(outputType * 10 + which);
-      const LabelVolume volume = which == 0 ? digtest::SolidTorus(12.0, 4.0) : digtest::Genus3Plate();
+      const LabelVolume volume =
+        which == 0 ? digtest::SolidTorus(12.0, 4.0) : digtest::Genus3Plate();
       const long long genus = which == 0 ? 1 : 3;
       auto image = digtest::ToImage(volume, { { 0.8, 0.8, 0.8 } }, { { -3.3, 1.1, 0.0 } });
       vtkNew<digtest::MessageCapture> messages;
@@ -861,8 +897,6 @@ TEST(ObjectSurface, GeodesicBFSAndDIGExtractRunUnchanged)
   }
 }
 
-
-
 // --- The shipped volume ------------------------------------------------------------------------
 
 TEST(ObjectSurface, ShippedVolumeIsWhatMakeDataVolumesWritesAndReadsRight)
@@ -888,7 +922,8 @@ TEST(ObjectSurface, ShippedVolumeIsWhatMakeDataVolumesWritesAndReadsRight)
     int Label;
     long long SolidB0, SolidB1, SolidB2, SurfaceB0, Genus;
   };
-  for (const Expected& e : { Expected{ 1, 1, 2, 0, 1, 2 }, Expected{ 2, 1, 0, 1, 2, 0 }, Expected{ 3, 1, 1, 0, 1, -1 } })
+  for (const Expected& e :
+    { Expected{ 1, 1, 2, 0, 1, 2 }, Expected{ 2, 1, 0, 1, 2, 0 }, Expected{ 3, 1, 1, 0, 1, -1 } })
   {
     SCOPED_TRACE(e.Label);
     SurfaceRun run(shipped, [&](vtkObjectSurface* f) {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A C++ VTK pipeline against the module: reader -> vtkNaiveVoxelize -> XML image writer, and the
 // written file read back.
+#include "digTestMeshes.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
-#include "digTestMeshes.h"
 #include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
 

@@ -109,7 +109,8 @@ TEST(PropertyRanges, TheXMLRangesAreTheClassRanges)
   // Every clamped property of the six classes (a new one must be added here to be checked).
   const std::map<std::string, ClassRange> classes = {
     { "ObjectSurface.OutputType",
-      { double(surface->GetOutputTypeMinValue()), double(surface->GetOutputTypeMaxValue()), true } },
+      { double(surface->GetOutputTypeMinValue()), double(surface->GetOutputTypeMaxValue()),
+        true } },
     { "ObjectSurface.SelectionMode",
       { double(surface->GetSelectionModeMinValue()), double(surface->GetSelectionModeMaxValue()),
         true } },

@@ -4,12 +4,12 @@
 // does not, those above it up to twice it do (resolutions below it may be right by luck: they
 // are counted and printed), and the bound computed from the mesh alone keeps it too.
 #include "digMeshInput.h"
-#include "digTriangleSoup.h"
-#include "digVoxelDataIO.h"
 #include "digMeshTopology.h"
 #include "digResolutionSearch.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
+#include "digTriangleSoup.h"
+#include "digVoxelDataIO.h"
 #include "vtkNaiveVoxelize.h"
 
 #include <vtkAppendPolyData.h>
@@ -149,7 +149,8 @@ TEST(ResolutionSearch, AnswersKeepTheTopologyFromThereOnAndTheBoundDoesToo)
       ++cases;
     }
   }
-  std::printf("resolutions below the answer right by luck: %d of %d sampled\n", luckyTotal, 12 * cases);
+  std::printf(
+    "resolutions below the answer right by luck: %d of %d sampled\n", luckyTotal, 12 * cases);
 }
 
 TEST(ResolutionSearch, NaiveVoxelizeAutomaticReportsTheTrail)
@@ -198,7 +199,8 @@ TEST(ResolutionSearch, NoResolutionUpToTheLimitIsAnError)
 {
   // Two spheres 0.0002 apart need far more than 256 voxels.
   auto sphere = digtest::MakeSphere(500);
-  auto mesh = Append({ digtest::Translate(sphere, -1.0001, 0, 0), digtest::Translate(sphere, 1.0001, 0, 0) });
+  auto mesh =
+    Append({ digtest::Translate(sphere, -1.0001, 0, 0), digtest::Translate(sphere, 1.0001, 0, 0) });
   vtkNew<vtkNaiveVoxelize> voxelize;
   vtkNew<digtest::MessageCapture> capture;
   capture->Watch(voxelize);
@@ -207,8 +209,8 @@ TEST(ResolutionSearch, NoResolutionUpToTheLimitIsAnError)
   voxelize->SetMaximumResolution(256);
   voxelize->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
   voxelize->Update();
-  EXPECT_NE(capture->Errors.find("SizingMode Automatic: no resolution from 16 to 256"),
-    std::string::npos)
+  EXPECT_NE(
+    capture->Errors.find("SizingMode Automatic: no resolution from 16 to 256"), std::string::npos)
     << capture->Errors;
   EXPECT_NE(capture->Errors.find("where the mesh gives 2"), std::string::npos) << capture->Errors;
   EXPECT_EQ(voxelize->GetOutput()->GetNumberOfPoints(), 0);

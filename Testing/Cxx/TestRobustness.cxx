@@ -7,11 +7,11 @@
 #include "digChain.h"
 #include "digNames.h"
 #include "digPipelineHelpers.h"
+#include "digTestErrors.h"
+#include "digTestMeshes.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
 #include "digVoxelTopology.h"
-#include "digTestErrors.h"
-#include "digTestMeshes.h"
 #include "vtkDIGExtract.h"
 #include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"
@@ -21,10 +21,10 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkIdTypeArray.h>
-#include <vtkIntArray.h>
-#include <vtkPointData.h>
 #include <vtkImageData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>

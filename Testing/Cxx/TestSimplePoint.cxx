@@ -129,8 +129,8 @@ TEST(SimplePoint, HandWorkedNeighborhoods)
   // The end of a line: simple.
   EXPECT_TRUE(dig::IsSimpleVoxel(centre | 1u << dig::NeighborhoodBit(1, 0, 0)));
   // The middle of a line: removing it splits the line.
-  EXPECT_FALSE(dig::IsSimpleVoxel(centre | 1u << dig::NeighborhoodBit(1, 0, 0) |
-    1u << dig::NeighborhoodBit(-1, 0, 0)));
+  EXPECT_FALSE(dig::IsSimpleVoxel(
+    centre | 1u << dig::NeighborhoodBit(1, 0, 0) | 1u << dig::NeighborhoodBit(-1, 0, 0)));
   // Inside a full block: removing it opens a cavity (T6 = 0).
   EXPECT_FALSE(dig::IsSimpleVoxel((1u << 27) - 1));
   // On a flat face of a full half-space below: simple.
@@ -148,8 +148,8 @@ TEST(SimplePoint, HandWorkedNeighborhoods)
   EXPECT_EQ(dig::TopologicalNumber6(plane), 2);
   EXPECT_FALSE(dig::IsSimpleVoxel(plane));
   // Two opposite corners only: the centre joins two components (T26 = 2).
-  EXPECT_EQ(dig::TopologicalNumber26(1u << dig::NeighborhoodBit(-1, -1, -1) |
-              1u << dig::NeighborhoodBit(1, 1, 1)),
+  EXPECT_EQ(dig::TopologicalNumber26(
+              1u << dig::NeighborhoodBit(-1, -1, -1) | 1u << dig::NeighborhoodBit(1, 1, 1)),
     2);
 }
 

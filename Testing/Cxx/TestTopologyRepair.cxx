@@ -5,12 +5,12 @@
 // (Testing/Data/GracefulRepair) and on seeded random families.
 #include "digGracefulRepair.h"
 #include "digMeshInput.h"
-#include "digNaiveVoxelize.h"
-#include "digTriangleSoup.h"
-#include "digVoxelSet.h"
 #include "digMeshTopology.h"
+#include "digNaiveVoxelize.h"
 #include "digTestMeshes.h"
 #include "digTestTopology.h"
+#include "digTriangleSoup.h"
+#include "digVoxelSet.h"
 #include "digVoxelTopology.h"
 
 #include <vtkPolyData.h>
@@ -58,9 +58,9 @@ TEST(TopologyRepair, SharedCasesHaveTheirMeshTopology)
   // or false handles (Testing/Data/GracefulRepair/README.md).
   std::printf("%-20s %6s %6s | %5s %5s %4s %4s %4s | %5s %5s %5s\n", "case", "naive", "voxels",
     "zone", "band", "fill", "pin", "topo", "chi", "B1", "B2");
-  for (const char* name : { "tet_small.off", "tet_pocket.off", "tet_pocket_x4.off",
-         "tet_pocket_x16.off", "tet_ring.off", "tet_ring_x4.off", "cube_pocket.off",
-         "oct_pocket.off", "vgroove_ring.off" })
+  for (const char* name :
+    { "tet_small.off", "tet_pocket.off", "tet_pocket_x4.off", "tet_pocket_x16.off", "tet_ring.off",
+      "tet_ring_x4.off", "cube_pocket.off", "oct_pocket.off", "vgroove_ring.off" })
   {
     SCOPED_TRACE(name);
     const Repaired r = RepairAt(digtest::ReadMesh(CasePath(name)), 1.0);
@@ -155,7 +155,8 @@ FamilyTally CheckFamily(const std::string& family, const std::vector<RandomCase>
       tally.UnresolvedRight += right ? 1 : 0;
       if (!right && std::getenv("DIG_PRINT_UNRESOLVED"))
       {
-        std::printf("  unresolved %s: feature %.2f voxels, %zu voxels: chi %lld B0 %lld B1 %lld B2 %lld\n",
+        std::printf(
+          "  unresolved %s: feature %.2f voxels, %zu voxels: chi %lld B0 %lld B1 %lld B2 %lld\n",
           c.Name.c_str(), feature, r.Voxels.Size(), t.EulerCharacteristic, t.B0, t.B1, t.B2);
       }
     }
@@ -163,7 +164,8 @@ FamilyTally CheckFamily(const std::string& family, const std::vector<RandomCase>
   std::printf("%-16s %5d cases: %5d resolved (%d right, %d brute-force checked), %4d unresolved "
               "(%d right anyway); smallest resolved feature %.2f voxels, largest wrong %.2f\n",
     family.c_str(), tally.Cases, tally.Resolved, tally.ResolvedRight, tally.BruteForceChecked,
-    tally.Unresolved, tally.UnresolvedRight, tally.SmallestResolvedFeature, tally.LargestWrongFeature);
+    tally.Unresolved, tally.UnresolvedRight, tally.SmallestResolvedFeature,
+    tally.LargestWrongFeature);
   return tally;
 }
 
@@ -195,8 +197,8 @@ TEST(TopologyRepair, RandomConvexPolyhedra)
     }
     auto hull = digtest::Rotate(digtest::MakeConvexHull(points), unsigned(random()));
     const double xi = std::exp(Uniform(random, std::log(2.0), std::log(40.0)));
-    hull = digtest::Translate(hull, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi,
-      Uniform(random, 0, 1) / xi);
+    hull = digtest::Translate(
+      hull, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi);
     cases.push_back({ "hull " + std::to_string(i), hull, xi, 2 * digtest::ConvexInradius(hull) });
   }
   const FamilyTally tally = CheckFamily("convex hulls", cases);
@@ -223,8 +225,8 @@ TEST(TopologyRepair, RandomPosesOfHandlebodies)
     auto mesh = digtest::Rotate(base.Mesh, unsigned(random()));
     const double resolution = Uniform(random, 24, 160);
     const double xi = resolution / base.Longest;
-    mesh = digtest::Translate(mesh, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi,
-      Uniform(random, 0, 1) / xi);
+    mesh = digtest::Translate(
+      mesh, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi);
     cases.push_back({ "genus " + std::to_string(i % 3 + 1) + " case " + std::to_string(i), mesh, xi,
       base.Feature });
   }
@@ -246,8 +248,8 @@ TEST(TopologyRepair, BoxesWithGrooves)
       auto box = digtest::MakeGroovedBox(angle, 16, 12, 10, depth);
       box = digtest::Rotate(box, unsigned(random()));
       const double xi = Uniform(random, 1, 4);
-      box = digtest::Translate(box, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi,
-        Uniform(random, 0, 1) / xi);
+      box = digtest::Translate(
+        box, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi);
       cases.push_back({ std::to_string(angle) + " degrees", box, xi, 10 - depth });
     }
   }
@@ -266,8 +268,8 @@ TEST(TopologyRepair, CADLikeBlockShapes)
     auto shape = digtest::MakeBlockShape(unsigned(random()), 5, 6 + int(random() % 35));
     shape = digtest::Rotate(shape, unsigned(random()));
     const double xi = Uniform(random, 2, 10);
-    shape = digtest::Translate(shape, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi,
-      Uniform(random, 0, 1) / xi);
+    shape = digtest::Translate(
+      shape, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi, Uniform(random, 0, 1) / xi);
     cases.push_back({ "blocks " + std::to_string(i), shape, xi, 1.0 });
   }
   const FamilyTally tally = CheckFamily("block shapes", cases);

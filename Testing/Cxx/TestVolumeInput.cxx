@@ -27,7 +27,8 @@ namespace
 
 TEST(VolumeInput, FileTypes)
 {
-  for (const char* name : { "a.vti", "a.mha", "a.mhd", "a.nrrd", "a.nhdr", "a.nii", "a.nii.gz", "A.NII.GZ", "dir.x/b.MHA" })
+  for (const char* name : { "a.vti", "a.mha", "a.mhd", "a.nrrd", "a.nhdr", "a.nii", "a.nii.gz",
+         "A.NII.GZ", "dir.x/b.MHA" })
   {
     EXPECT_TRUE(digvolume::IsVolumeFile(name)) << name;
     EXPECT_NE(digvolume::MakeVolumeReader(name), nullptr) << name;
@@ -156,7 +157,8 @@ TEST(VolumeInput, EveryFormatGivesTheSameObject)
   reference->Update();
   ASSERT_EQ(Value(reference->GetTopology(), "Genus"), 1);
 
-  for (const char* name : { "torus.vti", "torus.mhd", "torus.mha", "torus.nrrd", "torus.nii", "torus.nii.gz" })
+  for (const char* name :
+    { "torus.vti", "torus.mhd", "torus.mha", "torus.nrrd", "torus.nii", "torus.nii.gz" })
   {
     SCOPED_TRACE(name);
     const std::string path = folder.File(name);
@@ -217,7 +219,8 @@ TEST(VolumeInput, NIfTICalibrationAppliesToTheSelection)
     ASSERT_TRUE(digvolume::ParseVolumeOption("--threshold", threshold, options, error));
     auto surface = digvolume::MakeObjectSurface(reader, options, true, note);
     surface->Update();
-    EXPECT_NE(note.find("calibrated values (NIfTI value = stored * 2 + 10)"), std::string::npos) << note;
+    EXPECT_NE(note.find("calibrated values (NIfTI value = stored * 2 + 10)"), std::string::npos)
+      << note;
     EXPECT_EQ(Value(surface->GetTopology(), "SolidVoxels"),
       std::string(threshold) == "11,13" ? (long long)torus.Points(1).size() : 0);
   }

@@ -74,8 +74,7 @@ HandleShape MakeTwoHandlesSideBySide()
   // shape on which one edge per pair of touching nodes missed a handle from most seeds.
   const Vec body{ { 0.9, 0.75, 1.1 } };
   const double R = 0.45, r = 0.2, offset = 0.26;
-  auto f = [=](double x, double y, double z)
-  {
+  auto f = [=](double x, double y, double z) {
     double d = Ellipsoid(x, y, z, body);
     for (double side : { -1.0, 1.0 })
     {
@@ -111,8 +110,7 @@ HandleShape MakePretzel()
 {
   // A disk of radius 1.2 thickened by 0.3, three holes of radius 0.3 at radius 0.75.
   const double pi = std::acos(-1.0);
-  auto f = [=](double x, double y, double z)
-  {
+  auto f = [=](double x, double y, double z) {
     const double disk = std::hypot(std::max(std::hypot(x, y) - 1.2, 0.0), z) - 0.3;
     double holes = 1e9;
     for (int i = 0; i < 3; ++i)
@@ -147,8 +145,7 @@ HandleShape MakeGenusFourBody()
     { { { -1.2, 0.0, 0.0 } }, { { 0, 1, 0 } }, 0.42, 0.13 }, // medium, at -x
     { { { 0.0, -0.8, 0.0 } }, { { 1, 0, 0 } }, 0.36, 0.17 }, // thick, at -y
   };
-  auto f = [=](double x, double y, double z)
-  {
+  auto f = [=](double x, double y, double z) {
     double d = Ellipsoid(x, y, z, body);
     for (const Handle& h : handles)
     {
@@ -170,8 +167,7 @@ HandleShape MakeShortHandleMug()
 {
   // A solid rounded cylinder (radius 0.8, height 2) and a short thick handle at +x whose hole
   // (radius 0.25) stands 0.1 off the body.
-  auto f = [](double x, double y, double z)
-  {
+  auto f = [](double x, double y, double z) {
     const double rho = std::hypot(x, y);
     const double a = rho - 0.7, b = std::abs(z) - 0.9;
     const double cup =
@@ -207,8 +203,7 @@ HandleShape MakeImplicitTorus()
 HandleShape MakeTwoArmedBody()
 {
   const Vec body{ { 0.6, 0.6, 0.9 } };
-  auto f = [=](double x, double y, double z)
-  {
+  auto f = [=](double x, double y, double z) {
     double d = Ellipsoid(x, y, z, body);
     d = SmoothMin(d, Capsule(x, y, z, { { 0.3, 0, 0.2 } }, { { 1.5, 0, 0.6 } }, 0.18), 0.1);
     d = SmoothMin(d, Capsule(x, y, z, { { -0.3, 0, 0.2 } }, { { -1.5, 0, 0.6 } }, 0.18), 0.1);

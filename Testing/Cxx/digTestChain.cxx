@@ -204,15 +204,13 @@ std::vector<std::array<int, 3>> SeedVoxels(vtkDataSet* voxels,
   const dig::VoxelSet& set = read.Set;
   std::vector<std::array<int, 3>> seeds;
   std::set<std::array<int, 3>> taken;
-  auto add = [&](const std::array<int, 3>& c)
-  {
+  auto add = [&](const std::array<int, 3>& c) {
     if (taken.insert(c).second)
     {
       seeds.push_back(c);
     }
   };
-  auto at = [&set](std::size_t i)
-  {
+  auto at = [&set](std::size_t i) {
     const auto c = dig::UnpackVoxel(set.Keys[i]);
     return std::array<int, 3>{ { c[0], c[1], c[2] } };
   };

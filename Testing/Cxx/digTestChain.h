@@ -48,8 +48,8 @@ struct ChainSettings
   /// GeodesicBFS's seeds, lattice voxels: none, its own seed mode; one, Voxel mode; several,
   /// one multi-source search (the Seeds input).
   std::vector<std::array<int, 3>> Seeds;
-  int Tau = 5;                   ///< DIGExtract's
-  std::vector<int> Distances;    ///< DIGExtract's explicit distances
+  int Tau = 5;                ///< DIGExtract's
+  std::vector<int> Distances; ///< DIGExtract's explicit distances
   /// Called on each filter after the settings above, before it runs.
   std::function<void(vtkGracefulRepair*)> ConfigureRepair;
   std::function<void(vtkGeodesicBFS*)> ConfigureBFS;
@@ -60,7 +60,7 @@ struct ChainSettings
 /// The outputs of the stages that ran (null for the others).
 struct ChainRun
 {
-  vtkSmartPointer<vtkDataSet> Naive;     ///< NaiveVoxelize's
+  vtkSmartPointer<vtkDataSet> Naive; ///< NaiveVoxelize's
   /// The voxels the analysis runs on: GracefulRepair's output (NaiveVoxelize's when the chain
   /// stops there; the given voxels for RunAnalysis).
   vtkSmartPointer<vtkDataSet> Voxels;

@@ -4,8 +4,8 @@
 #include "digMeshInput.h"
 #include "digNames.h"
 #include "digPipelineHelpers.h"
-#include "digVoxelDataIO.h"
 #include "digTestChain.h"
+#include "digVoxelDataIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -279,8 +279,8 @@ std::vector<Coord> SeedVoxelsOf(vtkImageData* output)
     EXPECT_EQ(seeds->GetNumberOfComponents(), 3);
     for (vtkIdType i = 0; i < seeds->GetNumberOfTuples(); ++i)
     {
-      result.push_back(
-        { seeds->GetTypedComponent(i, 0), seeds->GetTypedComponent(i, 1), seeds->GetTypedComponent(i, 2) });
+      result.push_back({ seeds->GetTypedComponent(i, 0), seeds->GetTypedComponent(i, 1),
+        seeds->GetTypedComponent(i, 2) });
     }
   }
   return result;

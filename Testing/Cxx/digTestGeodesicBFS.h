@@ -40,8 +40,8 @@ std::vector<Coord> Neighbors(const Coord& c, int connectivity);
 
 /// Distances from `seeds` over `domain` (the seeds outside it are ignored); the voxels beyond
 /// `cutOff` (when non-negative) are not reached.
-DistanceMap ReferenceBFS(
-  const std::set<Coord>& domain, const std::vector<Coord>& seeds, int connectivity, int cutOff = -1);
+DistanceMap ReferenceBFS(const std::set<Coord>& domain, const std::vector<Coord>& seeds,
+  int connectivity, int cutOff = -1);
 
 int Chebyshev(int du, int dv);
 
@@ -50,9 +50,9 @@ int Chebyshev(int du, int dv);
 // dig::ReadVoxelSet): lattice voxel (i, j, k) is cell (i, j, k) of the structured extent.
 struct ImageVoxels
 {
-  std::vector<Coord> Coords;          ///< in cell order
-  std::vector<vtkIdType> Cells;       ///< cell id of each
-  std::vector<std::uint8_t> Labels;   ///< VoxelLabel of each
+  std::vector<Coord> Coords;        ///< in cell order
+  std::vector<vtkIdType> Cells;     ///< cell id of each
+  std::vector<std::uint8_t> Labels; ///< VoxelLabel of each
   std::map<Coord, vtkIdType> CellOf;
 
   std::set<Coord> Domain(bool naiveOnly) const;
@@ -67,15 +67,15 @@ vtkSmartPointer<vtkImageData> Voxelize(vtkPolyData* mesh, int resolution, bool r
 
 /// Runs vtkGeodesicBFS on `image` after `configure`; errors and warnings go to `capture`.
 vtkSmartPointer<vtkImageData> RunBFS(vtkImageData* image,
-  const std::function<void(vtkGeodesicBFS*)>& configure = {},
-  MessageCapture* capture = nullptr);
+  const std::function<void(vtkGeodesicBFS*)>& configure = {}, MessageCapture* capture = nullptr);
 
 /// Checks GeodesicDistance of `output` against the reference distances on `voxels` (-1 where
 /// the reference did not reach or the voxel is outside `domain`), and the field data.
 void ExpectMatchesReference(vtkImageData* output, const ImageVoxels& voxels,
   const std::set<Coord>& domain, const DistanceMap& reference, const std::string& what);
 
-/// The BFS invariants (Documentation/Design.md section 6) on an output, checked on the voxels alone.
+/// The BFS invariants (Documentation/Design.md section 6) on an output, checked on the voxels
+/// alone.
 void ExpectBFSInvariants(vtkImageData* output, const ImageVoxels& voxels,
   const std::set<Coord>& domain, int connectivity, bool complete, const std::string& what);
 

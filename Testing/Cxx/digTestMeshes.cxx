@@ -14,23 +14,23 @@
 #include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkOBJWriter.h>
-#include <vtkPLYWriter.h>
-#include <vtkPolyDataWriter.h>
-#include <vtkSTLWriter.h>
-#include <vtkUnstructuredGrid.h>
-#include <vtkUnstructuredGridWriter.h>
-#include <vtkXMLPolyDataWriter.h>
-#include <vtkXMLUnstructuredGridWriter.h>
 #include <vtkOBJReader.h>
+#include <vtkOBJWriter.h>
 #include <vtkPLYReader.h>
+#include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyDataWriter.h>
 #include <vtkReverseSense.h>
 #include <vtkSTLReader.h>
+#include <vtkSTLWriter.h>
 #include <vtkSphereSource.h>
 #include <vtkTriangleFilter.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridWriter.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
 #include <array>
@@ -38,7 +38,6 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <sstream>
 #include <functional>
 #include <limits>
 #include <map>
@@ -73,7 +72,6 @@ double UnitUniform(std::mt19937& engine)
 {
   return static_cast<double>(engine()) / 4294967296.0;
 }
-
 
 /// The mesh with only its points (double precision) and polygons: no normals or other arrays,
 /// so every generator returns the same kind of data.
@@ -233,14 +231,14 @@ vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
     {
       for (int i = 0; i < dims[0]; ++i, ++index)
       {
-        double value = inside(
-          bounds[0] + i * spacing, bounds[2] + j * spacing, bounds[4] + k * spacing);
+        double value =
+          inside(bounds[0] + i * spacing, bounds[2] + j * spacing, bounds[4] + k * spacing);
         if (std::abs(value) < nudge)
         {
           value = value < 0.0 ? -nudge : nudge;
         }
-        const bool onGridBoundary = i == 0 || j == 0 || k == 0 || i == dims[0] - 1 ||
-          j == dims[1] - 1 || k == dims[2] - 1;
+        const bool onGridBoundary =
+          i == 0 || j == 0 || k == 0 || i == dims[0] - 1 || j == dims[1] - 1 || k == dims[2] - 1;
         if (onGridBoundary && value < 0.0)
         {
           throw std::logic_error("isosurface: the sample box cuts the surface open");
@@ -516,7 +514,6 @@ vtkSmartPointer<vtkPolyData> MakeMug()
   return ReadMesh(DataPath("mug.vtp"));
 }
 
-
 vtkSmartPointer<vtkPolyData> MakeConvexHull(const std::vector<std::array<double, 3>>& points)
 {
   using P = std::array<double, 3>;
@@ -527,7 +524,8 @@ vtkSmartPointer<vtkPolyData> MakeConvexHull(const std::vector<std::array<double,
   auto dot = [](const P& a, const P& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
   // Signed volume of (a, b, c, p): positive when p is in front of the face (a, b, c).
   auto orient = [&](int a, int b, int c, int p) {
-    return dot(cross(sub(points[b], points[a]), sub(points[c], points[a])), sub(points[p], points[a]));
+    return dot(
+      cross(sub(points[b], points[a]), sub(points[c], points[a])), sub(points[p], points[a]));
   };
   const int n = static_cast<int>(points.size());
   if (n < 4)
@@ -684,7 +682,8 @@ double ConvexInradius(vtkPolyData* mesh)
   mesh->GetBounds(bounds);
   double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
     0.5 * (bounds[4] + bounds[5]) };
-  double half = 0.5 * std::max(bounds[1] - bounds[0], std::max(bounds[3] - bounds[2], bounds[5] - bounds[4]));
+  double half =
+    0.5 * std::max(bounds[1] - bounds[0], std::max(bounds[3] - bounds[2], bounds[5] - bounds[4]));
   double bestDepth = depth(centre);
   for (int round = 0; round < 40; ++round)
   {
@@ -764,13 +763,16 @@ vtkSmartPointer<vtkPolyData> MakeBlockShape(unsigned seed, int n, int blocks)
 {
   std::mt19937 random(seed);
   auto index = [n](int x, int y, int z) { return (static_cast<std::size_t>(z) * n + y) * n + x; };
-  auto inside = [n](int x, int y, int z) { return x >= 0 && y >= 0 && z >= 0 && x < n && y < n && z < n; };
+  auto inside = [n](int x, int y, int z) {
+    return x >= 0 && y >= 0 && z >= 0 && x < n && y < n && z < n;
+  };
   for (int attempt = 0;; ++attempt)
   {
     std::vector<char> solid(static_cast<std::size_t>(n) * n * n, 0);
     std::vector<std::array<int, 3>> members{ { n / 2, n / 2, n / 2 } };
     solid[index(n / 2, n / 2, n / 2)] = 1;
-    const int steps[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+    const int steps[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
+      { 0, 0, -1 } };
     while (static_cast<int>(members.size()) < blocks)
     {
       const auto& from = members[random() % members.size()];
@@ -793,8 +795,8 @@ vtkSmartPointer<vtkPolyData> MakeBlockShape(unsigned seed, int n, int blocks)
           const bool c[8] = { at(x, y, z), at(x + 1, y, z), at(x, y + 1, z), at(x + 1, y + 1, z),
             at(x, y, z + 1), at(x + 1, y, z + 1), at(x, y + 1, z + 1), at(x + 1, y + 1, z + 1) };
           // Squares in the three planes through the block.
-          const int squares[6][4] = { { 0, 1, 2, 3 }, { 4, 5, 6, 7 }, { 0, 1, 4, 5 }, { 2, 3, 6, 7 },
-            { 0, 2, 4, 6 }, { 1, 3, 5, 7 } };
+          const int squares[6][4] = { { 0, 1, 2, 3 }, { 4, 5, 6, 7 }, { 0, 1, 4, 5 },
+            { 2, 3, 6, 7 }, { 0, 2, 4, 6 }, { 1, 3, 5, 7 } };
           for (const auto& q : squares)
           {
             if (c[q[0]] == c[q[3]] && c[q[1]] == c[q[2]] && c[q[0]] != c[q[1]])
@@ -1004,7 +1006,8 @@ vtkSmartPointer<vtkPolyData> ShuffleTriangles(
     for (vtkIdType cell = 0; cell < cellCount; ++cell)
     {
       const bool isPolygon = cell >= firstPolygon && cell < firstPolygon + polygonCount;
-      newData->CopyData(oldData, isPolygon ? firstPolygon + order[cell - firstPolygon] : cell, cell);
+      newData->CopyData(
+        oldData, isPolygon ? firstPolygon + order[cell - firstPolygon] : cell, cell);
     }
     result->GetCellData()->ShallowCopy(newData);
   }

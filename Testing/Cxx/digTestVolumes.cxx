@@ -40,7 +40,8 @@ void LabelVolume::Set(int x, int y, int z, std::uint8_t label)
   }
 }
 
-void LabelVolume::Paint(const std::function<bool(double, double, double)>& inside, std::uint8_t label)
+void LabelVolume::Paint(
+  const std::function<bool(double, double, double)>& inside, std::uint8_t label)
 {
   for (int z = 0; z < this->Dimensions[2]; ++z)
   {
@@ -156,14 +157,18 @@ LabelVolume TwoBalls(double r, const std::array<int, 3>& offset)
 LabelVolume Sheet(int side)
 {
   LabelVolume volume(side + 4, side + 4, 5);
-  volume.Paint([&](double x, double y, double z) { return x >= 2 && y >= 2 && x < side + 2 && y < side + 2 && z == 2; }, 1);
+  volume.Paint([&](double x, double y,
+                 double z) { return x >= 2 && y >= 2 && x < side + 2 && y < side + 2 && z == 2; },
+    1);
   return volume;
 }
 
 LabelVolume BoxWithThinHandle()
 {
   LabelVolume volume(24, 14, 14);
-  volume.Paint([](double x, double y, double z) { return x >= 2 && x <= 21 && y >= 2 && y <= 11 && z >= 2 && z <= 7; }, 1);
+  volume.Paint([](double x, double y,
+                 double z) { return x >= 2 && x <= 21 && y >= 2 && y <= 11 && z >= 2 && z <= 7; },
+    1);
   // A rod of face-adjacent voxels from the top face (z = 7) up, across and down again.
   for (int z = 8; z <= 11; ++z)
   {
@@ -232,13 +237,14 @@ vtkSmartPointer<vtkImageData> MakeLabelsVolume()
   return ToImage(volume, spacing, origin, false, "Labels");
 }
 
-vtkSmartPointer<vtkImageData> ToImage(const LabelVolume& volume, const std::array<double, 3>& spacing,
-  const std::array<double, 3>& origin, bool cellData, const char* name)
+vtkSmartPointer<vtkImageData> ToImage(const LabelVolume& volume,
+  const std::array<double, 3>& spacing, const std::array<double, 3>& origin, bool cellData,
+  const char* name)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   const int extra = cellData ? 1 : 0;
-  image->SetDimensions(volume.Dimensions[0] + extra, volume.Dimensions[1] + extra,
-    volume.Dimensions[2] + extra);
+  image->SetDimensions(
+    volume.Dimensions[0] + extra, volume.Dimensions[1] + extra, volume.Dimensions[2] + extra);
   image->SetSpacing(spacing.data());
   image->SetOrigin(origin.data());
   vtkNew<vtkUnsignedCharArray> values;
@@ -323,7 +329,8 @@ std::size_t BruteForceCriticalConfigurations(const std::vector<LatticePoint>& ob
         int count = 0;
         for (int k = 0; k < 8; ++k)
         {
-          block[k & 1][(k >> 1) & 1][k >> 2] = inside.count({ x + (k & 1), y + ((k >> 1) & 1), z + (k >> 2) }) > 0;
+          block[k & 1][(k >> 1) & 1][k >> 2] =
+            inside.count({ x + (k & 1), y + ((k >> 1) & 1), z + (k >> 2) }) > 0;
           count += block[k & 1][(k >> 1) & 1][k >> 2];
         }
         // The three 2 x 2 squares through the block's lowest corner's axes pairs, once per
@@ -339,7 +346,8 @@ std::size_t BruteForceCriticalConfigurations(const std::vector<LatticePoint>& ob
           for (int k = 0; k < 4; ++k)
           {
             const int a = k, b = 7 - k;
-            if (block[a & 1][(a >> 1) & 1][a >> 2] == kind && block[b & 1][(b >> 1) & 1][b >> 2] == kind)
+            if (block[a & 1][(a >> 1) & 1][a >> 2] == kind &&
+              block[b & 1][(b >> 1) & 1][b >> 2] == kind)
             {
               ++critical;
             }

@@ -31,7 +31,7 @@ struct LabelVolume
   LabelVolume() = default;
   LabelVolume(int nx, int ny, int nz);
   bool Inside(int x, int y, int z) const;
-  std::uint8_t Get(int x, int y, int z) const; ///< 0 outside the volume
+  std::uint8_t Get(int x, int y, int z) const;       ///< 0 outside the volume
   void Set(int x, int y, int z, std::uint8_t label); ///< ignored outside the volume
   /// Sets `label` on every voxel whose index point (x, y, z) satisfies `inside`.
   void Paint(const std::function<bool(double x, double y, double z)>& inside, std::uint8_t label);
@@ -62,8 +62,9 @@ constexpr const char* LabelsVolumeFile = "labels.vti";
 
 /// `volume` as an image: point data (samples at the points) or cell data (at the cell
 /// centres), array `name`, with the given spacing and origin.
-vtkSmartPointer<vtkImageData> ToImage(const LabelVolume& volume, const std::array<double, 3>& spacing,
-  const std::array<double, 3>& origin, bool cellData = false, const char* name = "Labels");
+vtkSmartPointer<vtkImageData> ToImage(const LabelVolume& volume,
+  const std::array<double, 3>& spacing, const std::array<double, 3>& origin, bool cellData = false,
+  const char* name = "Labels");
 
 /// Brute force: the voxels of `object` with a 6-neighbor outside it (sorted).
 std::vector<LatticePoint> BruteForceSurface(const std::vector<LatticePoint>& object);
