@@ -31,91 +31,111 @@ void SortRow(VoxelEntry* begin, VoxelEntry* end)
   }
 }
 
-} // namespace
-
-void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
+/// The lattice rows and z layers the entries span (offset coordinates, as in the keys).
+struct EntryRange
 {
-  output.Clear();
-  std::size_t total = 0;
-  for (const VoxelSink* sink : sinks)
+  VoxelKey LowY = ~VoxelKey(0), HighY = 0, LowZ = ~VoxelKey(0), HighZ = 0;
+
+  void Add(const EntryRange& other)
   {
-    total += sink->Entries.size();
+    this->LowY = std::min(this->LowY, other.LowY);
+    this->HighY = std::max(this->HighY, other.HighY);
+    this->LowZ = std::min(this->LowZ, other.LowZ);
+    this->HighZ = std::max(this->HighZ, other.HighZ);
   }
-  if (total == 0)
-  {
-    return;
-  }
-  // The y and z ranges of the entries (a pass over them costs less than tracking every Emit).
-  const vtkIdType numberOfSinks = vtkIdType(sinks.size());
-  std::vector<std::array<VoxelKey, 4>> ranges(
-    sinks.size(), { { ~VoxelKey(0), 0, ~VoxelKey(0), 0 } });
-  vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
+};
+
+/// The y and z ranges of all the entries, in parallel over the sinks (a pass over them costs
+/// less than tracking every Emit).
+EntryRange RangeOfEntries(const std::vector<VoxelSink*>& sinks)
+{
+  std::vector<EntryRange> ranges(sinks.size());
+  vtkSMPTools::For(0, vtkIdType(sinks.size()), 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)
     {
-      VoxelKey lowZ = ~VoxelKey(0), highZ = 0, lowY = ~VoxelKey(0), highY = 0;
+      EntryRange range;
       for (const VoxelEntry& e : sinks[std::size_t(s)]->Entries)
       {
         const VoxelKey key = e.Key();
         const VoxelKey z = key >> (2 * CoordinateBits);
         const VoxelKey y = (key >> CoordinateBits) & ((VoxelKey(1) << CoordinateBits) - 1);
-        lowZ = std::min(lowZ, z);
-        highZ = std::max(highZ, z);
-        lowY = std::min(lowY, y);
-        highY = std::max(highY, y);
+        range.LowZ = std::min(range.LowZ, z);
+        range.HighZ = std::max(range.HighZ, z);
+        range.LowY = std::min(range.LowY, y);
+        range.HighY = std::max(range.HighY, y);
       }
-      ranges[std::size_t(s)] = { { lowY, highY, lowZ, highZ } };
+      ranges[std::size_t(s)] = range;
     }
   });
-  VoxelKey lowY = ~VoxelKey(0), highY = 0, lowZ = ~VoxelKey(0), highZ = 0;
-  for (const auto& range : ranges)
+  EntryRange all;
+  for (const EntryRange& range : ranges)
   {
-    lowY = std::min(lowY, range[0]);
-    highY = std::max(highY, range[1]);
-    lowZ = std::min(lowZ, range[2]);
-    highZ = std::max(highZ, range[3]);
+    all.Add(range);
   }
-  const std::int64_t minY = std::int64_t(lowY) + MinimumCoordinate,
-                     maxY = std::int64_t(highY) + MinimumCoordinate;
-  const std::int64_t minZ = std::int64_t(lowZ) + MinimumCoordinate,
-                     maxZ = std::int64_t(highZ) + MinimumCoordinate;
-  // Buckets in key order: the rows (z, y) of the entries' bounding box when there are no more
-  // of them than entries, so that a bucket is one row, sorted by insertion; otherwise slabs of
-  // 2^shift z values, no more of them than a sixteenth of the entries (a sparse set spread over
-  // a huge range must not get a huge histogram), each sorted by std::sort.
-  const std::uint64_t yBase = std::uint64_t(minY - MinimumCoordinate);
-  const std::uint64_t zBase = std::uint64_t(minZ - MinimumCoordinate);
-  const std::uint64_t rowsPerZ = std::uint64_t(maxY - minY + 1);
-  const bool byRow =
-    double(rowsPerZ) * double(maxZ - minZ + 1) <= double(std::max<std::size_t>(1024, total));
-  int shift = 0;
-  while (
-    !byRow && ((maxZ - minZ) >> shift) + 1 > std::int64_t(std::max<std::size_t>(1024, total / 16)))
-  {
-    ++shift;
-  }
-  const std::size_t buckets = byRow ? std::size_t(rowsPerZ * std::uint64_t(maxZ - minZ + 1))
-                                    : std::size_t(((maxZ - minZ) >> shift) + 1);
-  constexpr VoxelKey coordinateMask = (VoxelKey(1) << CoordinateBits) - 1;
-  auto bucketOf = [=](const VoxelEntry& e) {
-    const VoxelKey key = e.Key();
-    const VoxelKey z = (key >> (2 * CoordinateBits)) - zBase;
-    return byRow ? std::size_t(z * rowsPerZ + (((key >> CoordinateBits) & coordinateMask) - yBase))
-                 : std::size_t(z >> shift);
-  };
+  return all;
+}
 
+/// Buckets in key order: the rows (z, y) of the entries' bounding box when there are no more
+/// of them than entries, so that a bucket is one row, sorted by insertion; otherwise slabs of
+/// 2^Shift z values, no more of them than a sixteenth of the entries (a sparse set spread over
+/// a huge range must not get a huge histogram), each sorted by std::sort.
+struct Bucketing
+{
+  bool ByRow = false;
+  int Shift = 0;
+  std::size_t Buckets = 0;
+  VoxelKey YBase = 0, ZBase = 0, RowsPerZ = 0;
+
+  Bucketing(const EntryRange& range, std::size_t total)
+  {
+    this->YBase = range.LowY;
+    this->ZBase = range.LowZ;
+    this->RowsPerZ = range.HighY - range.LowY + 1;
+    const VoxelKey layers = range.HighZ - range.LowZ + 1;
+    this->ByRow =
+      double(this->RowsPerZ) * double(layers) <= double(std::max<std::size_t>(1024, total));
+    while (!this->ByRow &&
+      ((layers - 1) >> this->Shift) + 1 > VoxelKey(std::max<std::size_t>(1024, total / 16)))
+    {
+      ++this->Shift;
+    }
+    this->Buckets = this->ByRow ? std::size_t(this->RowsPerZ * layers)
+                                : std::size_t(((layers - 1) >> this->Shift) + 1);
+  }
+
+  std::size_t Of(const VoxelEntry& e) const
+  {
+    constexpr VoxelKey coordinateMask = (VoxelKey(1) << CoordinateBits) - 1;
+    const VoxelKey key = e.Key();
+    const VoxelKey z = (key >> (2 * CoordinateBits)) - this->ZBase;
+    return this->ByRow
+      ? std::size_t(z * this->RowsPerZ + (((key >> CoordinateBits) & coordinateMask) - this->YBase))
+      : std::size_t(z >> this->Shift);
+  }
+};
+
+using EntryBuffer = std::unique_ptr<VoxelEntry[], decltype(&std::free)>;
+
+/// Moves every sink's entries into one buffer, bucket after bucket (a counting sort by bucket;
+/// within a bucket, sink order), and empties the sinks. `bucketStart` gets each bucket's first
+/// entry, and the total at the end.
+EntryBuffer DistributeIntoBuckets(std::vector<VoxelSink*>& sinks, const Bucketing& bucketing,
+  std::size_t total, std::vector<std::size_t>& bucketStart)
+{
+  const std::size_t buckets = bucketing.Buckets;
   // Per sink and bucket: how many entries, then where they go.
   std::vector<std::vector<std::size_t>> start(
     sinks.size(), std::vector<std::size_t>(buckets + 1, 0));
-  vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
+  vtkSMPTools::For(0, vtkIdType(sinks.size()), 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)
     {
       for (const VoxelEntry& e : sinks[std::size_t(s)]->Entries)
       {
-        ++start[std::size_t(s)][bucketOf(e)];
+        ++start[std::size_t(s)][bucketing.Of(e)];
       }
     }
   });
-  std::vector<std::size_t> bucketStart(buckets + 1, 0);
+  bucketStart.assign(buckets + 1, 0);
   std::size_t running = 0;
   for (std::size_t b = 0; b < buckets; ++b)
   {
@@ -129,31 +149,37 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
   }
   bucketStart[buckets] = running;
 
-  std::unique_ptr<VoxelEntry[], decltype(&std::free)> entries(
+  EntryBuffer entries(
     static_cast<VoxelEntry*>(AllocateBuffer(total * sizeof(VoxelEntry))), &std::free);
-  vtkSMPTools::For(0, numberOfSinks, 1, [&](vtkIdType first, vtkIdType last) {
+  vtkSMPTools::For(0, vtkIdType(sinks.size()), 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)
     {
       std::vector<std::size_t>& next = start[std::size_t(s)];
       for (const VoxelEntry& e : sinks[std::size_t(s)]->Entries)
       {
-        entries[next[bucketOf(e)]++] = e;
+        entries[next[bucketing.Of(e)]++] = e;
       }
       decltype(VoxelSink::Entries)().swap(sinks[std::size_t(s)]->Entries);
     }
   });
-  start.clear();
+  return entries;
+}
 
-  // Sort every bucket and count its distinct keys; then every bucket writes its own part. A
-  // task takes many buckets: rows hold a few entries each.
+/// Sorts every bucket and counts its distinct keys; then every bucket writes its own part of
+/// `output`, the first entry of each key run. A task takes many buckets: rows hold a few
+/// entries each.
+void SortBucketsIntoVoxels(VoxelEntry* entries, const std::vector<std::size_t>& bucketStart,
+  const Bucketing& bucketing, VoxelSet& output)
+{
+  const std::size_t buckets = bucketing.Buckets;
   const vtkIdType grain = vtkIdType(std::max<std::size_t>(16, buckets / 1024));
   std::vector<std::size_t> firstOutput(buckets + 1, 0);
   vtkSMPTools::For(0, vtkIdType(buckets), grain, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType b = first; b < last; ++b)
     {
-      VoxelEntry* begin = entries.get() + bucketStart[std::size_t(b)];
-      VoxelEntry* end = entries.get() + bucketStart[std::size_t(b) + 1];
-      if (byRow)
+      VoxelEntry* begin = entries + bucketStart[std::size_t(b)];
+      VoxelEntry* end = entries + bucketStart[std::size_t(b) + 1];
+      if (bucketing.ByRow)
       {
         SortRow(begin, end);
       }
@@ -195,6 +221,26 @@ void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
       ++out;
     }
   });
+}
+
+} // namespace
+
+void MergeSinkEntries(std::vector<VoxelSink*>& sinks, VoxelSet& output)
+{
+  output.Clear();
+  std::size_t total = 0;
+  for (const VoxelSink* sink : sinks)
+  {
+    total += sink->Entries.size();
+  }
+  if (total == 0)
+  {
+    return;
+  }
+  const Bucketing bucketing(RangeOfEntries(sinks), total);
+  std::vector<std::size_t> bucketStart;
+  const EntryBuffer entries = DistributeIntoBuckets(sinks, bucketing, total, bucketStart);
+  SortBucketsIntoVoxels(entries.get(), bucketStart, bucketing, output);
 }
 
 } // namespace dig

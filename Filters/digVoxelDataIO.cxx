@@ -318,6 +318,123 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
   attributes->AddArray(axes);
 }
 
+namespace
+{
+/// The voxel arrays of a voxel set of the suite, one value per voxel tuple; TriangleId and
+/// FunctionalAxis are optional (null: -1 and 0).
+struct VoxelArrayPointers
+{
+  const std::uint8_t* Label = nullptr;
+  const int* Triangle = nullptr;
+  const signed char* Axis = nullptr;
+
+  void Push(VoxelSet& voxels, VoxelKey key, std::int64_t at) const
+  {
+    voxels.PushBack(key, this->Label[at], this->Triangle ? this->Triangle[at] : -1,
+      std::uint8_t(this->Axis && this->Axis[at] >= 0 ? this->Axis[at] : 0));
+  }
+};
+
+/// The arrays of `data` (an image or a voxel list), or the reason they are not there.
+bool FindVoxelArrays(
+  vtkDataSet* data, bool isList, vtkIdType tuples, VoxelArrayPointers& arrays, std::string& error)
+{
+  vtkDataSetAttributes* attributes = VoxelAttributes(data);
+  auto* labels = vtkUnsignedCharArray::SafeDownCast(attributes->GetArray(names::VoxelLabel));
+  if (!labels || labels->GetNumberOfTuples() != tuples)
+  {
+    error = std::string(isList ? "the voxel list has no uint8 point array '"
+                               : "the image has no uint8 cell array '") +
+      names::VoxelLabel + (isList ? "' with one value per point" : "' with one value per cell");
+    return false;
+  }
+  auto* triangles = vtkIntArray::SafeDownCast(attributes->GetArray(names::TriangleId));
+  auto* axes = vtkSignedCharArray::SafeDownCast(attributes->GetArray(names::FunctionalAxis));
+  arrays.Label = labels->GetPointer(0);
+  arrays.Triangle =
+    triangles && triangles->GetNumberOfTuples() == tuples ? triangles->GetPointer(0) : nullptr;
+  arrays.Axis = axes && axes->GetNumberOfTuples() == tuples ? axes->GetPointer(0) : nullptr;
+  return true;
+}
+
+/// The non-empty points of a voxel list in key order, the first of repeated keys kept.
+bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arrays,
+  VoxelSet& voxels, std::string& error)
+{
+  std::vector<VoxelKey> keys;
+  if (!ListKeys(list, xi, keys))
+  {
+    error = "a point of the voxel list lies outside the supported lattice range";
+    return false;
+  }
+  voxels.Reserve(keys.size());
+  auto pushUnlessEmptyOrRepeated = [&](std::int64_t at) {
+    const VoxelKey key = keys[std::size_t(at)];
+    if (arrays.Label[at] != EmptyLabel && (voxels.Keys.empty() || voxels.Keys.back() != key))
+    {
+      arrays.Push(voxels, key, at);
+    }
+  };
+  if (std::is_sorted(keys.begin(), keys.end())) // the suite's own lists
+  {
+    for (std::size_t at = 0; at < keys.size(); ++at)
+    {
+      pushUnlessEmptyOrRepeated(std::int64_t(at));
+    }
+    return true;
+  }
+  std::vector<std::int64_t> order(keys.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = std::int64_t(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&keys](std::int64_t a, std::int64_t b) {
+    return keys[std::size_t(a)] < keys[std::size_t(b)];
+  });
+  for (std::int64_t at : order)
+  {
+    pushUnlessEmptyOrRepeated(at);
+  }
+  return true;
+}
+
+/// The non-empty cells of a voxel image, in cell order (which is key order).
+void ReadImageVoxels(vtkImageData* image, const VoxelArrayPointers& arrays, VoxelSet& voxels)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  const std::int64_t nx = extent[1] - extent[0];
+  const std::int64_t ny = extent[3] - extent[2];
+  const std::int64_t nz = extent[5] - extent[4];
+  const std::uint8_t* label = arrays.Label;
+  std::int64_t cell = 0;
+  for (std::int64_t k = 0; k < nz; ++k)
+  {
+    for (std::int64_t j = 0; j < ny; ++j)
+    {
+      for (std::int64_t i = 0; i < nx; ++i, ++cell)
+      {
+        // A surface leaves most cells empty: skip eight empty labels with one compare.
+        std::uint64_t eight;
+        if (i + 8 <= nx && (std::memcpy(&eight, label + cell, 8), eight == 0))
+        {
+          i += 7;
+          cell += 7;
+          continue;
+        }
+        if (label[cell] != EmptyLabel)
+        {
+          arrays.Push(voxels,
+            PackVoxel(std::int32_t(extent[0] + i), std::int32_t(extent[2] + j),
+              std::int32_t(extent[4] + k)),
+            cell);
+        }
+      }
+    }
+  }
+}
+} // namespace
+
 bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& error)
 {
   voxels.Clear();
@@ -341,94 +458,17 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
       "' field value: it is not a voxel set of the DIG suite (NaiveVoxelize output)";
     return false;
   }
-  vtkDataSetAttributes* attributes = VoxelAttributes(data);
-  const vtkIdType tuples = list ? list->GetNumberOfPoints() : image->GetNumberOfCells();
-  auto* labels = vtkUnsignedCharArray::SafeDownCast(attributes->GetArray(names::VoxelLabel));
-  if (!labels || labels->GetNumberOfTuples() != tuples)
+  VoxelArrayPointers arrays;
+  if (!FindVoxelArrays(data, list != nullptr,
+        list ? list->GetNumberOfPoints() : image->GetNumberOfCells(), arrays, error))
   {
-    error = std::string(list ? "the voxel list has no uint8 point array '"
-                             : "the image has no uint8 cell array '") +
-      names::VoxelLabel + (list ? "' with one value per point" : "' with one value per cell");
     return false;
   }
-  auto* triangles = vtkIntArray::SafeDownCast(attributes->GetArray(names::TriangleId));
-  auto* axes = vtkSignedCharArray::SafeDownCast(attributes->GetArray(names::FunctionalAxis));
-  const std::uint8_t* label = labels->GetPointer(0);
-  const int* triangle =
-    triangles && triangles->GetNumberOfTuples() == tuples ? triangles->GetPointer(0) : nullptr;
-  const signed char* axis =
-    axes && axes->GetNumberOfTuples() == tuples ? axes->GetPointer(0) : nullptr;
-  auto push = [&](VoxelKey key, std::int64_t at) {
-    voxels.PushBack(key, label[at], triangle ? triangle[at] : -1,
-      std::uint8_t(axis && axis[at] >= 0 ? axis[at] : 0));
-  };
   if (list)
   {
-    std::vector<VoxelKey> keys;
-    if (!ListKeys(list, xi, keys))
-    {
-      error = "a point of the voxel list lies outside the supported lattice range";
-      return false;
-    }
-    voxels.Reserve(keys.size());
-    auto pushUnlessEmptyOrRepeated = [&](std::int64_t at) {
-      const VoxelKey key = keys[std::size_t(at)];
-      if (label[at] != EmptyLabel && (voxels.Keys.empty() || voxels.Keys.back() != key))
-      {
-        push(key, at);
-      }
-    };
-    if (std::is_sorted(keys.begin(), keys.end())) // the suite's own lists
-    {
-      for (std::size_t at = 0; at < keys.size(); ++at)
-      {
-        pushUnlessEmptyOrRepeated(std::int64_t(at));
-      }
-      return true;
-    }
-    std::vector<std::int64_t> order(keys.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-    {
-      order[i] = std::int64_t(i);
-    }
-    std::stable_sort(order.begin(), order.end(), [&keys](std::int64_t a, std::int64_t b) {
-      return keys[std::size_t(a)] < keys[std::size_t(b)];
-    });
-    for (std::int64_t at : order)
-    {
-      pushUnlessEmptyOrRepeated(at);
-    }
-    return true;
+    return ReadListVoxels(list, xi, arrays, voxels, error);
   }
-  int extent[6];
-  image->GetExtent(extent);
-  const std::int64_t nx = extent[1] - extent[0];
-  const std::int64_t ny = extent[3] - extent[2];
-  const std::int64_t nz = extent[5] - extent[4];
-  std::int64_t cell = 0;
-  for (std::int64_t k = 0; k < nz; ++k)
-  {
-    for (std::int64_t j = 0; j < ny; ++j)
-    {
-      for (std::int64_t i = 0; i < nx; ++i, ++cell)
-      {
-        // A surface leaves most cells empty: skip eight empty labels with one compare.
-        std::uint64_t eight;
-        if (i + 8 <= nx && (std::memcpy(&eight, label + cell, 8), eight == 0))
-        {
-          i += 7;
-          cell += 7;
-          continue;
-        }
-        if (label[cell] != EmptyLabel)
-        {
-          push(PackVoxel(std::int32_t(extent[0] + i), std::int32_t(extent[2] + j),
-                 std::int32_t(extent[4] + k)),
-            cell);
-        }
-      }
-    }
-  }
+  ReadImageVoxels(image, arrays, voxels);
   return true;
 }
 
