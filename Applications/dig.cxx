@@ -20,7 +20,8 @@
 //   --memory-limit MIB    refuse an input whose voxels would need more memory (default 4096)
 //   --voxel-list          voxels.vtp (one point per voxel) instead of the image voxels.vti
 //   --timings             each stage's seconds on stdout
-//   --output DIR          the folder of voxels.vti, digs.vtp, levelgraph.vtp (default .)
+//   --output DIR          the folder of voxels.vti, digs.vtp, levelgraph.vtp, handleloops.vtp
+//                         (default .)
 //   --threshold LO,HI     volumes: the object is the values in [LO, HI] (default >= 0.5)
 //   --label V             volumes: the object is the values equal to V
 //   --target-spacing H    volumes: resample to this voxel size (default the smallest spacing)
@@ -94,7 +95,8 @@ const char* const UsageText =
   "voxels), measures geodesic distance from the\n"
   "seed (world point; default: the first voxel), extracts the DIGs every T voxels (default 5),\n"
   "writes voxels.vti (voxels.vtp with --voxel-list, the sparse representation for large\n"
-  "resolutions), digs.vtp and levelgraph.vtp to DIR (default: .; it must exist) and prints the\n"
+  "resolutions), digs.vtp, levelgraph.vtp and handleloops.vtp (one closed path per handle) to\n"
+  "DIR (default: .; it must exist) and prints the\n"
   "topology read from the DIGs beside the voxel set's Betti numbers. The outputs are written\n"
   "under temporary names and renamed only when all are complete, so DIR never mixes two runs.\n"
   "--memory-limit (MiB, default 4096) refuses, before it starts, a mesh whose voxels would need\n"
@@ -671,10 +673,11 @@ bool RunStages(const dig::Chain& chain, RunReport& report)
   return true;
 }
 
-/// The files dig writes: the voxels (image or voxel list), the DIGs and the level graph.
+/// The files dig writes: the voxels (image or voxel list), the DIGs, the level graph and the
+/// handle loops.
 std::vector<OutputFile> ChainOutputFiles(const dig::Chain& chain, bool voxelList, RunReport& report)
 {
-  std::vector<OutputFile> files(3);
+  std::vector<OutputFile> files(4);
   files[0].Name = voxelList ? "voxels.vtp" : "voxels.vti";
   if (voxelList)
   {
@@ -691,6 +694,9 @@ std::vector<OutputFile> ChainOutputFiles(const dig::Chain& chain, bool voxelList
   files[2].Name = "levelgraph.vtp";
   files[2].Writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   files[2].Writer->SetInputDataObject(chain.LevelGraph());
+  files[3].Name = "handleloops.vtp";
+  files[3].Writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  files[3].Writer->SetInputDataObject(chain.HandleLoops());
   for (OutputFile& file : files)
   {
     report.Watch(file.Writer);

@@ -106,6 +106,11 @@ vtkPolyData* Chain::LevelGraph() const
   return this->Extract->GetLevelGraph();
 }
 
+vtkPolyData* Chain::HandleLoops() const
+{
+  return this->Extract->GetHandleLoops();
+}
+
 vtkTable* Chain::Topology() const
 {
   return this->Extract->GetTopology();

@@ -75,10 +75,11 @@ public:
   /// i.e. an error, an abort or no memory, here or upstream).
   static bool Failed(const Stage& stage);
 
-  vtkDataSet* Voxels() const;      ///< GeodesicBFS's output: the repaired voxels and distances
-  vtkPolyData* DIGs() const;       ///< DIGExtract port 0
-  vtkPolyData* LevelGraph() const; ///< DIGExtract port 1
-  vtkTable* Topology() const;      ///< DIGExtract port 2
+  vtkDataSet* Voxels() const;       ///< GeodesicBFS's output: the repaired voxels and distances
+  vtkPolyData* DIGs() const;        ///< DIGExtract port 0
+  vtkPolyData* LevelGraph() const;  ///< DIGExtract port 1
+  vtkPolyData* HandleLoops() const; ///< DIGExtract port 3
+  vtkTable* Topology() const;       ///< DIGExtract port 2
   /// The table printed before the DIGs': VoxelTopology of NaiveVoxelize's output for a mesh,
   /// ObjectSurface's surface and solid topology for a volume.
   vtkTable* FirstTopology() const;

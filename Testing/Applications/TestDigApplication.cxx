@@ -9,12 +9,14 @@
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -215,6 +217,19 @@ TEST(DigExitStatus, VerifiedTopologyExitsZero)
   EXPECT_EQ(run.ExitCode, 0) << run;
   EXPECT_HAS(run.Out, "Topology verified");
   EXPECT_EQ(CountLines(run.Err, "error|warning|topology"), 0) << run;
+  // The mug has genus 1: handleloops.vtp holds one closed polyline (first point repeated).
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((dir + "/handleloops.vtp").c_str());
+  reader->Update();
+  vtkPolyData* loops = reader->GetOutput();
+  ASSERT_EQ(loops->GetNumberOfLines(), 1) << run;
+  ASSERT_NE(loops->GetCellData()->GetArray("HandleId"), nullptr);
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  loops->GetLines()->InitTraversal();
+  ASSERT_TRUE(loops->GetLines()->GetNextCell(n, ids));
+  ASSERT_GE(n, 4);
+  EXPECT_EQ(ids[0], ids[n - 1]);
 }
 
 TEST(DigExitStatus, AutomaticResolutionIsVerifiedAndPrintsItsTrials)
@@ -534,6 +549,7 @@ TEST(DigWriting, AFailedWriteLeavesTheEarlierOutputsIntact)
   const std::string voxels = digtest::ReadFileBytes(dir + "/voxels.vti");
   const std::string digs = digtest::ReadFileBytes(dir + "/digs.vtp");
   const std::string graph = digtest::ReadFileBytes(dir + "/levelgraph.vtp");
+  const std::string loops = digtest::ReadFileBytes(dir + "/handleloops.vtp");
   ASSERT_GT(voxels.size(), 1000u);
   // A "disk" that takes 40 KB per file: the larger run's voxels.vti does not fit.
   Limits full;
@@ -546,6 +562,7 @@ TEST(DigWriting, AFailedWriteLeavesTheEarlierOutputsIntact)
   EXPECT_EQ(digtest::ReadFileBytes(dir + "/voxels.vti"), voxels);
   EXPECT_EQ(digtest::ReadFileBytes(dir + "/digs.vtp"), digs);
   EXPECT_EQ(digtest::ReadFileBytes(dir + "/levelgraph.vtp"), graph);
+  EXPECT_EQ(digtest::ReadFileBytes(dir + "/handleloops.vtp"), loops);
   // No temporary file stays behind.
   int files = 0;
   if (FILE* ls = popen(("ls -A '" + dir + "'").c_str(), "r"))
@@ -557,7 +574,7 @@ TEST(DigWriting, AFailedWriteLeavesTheEarlierOutputsIntact)
     }
     pclose(ls);
   }
-  EXPECT_EQ(files, 3);
+  EXPECT_EQ(files, 4);
 }
 
 TEST(DigWriting, OneRepresentationReplacesTheOther)

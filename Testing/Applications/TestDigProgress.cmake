@@ -45,7 +45,7 @@ foreach (line IN ITEMS
     message(FATAL_ERROR "stdout lacks the line matching '${line}'")
   endif ()
 endforeach ()
-foreach (file IN ITEMS voxels.vti digs.vtp levelgraph.vtp)
+foreach (file IN ITEMS voxels.vti digs.vtp levelgraph.vtp handleloops.vtp)
   if (NOT EXISTS "${WORK_DIR}/${file}")
     message(FATAL_ERROR "dig did not write ${file}")
   endif ()

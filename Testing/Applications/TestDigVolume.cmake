@@ -42,7 +42,7 @@ expect_lines("${surface}" "\n  object: label 1\n" "\n  resampled 96 x 64 x 32 vo
   "\n  Genus +2\n" "\n  IsSeparating +1\n" "\n  SolidB0 +1\n" "\n  SolidB1 +2\n" "\n  SolidB2 +0\n")
 expect_lines("${digs}" "\n  Genus +2\n" "\n  VoxelGenus +2\n" "\n  Agrees +1\n")
 expect_lines("${err}" "\ndig: ObjectSurface +100% ")
-foreach (file IN ITEMS voxels.vti digs.vtp levelgraph.vtp)
+foreach (file IN ITEMS voxels.vti digs.vtp levelgraph.vtp handleloops.vtp)
   if (NOT EXISTS "${WORK_DIR}/${file}")
     message(FATAL_ERROR "dig did not write ${file}")
   endif ()
