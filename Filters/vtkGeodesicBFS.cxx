@@ -23,6 +23,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 vtkStandardNewMacro(vtkGeodesicBFS);
 
@@ -145,7 +146,8 @@ bool vtkGeodesicBFS::ReadDomain(vtkDataSet* image, dig::VoxelSet& domain, double
     vtkErrorMacro("GeodesicBFS: " << error << ".");
     return false;
   }
-  domain = this->Domain == vtkVoxelTopology::NAIVE_ONLY ? all.NaiveVoxels() : all;
+  // The whole set is moved, not copied: the domain is usually all of it.
+  domain = this->Domain == vtkVoxelTopology::NAIVE_ONLY ? all.NaiveVoxels() : std::move(all);
   if (domain.Empty())
   {
     vtkErrorMacro("GeodesicBFS: the input has no voxels in the domain.");

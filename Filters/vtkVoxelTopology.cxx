@@ -55,8 +55,11 @@ int vtkVoxelTopology::RequestData(
     return 1;
   }
   this->UpdateProgress(0.2);
-  const dig::VoxelSet selected = this->Domain == NAIVE_ONLY ? voxels.NaiveVoxels() : voxels;
-  const dig::VoxelTopologyResult result = dig::VoxelTopology().Compute(selected);
+  if (this->Domain == NAIVE_ONLY)
+  {
+    voxels = voxels.NaiveVoxels();
+  }
+  const dig::VoxelTopologyResult result = dig::VoxelTopology().Compute(voxels);
   dig::AppendTopologyRow(output, result);
   // Beside it, the topology of the mesh the voxels came from, where the input carries it.
   dig::MeshTopologyResult mesh;
