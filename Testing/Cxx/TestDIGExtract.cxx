@@ -3,6 +3,8 @@
 // of known genus, the paper's figures, and what the topology table says where a genus means
 // nothing or only part of the object was analysed.
 #include "digDIGExtract.h"
+#include "digGeodesicBFS.h"
+#include "digHandleShapes.h"
 #include "digMeshInput.h"
 #include "digNames.h"
 #include "digPipelineHelpers.h"
@@ -26,6 +28,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
@@ -35,6 +38,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace
 {
@@ -559,4 +563,154 @@ TEST(DIGExtract, HandlePairsMarkThePaperRulesDIGs)
     }
     EXPECT_EQ(run.Text("HandlePairDistances"), levels);
   }
+}
+
+namespace
+{
+/// Every field of a DIGExtract result, one line per item, in the result's own order.
+std::vector<std::string> DescribeResult(const dig::DIGExtractResult& r)
+{
+  std::vector<std::string> lines;
+  auto list = [](const auto& values) {
+    std::ostringstream text;
+    for (const auto& v : values)
+    {
+      text << ' ' << +v;
+    }
+    return text.str();
+  };
+  auto add = [&lines](const std::ostringstream& text) { lines.push_back(text.str()); };
+  std::ostringstream head;
+  head << "levels" << list(r.LevelNumbers) << " at" << list(r.LevelDistances) << "; genus "
+       << r.Genus << " cycle rank " << r.CycleRank << " persistence " << r.EventPersistence
+       << " splits " << r.SplitEvents << " merges " << r.MergeEvents << " paper handles "
+       << r.PaperHandles << " at" << list(r.HandlePairDistances) << "; articulation at"
+       << list(r.ArticulationDistances);
+  add(head);
+  for (const dig::ArticulationEvent& event : r.Articulation)
+  {
+    std::ostringstream text;
+    text << "event node " << event.Node << " distance " << event.Distance << " splits "
+         << event.Splits << " merges " << event.Merges;
+    add(text);
+  }
+  std::ostringstream nodes;
+  nodes << "nodes " << r.Graph.Nodes.size() << " edges " << r.Graph.Edges.size() << " DIG of node"
+        << list(r.DIGOfNode) << "; level of node" << list(r.NodeLevel);
+  add(nodes);
+  for (std::size_t d = 0; d < r.DIGs.size(); ++d)
+  {
+    const dig::DIGCurve& c = r.DIGs[d];
+    std::ostringstream text;
+    text << "DIG " << d << " level " << c.Level << " distance " << c.Distance << " node " << c.Node
+         << " of " << c.LevelSetVoxels << " closed " << c.Closed << " zero-minimal "
+         << c.ZeroMinimal << " pair " << c.HandlePair << " replacements " << c.SteinerReplacements
+         << list(c.Replacements) << " simple " << c.SimplePixels << list(c.Simple) << " voxels"
+         << list(c.Voxels) << " walks closed" << list(c.WalksClosed);
+    add(text);
+    for (const auto& walk : c.Walks)
+    {
+      std::ostringstream w;
+      w << "  walk" << list(walk);
+      add(w);
+    }
+  }
+  for (const dig::HandleLoop& loop : r.HandleLoops)
+  {
+    std::ostringstream text;
+    text << "loop from " << loop.Source << ":" << list(loop.Voxels);
+    add(text);
+  }
+  return lines;
+}
+
+/// The reached voxels of a voxel image and their 26-path distances from `seeds`.
+struct ExtractInput
+{
+  dig::VoxelSet Voxels;
+  std::vector<std::int32_t> Distances;
+};
+
+ExtractInput DistancesFrom(const dig::VoxelSet& all, const std::vector<std::array<int, 3>>& seeds)
+{
+  dig::VoxelIndex index;
+  index.Build(all.Keys);
+  std::vector<std::int64_t> positions;
+  for (const auto& seed : seeds)
+  {
+    positions.push_back(index.Find(seed[0], seed[1], seed[2]));
+  }
+  dig::GeodesicBFSResult bfs;
+  EXPECT_TRUE(dig::GeodesicBFS().Execute(index, all.Size(), positions, bfs));
+  ExtractInput input;
+  for (std::size_t i = 0; i < all.Size(); ++i)
+  {
+    if (bfs.Distances[i] >= 0)
+    {
+      input.Voxels.PushBack(all.Keys[i], all.Labels[i], all.TriangleIds[i], all.Axes[i]);
+      input.Distances.push_back(bfs.Distances[i]);
+    }
+  }
+  return input;
+}
+} // namespace
+
+TEST(DIGExtract, TheResultDoesNotDependOnTheThreadCount)
+{
+  // Every field of the result (DIGs with their walks, replacements and simple voxels, events,
+  // handle pairs, handle loops) on 1 and on 2 threads, over shapes of genus 0 to 4, seeds
+  // (extreme, on a handle, random, several at once), Tau and explicit distances.
+  vtkSMPTools::SetBackend("STDThread");
+  std::vector<digtest::HandleShape> shapes = digtest::HandleTestShapes();
+  shapes.push_back(digtest::MakeImplicitTorus());
+  shapes.push_back(digtest::MakeTwoArmedBody());
+  shapes.push_back({ "mug", digtest::MakeMug(), 1, {} });
+  shapes.push_back({ "icosahedron", digtest::MakeIcosahedron(), 0, {} });
+  int cases = 0;
+  for (std::size_t s = 0; s < shapes.size(); ++s)
+  {
+    const digtest::HandleShape shape = digtest::Rotated(shapes[s], unsigned(s) + 3);
+    for (int resolution : { 48, 80 })
+    {
+      const auto image = Repaired(shape.Mesh, resolution);
+      const dig::VoxelSet all = digtest::ReadVoxels(image).Set;
+      const auto seeds = digtest::SeedVoxels(image, shape.SeedPoints, 8, unsigned(resolution + s));
+      ASSERT_GE(seeds.size(), 8u);
+      const std::vector<std::vector<std::array<int, 3>>> seedSets = { { seeds[0] }, { seeds[4] },
+        { seeds[7] }, { seeds[1], seeds[5], seeds[7] } };
+      for (std::size_t k = 0; k < seedSets.size(); ++k)
+      {
+        const ExtractInput input = DistancesFrom(all, seedSets[k]);
+        for (int tau : { 1, 2, 3, 5, 0 })
+        {
+          dig::DIGExtractor extractor;
+          extractor.Tau = std::max(tau, 1);
+          if (tau == 0)
+          {
+            extractor.ExplicitDistances = { 2, 5, 6, 11, 12, 13, 30 };
+          }
+          std::vector<std::string> described[2];
+          for (int threads : { 1, 2 })
+          {
+            vtkSMPTools::Initialize(threads);
+            ASSERT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), threads);
+            dig::DIGExtractResult result;
+            ASSERT_TRUE(extractor.Execute(input.Voxels, input.Distances, result));
+            described[threads - 1] = DescribeResult(result);
+          }
+          const std::string where = shape.Name + " res " + std::to_string(resolution) +
+            " seed set " + std::to_string(k) +
+            (tau > 0 ? " tau " + std::to_string(tau) : " explicit distances");
+          ASSERT_EQ(described[0].size(), described[1].size()) << where;
+          for (std::size_t line = 0; line < described[0].size(); ++line)
+          {
+            ASSERT_EQ(described[0][line], described[1][line]) << where << " line " << line;
+          }
+          ++cases;
+        }
+      }
+    }
+  }
+  vtkSMPTools::Initialize(0);
+  std::printf("%d cases, each on 1 and 2 threads\n", cases);
 }
