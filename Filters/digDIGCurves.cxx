@@ -10,20 +10,6 @@
 namespace dig
 {
 
-/// The component as a small graph: local ids 0 .. m - 1 in key order, 26-adjacency lists.
-struct DIGCurveBuilder::Local
-{
-  std::vector<std::int64_t> Global;
-  std::vector<std::vector<int>> Adjacent;
-  std::vector<std::uint8_t> Naive;
-
-  int LocalOf(std::int64_t position) const
-  {
-    const auto it = std::lower_bound(this->Global.begin(), this->Global.end(), position);
-    return it != this->Global.end() && *it == position ? int(it - this->Global.begin()) : -1;
-  }
-};
-
 namespace
 {
 /// Breadth-first distances from `start` over the allowed local ids (-1 where not reached).
@@ -436,427 +422,545 @@ std::vector<std::int64_t> DIGCurveBuilder::SimpleVoxels(
   return simple;
 }
 
-DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long long euler) const
+/**
+ * One Build call: the component as a small graph (local ids 0 .. m - 1 in key order, 26-adjacency
+ * lists in NeighborOffsets order), the walks drawn so far and which voxels the walk being
+ * improved holds. Build runs its passes in order: DrawOpenWalk or DrawLoops, JoinWalks, Finish.
+ */
+class DIGCurveBuilder::Drawing
 {
-  DIGPaths paths;
-  if (component.empty())
-  {
-    return paths;
-  }
-  Local local;
-  local.Global = component;
-  std::sort(local.Global.begin(), local.Global.end());
-  const std::size_t m = local.Global.size();
-  local.Adjacent.resize(m);
-  local.Naive.resize(m);
-  const auto offsets = this->Index.NeighborOffsets(26);
-  const std::vector<std::int64_t>& linear = this->Index.GetLinearPositions();
+public:
+  Drawing(const DIGCurveBuilder& builder, const std::vector<std::int64_t>& component);
+
+  /// B1 = 0: a shortest path between two far voxels, improved by Lemma 2.
+  void DrawOpenWalk();
+  /// B1 = `loops` >= 1: closed walks through ball cuts (see the header); the open walk when
+  /// none is found.
+  void DrawLoops(long long loops);
+  /// Bridges (shortest paths in the component) between walks that do not meet.
+  void JoinWalks();
+  /// The walks with the simple voxels left on them.
+  DIGPaths Finish();
+
+private:
+  int LocalOf(std::int64_t position) const;
+  bool Adjacent(int a, int b) const;
+  std::vector<std::int64_t> GlobalWalk(const std::vector<int>& walk) const;
+  void Mark(const std::vector<int>& walk, std::uint8_t value);
+  void Emit(const std::vector<int>& walk, bool closed);
+
+  /// The loop through `cut`: on the naive voxels first when `naiveFirst`, else (or when they
+  /// do not go around) on all of the component; empty when none crosses the cut oddly.
+  std::vector<int> LoopThrough(const Cut& cut, bool naiveFirst) const;
+  /// The exhaustive search for a ring too small for any ball to cut.
+  void DrawSmallRing();
+  /// The start of the next cut: the voxel farthest from the `drawn` ones.
+  int FarthestFrom(const std::vector<std::uint8_t>& drawn) const;
+
+  /// Lemma 2, then swaps, until no simple voxel can be replaced (see the header).
+  void Improve(std::vector<int>& walk, bool closed);
+  /// One replacement of the simple voxel at position i of the walk; false when none helps.
+  bool ReplaceSimpleVoxel(std::vector<int>& walk, std::size_t i, bool closed);
+  /// The voxels that may take the place of the voxel between walk neighbors p and r: Lemma 2's
+  /// Steiner voxels in tandem with p or r (the first `tandems`), then any voxel next to both.
+  std::vector<int> ReplacementCandidates(int p, int r, std::size_t& tandems) const;
+  /// The simple voxels among walk positions centre - 3 .. centre + 3 (cyclically when closed).
+  int SimpleAround(const std::vector<int>& walk, std::size_t centre, bool closed) const;
+  /// Does voxel u touch walk voxels other than the allowed ones?
+  bool TouchesOthers(int u, std::initializer_list<int> allowed) const;
+
+  /// Re-routing of the simple voxels still left on a closed walk (see the header).
+  void Reroute(std::vector<int>& walk);
+  /// The shortest detour from `from` to `to` around the simple voxel at `centre` that avoids
+  /// the `kept` part of the walk (flagged in `inKept`) and keeps it simple and chordless; empty
+  /// when the bounded search finds none.
+  std::vector<int> FindDetour(const std::vector<int>& kept, const std::vector<std::uint8_t>& inKept,
+    int from, int to, const std::array<std::int32_t, 3>& centre) const;
+
+  const DIGCurveBuilder& Builder;
+  std::vector<std::int64_t> Global;
+  std::vector<std::vector<int>> Adjacency;
+  std::vector<std::uint8_t> Naive;
+  std::vector<std::uint8_t> Everything;
+  std::vector<std::uint8_t> OnPath;
+  DIGPaths Paths;
+};
+
+DIGCurveBuilder::Drawing::Drawing(
+  const DIGCurveBuilder& builder, const std::vector<std::int64_t>& component)
+  : Builder(builder)
+  , Global(component)
+{
+  std::sort(this->Global.begin(), this->Global.end());
+  const std::size_t m = this->Global.size();
+  this->Adjacency.resize(m);
+  this->Naive.resize(m);
+  const auto offsets = builder.Index.NeighborOffsets(26);
+  const std::vector<std::int64_t>& linear = builder.Index.GetLinearPositions();
   for (std::size_t v = 0; v < m; ++v)
   {
-    local.Naive[v] = this->Labels[std::size_t(local.Global[v])] == NaiveLabel;
+    this->Naive[v] = builder.Labels[std::size_t(this->Global[v])] == NaiveLabel;
     for (std::int64_t offset : offsets)
     {
-      const std::int64_t u = this->Index.FindLinear(linear[std::size_t(local.Global[v])] + offset);
-      const int lu = u >= 0 ? local.LocalOf(u) : -1;
+      const std::int64_t u =
+        builder.Index.FindLinear(linear[std::size_t(this->Global[v])] + offset);
+      const int lu = u >= 0 ? this->LocalOf(u) : -1;
       if (lu >= 0)
       {
-        local.Adjacent[v].push_back(lu);
+        this->Adjacency[v].push_back(lu);
       }
     }
   }
-  const std::vector<std::uint8_t> everything(m, 1);
-  std::vector<std::uint8_t> onPath(m, 0);
-  auto adjacent = [&local](int a, int b) {
-    const auto& list = local.Adjacent[std::size_t(a)];
-    return std::find(list.begin(), list.end(), b) != list.end();
-  };
+  this->Everything.assign(m, 1);
+  this->OnPath.assign(m, 0);
+}
 
-  // Lemma 2, then swaps, on a walk of local ids (see the header).
-  auto globalWalk = [&local](const std::vector<int>& walk) {
-    std::vector<std::int64_t> global(walk.size());
-    for (std::size_t i = 0; i < walk.size(); ++i)
+int DIGCurveBuilder::Drawing::LocalOf(std::int64_t position) const
+{
+  const auto it = std::lower_bound(this->Global.begin(), this->Global.end(), position);
+  return it != this->Global.end() && *it == position ? int(it - this->Global.begin()) : -1;
+}
+
+bool DIGCurveBuilder::Drawing::Adjacent(int a, int b) const
+{
+  const auto& list = this->Adjacency[std::size_t(a)];
+  return std::find(list.begin(), list.end(), b) != list.end();
+}
+
+std::vector<std::int64_t> DIGCurveBuilder::Drawing::GlobalWalk(const std::vector<int>& walk) const
+{
+  std::vector<std::int64_t> global(walk.size());
+  for (std::size_t i = 0; i < walk.size(); ++i)
+  {
+    global[i] = this->Global[std::size_t(walk[i])];
+  }
+  return global;
+}
+
+void DIGCurveBuilder::Drawing::Mark(const std::vector<int>& walk, std::uint8_t value)
+{
+  for (int v : walk)
+  {
+    this->OnPath[std::size_t(v)] = value;
+  }
+}
+
+void DIGCurveBuilder::Drawing::Emit(const std::vector<int>& walk, bool closed)
+{
+  this->Paths.Walks.push_back(this->GlobalWalk(walk));
+  this->Paths.WalkClosed.push_back(closed ? 1 : 0);
+}
+
+void DIGCurveBuilder::Drawing::DrawOpenWalk()
+{
+  std::vector<int> walk = LongShortestPath(this->Adjacency, this->Everything, 0);
+  std::fill(this->OnPath.begin(), this->OnPath.end(), 0);
+  this->Mark(walk, 1);
+  this->Improve(walk, false);
+  this->Emit(walk, false);
+}
+
+void DIGCurveBuilder::Drawing::DrawLoops(long long loops)
+{
+  const std::size_t m = this->Global.size();
+  std::vector<std::uint8_t> drawn(m, 0); // voxels of the loops so far
+  int start = 0;
+  for (long long loop = 0; loop < loops; ++loop)
+  {
+    Cut cut;
+    if (!FindCut(this->Adjacency, this->Everything, start, cut))
     {
-      global[i] = local.Global[std::size_t(walk[i])];
+      if (loop == 0 && m <= 40)
+      {
+        this->DrawSmallRing();
+      }
+      break;
     }
-    return global;
-  };
-  // Simple voxels among walk positions first - 2 .. first + 2 (cyclically when closed).
-  auto simpleAround = [&](const std::vector<int>& walk, std::size_t first, bool closed) {
-    const std::vector<std::int64_t> global = globalWalk(walk);
-    const std::size_t n = walk.size();
-    int count = 0;
-    for (int offset = -3; offset <= 3; ++offset)
+    std::vector<int> cycle = this->LoopThrough(cut, loop == 0);
+    if (cycle.size() < 3 || CrossingParity(cut, cycle) == 0)
     {
-      const long long j = (long long)first + offset;
-      if (!closed && (j < 0 || j >= (long long)n))
+      break;
+    }
+    const int shared =
+      int(std::count_if(cycle.begin(), cycle.end(), [&](int v) { return drawn[std::size_t(v)]; }));
+    if (loop > 0 && 2 * shared >= int(cycle.size()))
+    {
+      break;
+    }
+    std::fill(this->OnPath.begin(), this->OnPath.end(), 0);
+    this->Mark(cycle, 1);
+    this->Improve(cycle, true);
+    this->Reroute(cycle);
+    for (int v : cycle)
+    {
+      drawn[std::size_t(v)] = 1;
+    }
+    this->Emit(cycle, true);
+    start = this->FarthestFrom(drawn);
+  }
+  if (this->Paths.Walks.empty())
+  {
+    this->DrawOpenWalk();
+  }
+}
+
+std::vector<int> DIGCurveBuilder::Drawing::LoopThrough(const Cut& cut, bool naiveFirst) const
+{
+  // Naive voxels first (the paper's construction), when they go around by themselves.
+  std::vector<int> cycle;
+  if (naiveFirst)
+  {
+    cycle = ShortestOddCycle(this->Adjacency, this->Naive, cut);
+  }
+  if (cycle.empty())
+  {
+    cycle = ShortestOddCycle(this->Adjacency, this->Everything, cut);
+  }
+  return cycle;
+}
+
+void DIGCurveBuilder::Drawing::DrawSmallRing()
+{
+  std::vector<int> cycle = ShortestCycleBySearch(this->Adjacency);
+  if (!cycle.empty())
+  {
+    this->Mark(cycle, 1);
+    this->Improve(cycle, true);
+    this->Emit(cycle, true);
+  }
+}
+
+int DIGCurveBuilder::Drawing::FarthestFrom(const std::vector<std::uint8_t>& drawn) const
+{
+  const std::size_t m = this->Global.size();
+  std::vector<int> queue;
+  std::vector<int> distance(m, -1);
+  for (std::size_t v = 0; v < m; ++v)
+  {
+    if (drawn[v])
+    {
+      distance[v] = 0;
+      queue.push_back(int(v));
+    }
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head)
+  {
+    for (int u : this->Adjacency[std::size_t(queue[head])])
+    {
+      if (distance[std::size_t(u)] < 0)
+      {
+        distance[std::size_t(u)] = distance[std::size_t(queue[head])] + 1;
+        queue.push_back(u);
+      }
+    }
+  }
+  return int(std::max_element(distance.begin(), distance.end()) - distance.begin());
+}
+
+int DIGCurveBuilder::Drawing::SimpleAround(
+  const std::vector<int>& walk, std::size_t centre, bool closed) const
+{
+  const std::vector<std::int64_t> global = this->GlobalWalk(walk);
+  const std::size_t n = walk.size();
+  int count = 0;
+  for (int offset = -3; offset <= 3; ++offset)
+  {
+    const long long j = (long long)centre + offset;
+    if (!closed && (j < 0 || j >= (long long)n))
+    {
+      continue;
+    }
+    count += this->Builder.IsSimple(
+               global, std::size_t((j % (long long)n + (long long)n) % (long long)n), closed)
+      ? 1
+      : 0;
+  }
+  return count;
+}
+
+bool DIGCurveBuilder::Drawing::TouchesOthers(int u, std::initializer_list<int> allowed) const
+{
+  for (int w : this->Adjacency[std::size_t(u)])
+  {
+    if (this->OnPath[std::size_t(w)] &&
+      std::find(allowed.begin(), allowed.end(), w) == allowed.end())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void DIGCurveBuilder::Drawing::Improve(std::vector<int>& walk, bool closed)
+{
+  for (int round = 0; round < 8 * int(walk.size()) + 8; ++round)
+  {
+    const std::size_t n = walk.size();
+    if (n < 4)
+    {
+      return;
+    }
+    const std::vector<std::int64_t> global = this->GlobalWalk(walk);
+    bool changed = false;
+    for (std::size_t i = 0; i < n && !changed; ++i)
+    {
+      if ((!closed && (i == 0 || i + 1 == n)) || !this->Builder.IsSimple(global, i, closed))
       {
         continue;
       }
-      count += this->IsSimple(
-                 global, std::size_t((j % (long long)n + (long long)n) % (long long)n), closed)
-        ? 1
-        : 0;
+      changed = this->ReplaceSimpleVoxel(walk, i, closed);
     }
-    return count;
-  };
-  // Does voxel u (local) touch walk voxels other than the allowed ones?
-  auto touchesOthers = [&](int u, std::initializer_list<int> allowed) {
-    for (int w : local.Adjacent[std::size_t(u)])
+    if (!changed)
     {
-      if (onPath[std::size_t(w)] && std::find(allowed.begin(), allowed.end(), w) == allowed.end())
-      {
-        return true;
-      }
+      return;
     }
-    return false;
-  };
-  auto improve = [&](std::vector<int>& walk, bool closed) {
-    for (int round = 0; round < 8 * int(walk.size()) + 8; ++round)
-    {
-      const std::size_t n = walk.size();
-      if (n < 4)
-      {
-        return;
-      }
-      const std::vector<std::int64_t> global = globalWalk(walk);
-      bool changed = false;
-      for (std::size_t i = 0; i < n && !changed; ++i)
-      {
-        if ((!closed && (i == 0 || i + 1 == n)) || !this->IsSimple(global, i, closed))
-        {
-          continue;
-        }
-        const std::size_t ip = (i + n - 1) % n, ir = (i + 1) % n;
-        const int p = walk[ip], q = walk[i], r = walk[ir];
-        const int o = (closed || ip >= 1) ? walk[(ip + n - 1) % n] : -1;
-        const int t = (closed || ir + 1 < n) ? walk[(ir + 1) % n] : -1;
-        const int before = simpleAround(walk, i, closed);
-        // Candidates in order: Lemma 2's Steiner voxels in tandem with p or r, then any voxel
-        // of C next to both p and r.
-        std::vector<int> candidates;
-        for (int partner : { p, r })
-        {
-          const std::int64_t g = local.Global[std::size_t(partner)];
-          const int axis = this->Axes[std::size_t(g)] % 3;
-          for (int step : { -1, 1 })
-          {
-            auto c = UnpackVoxel(this->Keys[std::size_t(g)]);
-            c[axis] += step;
-            const std::int64_t u = this->Index.Find(c[0], c[1], c[2]);
-            const int lu = u >= 0 ? local.LocalOf(u) : -1;
-            if (lu >= 0 && this->Labels[std::size_t(u)] == SteinerLabel)
-            {
-              candidates.push_back(lu);
-            }
-          }
-        }
-        const std::size_t tandems = candidates.size();
-        for (int v : local.Adjacent[std::size_t(p)])
-        {
-          if (adjacent(v, r))
-          {
-            candidates.push_back(v);
-          }
-        }
-        for (std::size_t k = 0; k < candidates.size() && !changed; ++k)
-        {
-          const int u = candidates[k];
-          if (onPath[std::size_t(u)] || !adjacent(u, p) || !adjacent(u, r))
-          {
-            continue;
-          }
-          // u takes q's place; where it also touches o (or t), it takes p's (r's) as well:
-          // the paper's replacement of a pair by one Steiner voxel.
-          const bool dropP = o >= 0 && o != r && adjacent(u, o);
-          const bool dropR = !dropP && t >= 0 && t != p && adjacent(u, t);
-          if (touchesOthers(u, { o, p, q, r, t }) || (!dropP && o >= 0 && adjacent(u, o)) ||
-            (!dropR && t >= 0 && adjacent(u, t)))
-          {
-            continue;
-          }
-          std::vector<int> trial = walk;
-          trial[i] = u;
-          std::size_t centre = i;
-          if (dropP)
-          {
-            trial.erase(trial.begin() + std::ptrdiff_t(ip));
-            centre = ip < i ? i - 1 : i;
-          }
-          else if (dropR)
-          {
-            trial.erase(trial.begin() + std::ptrdiff_t(ir));
-            centre = ir < i ? i - 1 : i;
-          }
-          if (simpleAround(trial, centre % trial.size(), closed) >= before && !(dropP || dropR))
-          {
-            continue;
-          }
-          onPath[std::size_t(q)] = 0;
-          if (dropP)
-          {
-            onPath[std::size_t(p)] = 0;
-          }
-          if (dropR)
-          {
-            onPath[std::size_t(r)] = 0;
-          }
-          onPath[std::size_t(u)] = 1;
-          walk.swap(trial);
-          if (k < tandems)
-          {
-            paths.SteinerReplacements++;
-            paths.Replacements.push_back(local.Global[std::size_t(u)]);
-          }
-          changed = true;
-        }
-      }
-      if (!changed)
-      {
-        return;
-      }
-    }
-  };
-  // Re-routing: around a simple voxel still left at position i of a closed walk, the shortest
-  // other way through C between the walk voxels Reach steps before and after it, within
-  // Chebyshev distance Radius of it, that keeps the walk simple and chordless and leaves no
-  // simple voxel near the change (depth first, bounded).
-  constexpr int Reach = 4, Radius = 5;
-  auto reroute = [&](std::vector<int>& walk) {
-    for (int round = 0; round < 64; ++round)
-    {
-      const std::size_t n = walk.size();
-      if (n < std::size_t(2 * Reach + 6))
-      {
-        return;
-      }
-      std::vector<std::int64_t> global = globalWalk(walk);
-      std::size_t i = n;
-      for (std::size_t k = 0; k < n && i == n; ++k)
-      {
-        i = this->IsSimple(global, k, true) ? k : n;
-      }
-      if (i == n)
-      {
-        return;
-      }
-      auto at = [&](long long j) {
-        return walk[std::size_t((j % (long long)n + (long long)n) % (long long)n)];
-      };
-      const int from = at((long long)i - Reach - 1), to = at((long long)i + Reach + 1);
-      std::vector<int> kept;
-      for (long long j = (long long)i + Reach + 1; j <= (long long)i + (long long)n - Reach - 1;
-           ++j)
-      {
-        kept.push_back(at(j));
-      }
-      std::vector<std::uint8_t> inKept(m, 0);
-      for (int v : kept)
-      {
-        inKept[std::size_t(v)] = 1;
-      }
-      const auto centre = UnpackVoxel(this->Keys[std::size_t(global[i])]);
-      auto near = [&](int v) {
-        const auto c = UnpackVoxel(this->Keys[std::size_t(local.Global[std::size_t(v)])]);
-        return std::max({ std::abs(c[0] - centre[0]), std::abs(c[1] - centre[1]),
-                 std::abs(c[2] - centre[2]) }) <= Radius;
-      };
-      std::vector<int> path, best;
-      long long budget = 200000;
-      std::function<void(int)> extend = [&](int last) {
-        if (--budget < 0 || path.size() > std::size_t(2 * Reach + 4) ||
-          (!best.empty() && path.size() >= best.size()))
-        {
-          return;
-        }
-        if (!path.empty() && adjacent(last, to))
-        {
-          std::vector<int> trial = kept;
-          trial.insert(trial.end(), path.begin(), path.end());
-          const std::vector<std::int64_t> g = globalWalk(trial);
-          const std::size_t t = trial.size();
-          bool ok = true;
-          for (long long k = (long long)kept.size() - 3; k < (long long)t + 3 && ok; ++k)
-          {
-            ok = !this->IsSimple(
-              g, std::size_t((k % (long long)t + (long long)t) % (long long)t), true);
-          }
-          if (ok)
-          {
-            best = path;
-          }
-          return;
-        }
-        for (int v : local.Adjacent[std::size_t(last)])
-        {
-          if (inKept[std::size_t(v)] || !near(v) ||
-            std::find(path.begin(), path.end(), v) != path.end())
-          {
-            continue;
-          }
-          // Chordless: v touches no kept voxel but `from` (when it comes first) and `to`, and
-          // no path voxel but the last.
-          bool chord = false;
-          for (int w : local.Adjacent[std::size_t(v)])
-          {
-            const bool allowed = w == last || (w == from && path.empty()) || w == to;
-            chord = chord ||
-              (!allowed &&
-                (inKept[std::size_t(w)] || std::find(path.begin(), path.end(), w) != path.end()));
-          }
-          if (chord)
-          {
-            continue;
-          }
-          path.push_back(v);
-          extend(v);
-          path.pop_back();
-        }
-      };
-      inKept[std::size_t(from)] = inKept[std::size_t(to)] = 1;
-      extend(from);
-      if (best.empty())
-      {
-        return;
-      }
-      for (long long j = (long long)i - Reach; j <= (long long)i + Reach; ++j)
-      {
-        onPath[std::size_t(at(j))] = 0;
-      }
-      kept.insert(kept.end(), best.begin(), best.end());
-      walk.swap(kept);
-      for (int v : walk)
-      {
-        onPath[std::size_t(v)] = 1;
-      }
-    }
-  };
-  auto emit = [&](std::vector<int> walk, bool closed) {
-    std::vector<std::int64_t> global;
-    for (int v : walk)
-    {
-      global.push_back(local.Global[std::size_t(v)]);
-    }
-    paths.Walks.push_back(global);
-    paths.WalkClosed.push_back(closed ? 1 : 0);
-  };
-  auto mark = [&](const std::vector<int>& walk, std::uint8_t value) {
-    for (int v : walk)
-    {
-      onPath[std::size_t(v)] = value;
-    }
-  };
+  }
+}
 
-  const long long loops = 1 - euler; // B1 of a connected level-set piece (B2 = 0)
-  if (loops <= 0)
+std::vector<int> DIGCurveBuilder::Drawing::ReplacementCandidates(
+  int p, int r, std::size_t& tandems) const
+{
+  const DIGCurveBuilder& builder = this->Builder;
+  std::vector<int> candidates;
+  for (int partner : { p, r })
   {
-    std::vector<int> walk = LongShortestPath(local.Adjacent, everything, 0);
-    mark(walk, 1);
-    improve(walk, false);
-    emit(walk, false);
-  }
-  else
-  {
-    std::vector<std::uint8_t> drawn(m, 0); // voxels of the loops so far
-    int start = 0;
-    for (long long loop = 0; loop < loops; ++loop)
+    const std::int64_t g = this->Global[std::size_t(partner)];
+    const int axis = builder.Axes[std::size_t(g)] % 3;
+    for (int step : { -1, 1 })
     {
-      Cut cut;
-      if (!FindCut(local.Adjacent, everything, start, cut))
+      auto c = UnpackVoxel(builder.Keys[std::size_t(g)]);
+      c[axis] += step;
+      const std::int64_t u = builder.Index.Find(c[0], c[1], c[2]);
+      const int lu = u >= 0 ? this->LocalOf(u) : -1;
+      if (lu >= 0 && builder.Labels[std::size_t(u)] == SteinerLabel)
       {
-        if (loop == 0 && m <= 40)
-        {
-          std::vector<int> cycle = ShortestCycleBySearch(local.Adjacent);
-          if (!cycle.empty())
-          {
-            mark(cycle, 1);
-            improve(cycle, true);
-            emit(cycle, true);
-          }
-        }
-        break;
+        candidates.push_back(lu);
       }
-      // Naive voxels first (the paper's construction), when they go around by themselves.
-      std::vector<int> cycle;
-      if (loop == 0)
-      {
-        cycle = ShortestOddCycle(local.Adjacent, local.Naive, cut);
-      }
-      if (cycle.empty())
-      {
-        cycle = ShortestOddCycle(local.Adjacent, everything, cut);
-      }
-      if (cycle.size() < 3 || CrossingParity(cut, cycle) == 0)
-      {
-        break;
-      }
-      const int shared = int(
-        std::count_if(cycle.begin(), cycle.end(), [&](int v) { return drawn[std::size_t(v)]; }));
-      if (loop > 0 && 2 * shared >= int(cycle.size()))
-      {
-        break;
-      }
-      std::fill(onPath.begin(), onPath.end(), 0);
-      mark(cycle, 1);
-      improve(cycle, true);
-      reroute(cycle);
-      for (int v : cycle)
-      {
-        drawn[std::size_t(v)] = 1;
-      }
-      emit(cycle, true);
-      // The next cut around the voxel farthest from the loops drawn.
-      std::vector<int> queue;
-      std::vector<int> distance(m, -1);
-      for (std::size_t v = 0; v < m; ++v)
-      {
-        if (drawn[v])
-        {
-          distance[v] = 0;
-          queue.push_back(int(v));
-        }
-      }
-      for (std::size_t head = 0; head < queue.size(); ++head)
-      {
-        for (int u : local.Adjacent[std::size_t(queue[head])])
-        {
-          if (distance[std::size_t(u)] < 0)
-          {
-            distance[std::size_t(u)] = distance[std::size_t(queue[head])] + 1;
-            queue.push_back(u);
-          }
-        }
-      }
-      start = int(std::max_element(distance.begin(), distance.end()) - distance.begin());
-    }
-    if (paths.Walks.empty())
-    {
-      std::vector<int> walk = LongShortestPath(local.Adjacent, everything, 0);
-      std::fill(onPath.begin(), onPath.end(), 0);
-      mark(walk, 1);
-      improve(walk, false);
-      emit(walk, false);
     }
   }
+  tandems = candidates.size();
+  for (int v : this->Adjacency[std::size_t(p)])
+  {
+    if (this->Adjacent(v, r))
+    {
+      candidates.push_back(v);
+    }
+  }
+  return candidates;
+}
+
+bool DIGCurveBuilder::Drawing::ReplaceSimpleVoxel(
+  std::vector<int>& walk, std::size_t i, bool closed)
+{
+  const std::size_t n = walk.size();
+  const std::size_t ip = (i + n - 1) % n, ir = (i + 1) % n;
+  const int p = walk[ip], q = walk[i], r = walk[ir];
+  const int o = (closed || ip >= 1) ? walk[(ip + n - 1) % n] : -1;
+  const int t = (closed || ir + 1 < n) ? walk[(ir + 1) % n] : -1;
+  const int before = this->SimpleAround(walk, i, closed);
+  std::size_t tandems = 0;
+  const std::vector<int> candidates = this->ReplacementCandidates(p, r, tandems);
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+  {
+    const int u = candidates[k];
+    if (this->OnPath[std::size_t(u)] || !this->Adjacent(u, p) || !this->Adjacent(u, r))
+    {
+      continue;
+    }
+    // u takes q's place; where it also touches o (or t), it takes p's (r's) as well: the
+    // paper's replacement of a pair by one Steiner voxel.
+    const bool dropP = o >= 0 && o != r && this->Adjacent(u, o);
+    const bool dropR = !dropP && t >= 0 && t != p && this->Adjacent(u, t);
+    if (this->TouchesOthers(u, { o, p, q, r, t }) || (!dropP && o >= 0 && this->Adjacent(u, o)) ||
+      (!dropR && t >= 0 && this->Adjacent(u, t)))
+    {
+      continue;
+    }
+    std::vector<int> trial = walk;
+    trial[i] = u;
+    std::size_t centre = i;
+    if (dropP)
+    {
+      trial.erase(trial.begin() + std::ptrdiff_t(ip));
+      centre = ip < i ? i - 1 : i;
+    }
+    else if (dropR)
+    {
+      trial.erase(trial.begin() + std::ptrdiff_t(ir));
+      centre = ir < i ? i - 1 : i;
+    }
+    if (this->SimpleAround(trial, centre % trial.size(), closed) >= before && !(dropP || dropR))
+    {
+      continue;
+    }
+    this->OnPath[std::size_t(q)] = 0;
+    if (dropP)
+    {
+      this->OnPath[std::size_t(p)] = 0;
+    }
+    if (dropR)
+    {
+      this->OnPath[std::size_t(r)] = 0;
+    }
+    this->OnPath[std::size_t(u)] = 1;
+    walk.swap(trial);
+    if (k < tandems)
+    {
+      this->Paths.SteinerReplacements++;
+      this->Paths.Replacements.push_back(this->Global[std::size_t(u)]);
+    }
+    return true;
+  }
+  return false;
+}
+
+// Re-routing: around a simple voxel still left at position i of a closed walk, the shortest
+// other way through C between the walk voxels Reach steps before and after it, within
+// Chebyshev distance Radius of it, that keeps the walk simple and chordless and leaves no
+// simple voxel near the change (depth first, bounded).
+constexpr int RerouteReach = 4, RerouteRadius = 5;
+
+void DIGCurveBuilder::Drawing::Reroute(std::vector<int>& walk)
+{
+  constexpr int Reach = RerouteReach;
+  const std::size_t m = this->Global.size();
+  for (int round = 0; round < 64; ++round)
+  {
+    const std::size_t n = walk.size();
+    if (n < std::size_t(2 * Reach + 6))
+    {
+      return;
+    }
+    const std::vector<std::int64_t> global = this->GlobalWalk(walk);
+    std::size_t i = n;
+    for (std::size_t k = 0; k < n && i == n; ++k)
+    {
+      i = this->Builder.IsSimple(global, k, true) ? k : n;
+    }
+    if (i == n)
+    {
+      return;
+    }
+    auto at = [&](long long j) {
+      return walk[std::size_t((j % (long long)n + (long long)n) % (long long)n)];
+    };
+    const int from = at((long long)i - Reach - 1), to = at((long long)i + Reach + 1);
+    std::vector<int> kept;
+    for (long long j = (long long)i + Reach + 1; j <= (long long)i + (long long)n - Reach - 1; ++j)
+    {
+      kept.push_back(at(j));
+    }
+    std::vector<std::uint8_t> inKept(m, 0);
+    for (int v : kept)
+    {
+      inKept[std::size_t(v)] = 1;
+    }
+    inKept[std::size_t(from)] = inKept[std::size_t(to)] = 1;
+    const std::vector<int> best = this->FindDetour(
+      kept, inKept, from, to, UnpackVoxel(this->Builder.Keys[std::size_t(global[i])]));
+    if (best.empty())
+    {
+      return;
+    }
+    for (long long j = (long long)i - Reach; j <= (long long)i + Reach; ++j)
+    {
+      this->OnPath[std::size_t(at(j))] = 0;
+    }
+    kept.insert(kept.end(), best.begin(), best.end());
+    walk.swap(kept);
+    this->Mark(walk, 1);
+  }
+}
+
+std::vector<int> DIGCurveBuilder::Drawing::FindDetour(const std::vector<int>& kept,
+  const std::vector<std::uint8_t>& inKept, int from, int to,
+  const std::array<std::int32_t, 3>& centre) const
+{
+  constexpr int Reach = RerouteReach, Radius = RerouteRadius;
+  auto near = [&](int v) {
+    const auto c = UnpackVoxel(this->Builder.Keys[std::size_t(this->Global[std::size_t(v)])]);
+    return std::max({ std::abs(c[0] - centre[0]), std::abs(c[1] - centre[1]),
+             std::abs(c[2] - centre[2]) }) <= Radius;
+  };
+  std::vector<int> path, best;
+  long long budget = 200000;
+  std::function<void(int)> extend = [&](int last) {
+    if (--budget < 0 || path.size() > std::size_t(2 * Reach + 4) ||
+      (!best.empty() && path.size() >= best.size()))
+    {
+      return;
+    }
+    if (!path.empty() && this->Adjacent(last, to))
+    {
+      std::vector<int> trial = kept;
+      trial.insert(trial.end(), path.begin(), path.end());
+      const std::vector<std::int64_t> g = this->GlobalWalk(trial);
+      const std::size_t t = trial.size();
+      bool ok = true;
+      for (long long k = (long long)kept.size() - 3; k < (long long)t + 3 && ok; ++k)
+      {
+        ok = !this->Builder.IsSimple(
+          g, std::size_t((k % (long long)t + (long long)t) % (long long)t), true);
+      }
+      if (ok)
+      {
+        best = path;
+      }
+      return;
+    }
+    for (int v : this->Adjacency[std::size_t(last)])
+    {
+      if (inKept[std::size_t(v)] || !near(v) ||
+        std::find(path.begin(), path.end(), v) != path.end())
+      {
+        continue;
+      }
+      // Chordless: v touches no kept voxel but `from` (when it comes first) and `to`, and no
+      // path voxel but the last.
+      bool chord = false;
+      for (int w : this->Adjacency[std::size_t(v)])
+      {
+        const bool allowed = w == last || (w == from && path.empty()) || w == to;
+        chord = chord ||
+          (!allowed &&
+            (inKept[std::size_t(w)] || std::find(path.begin(), path.end(), w) != path.end()));
+      }
+      if (chord)
+      {
+        continue;
+      }
+      path.push_back(v);
+      extend(v);
+      path.pop_back();
+    }
+  };
+  extend(from);
+  return best;
+}
+
+void DIGCurveBuilder::Drawing::JoinWalks()
+{
   // Loops drawn through different cuts of a branching component may not meet: join them by
   // shortest paths inside the component, so that the DIG stays connected.
+  const std::size_t m = this->Global.size();
   for (;;)
   {
     std::vector<int> part(m, -1);
-    for (std::size_t w = 0; w < paths.Walks.size(); ++w)
+    for (const auto& walk : this->Paths.Walks)
     {
-      for (std::int64_t g : paths.Walks[w])
+      for (std::int64_t g : walk)
       {
-        part[std::size_t(local.LocalOf(g))] = 0;
+        part[std::size_t(this->LocalOf(g))] = 0;
       }
     }
-    // Grow part 0 from the first walk's voxels through the drawn voxels.
-    std::vector<int> stack{ local.LocalOf(paths.Walks.front().front()) };
+    // Grow part 1 from the first walk's voxels through the drawn voxels.
+    std::vector<int> stack{ this->LocalOf(this->Paths.Walks.front().front()) };
     part[std::size_t(stack.front())] = 1;
     while (!stack.empty())
     {
       const int v = stack.back();
       stack.pop_back();
-      for (int u : local.Adjacent[std::size_t(v)])
+      for (int u : this->Adjacency[std::size_t(v)])
       {
         if (part[std::size_t(u)] == 0)
         {
@@ -867,7 +971,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
     }
     if (std::find(part.begin(), part.end(), 0) == part.end())
     {
-      break;
+      return;
     }
     // Breadth first from the joined part to the nearest drawn voxel outside it.
     std::vector<int> previous(m, -2), queue;
@@ -882,7 +986,7 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
     int reached = -1;
     for (std::size_t head = 0; head < queue.size() && reached < 0; ++head)
     {
-      for (int u : local.Adjacent[std::size_t(queue[head])])
+      for (int u : this->Adjacency[std::size_t(queue[head])])
       {
         if (previous[std::size_t(u)] == -2)
         {
@@ -901,17 +1005,42 @@ DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long
     {
       bridge.push_back(v);
     }
-    emit(bridge, false);
+    this->Emit(bridge, false);
   }
+}
+
+DIGPaths DIGCurveBuilder::Drawing::Finish()
+{
+  DIGPaths& paths = this->Paths;
   for (std::size_t w = 0; w < paths.Walks.size(); ++w)
   {
-    const auto simple = this->SimpleVoxels(paths.Walks[w], paths.WalkClosed[w] != 0);
+    const auto simple = this->Builder.SimpleVoxels(paths.Walks[w], paths.WalkClosed[w] != 0);
     paths.Simple.insert(paths.Simple.end(), simple.begin(), simple.end());
   }
   std::sort(paths.Simple.begin(), paths.Simple.end());
   paths.Simple.erase(std::unique(paths.Simple.begin(), paths.Simple.end()), paths.Simple.end());
   paths.SimplePixels = paths.Simple.size();
-  return paths;
+  return std::move(paths);
+}
+
+DIGPaths DIGCurveBuilder::Build(const std::vector<std::int64_t>& component, long long euler) const
+{
+  if (component.empty())
+  {
+    return DIGPaths();
+  }
+  Drawing drawing(*this, component);
+  const long long loops = 1 - euler; // B1 of a connected level-set piece (B2 = 0)
+  if (loops <= 0)
+  {
+    drawing.DrawOpenWalk();
+  }
+  else
+  {
+    drawing.DrawLoops(loops);
+  }
+  drawing.JoinWalks();
+  return drawing.Finish();
 }
 
 } // namespace dig

@@ -100,7 +100,8 @@ public:
   std::vector<std::int64_t> SimpleVoxels(const std::vector<std::int64_t>& walk, bool closed) const;
 
 private:
-  struct Local;
+  /// One Build call's state and its passes.
+  class Drawing;
   /// The voxel's pixel on the coordinate plane orthogonal to `axis`.
   std::array<int, 2> Pixel(std::int64_t voxel, int axis) const;
   const VoxelIndex& Index;
