@@ -61,6 +61,7 @@ set(private_headers
   digDIGCurves.h
   digDisjointSets.h
   digMeshInput.h
+  digNeighborCells.h
   digParallel.h
   digPipelineHelpers.h
   digPointCoordinates.h

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digDIGCurves.h"
 
+#include "digNeighborCells.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdlib>
@@ -443,6 +445,8 @@ public:
   DIGPaths Finish();
 
 private:
+  /// Adjacency: per local id, its neighbors in the component, in NeighborOffsets order.
+  void BuildGraph();
   int LocalOf(std::int64_t position) const;
   bool Adjacent(int a, int b) const;
   std::vector<std::int64_t> GlobalWalk(const std::vector<int>& walk) const;
@@ -491,28 +495,66 @@ DIGCurveBuilder::Drawing::Drawing(
   : Builder(builder)
   , Global(component)
 {
-  std::sort(this->Global.begin(), this->Global.end());
+  if (!std::is_sorted(this->Global.begin(), this->Global.end()))
+  {
+    std::sort(this->Global.begin(), this->Global.end());
+  }
+  this->BuildGraph();
   const std::size_t m = this->Global.size();
-  this->Adjacency.resize(m);
   this->Naive.resize(m);
-  const auto offsets = builder.Index.NeighborOffsets(26);
-  const std::vector<std::int64_t>& linear = builder.Index.GetLinearPositions();
   for (std::size_t v = 0; v < m; ++v)
   {
     this->Naive[v] = builder.Labels[std::size_t(this->Global[v])] == NaiveLabel;
-    for (std::int64_t offset : offsets)
-    {
-      const std::int64_t u =
-        builder.Index.FindLinear(linear[std::size_t(this->Global[v])] + offset);
-      const int lu = u >= 0 ? this->LocalOf(u) : -1;
-      if (lu >= 0)
-      {
-        this->Adjacency[v].push_back(lu);
-      }
-    }
   }
   this->Everything.assign(m, 1);
   this->OnPath.assign(m, 0);
+}
+
+DIG_POPCOUNT_CLONES
+void DIGCurveBuilder::Drawing::BuildGraph()
+{
+  // The block rows of successive voxels (key order) start at increasing list positions: per
+  // row, a cursor into Global that only moves forward finds the local ids, linear in m.
+  const std::size_t m = this->Global.size();
+  const NeighborCells neighbors(this->Builder.Index);
+  const std::vector<std::int64_t>& linear = this->Builder.Index.GetLinearPositions();
+  this->Adjacency.resize(m);
+  std::array<std::size_t, 9> cursor{};
+  BlockPositions block;
+  std::array<int, 27> local;
+  for (std::size_t v = 0; v < m; ++v)
+  {
+    neighbors.Read(linear[std::size_t(this->Global[v])], block);
+    for (std::size_t r = 0; r < 9; ++r)
+    {
+      const std::int64_t* row = block.data() + 3 * r;
+      const std::int64_t lowest = row[0] >= 0 ? row[0] : (row[1] >= 0 ? row[1] : row[2]);
+      std::size_t& c = cursor[r];
+      while (lowest >= 0 && c < m && this->Global[c] < lowest)
+      {
+        ++c;
+      }
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        std::size_t j = c;
+        while (row[k] >= 0 && j < m && this->Global[j] < row[k])
+        {
+          ++j;
+        }
+        local[3 * r + k] = row[k] >= 0 && j < m && this->Global[j] == row[k] ? int(j) : -1;
+      }
+    }
+    std::vector<int>& adjacent = this->Adjacency[v];
+    adjacent.reserve(
+      std::size_t(std::count_if(local.begin(), local.end(), [](int u) { return u >= 0; }) - 1));
+    for (std::uint8_t cell : NeighborCells::NeighborOrder)
+    {
+      if (local[cell] >= 0)
+      {
+        adjacent.push_back(local[cell]);
+      }
+    }
+  }
 }
 
 int DIGCurveBuilder::Drawing::LocalOf(std::int64_t position) const

@@ -3,11 +3,15 @@
 
 #include "digDIGCurves.h"
 #include "digDisjointSets.h"
+#include "digNeighborCells.h"
 #include "digVoxelTopology.h"
 
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
+
 #include <algorithm>
-#include <map>
 #include <sstream>
+#include <tuple>
 
 namespace dig
 {
@@ -164,64 +168,130 @@ void DIGExtractor::FindEvents(Context& context) const
   distances.erase(std::unique(distances.begin(), distances.end()), distances.end());
 }
 
-bool DIGExtractor::ExtractDIGs(Context& context) const
+namespace
 {
-  DIGExtractResult& result = context.Result;
-  const std::size_t n = context.Voxels.Size();
-  std::vector<std::vector<std::int64_t>> members(result.Graph.Nodes.size());
-  for (std::size_t v = 0; v < n; ++v)
+/// The voxels of each DIG node (odd layer), grouped by node in key order: those of the d-th
+/// DIG are Voxels[Start[d] .. Start[d + 1]).
+struct DIGMembers
+{
+  std::vector<std::size_t> Start;
+  std::vector<std::int64_t> Voxels;
+
+  DIGMembers(const LevelGraph& graph, const std::vector<int>& digOfNode)
   {
-    if (context.Layer[v] % 2 == 1)
+    std::size_t digs = 0;
+    for (int d : digOfNode)
     {
-      members[std::size_t(result.Graph.NodeOfVoxel[v])].push_back(std::int64_t(v));
+      digs += d >= 0 ? 1 : 0;
+    }
+    this->Start.assign(digs + 1, 0);
+    for (int node : graph.NodeOfVoxel)
+    {
+      const int d = digOfNode[std::size_t(node)];
+      this->Start[std::size_t(d) + 1] += d >= 0 ? 1 : 0;
+    }
+    for (std::size_t d = 1; d < this->Start.size(); ++d)
+    {
+      this->Start[d] += this->Start[d - 1];
+    }
+    this->Voxels.resize(this->Start.back());
+    std::vector<std::size_t> fill(this->Start.begin(), this->Start.end() - 1);
+    for (std::size_t v = 0; v < graph.NodeOfVoxel.size(); ++v)
+    {
+      const int d = digOfNode[std::size_t(graph.NodeOfVoxel[v])];
+      if (d >= 0)
+      {
+        this->Voxels[fill[std::size_t(d)]++] = std::int64_t(v);
+      }
     }
   }
+  std::size_t Size(std::size_t d) const { return this->Start[d + 1] - this->Start[d]; }
+};
+
+/// The DIG of a level-graph node from its voxels (key order). `marks`, one per voxel, is zero
+/// and left so.
+void DrawDIG(const VoxelIndex& index, const DIGCurveBuilder& builder, const LevelGraphNode& piece,
+  const std::int64_t* first, const std::int64_t* last, std::vector<std::uint8_t>& marks,
+  DIGCurve& dig)
+{
+  dig.Distance = piece.Distance;
+  dig.LevelSetVoxels = std::size_t(last - first);
+  DIGPaths paths = builder.Build(std::vector<std::int64_t>(first, last), piece.EulerCharacteristic);
+  dig.Walks = std::move(paths.Walks);
+  dig.WalksClosed = std::move(paths.WalkClosed);
+  dig.SteinerReplacements = paths.SteinerReplacements;
+  dig.Replacements = std::move(paths.Replacements);
+  dig.SimplePixels = paths.SimplePixels;
+  dig.Simple = std::move(paths.Simple);
+  for (const auto& walk : dig.Walks)
+  {
+    dig.Voxels.insert(dig.Voxels.end(), walk.begin(), walk.end());
+  }
+  std::sort(dig.Voxels.begin(), dig.Voxels.end());
+  dig.Voxels.erase(std::unique(dig.Voxels.begin(), dig.Voxels.end()), dig.Voxels.end());
+  // B1 = B0 + B2 - chi with B0 = 1 (a DIG is connected) and B2 = 0 (a curve encloses no
+  // cavity): the DIG holds a loop when chi <= 0.
+  for (std::int64_t v : dig.Voxels)
+  {
+    marks[std::size_t(v)] = 1;
+  }
+  dig.Closed = VoxelTopology::EulerCharacteristicOfSubset(index, marks, dig.Voxels) <= 0;
+  for (std::int64_t v : dig.Voxels)
+  {
+    marks[std::size_t(v)] = 0;
+  }
+  dig.ZeroMinimal = dig.SimplePixels == 0;
+}
+} // namespace
+
+bool DIGExtractor::ExtractDIGs(Context& context) const
+{
+  // The DIGs are independent: drawn in parallel, each into its own slot, in batches of about
+  // a twentieth of the DIG voxels so that an abort is seen (on this thread) between batches.
+  DIGExtractResult& result = context.Result;
+  const LevelGraph& graph = result.Graph;
+  for (std::size_t node = 0; node < graph.Nodes.size(); ++node)
+  {
+    if (graph.Nodes[node].Layer % 2 == 1)
+    {
+      result.DIGOfNode[node] = int(result.DIGs.size());
+      result.DIGs.emplace_back();
+      result.DIGs.back().Node = int(node);
+      result.DIGs.back().Level = result.NodeLevel[node];
+    }
+  }
+  const DIGMembers members(graph, result.DIGOfNode);
   const DIGCurveBuilder builder(
     context.Index, context.Voxels.Keys, context.Voxels.Labels, context.Voxels.Axes);
-  std::vector<std::uint8_t> inDIG(n, 0);
-  for (std::size_t node = 0; node < result.Graph.Nodes.size(); ++node)
+  // Per thread: the DIG voxels of the one being drawn (adjacent levels' DIGs touch).
+  const std::size_t n = context.Voxels.Size();
+  vtkSMPThreadLocal<std::vector<std::uint8_t>> marks;
+  const std::size_t batch = std::max<std::size_t>(members.Voxels.size() / 20, 1);
+  for (std::size_t first = 0; first < result.DIGs.size();)
   {
-    const LevelGraphNode& piece = result.Graph.Nodes[node];
-    if (piece.Layer % 2 == 0)
-    {
-      continue;
-    }
     if (context.Hooks.Aborted())
     {
       return false;
     }
-    DIGCurve dig;
-    dig.Level = result.NodeLevel[node];
-    dig.Distance = piece.Distance;
-    dig.Node = int(node);
-    dig.LevelSetVoxels = members[node].size();
-    DIGPaths paths = builder.Build(members[node], piece.EulerCharacteristic);
-    dig.Walks = std::move(paths.Walks);
-    dig.WalksClosed = std::move(paths.WalkClosed);
-    dig.SteinerReplacements = paths.SteinerReplacements;
-    dig.Replacements = std::move(paths.Replacements);
-    dig.SimplePixels = paths.SimplePixels;
-    dig.Simple = std::move(paths.Simple);
-    for (const auto& walk : dig.Walks)
+    context.Hooks.Progress(
+      0.3 + 0.3 * double(members.Start[first]) / double(members.Voxels.size()));
+    std::size_t last = first, voxels = 0;
+    while (last < result.DIGs.size() && (last == first || voxels < batch))
     {
-      dig.Voxels.insert(dig.Voxels.end(), walk.begin(), walk.end());
+      voxels += members.Size(last++);
     }
-    std::sort(dig.Voxels.begin(), dig.Voxels.end());
-    dig.Voxels.erase(std::unique(dig.Voxels.begin(), dig.Voxels.end()), dig.Voxels.end());
-    // B1 = B0 + B2 - chi with B0 = 1 (a DIG is connected) and B2 = 0 (a curve encloses no
-    // cavity): the DIG holds a loop when chi <= 0.
-    for (std::int64_t v : dig.Voxels)
-    {
-      inDIG[std::size_t(v)] = 1;
-    }
-    dig.Closed = VoxelTopology::EulerCharacteristicOfSubset(context.Index, inDIG, dig.Voxels) <= 0;
-    for (std::int64_t v : dig.Voxels)
-    {
-      inDIG[std::size_t(v)] = 0;
-    }
-    dig.ZeroMinimal = dig.SimplePixels == 0;
-    result.DIGOfNode[node] = int(result.DIGs.size());
-    result.DIGs.push_back(std::move(dig));
+    vtkSMPTools::For(vtkIdType(first), vtkIdType(last), 1, [&](vtkIdType begin, vtkIdType end) {
+      std::vector<std::uint8_t>& mark = marks.Local();
+      mark.resize(n, 0);
+      for (vtkIdType d = begin; d < end; ++d)
+      {
+        DIGCurve& dig = result.DIGs[std::size_t(d)];
+        DrawDIG(context.Index, builder, graph.Nodes[std::size_t(dig.Node)],
+          members.Voxels.data() + members.Start[std::size_t(d)],
+          members.Voxels.data() + members.Start[std::size_t(d) + 1], mark, dig);
+      }
+    });
+    first = last;
   }
   return true;
 }
@@ -257,12 +327,80 @@ struct DistanceBuckets
   std::size_t End(int distance) const { return this->Start[std::size_t(distance) + 1]; }
 };
 
-/// Number of distinct values of `list`, which it leaves sorted and unique.
-long long CountDistinct(std::vector<int>& list)
+/// A component of one level's slab that holds DIGs of the level which the next level does not
+/// hold together: `Handles` handles, counted on `DIGs` (ascending).
+struct HandleGroup
 {
-  std::sort(list.begin(), list.end());
-  list.erase(std::unique(list.begin(), list.end()), list.end());
-  return (long long)list.size();
+  long long Handles = 0;
+  std::vector<int> DIGs;
+};
+
+/// The slab components' DIG holdings: per voxel of the level (side 0) and of the next level
+/// (side 1), its component's root, its side and its DIG; grouped by root, ascending.
+struct SlabHolding
+{
+  std::uint32_t Root;
+  std::uint32_t Side;
+  int DIG;
+  bool operator<(const SlabHolding& other) const
+  {
+    return std::tie(this->Root, this->Side, this->DIG) <
+      std::tie(other.Root, other.Side, other.DIG);
+  }
+  bool operator==(const SlabHolding& other) const
+  {
+    return this->Root == other.Root && this->Side == other.Side && this->DIG == other.DIG;
+  }
+};
+
+/// A union-find for the slabs of one thread (sized on first use).
+struct SlabSets
+{
+  DisjointSets Sets{ 0 };
+};
+
+/// The handle groups of the level at distance `low`, whose slab `slab` unites; `next` is the
+/// next level's distance when the slab holds it, else -1.
+std::vector<HandleGroup> FindHandleGroups(const DistanceBuckets& buckets,
+  const std::vector<int>& digOf, int low, int next, DisjointSets& slab)
+{
+  std::vector<SlabHolding> holdings;
+  for (int d : { low, next })
+  {
+    for (std::size_t b = d < 0 ? 0 : buckets.Begin(d); d >= 0 && b < buckets.End(d); ++b)
+    {
+      const std::uint32_t v = buckets.Voxels[b];
+      holdings.push_back({ slab.Find(v), d == low ? 0u : 1u, digOf[v] });
+    }
+  }
+  std::sort(holdings.begin(), holdings.end());
+  holdings.erase(std::unique(holdings.begin(), holdings.end()), holdings.end());
+  std::vector<HandleGroup> groups;
+  for (std::size_t first = 0, last = 0; first < holdings.size(); first = last)
+  {
+    // One slab component: its distinct DIGs of the level, then of the next level.
+    HandleGroup group;
+    long long after = 0;
+    for (last = first; last < holdings.size() && holdings[last].Root == holdings[first].Root;
+         ++last)
+    {
+      if (holdings[last].Side == 0)
+      {
+        group.DIGs.push_back(holdings[last].DIG);
+      }
+      else
+      {
+        ++after;
+      }
+    }
+    const long long here = (long long)group.DIGs.size();
+    group.Handles = std::max(0LL, (here - 1) - std::max(0LL, after - 1));
+    if (group.Handles > 0)
+    {
+      groups.push_back(std::move(group));
+    }
+  }
+  return groups;
 }
 } // namespace
 
@@ -274,13 +412,18 @@ void DIGExtractor::UniteSlab(const Context& context, const std::uint32_t* first,
   {
     slab.Isolate(*b);
   }
+  // The 13 earlier neighbors are cells 0 .. 12 of the block: its first five rows.
+  const NeighborCells neighbors(context.Index);
+  const std::vector<std::int64_t>& linear = *context.Linear;
+  BlockPositions block;
   for (const std::uint32_t* b = first; b != last; ++b)
   {
     const std::uint32_t v = *b;
-    for (std::int64_t offset : context.Hood.Linear)
+    neighbors.Read(linear[v], block, 5);
+    for (std::size_t cell = 0; cell < 13; ++cell)
     {
-      const std::int64_t u = context.Neighbor(v, offset);
-      if (u >= 0 && u < std::int64_t(v) && context.Distances[std::size_t(u)] >= low &&
+      const std::int64_t u = block[cell];
+      if (u >= 0 && context.Distances[std::size_t(u)] >= low &&
         context.Distances[std::size_t(u)] <= high)
       {
         slab.Unite(std::uint32_t(u), v);
@@ -292,58 +435,54 @@ void DIGExtractor::UniteSlab(const Context& context, const std::uint32_t* first,
 void DIGExtractor::ApplyPaperHandleRule(Context& context) const
 {
   // Pairs of DIGs of level L joined within L .. L + 2 tau, counted at the farthest level where
-  // the pair is still two DIGs.
+  // the pair is still two DIGs. The levels' slabs are independent: one union-find per thread,
+  // each level's groups in its own slot, numbered afterwards in level order.
   DIGExtractResult& result = context.Result;
   const std::size_t n = context.Voxels.Size();
   const int K = int(context.Levels.size());
   const int tau = std::max(1, this->Tau);
   std::vector<int> digOf(n, -1);
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    if (context.Layer[v] % 2 == 1)
+  vtkSMPTools::For(0, vtkIdType(n), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType v = first; v < last; ++v)
     {
-      digOf[v] = result.DIGOfNode[std::size_t(result.Graph.NodeOfVoxel[v])];
+      if (context.Layer[std::size_t(v)] % 2 == 1)
+      {
+        digOf[std::size_t(v)] =
+          result.DIGOfNode[std::size_t(result.Graph.NodeOfVoxel[std::size_t(v)])];
+      }
     }
-  }
+  });
   const DistanceBuckets buckets(context.Distances, context.LargestDistance);
-  DisjointSets slab(n);
+  std::vector<std::vector<HandleGroup>> groups(static_cast<std::size_t>(K));
+  vtkSMPThreadLocal<SlabSets> slabs;
+  vtkSMPTools::For(0, K, 1, [&](vtkIdType begin, vtkIdType end) {
+    DisjointSets& slab = slabs.Local().Sets;
+    if (slab.Size() != n)
+    {
+      slab.Reset(n);
+    }
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const int low = context.Levels[std::size_t(i)].second;
+      const int high = std::min(context.LargestDistance, low + 2 * tau);
+      const int next = i + 1 < K ? context.Levels[std::size_t(i + 1)].second : -1;
+      UniteSlab(context, buckets.Voxels.data() + buckets.Begin(low),
+        buckets.Voxels.data() + buckets.End(high), low, high, slab);
+      groups[std::size_t(i)] =
+        FindHandleGroups(buckets, digOf, low, next <= high ? next : -1, slab);
+    }
+  });
   for (int i = 0; i < K; ++i)
   {
-    const int low = context.Levels[std::size_t(i)].second;
-    const int high = std::min(context.LargestDistance, low + 2 * tau);
-    const int next = i + 1 < K ? context.Levels[std::size_t(i + 1)].second : -1;
-    UniteSlab(context, buckets.Voxels.data() + buckets.Begin(low),
-      buckets.Voxels.data() + buckets.End(high), low, high, slab);
-    // Per slab component: the DIGs of level L and of the next level it holds.
-    std::map<std::uint32_t, std::pair<std::vector<int>, std::vector<int>>> holds;
-    for (int d : { low, next })
+    for (const HandleGroup& group : groups[std::size_t(i)])
     {
-      if (d < 0 || d > high)
+      const int pair = int(result.HandlePairDistances.size());
+      result.HandlePairDistances.push_back(context.Levels[std::size_t(i)].second);
+      for (int d : group.DIGs)
       {
-        continue;
+        result.DIGs[std::size_t(d)].HandlePair = pair;
       }
-      for (std::size_t b = buckets.Begin(d); b < buckets.End(d); ++b)
-      {
-        const std::uint32_t v = buckets.Voxels[b];
-        auto& entry = holds[slab.Find(v)];
-        (d == low ? entry.first : entry.second).push_back(digOf[v]);
-      }
-    }
-    for (auto& entry : holds)
-    {
-      const long long here = CountDistinct(entry.second.first);
-      const long long after = CountDistinct(entry.second.second);
-      const long long handles = std::max(0LL, (here - 1) - std::max(0LL, after - 1));
-      if (handles > 0)
-      {
-        const int pair = int(result.HandlePairDistances.size());
-        result.HandlePairDistances.push_back(low);
-        for (int d : entry.second.first)
-        {
-          result.DIGs[std::size_t(d)].HandlePair = pair;
-        }
-        result.PaperHandles += handles;
-      }
+      result.PaperHandles += group.Handles;
     }
   }
 }

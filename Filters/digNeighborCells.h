@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file digNeighborCells.h
+ * @brief The list positions of a voxel's 26 neighbors in 9 look-ups instead of 26.
+ *
+ * The 3 x 3 x 3 block around a voxel is read as 9 rows along x, row r = 3 (dz + 1) + (dy + 1)
+ * from the cell (x - 1, y + dy, z + dz): one VoxelIndex::Window3 per row says which of its
+ * three cells are present, and the present cells of a row take consecutive list positions from
+ * one VoxelIndex::Rank on (none for an empty row). Cell c = 9 (dz + 1) + 3 (dy + 1) + (dx + 1)
+ * of the block is cell c % 3 of row c / 3; cells 0 .. 12 are the ones before the voxel in list
+ * order, 13 is the voxel itself.
+ *
+ * Callers that depend on the order in which neighbors are met (a breadth-first search's
+ * parents) walk the cells in NeighborOrder, the order of VoxelIndex::NeighborOffsets(26).
+ * Hot loops should live in functions built with DIG_POPCOUNT_CLONES (digVoxelSet.h): Rank
+ * counts bits.
+ */
+#ifndef digNeighborCells_h
+#define digNeighborCells_h
+
+#include "digVoxelSet.h"
+
+#include <array>
+#include <cstdint>
+
+namespace dig
+{
+
+/// The list positions of the 27 cells of a voxel's block (-1 where absent).
+using BlockPositions = std::array<std::int64_t, 27>;
+
+class NeighborCells
+{
+public:
+  explicit NeighborCells(const VoxelIndex& index)
+    : Index(index)
+  {
+    for (int r = 0; r < 9; ++r)
+    {
+      this->RowStart[std::size_t(r)] =
+        (std::int64_t(r / 3 - 1) * index.Dimensions[1] + (r % 3 - 1)) * index.Dimensions[0] - 1;
+    }
+  }
+
+  /// The cells of rows 0 .. rows - 1 of the block around the voxel at linear position `linear`
+  /// (rows 5: cells 0 .. 14, which hold the 13 earlier neighbors); the other cells are not set.
+  void Read(std::int64_t linear, BlockPositions& cells, int rows = 9) const
+  {
+    for (int r = 0; r < rows; ++r)
+    {
+      const std::int64_t at = linear + this->RowStart[std::size_t(r)];
+      const unsigned window = this->Index.Window3(at);
+      std::int64_t* row = cells.data() + 3 * r;
+      if (window == 0)
+      {
+        row[0] = row[1] = row[2] = -1;
+        continue;
+      }
+      const std::int64_t first = this->Index.Rank(at);
+      const std::int64_t second = first + (window & 1u);
+      row[0] = (window & 1u) ? first : -1;
+      row[1] = (window & 2u) ? second : -1;
+      row[2] = (window & 4u) ? second + ((window >> 1) & 1u) : -1;
+    }
+  }
+
+  /// The 26 neighbor cells in VoxelIndex::NeighborOffsets(26) order: faces, edges, corners,
+  /// each in z, y, x order.
+  static constexpr std::array<std::uint8_t, 26> NeighborOrder = { { 4, 10, 12, 14, 16, 22, 1, 3, 5,
+    7, 9, 11, 15, 17, 19, 21, 23, 25, 0, 2, 6, 8, 18, 20, 24, 26 } };
+
+private:
+  const VoxelIndex& Index;
+  std::array<std::int64_t, 9> RowStart{};
+};
+
+} // namespace dig
+
+#endif
