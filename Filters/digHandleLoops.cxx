@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digHandleLoops.h"
 
+#include "digDisjointSets.h"
 #include "digGeodesicBFS.h"
+#include "digNeighborCells.h"
 #include "digVoxelTopology.h"
+
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <deque>
@@ -71,45 +76,115 @@ SpanningForest MakeSpanningForest(const LevelGraph& graph)
   return forest;
 }
 
+/// The part of a level graph a cycle is drawn in: the nodes and edges of the tree path that a
+/// closing edge's cycle follows, and which steps between two of its nodes may be taken.
+class Corridor
+{
+public:
+  /// The tree path between the ends of edge `closing`; Valid() is false when they lie in
+  /// different trees (which cannot happen for an edge of the graph).
+  Corridor(const LevelGraph& graph, const SpanningForest& forest, int closing)
+    : Graph(graph)
+  {
+    const LevelGraphEdge& e = graph.Edges[std::size_t(closing)];
+    int a = e.Lower, b = e.Upper;
+    this->Nodes = { a, b };
+    auto parent = [&](int node) {
+      const LevelGraphEdge& up = graph.Edges[std::size_t(forest.ParentEdge[std::size_t(node)])];
+      return up.Lower == node ? up.Upper : up.Lower;
+    };
+    while (a != b)
+    {
+      int& deeper = forest.Depth[std::size_t(a)] >= forest.Depth[std::size_t(b)] ? a : b;
+      if (forest.ParentEdge[std::size_t(deeper)] < 0)
+      {
+        this->Nodes.clear();
+        return;
+      }
+      this->Edges.push_back(forest.ParentEdge[std::size_t(deeper)]);
+      deeper = parent(deeper);
+      this->Nodes.push_back(deeper);
+    }
+    std::sort(this->Nodes.begin(), this->Nodes.end());
+    this->Nodes.erase(std::unique(this->Nodes.begin(), this->Nodes.end()), this->Nodes.end());
+    std::sort(this->Edges.begin(), this->Edges.end());
+    // Per node pair of the path: may every contact between them be crossed? On an exact graph
+    // the contact two voxels of the pair touch through is one of the pair's edges, so that only
+    // a pair with edges off the path (a double edge) needs EdgeBetween.
+    for (int edge : this->Edges)
+    {
+      const LevelGraphEdge& step = graph.Edges[std::size_t(edge)];
+      const auto between = std::equal_range(graph.Edges.begin(), graph.Edges.end(), step,
+        [](const LevelGraphEdge& x, const LevelGraphEdge& y) {
+          return x.Lower != y.Lower ? x.Lower < y.Lower : x.Upper < y.Upper;
+        });
+      bool every = true;
+      for (auto it = between.first; it != between.second; ++it)
+      {
+        every = every && this->OnPath(int(it - graph.Edges.begin()));
+      }
+      this->Pairs.push_back({ PairOf(step.Lower, step.Upper), every });
+    }
+    std::sort(this->Pairs.begin(), this->Pairs.end());
+  }
+
+  bool Valid() const { return !this->Nodes.empty(); }
+
+  /// May the walk step from voxel x (of node nodeX) to voxel w of another node nodeW: is nodeW
+  /// on the path, and the contact x and w touch through one of the path's edges?
+  bool MayCross(const VoxelIndex& index, const std::vector<VoxelKey>& keys, std::int64_t x,
+    std::int64_t w, int nodeX, int nodeW) const
+  {
+    if (!this->Graph.Exact)
+    {
+      return std::binary_search(this->Nodes.begin(), this->Nodes.end(), nodeW) &&
+        this->OnPath(this->Graph.EdgeBetween(index, keys, x, w));
+    }
+    const std::uint64_t pair = PairOf(nodeX, nodeW);
+    const auto it = std::lower_bound(
+      this->Pairs.begin(), this->Pairs.end(), std::pair<std::uint64_t, bool>{ pair, false });
+    if (it == this->Pairs.end() || it->first != pair)
+    {
+      return false; // no edge of the path joins the two nodes
+    }
+    return it->second || this->OnPath(this->Graph.EdgeBetween(index, keys, x, w));
+  }
+
+private:
+  static std::uint64_t PairOf(int a, int b)
+  {
+    return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
+  }
+  bool OnPath(int edge) const
+  {
+    return std::binary_search(this->Edges.begin(), this->Edges.end(), edge);
+  }
+
+  const LevelGraph& Graph;
+  std::vector<int> Nodes; ///< sorted
+  std::vector<int> Edges; ///< the tree path's, sorted
+  std::vector<std::pair<std::uint64_t, bool>> Pairs;
+};
+
 /// Draws the cycle that edge `closing` makes with the tree (see the header); empty if the
 /// tree path cannot be walked (it always can on a graph built from these voxels).
+DIG_POPCOUNT_CLONES
 std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
   const LevelGraph& graph, const SpanningForest& forest, int closing,
   std::vector<std::int32_t>& previous)
 {
   const LevelGraphEdge& e = graph.Edges[std::size_t(closing)];
-  // The tree path between the two ends: nodes and edges.
-  std::vector<int> nodes, edges;
-  int a = e.Lower, b = e.Upper;
-  nodes.push_back(a);
-  nodes.push_back(b);
-  auto parent = [&](int node) {
-    const LevelGraphEdge& up = graph.Edges[std::size_t(forest.ParentEdge[std::size_t(node)])];
-    return up.Lower == node ? up.Upper : up.Lower;
-  };
-  while (a != b)
+  const Corridor corridor(graph, forest, closing);
+  if (!corridor.Valid())
   {
-    int& deeper = forest.Depth[std::size_t(a)] >= forest.Depth[std::size_t(b)] ? a : b;
-    if (forest.ParentEdge[std::size_t(deeper)] < 0)
-    {
-      return {}; // different trees: cannot happen for an edge of the graph
-    }
-    edges.push_back(forest.ParentEdge[std::size_t(deeper)]);
-    deeper = parent(deeper);
-    nodes.push_back(deeper);
+    return {};
   }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  std::sort(edges.begin(), edges.end());
-  auto inCorridor = [&nodes](
-                      int node) { return std::binary_search(nodes.begin(), nodes.end(), node); };
-  auto allowed = [&edges](
-                   int edge) { return std::binary_search(edges.begin(), edges.end(), edge); };
-
-  // Breadth first from the upper voxel to the lower one; `previous` (per list position, -1
-  // when unvisited) is reset on the visited voxels before returning.
-  const auto offsets = index.NeighborOffsets(26);
+  // Breadth first from the upper voxel to the lower one, meeting neighbors in NeighborOffsets
+  // order; `previous` (per list position, -1 when unvisited) is reset on the visited voxels
+  // before returning. Every visited voxel's node is on the path, as the first one's is.
+  const NeighborCells neighbors(index);
   const std::vector<std::int64_t>& linear = index.GetLinearPositions();
+  BlockPositions block;
   std::vector<std::int64_t> visited{ e.UpperVoxel };
   previous[std::size_t(e.UpperVoxel)] = std::int32_t(e.UpperVoxel);
   bool found = e.UpperVoxel == e.LowerVoxel;
@@ -117,19 +192,16 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
   {
     const std::int64_t x = visited[head];
     const int nodeX = graph.NodeOfVoxel[std::size_t(x)];
-    for (std::int64_t offset : offsets)
+    neighbors.Read(linear[std::size_t(x)], block);
+    for (std::uint8_t cell : NeighborCells::NeighborOrder)
     {
-      const std::int64_t w = index.FindLinear(linear[std::size_t(x)] + offset);
+      const std::int64_t w = block[cell];
       if (w < 0 || previous[std::size_t(w)] >= 0)
       {
         continue;
       }
       const int nodeW = graph.NodeOfVoxel[std::size_t(w)];
-      if (nodeW != nodeX && (!inCorridor(nodeW) || !allowed(graph.EdgeBetween(index, keys, x, w))))
-      {
-        continue;
-      }
-      if (nodeW == nodeX && !inCorridor(nodeW))
+      if (nodeW != nodeX && !corridor.MayCross(index, keys, x, w, nodeX, nodeW))
       {
         continue;
       }
@@ -190,25 +262,89 @@ void HandleLoopFinder::MarkTube(const VoxelIndex& index, const std::vector<std::
   }
 }
 
+namespace
+{
+/// The list position of the first voxel of the z plane after voxel p's.
+std::size_t NextPlane(const std::vector<VoxelKey>& keys, std::size_t p)
+{
+  const VoxelKey plane = keys[p] >> (2 * CoordinateBits);
+  return std::size_t(std::lower_bound(keys.begin() + std::ptrdiff_t(p), keys.end(),
+                       (plane + 1) << (2 * CoordinateBits)) -
+    keys.begin());
+}
+
+/// Unites each voxel of [first, last) left (not `removed`) with its earlier 26-neighbors left
+/// at list positions >= lowest; returns the number of unions that joined two sets.
+DIG_POPCOUNT_CLONES
+std::size_t UniteWithEarlierNeighbors(const VoxelIndex& index,
+  const std::vector<std::uint8_t>& removed, std::size_t first, std::size_t last, std::size_t lowest,
+  DisjointSets& sets)
+{
+  const NeighborCells neighbors(index);
+  const std::vector<std::int64_t>& linear = index.GetLinearPositions();
+  BlockPositions block;
+  std::size_t unions = 0;
+  for (std::size_t v = first; v < last; ++v)
+  {
+    if (removed[v])
+    {
+      continue;
+    }
+    neighbors.Read(linear[v], block, 5);
+    for (std::size_t cell = 0; cell < 13; ++cell)
+    {
+      const std::int64_t u = block[cell];
+      if (u >= std::int64_t(lowest) && !removed[std::size_t(u)] &&
+        sets.Unite(std::uint32_t(u), std::uint32_t(v)))
+      {
+        ++unions;
+      }
+    }
+  }
+  return unions;
+}
+} // namespace
+
 long long HandleLoopFinder::CountComponentsLeft(const VoxelIndex& index,
   const std::vector<VoxelKey>& keys, const std::vector<std::uint8_t>& removed)
 {
-  std::vector<VoxelKey> left;
-  left.reserve(keys.size());
-  for (std::size_t v = 0; v < keys.size(); ++v)
+  // Components = voxels left - unions that joined two sets. The list is cut into chunks of
+  // whole z planes, united in parallel within themselves (each chunk's sets stay in its own
+  // part of the union-find); then the first plane of each chunk is joined to the plane below.
+  const std::size_t n = keys.size();
+  const std::size_t threads = std::size_t(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+  std::vector<std::size_t> starts{ 0 };
+  for (std::size_t c = 1; threads > 1 && c < 4 * threads; ++c)
   {
-    if (!removed[v])
+    const std::size_t at = c * n / (4 * threads);
+    const std::size_t start = at < n ? NextPlane(keys, at) : n;
+    if (start > starts.back() && start < n)
     {
-      left.push_back(keys[v]);
+      starts.push_back(start);
     }
   }
-  if (left.size() == keys.size())
+  starts.push_back(n);
+  DisjointSets sets(n);
+  std::vector<std::size_t> unions(starts.size() - 1, 0);
+  vtkSMPTools::For(0, vtkIdType(unions.size()), 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType c = first; c < last; ++c)
+    {
+      unions[std::size_t(c)] = UniteWithEarlierNeighbors(index, removed, starts[std::size_t(c)],
+        starts[std::size_t(c) + 1], starts[std::size_t(c)], sets);
+    }
+  });
+  long long components =
+    (long long)(n - std::size_t(std::count(removed.begin(), removed.end(), 1)));
+  for (std::size_t c = 0; c < unions.size(); ++c)
   {
-    return VoxelTopology::CountComponents(keys, index);
+    components -= (long long)unions[c];
+    if (c > 0)
+    {
+      components -= (long long)UniteWithEarlierNeighbors(
+        index, removed, starts[c], NextPlane(keys, starts[c]), 0, sets);
+    }
   }
-  VoxelIndex leftIndex;
-  leftIndex.Build(left);
-  return VoxelTopology::CountComponents(left, leftIndex);
+  return components;
 }
 
 bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
@@ -221,34 +357,57 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
   {
     return true;
   }
-  std::vector<std::int32_t> previous(n, -1);
   std::vector<std::uint8_t> removed(n, 0);
   const long long components = CountComponentsLeft(index, keys, removed);
-  // Tries every cycle of `source` until there are `genus` loops.
+  // Per thread: DrawCycle's breadth-first parents (-1 between calls).
+  vtkSMPThreadLocal<std::vector<std::int32_t>> previous;
+  const long long threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  // Tries the cycles of `source` in edge order until there are `genus` loops. They are drawn in
+  // parallel, as many at a time as loops are missing (at most one per thread), and accepted in
+  // edge order.
   auto take = [&](const LevelGraph& source, int sourceId) {
     const SpanningForest forest = MakeSpanningForest(source);
-    for (std::size_t e = 0; e < source.Edges.size() && (long long)loops.size() < genus; ++e)
+    std::vector<int> closing;
+    for (std::size_t e = 0; e < source.Edges.size(); ++e)
     {
-      if (forest.InTree[e])
+      if (!forest.InTree[e])
       {
-        continue;
+        closing.push_back(int(e));
       }
+    }
+    for (std::size_t first = 0; first < closing.size() && (long long)loops.size() < genus;)
+    {
       if (hooks.Aborted())
       {
         return false;
       }
-      std::vector<std::int64_t> loop = DrawCycle(index, keys, source, forest, int(e), previous);
-      if (loop.size() < 3)
+      const std::size_t last = std::min(
+        closing.size(), first + std::size_t(std::min(threads, genus - (long long)loops.size())));
+      std::vector<std::vector<std::int64_t>> cycles(last - first);
+      vtkSMPTools::For(vtkIdType(first), vtkIdType(last), 1, [&](vtkIdType begin, vtkIdType end) {
+        std::vector<std::int32_t>& parents = previous.Local();
+        parents.resize(n, -1);
+        for (vtkIdType c = begin; c < end; ++c)
+        {
+          cycles[std::size_t(c) - first] =
+            DrawCycle(index, keys, source, forest, closing[std::size_t(c)], parents);
+        }
+      });
+      for (std::vector<std::int64_t>& loop : cycles)
       {
-        continue;
+        if (loop.size() < 3)
+        {
+          continue;
+        }
+        std::vector<std::uint8_t> trial = removed;
+        MarkTube(index, loop, trial);
+        if (CountComponentsLeft(index, keys, trial) <= components)
+        {
+          removed.swap(trial);
+          loops.push_back({ std::move(loop), sourceId });
+        }
       }
-      std::vector<std::uint8_t> trial = removed;
-      MarkTube(index, loop, trial);
-      if (CountComponentsLeft(index, keys, trial) <= components)
-      {
-        removed.swap(trial);
-        loops.push_back({ std::move(loop), sourceId });
-      }
+      first = last;
     }
     return true;
   };

@@ -17,7 +17,8 @@
  * Acceptance. A candidate is kept when the voxel set without the tubes of the loops kept so far
  * and of the candidate (a tube: a loop's voxels and their 26-neighbors) has no more
  * 26-components than the voxel set: the loops are jointly non-separating, so no two go around
- * the same handle.
+ * the same handle. Candidates are drawn in parallel, as many at a time as loops are missing (one
+ * per thread at most), and accepted in edge order: the loops do not depend on the thread count.
  *
  * Sources, until there are as many loops as the genus: the level graph of the DIGs; for Tau > 1
  * the level graph of the same distances with every distance its own layer (Tau 1); then the

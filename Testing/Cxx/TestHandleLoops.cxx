@@ -17,11 +17,13 @@
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
 #include <vtkPointData.h>
+#include <vtkSMPTools.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <set>
 
 namespace
@@ -282,4 +284,79 @@ TEST(HandleLoops, TheOracleSeesASeparatingLoop)
   std::vector<std::uint8_t> removed(set.Set.Size(), 0);
   dig::HandleLoopFinder::MarkTube(index, positions, removed);
   EXPECT_EQ(dig::HandleLoopFinder::CountComponentsLeft(index, set.Set.Keys, removed), 2);
+}
+
+TEST(HandleLoops, ComponentsLeftAgreeWithVoxelTopologyOnAnyThreadCount)
+{
+  // CountComponentsLeft (a union-find over the whole index, in parallel chunks of z planes)
+  // against VoxelTopology on the voxels left, on 1 and 2 threads: nothing removed, random
+  // voxels removed (a few, a fifth, half), every third z plane removed (many components, and
+  // chunks that meet across a gap), and tubes around random voxels.
+  vtkSMPTools::SetBackend("STDThread");
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> meshes = {
+    { "torus", digtest::MakeImplicitTorus().Mesh }, { "pretzel", digtest::MakePretzel().Mesh },
+    { "mug", digtest::MakeMug() }, { "sphere", digtest::MakeSphere() }
+  };
+  std::mt19937 random(7);
+  int cases = 0;
+  for (const auto& mesh : meshes)
+  {
+    for (int resolution : { 48, 96 })
+    {
+      const dig::VoxelSet set = digtest::ReadVoxels(digtest::Repaired(mesh.second, resolution)).Set;
+      dig::VoxelIndex index;
+      index.Build(set.Keys);
+      const std::size_t n = set.Size();
+      std::vector<std::vector<std::uint8_t>> removals;
+      removals.emplace_back(n, 0);
+      for (double fraction : { 0.02, 0.2, 0.5 })
+      {
+        std::bernoulli_distribution drop(fraction);
+        removals.emplace_back(n, 0);
+        for (auto& flag : removals.back())
+        {
+          flag = drop(random) ? 1 : 0;
+        }
+      }
+      removals.emplace_back(n, 0);
+      for (std::size_t v = 0; v < n; ++v)
+      {
+        removals.back()[v] = dig::UnpackVoxel(set.Keys[v])[2] % 3 == 0 ? 1 : 0;
+      }
+      for (int tubes : { 1, 3, 12 })
+      {
+        std::vector<std::int64_t> centres;
+        for (int t = 0; t < tubes; ++t)
+        {
+          centres.push_back(std::int64_t(random() % n));
+        }
+        removals.emplace_back(n, 0);
+        dig::HandleLoopFinder::MarkTube(index, centres, removals.back());
+      }
+      for (std::size_t r = 0; r < removals.size(); ++r)
+      {
+        std::vector<dig::VoxelKey> left;
+        for (std::size_t v = 0; v < n; ++v)
+        {
+          if (!removals[r][v])
+          {
+            left.push_back(set.Keys[v]);
+          }
+        }
+        dig::VoxelIndex leftIndex;
+        leftIndex.Build(left);
+        const long long expected = dig::VoxelTopology::CountComponents(left, leftIndex);
+        for (int threads : { 1, 2 })
+        {
+          vtkSMPTools::Initialize(threads);
+          EXPECT_EQ(
+            dig::HandleLoopFinder::CountComponentsLeft(index, set.Keys, removals[r]), expected)
+            << mesh.first << " res " << resolution << " removal " << r << " threads " << threads;
+        }
+        ++cases;
+      }
+    }
+  }
+  vtkSMPTools::Initialize(0);
+  std::printf("%d removals, each on 1 and 2 threads\n", cases);
 }
