@@ -353,11 +353,43 @@ struct SlabHolding
   }
 };
 
-/// A union-find for the slabs of one thread (sized on first use).
-struct SlabSets
+/// What one thread needs for its slabs: a union-find (sized on first use) and the slab's voxels
+/// in list order.
+struct SlabScratch
 {
   DisjointSets Sets{ 0 };
+  std::vector<std::uint32_t> Voxels;
+  std::vector<std::uint32_t> Spare;
 };
+
+/// The voxels of distances low .. high in list order (each bucket is; they are merged in pairs),
+/// so that a slab's neighbor look-ups walk the index forward instead of once per distance.
+void SlabInListOrder(const DistanceBuckets& buckets, int low, int high, SlabScratch& scratch)
+{
+  std::vector<std::uint32_t>& merged = scratch.Voxels;
+  merged.assign(buckets.Voxels.begin() + std::ptrdiff_t(buckets.Begin(low)),
+    buckets.Voxels.begin() + std::ptrdiff_t(buckets.End(high)));
+  scratch.Spare.resize(merged.size());
+  std::vector<std::size_t> runs; // run k is merged[runs[k] .. runs[k + 1])
+  for (int d = low; d <= high + 1; ++d)
+  {
+    runs.push_back((d <= high ? buckets.Begin(d) : buckets.End(high)) - buckets.Begin(low));
+  }
+  while (runs.size() > 2)
+  {
+    std::vector<std::size_t> joined{ 0 };
+    for (std::size_t k = 0; k + 1 < runs.size(); k += 2)
+    {
+      const std::size_t end = k + 2 < runs.size() ? runs[k + 2] : runs[k + 1];
+      std::merge(merged.begin() + std::ptrdiff_t(runs[k]),
+        merged.begin() + std::ptrdiff_t(runs[k + 1]), merged.begin() + std::ptrdiff_t(runs[k + 1]),
+        merged.begin() + std::ptrdiff_t(end), scratch.Spare.begin() + std::ptrdiff_t(runs[k]));
+      joined.push_back(end);
+    }
+    merged.swap(scratch.Spare);
+    runs.swap(joined);
+  }
+}
 
 /// The handle groups of the level at distance `low`, whose slab `slab` unites; `next` is the
 /// next level's distance when the slab holds it, else -1.
@@ -454,9 +486,10 @@ void DIGExtractor::ApplyPaperHandleRule(Context& context) const
   });
   const DistanceBuckets buckets(context.Distances, context.LargestDistance);
   std::vector<std::vector<HandleGroup>> groups(static_cast<std::size_t>(K));
-  vtkSMPThreadLocal<SlabSets> slabs;
+  vtkSMPThreadLocal<SlabScratch> scratches;
   vtkSMPTools::For(0, K, 1, [&](vtkIdType begin, vtkIdType end) {
-    DisjointSets& slab = slabs.Local().Sets;
+    SlabScratch& scratch = scratches.Local();
+    DisjointSets& slab = scratch.Sets;
     if (slab.Size() != n)
     {
       slab.Reset(n);
@@ -466,8 +499,9 @@ void DIGExtractor::ApplyPaperHandleRule(Context& context) const
       const int low = context.Levels[std::size_t(i)].second;
       const int high = std::min(context.LargestDistance, low + 2 * tau);
       const int next = i + 1 < K ? context.Levels[std::size_t(i + 1)].second : -1;
-      UniteSlab(context, buckets.Voxels.data() + buckets.Begin(low),
-        buckets.Voxels.data() + buckets.End(high), low, high, slab);
+      SlabInListOrder(buckets, low, high, scratch);
+      UniteSlab(context, scratch.Voxels.data(), scratch.Voxels.data() + scratch.Voxels.size(), low,
+        high, slab);
       groups[std::size_t(i)] =
         FindHandleGroups(buckets, digOf, low, next <= high ? next : -1, slab);
     }

@@ -171,7 +171,7 @@ private:
 DIG_POPCOUNT_CLONES
 std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
   const LevelGraph& graph, const SpanningForest& forest, int closing,
-  std::vector<std::int32_t>& previous)
+  std::vector<std::uint64_t>& visited, std::vector<std::int32_t>& previous)
 {
   const LevelGraphEdge& e = graph.Edges[std::size_t(closing)];
   const Corridor corridor(graph, forest, closing);
@@ -180,23 +180,26 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
     return {};
   }
   // Breadth first from the upper voxel to the lower one, meeting neighbors in NeighborOffsets
-  // order; `previous` (per list position, -1 when unvisited) is reset on the visited voxels
-  // before returning. Every visited voxel's node is on the path, as the first one's is.
+  // order. `visited` (one bit per list position, a spare word) is cleared on the visited voxels
+  // before returning; `previous` is read only where visited. Every visited voxel's node is on
+  // the path, as the first one's is.
   const NeighborCells neighbors(index);
   const std::vector<std::int64_t>& linear = index.GetLinearPositions();
+  auto flag = [&visited](
+                std::int64_t v) { visited[std::size_t(v >> 6)] ^= std::uint64_t(1) << (v & 63); };
   BlockPositions block;
-  std::vector<std::int64_t> visited{ e.UpperVoxel };
-  previous[std::size_t(e.UpperVoxel)] = std::int32_t(e.UpperVoxel);
+  std::vector<std::int64_t> queue{ e.UpperVoxel };
+  flag(e.UpperVoxel);
   bool found = e.UpperVoxel == e.LowerVoxel;
-  for (std::size_t head = 0; head < visited.size() && !found; ++head)
+  for (std::size_t head = 0; head < queue.size() && !found; ++head)
   {
-    const std::int64_t x = visited[head];
+    const std::int64_t x = queue[head];
     const int nodeX = graph.NodeOfVoxel[std::size_t(x)];
-    neighbors.Read(linear[std::size_t(x)], block);
+    neighbors.ReadUnflagged(linear[std::size_t(x)], visited.data(), block);
     for (std::uint8_t cell : NeighborCells::NeighborOrder)
     {
       const std::int64_t w = block[cell];
-      if (w < 0 || previous[std::size_t(w)] >= 0)
+      if (w < 0)
       {
         continue;
       }
@@ -205,8 +208,9 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
       {
         continue;
       }
+      flag(w);
       previous[std::size_t(w)] = std::int32_t(x);
-      visited.push_back(w);
+      queue.push_back(w);
       if (w == e.LowerVoxel)
       {
         found = true;
@@ -227,12 +231,19 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
     }
     std::reverse(loop.begin(), loop.end());
   }
-  for (std::int64_t v : visited)
+  for (std::int64_t v : queue)
   {
-    previous[std::size_t(v)] = -1;
+    flag(v);
   }
   return loop;
 }
+
+/// What DrawCycle needs per voxel.
+struct SearchScratch
+{
+  std::vector<std::uint64_t> Visited;
+  std::vector<std::int32_t> Previous;
+};
 
 /// The level graph with every distance its own layer.
 void BuildTauOneGraph(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
@@ -358,9 +369,13 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
     return true;
   }
   std::vector<std::uint8_t> removed(n, 0);
-  const long long components = CountComponentsLeft(index, keys, removed);
-  // Per thread: DrawCycle's breadth-first parents (-1 between calls).
-  vtkSMPThreadLocal<std::vector<std::int32_t>> previous;
+  // The voxels' 26-components: on an exact level graph of them, its components (two 26-adjacent
+  // voxels of two nodes share a lattice point, so their nodes share an edge).
+  const long long components = graph.Exact && graph.NodeOfVoxel.size() == n
+    ? graph.Components
+    : CountComponentsLeft(index, keys, removed);
+  // Per thread: DrawCycle's visited flags (clear between calls) and breadth-first parents.
+  vtkSMPThreadLocal<SearchScratch> scratch;
   const long long threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   // Tries the cycles of `source` in edge order until there are `genus` loops. They are drawn in
   // parallel, as many at a time as loops are missing (at most one per thread), and accepted in
@@ -385,12 +400,13 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
         closing.size(), first + std::size_t(std::min(threads, genus - (long long)loops.size())));
       std::vector<std::vector<std::int64_t>> cycles(last - first);
       vtkSMPTools::For(vtkIdType(first), vtkIdType(last), 1, [&](vtkIdType begin, vtkIdType end) {
-        std::vector<std::int32_t>& parents = previous.Local();
-        parents.resize(n, -1);
+        SearchScratch& search = scratch.Local();
+        search.Visited.resize(n / 64 + 2, 0);
+        search.Previous.resize(n);
         for (vtkIdType c = begin; c < end; ++c)
         {
-          cycles[std::size_t(c) - first] =
-            DrawCycle(index, keys, source, forest, closing[std::size_t(c)], parents);
+          cycles[std::size_t(c) - first] = DrawCycle(
+            index, keys, source, forest, closing[std::size_t(c)], search.Visited, search.Previous);
         }
       });
       for (std::vector<std::int64_t>& loop : cycles)

@@ -64,6 +64,35 @@ public:
     }
   }
 
+  /// As Read (all rows), with the cells whose list position p is flagged in `flags` (bit p % 64
+  /// of word p / 64, with a spare word after the last one in use) read as absent.
+  void ReadUnflagged(std::int64_t linear, const std::uint64_t* flags, BlockPositions& cells) const
+  {
+    for (int r = 0; r < 9; ++r)
+    {
+      const std::int64_t at = linear + this->RowStart[std::size_t(r)];
+      const unsigned window = this->Index.Window3(at);
+      std::int64_t* row = cells.data() + 3 * r;
+      row[0] = row[1] = row[2] = -1;
+      if (window == 0)
+      {
+        continue;
+      }
+      const std::int64_t first = this->Index.Rank(at);
+      const unsigned flagged = ThreeBitsAt(flags, first);
+      // The j-th present cell of the row has list position first + j.
+      unsigned j = 0;
+      for (unsigned k = 0; k < 3; ++k)
+      {
+        if (window & (1u << k))
+        {
+          row[k] = (flagged & (1u << j)) ? -1 : first + j;
+          ++j;
+        }
+      }
+    }
+  }
+
   /// The 26 neighbor cells in VoxelIndex::NeighborOffsets(26) order: faces, edges, corners,
   /// each in z, y, x order.
   static constexpr std::array<std::uint8_t, 26> NeighborOrder = { { 4, 10, 12, 14, 16, 22, 1, 3, 5,
