@@ -14,9 +14,30 @@ namespace dig
 
 namespace
 {
+/// A component's 26-graph: local ids 0 .. m - 1 (key order), the neighbors of v in
+/// Neighbors[Start[v] .. Start[v + 1]).
+struct LocalGraph
+{
+  struct Range
+  {
+    const int* First;
+    const int* Last;
+    const int* begin() const { return this->First; }
+    const int* end() const { return this->Last; }
+  };
+  std::vector<int> Start{ 0 };
+  std::vector<int> Neighbors;
+
+  std::size_t size() const { return this->Start.size() - 1; }
+  Range operator[](std::size_t v) const
+  {
+    return { this->Neighbors.data() + this->Start[v], this->Neighbors.data() + this->Start[v + 1] };
+  }
+};
+
 /// Breadth-first distances from `start` over the allowed local ids (-1 where not reached).
-std::vector<int> Distances(const std::vector<std::vector<int>>& adjacent,
-  const std::vector<std::uint8_t>& allowed, int start)
+std::vector<int> Distances(
+  const LocalGraph& adjacent, const std::vector<std::uint8_t>& allowed, int start)
 {
   std::vector<int> distance(adjacent.size(), -1);
   std::vector<int> queue{ start };
@@ -47,8 +68,8 @@ struct Cut
 
 /// Grows a ball around `start` until its shell has two 26-components and the rest stays
 /// connected (see the header); false when no radius does.
-bool FindCut(const std::vector<std::vector<int>>& adjacent,
-  const std::vector<std::uint8_t>& allowed, int start, Cut& cut)
+bool FindCut(
+  const LocalGraph& adjacent, const std::vector<std::uint8_t>& allowed, int start, Cut& cut)
 {
   const std::size_t m = adjacent.size();
   const std::vector<int> distance = Distances(adjacent, allowed, start);
@@ -139,8 +160,8 @@ bool Crosses(const Cut& cut, int a, int b)
 
 /// The shortest closed walk over the allowed voxels that crosses the cut an odd number of
 /// times (a simple, chordless cycle; see the header), as local ids; empty when none exists.
-std::vector<int> ShortestOddCycle(const std::vector<std::vector<int>>& adjacent,
-  const std::vector<std::uint8_t>& allowed, const Cut& cut)
+std::vector<int> ShortestOddCycle(
+  const LocalGraph& adjacent, const std::vector<std::uint8_t>& allowed, const Cut& cut)
 {
   const std::size_t m = adjacent.size();
   std::vector<int> best;
@@ -212,7 +233,7 @@ int CrossingParity(const Cut& cut, const std::vector<int>& cycle)
 /// of triangle boundaries of the 26-graph (not null-homologous in its flag complex, whose
 /// homology is the cubes'), by enumeration and mod-2 elimination; empty when there is none or
 /// the enumeration is too large.
-std::vector<int> ShortestCycleBySearch(const std::vector<std::vector<int>>& adjacent)
+std::vector<int> ShortestCycleBySearch(const LocalGraph& adjacent)
 {
   const std::size_t m = adjacent.size();
   auto isAdjacent = [&](int a, int b) {
@@ -333,8 +354,8 @@ std::vector<int> ShortestCycleBySearch(const std::vector<std::vector<int>>& adja
 }
 
 /// A shortest path between two voxels far apart (double sweep), as local ids.
-std::vector<int> LongShortestPath(const std::vector<std::vector<int>>& adjacent,
-  const std::vector<std::uint8_t>& allowed, int start)
+std::vector<int> LongShortestPath(
+  const LocalGraph& adjacent, const std::vector<std::uint8_t>& allowed, int start)
 {
   auto farthest = [](const std::vector<int>& distance) {
     return int(std::max_element(distance.begin(), distance.end()) - distance.begin());
@@ -483,7 +504,7 @@ private:
 
   const DIGCurveBuilder& Builder;
   std::vector<std::int64_t> Global;
-  std::vector<std::vector<int>> Adjacency;
+  LocalGraph Adjacency;
   std::vector<std::uint8_t> Naive;
   std::vector<std::uint8_t> Everything;
   std::vector<std::uint8_t> OnPath;
@@ -518,7 +539,8 @@ void DIGCurveBuilder::Drawing::BuildGraph()
   const std::size_t m = this->Global.size();
   const NeighborCells neighbors(this->Builder.Index);
   const std::vector<std::int64_t>& linear = this->Builder.Index.GetLinearPositions();
-  this->Adjacency.resize(m);
+  this->Adjacency.Start.reserve(m + 1);
+  this->Adjacency.Neighbors.reserve(8 * m);
   std::array<std::size_t, 9> cursor{};
   BlockPositions block;
   std::array<int, 27> local;
@@ -544,16 +566,14 @@ void DIGCurveBuilder::Drawing::BuildGraph()
         local[3 * r + k] = row[k] >= 0 && j < m && this->Global[j] == row[k] ? int(j) : -1;
       }
     }
-    std::vector<int>& adjacent = this->Adjacency[v];
-    adjacent.reserve(
-      std::size_t(std::count_if(local.begin(), local.end(), [](int u) { return u >= 0; }) - 1));
     for (std::uint8_t cell : NeighborCells::NeighborOrder)
     {
       if (local[cell] >= 0)
       {
-        adjacent.push_back(local[cell]);
+        this->Adjacency.Neighbors.push_back(local[cell]);
       }
     }
+    this->Adjacency.Start.push_back(int(this->Adjacency.Neighbors.size()));
   }
 }
 
