@@ -35,15 +35,16 @@
  *    a subset of B can be; SimplePixels counts the voxels where it is not. A DIG is closed
  *    when it goes around a loop: its voxels, as a union of closed cubes, have B1 >= 1, i.e.
  *    chi <= 0. The level graph and the genus are computed before, from the layers: the curves
- *    change neither.
+ *    change neither. The DIGs are independent and drawn in parallel.
  *
  * 5. The paper's handle rule (section 4), as the authors describe it: DIGs of one level are
  *    paired (equidistant from s); DIGs of level L whose voxels are connected within the voxels
  *    of geodesic distance L to L + 2 tau form a handle group, counted (number of DIGs - 1 minus
  *    what the next level still holds apart) at the farthest level where they are still apart.
- *    Each counted group gets a HandlePair id; PaperHandles sums them. It is a heuristic: it
- *    reads one handle where two handles' ends share a slab, and none where a handle is shorter
- *    than 2 tau; the level graph reading (Genus) does not depend on either.
+ *    Each counted group gets a HandlePair id (in level order; the levels' slabs are united in
+ *    parallel); PaperHandles sums them. It is a heuristic: it reads one handle where two
+ *    handles' ends share a slab, and none where a handle is shorter than 2 tau; the level graph
+ *    reading (Genus) does not depend on either.
  *
  * 6. Handle loops (digHandleLoops.h): one closed 26-path per unit of genus, from the level
  *    graph's cycles (and, where a handle hides inside a node, from further seeds' graphs).
