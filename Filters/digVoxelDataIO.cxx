@@ -27,6 +27,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -112,19 +113,27 @@ bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
   {
     return true;
   }
-  bool fits = true;
+  std::atomic<bool> fits(true);
   auto convert = [&](const auto* xyz) {
-    for (vtkIdType i = 0; i < n && fits; ++i)
-    {
-      std::int32_t c[3];
-      for (int a = 0; a < 3; ++a)
+    vtkSMPTools::For(0, n, [&](vtkIdType first, vtkIdType last) {
+      bool allFit = true;
+      for (vtkIdType i = first; i < last; ++i)
       {
-        const double lattice = std::floor(double(xyz[3 * i + a]) * xi + 0.5);
-        fits = fits && CoordinateFits(lattice);
-        c[a] = fits ? std::int32_t(lattice) : 0;
+        std::int32_t c[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          const double lattice = std::floor(double(xyz[3 * i + a]) * xi + 0.5);
+          const bool fit = CoordinateFits(lattice);
+          allFit = allFit && fit;
+          c[a] = fit ? std::int32_t(lattice) : 0;
+        }
+        keys[std::size_t(i)] = PackVoxel(c[0], c[1], c[2]);
       }
-      keys[std::size_t(i)] = PackVoxel(c[0], c[1], c[2]);
-    }
+      if (!allFit)
+      {
+        fits = false;
+      }
+    });
   };
   // The suite writes float points.
   WithCoordinates(list->GetPoints(), convert);
@@ -330,8 +339,23 @@ struct VoxelArrayPointers
 
   void Push(VoxelSet& voxels, VoxelKey key, std::int64_t at) const
   {
-    voxels.PushBack(key, this->Label[at], this->Triangle ? this->Triangle[at] : -1,
-      std::uint8_t(this->Axis && this->Axis[at] >= 0 ? this->Axis[at] : 0));
+    voxels.PushBack(key, this->Label[at], this->TriangleAt(at), this->AxisAt(at));
+  }
+  /// Writes entry `i` of a set already sized.
+  void Set(VoxelSet& voxels, std::size_t i, VoxelKey key, std::int64_t at) const
+  {
+    voxels.Keys[i] = key;
+    voxels.Labels[i] = this->Label[at];
+    voxels.TriangleIds[i] = this->TriangleAt(at);
+    voxels.Axes[i] = this->AxisAt(at);
+  }
+  std::int32_t TriangleAt(std::int64_t at) const
+  {
+    return this->Triangle ? this->Triangle[at] : -1;
+  }
+  std::uint8_t AxisAt(std::int64_t at) const
+  {
+    return std::uint8_t(this->Axis && this->Axis[at] >= 0 ? this->Axis[at] : 0);
   }
 };
 
@@ -357,6 +381,66 @@ bool FindVoxelArrays(
   return true;
 }
 
+/// ReadListVoxels for keys in order (the suite's own lists), in parallel: a point is kept when
+/// it is not empty and no earlier point of the same key was kept.
+void ReadSortedListVoxels(
+  const std::vector<VoxelKey>& keys, const VoxelArrayPointers& arrays, VoxelSet& voxels)
+{
+  const std::int64_t n = std::int64_t(keys.size());
+  auto kept = [&](std::int64_t at) {
+    if (arrays.Label[at] == EmptyLabel)
+    {
+      return false;
+    }
+    for (std::int64_t before = at - 1;
+         before >= 0 && keys[std::size_t(before)] == keys[std::size_t(at)]; --before)
+    {
+      if (arrays.Label[before] != EmptyLabel)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  // Fixed chunks, so that the output positions do not depend on the thread count.
+  const std::int64_t chunk = 1 << 16;
+  const std::int64_t chunks = (n + chunk - 1) / chunk;
+  std::vector<std::size_t> start(std::size_t(chunks) + 1, 0);
+  vtkSMPTools::For(0, chunks, [&](std::int64_t first, std::int64_t last) {
+    for (std::int64_t c = first; c < last; ++c)
+    {
+      std::size_t count = 0;
+      for (std::int64_t at = c * chunk; at < std::min(n, (c + 1) * chunk); ++at)
+      {
+        count += kept(at) ? 1 : 0;
+      }
+      start[std::size_t(c) + 1] = count;
+    }
+  });
+  for (std::size_t c = 1; c < start.size(); ++c)
+  {
+    start[c] += start[c - 1];
+  }
+  const std::size_t size = start.back();
+  voxels.Keys.resize(size);
+  voxels.Labels.resize(size);
+  voxels.TriangleIds.resize(size);
+  voxels.Axes.resize(size);
+  vtkSMPTools::For(0, chunks, [&](std::int64_t first, std::int64_t last) {
+    for (std::int64_t c = first; c < last; ++c)
+    {
+      std::size_t out = start[std::size_t(c)];
+      for (std::int64_t at = c * chunk; at < std::min(n, (c + 1) * chunk); ++at)
+      {
+        if (kept(at))
+        {
+          arrays.Set(voxels, out++, keys[std::size_t(at)], at);
+        }
+      }
+    }
+  });
+}
+
 /// The non-empty points of a voxel list in key order, the first of repeated keys kept.
 bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arrays,
   VoxelSet& voxels, std::string& error)
@@ -367,6 +451,11 @@ bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arra
     error = "a point of the voxel list lies outside the supported lattice range";
     return false;
   }
+  if (std::is_sorted(keys.begin(), keys.end())) // the suite's own lists
+  {
+    ReadSortedListVoxels(keys, arrays, voxels);
+    return true;
+  }
   voxels.Reserve(keys.size());
   auto pushUnlessEmptyOrRepeated = [&](std::int64_t at) {
     const VoxelKey key = keys[std::size_t(at)];
@@ -375,14 +464,6 @@ bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arra
       arrays.Push(voxels, key, at);
     }
   };
-  if (std::is_sorted(keys.begin(), keys.end())) // the suite's own lists
-  {
-    for (std::size_t at = 0; at < keys.size(); ++at)
-    {
-      pushUnlessEmptyOrRepeated(std::int64_t(at));
-    }
-    return true;
-  }
   std::vector<std::int64_t> order(keys.size());
   for (std::size_t i = 0; i < order.size(); ++i)
   {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digVoxelSet.h"
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
 
 namespace dig
@@ -71,6 +73,7 @@ VoxelSet VoxelSet::NaiveVoxels() const
   return result;
 }
 
+DIG_POPCOUNT_CLONES
 void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
 {
   margin = std::max(margin, 1);
@@ -85,41 +88,112 @@ void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
     this->Ranks.assign(1, 0);
     return;
   }
-  std::array<std::int32_t, 3> lo = UnpackVoxel(keys.front());
-  std::array<std::int32_t, 3> hi = lo;
-  for (VoxelKey key : keys)
+  // Every pass runs on fixed chunks of keys or words, so the index is the same for any number
+  // of threads. The keys are sorted, so their linear positions increase.
+  const std::size_t n = keys.size();
+  const std::size_t keyChunk = std::size_t(1) << 16;
+  const std::size_t keyChunks = (n + keyChunk - 1) / keyChunk;
+  std::vector<std::array<std::int32_t, 6>> chunkBounds(keyChunks);
+  vtkSMPTools::For(0, vtkIdType(keyChunks), [&](vtkIdType first, vtkIdType last) {
+    for (std::size_t c = std::size_t(first); c < std::size_t(last); ++c)
+    {
+      auto& b = chunkBounds[c];
+      const auto c0 = UnpackVoxel(keys[c * keyChunk]);
+      b = { c0[0], c0[0], c0[1], c0[1], c0[2], c0[2] };
+      for (std::size_t i = c * keyChunk; i < std::min(n, (c + 1) * keyChunk); ++i)
+      {
+        const auto p = UnpackVoxel(keys[i]);
+        for (int a = 0; a < 3; ++a)
+        {
+          b[2 * a] = std::min(b[2 * a], p[a]);
+          b[2 * a + 1] = std::max(b[2 * a + 1], p[a]);
+        }
+      }
+    }
+  });
+  std::array<std::int32_t, 6> bounds = chunkBounds.front();
+  for (const auto& b : chunkBounds)
   {
-    const auto c = UnpackVoxel(key);
     for (int a = 0; a < 3; ++a)
     {
-      lo[a] = std::min(lo[a], c[a]);
-      hi[a] = std::max(hi[a], c[a]);
+      bounds[2 * a] = std::min(bounds[2 * a], b[2 * a]);
+      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], b[2 * a + 1]);
     }
   }
   for (int a = 0; a < 3; ++a)
   {
-    this->Origin[a] = lo[a] - margin;
-    this->Dimensions[a] = std::int64_t(hi[a]) - lo[a] + 1 + 2 * margin;
+    this->Origin[a] = bounds[2 * a] - margin;
+    this->Dimensions[a] = std::int64_t(bounds[2 * a + 1]) - bounds[2 * a] + 1 + 2 * margin;
   }
   const std::int64_t cells = this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2];
   // One spare word, so that Window3 may read past the last cell.
   const std::size_t words = std::size_t((cells + 63) / 64) + 1;
-  this->Bits.assign(words, 0);
-  this->Ranks.assign(words, 0);
-  this->Positions.resize(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i)
+  this->Bits.resize(words);
+  this->Ranks.resize(words);
+  vtkSMPTools::Fill(this->Bits.begin(), this->Bits.end(), std::uint64_t(0));
+  this->Positions.resize(n);
+  vtkSMPTools::For(0, vtkIdType(n), [&](vtkIdType first, vtkIdType last) {
+    for (std::size_t i = std::size_t(first); i < std::size_t(last); ++i)
+    {
+      const auto c = UnpackVoxel(keys[i]);
+      this->Positions[i] = this->Linear(c[0], c[1], c[2]);
+    }
+  });
+  // A chunk of keys sets the bits of the words its first key does not share with the key
+  // before it, so that no two chunks write one word.
+  vtkSMPTools::For(0, vtkIdType(keyChunks), [&](vtkIdType first, vtkIdType last) {
+    for (std::size_t c = std::size_t(first); c < std::size_t(last); ++c)
+    {
+      auto sharesWordWithPrevious = [this](std::size_t i) {
+        return i > 0 && (this->Positions[i] >> 6) == (this->Positions[i - 1] >> 6);
+      };
+      std::size_t i = c * keyChunk;
+      while (i < n && sharesWordWithPrevious(i))
+      {
+        ++i;
+      }
+      std::size_t end = std::min(n, (c + 1) * keyChunk);
+      while (end < n && sharesWordWithPrevious(end))
+      {
+        ++end;
+      }
+      for (; i < end; ++i)
+      {
+        const std::int64_t linear = this->Positions[i];
+        this->Bits[std::size_t(linear >> 6)] |= std::uint64_t(1) << (linear & 63);
+      }
+    }
+  });
+  // Ranks: an exclusive prefix sum of the words' popcounts, per chunk of words then across.
+  const std::size_t wordChunk = std::size_t(1) << 16;
+  const std::size_t wordChunks = (words + wordChunk - 1) / wordChunk;
+  std::vector<std::uint32_t> chunkStart(wordChunks + 1, 0);
+  vtkSMPTools::For(
+    0, vtkIdType(wordChunks), [&](vtkIdType first, vtkIdType last) DIG_POPCOUNT_CLONES {
+      for (std::size_t c = std::size_t(first); c < std::size_t(last); ++c)
+      {
+        std::uint32_t running = 0;
+        for (std::size_t w = c * wordChunk; w < std::min(words, (c + 1) * wordChunk); ++w)
+        {
+          this->Ranks[w] = running;
+          running += std::uint32_t(__builtin_popcountll(this->Bits[w]));
+        }
+        chunkStart[c + 1] = running;
+      }
+    });
+  for (std::size_t c = 1; c <= wordChunks; ++c)
   {
-    const auto c = UnpackVoxel(keys[i]);
-    const std::int64_t linear = this->Linear(c[0], c[1], c[2]);
-    this->Positions[i] = linear;
-    this->Bits[std::size_t(linear >> 6)] |= std::uint64_t(1) << (linear & 63);
+    chunkStart[c] += chunkStart[c - 1];
   }
-  std::uint32_t running = 0;
-  for (std::size_t w = 0; w < words; ++w)
-  {
-    this->Ranks[w] = running;
-    running += std::uint32_t(__builtin_popcountll(this->Bits[w]));
-  }
+  vtkSMPTools::For(0, vtkIdType(wordChunks), [&](vtkIdType first, vtkIdType last) {
+    for (std::size_t c = std::size_t(first); c < std::size_t(last); ++c)
+    {
+      for (std::size_t w = c * wordChunk; w < std::min(words, (c + 1) * wordChunk); ++w)
+      {
+        this->Ranks[w] += chunkStart[c];
+      }
+    }
+  });
 }
 
 std::vector<std::int64_t> VoxelIndex::NeighborOffsets(int connectivity) const

@@ -19,6 +19,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 
 #include <gtest/gtest.h>
 
@@ -245,6 +246,68 @@ TEST(GeodesicBFS, EqualsBruteForceOnShellsAndLargeSetsWithAReusedResult)
       }
     }
   }
+}
+
+TEST(GeodesicBFS, LevelsExpandedByAllThreadsEqualBruteForceAndOneThread)
+{
+  // Levels of thousands of voxels (the ones GeodesicBFS expands with all threads): a dense
+  // random block and a thick shell seeded at many points, on 1 and 2 threads. The distances must
+  // be the reference's on both, whichever thread settles a voxel.
+  std::vector<RandomSet> sets;
+  sets.push_back(MakeRandomSet({ -30, 2, 5 }, 64, 0.9, 11));
+  sets.push_back(MakeShell({ 4, -3, 8 }, 52.0, 56.0, 0.05, 12));
+  const int threadsBefore = vtkSMPTools::GetEstimatedNumberOfThreads();
+  std::size_t largestLevel = 0;
+  for (std::size_t k = 0; k < sets.size(); ++k)
+  {
+    const RandomSet& set = sets[k];
+    dig::VoxelIndex index;
+    index.Build(set.Keys);
+    std::vector<std::int64_t> seeds;
+    std::vector<Coord> seedCoords;
+    for (std::size_t s = 0; s < 12; ++s)
+    {
+      seeds.push_back(std::int64_t((s * 7919 * set.Keys.size()) / 83 % set.Keys.size()));
+      const auto c = dig::UnpackVoxel(set.Keys[std::size_t(seeds.back())]);
+      seedCoords.push_back({ c[0], c[1], c[2] });
+    }
+    for (int connectivity : { 6, 18, 26 })
+    {
+      const DistanceMap reference = ReferenceBFS(set.Domain, seedCoords, connectivity, -1);
+      std::vector<std::size_t> levelSizes;
+      for (const auto& entry : reference)
+      {
+        levelSizes.resize(std::max(levelSizes.size(), std::size_t(entry.second) + 1), 0);
+        ++levelSizes[std::size_t(entry.second)];
+      }
+      largestLevel =
+        std::max(largestLevel, *std::max_element(levelSizes.begin(), levelSizes.end()));
+      std::vector<std::int32_t> oneThread;
+      for (int threads : { 1, 2 })
+      {
+        vtkSMPTools::Initialize(threads);
+        dig::GeodesicBFS bfs;
+        bfs.Connectivity = connectivity;
+        dig::GeodesicBFSResult result;
+        ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), seeds, result));
+        ExpectResultMatches(set, result, reference,
+          "set " + std::to_string(k) + " connectivity " + std::to_string(connectivity) + ", " +
+            std::to_string(threads) + " threads");
+        if (threads == 1)
+        {
+          oneThread = result.Distances;
+        }
+        else
+        {
+          EXPECT_EQ(result.Distances, oneThread);
+        }
+      }
+    }
+  }
+  vtkSMPTools::Initialize(threadsBefore);
+  // The parallel expansion starts at 4096 voxels per level (digGeodesicBFS.cxx).
+  EXPECT_GE(largestLevel, 4u * 4096u);
+  std::printf("largest level %zu voxels: equal on 1 and 2 threads\n", largestLevel);
 }
 
 TEST(GeodesicBFS, ProgressRisesAndAbortStops)
