@@ -178,6 +178,7 @@ inline long long CountPairs(const Word* row, std::int64_t words)
  * (cubes, faces normal to x or y, edges along z) are counted by InLayer; elements between
  * layers z and z + 1 (faces normal to z, edges along x or y, vertices) by BetweenLayers.
  */
+DIG_POPCOUNT_CLONES
 long long InLayerEuler(const Word* layer, const LayerShape& shape, Word* scratch)
 {
   const std::int64_t w = shape.WordsPerRow;
@@ -205,6 +206,7 @@ long long InLayerEuler(const Word* layer, const LayerShape& shape, Word* scratch
 }
 
 /// `below` or `above` may be null (the empty layers outside the volume).
+DIG_POPCOUNT_CLONES
 long long BetweenLayersEuler(
   const Word* below, const Word* above, const LayerShape& shape, Word* scratch)
 {
@@ -663,7 +665,7 @@ struct SlabOutput
 /// The per-slab work: sampling, interior, surface, thin voxels, Euler terms, runs and the
 /// surface voxels of layers z0 .. z1 - 1.
 template <typename T>
-void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid,
+DIG_POPCOUNT_CLONES void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid,
   const std::array<AxisSampling, 3>& axes, bool linear, const ObjectSelection& selection,
   std::int64_t z0, std::int64_t z1, std::vector<RunLayer>& objectRuns,
   std::vector<RunLayer>& surfaceRuns, SlabOutput& out)

@@ -588,7 +588,7 @@ private:
    * holds two classes (no other tile can have zone voxels); those tiles are created in the
    * mask and every tile's neighbors are cached. False for an empty zone.
    */
-  bool BuildZone()
+  DIG_POPCOUNT_CLONES bool BuildZone()
   {
     TileClassMap dilated;
     for (std::size_t tile = 0; tile < this->TileClasses.size(); ++tile)
@@ -868,7 +868,7 @@ private:
    * joined across tile faces by a union-find. `pinches` receives, from the same state, the
    * voxels that open the corner pinches.
    */
-  std::vector<std::array<std::int32_t, 3>> ComplementFills(
+  DIG_POPCOUNT_CLONES std::vector<std::array<std::int32_t, 3>> ComplementFills(
     std::vector<std::array<std::int32_t, 3>>& pinches)
   {
     const std::size_t tiles = this->ZoneTiles.size();

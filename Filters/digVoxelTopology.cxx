@@ -274,7 +274,7 @@ struct NoComponents
 /// One pass over the list for chi and the 26-components: each voxel's earlier-neighbor mask is
 /// built once and serves both.
 template <typename Components>
-long long ScanNeighborhoods(
+DIG_POPCOUNT_CLONES long long ScanNeighborhoods(
   const std::vector<VoxelKey>& keys, const VoxelIndex& index, Components& components)
 {
   constexpr bool joining = !std::is_same<Components, NoComponents>::value;
@@ -502,6 +502,7 @@ long long VoxelTopology::EulerCharacteristicOfSubset(const VoxelIndex& index,
   return euler;
 }
 
+DIG_POPCOUNT_CLONES
 long long VoxelTopology::CountComponents(const std::vector<VoxelKey>& keys, const VoxelIndex& index,
   std::vector<std::int32_t>* componentIds)
 {
