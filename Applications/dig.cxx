@@ -541,6 +541,9 @@ bool WriteOutputs(std::vector<OutputFile>& files, const std::string& dir, const 
     progress.Span = 1.0 / double(files.size());
     // Inline binary: Debian 12's expat makes VTK 9.2 unable to read appended-mode files back.
     file.Writer->SetDataModeToBinary();
+    // LZ4: several times faster than the default zlib on the large voxel lists, read by every
+    // VTK and ParaView since 8.1.
+    file.Writer->SetCompressorTypeToLZ4();
     file.Writer->SetFileName(file.Temporary.c_str());
     errno = 0;
     const int written = file.Writer->Write();
@@ -879,7 +882,7 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  std::printf(
-    "Wrote %s, %s, %s\n", files[0].Path.c_str(), files[1].Path.c_str(), files[2].Path.c_str());
+  std::printf("Wrote %s, %s, %s, %s\n", files[0].Path.c_str(), files[1].Path.c_str(),
+    files[2].Path.c_str(), files[3].Path.c_str());
   return ReportVerdict(verdict);
 }
