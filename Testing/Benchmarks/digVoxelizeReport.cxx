@@ -325,6 +325,96 @@ std::string ChainTable(const std::vector<CaseResult>& cases, const Options& opti
   return s.str();
 }
 
+/// The chain's analysis against its voxelization, per case and thread count: GeodesicBFS +
+/// DIGExtract no slower than NaiveVoxelize + GracefulRepair, GeodesicBFS at 20 M voxels/s or
+/// more, DIGExtract's time per voxel within 1.3x from one Resolution to its double, and the
+/// whole chain on torus-1M at 2048 (voxel list, the last thread count) under 10 s and 4 GiB.
+std::string AnalysisTargetsText(const std::vector<CaseResult>& cases, const Options& options)
+{
+  std::ostringstream s;
+  for (int o : options.Outputs)
+  {
+    for (int t : options.Threads)
+    {
+      std::ostringstream analysis, bfs, linear;
+      int analysisMet = 0, analysisChecked = 0, bfsMet = 0, bfsChecked = 0, linearMet = 0,
+          linearChecked = 0;
+      for (const auto& c : cases)
+      {
+        const JobResult* d = Find(c.DIG, o, t);
+        if (!d || !d->Ok || d->Voxels <= 0)
+        {
+          continue;
+        }
+        const std::string where = " " + c.Mesh + "@" + std::to_string(c.Resolution);
+        const double analysed = d->Warm(2) + d->Warm(3), voxelized = d->Warm(0) + d->Warm(1);
+        ++analysisChecked;
+        analysisMet += analysed <= voxelized ? 1 : 0;
+        analysis << where << " " << Time(analysed) << " vs " << Time(voxelized)
+                 << (analysed <= voxelized ? "" : " (NOT met)") << ";";
+        const double rate = double(d->Voxels) / d->Warm(2) / 1e6;
+        ++bfsChecked;
+        bfsMet += rate >= 20.0 ? 1 : 0;
+        bfs << where << " " << Time(rate) << (rate >= 20.0 ? "" : " (NOT met)") << ";";
+        for (const auto& twice : cases)
+        {
+          const JobResult* e = Find(twice.DIG, o, t);
+          if (twice.Mesh != c.Mesh || twice.Resolution != 2 * c.Resolution || !e || !e->Ok ||
+            e->Voxels <= 0)
+          {
+            continue;
+          }
+          const double change = (e->Warm(3) / double(e->Voxels)) / (d->Warm(3) / double(d->Voxels));
+          ++linearChecked;
+          linearMet += change < 1.3 && change > 1.0 / 1.3 ? 1 : 0;
+          linear << where << "->" << twice.Resolution << " " << Ratio(change, 1.0)
+                 << (change < 1.3 && change > 1.0 / 1.3 ? "" : " (NOT met)") << ";";
+        }
+      }
+      if (analysisChecked == 0)
+      {
+        continue;
+      }
+      const std::string head = std::string("- ") + OutputName(o) + " output, " + std::to_string(t) +
+        (t == 1 ? " thread" : " threads") + ": ";
+      s << head
+        << "GeodesicBFS + DIGExtract <= NaiveVoxelize + GracefulRepair (warm s): " << analysisMet
+        << " of " << analysisChecked << " cases -" << analysis.str() << "\n";
+      s << head << "GeodesicBFS >= 20 M voxels/s in the chain (M/s): " << bfsMet << " of "
+        << bfsChecked << " cases -" << bfs.str() << "\n";
+      s << head << "DIGExtract time per voxel changes < 1.3x from a Resolution to its double: ";
+      if (linearChecked == 0)
+      {
+        s << "not measured (no Resolution and its double in this run)\n";
+      }
+      else
+      {
+        s << linearMet << " of " << linearChecked << " -" << linear.str() << "\n";
+      }
+    }
+  }
+  const int t2 = options.Threads.back();
+  s << "- voxel list output: whole chain, torus-1M at Resolution 2048, " << t2 << " threads: ";
+  const JobResult* d = nullptr;
+  for (const auto& c : cases)
+  {
+    if (c.Mesh == "torus-1M" && c.Resolution == 2048)
+    {
+      d = Find(c.DIG, vtkNaiveVoxelize::VOXEL_LIST, t2);
+    }
+  }
+  if (!d || !d->Ok)
+  {
+    s << (d ? "failed" : "not in this run") << "\n";
+    return s.str();
+  }
+  const double warm = d->Warm(4), peak = d->MaxPeak(false);
+  s << d->Voxels << " voxels, warm " << Time(warm)
+    << " s (target < 10 s: " << (warm < 10.0 ? "met" : "NOT met") << "); peak " << MiB(peak)
+    << " MiB (target < 4 GiB = 4096 MiB: " << (peak < 4096.0 ? "met" : "NOT met") << ")\n";
+  return s.str();
+}
+
 std::string TargetsText(const std::vector<CaseResult>& cases, const Options& options)
 {
   std::ostringstream s;
@@ -420,6 +510,7 @@ std::string TargetsText(const std::vector<CaseResult>& cases, const Options& opt
       << "); peak " << MiB(peak)
       << " MiB (target < 8 GiB = 8192 MiB: " << (peak < 8192.0 ? "met" : "NOT met") << ")\n";
   }
+  s << AnalysisTargetsText(cases, options);
   return s.str();
 }
 
