@@ -26,11 +26,13 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkDIGExtract);
@@ -197,8 +199,15 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
                   "GeodesicBFS first.");
     return false;
   }
-  // The DIGs live on the reached voxels.
-  for (std::size_t i = 0; i < input.All.Size(); ++i)
+  // The DIGs live on the reached voxels: usually all of them.
+  const bool everyVoxelReached = std::all_of(input.AllDistances.begin(), input.AllDistances.end(),
+    [](std::int32_t distance) { return distance >= 0; });
+  if (everyVoxelReached)
+  {
+    input.Reached = input.All;
+    input.Distances = input.AllDistances;
+  }
+  for (std::size_t i = 0; i < input.All.Size() && !everyVoxelReached; ++i)
   {
     if (input.AllDistances[i] >= 0)
     {
@@ -219,80 +228,125 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
 void vtkDIGExtract::FillDIGs(
   const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output)
 {
-  const double xi = input.ScaleFactor;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> verts, lines;
-  auto level = NamedArray<vtkIntArray>(names::Level);
-  auto distance = NamedArray<vtkIntArray>(names::Distance);
-  auto component = NamedArray<vtkIntArray>(names::ComponentId);
-  auto label = NamedArray<vtkUnsignedCharArray>(names::VoxelLabel);
-  auto simple = NamedArray<vtkUnsignedCharArray>(names::IsSimplePixel);
-  auto replacement = NamedArray<vtkUnsignedCharArray>(names::IsSteinerReplacement);
-  auto cellLevel = NamedArray<vtkIntArray>(names::Level);
-  auto cellComponent = NamedArray<vtkIntArray>(names::ComponentId);
-  auto cellClosed = NamedArray<vtkUnsignedCharArray>(names::IsClosed);
-  auto cellMinimal = NamedArray<vtkUnsignedCharArray>(names::IsZeroMinimal);
-  auto cellSize = NamedArray<vtkIdTypeArray>(names::NumberOfVoxels);
-  auto cellReplacements = NamedArray<vtkIdTypeArray>(names::SteinerReplacements);
-  auto cellSimple = NamedArray<vtkIdTypeArray>(names::SimplePixels);
-  auto cellPair = NamedArray<vtkIntArray>(names::HandlePair);
-  std::vector<vtkIdType> pointOf(input.Reached.Size(), -1);
-  auto addCellValues = [&](const dig::DIGCurve& dig, int id) {
-    cellLevel->InsertNextValue(dig.Level);
-    cellComponent->InsertNextValue(id);
-    cellClosed->InsertNextValue(dig.Closed ? 1 : 0);
-    cellMinimal->InsertNextValue(dig.ZeroMinimal ? 1 : 0);
-    cellSize->InsertNextValue(vtkIdType(dig.Voxels.size()));
-    cellReplacements->InsertNextValue(vtkIdType(dig.SteinerReplacements));
-    cellSimple->InsertNextValue(vtkIdType(dig.SimplePixels));
-    cellPair->InsertNextValue(dig.HandlePair);
-  };
-  for (std::size_t d = 0; d < result.DIGs.size(); ++d)
+  // Sized first and filled per DIG in parallel: a DIG's points, vertex cells and lines start at
+  // the counts of the DIGs before it. Points: the DIGs' voxels; cells: one vertex per point,
+  // then the walks of two or more voxels (one line each, repeating the first voxel when closed).
+  const std::size_t digs = result.DIGs.size();
+  std::vector<vtkIdType> firstPoint(digs + 1, 0), firstLine(digs + 1, 0), firstLineId(digs + 1, 0);
+  for (std::size_t d = 0; d < digs; ++d)
   {
     const dig::DIGCurve& dig = result.DIGs[d];
-    for (std::int64_t v : dig.Voxels)
-    {
-      InsertVoxelCentre(points, input.Reached.Keys[std::size_t(v)], xi);
-      const vtkIdType p = points->GetNumberOfPoints() - 1;
-      pointOf[std::size_t(v)] = p;
-      level->InsertNextValue(dig.Level);
-      distance->InsertNextValue(dig.Distance);
-      component->InsertNextValue(int(d));
-      label->InsertNextValue(input.Reached.Labels[std::size_t(v)]);
-      simple->InsertNextValue(std::binary_search(dig.Simple.begin(), dig.Simple.end(), v) ? 1 : 0);
-      replacement->InsertNextValue(
-        std::find(dig.Replacements.begin(), dig.Replacements.end(), v) != dig.Replacements.end()
-          ? 1
-          : 0);
-      verts->InsertNextCell(1, &p);
-      addCellValues(dig, int(d));
-    }
-  }
-  // Lines come after the vertices in vtkPolyData's cell order.
-  for (std::size_t d = 0; d < result.DIGs.size(); ++d)
-  {
-    const dig::DIGCurve& dig = result.DIGs[d];
+    vtkIdType lineCount = 0, lineIds = 0;
     for (std::size_t w = 0; w < dig.Walks.size(); ++w)
     {
-      const auto& walk = dig.Walks[w];
-      const bool close = dig.WalksClosed[w] != 0;
-      if (walk.size() < 2)
+      if (dig.Walks[w].size() >= 2)
       {
-        continue;
+        ++lineCount;
+        lineIds += vtkIdType(dig.Walks[w].size()) + (dig.WalksClosed[w] != 0 ? 1 : 0);
       }
-      lines->InsertNextCell(vtkIdType(walk.size() + (close ? 1 : 0)));
-      for (std::int64_t v : walk)
-      {
-        lines->InsertCellPoint(pointOf[std::size_t(v)]);
-      }
-      if (close)
-      {
-        lines->InsertCellPoint(pointOf[std::size_t(walk.front())]);
-      }
-      addCellValues(dig, int(d));
     }
+    firstPoint[d + 1] = firstPoint[d] + vtkIdType(dig.Voxels.size());
+    firstLine[d + 1] = firstLine[d] + lineCount;
+    firstLineId[d + 1] = firstLineId[d] + lineIds;
   }
+  const vtkIdType numberOfPoints = firstPoint[digs], numberOfLines = firstLine[digs];
+  const vtkIdType numberOfCells = numberOfPoints + numberOfLines;
+  auto sized = [](auto array, vtkIdType values) {
+    array->SetNumberOfValues(values);
+    return array;
+  };
+  auto coordinates = sized(vtkSmartPointer<vtkDoubleArray>::New(), 0);
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(numberOfPoints);
+  auto level = sized(NamedArray<vtkIntArray>(names::Level), numberOfPoints);
+  auto distance = sized(NamedArray<vtkIntArray>(names::Distance), numberOfPoints);
+  auto component = sized(NamedArray<vtkIntArray>(names::ComponentId), numberOfPoints);
+  auto label = sized(NamedArray<vtkUnsignedCharArray>(names::VoxelLabel), numberOfPoints);
+  auto simple = sized(NamedArray<vtkUnsignedCharArray>(names::IsSimplePixel), numberOfPoints);
+  auto replacement =
+    sized(NamedArray<vtkUnsignedCharArray>(names::IsSteinerReplacement), numberOfPoints);
+  auto cellLevel = sized(NamedArray<vtkIntArray>(names::Level), numberOfCells);
+  auto cellComponent = sized(NamedArray<vtkIntArray>(names::ComponentId), numberOfCells);
+  auto cellClosed = sized(NamedArray<vtkUnsignedCharArray>(names::IsClosed), numberOfCells);
+  auto cellMinimal = sized(NamedArray<vtkUnsignedCharArray>(names::IsZeroMinimal), numberOfCells);
+  auto cellSize = sized(NamedArray<vtkIdTypeArray>(names::NumberOfVoxels), numberOfCells);
+  auto cellReplacements =
+    sized(NamedArray<vtkIdTypeArray>(names::SteinerReplacements), numberOfCells);
+  auto cellSimple = sized(NamedArray<vtkIdTypeArray>(names::SimplePixels), numberOfCells);
+  auto cellPair = sized(NamedArray<vtkIntArray>(names::HandlePair), numberOfCells);
+  auto vertOffsets = sized(vtkSmartPointer<vtkIdTypeArray>::New(), numberOfPoints + 1);
+  auto vertIds = sized(vtkSmartPointer<vtkIdTypeArray>::New(), numberOfPoints);
+  auto lineOffsets = sized(vtkSmartPointer<vtkIdTypeArray>::New(), numberOfLines + 1);
+  auto lineIds = sized(vtkSmartPointer<vtkIdTypeArray>::New(), firstLineId[digs]);
+  auto setCellValues = [&](const dig::DIGCurve& dig, int id, vtkIdType cell) {
+    cellLevel->SetValue(cell, dig.Level);
+    cellComponent->SetValue(cell, id);
+    cellClosed->SetValue(cell, dig.Closed ? 1 : 0);
+    cellMinimal->SetValue(cell, dig.ZeroMinimal ? 1 : 0);
+    cellSize->SetValue(cell, vtkIdType(dig.Voxels.size()));
+    cellReplacements->SetValue(cell, vtkIdType(dig.SteinerReplacements));
+    cellSimple->SetValue(cell, vtkIdType(dig.SimplePixels));
+    cellPair->SetValue(cell, dig.HandlePair);
+  };
+  const double xi = input.ScaleFactor;
+  vtkSMPTools::For(0, vtkIdType(digs), [&](vtkIdType begin, vtkIdType end) {
+    for (std::size_t d = std::size_t(begin); d < std::size_t(end); ++d)
+    {
+      const dig::DIGCurve& dig = result.DIGs[d];
+      vtkIdType p = firstPoint[d];
+      for (std::int64_t v : dig.Voxels)
+      {
+        const auto c = dig::UnpackVoxel(input.Reached.Keys[std::size_t(v)]);
+        const double centre[3] = { c[0] / xi, c[1] / xi, c[2] / xi };
+        coordinates->SetTypedTuple(p, centre);
+        level->SetValue(p, dig.Level);
+        distance->SetValue(p, dig.Distance);
+        component->SetValue(p, int(d));
+        label->SetValue(p, input.Reached.Labels[std::size_t(v)]);
+        simple->SetValue(p, std::binary_search(dig.Simple.begin(), dig.Simple.end(), v) ? 1 : 0);
+        replacement->SetValue(p,
+          std::find(dig.Replacements.begin(), dig.Replacements.end(), v) != dig.Replacements.end()
+            ? 1
+            : 0);
+        vertOffsets->SetValue(p, p);
+        vertIds->SetValue(p, p);
+        setCellValues(dig, int(d), p);
+        ++p;
+      }
+      // dig.Voxels is sorted: a walk's voxel is found there by binary search.
+      auto pointOf = [&](std::int64_t v) {
+        return firstPoint[d] +
+          vtkIdType(std::lower_bound(dig.Voxels.begin(), dig.Voxels.end(), v) - dig.Voxels.begin());
+      };
+      vtkIdType line = firstLine[d], id = firstLineId[d];
+      for (std::size_t w = 0; w < dig.Walks.size(); ++w)
+      {
+        const auto& walk = dig.Walks[w];
+        if (walk.size() < 2)
+        {
+          continue;
+        }
+        lineOffsets->SetValue(line, id);
+        for (std::int64_t v : walk)
+        {
+          lineIds->SetValue(id++, pointOf(v));
+        }
+        if (dig.WalksClosed[w] != 0)
+        {
+          lineIds->SetValue(id++, pointOf(walk.front()));
+        }
+        setCellValues(dig, int(d), numberOfPoints + line);
+        ++line;
+      }
+    }
+  });
+  vertOffsets->SetValue(numberOfPoints, numberOfPoints);
+  lineOffsets->SetValue(numberOfLines, firstLineId[digs]);
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  vtkNew<vtkCellArray> verts, lines;
+  verts->SetData(vertOffsets, vertIds);
+  lines->SetData(lineOffsets, lineIds);
   output->SetPoints(points);
   output->SetVerts(verts);
   output->SetLines(lines);
