@@ -3,10 +3,13 @@
 
 #include "digDisjointSets.h"
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -565,10 +568,39 @@ VoxelTopologyResult VoxelTopology::Compute(
   if (!keys.empty())
   {
     CheckIndexable(keys.size(), "voxels");
-    LayeredComponents components;
-    result.EulerCharacteristic = ScanNeighborhoods(keys, index, components);
-    result.B0 = components.Components(keys.size());
-    result.ComplementComponents = CountComplementComponents(keys, index);
+    // chi and B0 (one scan of the voxels) and the complement's components (a sweep of the box)
+    // are independent: on two threads they run side by side. An exception (std::bad_alloc) is
+    // carried out of the worker thread and thrown here.
+    std::exception_ptr failure[2];
+    vtkSMPTools::For(0, 2, 1, [&](vtkIdType first, vtkIdType last) {
+      for (vtkIdType task = first; task < last; ++task)
+      {
+        try
+        {
+          if (task == 0)
+          {
+            LayeredComponents components;
+            result.EulerCharacteristic = ScanNeighborhoods(keys, index, components);
+            result.B0 = components.Components(keys.size());
+          }
+          else
+          {
+            result.ComplementComponents = CountComplementComponents(keys, index);
+          }
+        }
+        catch (...)
+        {
+          failure[task] = std::current_exception();
+        }
+      }
+    });
+    for (const std::exception_ptr& f : failure)
+    {
+      if (f)
+      {
+        std::rethrow_exception(f);
+      }
+    }
   }
   result.B2 = result.ComplementComponents - 1;
   result.B1 = result.B0 + result.B2 - result.EulerCharacteristic;
