@@ -21,11 +21,13 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -533,4 +535,44 @@ TEST(GracefulRepair, ReportsWhetherTheMeshTopologyIsPreserved)
     EXPECT_NE(
       dig::GetFieldString(out, dig::names::TopologyPreservedNote).find("open"), std::string::npos);
   }
+}
+
+TEST(MeshFingerprint, SameOnOneAndTwoThreadsAndChangedByAnyWord)
+{
+  // Large enough for several of Fingerprint's fixed chunks (65536 words): 150k triangles.
+  dig::TriangleSoup soup;
+  for (int i = 0; i < 80000; ++i)
+  {
+    soup.Points.push_back({ { 0.5 * i, 0.25 * (i % 97), -0.125 * (i % 13) } });
+  }
+  for (int t = 0; t < 150000; ++t)
+  {
+    soup.Triangles.push_back({ { t % 80000, (7 * t + 1) % 80000, (13 * t + 2) % 80000 } });
+  }
+  const int threadsBefore = vtkSMPTools::GetEstimatedNumberOfThreads();
+  vtkSMPTools::Initialize(1);
+  const std::uint64_t one = dig::Fingerprint(soup);
+  vtkSMPTools::Initialize(2);
+  const std::uint64_t two = dig::Fingerprint(soup);
+  vtkSMPTools::Initialize(threadsBefore);
+  EXPECT_EQ(one, two);
+  // One bit of one coordinate, one id, in the first, a middle and the last chunk.
+  int changed = 0;
+  for (std::size_t p : { std::size_t(0), std::size_t(40000), std::size_t(79999) })
+  {
+    dig::TriangleSoup other = soup;
+    other.Points[p][1] = std::nextafter(other.Points[p][1], 1e9);
+    changed += dig::Fingerprint(other) != one ? 1 : 0;
+  }
+  for (std::size_t t : { std::size_t(0), std::size_t(70000), std::size_t(149999) })
+  {
+    dig::TriangleSoup other = soup;
+    other.Triangles[t][2] = (other.Triangles[t][2] + 1) % 80000;
+    changed += dig::Fingerprint(other) != one ? 1 : 0;
+  }
+  // Swapping two points moves words between lanes and chunks.
+  dig::TriangleSoup swapped = soup;
+  std::swap(swapped.Points[3], swapped.Points[70001]);
+  changed += dig::Fingerprint(swapped) != one ? 1 : 0;
+  EXPECT_EQ(changed, 7);
 }
