@@ -33,8 +33,8 @@ set(sources
 # Plain C++ headers, not wrapped for ParaView's client-server layer. Installed: what a C++ user
 # of the algorithms calls, the dig::X class behind each vtkX filter and the types of their
 # signatures, and nothing an installed header does not include (TestInstall checks that every
-# installed header's includes are installed too). The array names (digNames.h) come along, for
-# reading the filters' outputs.
+# installed header's includes are installed too). The array names (digNames.h) and the OutputType
+# values (digVoxelOutput.h) come along, for reading the filters' outputs.
 set(headers
   digDIGExtract.h
   digGeodesicBFS.h
@@ -51,6 +51,7 @@ set(headers
   digTopologyRepair.h
   digTriangleRaster.h
   digTriangleSoup.h
+  digVoxelOutput.h
   digVoxelSet.h
   digVoxelTopology.h)
 

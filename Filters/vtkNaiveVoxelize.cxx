@@ -422,8 +422,7 @@ int vtkNaiveVoxelize::RequestData(
 void vtkNaiveVoxelize::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image")
-     << "\n";
+  os << indent << "OutputType: " << dig::VoxelOutputTypeName(this->OutputType) << "\n";
   os << indent << "SizingMode: "
      << (this->SizingMode == RESOLUTION
             ? "Resolution"

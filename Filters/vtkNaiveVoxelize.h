@@ -56,6 +56,7 @@
 #define vtkNaiveVoxelize_h
 
 #include "DIGFiltersModule.h"
+#include "digVoxelOutput.h"
 
 #include <vtkDataSetAlgorithm.h>
 #include <vtkSmartPointer.h>
@@ -78,10 +79,11 @@ public:
   vtkTypeMacro(vtkNaiveVoxelize, vtkDataSetAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The representations of dig::VoxelOutputType (digVoxelOutput.h), under the names users type.
   enum OutputTypes
   {
-    IMAGE = 0,     ///< dense vtkImageData, cells = voxels
-    VOXEL_LIST = 1 ///< sparse vtkPolyData, one point per voxel (see digVoxelDataIO.h)
+    IMAGE = dig::ImageOutput,
+    VOXEL_LIST = dig::VoxelListOutput
   };
 
   ///@{

@@ -435,8 +435,7 @@ int vtkObjectSurface::RequestData(
 void vtkObjectSurface::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image")
-     << "\n";
+  os << indent << "OutputType: " << dig::VoxelOutputTypeName(this->OutputType) << "\n";
   os << indent << "SelectionMode: " << (this->SelectionMode == LABEL ? "label" : "threshold")
      << "\n";
   os << indent << "LowerThreshold: " << this->LowerThreshold << "\n";

@@ -39,6 +39,7 @@
 #define vtkObjectSurface_h
 
 #include "DIGFiltersModule.h"
+#include "digVoxelOutput.h"
 
 #include <vtkAlgorithm.h>
 
@@ -61,10 +62,11 @@ public:
   vtkTypeMacro(vtkObjectSurface, vtkAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The representations of dig::VoxelOutputType (digVoxelOutput.h), under the names users type.
   enum OutputTypes
   {
-    IMAGE = 0,     ///< dense vtkImageData, cells = voxels
-    VOXEL_LIST = 1 ///< sparse vtkPolyData, one point per voxel (see digVoxelDataIO.h)
+    IMAGE = dig::ImageOutput,
+    VOXEL_LIST = dig::VoxelListOutput
   };
 
   ///@{
