@@ -27,7 +27,7 @@ paraview_add_plugin(DIG
   UI_RESOURCES ${dig_ui_resources}
   # The default colouring of voxel images (see vtkDIGPipelineController.h).
   SOURCES vtkDIGPipelineController.cxx vtkDIGPipelineController.h ${dig_ui_sources})
-target_link_libraries(DIG PRIVATE ParaView::RemotingViews DIG::ServerManager)
+target_link_libraries(DIG PRIVATE ParaView::RemotingViews DIG::Filters DIG::ServerManager)
 if (PARAVIEW_USE_QT)
   target_link_libraries(DIG PRIVATE ParaView::pqComponents)
 endif ()

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDIGPipelineController.h"
 
+#include "digNames.h"
+
 #include <vtkObjectFactory.h>
 #include <vtkPVXMLElement.h>
 #include <vtkSMPVRepresentationProxy.h>
@@ -158,7 +160,7 @@ bool vtkDIGPipelineController::RegisterRepresentationProxy(vtkSMProxy* proxy)
   if (dig && vtkSMPVRepresentationProxy::GetUsingScalarColoring(proxy))
   {
     const char* array = vtkSMPropertyHelper(proxy, "ColorArrayName").GetInputArrayNameToProcess();
-    if (array && std::strcmp(array, "VoxelLabel") == 0)
+    if (array && std::strcmp(array, dig::names::VoxelLabel) == 0)
     {
       MakeVoxelLabelCategorical(proxy);
     }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSMDIGInputDomain.h"
 
+#include "digNames.h"
+
 #include <vtkDataObject.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVDataInformation.h>
@@ -12,6 +14,11 @@
 #include <cstring>
 
 vtkStandardNewMacro(vtkSMDIGInputDomain);
+
+vtkSMDIGInputDomain::vtkSMDIGInputDomain()
+  : ArrayName(dig::names::VoxelLabel)
+{
+}
 
 int vtkSMDIGInputDomain::ReadXMLAttributes(vtkSMProperty* property, vtkPVXMLElement* element)
 {
@@ -29,7 +36,7 @@ int vtkSMDIGInputDomain::ReadXMLAttributes(vtkSMProperty* property, vtkPVXMLElem
     vtkErrorMacro("DIGInputDomain kind must be \"voxels\" or \"mesh\", not \"" << kind << "\".");
     return 0;
   }
-  this->ArrayName = element->GetAttributeOrDefault("array", "VoxelLabel");
+  this->ArrayName = element->GetAttributeOrDefault("array", dig::names::VoxelLabel);
   return 1;
 }
 
@@ -46,12 +53,12 @@ bool vtkSMDIGInputDomain::Accepts(vtkPVDataInformation* info) const
   if (this->WantsMesh)
   {
     return polyData && info->GetNumberOfCells() > 0 &&
-      !info->GetArrayInformation("VoxelLabel", vtkDataObject::POINT);
+      !info->GetArrayInformation(dig::names::VoxelLabel, vtkDataObject::POINT);
   }
   // The suite's voxel sets carry their scale factor (field data); the DIGs, a vtkPolyData with a
   // VoxelLabel point array too, do not, and no voxel filter reads them.
   const char* name = this->ArrayName.c_str();
-  return info->GetArrayInformation("ScaleFactor", vtkDataObject::FIELD) &&
+  return info->GetArrayInformation(dig::names::ScaleFactor, vtkDataObject::FIELD) &&
     ((image && info->GetArrayInformation(name, vtkDataObject::CELL)) ||
       (polyData && info->GetArrayInformation(name, vtkDataObject::POINT)));
 }

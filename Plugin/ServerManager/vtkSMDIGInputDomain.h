@@ -44,7 +44,7 @@ public:
   bool Accepts(vtkPVDataInformation* info) const;
 
 protected:
-  vtkSMDIGInputDomain() = default;
+  vtkSMDIGInputDomain();
   ~vtkSMDIGInputDomain() override = default;
 
   int ReadXMLAttributes(vtkSMProperty* property, vtkPVXMLElement* element) override;
@@ -54,7 +54,7 @@ private:
   void operator=(const vtkSMDIGInputDomain&) = delete;
 
   bool WantsMesh = false;
-  std::string ArrayName = "VoxelLabel";
+  std::string ArrayName; ///< XML attribute "array"; dig::names::VoxelLabel by default
 };
 
 #endif
