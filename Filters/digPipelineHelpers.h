@@ -13,15 +13,18 @@
 #include "digProgressHooks.h"
 #include "digVoxelTopology.h"
 
+#include <vtkAlgorithm.h>
+#include <vtkDemandDrivenPipeline.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkType.h>
 
 #include <functional>
 #include <string>
+#include <type_traits>
 
-class vtkAlgorithm;
 class vtkDataObject;
-class vtkInformation;
-class vtkInformationVector;
 class vtkTable;
 
 namespace dig
@@ -70,6 +73,61 @@ DIGFILTERS_EXPORT std::string FailedStageOf(vtkDataObject* data);
 DIGFILTERS_EXPORT vtkTypeBool GuardedProcessRequest(vtkAlgorithm* filter, const char* stage,
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector,
   const std::function<vtkTypeBool()>& process);
+
+/// The request methods of a filter derived from vtkAlgorithm itself (nullptr: it has none).
+template <typename Filter>
+struct RequestMethods
+{
+  using Method = int (Filter::*)(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  Method DataObject = nullptr;
+  Method Information = nullptr;
+  Method Data = nullptr;
+};
+
+/// ProcessRequest of a filter derived from vtkAlgorithm itself, dispatched the way
+/// vtkPolyDataAlgorithm and its kin dispatch theirs: REQUEST_DATA_OBJECT, REQUEST_INFORMATION
+/// and REQUEST_DATA to `methods`, REQUEST_UPDATE_EXTENT asks for the whole first input
+/// (RequestWholeInput), and any other request, or one without a method, goes to
+/// vtkAlgorithm::ProcessRequest.
+template <typename Filter>
+vtkTypeBool DispatchRequest(Filter* filter, vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  const RequestMethods<Filter>& methods)
+{
+  static_assert(std::is_same<typename Filter::Superclass, vtkAlgorithm>::value,
+    "DispatchRequest stands for vtkAlgorithm's subclasses, not for a subclass of one of them");
+  typename RequestMethods<Filter>::Method method = nullptr;
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    method = methods.DataObject;
+  }
+  else if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+  {
+    method = methods.Information;
+  }
+  else if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
+  {
+    RequestWholeInput(inputVector[0]->GetInformationObject(0));
+    return 1;
+  }
+  else if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    method = methods.Data;
+  }
+  return method ? (filter->*method)(request, inputVector, outputVector)
+                : filter->vtkAlgorithm::ProcessRequest(request, inputVector, outputVector);
+}
+
+/// ProcessRequest of a filter whose superclass (vtkDataSetAlgorithm, vtkImageAlgorithm, ...)
+/// dispatches the requests to its methods: the superclass's, through GuardedProcessRequest.
+template <typename Filter>
+vtkTypeBool GuardedSuperclassRequest(Filter* filter, const char* stage, vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return GuardedProcessRequest(filter, stage, request, inputVector, outputVector, [&]() {
+    return filter->Filter::Superclass::ProcessRequest(request, inputVector, outputVector);
+  });
+}
 
 } // namespace dig
 

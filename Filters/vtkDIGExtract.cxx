@@ -27,7 +27,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
-#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkUnsignedCharArray.h>
@@ -170,19 +169,10 @@ vtkTypeBool vtkDIGExtract::ProcessRequest(
     // upstream failed): the panel must never show the previous execution's numbers.
     this->Genus = this->PaperHandles = this->NumberOfLevels = this->NumberOfDIGs = -1;
   }
-  return dig::GuardedProcessRequest(
-    this, "DIGExtract", request, inputVector, outputVector, [&]() -> vtkTypeBool {
-      if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
-      {
-        dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
-        return 1;
-      }
-      if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
-      {
-        return this->RequestData(request, inputVector, outputVector);
-      }
-      return this->Superclass::ProcessRequest(request, inputVector, outputVector);
-    });
+  return dig::GuardedProcessRequest(this, "DIGExtract", request, inputVector, outputVector, [&]() {
+    return dig::DispatchRequest(
+      this, request, inputVector, outputVector, { nullptr, nullptr, &vtkDIGExtract::RequestData });
+  });
 }
 
 bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)

@@ -70,8 +70,7 @@ int vtkGeodesicBFS::RequestUpdateExtent(
 vtkTypeBool vtkGeodesicBFS::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  return dig::GuardedProcessRequest(this, "GeodesicBFS", request, inputVector, outputVector,
-    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+  return dig::GuardedSuperclassRequest(this, "GeodesicBFS", request, inputVector, outputVector);
 }
 
 namespace

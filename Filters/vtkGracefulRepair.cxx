@@ -74,8 +74,7 @@ int vtkGracefulRepair::RequestUpdateExtent(
 vtkTypeBool vtkGracefulRepair::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  return dig::GuardedProcessRequest(this, "GracefulRepair", request, inputVector, outputVector,
-    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+  return dig::GuardedSuperclassRequest(this, "GracefulRepair", request, inputVector, outputVector);
 }
 
 int vtkGracefulRepair::RequestData(

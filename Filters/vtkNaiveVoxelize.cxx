@@ -269,8 +269,7 @@ int vtkNaiveVoxelize::RequestUpdateExtent(
 vtkTypeBool vtkNaiveVoxelize::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  return dig::GuardedProcessRequest(this, "NaiveVoxelize", request, inputVector, outputVector,
-    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+  return dig::GuardedSuperclassRequest(this, "NaiveVoxelize", request, inputVector, outputVector);
 }
 
 int vtkNaiveVoxelize::RequestData(

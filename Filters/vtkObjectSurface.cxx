@@ -72,24 +72,9 @@ int vtkObjectSurface::FillOutputPortInformation(int port, vtkInformation* info)
 vtkTypeBool vtkObjectSurface::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
-  {
-    return this->RequestDataObject(request, inputVector, outputVector);
-  }
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
-  {
-    return this->RequestInformation(request, inputVector, outputVector);
-  }
-  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
-  {
-    dig::RequestWholeInput(inputVector[0]->GetInformationObject(0));
-    return 1;
-  }
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
-  {
-    return this->RequestData(request, inputVector, outputVector);
-  }
-  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+  return dig::DispatchRequest(this, request, inputVector, outputVector,
+    { &vtkObjectSurface::RequestDataObject, &vtkObjectSurface::RequestInformation,
+      &vtkObjectSurface::RequestData });
 }
 
 int vtkObjectSurface::RequestDataObject(

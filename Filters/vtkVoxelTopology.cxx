@@ -32,8 +32,7 @@ int vtkVoxelTopology::RequestUpdateExtent(
 vtkTypeBool vtkVoxelTopology::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  return dig::GuardedProcessRequest(this, "VoxelTopology", request, inputVector, outputVector,
-    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+  return dig::GuardedSuperclassRequest(this, "VoxelTopology", request, inputVector, outputVector);
 }
 
 int vtkVoxelTopology::RequestData(
