@@ -68,6 +68,35 @@ void AddArrays(vtkFieldData* data, std::initializer_list<vtkAbstractArray*> arra
   }
 }
 
+/// The points of an output, in world coordinates: double precision.
+vtkSmartPointer<vtkPoints> NewWorldPoints()
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  return points;
+}
+
+/// Gives `output` what a Fill method built: its points, its vertex and line cells (either may be
+/// null), its point arrays, the one ParaView colours by on Show (the active scalars), and its cell
+/// arrays.
+void SetPolyData(vtkPolyData* output, vtkPoints* points, vtkCellArray* verts, vtkCellArray* lines,
+  std::initializer_list<vtkAbstractArray*> pointArrays, const char* activeScalars,
+  std::initializer_list<vtkAbstractArray*> cellArrays)
+{
+  output->SetPoints(points);
+  if (verts)
+  {
+    output->SetVerts(verts);
+  }
+  if (lines)
+  {
+    output->SetLines(lines);
+  }
+  AddArrays(output->GetPointData(), pointArrays);
+  output->GetPointData()->SetActiveScalars(activeScalars);
+  AddArrays(output->GetCellData(), cellArrays);
+}
+
 std::string Join(const std::vector<long long>& values)
 {
   std::ostringstream text;
@@ -337,12 +366,8 @@ void vtkDIGExtract::FillDIGs(
   vtkNew<vtkCellArray> verts, lines;
   verts->SetData(vertOffsets, vertIds);
   lines->SetData(lineOffsets, lineIds);
-  output->SetPoints(points);
-  output->SetVerts(verts);
-  output->SetLines(lines);
-  AddArrays(output->GetPointData(), { level, distance, component, label, simple, replacement });
-  output->GetPointData()->SetActiveScalars(names::Level);
-  AddArrays(output->GetCellData(),
+  SetPolyData(output, points, verts, lines,
+    { level, distance, component, label, simple, replacement }, names::Level,
     { cellLevel, cellComponent, cellClosed, cellMinimal, cellSize, cellReplacements, cellSimple,
       cellPair });
 }
@@ -351,8 +376,7 @@ void vtkDIGExtract::FillLevelGraph(
   const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output)
 {
   const dig::LevelGraph& graph = result.Graph;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
+  auto points = NewWorldPoints();
   vtkNew<vtkCellArray> lines;
   auto level = NamedArray<vtkIntArray>(names::Level);
   auto distance = NamedArray<vtkIntArray>(names::Distance);
@@ -388,19 +412,15 @@ void vtkDIGExtract::FillLevelGraph(
     contactEuler->InsertNextValue(int(edge.EulerCharacteristic));
     contactPoints->InsertNextValue(vtkIdType(edge.Vertices));
   }
-  output->SetPoints(points);
-  output->SetLines(lines);
-  AddArrays(output->GetPointData(),
-    { level, distance, size, kind, euler, genus, component, pruned, splits, merges });
-  output->GetPointData()->SetActiveScalars(names::Level); // ParaView colours it by Level on Show
-  AddArrays(output->GetCellData(), { contactEuler, contactPoints });
+  SetPolyData(output, points, nullptr, lines,
+    { level, distance, size, kind, euler, genus, component, pruned, splits, merges }, names::Level,
+    { contactEuler, contactPoints });
 }
 
 void vtkDIGExtract::FillHandleLoops(
   const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output)
 {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
+  auto points = NewWorldPoints();
   vtkNew<vtkCellArray> lines;
   auto pointHandle = NamedArray<vtkIntArray>(names::HandleId);
   auto handle = NamedArray<vtkIntArray>(names::HandleId);
@@ -425,18 +445,14 @@ void vtkDIGExtract::FillHandleLoops(
     length->InsertNextValue(vtkIdType(loop.size()));
     source->InsertNextValue(result.HandleLoops[h].Source);
   }
-  output->SetPoints(points);
-  output->SetLines(lines);
-  output->GetPointData()->AddArray(pointHandle);
-  output->GetPointData()->SetActiveScalars(names::HandleId);
-  AddArrays(output->GetCellData(), { handle, length, source });
+  SetPolyData(
+    output, points, nullptr, lines, { pointHandle }, names::HandleId, { handle, length, source });
 }
 
 void vtkDIGExtract::FillArticulationPoints(
   const Input& input, const dig::DIGExtractResult& result, vtkPolyData* output)
 {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
+  auto points = NewWorldPoints();
   vtkNew<vtkCellArray> verts;
   auto distance = NamedArray<vtkIntArray>(names::Distance);
   auto level = NamedArray<vtkIntArray>(names::Level);
@@ -455,10 +471,8 @@ void vtkDIGExtract::FillArticulationPoints(
     merges->InsertNextValue(event.Merges);
     node->InsertNextValue(event.Node);
   }
-  output->SetPoints(points);
-  output->SetVerts(verts);
-  AddArrays(output->GetPointData(), { distance, level, splits, merges, node });
-  output->GetPointData()->SetActiveScalars(names::Level);
+  SetPolyData(
+    output, points, verts, nullptr, { distance, level, splits, merges, node }, names::Level, {});
 }
 
 dig::DIGExtractor vtkDIGExtract::MakeExtractor() const
