@@ -8,7 +8,6 @@
 #include <vtkAppendFilter.h>
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -185,23 +184,15 @@ vtkSmartPointer<vtkPolyData> OpenSphere()
 {
   vtkSmartPointer<vtkPolyData> sphere = digtest::MakeSphere(2000);
   vtkNew<vtkCellArray> polys;
-  auto it = vtk::TakeSmartPointer(sphere->GetPolys()->NewIterator());
   bool first = true;
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
+  digtest::ForEachCell(sphere->GetPolys(), [&](vtkIdType n, const vtkIdType* ids) {
     if (!first)
     {
       polys->InsertNextCell(n, ids);
     }
     first = false;
-  }
-  auto open = vtkSmartPointer<vtkPolyData>::New();
-  open->SetPoints(sphere->GetPoints());
-  open->SetPolys(polys);
-  return open;
+  });
+  return digtest::MakePolyData(sphere->GetPoints(), polys);
 }
 
 const char* const Tetrahedron = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"

@@ -8,7 +8,6 @@
 #include "digTestMeshes.h"
 
 #include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFlyingEdges3D.h>
@@ -77,26 +76,9 @@ vtkSmartPointer<vtkPolyData> SampleMug(double spacing)
 vtkIdType CountDegenerateTriangles(vtkPolyData* mesh)
 {
   vtkIdType degenerate = 0;
-  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(size, ids);
-    double a[3], b[3], c[3];
-    mesh->GetPoint(ids[0], a);
-    mesh->GetPoint(ids[1], b);
-    mesh->GetPoint(ids[2], c);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
-    if (size != 3 || ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2] ||
-      n[0] * n[0] + n[1] * n[1] + n[2] * n[2] == 0.0)
-    {
-      ++degenerate;
-    }
-  }
+  digtest::ForEachCell(mesh->GetPolys(), [&](vtkIdType size, const vtkIdType* ids) {
+    degenerate += digtest::IsDegenerateTriangle(mesh, size, ids) ? 1 : 0;
+  });
   return degenerate;
 }
 

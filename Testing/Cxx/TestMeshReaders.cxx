@@ -9,7 +9,6 @@
 #include "digTriangleSoup.h"
 
 #include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -51,14 +50,8 @@ std::string Write(const std::string& name, const std::string& bytes)
 std::vector<std::vector<vtkIdType>> Cells(vtkCellArray* cells)
 {
   std::vector<std::vector<vtkIdType>> result;
-  auto it = vtk::TakeSmartPointer(cells->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    result.emplace_back(ids, ids + n);
-  }
+  digtest::ForEachCell(
+    cells, [&](vtkIdType n, const vtkIdType* ids) { result.emplace_back(ids, ids + n); });
   return result;
 }
 

@@ -69,15 +69,7 @@ double SmallestTriangleArea(vtkPolyData* mesh)
   double smallest = std::numeric_limits<double>::infinity();
   for (vtkIdType cell = 0; cell < mesh->GetNumberOfPolys(); ++cell)
   {
-    const auto ids = CellPoints(mesh->GetPolys(), cell);
-    double a[3], b[3], c[3];
-    mesh->GetPoint(ids[0], a);
-    mesh->GetPoint(ids[1], b);
-    mesh->GetPoint(ids[2], c);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
+    const auto n = digtest::TriangleNormal(mesh, CellPoints(mesh->GetPolys(), cell).data());
     smallest = std::min(smallest, 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]));
   }
   return smallest;
@@ -110,10 +102,7 @@ vtkSmartPointer<vtkPolyData> MeshFrom(const std::vector<std::array<double, 3>>& 
   {
     cells->InsertNextCell(static_cast<vtkIdType>(face.size()), face.data());
   }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(vtkpoints);
-  mesh->SetPolys(cells);
-  return mesh;
+  return digtest::MakePolyData(vtkpoints, cells);
 }
 } // namespace
 

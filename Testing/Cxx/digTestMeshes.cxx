@@ -31,6 +31,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkXMLWriter.h>
 
 #include <algorithm>
 #include <array>
@@ -45,6 +46,7 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <unordered_map>
 
 namespace digtest
@@ -56,6 +58,10 @@ using Vec3 = std::array<double, 3>;
 Vec3 Sub(const double a[3], const double b[3])
 {
   return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+Vec3 Sub(const Vec3& a, const Vec3& b)
+{
+  return Sub(a.data(), b.data());
 }
 Vec3 Cross(const Vec3& a, const Vec3& b)
 {
@@ -73,23 +79,46 @@ double UnitUniform(std::mt19937& engine)
   return static_cast<double>(engine()) / 4294967296.0;
 }
 
-/// The mesh with only its points (double precision) and polygons: no normals or other arrays,
-/// so every generator returns the same kind of data.
-vtkSmartPointer<vtkPolyData> PointsAndPolygons(vtkPolyData* mesh)
+/// Moves a point: `out` is where `in` goes.
+using PointMove = std::function<void(const double in[3], double out[3])>;
+
+/// The points of `mesh` in double precision, each moved by `move` (none: where they are).
+vtkSmartPointer<vtkPoints> DoublePoints(vtkPolyData* mesh, const PointMove& move = {})
 {
-  vtkNew<vtkPoints> points;
+  auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(mesh->GetNumberOfPoints());
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
-    points->SetPoint(i, mesh->GetPoint(i));
+    double p[3];
+    mesh->GetPoint(i, p);
+    if (move)
+    {
+      double moved[3];
+      move(p, moved);
+      std::copy(moved, moved + 3, p);
+    }
+    points->SetPoint(i, p);
   }
+  return points;
+}
+
+/// A copy of `mesh` (its arrays too) whose points are moved by `move`, in double precision.
+vtkSmartPointer<vtkPolyData> MovedCopy(vtkPolyData* mesh, const PointMove& move)
+{
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(mesh);
+  result->SetPoints(DoublePoints(mesh, move));
+  return result;
+}
+
+/// The mesh with only its points (double precision) and polygons: no normals or other arrays,
+/// so every generator returns the same kind of data.
+vtkSmartPointer<vtkPolyData> PointsAndPolygons(vtkPolyData* mesh)
+{
   vtkNew<vtkCellArray> polygons;
   polygons->DeepCopy(mesh->GetPolys());
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  result->SetPoints(points);
-  result->SetPolys(polygons);
-  return result;
+  return MakePolyData(DoublePoints(mesh), polygons);
 }
 
 /// Reverses the mesh in place if its polygons face inward, so every generated mesh faces out.
@@ -106,23 +135,8 @@ vtkIdType RemoveDegenerateTriangles(vtkPolyData* mesh)
 {
   vtkNew<vtkCellArray> kept;
   vtkIdType dropped = 0;
-  auto polygons = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (polygons->GoToFirstCell(); !polygons->IsDoneWithTraversal(); polygons->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polygons->GetCurrentCell(size, ids);
-    bool degenerate = size != 3 || ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0];
-    if (!degenerate)
-    {
-      double a[3], b[3], c[3];
-      mesh->GetPoint(ids[0], a);
-      mesh->GetPoint(ids[1], b);
-      mesh->GetPoint(ids[2], c);
-      const Vec3 normal = Cross(Sub(b, a), Sub(c, a));
-      degenerate = Dot(normal, normal) == 0.0;
-    }
-    if (degenerate)
+  ForEachCell(mesh->GetPolys(), [&](vtkIdType size, const vtkIdType* ids) {
+    if (IsDegenerateTriangle(mesh, size, ids))
     {
       ++dropped;
     }
@@ -130,7 +144,7 @@ vtkIdType RemoveDegenerateTriangles(vtkPolyData* mesh)
     {
       kept->InsertNextCell(size, ids);
     }
-  }
+  });
   if (dropped > 0)
   {
     mesh->SetPolys(kept);
@@ -202,6 +216,45 @@ struct DisjointSets
   }
 };
 } // namespace
+
+vtkSmartPointer<vtkPolyData> MakePolyData(vtkPoints* points, vtkCellArray* polygons)
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polygons);
+  return mesh;
+}
+
+void ForEachCell(vtkCellArray* cells, const CellVisitor& visit)
+{
+  auto cell = vtk::TakeSmartPointer(cells->NewIterator());
+  for (cell->GoToFirstCell(); !cell->IsDoneWithTraversal(); cell->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cell->GetCurrentCell(size, ids);
+    visit(size, ids);
+  }
+}
+
+std::array<double, 3> TriangleNormal(vtkPolyData* mesh, const vtkIdType ids[3])
+{
+  double a[3], b[3], c[3];
+  mesh->GetPoint(ids[0], a);
+  mesh->GetPoint(ids[1], b);
+  mesh->GetPoint(ids[2], c);
+  return Cross(Sub(b, a), Sub(c, a));
+}
+
+bool IsDegenerateTriangle(vtkPolyData* mesh, vtkIdType size, const vtkIdType* ids)
+{
+  if (size != 3 || ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])
+  {
+    return true;
+  }
+  const Vec3 normal = TriangleNormal(mesh, ids);
+  return Dot(normal, normal) == 0.0;
+}
 
 vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
   const SignedFunction& inside, const double bounds[6], double spacing)
@@ -281,12 +334,7 @@ vtkSmartPointer<vtkPolyData> ExtractClosedIsosurface(
 double SignedVolume(vtkPolyData* mesh)
 {
   double volume = 0.0;
-  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(size, ids);
+  ForEachCell(mesh->GetPolys(), [&](vtkIdType size, const vtkIdType* ids) {
     double a[3], b[3], d[3];
     mesh->GetPoint(ids[0], a);
     for (vtkIdType i = 1; i + 1 < size; ++i)
@@ -296,7 +344,7 @@ double SignedVolume(vtkPolyData* mesh)
       volume += a[0] * (b[1] * d[2] - b[2] * d[1]) + a[1] * (b[2] * d[0] - b[0] * d[2]) +
         a[2] * (b[0] * d[1] - b[1] * d[0]);
     }
-  }
+  });
   return volume / 6.0;
 }
 
@@ -356,10 +404,7 @@ vtkSmartPointer<vtkPolyData> MakeTorus(double R, double r, int nu, int nv)
       triangles->InsertNextCell(3, upper);
     }
   }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(triangles);
-  return mesh;
+  return MakePolyData(points, triangles);
 }
 
 vtkSmartPointer<vtkPolyData> MakeMultiTorus(int genus, int samples)
@@ -443,10 +488,7 @@ vtkSmartPointer<vtkPolyData> MakeCube(int n)
       }
     }
   }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(triangles);
-  return mesh;
+  return MakePolyData(points, triangles);
 }
 
 vtkSmartPointer<vtkPolyData> MakeIcosahedron()
@@ -503,10 +545,7 @@ vtkSmartPointer<vtkPolyData> MakeIcosahedron()
       }
     }
   }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(faces);
-  return mesh;
+  return MakePolyData(points, faces);
 }
 
 vtkSmartPointer<vtkPolyData> MakeMug()
@@ -516,16 +555,10 @@ vtkSmartPointer<vtkPolyData> MakeMug()
 
 vtkSmartPointer<vtkPolyData> MakeConvexHull(const std::vector<std::array<double, 3>>& points)
 {
-  using P = std::array<double, 3>;
-  auto sub = [](const P& a, const P& b) { return P{ a[0] - b[0], a[1] - b[1], a[2] - b[2] }; };
-  auto cross = [](const P& a, const P& b) {
-    return P{ a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-  };
-  auto dot = [](const P& a, const P& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
   // Signed volume of (a, b, c, p): positive when p is in front of the face (a, b, c).
   auto orient = [&](int a, int b, int c, int p) {
-    return dot(
-      cross(sub(points[b], points[a]), sub(points[c], points[a])), sub(points[p], points[a]));
+    return Dot(
+      Cross(Sub(points[b], points[a]), Sub(points[c], points[a])), Sub(points[p], points[a]));
   };
   const int n = static_cast<int>(points.size());
   if (n < 4)
@@ -538,10 +571,10 @@ vtkSmartPointer<vtkPolyData> MakeConvexHull(const std::vector<std::array<double,
   double best = 0;
   for (int p = 2; p < n; ++p)
   {
-    const P c = cross(sub(points[1], points[0]), sub(points[p], points[0]));
-    if (dot(c, c) > best)
+    const Vec3 c = Cross(Sub(points[1], points[0]), Sub(points[p], points[0]));
+    if (Dot(c, c) > best)
     {
-      best = dot(c, c);
+      best = Dot(c, c);
       i2 = p;
     }
   }
@@ -635,10 +668,7 @@ vtkSmartPointer<vtkPolyData> MakeConvexHull(const std::vector<std::array<double,
     }
     polys->InsertNextCell(3, ids);
   }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(hullPoints);
-  mesh->SetPolys(polys);
-  return mesh;
+  return MakePolyData(hullPoints, polys);
 }
 
 double ConvexInradius(vtkPolyData* mesh)
@@ -646,30 +676,21 @@ double ConvexInradius(vtkPolyData* mesh)
   // Face planes n.x <= d with unit n; the inradius is max over x of min_i (d_i - n_i.x), a
   // concave function: a grid search that shrinks round its best point converges.
   std::vector<std::array<double, 4>> planes;
-  auto polys = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polys->GetCurrentCell(size, ids);
-    double a[3], b[3], c[3];
-    mesh->GetPoint(ids[0], a);
-    mesh->GetPoint(ids[1], b);
-    mesh->GetPoint(ids[2], c);
-    double nrm[3] = { (b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
-      (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
-      (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) };
-    const double length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+  ForEachCell(mesh->GetPolys(), [&](vtkIdType, const vtkIdType* ids) {
+    Vec3 nrm = TriangleNormal(mesh, ids);
+    const double length = std::sqrt(Dot(nrm, nrm));
     if (length == 0)
     {
-      continue;
+      return;
     }
     for (double& v : nrm)
     {
       v /= length;
     }
+    double a[3];
+    mesh->GetPoint(ids[0], a);
     planes.push_back({ nrm[0], nrm[1], nrm[2], nrm[0] * a[0] + nrm[1] * a[1] + nrm[2] * a[2] });
-  }
+  });
   auto depth = [&](const double x[3]) {
     double d = std::numeric_limits<double>::infinity();
     for (const auto& p : planes)
@@ -749,9 +770,7 @@ vtkSmartPointer<vtkPolyData> MakeGroovedBox(
     const vtkIdType quad[4] = { i, i + m, j + m, j };
     polys->InsertNextCell(4, quad);
   }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
+  auto mesh = MakePolyData(points, polys);
   if (SignedVolume(mesh) < 0)
   {
     return ReverseOrientation(mesh);
@@ -862,10 +881,7 @@ vtkSmartPointer<vtkPolyData> MakeBlockShape(unsigned seed, int n, int blocks)
         }
       }
     }
-    auto mesh = vtkSmartPointer<vtkPolyData>::New();
-    mesh->SetPoints(points);
-    mesh->SetPolys(polys);
-    return mesh;
+    return MakePolyData(points, polys);
   }
 }
 
@@ -880,27 +896,16 @@ vtkSmartPointer<vtkPolyData> MakeSquare(double half, double z)
   const vtkIdType t0[3] = { 0, 1, 2 }, t1[3] = { 0, 2, 3 };
   triangles->InsertNextCell(3, t0);
   triangles->InsertNextCell(3, t1);
-  auto square = vtkSmartPointer<vtkPolyData>::New();
-  square->SetPoints(points);
-  square->SetPolys(triangles);
-  return square;
+  return MakePolyData(points, triangles);
 }
 
 vtkSmartPointer<vtkPolyData> Translate(vtkPolyData* mesh, double dx, double dy, double dz)
 {
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  result->DeepCopy(mesh);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    points->SetPoint(i, p[0] + dx, p[1] + dy, p[2] + dz);
-  }
-  result->SetPoints(points);
-  return result;
+  return MovedCopy(mesh, [=](const double p[3], double out[3]) {
+    out[0] = p[0] + dx;
+    out[1] = p[1] + dy;
+    out[2] = p[2] + dz;
+  });
 }
 
 vtkSmartPointer<vtkPolyData> Rotate(vtkPolyData* mesh, unsigned seed)
@@ -924,18 +929,7 @@ vtkSmartPointer<vtkPolyData> Rotate(vtkPolyData* mesh, unsigned seed)
     }
   };
 
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  result->DeepCopy(mesh);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double rotated[3];
-    rotate(mesh->GetPoint(i), rotated);
-    points->SetPoint(i, rotated);
-  }
-  result->SetPoints(points);
+  auto result = MovedCopy(mesh, rotate);
 
   // Normals are directions: they turn with the mesh.
   for (vtkDataArray* normals :
@@ -1055,19 +1049,14 @@ void WriteOFF(vtkPolyData* mesh, const std::string& path)
     mesh->GetPoint(i, p);
     out << p[0] << " " << p[1] << " " << p[2] << "\n";
   }
-  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
+  ForEachCell(mesh->GetPolys(), [&](vtkIdType n, const vtkIdType* ids) {
     out << n;
     for (vtkIdType k = 0; k < n; ++k)
     {
       out << " " << ids[k];
     }
     out << "\n";
-  }
+  });
 }
 
 std::vector<std::string> WriteMeshFiles(vtkPolyData* mesh, const std::string& base)
@@ -1076,43 +1065,31 @@ std::vector<std::string> WriteMeshFiles(vtkPolyData* mesh, const std::string& ba
   for (bool binary : { false, true })
   {
     const std::string suffix = binary ? "-binary" : "-ascii";
-    vtkNew<vtkSTLWriter> stl;
-    stl->SetInputData(mesh);
-    stl->SetFileName((base + suffix + ".stl").c_str());
-    binary ? stl->SetFileTypeToBinary() : stl->SetFileTypeToASCII();
-    stl->Write();
-    vtkNew<vtkPLYWriter> ply;
-    ply->SetInputData(mesh);
-    ply->SetFileName((base + suffix + ".ply").c_str());
-    binary ? ply->SetFileTypeToBinary() : ply->SetFileTypeToASCII();
-    ply->Write();
-    vtkNew<vtkPolyDataWriter> legacy;
-    legacy->SetInputData(mesh);
-    legacy->SetFileName((base + suffix + ".vtk").c_str());
-    binary ? legacy->SetFileTypeToBinary() : legacy->SetFileTypeToASCII();
-    legacy->Write();
+    // Each writer writes `data` to base + suffix + `extension`, ASCII or binary.
+    auto write = [&](auto* writer, vtkDataObject* data, const char* extension) {
+      using Writer = std::remove_pointer_t<decltype(writer)>;
+      writer->SetInputData(data);
+      writer->SetFileName((base + suffix + extension).c_str());
+      if constexpr (std::is_base_of<vtkXMLWriter, Writer>::value)
+      {
+        binary ? writer->SetDataModeToBinary() : writer->SetDataModeToAscii();
+      }
+      else
+      {
+        binary ? writer->SetFileTypeToBinary() : writer->SetFileTypeToASCII();
+      }
+      writer->Write();
+      paths.push_back(base + suffix + extension);
+    };
     vtkNew<vtkAppendFilter> grid;
     grid->AddInputData(mesh);
     grid->Update();
-    vtkNew<vtkUnstructuredGridWriter> legacyGrid;
-    legacyGrid->SetInputData(grid->GetOutput());
-    legacyGrid->SetFileName((base + suffix + "-grid.vtk").c_str());
-    binary ? legacyGrid->SetFileTypeToBinary() : legacyGrid->SetFileTypeToASCII();
-    legacyGrid->Write();
-    vtkNew<vtkXMLUnstructuredGridWriter> vtu;
-    vtu->SetInputData(grid->GetOutput());
-    vtu->SetFileName((base + suffix + ".vtu").c_str());
-    binary ? vtu->SetDataModeToBinary() : vtu->SetDataModeToAscii();
-    vtu->Write();
-    vtkNew<vtkXMLPolyDataWriter> vtp;
-    vtp->SetInputData(mesh);
-    vtp->SetFileName((base + suffix + ".vtp").c_str());
-    binary ? vtp->SetDataModeToBinary() : vtp->SetDataModeToAscii();
-    vtp->Write();
-    for (const char* extension : { ".stl", ".ply", ".vtk", "-grid.vtk", ".vtu", ".vtp" })
-    {
-      paths.push_back(base + suffix + extension);
-    }
+    write(vtkNew<vtkSTLWriter>().Get(), mesh, ".stl");
+    write(vtkNew<vtkPLYWriter>().Get(), mesh, ".ply");
+    write(vtkNew<vtkPolyDataWriter>().Get(), mesh, ".vtk");
+    write(vtkNew<vtkUnstructuredGridWriter>().Get(), grid->GetOutput(), "-grid.vtk");
+    write(vtkNew<vtkXMLUnstructuredGridWriter>().Get(), grid->GetOutput(), ".vtu");
+    write(vtkNew<vtkXMLPolyDataWriter>().Get(), mesh, ".vtp");
   }
   vtkNew<vtkOBJWriter> obj;
   obj->SetInputData(mesh);
@@ -1146,22 +1123,12 @@ MeshTopology ComputeMeshTopology(vtkPolyData* mesh)
 
   // Faces are the polygons and the triangles of the strips, each as a loop of welded ids.
   std::vector<std::vector<vtkIdType>> faces;
-  auto polygons = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (polygons->GoToFirstCell(); !polygons->IsDoneWithTraversal(); polygons->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polygons->GetCurrentCell(size, ids);
+  ForEachCell(mesh->GetPolys(), [&](vtkIdType size, const vtkIdType* ids) {
     std::vector<vtkIdType> face(size);
     std::transform(ids, ids + size, face.begin(), [&](vtkIdType id) { return weldedId[id]; });
     faces.push_back(std::move(face));
-  }
-  auto strips = vtk::TakeSmartPointer(mesh->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    strips->GetCurrentCell(size, ids);
+  });
+  ForEachCell(mesh->GetStrips(), [&](vtkIdType size, const vtkIdType* ids) {
     for (vtkIdType i = 0; i + 2 < size; ++i)
     {
       // Odd strip triangles swap two vertices to keep one orientation.
@@ -1169,7 +1136,7 @@ MeshTopology ComputeMeshTopology(vtkPolyData* mesh)
       faces.push_back({ weldedId[ids[i + (odd ? 1 : 0)]], weldedId[ids[i + (odd ? 0 : 1)]],
         weldedId[ids[i + 2]] });
     }
-  }
+  });
 
   struct EdgeUse
   {

@@ -7,6 +7,8 @@
 #ifndef digTestMeshes_h
 #define digTestMeshes_h
 
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -59,6 +61,18 @@ vtkSmartPointer<vtkPolyData> ReverseOrientation(vtkPolyData* mesh);
 /// A copy with the triangles in a random order drawn from `seed`; `permutation[new] = old`.
 vtkSmartPointer<vtkPolyData> ShuffleTriangles(
   vtkPolyData* mesh, unsigned seed, std::vector<vtkIdType>* permutation = nullptr);
+
+/// A mesh of `points` and `polygons`, and nothing else.
+vtkSmartPointer<vtkPolyData> MakePolyData(vtkPoints* points, vtkCellArray* polygons);
+/// Visits the cells of a cell array, in order: `visit(size, ids)`.
+using CellVisitor = std::function<void(vtkIdType size, const vtkIdType* ids)>;
+void ForEachCell(vtkCellArray* cells, const CellVisitor& visit);
+/// (b - a) x (c - a) for the triangle (a, b, c) = the points `ids` of `mesh`: along its normal,
+/// twice its area long.
+std::array<double, 3> TriangleNormal(vtkPolyData* mesh, const vtkIdType ids[3]);
+/// Whether the polygon (size, ids) of `mesh` is no proper triangle: not three vertices, a vertex
+/// repeated, or zero area.
+bool IsDegenerateTriangle(vtkPolyData* mesh, vtkIdType size, const vtkIdType* ids);
 
 /// A solid as a function: negative inside, positive outside, zero on the surface.
 using SignedFunction = std::function<double(double x, double y, double z)>;
