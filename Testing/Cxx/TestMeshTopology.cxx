@@ -298,6 +298,29 @@ TEST(MeshTopology, NaiveVoxelizeOutputCarriesTheMeshTopology)
 
 namespace
 {
+/// Expects `got` to have every count and flag of `want`.
+void ExpectSameTopology(const dig::MeshTopologyResult& got, const dig::MeshTopologyResult& want)
+{
+  using Result = dig::MeshTopologyResult;
+  const std::pair<const char*, long long Result::*> counts[] = { { "Vertices", &Result::Vertices },
+    { "Edges", &Result::Edges }, { "Faces", &Result::Faces },
+    { "DegenerateFaces", &Result::DegenerateFaces },
+    { "EulerCharacteristic", &Result::EulerCharacteristic }, { "Components", &Result::Components },
+    { "BoundaryEdges", &Result::BoundaryEdges }, { "NonManifoldEdges", &Result::NonManifoldEdges },
+    { "NonManifoldVertices", &Result::NonManifoldVertices }, { "Genus", &Result::Genus } };
+  for (const auto& count : counts)
+  {
+    EXPECT_EQ(got.*count.second, want.*count.second) << count.first << "; " << got.Note;
+  }
+  const std::pair<const char*, bool Result::*> flags[] = { { "IsClosed", &Result::IsClosed },
+    { "IsManifold", &Result::IsManifold }, { "IsOrientable", &Result::IsOrientable },
+    { "IsOriented", &Result::IsOriented } };
+  for (const auto& flag : flags)
+  {
+    EXPECT_EQ(got.*flag.second, want.*flag.second) << flag.first << "; " << got.Note;
+  }
+}
+
 /// The same definitions, computed the slow and obvious way (maps, breadth-first searches), as
 /// the oracle of the randomized test below.
 struct BruteForceTopology
@@ -614,20 +637,7 @@ TEST(MeshTopology, AgreesWithBruteForceOnDamagedSurfaces)
     const auto got = dig::MeshTopology::Compute(soup, &components);
     const auto want = BruteForce(soup);
     const auto& w = want.Result;
-    EXPECT_EQ(got.Vertices, w.Vertices);
-    EXPECT_EQ(got.Edges, w.Edges);
-    EXPECT_EQ(got.Faces, w.Faces);
-    EXPECT_EQ(got.DegenerateFaces, w.DegenerateFaces);
-    EXPECT_EQ(got.EulerCharacteristic, w.EulerCharacteristic);
-    EXPECT_EQ(got.Components, w.Components);
-    EXPECT_EQ(got.BoundaryEdges, w.BoundaryEdges);
-    EXPECT_EQ(got.NonManifoldEdges, w.NonManifoldEdges);
-    EXPECT_EQ(got.NonManifoldVertices, w.NonManifoldVertices);
-    EXPECT_EQ(got.IsClosed, w.IsClosed);
-    EXPECT_EQ(got.IsManifold, w.IsManifold);
-    EXPECT_EQ(got.IsOrientable, w.IsOrientable);
-    EXPECT_EQ(got.IsOriented, w.IsOriented);
-    EXPECT_EQ(got.Genus, w.Genus) << got.Note;
+    ExpectSameTopology(got, w);
     EXPECT_EQ(components, want.ComponentOfTriangle);
     if (damage == 0)
     {

@@ -109,6 +109,19 @@ using digtest::BruteForceComponents;
 using digtest::BruteForceElements;
 using digtest::ElementCounts;
 
+/// Whether `r` has the Euler characteristic and Betti numbers (chi; B0, B1, B2).
+::testing::AssertionResult HasBetti(
+  const dig::VoxelTopologyResult& r, long long chi, long long b0, long long b1, long long b2)
+{
+  if (r.EulerCharacteristic == chi && r.B0 == b0 && r.B1 == b1 && r.B2 == b2)
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+    << "chi; B0, B1, B2 are " << r.EulerCharacteristic << "; " << r.B0 << ", " << r.B1 << ", "
+    << r.B2 << ", not " << chi << "; " << b0 << ", " << b1 << ", " << b2;
+}
+
 void ExpectConsistent(const dig::VoxelTopologyResult& r)
 {
   EXPECT_EQ(r.B1, r.B0 + r.B2 - r.EulerCharacteristic);
@@ -123,10 +136,7 @@ TEST(VoxelTopology, Empty)
 {
   const auto r = dig::VoxelTopology().Compute(dig::VoxelSet());
   EXPECT_EQ(r.NumberOfVoxels, 0u);
-  EXPECT_EQ(r.EulerCharacteristic, 0);
-  EXPECT_EQ(r.B0, 0);
-  EXPECT_EQ(r.B1, 0);
-  EXPECT_EQ(r.B2, 0);
+  EXPECT_TRUE(HasBetti(r, 0, 0, 0, 0));
   EXPECT_EQ(r.Genus, -1);
   EXPECT_FALSE(r.IsSeparating);
   ExpectConsistent(r);
@@ -136,10 +146,7 @@ TEST(VoxelTopology, OneVoxel)
 {
   const auto r = Topology({ { 3, -4, 5 } });
   EXPECT_EQ(r.NumberOfVoxels, 1u);
-  EXPECT_EQ(r.EulerCharacteristic, 1);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 0);
-  EXPECT_EQ(r.B2, 0);
+  EXPECT_TRUE(HasBetti(r, 1, 1, 0, 0));
   EXPECT_EQ(r.Genus, -1); // a ball is not a closed shell
   EXPECT_FALSE(r.IsSeparating);
   ExpectConsistent(r);
@@ -148,10 +155,7 @@ TEST(VoxelTopology, OneVoxel)
 TEST(VoxelTopology, TwoFarVoxels)
 {
   const auto r = Topology({ { 0, 0, 0 }, { 5, 0, 0 } });
-  EXPECT_EQ(r.B0, 2);
-  EXPECT_EQ(r.EulerCharacteristic, 2);
-  EXPECT_EQ(r.B1, 0);
-  EXPECT_EQ(r.B2, 0);
+  EXPECT_TRUE(HasBetti(r, 2, 2, 0, 0));
 }
 
 TEST(VoxelTopology, TwoVoxelsSharingACorner)
@@ -164,9 +168,7 @@ TEST(VoxelTopology, TwoVoxelsSharingACorner)
   EXPECT_EQ(counts.Cubes, 2);
   const auto r = Topology(points);
   EXPECT_EQ(r.EulerCharacteristic, 15 - 24 + 12 - 2);
-  EXPECT_EQ(r.EulerCharacteristic, 1);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 0);
+  EXPECT_TRUE(HasBetti(r, 1, 1, 0, 0));
   ExpectConsistent(r);
 }
 
@@ -176,10 +178,7 @@ TEST(VoxelTopology, CubeShell)
   points.erase(std::find(points.begin(), points.end(), Point{ 1, 1, 1 }));
   ASSERT_EQ(points.size(), 26u);
   const auto r = Topology(points);
-  EXPECT_EQ(r.EulerCharacteristic, 2);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 0);
-  EXPECT_EQ(r.B2, 1);
+  EXPECT_TRUE(HasBetti(r, 2, 1, 0, 1));
   EXPECT_EQ(r.Genus, 0);
   EXPECT_TRUE(r.IsSeparating);
   EXPECT_EQ(r.ComplementComponents, 2);
@@ -189,10 +188,7 @@ TEST(VoxelTopology, CubeShell)
 TEST(VoxelTopology, SolidBlock)
 {
   const auto r = Topology(Block({ 0, 0, 0 }, { 2, 2, 2 }));
-  EXPECT_EQ(r.EulerCharacteristic, 1);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 0);
-  EXPECT_EQ(r.B2, 0);
+  EXPECT_TRUE(HasBetti(r, 1, 1, 0, 0));
   EXPECT_FALSE(r.IsSeparating);
   EXPECT_EQ(r.Genus, -1);
   ExpectConsistent(r);
@@ -204,10 +200,7 @@ TEST(VoxelTopology, PlanarRing)
   points.erase(std::find(points.begin(), points.end(), Point{ 1, 1, 0 }));
   ASSERT_EQ(points.size(), 8u);
   const auto r = Topology(points);
-  EXPECT_EQ(r.EulerCharacteristic, 0);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 1);
-  EXPECT_EQ(r.B2, 0);
+  EXPECT_TRUE(HasBetti(r, 0, 1, 1, 0));
   EXPECT_EQ(r.Genus, -1);
   EXPECT_NE(r.GenusNote.find("B2 != B0"), std::string::npos);
   ExpectConsistent(r);
@@ -217,10 +210,7 @@ TEST(VoxelTopology, DiagonalRingIsStillARing)
 {
   // A ring closed only through corner contacts: 26-adjacency makes it one loop.
   const auto r = Topology({ { 1, 0, 0 }, { 2, 1, 0 }, { 1, 2, 0 }, { 0, 1, 0 } });
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 1);
-  EXPECT_EQ(r.B2, 0);
-  EXPECT_EQ(r.EulerCharacteristic, 0);
+  EXPECT_TRUE(HasBetti(r, 0, 1, 1, 0));
 }
 
 TEST(VoxelTopology, HollowTorus)
@@ -231,20 +221,14 @@ TEST(VoxelTopology, HollowTorus)
   const auto shell = Hollow(solid);
   ASSERT_EQ(solid.size() - shell.size(), 72u); // cavity: (7 x 7 - 5 x 5) x 3
   const auto r = Topology(shell);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 2);
-  EXPECT_EQ(r.B2, 1);
-  EXPECT_EQ(r.EulerCharacteristic, 0);
+  EXPECT_TRUE(HasBetti(r, 0, 1, 2, 1));
   EXPECT_EQ(r.Genus, 1);
   EXPECT_TRUE(r.IsSeparating);
   ExpectConsistent(r);
   EXPECT_EQ(r.EulerCharacteristic, BruteForceElements(shell).Euler());
 
   // The solid annulus itself: a solid torus, b = (1, 1, 0), chi 0.
-  const auto s = Topology(solid);
-  EXPECT_EQ(s.EulerCharacteristic, 0);
-  EXPECT_EQ(s.B1, 1);
-  EXPECT_EQ(s.B2, 0);
+  EXPECT_TRUE(HasBetti(Topology(solid), 0, 1, 1, 0));
 }
 
 TEST(VoxelTopology, HollowDoubleTorus)
@@ -254,10 +238,7 @@ TEST(VoxelTopology, HollowDoubleTorus)
   const auto shell =
     Hollow(BlockWithHoles({ 0, 0, 0 }, { 14, 8, 4 }, { { 3, 5, 3, 5 }, { 9, 11, 3, 5 } }));
   const auto r = Topology(shell);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 4);
-  EXPECT_EQ(r.B2, 1);
-  EXPECT_EQ(r.EulerCharacteristic, -2);
+  EXPECT_TRUE(HasBetti(r, -2, 1, 4, 1));
   EXPECT_EQ(r.Genus, 2);
   EXPECT_EQ(r.EulerCharacteristic, BruteForceElements(shell).Euler());
 }
@@ -269,10 +250,7 @@ TEST(VoxelTopology, NestedShellsSumGenus)
   const auto torus = Hollow(BlockWithHoles({ 0, 0, 0 }, { 8, 8, 4 }, { { 3, 5, 3, 5 } }));
   points.insert(points.end(), torus.begin(), torus.end());
   const auto r = Topology(points);
-  EXPECT_EQ(r.B0, 2);
-  EXPECT_EQ(r.B2, 2);
-  EXPECT_EQ(r.B1, 2);
-  EXPECT_EQ(r.EulerCharacteristic, 2);
+  EXPECT_TRUE(HasBetti(r, 2, 2, 2, 2));
   EXPECT_EQ(r.Genus, 1);
   EXPECT_EQ(r.ComplementComponents, 3);
 }
@@ -282,10 +260,7 @@ TEST(VoxelTopology, LargeBoxShell)
   const auto shell = Hollow(Block({ -7, 3, -20 }, { 12, 32, 19 })); // 20 x 30 x 40
   EXPECT_EQ(shell.size(), std::size_t(20 * 30 * 40 - 18 * 28 * 38));
   const auto r = Topology(shell);
-  EXPECT_EQ(r.EulerCharacteristic, 2);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B1, 0);
-  EXPECT_EQ(r.B2, 1);
+  EXPECT_TRUE(HasBetti(r, 2, 1, 0, 1));
   EXPECT_EQ(r.Genus, 0);
   EXPECT_TRUE(r.IsSeparating);
 }
@@ -304,9 +279,7 @@ TEST(VoxelTopology, UnsortedKeysAndPartialQueries)
   keys.push_back(keys.front()); // a duplicate
   const auto r = dig::VoxelTopology().Compute(keys);
   EXPECT_EQ(r.NumberOfVoxels, 27u);
-  EXPECT_EQ(r.EulerCharacteristic, 3);
-  EXPECT_EQ(r.B0, 2);
-  EXPECT_EQ(r.B2, 1);
+  EXPECT_TRUE(HasBetti(r, 3, 2, 0, 1));
   EXPECT_EQ(r.Genus, -1);
 
   std::sort(keys.begin(), keys.end());
@@ -418,10 +391,7 @@ TEST(VoxelTopology, ComponentsMergingLate)
   }
   for (const auto* points : { &top, &bottom })
   {
-    const auto r = Topology(*points);
-    EXPECT_EQ(r.B0, 1);
-    EXPECT_EQ(r.B1, 0);
-    EXPECT_EQ(r.EulerCharacteristic, 1);
+    EXPECT_TRUE(HasBetti(Topology(*points), 1, 1, 0, 0));
   }
   // Two voxels far apart in z only: the layers between them are empty.
   EXPECT_EQ(Topology({ { 0, 0, 0 }, { 0, 0, 7 } }).B0, 2);
@@ -442,8 +412,6 @@ TEST(VoxelTopology, SphereShellPartsAgreeWithCompute)
   EXPECT_EQ(chi, r.EulerCharacteristic);
   EXPECT_EQ(b0, r.B0);
   EXPECT_EQ(complement, r.ComplementComponents);
-  EXPECT_EQ(r.B0, 1);
-  EXPECT_EQ(r.B2, 1);
-  EXPECT_EQ(r.EulerCharacteristic, 2);
+  EXPECT_TRUE(HasBetti(r, 2, 1, 0, 1));
   EXPECT_EQ(r.Genus, 0);
 }
