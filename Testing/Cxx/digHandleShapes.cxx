@@ -61,10 +61,18 @@ double Capsule(double x, double y, double z, const Vec& a, const Vec& b, double 
   return Length({ { ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2] } }) - r;
 }
 
-vtkSmartPointer<vtkPolyData> Mesh(const SignedFunction& f, double half[3], double spacing)
+/// The shape `name` of known `genus`: the zero set of `f` meshed with spacing 0.025 in the box
+/// [-half, half], with its seed points.
+HandleShape ImplicitShape(const std::string& name, const SignedFunction& f, const Vec& half,
+  int genus, const std::vector<Vec>& seedPoints)
 {
   const double bounds[6] = { -half[0], half[0], -half[1], half[1], -half[2], half[2] };
-  return ExtractClosedIsosurface(f, bounds, spacing);
+  HandleShape shape;
+  shape.Name = name;
+  shape.Mesh = ExtractClosedIsosurface(f, bounds, 0.025);
+  shape.Genus = genus;
+  shape.SeedPoints = seedPoints;
+  return shape;
 }
 } // namespace
 
@@ -83,14 +91,9 @@ HandleShape MakeTwoHandlesSideBySide()
     }
     return d;
   };
-  double half[3] = { 1.65, 1.0, 1.35 };
-  HandleShape shape;
-  shape.Name = "side-by-side";
-  shape.Mesh = Mesh(f, half, 0.025);
-  shape.Genus = 2;
-  shape.SeedPoints = { { { 0.85 + R, offset, 0.0 } }, { { 0.85 + R, -offset, 0.0 } },
-    { { -body[0], 0.0, 0.0 } }, { { 0.0, 0.0, body[2] } } };
-  return shape;
+  return ImplicitShape("side-by-side", f, { { 1.65, 1.0, 1.35 } }, 2,
+    { { { 0.85 + R, offset, 0.0 } }, { { 0.85 + R, -offset, 0.0 } }, { { -body[0], 0.0, 0.0 } },
+      { { 0.0, 0.0, body[2] } } });
 }
 
 HandleShape MakeDoubleTorus()
@@ -120,14 +123,9 @@ HandleShape MakePretzel()
     }
     return SmoothMax(disk, -holes, 0.12);
   };
-  double half[3] = { 1.6, 1.6, 0.45 };
-  HandleShape shape;
-  shape.Name = "pretzel";
-  shape.Mesh = Mesh(f, half, 0.025);
-  shape.Genus = 3;
-  // Between two holes (on the bar they share) and on the outer rim beside one.
-  shape.SeedPoints = { { { 0.0, -0.375, 0.3 } }, { { 0.0, 1.5, 0.0 } }, { { 0.0, 0.0, -0.3 } } };
-  return shape;
+  // Seeds between two holes (on the bar they share) and on the outer rim beside one.
+  return ImplicitShape("pretzel", f, { { 1.6, 1.6, 0.45 } }, 3,
+    { { { 0.0, -0.375, 0.3 } }, { { 0.0, 1.5, 0.0 } }, { { 0.0, 0.0, -0.3 } } });
 }
 
 HandleShape MakeGenusFourBody()
@@ -153,14 +151,9 @@ HandleShape MakeGenusFourBody()
     }
     return d;
   };
-  double half[3] = { 1.75, 1.45, 1.6 };
-  HandleShape shape;
-  shape.Name = "genus-four";
-  shape.Mesh = Mesh(f, half, 0.025);
-  shape.Genus = 4;
-  shape.SeedPoints = { { { 0.0, 0.0, 0.8 + 0.55 } }, { { 1.2 + 0.3, 0.0, 0.0 } },
-    { { 0.0, -0.8 - 0.36, 0.0 } }, { { 0.0, 0.8, 0.0 } } };
-  return shape;
+  return ImplicitShape("genus-four", f, { { 1.75, 1.45, 1.6 } }, 4,
+    { { { 0.0, 0.0, 0.8 + 0.55 } }, { { 1.2 + 0.3, 0.0, 0.0 } }, { { 0.0, -0.8 - 0.36, 0.0 } },
+      { { 0.0, 0.8, 0.0 } } });
 }
 
 HandleShape MakeShortHandleMug()
@@ -174,14 +167,9 @@ HandleShape MakeShortHandleMug()
       std::hypot(std::max(a, 0.0), std::max(b, 0.0)) + std::min(std::max(a, b), 0.0) - 0.1;
     return SmoothMin(cup, Torus(x, y, z, { { 1.15, 0.0, 0.0 } }, { { 0, 1, 0 } }, 0.45, 0.2), 0.05);
   };
-  double half[3] = { 1.95, 1.0, 1.15 };
-  HandleShape shape;
-  shape.Name = "short-mug";
-  shape.Mesh = Mesh(f, half, 0.025);
-  shape.Genus = 1;
-  shape.SeedPoints = { { { 1.15 + 0.65, 0.0, 0.0 } }, { { 1.15, 0.0, 0.65 } },
-    { { -0.8, 0.0, 0.0 } }, { { 0.0, 0.0, 1.0 } } };
-  return shape;
+  return ImplicitShape("short-mug", f, { { 1.95, 1.0, 1.15 } }, 1,
+    { { { 1.15 + 0.65, 0.0, 0.0 } }, { { 1.15, 0.0, 0.65 } }, { { -0.8, 0.0, 0.0 } },
+      { { 0.0, 0.0, 1.0 } } });
 }
 
 HandleShape MakeImplicitTorus()
@@ -189,12 +177,8 @@ HandleShape MakeImplicitTorus()
   auto f = [](double x, double y, double z) {
     return Torus(x, y, z, { { 0, 0, 0 } }, { { 0, 0, 1 } }, 1.0, 0.4);
   };
-  double half[3] = { 1.5, 1.5, 0.55 };
-  HandleShape shape;
-  shape.Name = "torus";
-  shape.Mesh = Mesh(f, half, 0.025);
-  shape.Genus = 1;
-  shape.SeedPoints = { { { 1.4, 0.0, 0.0 } }, { { 0.6, 0.0, 0.0 } }, { { 0.0, 1.0, 0.4 } } };
+  HandleShape shape = ImplicitShape("torus", f, { { 1.5, 1.5, 0.55 } }, 1,
+    { { { 1.4, 0.0, 0.0 } }, { { 0.6, 0.0, 0.0 } }, { { 0.0, 1.0, 0.4 } } });
   shape.HoleAxis = { { 0, 0, 1 } };
   shape.CoreRadius = 1.0;
   return shape;
@@ -209,14 +193,9 @@ HandleShape MakeTwoArmedBody()
     d = SmoothMin(d, Capsule(x, y, z, { { -0.3, 0, 0.2 } }, { { -1.5, 0, 0.6 } }, 0.18), 0.1);
     return d;
   };
-  double half[3] = { 1.8, 0.75, 1.05 };
-  HandleShape shape;
-  shape.Name = "two-armed";
-  shape.Mesh = Mesh(f, half, 0.025);
-  shape.Genus = 0;
-  shape.SeedPoints = { { { 0.0, 0.0, -0.9 } }, { { 0.0, 0.0, 0.9 } }, { { 1.68, 0.0, 0.6 } },
-    { { 0.0, 0.6, 0.0 } } };
-  return shape;
+  return ImplicitShape("two-armed", f, { { 1.8, 0.75, 1.05 } }, 0,
+    { { { 0.0, 0.0, -0.9 } }, { { 0.0, 0.0, 0.9 } }, { { 1.68, 0.0, 0.6 } },
+      { { 0.0, 0.6, 0.0 } } });
 }
 
 std::vector<HandleShape> HandleTestShapes()
