@@ -30,19 +30,8 @@
 
 namespace
 {
-using digtest::Coord;
-using digtest::DistanceArray;
-using digtest::DistanceMap;
-using digtest::ExpectBFSInvariants;
-using digtest::ExpectMatchesReference;
-using digtest::ImageVoxels;
-using digtest::NearestVoxelBruteForce;
-using digtest::PointCloud;
-using digtest::ReadImageVoxels;
-using digtest::ReferenceBFS;
-using digtest::RunBFS;
-using digtest::SeedVoxelsOf;
-using digtest::Voxelize;
+// The GeodesicBFS test support (digTestGeodesicBFS.h) by its own names.
+using namespace digtest;
 
 // ---------------------------------------------------------------------------------------------
 // Random voxel sets through dig::GeodesicBFS directly.
@@ -555,28 +544,25 @@ vtkSmartPointer<vtkImageData> TwoSpheres()
 TEST(GeodesicBFS, OtherComponentIsUnreached)
 {
   // With SeedEveryComponent off the seed's sphere alone is reached.
-  vtkSmartPointer<vtkImageData> image = TwoSpheres();
-  const ImageVoxels voxels = ReadImageVoxels(image);
-  const std::set<Coord> domain = voxels.Domain(false);
-  const double xi = dig::GetFieldValue(image, dig::names::ScaleFactor, 0);
-  ASSERT_GT(xi, 0);
+  const VoxelImage t(TwoSpheres());
+  ASSERT_GT(t.Xi, 0);
   for (int connectivity : { 18, 26 })
   {
-    vtkSmartPointer<vtkImageData> output = RunBFS(image, [&](vtkGeodesicBFS* f) {
+    vtkSmartPointer<vtkImageData> output = RunBFS(t.Image, [&](vtkGeodesicBFS* f) {
       f->SetConnectivity(connectivity);
       f->SeedEveryComponentOff();
     });
     vtkIntArray* distance = DistanceArray(output);
     ASSERT_NE(distance, nullptr);
     std::size_t onFirst = 0, onSecond = 0, reachedOnSecond = 0, reachedOnFirst = 0;
-    for (std::size_t i = 0; i < voxels.Coords.size(); ++i)
+    for (std::size_t i = 0; i < t.Voxels.Coords.size(); ++i)
     {
-      const bool second = voxels.Coords[i][0] > 1.5 * xi;
-      const int d = distance->GetValue(voxels.Cells[i]);
+      const bool second = t.Voxels.Coords[i][0] > 1.5 * t.Xi;
+      const int d = distance->GetValue(t.Voxels.Cells[i]);
       (second ? onSecond : onFirst)++;
       (second ? reachedOnSecond : reachedOnFirst) += d >= 0;
     }
-    EXPECT_LT(voxels.Coords.front()[0], 1.5 * xi);
+    EXPECT_LT(t.Voxels.Coords.front()[0], 1.5 * t.Xi);
     EXPECT_GT(onSecond, 100u);
     EXPECT_EQ(reachedOnSecond, 0u) << "the other sphere must be -1";
     if (connectivity == 26)
@@ -584,47 +570,42 @@ TEST(GeodesicBFS, OtherComponentIsUnreached)
       EXPECT_EQ(reachedOnFirst, onFirst);
       EXPECT_EQ(dig::GetFieldValue(output, "NumberOfUnreachedVoxels", -1), double(onSecond));
     }
-    ExpectMatchesReference(output, voxels, domain,
-      ReferenceBFS(domain, { voxels.Coords.front() }, connectivity), "two spheres");
-    ExpectBFSInvariants(output, voxels, domain, connectivity, true, "two spheres");
+    ExpectMatchesReference(output, t.Voxels, t.Domain,
+      ReferenceBFS(t.Domain, { t.Voxels.Coords.front() }, connectivity), "two spheres");
+    ExpectBFSInvariants(output, t.Voxels, t.Domain, connectivity, true, "two spheres");
   }
 }
 
 TEST(GeodesicBFS, SeedEveryComponentGivesTheOtherComponentItsFirstVoxel)
 {
-  vtkSmartPointer<vtkImageData> image = TwoSpheres();
-  const ImageVoxels voxels = ReadImageVoxels(image);
-  const std::set<Coord> domain = voxels.Domain(false);
-  const double xi = dig::GetFieldValue(image, dig::names::ScaleFactor, 0);
-  ASSERT_GT(xi, 0);
+  const VoxelImage t(TwoSpheres());
+  ASSERT_GT(t.Xi, 0);
   // The first voxel in cell order on each sphere: the given seed, then the added one.
   Coord firstOnSecond{};
   bool found = false;
-  for (const Coord& c : voxels.Coords)
+  for (const Coord& c : t.Voxels.Coords)
   {
-    if (!found && c[0] > 1.5 * xi)
+    if (!found && c[0] > 1.5 * t.Xi)
     {
       firstOnSecond = c;
       found = true;
     }
   }
   ASSERT_TRUE(found);
-  vtkSmartPointer<vtkImageData> output = RunBFS(image, [](vtkGeodesicBFS*) {});
-  EXPECT_EQ(SeedVoxelsOf(output), (std::vector<Coord>{ voxels.Coords.front(), firstOnSecond }));
+  vtkSmartPointer<vtkImageData> output = RunBFS(t.Image, [](vtkGeodesicBFS*) {});
+  EXPECT_EQ(SeedVoxelsOf(output), (std::vector<Coord>{ t.Voxels.Coords.front(), firstOnSecond }));
   EXPECT_EQ(dig::GetFieldValue(output, "NumberOfGivenSeeds", -1), 1);
   EXPECT_EQ(dig::GetFieldValue(output, "GeodesicConnectivity", -1), 26);
   EXPECT_EQ(dig::GetFieldValue(output, "NumberOfUnreachedVoxels", -1), 0);
-  ExpectMatchesReference(output, voxels, domain,
-    ReferenceBFS(domain, { voxels.Coords.front(), firstOnSecond }, 26), "two spheres, two seeds");
+  ExpectMatchesReference(output, t.Voxels, t.Domain,
+    ReferenceBFS(t.Domain, { t.Voxels.Coords.front(), firstOnSecond }, 26),
+    "two spheres, two seeds");
 }
 
 TEST(GeodesicBFS, SeedsInputGivesTheMinimumOfSingleSeeds)
 {
   auto torus = digtest::Rotate(digtest::MakeTorus(), 21);
-  vtkSmartPointer<vtkImageData> image = Voxelize(torus, 64);
-  const ImageVoxels voxels = ReadImageVoxels(image);
-  const std::set<Coord> domain = voxels.Domain(false);
-  const double xi = dig::GetFieldValue(image, dig::names::ScaleFactor, 0);
+  const VoxelImage t(Voxelize(torus, 64));
   const vtkIdType n = torus->GetNumberOfPoints();
   std::vector<std::array<double, 3>> points;
   for (vtkIdType id : { vtkIdType(0), n / 3, (2 * n) / 3 })
@@ -637,16 +618,16 @@ TEST(GeodesicBFS, SeedsInputGivesTheMinimumOfSingleSeeds)
   std::vector<Coord> seedVoxels;
   for (const auto& p : points)
   {
-    singles.push_back(RunBFS(image, [&](vtkGeodesicBFS* f) {
+    singles.push_back(RunBFS(t.Image, [&](vtkGeodesicBFS* f) {
       f->SetSeedMode(vtkGeodesicBFS::POINT);
       f->SetSeedPoint(p[0], p[1], p[2]);
     }));
-    seedVoxels.push_back(NearestVoxelBruteForce(voxels, domain, p.data(), xi));
+    seedVoxels.push_back(NearestVoxelBruteForce(t.Voxels, t.Domain, p.data(), t.Xi));
     EXPECT_EQ(SeedVoxelsOf(singles.back()), std::vector<Coord>{ seedVoxels.back() });
   }
   // The Seeds input overrides SeedMode (here Voxel with a voxel that is not in the set).
   vtkSmartPointer<vtkPolyData> cloud = PointCloud(points);
-  vtkSmartPointer<vtkImageData> all = RunBFS(image, [&](vtkGeodesicBFS* f) {
+  vtkSmartPointer<vtkImageData> all = RunBFS(t.Image, [&](vtkGeodesicBFS* f) {
     f->SetSeedMode(vtkGeodesicBFS::VOXEL);
     f->SetSeedVoxel(100000, 100000, 100000);
     f->SetSeedsData(cloud);
@@ -654,19 +635,20 @@ TEST(GeodesicBFS, SeedsInputGivesTheMinimumOfSingleSeeds)
   EXPECT_EQ(SeedVoxelsOf(all), seedVoxels);
   vtkIntArray* distance = DistanceArray(all);
   ASSERT_NE(distance, nullptr);
-  for (std::size_t i = 0; i < voxels.Coords.size(); ++i)
+  for (std::size_t i = 0; i < t.Voxels.Coords.size(); ++i)
   {
     int expected = -1;
     for (const auto& single : singles)
     {
-      const int d = DistanceArray(single)->GetValue(voxels.Cells[i]);
+      const int d = DistanceArray(single)->GetValue(t.Voxels.Cells[i]);
       if (d >= 0 && (expected < 0 || d < expected))
       {
         expected = d;
       }
     }
-    ASSERT_EQ(distance->GetValue(voxels.Cells[i]), expected) << "voxel " << i;
+    ASSERT_EQ(distance->GetValue(t.Voxels.Cells[i]), expected) << "voxel " << i;
   }
-  ExpectMatchesReference(all, voxels, domain, ReferenceBFS(domain, seedVoxels, 26), "three seeds");
-  ExpectBFSInvariants(all, voxels, domain, 26, true, "three seeds");
+  ExpectMatchesReference(
+    all, t.Voxels, t.Domain, ReferenceBFS(t.Domain, seedVoxels, 26), "three seeds");
+  ExpectBFSInvariants(all, t.Voxels, t.Domain, 26, true, "three seeds");
 }

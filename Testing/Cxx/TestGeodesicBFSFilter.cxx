@@ -28,18 +28,8 @@
 
 namespace
 {
-using digtest::Coord;
-using digtest::DistanceArray;
-using digtest::ExpectBFSInvariants;
-using digtest::ExpectMatchesReference;
-using digtest::ImageVoxels;
-using digtest::NearestVoxelBruteForce;
-using digtest::PointCloud;
-using digtest::ReadImageVoxels;
-using digtest::ReferenceBFS;
-using digtest::RunBFS;
-using digtest::SeedVoxelsOf;
-using digtest::Voxelize;
+// The GeodesicBFS test support (digTestGeodesicBFS.h) by its own names.
+using namespace digtest;
 } // namespace
 
 // =============================================================================================
@@ -48,18 +38,19 @@ using digtest::Voxelize;
 
 namespace
 {
-struct TorusFixture
+struct TorusFixture : VoxelImage
 {
-  vtkSmartPointer<vtkPolyData> Mesh = digtest::Rotate(digtest::MakeTorus(), 5);
-  vtkSmartPointer<vtkImageData> Image = Voxelize(Mesh, 64);
-  ImageVoxels Voxels = ReadImageVoxels(Image);
-  std::set<Coord> Domain = Voxels.Domain(false);
-  double Xi = dig::GetFieldValue(Image, dig::names::ScaleFactor, 0);
+  explicit TorusFixture(vtkSmartPointer<vtkPolyData> mesh)
+    : VoxelImage(Voxelize(mesh, 64))
+    , Mesh(mesh)
+  {
+  }
+  vtkSmartPointer<vtkPolyData> Mesh;
 };
 
 const TorusFixture& Torus()
 {
-  static const TorusFixture fixture;
+  static const TorusFixture fixture(digtest::Rotate(digtest::MakeTorus(), 5));
   return fixture;
 }
 } // namespace

@@ -27,13 +27,8 @@
 
 namespace
 {
-using digtest::Chebyshev;
-using digtest::Coord;
-using digtest::DistanceArray;
-using digtest::ImageVoxels;
-using digtest::ReadImageVoxels;
-using digtest::RunBFS;
-using digtest::SeedVoxelsOf;
+// The GeodesicBFS test support (digTestGeodesicBFS.h) by its own names.
+using namespace digtest;
 } // namespace
 
 // =============================================================================================

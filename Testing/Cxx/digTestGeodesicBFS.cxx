@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <queue>
+#include <utility>
 
 namespace digtest
 {
@@ -151,6 +152,14 @@ ImageVoxels ReadImageVoxels(vtkImageData* image)
     }
   }
   return result;
+}
+
+VoxelImage::VoxelImage(vtkSmartPointer<vtkImageData> image)
+  : Image(std::move(image))
+  , Voxels(ReadImageVoxels(this->Image))
+  , Domain(this->Voxels.Domain(false))
+  , Xi(dig::GetFieldValue(this->Image, dig::names::ScaleFactor, 0))
+{
 }
 
 vtkIntArray* DistanceArray(vtkImageData* image)

@@ -60,6 +60,18 @@ struct ImageVoxels
 
 ImageVoxels ReadImageVoxels(vtkImageData* image);
 
+/// A voxel image and what the tests check its outputs against: its voxels read straight from its
+/// arrays, the domain of all of them and its scale factor.
+struct VoxelImage
+{
+  explicit VoxelImage(vtkSmartPointer<vtkImageData> image);
+
+  vtkSmartPointer<vtkImageData> Image;
+  ImageVoxels Voxels;     ///< ReadImageVoxels(Image)
+  std::set<Coord> Domain; ///< every voxel: Voxels.Domain(false)
+  double Xi;              ///< the ScaleFactor field value
+};
+
 vtkIntArray* DistanceArray(vtkImageData* image);
 
 /// NaiveVoxelize (Resolution) -> GracefulRepair, or NaiveVoxelize alone.
