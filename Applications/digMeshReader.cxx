@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -1426,13 +1427,15 @@ vtkSmartPointer<vtkPolyData> ReadVTKFile(const std::string& path, const std::str
 constexpr std::uint64_t MeshMessage = 0x4d45534844494731ull;  // "DIGMESH1"
 constexpr std::uint64_t ErrorMessage = 0x4552524f52444731ull; // "DIGERRO1"
 
-/// Writes all of `bytes` to `fd`; false when the other end is gone.
-bool WriteAll(int fd, const void* data, std::size_t bytes)
+/// Moves all of the `bytes` at `at` through `transfer(at, count)`, which moves some of them the
+/// way read() and write() do: again after EINTR, false when it moves none (end of the data, the
+/// other end gone) or fails.
+template <typename Byte, typename Transfer>
+bool TransferAll(Byte* at, std::size_t bytes, Transfer&& transfer)
 {
-  const char* at = static_cast<const char*>(data);
   while (bytes > 0)
   {
-    const ssize_t n = write(fd, at, bytes);
+    const ssize_t n = transfer(at, bytes);
     if (n < 0 && errno == EINTR)
     {
       continue;
@@ -1445,6 +1448,13 @@ bool WriteAll(int fd, const void* data, std::size_t bytes)
     bytes -= std::size_t(n);
   }
   return true;
+}
+
+/// Writes all of `bytes` to `fd`; false when the other end is gone.
+bool WriteAll(int fd, const void* data, std::size_t bytes)
+{
+  return TransferAll(static_cast<const char*>(data), bytes,
+    [fd](const char* at, std::size_t count) { return write(fd, at, count); });
 }
 
 /// The child's side: the points as doubles, then for vertices, lines, polygons and strips the
@@ -1499,43 +1509,40 @@ public:
   /// False at the end of the data or at the deadline (TimedOut).
   bool Read(void* data, std::size_t bytes)
   {
-    char* at = static_cast<char*>(data);
-    while (bytes > 0)
+    return TransferAll(static_cast<char*>(data), bytes, [this](char* at, std::size_t count) {
+      return this->WaitForData() ? read(this->Fd, at, count) : ssize_t(-1);
+    });
+  }
+  bool TimedOut = false;
+
+private:
+  /// Waits until the pipe has data; false at the deadline (TimedOut) or when poll fails, with
+  /// errno other than EINTR then.
+  bool WaitForData()
+  {
+    for (;;)
     {
       const double left =
         std::chrono::duration<double>(this->Deadline - std::chrono::steady_clock::now()).count();
       if (left <= 0)
       {
         this->TimedOut = true;
+        errno = ETIMEDOUT;
         return false;
       }
       pollfd ready = { this->Fd, POLLIN, 0 };
       const int polled = poll(&ready, 1, int(std::min(left, 1.0) * 1000.0) + 1);
+      if (polled > 0)
+      {
+        return true;
+      }
       if (polled < 0 && errno != EINTR)
       {
         return false;
       }
-      if (polled <= 0)
-      {
-        continue;
-      }
-      const ssize_t n = read(this->Fd, at, bytes);
-      if (n < 0 && errno == EINTR)
-      {
-        continue;
-      }
-      if (n <= 0)
-      {
-        return false;
-      }
-      at += n;
-      bytes -= std::size_t(n);
     }
-    return true;
   }
-  bool TimedOut = false;
 
-private:
   int Fd;
   std::chrono::steady_clock::time_point Deadline;
 };
