@@ -12,9 +12,7 @@ from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403
 
 support.load()
-mesh = OpenDataFile(support.data("mug.vtp"))
-naive = NaiveVoxelize(Input=mesh, Resolution=64)
-repaired = GracefulRepair(Input=naive, Source=mesh)
+mesh, naive, repaired = support.repaired_chain("mug.vtp", 64)
 bfs = GeodesicBFS(Input=repaired)
 digs = DIGExtract(Input=bfs, Tau=5)
 digs.UpdatePipeline()
@@ -46,7 +44,7 @@ support.check(domain is not None and domain.GetMinimumExists(0) and domain.GetMi
 digs.EventPersistence = -7  # below the range: the class clamps to -1, as the domain says
 digs.UpdatePipeline()
 table = servermanager.Fetch(digs, idx=2)
-support.check(table.GetColumnByName("EventPersistence").GetValue(0) == 10,
+support.check(support.table_value(table, "EventPersistence") == 10,
               "EventPersistence -1 means 2 * Tau (10)")
 digs.EventPersistence = -1
 

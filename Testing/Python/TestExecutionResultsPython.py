@@ -29,7 +29,7 @@ def results(digs):
 
 def table(digs):
     topology = servermanager.Fetch(digs, idx=2)
-    return {name: topology.GetColumnByName(name).GetValue(0) for name in RESULTS}
+    return {name: support.table_value(topology, name) for name in RESULTS}
 
 
 def check_unknown(digs, when):

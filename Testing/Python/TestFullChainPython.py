@@ -6,9 +6,7 @@ from paraview.simple import *  # noqa: F401,F403
 
 support.load()
 for name, genus in (("mug.vtp", 1), ("icosahedron.vtp", 0)):
-    mesh = OpenDataFile(support.data(name))
-    naive = NaiveVoxelize(Input=mesh, Resolution=96)
-    repaired = GracefulRepair(Input=naive, Source=mesh)
+    mesh, naive, repaired = support.repaired_chain(name)
     distance = GeodesicBFS(Input=repaired)
     digs = DIGExtract(Input=distance, Tau=2)
     digs.UpdatePipeline()
@@ -17,7 +15,7 @@ for name, genus in (("mug.vtp", 1), ("icosahedron.vtp", 0)):
     graph = servermanager.Fetch(digs, idx=1)
 
     def value(column):
-        return table.GetColumnByName(column).GetValue(0)
+        return support.table_value(table, column)
 
     print("%s: Genus %d PaperHandles %d Splits %d Merges %d DIGs %d levels %d | voxel B0 %d B1 %d B2 %d chi %d"
           % (name, value("Genus"), value("PaperHandles"), value("SplitEvents"), value("MergeEvents"),

@@ -101,7 +101,7 @@ digs.UpdatePipeline()
 digs.UpdatePipelineInformation()  # what the panel's Apply does after showing the outputs
 table = servermanager.Fetch(digs, idx=2)
 for name in ("Genus", "PaperHandles", "NumberOfLevels", "NumberOfDIGs"):
-    expected = table.GetColumnByName(name).GetValue(0)
+    expected = support.table_value(table, name)
     value = digs.GetPropertyValue(name)
     support.check(value == expected, "%s information %s == the Topology table's %s"
                   % (name, value, expected))
@@ -109,7 +109,7 @@ support.check(digs.Genus >= 0, "Genus is set once the filter has run (%s)" % dig
 digs.Tau = 3
 digs.UpdatePipeline()
 digs.UpdatePipelineInformation()
-levels = servermanager.Fetch(digs, idx=2).GetColumnByName("NumberOfLevels").GetValue(0)
+levels = support.table_value(servermanager.Fetch(digs, idx=2), "NumberOfLevels")
 support.check(digs.NumberOfLevels == levels,
               "NumberOfLevels follows a new Tau (%s levels)" % digs.NumberOfLevels)
 

@@ -7,10 +7,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 support.load()
 for name, vertex in (("torus.stl", 37), ("mug.vtp", 123)):
-    mesh = OpenDataFile(support.data(name))
+    mesh, naive, repaired = support.repaired_chain(name)
     seed = support.fetch(mesh).GetPoint(vertex)
-    naive = NaiveVoxelize(Input=mesh, Resolution=96)
-    repaired = GracefulRepair(Input=naive, Source=mesh)
     bfs = GeodesicBFS(Input=repaired, SeedMode="Point", SeedPoint=list(seed))
     image = support.fetch(bfs)
 

@@ -3,17 +3,13 @@ import dig_test_support as support
 from paraview.simple import *  # noqa: F401,F403
 
 support.load()
+value = support.table_value
 for name, genus in (("torus.stl", 1), ("mug.vtp", 1)):
-    mesh = OpenDataFile(support.data(name))
-    naive = NaiveVoxelize(Input=mesh, Resolution=96)
-    repaired = GracefulRepair(Input=naive, Source=mesh)
+    mesh, naive, repaired = support.repaired_chain(name)
     topology = VoxelTopology(Input=repaired)
     naive_topology = VoxelTopology(Input=repaired, Domain="Naive only")
     table = support.fetch(topology)
     naive_table = support.fetch(naive_topology)
-
-    def value(t, column):
-        return t.GetColumnByName(column).GetValue(0)
 
     image = support.fetch(repaired)
     steiner = int(support.field(image, "NumberOfSteinerVoxels"))

@@ -88,9 +88,9 @@ for output_type, representation in ((0, "image"), (1, "voxel list")):
                          "; differs: %s" % differences if differences else ""))
     digs = found["DIGExtract"]
     topology = servermanager.Fetch(digs, idx=2)
-    genus = topology.GetColumnByName("Genus").GetValue(0)
+    genus = support.table_value(topology, "Genus")
     support.check(digs.Genus == genus == 1 and digs.NumberOfLevels ==
-                  topology.GetColumnByName("NumberOfLevels").GetValue(0),
+                  support.table_value(topology, "NumberOfLevels"),
                   "the loaded DIGExtract's results are its table's once it has run (the mug's "
                   "Genus %d, %d levels)" % (genus, digs.NumberOfLevels))
 

@@ -3,7 +3,7 @@ import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import LoadPlugin
+from paraview.simple import LoadPlugin, OpenDataFile
 
 PLUGIN = sys.argv[1]
 DATA = sys.argv[2]
@@ -16,6 +16,23 @@ def load():
 
 def data(name):
     return os.path.join(DATA, name)
+
+
+def repaired_chain(name, resolution=96):
+    """The head of the chain tests on the shipped mesh `name`: its reader, NaiveVoxelize of it at
+    `resolution` and GracefulRepair of that (the mesh its source), as (mesh, naive, repaired)."""
+    filters = sys.modules["__main__"]  # where load() put the plugin's filters
+    mesh = OpenDataFile(data(name))
+    naive = filters.NaiveVoxelize(Input=mesh, Resolution=resolution)
+    return mesh, naive, filters.GracefulRepair(Input=naive, Source=mesh)
+
+
+def table_value(table, column):
+    """The value in `column` of a fetched vtkTable's first row."""
+    array = table.GetColumnByName(column)
+    if array is None:
+        raise LookupError("missing table column %s" % column)
+    return array.GetValue(0)
 
 
 def fetch(proxy):
