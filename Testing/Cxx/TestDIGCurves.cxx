@@ -291,26 +291,6 @@ void PlaneFrame(const std::array<double, 3>& normal, double u[3], double v[3])
   v[2] = n[0] * u[1] - n[1] * u[0];
 }
 
-/// A mesh of the given points and triangles.
-vtkSmartPointer<vtkPolyData> Triangles(const std::vector<std::array<double, 3>>& corners,
-  const std::vector<std::array<vtkIdType, 3>>& faces)
-{
-  vtkNew<vtkPoints> points;
-  for (const auto& c : corners)
-  {
-    points->InsertNextPoint(c.data());
-  }
-  vtkNew<vtkCellArray> cells;
-  for (const auto& f : faces)
-  {
-    cells->InsertNextCell(3, f.data());
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(cells);
-  return mesh;
-}
-
 /// The square [-h, h]^2 of the plane through the origin with normal n, as two triangles that
 /// share its diagonal through the origin.
 vtkSmartPointer<vtkPolyData> PlaneSquare(const std::array<double, 3>& normal, double h)
@@ -326,7 +306,7 @@ vtkSmartPointer<vtkPolyData> PlaneSquare(const std::array<double, 3>& normal, do
         { { h * (s * u[0] + t * v[0]), h * (s * u[1] + t * v[1]), h * (s * u[2] + t * v[2]) } });
     }
   }
-  return Triangles(corners, { { { 0, 1, 3 } }, { { 0, 3, 2 } } });
+  return digtest::MakeTriangleMesh(corners, { { { 0, 1, 3 } }, { { 0, 3, 2 } } });
 }
 
 /// A triangle of the plane through the origin with normal n: circumradius r, centred at the
@@ -344,7 +324,7 @@ vtkSmartPointer<vtkPolyData> PlaneTriangle(const std::array<double, 3>& normal, 
       r * (std::cos(a) * u[1] + std::sin(a) * v[1]),
       r * (std::cos(a) * u[2] + std::sin(a) * v[2]) } });
   }
-  return Triangles(corners, { { { 0, 1, 2 } } });
+  return digtest::MakeTriangleMesh(corners, { { { 0, 1, 2 } } });
 }
 
 /// Per DIG: its distance, closedness and number of walks, from the vertices' and lines' arrays.

@@ -36,24 +36,7 @@ namespace
 {
 using Voxel = std::tuple<int, int, int>;
 
-vtkSmartPointer<vtkPolyData> MakeTriangles(const std::vector<std::array<double, 3>>& points,
-  const std::vector<std::array<vtkIdType, 3>>& tris)
-{
-  vtkNew<vtkPoints> pts;
-  for (const auto& p : points)
-  {
-    pts->InsertNextPoint(p.data());
-  }
-  vtkNew<vtkCellArray> cells;
-  for (const auto& t : tris)
-  {
-    cells->InsertNextCell(3, t.data());
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(pts);
-  mesh->SetPolys(cells);
-  return mesh;
-}
+using digtest::MakeTriangleMesh;
 
 struct Voxelized
 {
@@ -118,7 +101,7 @@ bool InsideProjection(const dig::Point3& a, const dig::Point3& b, const dig::Poi
 
 TEST(NaiveVoxelize, DiagonalTriangleGivesTheTwentyOneVoxelsOfItsPlane)
 {
-  auto mesh = MakeTriangles({ { 5, 0, 0 }, { 0, 5, 0 }, { 0, 0, 5 } }, { { 0, 1, 2 } });
+  auto mesh = MakeTriangleMesh({ { 5, 0, 0 }, { 0, 5, 0 }, { 0, 0, 5 } }, { { 0, 1, 2 } });
   const Voxelized v = Voxelize(mesh, 1.0);
   std::set<Voxel> expected;
   for (int y = 0; y <= 5; ++y)
@@ -144,9 +127,9 @@ TEST(NaiveVoxelize, DiagonalTriangleGivesTheTwentyOneVoxelsOfItsPlane)
 TEST(NaiveVoxelize, AxisAlignedSquareGivesItsLatticePoints)
 {
   // [0.3, 4.7] x [-1.2, 2.5] at z = 1.4: lattice x 1..4, y -1..2, voxels at z = 1.
-  auto mesh =
-    MakeTriangles({ { 0.3, -1.2, 1.4 }, { 4.7, -1.2, 1.4 }, { 4.7, 2.5, 1.4 }, { 0.3, 2.5, 1.4 } },
-      { { 0, 1, 2 }, { 0, 2, 3 } });
+  auto mesh = MakeTriangleMesh(
+    { { 0.3, -1.2, 1.4 }, { 4.7, -1.2, 1.4 }, { 4.7, 2.5, 1.4 }, { 0.3, 2.5, 1.4 } },
+    { { 0, 1, 2 }, { 0, 2, 3 } });
   const Voxelized v = Voxelize(mesh, 1.0);
   std::set<Voxel> expected;
   for (int x = 1; x <= 4; ++x)
@@ -168,7 +151,7 @@ TEST(NaiveVoxelize, AxisAlignedSquareGivesItsLatticePoints)
 
 TEST(NaiveVoxelize, ClosedProjectionIncludesLatticePointsOnEdges)
 {
-  auto mesh = MakeTriangles({ { 0, 0, 0 }, { 2, 0, 0 }, { 0, 2, 0 } }, { { 0, 1, 2 } });
+  auto mesh = MakeTriangleMesh({ { 0, 0, 0 }, { 2, 0, 0 }, { 0, 2, 0 } }, { { 0, 1, 2 } });
   const Voxelized v = Voxelize(mesh, 1.0);
   const std::set<Voxel> expected = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 0, 1, 0 },
     { 1, 1, 0 }, { 0, 2, 0 } };
@@ -178,7 +161,7 @@ TEST(NaiveVoxelize, ClosedProjectionIncludesLatticePointsOnEdges)
 TEST(NaiveVoxelize, HalfIntegerHeightsRoundUp)
 {
   // Plane z = x / 2 (functional axis z): at x = 1 and x = 3 the height is 0.5 and 1.5.
-  auto tilted = MakeTriangles({ { 0, 0, 0 }, { 4, 0, 2 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
+  auto tilted = MakeTriangleMesh({ { 0, 0, 0 }, { 4, 0, 2 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
   const Voxelized v = Voxelize(tilted, 1.0);
   std::set<Voxel> expected;
   for (int x = 0; x <= 4; ++x)
@@ -192,10 +175,11 @@ TEST(NaiveVoxelize, HalfIntegerHeightsRoundUp)
   EXPECT_TRUE(expected.count({ 1, 0, 1 }) && expected.count({ 3, 0, 2 }));
 
   // A horizontal plane at height 0.5 goes to the voxels at z = 1; at -0.5 to z = 0.
-  auto flat = MakeTriangles({ { 0, 0, 0.5 }, { 1, 0, 0.5 }, { 0, 1, 0.5 } }, { { 0, 1, 2 } });
+  auto flat = MakeTriangleMesh({ { 0, 0, 0.5 }, { 1, 0, 0.5 }, { 0, 1, 0.5 } }, { { 0, 1, 2 } });
   EXPECT_EQ(VoxelsOf(Voxelize(flat, 1.0).Voxels),
     (std::set<Voxel>{ { 0, 0, 1 }, { 1, 0, 1 }, { 0, 1, 1 } }));
-  auto below = MakeTriangles({ { 0, 0, -0.5 }, { 1, 0, -0.5 }, { 0, 1, -0.5 } }, { { 0, 1, 2 } });
+  auto below =
+    MakeTriangleMesh({ { 0, 0, -0.5 }, { 1, 0, -0.5 }, { 0, 1, -0.5 } }, { { 0, 1, 2 } });
   EXPECT_EQ(VoxelsOf(Voxelize(below, 1.0).Voxels),
     (std::set<Voxel>{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
 }
@@ -209,7 +193,7 @@ TEST(NaiveVoxelize, VertexOrderDoesNotChangeTheVoxels)
   std::set<Voxel> first;
   for (const auto& o : orders)
   {
-    auto mesh = MakeTriangles(p, { { o[0], o[1], o[2] } });
+    auto mesh = MakeTriangleMesh(p, { { o[0], o[1], o[2] } });
     const auto voxels = VoxelsOf(Voxelize(mesh, 1.7).Voxels);
     if (first.empty())
     {
@@ -454,7 +438,7 @@ TEST(NaiveVoxelizeBadInput, NoPolygons)
 
 TEST(NaiveVoxelizeBadInput, LinesBesidePolygonsAreIgnoredWithAWarning)
 {
-  auto mesh = MakeTriangles({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
+  auto mesh = MakeTriangleMesh({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
   vtkNew<vtkCellArray> lines;
   const vtkIdType ids[2] = { 0, 1 };
   lines->InsertNextCell(2, ids);
@@ -473,7 +457,7 @@ TEST(NaiveVoxelizeBadInput, NaNAndInfiniteCoordinates)
   for (double bad :
     { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
-    auto mesh = MakeTriangles({ { 0, 0, 0 }, { bad, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
+    auto mesh = MakeTriangleMesh({ { 0, 0, 0 }, { bad, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
     const BadRun run = RunBad(mesh);
     EXPECT_NE(run.Errors.find("NaN or infinite"), std::string::npos) << run.Errors;
     EXPECT_EQ(run.Cells, 0);
@@ -483,7 +467,7 @@ TEST(NaiveVoxelizeBadInput, NaNAndInfiniteCoordinates)
 TEST(NaiveVoxelizeBadInput, ZeroAreaTrianglesAreSkippedAndCounted)
 {
   // One good triangle, one with a repeated vertex, one with collinear vertices.
-  auto mesh = MakeTriangles({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, { 1, 1, 1 }, { 2, 2, 2 } },
+  auto mesh = MakeTriangleMesh({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, { 1, 1, 1 }, { 2, 2, 2 } },
     { { 0, 1, 2 }, { 0, 0, 1 }, { 0, 3, 4 } });
   const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
     f->SetSizingModeToScaleFactor();
@@ -497,7 +481,7 @@ TEST(NaiveVoxelizeBadInput, ZeroAreaTrianglesAreSkippedAndCounted)
 
 TEST(NaiveVoxelizeBadInput, ScaleFactorOutOfRange)
 {
-  auto mesh = MakeTriangles({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
+  auto mesh = MakeTriangleMesh({ { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 } }, { { 0, 1, 2 } });
   for (double xi : { 0.0, -2.0, std::numeric_limits<double>::quiet_NaN() })
   {
     const BadRun run = RunBad(mesh, [xi](vtkNaiveVoxelize* f) {
@@ -522,7 +506,7 @@ TEST(NaiveVoxelizeBadInput, ResolutionIsClampedToItsRange)
 
 TEST(NaiveVoxelizeBadInput, FlatMeshInResolutionModeNeedsAScaleFactor)
 {
-  auto mesh = MakeTriangles({ { 1, 1, 1 }, { 1, 1, 1 }, { 1, 1, 1 } }, { { 0, 1, 2 } });
+  auto mesh = MakeTriangleMesh({ { 1, 1, 1 }, { 1, 1, 1 }, { 1, 1, 1 } }, { { 0, 1, 2 } });
   const BadRun run = RunBad(mesh);
   EXPECT_NE(run.Errors.find("zero size"), std::string::npos) << run.Errors;
   EXPECT_EQ(run.Cells, 0);
@@ -531,7 +515,7 @@ TEST(NaiveVoxelizeBadInput, FlatMeshInResolutionModeNeedsAScaleFactor)
 TEST(NaiveVoxelizeBadInput, HugeCoordinatesAreRefused)
 {
   auto mesh =
-    MakeTriangles({ { 1e12, 0, 0 }, { 1e12 + 1, 0, 0 }, { 1e12, 1, 0 } }, { { 0, 1, 2 } });
+    MakeTriangleMesh({ { 1e12, 0, 0 }, { 1e12 + 1, 0, 0 }, { 1e12, 1, 0 } }, { { 0, 1, 2 } });
   const BadRun run = RunBad(mesh, [](vtkNaiveVoxelize* f) {
     f->SetSizingModeToScaleFactor();
     f->SetScaleFactor(4.0);

@@ -225,6 +225,22 @@ vtkSmartPointer<vtkPolyData> MakePolyData(vtkPoints* points, vtkCellArray* polyg
   return mesh;
 }
 
+vtkSmartPointer<vtkPolyData> MakeTriangleMesh(const std::vector<std::array<double, 3>>& corners,
+  const std::vector<std::array<vtkIdType, 3>>& faces)
+{
+  vtkNew<vtkPoints> points;
+  for (const auto& c : corners)
+  {
+    points->InsertNextPoint(c.data());
+  }
+  vtkNew<vtkCellArray> cells;
+  for (const auto& f : faces)
+  {
+    cells->InsertNextCell(3, f.data());
+  }
+  return MakePolyData(points, cells);
+}
+
 void ForEachCell(vtkCellArray* cells, const CellVisitor& visit)
 {
   auto cell = vtk::TakeSmartPointer(cells->NewIterator());

@@ -64,6 +64,10 @@ vtkSmartPointer<vtkPolyData> ShuffleTriangles(
 
 /// A mesh of `points` and `polygons`, and nothing else.
 vtkSmartPointer<vtkPolyData> MakePolyData(vtkPoints* points, vtkCellArray* polygons);
+/// The mesh of `corners` and the triangles `faces` (ids of corners), its points in VTK's default
+/// (float) precision, as most mesh files hold them.
+vtkSmartPointer<vtkPolyData> MakeTriangleMesh(const std::vector<std::array<double, 3>>& corners,
+  const std::vector<std::array<vtkIdType, 3>>& faces);
 /// Visits the cells of a cell array, in order: `visit(size, ids)`.
 using CellVisitor = std::function<void(vtkIdType size, const vtkIdType* ids)>;
 void ForEachCell(vtkCellArray* cells, const CellVisitor& visit);
