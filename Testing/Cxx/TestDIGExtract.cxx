@@ -9,6 +9,7 @@
 #include "digTestChain.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
+#include "digTestTopology.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
 #include "vtkDIGExtract.h"
@@ -56,30 +57,6 @@ std::map<int, std::vector<std::array<int, 3>>> DIGVoxels(vtkPolyData* digs, doub
       { int(std::lround(x[0] * xi)), int(std::lround(x[1] * xi)), int(std::lround(x[2] * xi)) });
   }
   return result;
-}
-
-bool Connected26(const std::vector<std::array<int, 3>>& voxels)
-{
-  std::set<std::array<int, 3>> left(voxels.begin(), voxels.end());
-  std::vector<std::array<int, 3>> stack{ *left.begin() };
-  left.erase(left.begin());
-  while (!stack.empty())
-  {
-    const auto c = stack.back();
-    stack.pop_back();
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          auto it = left.find({ c[0] + dx, c[1] + dy, c[2] + dz });
-          if (it != left.end())
-          {
-            stack.push_back(*it);
-            left.erase(it);
-          }
-        }
-  }
-  return left.empty();
 }
 } // namespace
 
@@ -208,7 +185,7 @@ TEST(DIGExtract, DIGVoxelsLieOnTheirLevelAndStayConnected)
       }
       for (const auto& dig : DIGVoxels(run.DIGs, xi))
       {
-        ASSERT_TRUE(Connected26(dig.second))
+        ASSERT_EQ(digtest::BruteForceComponents(dig.second, 26), 1)
           << known.Name << " tau " << tau << " DIG " << dig.first;
       }
     }
