@@ -133,6 +133,15 @@ void Progress(const std::string& what, int run, int runs, const RunSample& sampl
     sample.MinorFaults * double(sysconf(_SC_PAGE_SIZE)) / 1048576.0);
   std::fflush(stdout);
 }
+/// A job's result before its runs: the threads it uses and the memory its process starts with.
+JobResult StartJob(int threads)
+{
+  UseThreads(threads);
+  JobResult result;
+  result.Threads = vtkSMPTools::GetEstimatedNumberOfThreads();
+  result.BaseMiB = ResidentMiB();
+  return result;
+}
 } // namespace
 
 //------------------------------------------------------------------------------------------------
@@ -140,10 +149,7 @@ void Progress(const std::string& what, int run, int runs, const RunSample& sampl
 JobResult RunDIG(vtkPolyData* mesh, int resolution, const Grid& grid, int outputType, int threads,
   int runs, const Options& options, const std::string& label)
 {
-  UseThreads(threads);
-  JobResult result;
-  result.Threads = vtkSMPTools::GetEstimatedNumberOfThreads();
-  result.BaseMiB = ResidentMiB();
+  JobResult result = StartJob(threads);
   for (int run = 0; run < runs; ++run)
   {
     ResetPeak();
@@ -295,10 +301,7 @@ RunSample TimeAlternative(vtkAlgorithm* alternative)
 JobResult RunVoxelModeller(vtkPolyData* mesh, int resolution, const Grid& grid, int runs,
   const Options& options, const std::string& label)
 {
-  UseThreads(1); // vtkVoxelModeller does not use vtkSMPTools
-  JobResult result;
-  result.Threads = 1;
-  result.BaseMiB = ResidentMiB();
+  JobResult result = StartJob(1); // vtkVoxelModeller does not use vtkSMPTools
   double bounds[6];
   double longest = 0.0;
   for (int a = 0; a < 3; ++a)
@@ -395,10 +398,7 @@ JobResult RunVoxelModeller(vtkPolyData* mesh, int resolution, const Grid& grid, 
 JobResult RunStencil(
   vtkPolyData* mesh, const Grid& grid, int threads, int runs, const std::string& label)
 {
-  UseThreads(threads);
-  JobResult result;
-  result.Threads = vtkSMPTools::GetEstimatedNumberOfThreads();
-  result.BaseMiB = ResidentMiB();
+  JobResult result = StartJob(threads);
   for (int run = 0; run < runs; ++run)
   {
     ResetPeak();
