@@ -2,9 +2,9 @@ find_package(GTest REQUIRED)
 
 # Helpers shared by the tests: generated meshes with known topology and independent oracles,
 # the chain runner (digTestChain.h), the GeodesicBFS tests' brute-force BFS and checks (which
-# use GoogleTest's assertions).
+# use GoogleTest's assertions), the reference level graph builder (digTestLevelGraph.h).
 add_library(DIGTestSupport STATIC digTestMeshes.cxx digTestTopology.cxx digTestChain.cxx
-  digTestGeodesicBFS.cxx)
+  digTestGeodesicBFS.cxx digTestLevelGraph.cxx)
 target_include_directories(DIGTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(DIGTestSupport PUBLIC DIG::Filters GTest::gtest VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::ImagingCore VTK::CommonTransforms)

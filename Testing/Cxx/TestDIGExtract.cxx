@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // DIGExtract: iso-contour geodesics on hand-worked sets, the genus they reveal on closed meshes
 // of known genus, the paper's figures, and what the topology table says where a genus means
-// nothing or only part of the object was analysed.
+// nothing or only part of the object was analysed; its level graph builder, field for field,
+// against the reference builder (digTestLevelGraph.h) on random sets and layers.
 #include "digDIGExtract.h"
 #include "digMeshInput.h"
 #include "digNames.h"
 #include "digPipelineHelpers.h"
 #include "digTestChain.h"
 #include "digTestErrors.h"
+#include "digTestLevelGraph.h"
 #include "digTestMeshes.h"
 #include "digTestTopology.h"
 #include "digVoxelDataIO.h"
@@ -27,6 +29,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
@@ -35,6 +38,7 @@
 
 #include <cstdio>
 #include <map>
+#include <random>
 #include <set>
 
 namespace
@@ -536,4 +540,190 @@ TEST(DIGExtract, HandlePairsMarkThePaperRulesDIGs)
     }
     EXPECT_EQ(run.Text("HandlePairDistances"), levels);
   }
+}
+
+namespace
+{
+/// Distances by breadth-first search over `connectivity`-paths from `seed` (a list position),
+/// then from the first voxel of every component left unreached: 26-path lengths as GeodesicBFS
+/// gives them, or 6-path ones, in which 26-adjacent voxels may differ by more than one.
+std::vector<std::int32_t> PathLengths(const dig::VoxelIndex& index,
+  const std::vector<dig::VoxelKey>& keys, std::int64_t seed, int connectivity)
+{
+  std::vector<std::int32_t> distance(keys.size(), -1);
+  const std::vector<std::int64_t> offsets = index.NeighborOffsets(connectivity);
+  const std::vector<std::int64_t>& linear = index.GetLinearPositions();
+  auto spread = [&](std::int64_t from) {
+    std::vector<std::int64_t> queue{ from };
+    distance[std::size_t(from)] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const std::int64_t v = queue[head];
+      for (std::int64_t offset : offsets)
+      {
+        const std::int64_t u = index.FindLinear(linear[std::size_t(v)] + offset);
+        if (u >= 0 && distance[std::size_t(u)] < 0)
+        {
+          distance[std::size_t(u)] = distance[std::size_t(v)] + 1;
+          queue.push_back(u);
+        }
+      }
+    }
+  };
+  spread(seed);
+  for (std::size_t v = 0; v < keys.size(); ++v)
+  {
+    if (distance[v] < 0)
+    {
+      spread(std::int64_t(v));
+    }
+  }
+  return distance;
+}
+
+/// DIGExtract's layers for levels every `tau`: 2 i + 1 on the level i tau, 2 i below it.
+std::vector<int> TauLayers(const std::vector<std::int32_t>& distances, int tau)
+{
+  std::vector<int> layer(distances.size());
+  for (std::size_t v = 0; v < distances.size(); ++v)
+  {
+    const int d = distances[v];
+    layer[v] = d > 0 && d % tau == 0 ? 2 * (d / tau) - 1 : 2 * (d / tau);
+  }
+  return layer;
+}
+
+/// A random voxel set in a box of side 3 .. 20: cells drawn independently (many pieces that
+/// touch at edges and corners), or balls with smaller balls cut out (cavities and tunnels).
+dig::VoxelSet RandomBlob(std::mt19937& random)
+{
+  const int side = std::uniform_int_distribution<int>(3, 20)(random);
+  const std::array<int, 3> origin{ std::uniform_int_distribution<int>(-40, 40)(random),
+    std::uniform_int_distribution<int>(-40, 40)(random),
+    std::uniform_int_distribution<int>(-40, 40)(random) };
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  struct Ball
+  {
+    double X, Y, Z, Radius;
+    bool Solid;
+  };
+  std::vector<Ball> balls;
+  const bool independent = random() % 3 == 0;
+  const double density = 0.1 + 0.8 * unit(random);
+  for (int i = int(random() % 6); i >= 0 && !independent; --i)
+  {
+    balls.push_back({ side * unit(random), side * unit(random), side * unit(random),
+      1 + 0.4 * side * unit(random), i == 0 || random() % 3 != 0 });
+  }
+  dig::VoxelSet set;
+  for (int z = 0; z < side; ++z)
+  {
+    for (int y = 0; y < side; ++y)
+    {
+      for (int x = 0; x < side; ++x)
+      {
+        bool inside = independent && unit(random) < density;
+        for (const Ball& b : balls)
+        {
+          const double r2 = (x - b.X) * (x - b.X) + (y - b.Y) * (y - b.Y) + (z - b.Z) * (z - b.Z);
+          if (r2 <= b.Radius * b.Radius)
+          {
+            inside = b.Solid;
+          }
+        }
+        if (inside)
+        {
+          set.PushBack(
+            dig::PackVoxel(origin[0] + x, origin[1] + y, origin[2] + z), dig::NaiveLabel, 0, 0);
+        }
+      }
+    }
+  }
+  return set;
+}
+
+/// LevelGraphBuilder::Build on 1 and 2 threads against the reference; counts the cases.
+void ExpectBuildEqualsReference(const dig::VoxelSet& set, const std::vector<int>& layer,
+  const std::vector<std::int32_t>& distances, const std::string& where, int& cases)
+{
+  dig::VoxelIndex index;
+  index.Build(set.Keys, 1);
+  dig::LevelGraph expected;
+  digtest::ReferenceLevelGraph(index, set.Keys, layer, distances, expected);
+  for (int threads : { 1, 2 })
+  {
+    vtkSMPTools::Initialize(threads);
+    dig::LevelGraph actual;
+    dig::LevelGraphBuilder::Build(index, set.Keys, layer, distances, actual);
+    digtest::ExpectSameLevelGraph(expected, actual, where + " threads " + std::to_string(threads));
+  }
+  vtkSMPTools::Initialize(0);
+  ++cases;
+}
+} // namespace
+
+TEST(LevelGraph, BuildEqualsTheReferenceOnRandomSets)
+{
+  // Random blobs: layers by Tau 1 .. 10 from 26-path lengths (the builder's contract), from
+  // 6-path lengths (inexact: points in three nodes), and layers drawn at random per voxel.
+  std::mt19937 random(20261221u);
+  int cases = 0, inexact = 0;
+  for (int trial = 0; trial < 150; ++trial)
+  {
+    const dig::VoxelSet set = RandomBlob(random);
+    if (set.Empty())
+    {
+      continue;
+    }
+    dig::VoxelIndex index;
+    index.Build(set.Keys, 1);
+    const std::int64_t seed = std::int64_t(random() % set.Size());
+    const int connectivity = trial % 4 == 3 ? 6 : 26;
+    const auto distances = PathLengths(index, set.Keys, seed, connectivity);
+    const std::string where = "blob " + std::to_string(trial);
+    for (int tau = 1 + trial % 3; tau <= 10; tau += 3)
+    {
+      ExpectBuildEqualsReference(set, TauLayers(distances, tau), distances,
+        where + " connectivity " + std::to_string(connectivity) + " tau " + std::to_string(tau),
+        cases);
+    }
+    std::vector<int> layer(set.Size());
+    std::vector<std::int32_t> shuffled(set.Size());
+    const int layers = 2 + int(random() % 4);
+    for (std::size_t v = 0; v < set.Size(); ++v)
+    {
+      layer[v] = int(random() % unsigned(layers));
+      shuffled[v] = std::int32_t(random() % 50);
+    }
+    dig::LevelGraph graph;
+    digtest::ReferenceLevelGraph(index, set.Keys, layer, shuffled, graph);
+    inexact += !graph.Exact;
+    ExpectBuildEqualsReference(set, layer, shuffled, where + " random layers", cases);
+  }
+  // The shells of the test meshes, turned at random, at several resolutions, every Tau.
+  auto meshes = digtest::KnownGenusMeshes();
+  meshes.push_back({ "mug", digtest::MakeMug(), 1 });
+  for (const auto& known : meshes)
+  {
+    for (int resolution : { 12, 24, 40 })
+    {
+      const unsigned turn = unsigned(random() % 1000);
+      const auto image = Repaired(digtest::Rotate(known.Mesh, turn), resolution);
+      const dig::VoxelSet set = digtest::ReadVoxels(image).Set;
+      dig::VoxelIndex index;
+      index.Build(set.Keys, 1);
+      const auto distances = PathLengths(index, set.Keys, std::int64_t(random() % set.Size()), 26);
+      for (int tau = 1; tau <= 10; ++tau)
+      {
+        ExpectBuildEqualsReference(set, TauLayers(distances, tau), distances,
+          known.Name + " turn " + std::to_string(turn) + " resolution " +
+            std::to_string(resolution) + " tau " + std::to_string(tau),
+          cases);
+      }
+    }
+  }
+  std::printf(
+    "%d cases compared with the reference (%d inexact random-layer ones)\n", cases, inexact);
+  EXPECT_GE(cases, 700);
+  EXPECT_GT(inexact, 0);
 }
