@@ -4,6 +4,8 @@
 #ifndef digDisjointSets_h
 #define digDisjointSets_h
 
+#include "digMemory.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -61,7 +63,7 @@ public:
   bool IsRoot(std::uint32_t x) const { return this->Parents[x] == x; }
 
 private:
-  std::vector<std::uint32_t> Parents;
+  std::vector<std::uint32_t, BufferAllocator<std::uint32_t>> Parents; // sized by the voxels
 };
 
 } // namespace dig

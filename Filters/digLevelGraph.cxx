@@ -2,27 +2,37 @@
 #include "digLevelGraph.h"
 
 #include "digDisjointSets.h"
+#include "digMemory.h"
+
+#include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <functional>
+#include <numeric>
 #include <queue>
 
 namespace dig
 {
 namespace
 {
-/// The 3x3x3 block around a voxel: cell b = (dx + 1) + 3 (dy + 1) + 9 (dz + 1), centre 13.
+/// The 3x3x3 block around a voxel: cell b = (dx + 1) + 3 (dy + 1) + 9 (dz + 1), centre 13. The
+/// cells before the centre in key order (z, then y, then x) are 0 .. 12; row r = b / 3 is the
+/// three cells along x at one (dy, dz).
 constexpr int BlockCentre = 13;
+constexpr std::uint32_t EarlierCells = (1u << BlockCentre) - 1;
+constexpr int EarlierMasks = 1 << BlockCentre;
+constexpr int CornerCount = 8;
+constexpr std::uint32_t CornerElements = (1u << CornerCount) - 1;
 
 int BlockCell(int dx, int dy, int dz)
 {
   return (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
 }
 
-/// Is block cell b before the centre in key order (z, then y, then x)?
-bool IsEarlier(int b)
+/// Corner c in {0, 1}^3 of a cube (offsets from its lower corner) as an index 0 .. 7.
+int CornerIndex(const std::array<int, 3>& c)
 {
-  return b < BlockCentre;
+  return c[0] + 2 * c[1] + 4 * c[2];
 }
 
 /// One of the 27 elements of a voxel's closed cube (its corners, edges, faces and itself), in
@@ -35,12 +45,52 @@ struct CubeElement
   std::uint32_t Incident = 0; ///< block cells whose cubes hold the element (centre included)
   std::uint32_t EarlierIncident = 0;
   int Dimension = 0;
-  /// Lattice points (as corner offsets in {0, 1}^3 from the voxel's lower corner) of a vertex,
-  /// of an edge's two ends, of a face's lowest corner.
-  std::array<std::array<int, 3>, 2> Corners{};
+  /// Lattice points (as corner indices of the voxel, CornerIndex) of a vertex, of an edge's
+  /// two ends, of a face's lowest corner.
+  std::array<int, 2> Corners{};
 };
 
-std::vector<CubeElement> MakeCubeElements()
+/// What the passes look up per voxel, from the masks of its block. Elements are numbered
+/// corners first (0 .. 7, element k being corner k), then edges, faces and the cube itself:
+/// the contact pass records a corner before the edges and faces that use it.
+struct BlockTables
+{
+  std::array<CubeElement, 27> Elements;
+  /// By the earlier cells of the voxel's own node: the voxel's share of its node's Euler
+  /// characteristic (each element counted by the node's first voxel that holds it).
+  std::array<std::int8_t, EarlierMasks> Euler;
+  /// By the earlier cells of the voxel's own layer: one cell of each group of them that are
+  /// 26-adjacent to one another. Cells of a group are joined already (the later one of two
+  /// adjacent cells was joined with the earlier when it was visited), so uniting the voxel
+  /// with one cell per group joins it with all.
+  std::array<std::uint16_t, EarlierMasks> Representatives;
+  /// By the earlier present cells: the elements that none of them holds, which the voxel is
+  /// the first to hold.
+  std::array<std::uint32_t, EarlierMasks> FirstHeld;
+  /// By row and the row's three cells: the elements they hold.
+  std::array<std::array<std::uint32_t, 8>, 9> HeldByRow;
+  /// By a row's present cells and which of the list positions they take (from the row's rank
+  /// on) hold the voxel's layer: the row's cells of the voxel's layer.
+  std::array<std::array<std::uint8_t, 8>, 8> SameOfRow;
+  /// Per element: the corners it has (itself, an edge's two ends, a face's four corners...).
+  std::array<std::uint8_t, 27> CornersOf;
+  /// Corner k of the voxel as a corner of block cell b (for the cells that hold it).
+  std::array<std::array<std::uint8_t, 27>, CornerCount> HolderCorner;
+
+  BlockTables();
+  /// The elements held by some cell of `cells`.
+  std::uint32_t Held(std::uint32_t cells) const
+  {
+    std::uint32_t held = 0;
+    for (int r = 0; r < 9; ++r)
+    {
+      held |= this->HeldByRow[std::size_t(r)][(cells >> (3 * r)) & 7u];
+    }
+    return held;
+  }
+};
+
+BlockTables::BlockTables()
 {
   std::vector<CubeElement> elements;
   for (int dz = -1; dz <= 1; ++dz)
@@ -63,141 +113,457 @@ std::vector<CubeElement> MakeCubeElements()
             {
               const int b = BlockCell(ox, oy, oz);
               e.Incident |= 1u << b;
-              e.EarlierIncident |= IsEarlier(b) ? (1u << b) : 0u;
+              e.EarlierIncident |= b < BlockCentre ? (1u << b) : 0u;
             }
           }
         }
         // Lattice points: a corner offset is 0 (lower side) or 1 (upper side) per axis.
         for (int end = 0; end < 2; ++end)
         {
+          std::array<int, 3> corner;
           for (int a = 0; a < 3; ++a)
           {
-            const int d = e.Delta[a];
-            e.Corners[end][a] = d > 0 ? 1 : d < 0 ? 0 : end;
+            corner[a] = e.Delta[a] > 0 ? 1 : e.Delta[a] < 0 ? 0 : end;
           }
+          e.Corners[end] = CornerIndex(corner);
         }
         elements.push_back(e);
       }
     }
   }
-  // Corners first: the contact pass records a corner before the edges and faces that use it.
   std::stable_sort(elements.begin(), elements.end(),
     [](const CubeElement& a, const CubeElement& b) { return a.Dimension < b.Dimension; });
-  return elements;
+  std::copy(elements.begin(), elements.end(), this->Elements.begin());
+
+  for (std::uint32_t earlier = 0; earlier < EarlierMasks; ++earlier)
+  {
+    int euler = 0;
+    std::uint32_t first = 0;
+    for (std::size_t i = 0; i < this->Elements.size(); ++i)
+    {
+      const bool unheld = (earlier & this->Elements[i].EarlierIncident) == 0;
+      euler += unheld ? this->Elements[i].Sign : 0;
+      first |= unheld ? (1u << i) : 0u;
+    }
+    this->Euler[earlier] = std::int8_t(euler);
+    this->FirstHeld[earlier] = first;
+    // Groups: cells within one step of each other on every axis, joined transitively.
+    DisjointSets groups(BlockCentre);
+    for (int a = 0; a < BlockCentre; ++a)
+    {
+      for (int b = a + 1; b < BlockCentre; ++b)
+      {
+        const bool near = std::abs(a % 3 - b % 3) <= 1 && std::abs(a / 3 % 3 - b / 3 % 3) <= 1 &&
+          std::abs(a / 9 - b / 9) <= 1;
+        if (near && ((earlier >> a) & 1u) && ((earlier >> b) & 1u))
+        {
+          groups.Unite(std::uint32_t(a), std::uint32_t(b));
+        }
+      }
+    }
+    std::uint16_t representatives = 0;
+    for (int a = 0; a < BlockCentre; ++a)
+    {
+      representatives |= ((earlier >> a) & 1u) && groups.IsRoot(std::uint32_t(a)) ? (1u << a) : 0u;
+    }
+    this->Representatives[earlier] = representatives;
+  }
+
+  for (int r = 0; r < 9; ++r)
+  {
+    for (std::uint32_t cells = 0; cells < 8; ++cells)
+    {
+      std::uint32_t held = 0;
+      for (std::size_t i = 0; i < this->Elements.size(); ++i)
+      {
+        held |= (this->Elements[i].Incident >> (3 * r)) & cells ? (1u << i) : 0u;
+      }
+      this->HeldByRow[std::size_t(r)][cells] = held;
+    }
+  }
+  for (std::uint32_t present = 0; present < 8; ++present)
+  {
+    for (std::uint32_t equal = 0; equal < 8; ++equal)
+    {
+      std::uint32_t same = 0;
+      for (std::uint32_t j = 0, rank = 0; j < 3; ++j)
+      {
+        if ((present >> j) & 1u)
+        {
+          same |= ((equal >> rank++) & 1u) << j;
+        }
+      }
+      this->SameOfRow[present][equal] = std::uint8_t(same);
+    }
+  }
+  for (std::size_t i = 0; i < this->Elements.size(); ++i)
+  {
+    // The corners of the cube that hold element i are the elements' corners (dimension 0).
+    std::uint8_t corners = 0;
+    for (int k = 0; k < CornerCount; ++k)
+    {
+      const std::uint32_t cornerCells = this->Elements[std::size_t(k)].Incident;
+      corners |= (cornerCells & this->Elements[i].Incident) == this->Elements[i].Incident
+        ? std::uint8_t(1u << k)
+        : std::uint8_t(0);
+    }
+    this->CornersOf[i] = corners;
+  }
+  for (int k = 0; k < CornerCount; ++k)
+  {
+    const std::array<int, 3> corner{ k & 1, (k >> 1) & 1, (k >> 2) & 1 };
+    for (int b = 0; b < 27; ++b)
+    {
+      // Cell b lies at offset (b % 3 - 1, ...) from the voxel; the point is corner - offset of it.
+      const std::array<int, 3> of{ corner[0] - (b % 3 - 1), corner[1] - (b / 3 % 3 - 1),
+        corner[2] - (b / 9 - 1) };
+      const bool holds =
+        of[0] >= 0 && of[0] <= 1 && of[1] >= 0 && of[1] <= 1 && of[2] >= 0 && of[2] <= 1;
+      this->HolderCorner[std::size_t(k)][std::size_t(b)] =
+        std::uint8_t(holds ? CornerIndex(of) : 0);
+    }
+  }
 }
 
-const std::vector<CubeElement>& CubeElements()
+const BlockTables& Tables()
 {
-  static const std::vector<CubeElement> elements = MakeCubeElements();
-  return elements;
+  static const BlockTables tables;
+  return tables;
 }
 
-/// A lattice point where two nodes touch: the nodes and a touching voxel pair.
-struct ContactVertex
+template <typename T>
+using Buffer = std::vector<T, BufferAllocator<T>>;
+
+/// The block of a voxel read row by row from the index: which cells are present and where each
+/// present cell is in the list (a row's present cells have consecutive positions).
+struct Block
 {
-  int Lower, Upper;
-  std::int64_t LowerVoxel, UpperVoxel;
+  std::uint32_t Present = 0;
+  std::array<std::int64_t, 9> RowRank{};
+
+  std::int64_t Position(int b) const
+  {
+    const int r = b / 3;
+    const std::uint32_t before = (this->Present >> (3 * r)) & ((1u << (b - 3 * r)) - 1);
+    return this->RowRank[std::size_t(r)] + __builtin_popcount(before);
+  }
 };
 
-/// Per lattice point of the two point planes a voxel plane touches (its cubes' lower and upper
-/// faces), the id of its contact vertex: voxels are visited in key order, so an element's
-/// corners are always in the last two planes, and each is recorded (by the first voxel that
-/// holds it) before any later element uses it.
-class PlaneWindow
+/// A range of whole voxel planes that one task visits. Unions and sums that reach an earlier
+/// slab's elements are kept here and applied after the parallel pass, in slab order.
+struct Slab
+{
+  std::size_t First = 0, Last = 0; ///< voxels
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> VoxelUnions;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> VertexUnions;
+  std::vector<std::pair<std::uint32_t, int>> VertexCells;
+  bool Exact = true;
+};
+
+/**
+ * LevelGraphBuilder::Build, pass by pass (each a method, run in this order):
+ * 1. ScanBlocks: per voxel, the cells of its block that are present and those of its own layer
+ *    (its node: 26-adjacent voxels of one layer are one node); the voxel joined with its
+ *    earlier neighbors of its layer; its share of its node's Euler characteristic and the
+ *    contact vertices it records (the corners it is the first to hold, held by another node).
+ * 2. NumberNodes: nodes in the order of their first voxel, with their attributes and Euler
+ *    characteristics; the contact vertices numbered in voxel order.
+ * 3. RecordContacts: the contact edges and faces, which join vertices into contacts.
+ * 4. JoinContacts: one level graph edge per contact, in the order of its first vertex.
+ * 5. SortEdges: edges by node pair; the contact points by point.
+ * 6. CountCycles: the graph's components, cycle rank, Euler characteristic and node genera.
+ * Passes 1 and 3 run in parallel over slabs of voxel planes, and the contact points over
+ * planes; every result is that of one visit of the voxels in key order, whatever the number
+ * of threads.
+ */
+class LevelGraphPasses
 {
 public:
-  explicit PlaneWindow(std::int64_t planeSize)
-    : PlaneSize(planeSize)
-    , Ids(std::size_t(2 * planeSize), -1)
+  LevelGraphPasses(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
+    const std::vector<int>& layer, const std::vector<std::int32_t>& distances, LevelGraph& graph)
+    : Index(index)
+    , Keys(keys)
+    , Layer(layer)
+    , Distances(distances)
+    , Graph(graph)
+    , Linear(index.GetLinearPositions())
+    , Count(keys.size())
+    , PlaneSize(index.Dimensions[0] * index.Dimensions[1])
+    , Voxels(keys.size())
   {
+    for (int r = 0; r < 9; ++r)
+    {
+      this->RowOffset[std::size_t(r)] =
+        (std::int64_t(r / 3 - 1) * index.Dimensions[1] + (r % 3 - 1)) * index.Dimensions[0] - 1;
+    }
+    for (int k = 0; k < CornerCount; ++k)
+    {
+      this->CornerOffset[std::size_t(k)] =
+        (k & 1) + ((k >> 1) & 1) * index.Dimensions[0] + ((k >> 2) & 1) * this->PlaneSize;
+    }
   }
-  std::int32_t& At(std::int64_t point)
+
+  void Run()
   {
-    const std::int64_t plane = point / this->PlaneSize;
-    const int slot = int(plane & 1);
-    if (this->Plane[slot] != plane)
-    {
-      for (std::int64_t written : this->Written[slot])
-      {
-        this->Ids[std::size_t(written)] = -1;
-      }
-      this->Written[slot].clear();
-      this->Plane[slot] = plane;
-    }
-    const std::int64_t at = slot * this->PlaneSize + point % this->PlaneSize;
-    if (this->Ids[std::size_t(at)] < 0)
-    {
-      this->Written[slot].push_back(at);
-    }
-    return this->Ids[std::size_t(at)];
+    this->Graph = LevelGraph();
+    this->SplitIntoSlabs();
+    this->ScanBlocks();
+    this->NumberNodes();
+    this->RecordContacts();
+    this->JoinContacts();
+    this->SortEdges();
+    this->CountCycles();
   }
 
 private:
-  std::int64_t PlaneSize;
-  std::vector<std::int32_t> Ids;
-  std::int64_t Plane[2] = { -1, -1 };
-  std::vector<std::int64_t> Written[2];
+  const VoxelIndex& Index;
+  const std::vector<VoxelKey>& Keys;
+  const std::vector<int>& Layer;
+  const std::vector<std::int32_t>& Distances;
+  LevelGraph& Graph;
+  const std::vector<std::int64_t>& Linear;
+  const std::size_t Count;
+  const std::int64_t PlaneSize;
+  std::array<std::int64_t, 9> RowOffset{}; ///< from a voxel to the cell before each block row
+  std::array<std::int64_t, CornerCount> CornerOffset{}; ///< from a voxel to its corner points
+
+  std::vector<Slab> Slabs;
+  /// Per plane of the index box, and one past the last: its first voxel.
+  std::vector<std::size_t> PlaneStart;
+  DisjointSets Voxels;
+  // Per voxel: the cells of its block in other nodes, the corners it records as contact
+  // vertices, its share of its node's Euler characteristic, its first contact vertex (and the
+  // number of vertices after the last voxel).
+  Buffer<std::uint32_t> Other;
+  Buffer<std::uint8_t> Corners;
+  Buffer<std::int8_t> EulerShare;
+  Buffer<std::uint32_t> FirstVertex;
+  /// Per plane of lattice points, and one past the last: its first contact point.
+  std::vector<std::size_t> PlaneFirstPoint;
+  Buffer<std::int8_t> VertexCells; ///< per vertex: the signs of the cells it is the corner of
+  DisjointSets Contact{ 0 };
+  Buffer<int> EdgeOfVertex;
+  std::vector<int> EdgeRank; ///< position of each edge after sorting
+
+  std::size_t PlaneOf(std::size_t v) const
+  {
+    return std::size_t(std::int64_t(this->Keys[v] >> (2 * CoordinateBits)) + MinimumCoordinate -
+      this->Index.Origin[2]);
+  }
+  std::size_t RowOf(std::size_t v) const
+  {
+    const VoxelKey mask = (VoxelKey(1) << CoordinateBits) - 1;
+    return std::size_t(std::int64_t((this->Keys[v] >> CoordinateBits) & mask) + MinimumCoordinate -
+      this->Index.Origin[1]);
+  }
+
+  Block ReadBlock(std::size_t v) const
+  {
+    Block block;
+    for (int r = 0; r < 9; ++r)
+    {
+      const std::int64_t at = this->Linear[v] + this->RowOffset[std::size_t(r)];
+      const std::uint32_t row = this->Index.Window3(at);
+      block.Present |= row << (3 * r);
+      block.RowRank[std::size_t(r)] =
+        r == 4 ? std::int64_t(v) - std::int64_t(row & 1u) : this->Index.Rank(at);
+    }
+    return block;
+  }
+  /// The cells of `block` (voxel v's) in v's layer.
+  std::uint32_t SameLayer(std::size_t v, const Block& block) const
+  {
+    const BlockTables& tables = Tables();
+    const int own = this->Layer[v];
+    std::uint32_t same = 0;
+    for (int r = 0; r < 9; ++r)
+    {
+      // The three list positions from the row's rank on, compared without a branch per cell.
+      const std::uint32_t row = (block.Present >> (3 * r)) & 7u;
+      const std::size_t at = std::size_t(block.RowRank[std::size_t(r)]);
+      std::uint32_t equal = 0;
+      if (at + 2 < this->Count)
+      {
+        equal = std::uint32_t(this->Layer[at] == own) |
+          (std::uint32_t(this->Layer[at + 1] == own) << 1) |
+          (std::uint32_t(this->Layer[at + 2] == own) << 2);
+      }
+      else
+      {
+        for (std::size_t j = 0; at + j < this->Count && j < 3; ++j)
+        {
+          equal |= std::uint32_t(this->Layer[at + j] == own) << j;
+        }
+      }
+      same |= std::uint32_t(tables.SameOfRow[row][equal]) << (3 * r);
+    }
+    return same;
+  }
+  /// The first voxel of a contact vertex, and the vertex as its corner.
+  std::pair<std::size_t, int> RecorderOf(std::uint32_t vertex) const
+  {
+    const std::size_t v =
+      std::size_t(std::upper_bound(this->FirstVertex.begin(),
+                    this->FirstVertex.begin() + std::ptrdiff_t(this->Count), vertex) -
+        this->FirstVertex.begin()) -
+      1;
+    std::uint32_t corners = this->Corners[v];
+    for (std::uint32_t skip = vertex - this->FirstVertex[v]; skip > 0; --skip)
+    {
+      corners &= corners - 1;
+    }
+    return { v, __builtin_ctz(corners) };
+  }
+
+  template <typename Functor>
+  static void ForEachSlab(std::vector<Slab>& slabs, Functor&& functor)
+  {
+    vtkSMPTools::For(0, vtkIdType(slabs.size()), 1, [&](vtkIdType first, vtkIdType last) {
+      for (vtkIdType s = first; s < last; ++s)
+      {
+        functor(slabs[std::size_t(s)]);
+      }
+    });
+  }
+
+  void SplitIntoSlabs();
+  void ScanBlocks();
+  void ScanSlab(Slab& slab);
+  void NumberNodes();
+  void RecordContacts();
+  void RecordSlabContacts(Slab& slab);
+  void JoinContacts();
+  void SortEdges();
+  void SortContactPoints();
+  void CountCycles();
 };
-} // namespace
+
+void LevelGraphPasses::SplitIntoSlabs()
+{
+  const std::size_t planes = std::size_t(this->Index.Dimensions[2]);
+  this->PlaneStart.assign(planes + 1, this->Count);
+  for (std::size_t v = 0; v < this->Count;)
+  {
+    const VoxelKey plane = this->Keys[v] >> (2 * CoordinateBits);
+    this->PlaneStart[this->PlaneOf(v)] = v;
+    v = std::size_t(std::partition_point(this->Keys.begin() + std::ptrdiff_t(v), this->Keys.end(),
+                      [plane](VoxelKey key) { return (key >> (2 * CoordinateBits)) == plane; }) -
+      this->Keys.begin());
+  }
+  for (std::size_t p = planes; p-- > 0;)
+  {
+    this->PlaneStart[p] = std::min(this->PlaneStart[p], this->PlaneStart[p + 1]);
+  }
+  // A few slabs per thread, of about equal voxel counts, for balance; one on one thread.
+  const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const std::size_t wanted = threads == 1 ? 1 : std::size_t(4 * threads);
+  std::size_t first = 0;
+  for (std::size_t s = 1; s <= wanted && first < this->Count; ++s)
+  {
+    const std::size_t target = this->Count * s / wanted;
+    const std::size_t last =
+      s == wanted ? this->Count : this->PlaneStart[this->PlaneOf(std::max(target, first))];
+    if (last > first)
+    {
+      Slab slab;
+      slab.First = first;
+      slab.Last = last;
+      this->Slabs.push_back(std::move(slab));
+      first = last;
+    }
+  }
+}
+
+void LevelGraphPasses::ScanBlocks()
+{
+  this->Other.resize(this->Count);
+  this->Corners.resize(this->Count);
+  this->EulerShare.resize(this->Count);
+  ForEachSlab(this->Slabs, [this](Slab& slab) { this->ScanSlab(slab); });
+  for (const Slab& slab : this->Slabs)
+  {
+    for (const auto& pair : slab.VoxelUnions)
+    {
+      this->Voxels.Unite(pair.first, pair.second);
+    }
+  }
+}
 
 DIG_POPCOUNT_CLONES
-void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
-  const std::vector<int>& layer, const std::vector<std::int32_t>& distances, LevelGraph& graph)
+void LevelGraphPasses::ScanSlab(Slab& slab)
 {
-  graph = LevelGraph();
-  const std::size_t n = keys.size();
-  const std::vector<std::int64_t>& linear = index.GetLinearPositions();
-  std::array<std::int64_t, 27> blockOffset{};
-  for (int dz = -1; dz <= 1; ++dz)
+  const BlockTables& tables = Tables();
+  for (std::size_t v = slab.First; v < slab.Last; ++v)
   {
-    for (int dy = -1; dy <= 1; ++dy)
+    const Block block = this->ReadBlock(v);
+    const std::uint32_t same = this->SameLayer(v, block);
+    for (std::uint32_t cells = tables.Representatives[same & EarlierCells]; cells != 0;
+         cells &= cells - 1)
     {
-      for (int dx = -1; dx <= 1; ++dx)
+      const std::uint32_t u = std::uint32_t(block.Position(__builtin_ctz(cells)));
+      if (u >= slab.First)
       {
-        blockOffset[std::size_t(BlockCell(dx, dy, dz))] =
-          (std::int64_t(dz) * index.Dimensions[1] + dy) * index.Dimensions[0] + dx;
+        this->Voxels.Unite(u, std::uint32_t(v));
+      }
+      else
+      {
+        slab.VoxelUnions.push_back({ u, std::uint32_t(v) });
       }
     }
+    const std::uint32_t other = block.Present & ~same;
+    this->Other[v] = other;
+    this->Corners[v] = std::uint8_t(other == 0
+        ? 0u
+        : tables.FirstHeld[block.Present & EarlierCells] & tables.Held(other) & CornerElements);
+    this->EulerShare[v] = tables.Euler[same & EarlierCells];
   }
+}
 
-  // Nodes: 26-components of each layer.
-  DisjointSets sets(n);
-  for (std::size_t v = 0; v < n; ++v)
+DIG_POPCOUNT_CLONES
+void LevelGraphPasses::NumberNodes()
+{
+  LevelGraph& graph = this->Graph;
+  graph.NodeOfVoxel.resize(this->Count);
+  this->FirstVertex.resize(this->Count + 1);
+  std::vector<std::size_t> planePoints(this->PlaneStart.size(), 0); // per plane of points
+  std::uint32_t vertices = 0;
+  std::size_t plane = 0;
+  for (std::size_t v = 0; v < this->Count; ++v)
   {
-    for (int b = 0; b < BlockCentre; ++b)
+    const std::uint32_t root = this->Voxels.Find(std::uint32_t(v));
+    if (root == v)
     {
-      const std::int64_t u = index.FindLinear(linear[v] + blockOffset[std::size_t(b)]);
-      if (u >= 0 && layer[std::size_t(u)] == layer[v])
-      {
-        sets.Unite(std::uint32_t(u), std::uint32_t(v));
-      }
-    }
-  }
-  graph.NodeOfVoxel.assign(n, -1);
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    const std::uint32_t root = sets.Find(std::uint32_t(v));
-    if (graph.NodeOfVoxel[root] < 0)
-    {
-      graph.NodeOfVoxel[root] = int(graph.Nodes.size());
+      graph.NodeOfVoxel[v] = int(graph.Nodes.size());
       LevelGraphNode node;
-      node.Layer = layer[v];
-      node.Distance = node.LargestDistance = distances[v];
+      node.Layer = this->Layer[v];
+      node.Distance = node.LargestDistance = this->Distances[v];
       node.FirstVoxel = std::int64_t(v);
       graph.Nodes.push_back(node);
     }
     const int id = graph.NodeOfVoxel[root];
     graph.NodeOfVoxel[v] = id;
     LevelGraphNode& node = graph.Nodes[std::size_t(id)];
-    const auto c = UnpackVoxel(keys[v]);
+    const auto c = UnpackVoxel(this->Keys[v]);
     for (int a = 0; a < 3; ++a)
     {
       node.Centroid[a] += c[a];
     }
     ++node.Size;
-    node.Distance = std::min(node.Distance, int(distances[v]));
-    node.LargestDistance = std::max(node.LargestDistance, int(distances[v]));
+    node.Distance = std::min(node.Distance, int(this->Distances[v]));
+    node.LargestDistance = std::max(node.LargestDistance, int(this->Distances[v]));
+    node.EulerCharacteristic += this->EulerShare[v];
+    // A voxel's lower four corners lie in its plane, its upper four in the next.
+    this->FirstVertex[v] = vertices;
+    const std::uint32_t corners = this->Corners[v];
+    vertices += std::uint32_t(__builtin_popcount(corners));
+    while (this->PlaneStart[plane + 1] <= v)
+    {
+      ++plane;
+    }
+    planePoints[plane] += std::size_t(__builtin_popcount(corners & 0x0Fu));
+    planePoints[plane + 1] += std::size_t(__builtin_popcount(corners & 0xF0u));
   }
+  this->FirstVertex[this->Count] = vertices;
   for (auto& node : graph.Nodes)
   {
     for (int a = 0; a < 3; ++a)
@@ -205,155 +571,242 @@ void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKe
       node.Centroid[a] /= double(node.Size);
     }
   }
+  this->PlaneFirstPoint.assign(planePoints.size() + 1, 0);
+  std::partial_sum(planePoints.begin(), planePoints.end(), this->PlaneFirstPoint.begin() + 1);
+}
 
-  // Euler characteristics of the nodes, and the contact elements. Each element of a cube is
-  // counted for a node by the node's first voxel (key order) that holds it, and recorded as a
-  // contact element by the first voxel of all that hold it.
-  const auto& elements = CubeElements();
-  std::vector<ContactVertex> vertices;
-  std::vector<std::int64_t> vertexPoints;
-  DisjointSets contact(0);
-  std::vector<std::pair<std::int32_t, int>>
-    contactCells; // (a corner's vertex, sign) of edges, faces
-  PlaneWindow window(index.Dimensions[0] * index.Dimensions[1]);
-  const std::int64_t dx = 1, dy = index.Dimensions[0],
-                     dz = index.Dimensions[0] * index.Dimensions[1];
-  auto pointOf = [&](std::int64_t lowerCorner, const std::array<int, 3>& corner) {
-    return lowerCorner + corner[0] * dx + corner[1] * dy + corner[2] * dz;
-  };
-  for (std::size_t v = 0; v < n; ++v)
+void LevelGraphPasses::RecordContacts()
+{
+  const std::size_t vertices = this->FirstVertex[this->Count];
+  this->VertexCells.assign(vertices, 0);
+  this->Contact.Reset(vertices);
+  ForEachSlab(this->Slabs, [this](Slab& slab) { this->RecordSlabContacts(slab); });
+  for (const Slab& slab : this->Slabs)
   {
-    const int own = graph.NodeOfVoxel[v];
-    std::uint32_t present = 1u << BlockCentre, same = 1u << BlockCentre;
-    std::array<std::int64_t, 27> cell{};
-    cell[BlockCentre] = std::int64_t(v);
-    for (int b = 0; b < 27; ++b)
+    for (const auto& pair : slab.VertexUnions)
     {
-      if (b == BlockCentre)
-      {
-        continue;
-      }
-      const std::int64_t u = index.FindLinear(linear[v] + blockOffset[std::size_t(b)]);
-      if (u >= 0)
-      {
-        cell[std::size_t(b)] = u;
-        present |= 1u << b;
-        same |= graph.NodeOfVoxel[std::size_t(u)] == own ? (1u << b) : 0u;
-      }
+      this->Contact.Unite(pair.first, pair.second);
     }
-    long long euler = 0;
-    for (const CubeElement& e : elements)
+    for (const auto& cell : slab.VertexCells)
     {
-      euler += (same & e.EarlierIncident) == 0 ? e.Sign : 0;
+      this->VertexCells[cell.first] = std::int8_t(this->VertexCells[cell.first] + cell.second);
     }
-    graph.Nodes[std::size_t(own)].EulerCharacteristic += euler;
-    if (present == same)
+    this->Graph.Exact = this->Graph.Exact && slab.Exact;
+  }
+}
+
+DIG_POPCOUNT_CLONES
+void LevelGraphPasses::RecordSlabContacts(Slab& slab)
+{
+  const BlockTables& tables = Tables();
+  const auto& nodeOf = this->Graph.NodeOfVoxel;
+  const std::uint32_t firstVertex = this->FirstVertex[slab.First];
+  std::array<int, 27> nodeOfCell;
+  std::array<std::int64_t, CornerCount> vertexOfCorner;
+  for (std::size_t v = slab.First; v < slab.Last; ++v)
+  {
+    const std::uint32_t other = this->Other[v];
+    if (other == 0)
     {
       continue;
     }
-    // The voxel's lower corner as a lattice point (linear position in the index box).
-    const std::int64_t lowerCorner = linear[v];
-    for (const CubeElement& e : elements)
+    const Block block = this->ReadBlock(v);
+    // The elements the voxel is the first to hold, held by another node too.
+    const std::uint32_t elements =
+      tables.FirstHeld[block.Present & EarlierCells] & tables.Held(other);
+    // A point held by three nodes: the other cells that hold an element lie in two nodes (one
+    // node only in the common case).
+    std::uint32_t ofFirstNode = 0;
+    for (std::uint32_t cells = other; cells != 0; cells &= cells - 1)
     {
-      const std::uint32_t holders = present & e.Incident;
-      if ((holders & ~same) == 0 || (present & e.EarlierIncident) != 0)
+      const int b = __builtin_ctz(cells);
+      nodeOfCell[std::size_t(b)] = nodeOf[std::size_t(block.Position(b))];
+      ofFirstNode |=
+        nodeOfCell[std::size_t(b)] == nodeOfCell[std::size_t(__builtin_ctz(other))] ? 1u << b : 0u;
+    }
+    for (std::uint32_t left = ofFirstNode == other ? 0u : elements; left != 0; left &= left - 1)
+    {
+      const std::uint32_t holders =
+        other & tables.Elements[std::size_t(__builtin_ctz(left))].Incident;
+      for (std::uint32_t more = holders & (holders - 1); more != 0; more &= more - 1)
       {
-        continue; // one node only, or recorded by an earlier voxel
+        slab.Exact = slab.Exact &&
+          nodeOfCell[std::size_t(__builtin_ctz(more))] ==
+            nodeOfCell[std::size_t(__builtin_ctz(holders))];
       }
-      int other = -1;
-      std::int64_t otherVoxel = -1;
-      for (std::uint32_t bits = holders & ~same; bits != 0; bits &= bits - 1)
-      {
-        const int b = __builtin_ctz(bits);
-        const int node = graph.NodeOfVoxel[std::size_t(cell[std::size_t(b)])];
-        if (other < 0)
-        {
-          other = node;
-          otherVoxel = cell[std::size_t(b)];
-        }
-        else if (node != other)
-        {
-          graph.Exact = false;
-        }
-      }
-      if (e.Dimension == 0)
-      {
-        const bool below =
-          graph.Nodes[std::size_t(own)].Layer < graph.Nodes[std::size_t(other)].Layer;
-        const std::int64_t point = pointOf(lowerCorner, e.Corners[0]);
-        window.At(point) = std::int32_t(contact.Add());
-        vertexPoints.push_back(point);
-        vertices.push_back({ below ? own : other, below ? other : own,
-          below ? std::int64_t(v) : otherVoxel, below ? otherVoxel : std::int64_t(v) });
-        continue;
-      }
-      // An edge or a face: its corners are contact vertices recorded already (each is held by
-      // every cube that holds the element, and so recorded by this voxel or an earlier one).
-      const std::int32_t corner = window.At(pointOf(lowerCorner, e.Corners[0]));
-      const std::int32_t end =
-        e.Dimension == 1 ? window.At(pointOf(lowerCorner, e.Corners[1])) : corner;
+    }
+    // The vertices at the corners of the voxel's contact edges and faces: recorded by the first
+    // voxel that holds the point (this one or an earlier), or none (-1) when that voxel did not
+    // record it.
+    const std::uint32_t cells = elements & ~CornerElements;
+    std::uint32_t corners = 0;
+    for (std::uint32_t left = cells; left != 0; left &= left - 1)
+    {
+      corners |= tables.CornersOf[std::size_t(__builtin_ctz(left))];
+    }
+    for (; corners != 0; corners &= corners - 1)
+    {
+      const int k = __builtin_ctz(corners);
+      const int b = __builtin_ctz(block.Present & tables.Elements[std::size_t(k)].Incident);
+      const std::size_t holder = std::size_t(block.Position(b));
+      const int corner = tables.HolderCorner[std::size_t(k)][std::size_t(b)];
+      const std::uint32_t recorded = this->Corners[holder];
+      vertexOfCorner[std::size_t(k)] = (recorded >> corner) & 1u
+        ? std::int64_t(this->FirstVertex[holder]) +
+          __builtin_popcount(recorded & ((1u << corner) - 1))
+        : -1;
+    }
+    for (std::uint32_t left = cells; left != 0; left &= left - 1)
+    {
+      const CubeElement& e = tables.Elements[std::size_t(__builtin_ctz(left))];
+      const std::int64_t corner = vertexOfCorner[std::size_t(e.Corners[0])];
+      const std::int64_t end =
+        e.Dimension == 1 ? vertexOfCorner[std::size_t(e.Corners[1])] : corner;
       if (corner < 0 || end < 0)
       {
-        graph.Exact = false; // a corner held by three nodes was recorded for another pair
+        slab.Exact = false; // a corner held by three nodes was recorded for another pair
         continue;
       }
-      contact.Unite(std::uint32_t(corner), std::uint32_t(end));
-      contactCells.push_back({ corner, e.Sign });
+      if (corner >= firstVertex && end >= firstVertex)
+      {
+        this->Contact.Unite(std::uint32_t(corner), std::uint32_t(end));
+      }
+      else
+      {
+        slab.VertexUnions.push_back({ std::uint32_t(corner), std::uint32_t(end) });
+      }
+      if (corner >= firstVertex)
+      {
+        this->VertexCells[std::size_t(corner)] =
+          std::int8_t(this->VertexCells[std::size_t(corner)] + e.Sign);
+      }
+      else
+      {
+        slab.VertexCells.push_back({ std::uint32_t(corner), e.Sign });
+      }
     }
   }
+}
 
-  // Contacts: components of the contact complexes, joined through their edges (a face's corners
-  // are joined by its edges, which are contact edges too).
-  std::vector<int> edgeOf(vertices.size(), -1);
-  for (std::size_t i = 0; i < vertices.size(); ++i)
+void LevelGraphPasses::JoinContacts()
+{
+  LevelGraph& graph = this->Graph;
+  const std::size_t count = this->FirstVertex[this->Count];
+  this->EdgeOfVertex.resize(count);
+  for (std::size_t i = 0; i < count; ++i)
   {
-    const std::uint32_t root = contact.Find(std::uint32_t(i));
-    if (edgeOf[root] < 0)
+    const std::uint32_t root = this->Contact.Find(std::uint32_t(i));
+    if (root == i)
     {
-      edgeOf[root] = int(graph.Edges.size());
+      // The pair is the first vertex's: its voxel's node and the node of the first voxel of
+      // another node that holds the point.
+      const auto [voxel, corner] = this->RecorderOf(std::uint32_t(i));
+      const int b =
+        __builtin_ctz(this->Other[voxel] & Tables().Elements[std::size_t(corner)].Incident);
+      const std::int64_t otherVoxel = this->ReadBlock(voxel).Position(b);
+      const int own = graph.NodeOfVoxel[voxel];
+      const int other = graph.NodeOfVoxel[std::size_t(otherVoxel)];
+      const bool below =
+        graph.Nodes[std::size_t(own)].Layer < graph.Nodes[std::size_t(other)].Layer;
       LevelGraphEdge edge;
-      edge.Lower = vertices[i].Lower;
-      edge.Upper = vertices[i].Upper;
-      edge.LowerVoxel = vertices[i].LowerVoxel;
-      edge.UpperVoxel = vertices[i].UpperVoxel;
+      edge.Lower = below ? own : other;
+      edge.Upper = below ? other : own;
+      edge.LowerVoxel = below ? std::int64_t(voxel) : otherVoxel;
+      edge.UpperVoxel = below ? otherVoxel : std::int64_t(voxel);
+      this->EdgeOfVertex[i] = int(graph.Edges.size());
       graph.Edges.push_back(edge);
     }
-    edgeOf[i] = edgeOf[root];
-    ++graph.Edges[std::size_t(edgeOf[i])].Vertices;
-    ++graph.Edges[std::size_t(edgeOf[i])].EulerCharacteristic;
+    const int edge = this->EdgeOfVertex[root];
+    this->EdgeOfVertex[i] = edge;
+    ++graph.Edges[std::size_t(edge)].Vertices;
+    graph.Edges[std::size_t(edge)].EulerCharacteristic += 1 + this->VertexCells[i];
   }
-  for (const auto& cellOf : contactCells)
-  {
-    graph.Edges[std::size_t(edgeOf[std::size_t(cellOf.first)])].EulerCharacteristic +=
-      cellOf.second;
-  }
-  // Components appear in the order of their first lattice point; sort by node pair, stably.
+}
+
+void LevelGraphPasses::SortEdges()
+{
+  LevelGraph& graph = this->Graph;
+  // Contacts appear in the order of their first vertex; sort by node pair, stably.
   std::vector<int> order(graph.Edges.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
-  {
-    order[i] = int(i);
-  }
+  std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&graph](int a, int b) {
     const LevelGraphEdge& ea = graph.Edges[std::size_t(a)];
     const LevelGraphEdge& eb = graph.Edges[std::size_t(b)];
     return ea.Lower != eb.Lower ? ea.Lower < eb.Lower : ea.Upper < eb.Upper;
   });
-  std::vector<int> rank(order.size());
+  this->EdgeRank.resize(order.size());
   std::vector<LevelGraphEdge> sorted(order.size());
   for (std::size_t i = 0; i < order.size(); ++i)
   {
-    rank[std::size_t(order[i])] = int(i);
+    this->EdgeRank[std::size_t(order[i])] = int(i);
     sorted[i] = graph.Edges[std::size_t(order[i])];
   }
   graph.Edges.swap(sorted);
-  graph.ContactPoints.resize(vertices.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-  {
-    graph.ContactPoints[i] = { vertexPoints[i], std::int32_t(rank[std::size_t(edgeOf[i])]) };
-  }
-  std::sort(graph.ContactPoints.begin(), graph.ContactPoints.end());
+  this->SortContactPoints();
+}
 
-  // Cycle rank, Euler characteristic and the nodes' own genus.
+DIG_POPCOUNT_CLONES
+void LevelGraphPasses::SortContactPoints()
+{
+  // The points of a plane were recorded by the voxels of that plane (lower corners) and of the
+  // plane below (upper corners), those of a row of it by voxels of that row and the row below:
+  // each plane's points are bucketed by rows, and each row sorted.
+  LevelGraph& graph = this->Graph;
+  graph.ContactPoints.resize(this->FirstVertex[this->Count]);
+  const std::size_t planes = this->PlaneFirstPoint.size() - 1;
+  const std::size_t lastPlane = this->PlaneStart.size() - 1;
+  const std::size_t rows = std::size_t(this->Index.Dimensions[1]) + 1;
+  vtkSMPTools::For(0, vtkIdType(planes), 8, [&](vtkIdType firstPlane, vtkIdType endPlane) {
+    std::vector<std::size_t> rowEnd(rows + 1);
+    for (std::size_t p = std::size_t(firstPlane); p < std::size_t(endPlane); ++p)
+    {
+      const auto out = graph.ContactPoints.begin() + std::ptrdiff_t(this->PlaneFirstPoint[p]);
+      if (this->PlaneFirstPoint[p] == this->PlaneFirstPoint[p + 1])
+      {
+        continue;
+      }
+      // The upper corners (4 .. 7) of the voxels of plane p - 1, the lower corners (0 .. 3) of
+      // those of plane p.
+      const std::size_t below = this->PlaneStart[std::max<std::size_t>(p, 1) - 1];
+      const std::size_t middle = this->PlaneStart[std::min(p, lastPlane)];
+      const std::size_t above = this->PlaneStart[std::min(p + 1, lastPlane)];
+      auto forEachPoint = [&](auto&& visit) {
+        for (std::size_t v = p == 0 ? middle : below; v < above; ++v)
+        {
+          const std::uint32_t all = this->Corners[v];
+          std::uint32_t corners = all & (v < middle ? 0xF0u : 0x0Fu);
+          for (; corners != 0; corners &= corners - 1)
+          {
+            const int k = __builtin_ctz(corners);
+            const std::uint32_t vertex =
+              this->FirstVertex[v] + std::uint32_t(__builtin_popcount(all & ((1u << k) - 1)));
+            visit(v, k, vertex, this->RowOf(v) + std::size_t((k >> 1) & 1));
+          }
+        }
+      };
+      std::fill(rowEnd.begin(), rowEnd.end(), 0);
+      forEachPoint([&](std::size_t, int, std::uint32_t, std::size_t row) { ++rowEnd[row + 1]; });
+      std::partial_sum(rowEnd.begin(), rowEnd.end(), rowEnd.begin());
+      forEachPoint([&](std::size_t v, int k, std::uint32_t vertex, std::size_t row) {
+        out[std::ptrdiff_t(rowEnd[row]++)] = { this->Linear[v] + this->CornerOffset[std::size_t(k)],
+          std::int32_t(vertex) };
+      });
+      for (std::size_t row = 0, start = 0; row < rows; start = rowEnd[row++])
+      {
+        std::sort(out + std::ptrdiff_t(start), out + std::ptrdiff_t(rowEnd[row]));
+      }
+      for (auto it = out; it != out + std::ptrdiff_t(rowEnd[rows - 1]); ++it)
+      {
+        it->second =
+          std::int32_t(this->EdgeRank[std::size_t(this->EdgeOfVertex[std::size_t(it->second)])]);
+      }
+    }
+  });
+}
+
+void LevelGraphPasses::CountCycles()
+{
+  LevelGraph& graph = this->Graph;
   DisjointSets components(graph.Nodes.size());
   long long unions = 0;
   graph.EulerCharacteristic = 0;
@@ -386,6 +839,13 @@ void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKe
     node.Component = componentOfRoot[root];
     node.Genus = 0.5 * (2.0 - double(node.EulerCharacteristic) - contactTerm[i]);
   }
+}
+} // namespace
+
+void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
+  const std::vector<int>& layer, const std::vector<std::int32_t>& distances, LevelGraph& graph)
+{
+  LevelGraphPasses(index, keys, layer, distances, graph).Run();
 }
 
 LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int persistence)

@@ -74,13 +74,16 @@ struct LevelGraphEdge
 
 struct LevelGraph
 {
-  std::vector<int> NodeOfVoxel; ///< per list position
+  /// Per list position. (The voxel-sized arrays here are huge-page buffers, digMemory.h.)
+  std::vector<int, BufferAllocator<int>> NodeOfVoxel;
   std::vector<LevelGraphNode> Nodes;
   std::vector<LevelGraphEdge> Edges; ///< sorted by (Lower, Upper), then by first lattice point
   /// The lattice points of the contacts (linear positions in the index box of the build, the
   /// point at the lower corner of voxel p having the voxel's own position) with their edge,
   /// sorted by point.
-  std::vector<std::pair<std::int64_t, std::int32_t>> ContactPoints;
+  std::vector<std::pair<std::int64_t, std::int32_t>,
+    BufferAllocator<std::pair<std::int64_t, std::int32_t>>>
+    ContactPoints;
   long long Components = 0; ///< C
   long long CycleRank = 0;  ///< E - V + C
   /// sum chi(N_i) - sum chi(c): the Euler characteristic of the whole set.
