@@ -848,148 +848,219 @@ void LevelGraphBuilder::Build(const VoxelIndex& index, const std::vector<VoxelKe
   LevelGraphPasses(index, keys, layer, distances, graph).Run();
 }
 
-LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int persistence)
+namespace
 {
-  LevelGraphEvents events;
-  events.Persistence = std::max(0, persistence);
-  const std::size_t count = graph.Nodes.size();
-  std::vector<std::vector<int>> up, down;
-  graph.Adjacency(up, down);
-  events.Pruned.assign(count, 0);
-  std::vector<int> upCount(count);
-  for (std::size_t i = 0; i < count; ++i)
+/**
+ * LevelGraphBuilder::SimplifyEvents, pass by pass:
+ * 1. ComputeReach: per node, the largest distance of the nodes above it (monotone paths up).
+ * 2. QueueLeafBranches: every leaf branch that starts at a split, by its life.
+ * 3. PruneShortBranches: the shortest branch first, while it lives less than the persistence:
+ *    removed unless the elder rule makes it the split's own; a removal may turn the split into
+ *    part of a longer leaf branch, which is queued again.
+ * 4. CountEvents: the branches left up and down each node, the split and merge events.
+ */
+class EventSimplifier
+{
+public:
+  EventSimplifier(const LevelGraph& graph, LevelGraphEvents& events)
+    : Graph(graph)
+    , Events(events)
+    , Count(graph.Nodes.size())
   {
-    upCount[i] = int(up[i].size());
-  }
-  // Reach: the largest distance of the nodes above a node (monotone paths up), layers downward.
-  std::vector<int> byLayer(count);
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    byLayer[i] = int(i);
-  }
-  std::sort(byLayer.begin(), byLayer.end(), [&graph](int a, int b) {
-    return graph.Nodes[std::size_t(a)].Layer > graph.Nodes[std::size_t(b)].Layer;
-  });
-  std::vector<int> reach(count);
-  for (int i : byLayer)
-  {
-    reach[std::size_t(i)] = graph.Nodes[std::size_t(i)].LargestDistance;
-    for (int e : up[std::size_t(i)])
+    graph.Adjacency(this->Up, this->Down);
+    events.Pruned.assign(this->Count, 0);
+    this->UpCount.resize(this->Count);
+    for (std::size_t i = 0; i < this->Count; ++i)
     {
-      reach[std::size_t(i)] =
-        std::max(reach[std::size_t(i)], reach[std::size_t(graph.Edges[std::size_t(e)].Upper)]);
+      this->UpCount[i] = int(this->Up[i].size());
     }
   }
-  // The leaf branch below `leaf`: its nodes (leaf first) and the split it starts at, or -1
-  // when the chain reaches a merge or a root instead.
-  auto branch = [&](int leaf, std::vector<int>& nodes) {
-    nodes.assign(1, leaf);
+
+  void Run()
+  {
+    this->ComputeReach();
+    this->QueueLeafBranches();
+    this->PruneShortBranches();
+    this->CountEvents();
+  }
+
+private:
+  using Candidate = std::pair<int, int>; // (life, leaf)
+
+  const LevelGraph& Graph;
+  LevelGraphEvents& Events;
+  const std::size_t Count;
+  std::vector<std::vector<int>> Up, Down; ///< per node, its edges up and down
+  std::vector<int> UpCount;               ///< per node, its edges up to nodes not pruned
+  std::vector<int> Reach;
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> Queue;
+  std::vector<int> Nodes; ///< the branch at hand
+
+  const LevelGraphNode& Node(int i) const { return this->Graph.Nodes[std::size_t(i)]; }
+  int Upper(int edge) const { return this->Graph.Edges[std::size_t(edge)].Upper; }
+  int Lower(int edge) const { return this->Graph.Edges[std::size_t(edge)].Lower; }
+
+  /// The leaf branch below `leaf` into Nodes (leaf first); returns the split it starts at, or
+  /// -1 when the chain reaches a merge or a root instead.
+  int LeafBranch(int leaf)
+  {
+    this->Nodes.assign(1, leaf);
     for (int current = leaf;;)
     {
-      if (down[std::size_t(current)].size() != 1)
+      if (this->Down[std::size_t(current)].size() != 1)
       {
         return -1;
       }
-      const int below = graph.Edges[std::size_t(down[std::size_t(current)][0])].Lower;
-      if (upCount[std::size_t(below)] >= 2)
+      const int below = this->Lower(this->Down[std::size_t(current)][0]);
+      if (this->UpCount[std::size_t(below)] >= 2)
       {
         return below;
       }
-      nodes.push_back(below);
+      this->Nodes.push_back(below);
       current = below;
     }
-  };
-  using Candidate = std::pair<int, int>; // (life, leaf)
-  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
-  std::vector<int> nodes;
-  auto push = [&](int leaf) {
-    const int split = branch(leaf, nodes);
+  }
+  int Life(int leaf, int split) const
+  {
+    return this->Node(leaf).LargestDistance - this->Node(split).LargestDistance;
+  }
+  void Push(int leaf)
+  {
+    const int split = this->LeafBranch(leaf);
     if (split >= 0)
     {
-      queue.push({ graph.Nodes[std::size_t(leaf)].LargestDistance -
-          graph.Nodes[std::size_t(split)].LargestDistance,
-        leaf });
-    }
-  };
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    if (upCount[i] == 0)
-    {
-      push(int(i));
+      this->Queue.push({ this->Life(leaf, split), leaf });
     }
   }
-  while (!queue.empty() && queue.top().first < events.Persistence)
+  /// Elder rule: the branch reaching farthest (ties: the lowest node) is the split's own.
+  bool IsElder(int split, int bottom) const
   {
-    const auto [life, leaf] = queue.top();
-    queue.pop();
-    if (events.Pruned[std::size_t(leaf)])
+    for (int e : this->Up[std::size_t(split)])
+    {
+      const int child = this->Upper(e);
+      const int reach = this->Reach[std::size_t(child)];
+      const int own = this->Reach[std::size_t(bottom)];
+      if (child != bottom && !this->Events.Pruned[std::size_t(child)] &&
+        (reach > own || (reach == own && child < bottom)))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void ComputeReach();
+  void QueueLeafBranches();
+  void PruneShortBranches();
+  void RemoveBranch(int split);
+  void CountEvents();
+};
+
+void EventSimplifier::ComputeReach()
+{
+  // Layers downward, so that every node above is done first.
+  std::vector<int> byLayer(this->Count);
+  std::iota(byLayer.begin(), byLayer.end(), 0);
+  std::sort(byLayer.begin(), byLayer.end(),
+    [this](int a, int b) { return this->Node(a).Layer > this->Node(b).Layer; });
+  this->Reach.resize(this->Count);
+  for (int i : byLayer)
+  {
+    int& reach = this->Reach[std::size_t(i)];
+    reach = this->Node(i).LargestDistance;
+    for (int e : this->Up[std::size_t(i)])
+    {
+      reach = std::max(reach, this->Reach[std::size_t(this->Upper(e))]);
+    }
+  }
+}
+
+void EventSimplifier::QueueLeafBranches()
+{
+  for (std::size_t i = 0; i < this->Count; ++i)
+  {
+    if (this->UpCount[i] == 0)
+    {
+      this->Push(int(i));
+    }
+  }
+}
+
+void EventSimplifier::PruneShortBranches()
+{
+  while (!this->Queue.empty() && this->Queue.top().first < this->Events.Persistence)
+  {
+    const auto [life, leaf] = this->Queue.top();
+    this->Queue.pop();
+    if (this->Events.Pruned[std::size_t(leaf)])
     {
       continue;
     }
-    const int split = branch(leaf, nodes);
-    if (split < 0 ||
-      life !=
-        graph.Nodes[std::size_t(leaf)].LargestDistance -
-          graph.Nodes[std::size_t(split)].LargestDistance)
+    const int split = this->LeafBranch(leaf);
+    if (split < 0 || life != this->Life(leaf, split))
     {
       continue; // stale: the branch changed since it was queued (and was queued again)
     }
-    // Elder rule: the branch reaching farthest (ties: the lowest node) is the split's own.
-    const int bottom = nodes.back();
-    bool elder = true;
-    for (int e : up[std::size_t(split)])
+    if (!this->IsElder(split, this->Nodes.back()))
     {
-      const int child = graph.Edges[std::size_t(e)].Upper;
-      if (child != bottom && !events.Pruned[std::size_t(child)] &&
-        (reach[std::size_t(child)] > reach[std::size_t(bottom)] ||
-          (reach[std::size_t(child)] == reach[std::size_t(bottom)] && child < bottom)))
-      {
-        elder = false;
-      }
-    }
-    if (elder)
-    {
-      continue;
-    }
-    for (int node : nodes)
-    {
-      events.Pruned[std::size_t(node)] = 1;
-    }
-    --upCount[std::size_t(split)];
-    // The split may now be part of its surviving branch: queue that branch's leaf again.
-    int current = split;
-    while (upCount[std::size_t(current)] == 1)
-    {
-      int next = -1;
-      for (int e : up[std::size_t(current)])
-      {
-        const int child = graph.Edges[std::size_t(e)].Upper;
-        next = events.Pruned[std::size_t(child)] ? next : child;
-      }
-      if (next < 0 || down[std::size_t(next)].size() != 1)
-      {
-        break;
-      }
-      current = next;
-    }
-    if (upCount[std::size_t(current)] == 0)
-    {
-      push(current);
+      this->RemoveBranch(split);
     }
   }
-  events.UpBranches = upCount;
-  events.DownBranches.assign(count, 0);
-  for (std::size_t i = 0; i < count; ++i)
+}
+
+void EventSimplifier::RemoveBranch(int split)
+{
+  for (int node : this->Nodes)
+  {
+    this->Events.Pruned[std::size_t(node)] = 1;
+  }
+  --this->UpCount[std::size_t(split)];
+  // The split may now be part of its surviving branch: queue that branch's leaf again.
+  int current = split;
+  while (this->UpCount[std::size_t(current)] == 1)
+  {
+    int next = -1;
+    for (int e : this->Up[std::size_t(current)])
+    {
+      const int child = this->Upper(e);
+      next = this->Events.Pruned[std::size_t(child)] ? next : child;
+    }
+    if (next < 0 || this->Down[std::size_t(next)].size() != 1)
+    {
+      break;
+    }
+    current = next;
+  }
+  if (this->UpCount[std::size_t(current)] == 0)
+  {
+    this->Push(current);
+  }
+}
+
+void EventSimplifier::CountEvents()
+{
+  LevelGraphEvents& events = this->Events;
+  events.UpBranches = this->UpCount;
+  events.DownBranches.assign(this->Count, 0);
+  for (std::size_t i = 0; i < this->Count; ++i)
   {
     if (events.Pruned[i])
     {
       events.UpBranches[i] = 0;
       continue;
     }
-    events.DownBranches[i] = int(down[i].size());
+    events.DownBranches[i] = int(this->Down[i].size());
     events.SplitEvents += std::max(0, events.UpBranches[i] - 1);
     events.MergeEvents += std::max(0, events.DownBranches[i] - 1);
   }
+}
+} // namespace
+
+LevelGraphEvents LevelGraphBuilder::SimplifyEvents(const LevelGraph& graph, int persistence)
+{
+  LevelGraphEvents events;
+  events.Persistence = std::max(0, persistence);
+  EventSimplifier(graph, events).Run();
   return events;
 }
 

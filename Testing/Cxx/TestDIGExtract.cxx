@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // DIGExtract: iso-contour geodesics on hand-worked sets, the genus they reveal on closed meshes
 // of known genus, the paper's figures, and what the topology table says where a genus means
-// nothing or only part of the object was analysed; its level graph builder, field for field,
-// against the reference builder (digTestLevelGraph.h) on random sets and layers.
+// nothing or only part of the object was analysed; its level graph builder and events, field for
+// field, against the reference ones (digTestLevelGraph.h) on random sets and layers.
 #include "digDIGExtract.h"
 #include "digMeshInput.h"
 #include "digNames.h"
@@ -642,7 +642,8 @@ dig::VoxelSet RandomBlob(std::mt19937& random)
   return set;
 }
 
-/// LevelGraphBuilder::Build on 1 and 2 threads against the reference; counts the cases.
+/// LevelGraphBuilder::Build on 1 and 2 threads, and SimplifyEvents, against the references;
+/// counts the cases.
 void ExpectBuildEqualsReference(const dig::VoxelSet& set, const std::vector<int>& layer,
   const std::vector<std::int32_t>& distances, const std::string& where, int& cases)
 {
@@ -656,6 +657,12 @@ void ExpectBuildEqualsReference(const dig::VoxelSet& set, const std::vector<int>
     dig::LevelGraph actual;
     dig::LevelGraphBuilder::Build(index, set.Keys, layer, distances, actual);
     digtest::ExpectSameLevelGraph(expected, actual, where + " threads " + std::to_string(threads));
+  }
+  for (int persistence : { 0, 1, 2, 5, 20, 1000 })
+  {
+    digtest::ExpectSameEvents(digtest::ReferenceLevelGraphEvents(expected, persistence),
+      dig::LevelGraphBuilder::SimplifyEvents(expected, persistence),
+      where + " persistence " + std::to_string(persistence));
   }
   vtkSMPTools::Initialize(0);
   ++cases;

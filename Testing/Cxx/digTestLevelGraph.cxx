@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
+#include <queue>
 
 namespace digtest
 {
@@ -389,6 +391,151 @@ void ReferenceLevelGraph(const dig::VoxelIndex& index, const std::vector<dig::Vo
   }
 }
 
+dig::LevelGraphEvents ReferenceLevelGraphEvents(const dig::LevelGraph& graph, int persistence)
+{
+  dig::LevelGraphEvents events;
+  events.Persistence = std::max(0, persistence);
+  const std::size_t count = graph.Nodes.size();
+  std::vector<std::vector<int>> up, down;
+  graph.Adjacency(up, down);
+  events.Pruned.assign(count, 0);
+  std::vector<int> upCount(count);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    upCount[i] = int(up[i].size());
+  }
+  // Reach: the largest distance of the nodes above a node (monotone paths up), layers downward.
+  std::vector<int> byLayer(count);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    byLayer[i] = int(i);
+  }
+  std::sort(byLayer.begin(), byLayer.end(), [&graph](int a, int b) {
+    return graph.Nodes[std::size_t(a)].Layer > graph.Nodes[std::size_t(b)].Layer;
+  });
+  std::vector<int> reach(count);
+  for (int i : byLayer)
+  {
+    reach[std::size_t(i)] = graph.Nodes[std::size_t(i)].LargestDistance;
+    for (int e : up[std::size_t(i)])
+    {
+      reach[std::size_t(i)] =
+        std::max(reach[std::size_t(i)], reach[std::size_t(graph.Edges[std::size_t(e)].Upper)]);
+    }
+  }
+  // The leaf branch below `leaf`: its nodes (leaf first) and the split it starts at, or -1
+  // when the chain reaches a merge or a root instead.
+  auto branch = [&](int leaf, std::vector<int>& nodes) {
+    nodes.assign(1, leaf);
+    for (int current = leaf;;)
+    {
+      if (down[std::size_t(current)].size() != 1)
+      {
+        return -1;
+      }
+      const int below = graph.Edges[std::size_t(down[std::size_t(current)][0])].Lower;
+      if (upCount[std::size_t(below)] >= 2)
+      {
+        return below;
+      }
+      nodes.push_back(below);
+      current = below;
+    }
+  };
+  using Candidate = std::pair<int, int>; // (life, leaf)
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
+  std::vector<int> nodes;
+  auto push = [&](int leaf) {
+    const int split = branch(leaf, nodes);
+    if (split >= 0)
+    {
+      queue.push({ graph.Nodes[std::size_t(leaf)].LargestDistance -
+          graph.Nodes[std::size_t(split)].LargestDistance,
+        leaf });
+    }
+  };
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (upCount[i] == 0)
+    {
+      push(int(i));
+    }
+  }
+  while (!queue.empty() && queue.top().first < events.Persistence)
+  {
+    const auto [life, leaf] = queue.top();
+    queue.pop();
+    if (events.Pruned[std::size_t(leaf)])
+    {
+      continue;
+    }
+    const int split = branch(leaf, nodes);
+    if (split < 0 ||
+      life !=
+        graph.Nodes[std::size_t(leaf)].LargestDistance -
+          graph.Nodes[std::size_t(split)].LargestDistance)
+    {
+      continue; // stale: the branch changed since it was queued (and was queued again)
+    }
+    // Elder rule: the branch reaching farthest (ties: the lowest node) is the split's own.
+    const int bottom = nodes.back();
+    bool elder = true;
+    for (int e : up[std::size_t(split)])
+    {
+      const int child = graph.Edges[std::size_t(e)].Upper;
+      if (child != bottom && !events.Pruned[std::size_t(child)] &&
+        (reach[std::size_t(child)] > reach[std::size_t(bottom)] ||
+          (reach[std::size_t(child)] == reach[std::size_t(bottom)] && child < bottom)))
+      {
+        elder = false;
+      }
+    }
+    if (elder)
+    {
+      continue;
+    }
+    for (int node : nodes)
+    {
+      events.Pruned[std::size_t(node)] = 1;
+    }
+    --upCount[std::size_t(split)];
+    // The split may now be part of its surviving branch: queue that branch's leaf again.
+    int current = split;
+    while (upCount[std::size_t(current)] == 1)
+    {
+      int next = -1;
+      for (int e : up[std::size_t(current)])
+      {
+        const int child = graph.Edges[std::size_t(e)].Upper;
+        next = events.Pruned[std::size_t(child)] ? next : child;
+      }
+      if (next < 0 || down[std::size_t(next)].size() != 1)
+      {
+        break;
+      }
+      current = next;
+    }
+    if (upCount[std::size_t(current)] == 0)
+    {
+      push(current);
+    }
+  }
+  events.UpBranches = upCount;
+  events.DownBranches.assign(count, 0);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (events.Pruned[i])
+    {
+      events.UpBranches[i] = 0;
+      continue;
+    }
+    events.DownBranches[i] = int(down[i].size());
+    events.SplitEvents += std::max(0, events.UpBranches[i] - 1);
+    events.MergeEvents += std::max(0, events.DownBranches[i] - 1);
+  }
+  return events;
+}
+
 namespace
 {
 bool SameBits(double a, double b)
@@ -444,6 +591,17 @@ bool ExpectSameLevelGraph(
   check(expected.CycleRank == actual.CycleRank, "CycleRank");
   check(expected.EulerCharacteristic == actual.EulerCharacteristic, "EulerCharacteristic");
   check(expected.Exact == actual.Exact, "Exact");
+  return same;
+}
+
+bool ExpectSameEvents(const dig::LevelGraphEvents& expected, const dig::LevelGraphEvents& actual,
+  const std::string& where)
+{
+  const bool same = expected.Persistence == actual.Persistence &&
+    expected.Pruned == actual.Pruned && expected.UpBranches == actual.UpBranches &&
+    expected.DownBranches == actual.DownBranches && expected.SplitEvents == actual.SplitEvents &&
+    expected.MergeEvents == actual.MergeEvents;
+  EXPECT_TRUE(same) << where << ": the events differ";
   return same;
 }
 
