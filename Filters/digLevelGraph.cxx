@@ -10,6 +10,7 @@
 #include <functional>
 #include <numeric>
 #include <queue>
+#include <utility>
 
 namespace dig
 {
@@ -231,8 +232,29 @@ const BlockTables& Tables()
   return tables;
 }
 
+/// A huge-page buffer whose resize leaves the values unwritten: the passes write every one, so
+/// that each page is first touched by the thread that fills it (Design.md section 9).
 template <typename T>
-using Buffer = std::vector<T, BufferAllocator<T>>;
+struct UnwrittenAllocator : BufferAllocator<T>
+{
+  template <typename U>
+  struct rebind
+  {
+    using other = UnwrittenAllocator<U>;
+  };
+  template <typename U>
+  void construct(U* p) noexcept
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <typename T>
+using Buffer = std::vector<T, UnwrittenAllocator<T>>;
 
 /// The block of a voxel read row by row from the index: which cells are present and where each
 /// present cell is in the list (a row's present cells have consecutive positions).
@@ -578,7 +600,7 @@ void LevelGraphPasses::NumberNodes()
 void LevelGraphPasses::RecordContacts()
 {
   const std::size_t vertices = this->FirstVertex[this->Count];
-  this->VertexCells.assign(vertices, 0);
+  this->VertexCells.resize(vertices); // zeroed by each slab
   this->Contact.Reset(vertices);
   ForEachSlab(this->Slabs, [this](Slab& slab) { this->RecordSlabContacts(slab); });
   for (const Slab& slab : this->Slabs)
@@ -601,6 +623,8 @@ void LevelGraphPasses::RecordSlabContacts(Slab& slab)
   const BlockTables& tables = Tables();
   const auto& nodeOf = this->Graph.NodeOfVoxel;
   const std::uint32_t firstVertex = this->FirstVertex[slab.First];
+  std::fill(this->VertexCells.begin() + std::ptrdiff_t(firstVertex),
+    this->VertexCells.begin() + std::ptrdiff_t(this->FirstVertex[slab.Last]), std::int8_t(0));
   std::array<int, 27> nodeOfCell;
   std::array<std::int64_t, CornerCount> vertexOfCorner;
   for (std::size_t v = slab.First; v < slab.Last; ++v)

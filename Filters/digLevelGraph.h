@@ -131,7 +131,8 @@ class DIGFILTERS_EXPORT LevelGraphBuilder
 {
 public:
   /// `layer` and `distances` per list position of the voxels indexed by `index` (built from the
-  /// voxel set's keys, margin >= 1). Linear in the voxels.
+  /// voxel set's keys, margin >= 1). Linear in the voxels, on the threads of vtkSMPTools; the
+  /// graph is the same on any number of them.
   static void Build(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
     const std::vector<int>& layer, const std::vector<std::int32_t>& distances, LevelGraph& graph);
 
