@@ -675,6 +675,11 @@ TEST(LevelGraph, BuildEqualsTheReferenceOnRandomSets)
   // 6-path lengths (inexact: points in three nodes), and layers drawn at random per voxel.
   std::mt19937 random(20261221u);
   int cases = 0, inexact = 0;
+  // No voxel, one voxel.
+  dig::VoxelSet tiny;
+  ExpectBuildEqualsReference(tiny, {}, {}, "no voxel", cases);
+  tiny.PushBack(dig::PackVoxel(3, -4, 5), dig::NaiveLabel, 0, 0);
+  ExpectBuildEqualsReference(tiny, { 0 }, { 0 }, "one voxel", cases);
   for (int trial = 0; trial < 150; ++trial)
   {
     const dig::VoxelSet set = RandomBlob(random);
