@@ -52,8 +52,8 @@ struct CubeElement
 };
 
 /// What the passes look up per voxel, from the masks of its block. Elements are numbered
-/// corners first (0 .. 7, element k being corner k), then edges, faces and the cube itself:
-/// the contact pass records a corner before the edges and faces that use it.
+/// corners first (0 .. 7, element k being corner k), then edges, faces and the cube itself; a
+/// voxel's contact vertices are numbered in the order of its corners.
 struct BlockTables
 {
   std::array<CubeElement, 27> Elements;
@@ -73,7 +73,7 @@ struct BlockTables
   /// By a row's present cells and which of the list positions they take (from the row's rank
   /// on) hold the voxel's layer: the row's cells of the voxel's layer.
   std::array<std::array<std::uint8_t, 8>, 8> SameOfRow;
-  /// Per element: the corners it has (itself, an edge's two ends, a face's four corners...).
+  /// Per edge or face: the corners its contact joins (an edge's two ends, a face's lowest).
   std::array<std::uint8_t, 27> CornersOf;
   /// Corner k of the voxel as a corner of block cell b (for the cells that hold it).
   std::array<std::array<std::uint8_t, 27>, CornerCount> HolderCorner;
@@ -199,16 +199,9 @@ BlockTables::BlockTables()
   }
   for (std::size_t i = 0; i < this->Elements.size(); ++i)
   {
-    // The corners of the cube that hold element i are the elements' corners (dimension 0).
-    std::uint8_t corners = 0;
-    for (int k = 0; k < CornerCount; ++k)
-    {
-      const std::uint32_t cornerCells = this->Elements[std::size_t(k)].Incident;
-      corners |= (cornerCells & this->Elements[i].Incident) == this->Elements[i].Incident
-        ? std::uint8_t(1u << k)
-        : std::uint8_t(0);
-    }
-    this->CornersOf[i] = corners;
+    const CubeElement& e = this->Elements[i];
+    this->CornersOf[i] =
+      std::uint8_t((1u << e.Corners[0]) | (e.Dimension == 1 ? 1u << e.Corners[1] : 0u));
   }
   for (int k = 0; k < CornerCount; ++k)
   {
@@ -290,7 +283,8 @@ struct Slab
  *    contact vertices it records (the corners it is the first to hold, held by another node).
  * 2. NumberNodes: nodes in the order of their first voxel, with their attributes and Euler
  *    characteristics; the contact vertices numbered in voxel order.
- * 3. RecordContacts: the contact edges and faces, which join vertices into contacts.
+ * 3. RecordContacts: the contact edges and faces, which join vertices into contacts; points
+ *    held by three nodes (the graph is then not exact).
  * 4. JoinContacts: one level graph edge per contact, in the order of its first vertex.
  * 5. SortEdges: edges by node pair; the contact points by point.
  * 6. CountCycles: the graph's components, cycle rank, Euler characteristic and node genera.
