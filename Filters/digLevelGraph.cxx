@@ -451,6 +451,7 @@ private:
   void JoinContacts();
   void SortEdges();
   void SortContactPoints();
+  void SortPlanePoints(std::size_t p, std::vector<std::size_t>& rowEnd);
   void CountCycles();
 };
 
@@ -763,63 +764,68 @@ void LevelGraphPasses::SortEdges()
   this->SortContactPoints();
 }
 
-DIG_POPCOUNT_CLONES
 void LevelGraphPasses::SortContactPoints()
 {
-  // The points of a plane were recorded by the voxels of that plane (lower corners) and of the
-  // plane below (upper corners), those of a row of it by voxels of that row and the row below:
-  // each plane's points are bucketed by rows, and each row sorted.
   LevelGraph& graph = this->Graph;
   graph.ContactPoints.resize(this->FirstVertex[this->Count]);
   const std::size_t planes = this->PlaneFirstPoint.size() - 1;
-  const std::size_t lastPlane = this->PlaneStart.size() - 1;
   const std::size_t rows = std::size_t(this->Index.Dimensions[1]) + 1;
   vtkSMPTools::For(0, vtkIdType(planes), 8, [&](vtkIdType firstPlane, vtkIdType endPlane) {
     std::vector<std::size_t> rowEnd(rows + 1);
     for (std::size_t p = std::size_t(firstPlane); p < std::size_t(endPlane); ++p)
     {
-      const auto out = graph.ContactPoints.begin() + std::ptrdiff_t(this->PlaneFirstPoint[p]);
-      if (this->PlaneFirstPoint[p] == this->PlaneFirstPoint[p + 1])
+      if (this->PlaneFirstPoint[p] != this->PlaneFirstPoint[p + 1])
       {
-        continue;
-      }
-      // The upper corners (4 .. 7) of the voxels of plane p - 1, the lower corners (0 .. 3) of
-      // those of plane p.
-      const std::size_t below = this->PlaneStart[std::max<std::size_t>(p, 1) - 1];
-      const std::size_t middle = this->PlaneStart[std::min(p, lastPlane)];
-      const std::size_t above = this->PlaneStart[std::min(p + 1, lastPlane)];
-      auto forEachPoint = [&](auto&& visit) {
-        for (std::size_t v = p == 0 ? middle : below; v < above; ++v)
-        {
-          const std::uint32_t all = this->Corners[v];
-          std::uint32_t corners = all & (v < middle ? 0xF0u : 0x0Fu);
-          for (; corners != 0; corners &= corners - 1)
-          {
-            const int k = __builtin_ctz(corners);
-            const std::uint32_t vertex =
-              this->FirstVertex[v] + std::uint32_t(__builtin_popcount(all & ((1u << k) - 1)));
-            visit(v, k, vertex, this->RowOf(v) + std::size_t((k >> 1) & 1));
-          }
-        }
-      };
-      std::fill(rowEnd.begin(), rowEnd.end(), 0);
-      forEachPoint([&](std::size_t, int, std::uint32_t, std::size_t row) { ++rowEnd[row + 1]; });
-      std::partial_sum(rowEnd.begin(), rowEnd.end(), rowEnd.begin());
-      forEachPoint([&](std::size_t v, int k, std::uint32_t vertex, std::size_t row) {
-        out[std::ptrdiff_t(rowEnd[row]++)] = { this->Linear[v] + this->CornerOffset[std::size_t(k)],
-          std::int32_t(vertex) };
-      });
-      for (std::size_t row = 0, start = 0; row < rows; start = rowEnd[row++])
-      {
-        std::sort(out + std::ptrdiff_t(start), out + std::ptrdiff_t(rowEnd[row]));
-      }
-      for (auto it = out; it != out + std::ptrdiff_t(rowEnd[rows - 1]); ++it)
-      {
-        it->second =
-          std::int32_t(this->EdgeRank[std::size_t(this->EdgeOfVertex[std::size_t(it->second)])]);
+        this->SortPlanePoints(p, rowEnd);
       }
     }
   });
+}
+
+DIG_POPCOUNT_CLONES
+void LevelGraphPasses::SortPlanePoints(std::size_t p, std::vector<std::size_t>& rowEnd)
+{
+  // The points of a plane were recorded by the voxels of that plane (lower corners) and of the
+  // plane below (upper corners), those of a row of it by voxels of that row and the row below:
+  // the plane's points are bucketed by rows, and each row sorted.
+  const auto out = this->Graph.ContactPoints.begin() + std::ptrdiff_t(this->PlaneFirstPoint[p]);
+  const std::size_t rows = rowEnd.size() - 1;
+  const std::size_t lastPlane = this->PlaneStart.size() - 1;
+  // The upper corners (4 .. 7) of the voxels of plane p - 1, the lower corners (0 .. 3) of
+  // those of plane p.
+  const std::size_t below = this->PlaneStart[std::max<std::size_t>(p, 1) - 1];
+  const std::size_t middle = this->PlaneStart[std::min(p, lastPlane)];
+  const std::size_t above = this->PlaneStart[std::min(p + 1, lastPlane)];
+  auto forEachPoint = [&](auto&& visit) {
+    for (std::size_t v = p == 0 ? middle : below; v < above; ++v)
+    {
+      const std::uint32_t all = this->Corners[v];
+      for (std::uint32_t corners = all & (v < middle ? 0xF0u : 0x0Fu); corners != 0;
+           corners &= corners - 1)
+      {
+        const int k = __builtin_ctz(corners);
+        const std::uint32_t vertex =
+          this->FirstVertex[v] + std::uint32_t(__builtin_popcount(all & ((1u << k) - 1)));
+        visit(v, k, vertex, this->RowOf(v) + std::size_t((k >> 1) & 1));
+      }
+    }
+  };
+  std::fill(rowEnd.begin(), rowEnd.end(), 0);
+  forEachPoint([&](std::size_t, int, std::uint32_t, std::size_t row) { ++rowEnd[row + 1]; });
+  std::partial_sum(rowEnd.begin(), rowEnd.end(), rowEnd.begin());
+  forEachPoint([&](std::size_t v, int k, std::uint32_t vertex, std::size_t row) {
+    out[std::ptrdiff_t(rowEnd[row]++)] = { this->Linear[v] + this->CornerOffset[std::size_t(k)],
+      std::int32_t(vertex) };
+  });
+  for (std::size_t row = 0, start = 0; row < rows; start = rowEnd[row++])
+  {
+    std::sort(out + std::ptrdiff_t(start), out + std::ptrdiff_t(rowEnd[row]));
+  }
+  for (auto it = out; it != out + std::ptrdiff_t(rowEnd[rows - 1]); ++it)
+  {
+    it->second =
+      std::int32_t(this->EdgeRank[std::size_t(this->EdgeOfVertex[std::size_t(it->second)])]);
+  }
 }
 
 void LevelGraphPasses::CountCycles()
