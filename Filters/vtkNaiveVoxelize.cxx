@@ -269,8 +269,7 @@ int vtkNaiveVoxelize::RequestUpdateExtent(
 vtkTypeBool vtkNaiveVoxelize::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  return dig::GuardedProcessRequest(this, "NaiveVoxelize", request, inputVector, outputVector,
-    [&]() { return this->Superclass::ProcessRequest(request, inputVector, outputVector); });
+  return dig::GuardedSuperclassRequest(this, "NaiveVoxelize", request, inputVector, outputVector);
 }
 
 int vtkNaiveVoxelize::RequestData(
@@ -422,8 +421,7 @@ int vtkNaiveVoxelize::RequestData(
 void vtkNaiveVoxelize::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "OutputType: " << (this->OutputType == VOXEL_LIST ? "voxel list" : "image")
-     << "\n";
+  os << indent << "OutputType: " << dig::VoxelOutputTypeName(this->OutputType) << "\n";
   os << indent << "SizingMode: "
      << (this->SizingMode == RESOLUTION
             ? "Resolution"

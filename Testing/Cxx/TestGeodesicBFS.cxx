@@ -19,6 +19,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 
 #include <gtest/gtest.h>
 
@@ -29,19 +30,8 @@
 
 namespace
 {
-using digtest::Coord;
-using digtest::DistanceArray;
-using digtest::DistanceMap;
-using digtest::ExpectBFSInvariants;
-using digtest::ExpectMatchesReference;
-using digtest::ImageVoxels;
-using digtest::NearestVoxelBruteForce;
-using digtest::PointCloud;
-using digtest::ReadImageVoxels;
-using digtest::ReferenceBFS;
-using digtest::RunBFS;
-using digtest::SeedVoxelsOf;
-using digtest::Voxelize;
+// The GeodesicBFS test support (digTestGeodesicBFS.h) by its own names.
+using namespace digtest;
 
 // ---------------------------------------------------------------------------------------------
 // Random voxel sets through dig::GeodesicBFS directly.
@@ -245,6 +235,68 @@ TEST(GeodesicBFS, EqualsBruteForceOnShellsAndLargeSetsWithAReusedResult)
       }
     }
   }
+}
+
+TEST(GeodesicBFS, LevelsExpandedByAllThreadsEqualBruteForceAndOneThread)
+{
+  // Levels of thousands of voxels (the ones GeodesicBFS expands with all threads): a dense
+  // random block and a thick shell seeded at many points, on 1 and 2 threads. The distances must
+  // be the reference's on both, whichever thread settles a voxel.
+  std::vector<RandomSet> sets;
+  sets.push_back(MakeRandomSet({ -30, 2, 5 }, 64, 0.9, 11));
+  sets.push_back(MakeShell({ 4, -3, 8 }, 52.0, 56.0, 0.05, 12));
+  const int threadsBefore = vtkSMPTools::GetEstimatedNumberOfThreads();
+  std::size_t largestLevel = 0;
+  for (std::size_t k = 0; k < sets.size(); ++k)
+  {
+    const RandomSet& set = sets[k];
+    dig::VoxelIndex index;
+    index.Build(set.Keys);
+    std::vector<std::int64_t> seeds;
+    std::vector<Coord> seedCoords;
+    for (std::size_t s = 0; s < 12; ++s)
+    {
+      seeds.push_back(std::int64_t((s * 7919 * set.Keys.size()) / 83 % set.Keys.size()));
+      const auto c = dig::UnpackVoxel(set.Keys[std::size_t(seeds.back())]);
+      seedCoords.push_back({ c[0], c[1], c[2] });
+    }
+    for (int connectivity : { 6, 18, 26 })
+    {
+      const DistanceMap reference = ReferenceBFS(set.Domain, seedCoords, connectivity, -1);
+      std::vector<std::size_t> levelSizes;
+      for (const auto& entry : reference)
+      {
+        levelSizes.resize(std::max(levelSizes.size(), std::size_t(entry.second) + 1), 0);
+        ++levelSizes[std::size_t(entry.second)];
+      }
+      largestLevel =
+        std::max(largestLevel, *std::max_element(levelSizes.begin(), levelSizes.end()));
+      std::vector<std::int32_t> oneThread;
+      for (int threads : { 1, 2 })
+      {
+        vtkSMPTools::Initialize(threads);
+        dig::GeodesicBFS bfs;
+        bfs.Connectivity = connectivity;
+        dig::GeodesicBFSResult result;
+        ASSERT_TRUE(bfs.Execute(index, set.Keys.size(), seeds, result));
+        ExpectResultMatches(set, result, reference,
+          "set " + std::to_string(k) + " connectivity " + std::to_string(connectivity) + ", " +
+            std::to_string(threads) + " threads");
+        if (threads == 1)
+        {
+          oneThread = result.Distances;
+        }
+        else
+        {
+          EXPECT_EQ(result.Distances, oneThread);
+        }
+      }
+    }
+  }
+  vtkSMPTools::Initialize(threadsBefore);
+  // The parallel expansion starts at 4096 voxels per level (digGeodesicBFS.cxx).
+  EXPECT_GE(largestLevel, 4u * 4096u);
+  std::printf("largest level %zu voxels: equal on 1 and 2 threads\n", largestLevel);
 }
 
 TEST(GeodesicBFS, ProgressRisesAndAbortStops)
@@ -492,28 +544,25 @@ vtkSmartPointer<vtkImageData> TwoSpheres()
 TEST(GeodesicBFS, OtherComponentIsUnreached)
 {
   // With SeedEveryComponent off the seed's sphere alone is reached.
-  vtkSmartPointer<vtkImageData> image = TwoSpheres();
-  const ImageVoxels voxels = ReadImageVoxels(image);
-  const std::set<Coord> domain = voxels.Domain(false);
-  const double xi = dig::GetFieldValue(image, dig::names::ScaleFactor, 0);
-  ASSERT_GT(xi, 0);
+  const VoxelImage t(TwoSpheres());
+  ASSERT_GT(t.Xi, 0);
   for (int connectivity : { 18, 26 })
   {
-    vtkSmartPointer<vtkImageData> output = RunBFS(image, [&](vtkGeodesicBFS* f) {
+    vtkSmartPointer<vtkImageData> output = RunBFS(t.Image, [&](vtkGeodesicBFS* f) {
       f->SetConnectivity(connectivity);
       f->SeedEveryComponentOff();
     });
     vtkIntArray* distance = DistanceArray(output);
     ASSERT_NE(distance, nullptr);
     std::size_t onFirst = 0, onSecond = 0, reachedOnSecond = 0, reachedOnFirst = 0;
-    for (std::size_t i = 0; i < voxels.Coords.size(); ++i)
+    for (std::size_t i = 0; i < t.Voxels.Coords.size(); ++i)
     {
-      const bool second = voxels.Coords[i][0] > 1.5 * xi;
-      const int d = distance->GetValue(voxels.Cells[i]);
+      const bool second = t.Voxels.Coords[i][0] > 1.5 * t.Xi;
+      const int d = distance->GetValue(t.Voxels.Cells[i]);
       (second ? onSecond : onFirst)++;
       (second ? reachedOnSecond : reachedOnFirst) += d >= 0;
     }
-    EXPECT_LT(voxels.Coords.front()[0], 1.5 * xi);
+    EXPECT_LT(t.Voxels.Coords.front()[0], 1.5 * t.Xi);
     EXPECT_GT(onSecond, 100u);
     EXPECT_EQ(reachedOnSecond, 0u) << "the other sphere must be -1";
     if (connectivity == 26)
@@ -521,47 +570,42 @@ TEST(GeodesicBFS, OtherComponentIsUnreached)
       EXPECT_EQ(reachedOnFirst, onFirst);
       EXPECT_EQ(dig::GetFieldValue(output, "NumberOfUnreachedVoxels", -1), double(onSecond));
     }
-    ExpectMatchesReference(output, voxels, domain,
-      ReferenceBFS(domain, { voxels.Coords.front() }, connectivity), "two spheres");
-    ExpectBFSInvariants(output, voxels, domain, connectivity, true, "two spheres");
+    ExpectMatchesReference(output, t.Voxels, t.Domain,
+      ReferenceBFS(t.Domain, { t.Voxels.Coords.front() }, connectivity), "two spheres");
+    ExpectBFSInvariants(output, t.Voxels, t.Domain, connectivity, true, "two spheres");
   }
 }
 
 TEST(GeodesicBFS, SeedEveryComponentGivesTheOtherComponentItsFirstVoxel)
 {
-  vtkSmartPointer<vtkImageData> image = TwoSpheres();
-  const ImageVoxels voxels = ReadImageVoxels(image);
-  const std::set<Coord> domain = voxels.Domain(false);
-  const double xi = dig::GetFieldValue(image, dig::names::ScaleFactor, 0);
-  ASSERT_GT(xi, 0);
+  const VoxelImage t(TwoSpheres());
+  ASSERT_GT(t.Xi, 0);
   // The first voxel in cell order on each sphere: the given seed, then the added one.
   Coord firstOnSecond{};
   bool found = false;
-  for (const Coord& c : voxels.Coords)
+  for (const Coord& c : t.Voxels.Coords)
   {
-    if (!found && c[0] > 1.5 * xi)
+    if (!found && c[0] > 1.5 * t.Xi)
     {
       firstOnSecond = c;
       found = true;
     }
   }
   ASSERT_TRUE(found);
-  vtkSmartPointer<vtkImageData> output = RunBFS(image, [](vtkGeodesicBFS*) {});
-  EXPECT_EQ(SeedVoxelsOf(output), (std::vector<Coord>{ voxels.Coords.front(), firstOnSecond }));
+  vtkSmartPointer<vtkImageData> output = RunBFS(t.Image, [](vtkGeodesicBFS*) {});
+  EXPECT_EQ(SeedVoxelsOf(output), (std::vector<Coord>{ t.Voxels.Coords.front(), firstOnSecond }));
   EXPECT_EQ(dig::GetFieldValue(output, "NumberOfGivenSeeds", -1), 1);
   EXPECT_EQ(dig::GetFieldValue(output, "GeodesicConnectivity", -1), 26);
   EXPECT_EQ(dig::GetFieldValue(output, "NumberOfUnreachedVoxels", -1), 0);
-  ExpectMatchesReference(output, voxels, domain,
-    ReferenceBFS(domain, { voxels.Coords.front(), firstOnSecond }, 26), "two spheres, two seeds");
+  ExpectMatchesReference(output, t.Voxels, t.Domain,
+    ReferenceBFS(t.Domain, { t.Voxels.Coords.front(), firstOnSecond }, 26),
+    "two spheres, two seeds");
 }
 
 TEST(GeodesicBFS, SeedsInputGivesTheMinimumOfSingleSeeds)
 {
   auto torus = digtest::Rotate(digtest::MakeTorus(), 21);
-  vtkSmartPointer<vtkImageData> image = Voxelize(torus, 64);
-  const ImageVoxels voxels = ReadImageVoxels(image);
-  const std::set<Coord> domain = voxels.Domain(false);
-  const double xi = dig::GetFieldValue(image, dig::names::ScaleFactor, 0);
+  const VoxelImage t(Voxelize(torus, 64));
   const vtkIdType n = torus->GetNumberOfPoints();
   std::vector<std::array<double, 3>> points;
   for (vtkIdType id : { vtkIdType(0), n / 3, (2 * n) / 3 })
@@ -574,16 +618,16 @@ TEST(GeodesicBFS, SeedsInputGivesTheMinimumOfSingleSeeds)
   std::vector<Coord> seedVoxels;
   for (const auto& p : points)
   {
-    singles.push_back(RunBFS(image, [&](vtkGeodesicBFS* f) {
+    singles.push_back(RunBFS(t.Image, [&](vtkGeodesicBFS* f) {
       f->SetSeedMode(vtkGeodesicBFS::POINT);
       f->SetSeedPoint(p[0], p[1], p[2]);
     }));
-    seedVoxels.push_back(NearestVoxelBruteForce(voxels, domain, p.data(), xi));
+    seedVoxels.push_back(NearestVoxelBruteForce(t.Voxels, t.Domain, p.data(), t.Xi));
     EXPECT_EQ(SeedVoxelsOf(singles.back()), std::vector<Coord>{ seedVoxels.back() });
   }
   // The Seeds input overrides SeedMode (here Voxel with a voxel that is not in the set).
   vtkSmartPointer<vtkPolyData> cloud = PointCloud(points);
-  vtkSmartPointer<vtkImageData> all = RunBFS(image, [&](vtkGeodesicBFS* f) {
+  vtkSmartPointer<vtkImageData> all = RunBFS(t.Image, [&](vtkGeodesicBFS* f) {
     f->SetSeedMode(vtkGeodesicBFS::VOXEL);
     f->SetSeedVoxel(100000, 100000, 100000);
     f->SetSeedsData(cloud);
@@ -591,19 +635,20 @@ TEST(GeodesicBFS, SeedsInputGivesTheMinimumOfSingleSeeds)
   EXPECT_EQ(SeedVoxelsOf(all), seedVoxels);
   vtkIntArray* distance = DistanceArray(all);
   ASSERT_NE(distance, nullptr);
-  for (std::size_t i = 0; i < voxels.Coords.size(); ++i)
+  for (std::size_t i = 0; i < t.Voxels.Coords.size(); ++i)
   {
     int expected = -1;
     for (const auto& single : singles)
     {
-      const int d = DistanceArray(single)->GetValue(voxels.Cells[i]);
+      const int d = DistanceArray(single)->GetValue(t.Voxels.Cells[i]);
       if (d >= 0 && (expected < 0 || d < expected))
       {
         expected = d;
       }
     }
-    ASSERT_EQ(distance->GetValue(voxels.Cells[i]), expected) << "voxel " << i;
+    ASSERT_EQ(distance->GetValue(t.Voxels.Cells[i]), expected) << "voxel " << i;
   }
-  ExpectMatchesReference(all, voxels, domain, ReferenceBFS(domain, seedVoxels, 26), "three seeds");
-  ExpectBFSInvariants(all, voxels, domain, 26, true, "three seeds");
+  ExpectMatchesReference(
+    all, t.Voxels, t.Domain, ReferenceBFS(t.Domain, seedVoxels, 26), "three seeds");
+  ExpectBFSInvariants(all, t.Voxels, t.Domain, 26, true, "three seeds");
 }
