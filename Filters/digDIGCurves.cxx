@@ -779,6 +779,7 @@ void DIGCurveBuilder::Drawing::Improve(std::vector<int>& walk, bool closed)
   }
 }
 
+DIG_POPCOUNT_CLONES
 std::vector<int> DIGCurveBuilder::Drawing::ReplacementCandidates(
   int p, int r, std::size_t& tandems) const
 {

@@ -254,6 +254,7 @@ void BuildTauOneGraph(const VoxelIndex& index, const std::vector<VoxelKey>& keys
 }
 } // namespace
 
+DIG_POPCOUNT_CLONES
 void HandleLoopFinder::MarkTube(const VoxelIndex& index, const std::vector<std::int64_t>& loop,
   std::vector<std::uint8_t>& removed)
 {

@@ -707,6 +707,7 @@ void LevelGraphPasses::RecordSlabContacts(Slab& slab)
   }
 }
 
+DIG_POPCOUNT_CLONES
 void LevelGraphPasses::JoinContacts()
 {
   LevelGraph& graph = this->Graph;
