@@ -327,8 +327,8 @@ std::string ChainTable(const std::vector<CaseResult>& cases, const Options& opti
 
 /// The chain's analysis against its voxelization, per case and thread count: GeodesicBFS +
 /// DIGExtract no slower than NaiveVoxelize + GracefulRepair, GeodesicBFS at 20 M voxels/s or
-/// more, DIGExtract's time per voxel within 1.3x from one Resolution to its double, and the
-/// whole chain on torus-1M at 2048 (voxel list, the last thread count) under 10 s and 4 GiB.
+/// more, DIGExtract's time per voxel growing less than 1.3x from a Resolution to its double, and
+/// the whole chain on torus-1M at 2048 (voxel list, the last thread count) under 10 s and 4 GiB.
 std::string AnalysisTargetsText(const std::vector<CaseResult>& cases, const Options& options)
 {
   std::ostringstream s;
@@ -342,9 +342,9 @@ std::string AnalysisTargetsText(const std::vector<CaseResult>& cases, const Opti
       for (const auto& c : cases)
       {
         const JobResult* d = Find(c.DIG, o, t);
-        if (!d || !d->Ok || d->Voxels <= 0)
+        if (!options.Chain || !d || !d->Ok || d->Voxels <= 0 || !(d->Warm(3) > 0.0))
         {
-          continue;
+          continue; // no chain in this run (--no-chain), or it failed
         }
         const std::string where = " " + c.Mesh + "@" + std::to_string(c.Resolution);
         const double analysed = d->Warm(2) + d->Warm(3), voxelized = d->Warm(0) + d->Warm(1);
@@ -396,6 +396,10 @@ std::string AnalysisTargetsText(const std::vector<CaseResult>& cases, const Opti
         s << linearMet << " of " << linearChecked << " -" << linear.str() << "\n";
       }
     }
+  }
+  if (!options.Chain)
+  {
+    return s.str();
   }
   const int t2 = options.Threads.back();
   s << "- voxel list output: whole chain, torus-1M at Resolution 2048, " << t2 << " threads: ";
