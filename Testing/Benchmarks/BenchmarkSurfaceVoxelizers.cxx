@@ -470,7 +470,7 @@ int main(int argc, char* argv[])
     md << " | OpenVDB " << t1 << " thr | OpenVDB / DIG plain";
   }
   md << " |\n|";
-  for (int c = 0; c < (options.OpenVDB ? 13 : 11); ++c)
+  for (int c = 0; c < (options.OpenVDB ? 14 : 12); ++c) // one per column of the header
   {
     md << "---|";
   }
