@@ -58,6 +58,7 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
@@ -72,6 +73,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <iostream>
@@ -839,6 +841,12 @@ int main(int argc, char* argv[])
   {
     std::fputs(UsageText, stdout);
     return 0;
+  }
+  // ParaView's VTK starts on the sequential backend: dig runs its stages on all cores unless
+  // VTK_SMP_BACKEND_IN_USE names a backend.
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
   }
   if (!IsDirectory(options.OutputDir))
   {
