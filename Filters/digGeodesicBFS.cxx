@@ -6,10 +6,6 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <type_traits>
-
-#include <vtkSMPThreadLocal.h>
-#include <vtkSMPTools.h>
 
 #if defined(__GNUC__)
 #define DIG_ALWAYS_INLINE inline __attribute__((always_inline))
@@ -143,6 +139,7 @@ struct Search
     }
   }
 };
+} // namespace
 
 // Shifts, masks and popcounts dominate: besides the POPCNT clone (DIG_POPCOUNT_CLONES), one for
 // x86-64-v3, whose BMI2 shifts and masks save about a fifth of the instructions; picked at run
@@ -152,84 +149,6 @@ struct Search
 #else
 #define DIG_BFS_CLONES DIG_POPCOUNT_CLONES
 #endif
-
-/// Bits bit .. bit + 2 of a bit array that other threads set with atomic ORs (ThreeBitsAt reads
-/// the same bits with plain loads).
-inline unsigned AtomicThreeBitsAt(const std::uint64_t* words, std::int64_t bit)
-{
-  const std::size_t w = std::size_t(bit >> 6);
-  const unsigned b = unsigned(bit & 63);
-  const std::uint64_t low = __atomic_load_n(words + w, __ATOMIC_RELAXED);
-  const std::uint64_t high = __atomic_load_n(words + w + 1, __ATOMIC_RELAXED);
-  return unsigned(((low >> b) | ((high << 1) << (63 - b))) & 7u);
-}
-
-/// Levels at least this large are expanded by all threads; smaller ones cost less than the
-/// threads' start.
-constexpr std::size_t ParallelLevelSize = 4096;
-
-/**
- * Settles the unvisited neighbors of the level [first, first + size) at distance `next` with
- * all threads, into `out` (returns how many). A neighbor is settled by the thread whose atomic
- * OR sets its visited bit, so each voxel gets one distance and one place in `out`. The order in
- * `out` depends on the threads; the distances do not: a voxel's distance is the first level
- * that reaches it, whichever thread does.
- */
-template <int Connectivity>
-std::size_t ExpandInParallel(const VoxelIndex& index, std::int32_t* distance,
-  std::uint64_t* visited, const std::int64_t* first, std::size_t size,
-  const std::int64_t (&rowOffset)[9], std::int32_t next, LevelBuffer& out)
-{
-  constexpr std::array<unsigned, 9> cells = RowCells(Connectivity);
-  vtkSMPThreadLocal<std::vector<std::int64_t>> found;
-  vtkSMPTools::For(
-    0, vtkIdType(size), vtkIdType(1024), [&](vtkIdType begin, vtkIdType end) DIG_BFS_CLONES {
-      std::vector<std::int64_t>& local = found.Local();
-      for (const std::int64_t* voxel = first + begin; voxel != first + end; ++voxel)
-      {
-        for (std::size_t r = 0; r < 9; ++r)
-        {
-          if (cells[r] == 0)
-          {
-            continue;
-          }
-          const std::int64_t at = *voxel + rowOffset[r];
-          const unsigned window = index.Window3(at);
-          if (!(window & cells[r]))
-          {
-            continue;
-          }
-          const std::int64_t before = index.Rank(at);
-          unsigned fresh = Tables.Compact[cells[r]][window] & ~AtomicThreeBitsAt(visited, before);
-          while (fresh)
-          {
-            const unsigned j = unsigned(__builtin_ctz(fresh));
-            const std::int64_t rank = before + j;
-            const std::uint64_t bit = std::uint64_t(1) << (rank & 63);
-            if (!(__atomic_fetch_or(visited + (rank >> 6), bit, __ATOMIC_RELAXED) & bit))
-            {
-              distance[rank] = next;
-              local.push_back(at + Tables.Select[window][j]);
-            }
-            fresh &= fresh - 1;
-          }
-        }
-      }
-    });
-  std::size_t total = 0;
-  for (const auto& local : found)
-  {
-    total += local.size();
-  }
-  out.Reserve(total);
-  std::int64_t* to = out.Data();
-  for (const auto& local : found)
-  {
-    to = std::copy(local.begin(), local.end(), to);
-  }
-  return total;
-}
-} // namespace
 
 DIG_BFS_CLONES
 bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
@@ -280,39 +199,7 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
     search.Next = next.Data();
     search.NextSize = 0;
     const std::int64_t* voxels = frontier.Data();
-    const bool parallel =
-      size >= ParallelLevelSize && vtkSMPTools::GetEstimatedNumberOfThreads() > 1;
-    if (parallel)
-    {
-      auto expand = [&](auto connectivity) {
-        search.NextSize = ExpandInParallel<decltype(connectivity)::value>(
-          index, search.Distance, search.Visited, voxels, size, rowOffset, level + 1, next);
-      };
-      switch (this->Connectivity)
-      {
-        case 6:
-          expand(std::integral_constant<int, 6>());
-          break;
-        case 18:
-          expand(std::integral_constant<int, 18>());
-          break;
-        default:
-          expand(std::integral_constant<int, 26>());
-          break;
-      }
-      search.Next = next.Data();
-      expanded += size;
-      if (expanded >= nextReport)
-      {
-        nextReport = (expanded / reportEvery + 1) * reportEvery;
-        hooks.Progress(double(expanded) / double(numberOfVoxels));
-        if (hooks.Aborted())
-        {
-          return false;
-        }
-      }
-    }
-    for (std::size_t first = 0; !parallel && first < size;)
+    for (std::size_t first = 0; first < size;)
     {
       const std::size_t last = std::min(size, first + (nextReport - expanded));
       switch (this->Connectivity)

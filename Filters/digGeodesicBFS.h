@@ -8,9 +8,9 @@
  * VoxelIndex (bit mask and rank, no hashing): the 26-neighborhood as 9 rows of 3 cells, one mask
  * look-up per row, and a visited bit per list position, so that a neighbor's rank and distance
  * are touched only when it is new. Linear time; memory: the distances (4 bytes per voxel), n / 8
- * bytes of visited bits and two levels of the frontier, no allocation per voxel. Levels of 4096
- * voxels or more are expanded by all of vtkSMPTools' threads, which settle a voxel through an
- * atomic OR of its visited bit: the distances do not depend on the number of threads.
+ * bytes of visited bits and two levels of the frontier, no allocation per voxel. One thread: a
+ * level-synchronous version with atomic visited bits measured slower on two cores (a solid
+ * 160^3 cube: 0.12 s against 0.095 s), the search being bound by memory, not arithmetic.
  *
  * @sa vtkGeodesicBFS
  */

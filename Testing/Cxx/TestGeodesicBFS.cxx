@@ -237,11 +237,11 @@ TEST(GeodesicBFS, EqualsBruteForceOnShellsAndLargeSetsWithAReusedResult)
   }
 }
 
-TEST(GeodesicBFS, LevelsExpandedByAllThreadsEqualBruteForceAndOneThread)
+TEST(GeodesicBFS, LargeLevelsEqualBruteForceOnOneAndTwoThreads)
 {
-  // Levels of thousands of voxels (the ones GeodesicBFS expands with all threads): a dense
-  // random block and a thick shell seeded at many points, on 1 and 2 threads. The distances must
-  // be the reference's on both, whichever thread settles a voxel.
+  // Levels of thousands of voxels (frontier buffers that grow many times): a dense random block
+  // and a thick shell seeded at many points, on 1 and 2 threads. The distances must be the
+  // reference's on both.
   std::vector<RandomSet> sets;
   sets.push_back(MakeRandomSet({ -30, 2, 5 }, 64, 0.9, 11));
   sets.push_back(MakeShell({ 4, -3, 8 }, 52.0, 56.0, 0.05, 12));
@@ -294,8 +294,7 @@ TEST(GeodesicBFS, LevelsExpandedByAllThreadsEqualBruteForceAndOneThread)
     }
   }
   vtkSMPTools::Initialize(threadsBefore);
-  // The parallel expansion starts at 4096 voxels per level (digGeodesicBFS.cxx).
-  EXPECT_GE(largestLevel, 4u * 4096u);
+  EXPECT_GE(largestLevel, 16384u);
   std::printf("largest level %zu voxels: equal on 1 and 2 threads\n", largestLevel);
 }
 
