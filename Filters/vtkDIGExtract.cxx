@@ -119,6 +119,19 @@ void InsertVoxelCentre(vtkPoints* points, dig::VoxelKey key, double xi)
   const double lattice[3] = { double(c[0]), double(c[1]), double(c[2]) };
   InsertLatticePoint(points, lattice, xi);
 }
+/// The voxels of `voxels` that have a distance (>= 0), with their distances, in list order.
+void KeepReached(const dig::VoxelSet& voxels, const std::vector<std::int32_t>& distances,
+  dig::VoxelSet& reached, std::vector<std::int32_t>& reachedDistances)
+{
+  for (std::size_t v = 0; v < voxels.Size(); ++v)
+  {
+    if (distances[v] >= 0)
+    {
+      reached.PushBack(voxels.Keys[v], voxels.Labels[v], voxels.TriangleIds[v], voxels.Axes[v]);
+      reachedDistances.push_back(distances[v]);
+    }
+  }
+}
 } // namespace
 
 /// The voxels DIGExtract works on.
@@ -126,9 +139,20 @@ struct vtkDIGExtract::Input
 {
   dig::VoxelSet All;
   std::vector<std::int32_t> AllDistances;
-  dig::VoxelSet Reached;
-  std::vector<std::int32_t> Distances;
   double ScaleFactor = 0.0;
+  bool EveryVoxelReached = false;
+  /// The reached voxels and their distances: the whole set when every voxel has a distance
+  /// (no copy), otherwise the part kept in ReachedPart / PartDistances.
+  const dig::VoxelSet& Reached() const
+  {
+    return this->EveryVoxelReached ? this->All : this->ReachedPart;
+  }
+  const std::vector<std::int32_t>& Distances() const
+  {
+    return this->EveryVoxelReached ? this->AllDistances : this->PartDistances;
+  }
+  dig::VoxelSet ReachedPart;
+  std::vector<std::int32_t> PartDistances;
 };
 
 vtkDIGExtract::vtkDIGExtract()
@@ -219,23 +243,13 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
     return false;
   }
   // The DIGs live on the reached voxels: usually all of them.
-  const bool everyVoxelReached = std::all_of(input.AllDistances.begin(), input.AllDistances.end(),
+  input.EveryVoxelReached = std::all_of(input.AllDistances.begin(), input.AllDistances.end(),
     [](std::int32_t distance) { return distance >= 0; });
-  if (everyVoxelReached)
+  if (!input.EveryVoxelReached)
   {
-    input.Reached = input.All;
-    input.Distances = input.AllDistances;
+    KeepReached(input.All, input.AllDistances, input.ReachedPart, input.PartDistances);
   }
-  for (std::size_t i = 0; i < input.All.Size() && !everyVoxelReached; ++i)
-  {
-    if (input.AllDistances[i] >= 0)
-    {
-      input.Reached.PushBack(
-        input.All.Keys[i], input.All.Labels[i], input.All.TriangleIds[i], input.All.Axes[i]);
-      input.Distances.push_back(input.AllDistances[i]);
-    }
-  }
-  if (input.Reached.Empty())
+  if (input.Reached().Empty())
   {
     vtkErrorMacro(
       "DIGExtract: no voxel has a geodesic distance (GeodesicDistance is -1 everywhere).");
@@ -274,7 +288,7 @@ void vtkDIGExtract::FillDIGs(
     array->SetNumberOfValues(values);
     return array;
   };
-  auto coordinates = sized(vtkSmartPointer<vtkDoubleArray>::New(), 0);
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(numberOfPoints);
   auto level = sized(NamedArray<vtkIntArray>(names::Level), numberOfPoints);
@@ -308,6 +322,7 @@ void vtkDIGExtract::FillDIGs(
     cellPair->SetValue(cell, dig.HandlePair);
   };
   const double xi = input.ScaleFactor;
+  const dig::VoxelSet& reached = input.Reached();
   vtkSMPTools::For(0, vtkIdType(digs), [&](vtkIdType begin, vtkIdType end) {
     for (std::size_t d = std::size_t(begin); d < std::size_t(end); ++d)
     {
@@ -315,13 +330,13 @@ void vtkDIGExtract::FillDIGs(
       vtkIdType p = firstPoint[d];
       for (std::int64_t v : dig.Voxels)
       {
-        const auto c = dig::UnpackVoxel(input.Reached.Keys[std::size_t(v)]);
+        const auto c = dig::UnpackVoxel(reached.Keys[std::size_t(v)]);
         const double centre[3] = { c[0] / xi, c[1] / xi, c[2] / xi };
         coordinates->SetTypedTuple(p, centre);
         level->SetValue(p, dig.Level);
         distance->SetValue(p, dig.Distance);
         component->SetValue(p, int(d));
-        label->SetValue(p, input.Reached.Labels[std::size_t(v)]);
+        label->SetValue(p, reached.Labels[std::size_t(v)]);
         simple->SetValue(p, std::binary_search(dig.Simple.begin(), dig.Simple.end(), v) ? 1 : 0);
         replacement->SetValue(p,
           std::find(dig.Replacements.begin(), dig.Replacements.end(), v) != dig.Replacements.end()
@@ -432,7 +447,7 @@ void vtkDIGExtract::FillHandleLoops(
     const vtkIdType first = points->GetNumberOfPoints();
     for (std::int64_t v : loop)
     {
-      InsertVoxelCentre(points, input.Reached.Keys[std::size_t(v)], input.ScaleFactor);
+      InsertVoxelCentre(points, input.Reached().Keys[std::size_t(v)], input.ScaleFactor);
       pointHandle->InsertNextValue(int(h));
     }
     lines->InsertNextCell(vtkIdType(loop.size() + 1));
@@ -511,10 +526,10 @@ dig::TopologyEvidence vtkDIGExtract::GatherEvidence(
 {
   dig::TopologyEvidence evidence;
   evidence.DIGs = &result;
-  evidence.LargestDistance = *std::max_element(input.Distances.begin(), input.Distances.end());
+  evidence.LargestDistance = *std::max_element(input.Distances().begin(), input.Distances().end());
   evidence.Tau = this->Tau;
-  evidence.Reached = dig::VoxelTopology().Compute(input.Reached);
-  const bool everything = input.Reached.Size() == input.All.Size();
+  evidence.Reached = dig::VoxelTopology().Compute(input.Reached());
+  const bool everything = input.EveryVoxelReached;
   evidence.WholeSet = everything ? evidence.Reached : dig::VoxelTopology().Compute(input.All);
   evidence.AnalysedComponents =
     everything ? evidence.WholeSet.B0 : CountAnalysedComponents(input.All, input.AllDistances);
@@ -537,7 +552,7 @@ std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const In
   }
   const std::vector<long long> componentGenera = result.Graph.ComponentGenera();
   dig::VoxelIndex index;
-  index.Build(input.Reached.Keys);
+  index.Build(input.Reached().Keys);
   dig::GeodesicBFS bfs;
   bfs.Connectivity = int(dig::GetFieldValue(data, names::GeodesicConnectivity, 26));
   const dig::DIGExtractor extractor = this->MakeExtractor();
@@ -546,22 +561,14 @@ std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const In
     const std::int64_t seed = index.Find(std::int32_t(seeds->GetComponent(s, 0)),
       std::int32_t(seeds->GetComponent(s, 1)), std::int32_t(seeds->GetComponent(s, 2)));
     dig::GeodesicBFSResult fromSeed;
-    if (seed < 0 || !bfs.Execute(index, input.Reached.Size(), { seed }, fromSeed))
+    if (seed < 0 || !bfs.Execute(index, input.Reached().Size(), { seed }, fromSeed))
     {
       bySeed.push_back(-1);
       continue;
     }
     dig::VoxelSet part;
     std::vector<std::int32_t> distances;
-    for (std::size_t v = 0; v < input.Reached.Size(); ++v)
-    {
-      if (fromSeed.Distances[v] >= 0)
-      {
-        part.PushBack(input.Reached.Keys[v], input.Reached.Labels[v], input.Reached.TriangleIds[v],
-          input.Reached.Axes[v]);
-        distances.push_back(fromSeed.Distances[v]);
-      }
-    }
+    KeepReached(input.Reached(), fromSeed.Distances, part, distances);
     bySeed.push_back(extractor.ReadGenus(part, distances));
     const int node = result.Graph.NodeOfVoxel[std::size_t(seed)];
     const long long expected =
@@ -677,7 +684,7 @@ int vtkDIGExtract::RequestData(
   const dig::DIGExtractor extractor = this->MakeExtractor();
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.8);
   dig::DIGExtractResult result;
-  if (!extractor.Execute(input.Reached, input.Distances, result, hooks))
+  if (!extractor.Execute(input.Reached(), input.Distances(), result, hooks))
   {
     vtkWarningMacro("DIGExtract: aborted.");
     return 1;
@@ -685,8 +692,8 @@ int vtkDIGExtract::RequestData(
   if (result.LevelDistances.empty())
   {
     vtkWarningMacro("DIGExtract: no level lies within the geodesic distances 0 .. "
-      << *std::max_element(input.Distances.begin(), input.Distances.end()) << " (Tau " << this->Tau
-      << ").");
+      << *std::max_element(input.Distances().begin(), input.Distances().end()) << " (Tau "
+      << this->Tau << ").");
   }
   this->FillDIGs(input, result, digsOut);
   this->FillLevelGraph(input, result, graphOut);
