@@ -61,6 +61,7 @@ set(private_headers
   digCollectVoxels.h
   digDIGCurves.h
   digDisjointSets.h
+  digFixedChunks.h
   digMeshInput.h
   digNeighborCells.h
   digParallel.h

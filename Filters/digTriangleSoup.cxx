@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digTriangleSoup.h"
 
-#include <vtkSMPTools.h>
+#include "digFixedChunks.h"
 
-#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -53,13 +52,9 @@ template <typename Word>
 std::uint64_t HashStream(std::size_t count, const Word& word)
 {
   constexpr std::size_t chunk = std::size_t(1) << 16;
-  const std::size_t chunks = (count + chunk - 1) / chunk;
-  std::vector<std::uint64_t> chunkHash(chunks);
-  vtkSMPTools::For(0, vtkIdType(chunks), [&](vtkIdType begin, vtkIdType end) {
-    for (std::size_t c = std::size_t(begin); c < std::size_t(end); ++c)
-    {
-      chunkHash[c] = HashWords(c * chunk, std::min(count, (c + 1) * chunk), word);
-    }
+  std::vector<std::uint64_t> chunkHash(FixedChunkCount(count, chunk));
+  ForEachFixedChunk(count, chunk, [&](std::size_t c, std::size_t first, std::size_t last) {
+    chunkHash[c] = HashWords(first, last, word);
   });
   std::uint64_t hash = 0xcbf29ce484222325ull;
   Mix(hash, count);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digVoxelDataIO.h"
 
+#include "digFixedChunks.h"
 #include "digMemory.h"
 #include "digNames.h"
 #include "digPointCoordinates.h"
@@ -403,19 +404,15 @@ void ReadSortedListVoxels(
     return true;
   };
   // Fixed chunks, so that the output positions do not depend on the thread count.
-  const std::int64_t chunk = 1 << 16;
-  const std::int64_t chunks = (n + chunk - 1) / chunk;
-  std::vector<std::size_t> start(std::size_t(chunks) + 1, 0);
-  vtkSMPTools::For(0, chunks, [&](std::int64_t first, std::int64_t last) {
-    for (std::int64_t c = first; c < last; ++c)
+  const std::size_t chunk = std::size_t(1) << 16;
+  std::vector<std::size_t> start(FixedChunkCount(std::size_t(n), chunk) + 1, 0);
+  ForEachFixedChunk(std::size_t(n), chunk, [&](std::size_t c, std::size_t first, std::size_t last) {
+    std::size_t count = 0;
+    for (std::size_t at = first; at < last; ++at)
     {
-      std::size_t count = 0;
-      for (std::int64_t at = c * chunk; at < std::min(n, (c + 1) * chunk); ++at)
-      {
-        count += kept(at) ? 1 : 0;
-      }
-      start[std::size_t(c) + 1] = count;
+      count += kept(std::int64_t(at)) ? 1 : 0;
     }
+    start[c + 1] = count;
   });
   for (std::size_t c = 1; c < start.size(); ++c)
   {
@@ -426,16 +423,13 @@ void ReadSortedListVoxels(
   voxels.Labels.resize(size);
   voxels.TriangleIds.resize(size);
   voxels.Axes.resize(size);
-  vtkSMPTools::For(0, chunks, [&](std::int64_t first, std::int64_t last) {
-    for (std::int64_t c = first; c < last; ++c)
+  ForEachFixedChunk(std::size_t(n), chunk, [&](std::size_t c, std::size_t first, std::size_t last) {
+    std::size_t out = start[c];
+    for (std::size_t at = first; at < last; ++at)
     {
-      std::size_t out = start[std::size_t(c)];
-      for (std::int64_t at = c * chunk; at < std::min(n, (c + 1) * chunk); ++at)
+      if (kept(std::int64_t(at)))
       {
-        if (kept(at))
-        {
-          arrays.Set(voxels, out++, keys[std::size_t(at)], at);
-        }
+        arrays.Set(voxels, out++, keys[at], std::int64_t(at));
       }
     }
   });

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digVoxelSet.h"
 
+#include "digFixedChunks.h"
+
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -92,22 +94,18 @@ void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
   // of threads. The keys are sorted, so their linear positions increase.
   const std::size_t n = keys.size();
   const std::size_t keyChunk = std::size_t(1) << 16;
-  const std::size_t keyChunks = (n + keyChunk - 1) / keyChunk;
-  std::vector<std::array<std::int32_t, 6>> chunkBounds(keyChunks);
-  vtkSMPTools::For(0, vtkIdType(keyChunks), [&](vtkIdType first, vtkIdType last) {
-    for (std::size_t c = std::size_t(first); c < std::size_t(last); ++c)
+  std::vector<std::array<std::int32_t, 6>> chunkBounds(FixedChunkCount(n, keyChunk));
+  ForEachFixedChunk(n, keyChunk, [&](std::size_t c, std::size_t first, std::size_t last) {
+    auto& b = chunkBounds[c];
+    const auto c0 = UnpackVoxel(keys[first]);
+    b = { c0[0], c0[0], c0[1], c0[1], c0[2], c0[2] };
+    for (std::size_t i = first; i < last; ++i)
     {
-      auto& b = chunkBounds[c];
-      const auto c0 = UnpackVoxel(keys[c * keyChunk]);
-      b = { c0[0], c0[0], c0[1], c0[1], c0[2], c0[2] };
-      for (std::size_t i = c * keyChunk; i < std::min(n, (c + 1) * keyChunk); ++i)
+      const auto p = UnpackVoxel(keys[i]);
+      for (int a = 0; a < 3; ++a)
       {
-        const auto p = UnpackVoxel(keys[i]);
-        for (int a = 0; a < 3; ++a)
-        {
-          b[2 * a] = std::min(b[2 * a], p[a]);
-          b[2 * a + 1] = std::max(b[2 * a + 1], p[a]);
-        }
+        b[2 * a] = std::min(b[2 * a], p[a]);
+        b[2 * a + 1] = std::max(b[2 * a + 1], p[a]);
       }
     }
   });
@@ -141,57 +139,45 @@ void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
   });
   // A chunk of keys sets the bits of the words its first key does not share with the key
   // before it, so that no two chunks write one word.
-  vtkSMPTools::For(0, vtkIdType(keyChunks), [&](vtkIdType first, vtkIdType last) {
-    for (std::size_t c = std::size_t(first); c < std::size_t(last); ++c)
+  auto sharesWordWithPrevious = [this](std::size_t i) {
+    return i > 0 && (this->Positions[i] >> 6) == (this->Positions[i - 1] >> 6);
+  };
+  ForEachFixedChunk(n, keyChunk, [&](std::size_t, std::size_t first, std::size_t last) {
+    while (first < n && sharesWordWithPrevious(first))
     {
-      auto sharesWordWithPrevious = [this](std::size_t i) {
-        return i > 0 && (this->Positions[i] >> 6) == (this->Positions[i - 1] >> 6);
-      };
-      std::size_t i = c * keyChunk;
-      while (i < n && sharesWordWithPrevious(i))
-      {
-        ++i;
-      }
-      std::size_t end = std::min(n, (c + 1) * keyChunk);
-      while (end < n && sharesWordWithPrevious(end))
-      {
-        ++end;
-      }
-      for (; i < end; ++i)
-      {
-        const std::int64_t linear = this->Positions[i];
-        this->Bits[std::size_t(linear >> 6)] |= std::uint64_t(1) << (linear & 63);
-      }
+      ++first;
+    }
+    while (last < n && sharesWordWithPrevious(last))
+    {
+      ++last;
+    }
+    for (std::size_t i = first; i < last; ++i)
+    {
+      const std::int64_t linear = this->Positions[i];
+      this->Bits[std::size_t(linear >> 6)] |= std::uint64_t(1) << (linear & 63);
     }
   });
   // Ranks: an exclusive prefix sum of the words' popcounts, per chunk of words then across.
   const std::size_t wordChunk = std::size_t(1) << 16;
-  const std::size_t wordChunks = (words + wordChunk - 1) / wordChunk;
-  std::vector<std::uint32_t> chunkStart(wordChunks + 1, 0);
-  vtkSMPTools::For(
-    0, vtkIdType(wordChunks), [&](vtkIdType first, vtkIdType last) DIG_POPCOUNT_CLONES {
-      for (std::size_t c = std::size_t(first); c < std::size_t(last); ++c)
+  std::vector<std::uint32_t> chunkStart(FixedChunkCount(words, wordChunk) + 1, 0);
+  ForEachFixedChunk(
+    words, wordChunk, [&](std::size_t c, std::size_t first, std::size_t last) DIG_POPCOUNT_CLONES {
+      std::uint32_t running = 0;
+      for (std::size_t w = first; w < last; ++w)
       {
-        std::uint32_t running = 0;
-        for (std::size_t w = c * wordChunk; w < std::min(words, (c + 1) * wordChunk); ++w)
-        {
-          this->Ranks[w] = running;
-          running += std::uint32_t(__builtin_popcountll(this->Bits[w]));
-        }
-        chunkStart[c + 1] = running;
+        this->Ranks[w] = running;
+        running += std::uint32_t(__builtin_popcountll(this->Bits[w]));
       }
+      chunkStart[c + 1] = running;
     });
-  for (std::size_t c = 1; c <= wordChunks; ++c)
+  for (std::size_t c = 1; c < chunkStart.size(); ++c)
   {
     chunkStart[c] += chunkStart[c - 1];
   }
-  vtkSMPTools::For(0, vtkIdType(wordChunks), [&](vtkIdType first, vtkIdType last) {
-    for (std::size_t c = std::size_t(first); c < std::size_t(last); ++c)
+  ForEachFixedChunk(words, wordChunk, [&](std::size_t c, std::size_t first, std::size_t last) {
+    for (std::size_t w = first; w < last; ++w)
     {
-      for (std::size_t w = c * wordChunk; w < std::min(words, (c + 1) * wordChunk); ++w)
-      {
-        this->Ranks[w] += chunkStart[c];
-      }
+      this->Ranks[w] += chunkStart[c];
     }
   });
 }

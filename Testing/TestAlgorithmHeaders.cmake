@@ -7,10 +7,12 @@ cmake_minimum_required(VERSION 3.16)
 
 # The VTK side of Filters: the bridges to VTK's data objects and pipeline (digMeshInput,
 # digVoxelDataIO, digPipelineHelpers, digPointCoordinates) and to its MPI controller
-# (digParallel), and CollectVoxels (digCollectVoxels), a template over vtkSMPTools that the
-# voxelizers' sources share. Only sources and other VTK-side headers include them.
+# (digParallel), and CollectVoxels (digCollectVoxels) and ForEachFixedChunk (digFixedChunks),
+# templates over vtkSMPTools that sources share. Only sources and other VTK-side headers include
+# them.
 set(bridges
   digCollectVoxels.h
+  digFixedChunks.h
   digMeshInput.h
   digParallel.h
   digPipelineHelpers.h
