@@ -325,6 +325,18 @@ std::string ChainTable(const std::vector<CaseResult>& cases, const Options& opti
   return s.str();
 }
 
+/// The last case of `mesh` at `resolution`, or null.
+const CaseResult* FindCase(
+  const std::vector<CaseResult>& cases, const std::string& mesh, int resolution)
+{
+  const CaseResult* found = nullptr;
+  for (const auto& c : cases)
+  {
+    found = c.Mesh == mesh && c.Resolution == resolution ? &c : found;
+  }
+  return found;
+}
+
 /// The chain's analysis against its voxelization, per case and thread count: GeodesicBFS +
 /// DIGExtract no slower than NaiveVoxelize + GracefulRepair, GeodesicBFS at 20 M voxels/s or
 /// more, DIGExtract's time per voxel growing less than 1.3x from a Resolution to its double, and
@@ -356,20 +368,16 @@ std::string AnalysisTargetsText(const std::vector<CaseResult>& cases, const Opti
         ++bfsChecked;
         bfsMet += rate >= 20.0 ? 1 : 0;
         bfs << where << " " << Time(rate) << (rate >= 20.0 ? "" : " (NOT met)") << ";";
-        for (const auto& twice : cases)
+        const CaseResult* twice = FindCase(cases, c.Mesh, 2 * c.Resolution);
+        const JobResult* e = twice ? Find(twice->DIG, o, t) : nullptr;
+        if (e && e->Ok && e->Voxels > 0)
         {
-          const JobResult* e = Find(twice.DIG, o, t);
-          if (twice.Mesh != c.Mesh || twice.Resolution != 2 * c.Resolution || !e || !e->Ok ||
-            e->Voxels <= 0)
-          {
-            continue;
-          }
           const double change = (e->Warm(3) / double(e->Voxels)) / (d->Warm(3) / double(d->Voxels));
           // Growth is what the target guards against; a cost per voxel that falls says the
           // smaller grid's fixed costs dominate.
           ++linearChecked;
           linearMet += change < 1.3 ? 1 : 0;
-          linear << where << "->" << twice.Resolution << " " << Ratio(change, 1.0)
+          linear << where << "->" << twice->Resolution << " " << Ratio(change, 1.0)
                  << (change < 1.3 ? (change < 1.0 / 1.3 ? " (falls: fixed costs)" : "")
                                   : " (NOT met)")
                  << ";";
@@ -403,14 +411,8 @@ std::string AnalysisTargetsText(const std::vector<CaseResult>& cases, const Opti
   }
   const int t2 = options.Threads.back();
   s << "- voxel list output: whole chain, torus-1M at Resolution 2048, " << t2 << " threads: ";
-  const JobResult* d = nullptr;
-  for (const auto& c : cases)
-  {
-    if (c.Mesh == "torus-1M" && c.Resolution == 2048)
-    {
-      d = Find(c.DIG, vtkNaiveVoxelize::VOXEL_LIST, t2);
-    }
-  }
+  const CaseResult* huge = FindCase(cases, "torus-1M", 2048);
+  const JobResult* d = huge ? Find(huge->DIG, vtkNaiveVoxelize::VOXEL_LIST, t2) : nullptr;
   if (!d || !d->Ok)
   {
     s << (d ? "failed" : "not in this run") << "\n";
@@ -491,14 +493,7 @@ std::string TargetsText(const std::vector<CaseResult>& cases, const Options& opt
         << (stPassed == stChecked ? " - met" : " - NOT met:" + stFails.str()) << "\n";
     }
   }
-  const CaseResult* big = nullptr;
-  for (const auto& c : cases)
-  {
-    if (c.Mesh == "torus-1M" && c.Resolution == 1024)
-    {
-      big = &c;
-    }
-  }
+  const CaseResult* big = FindCase(cases, "torus-1M", 1024);
   for (int o : options.Outputs)
   {
     s << "- " << OutputName(o) << " output: whole chain, torus-1M at Resolution 1024, " << t2
