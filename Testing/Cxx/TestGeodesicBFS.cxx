@@ -240,8 +240,8 @@ TEST(GeodesicBFS, EqualsBruteForceOnShellsAndLargeSetsWithAReusedResult)
 TEST(GeodesicBFS, LargeLevelsEqualBruteForceOnOneAndTwoThreads)
 {
   // Levels of thousands of voxels (frontier buffers that grow many times): a dense random block
-  // and a thick shell seeded at many points, on 1 and 2 threads. The distances must be the
-  // reference's on both.
+  // and a thick shell seeded at many points, each indexed and searched on 1 and on 2 threads.
+  // The distances must be the reference's on both.
   std::vector<RandomSet> sets;
   sets.push_back(MakeRandomSet({ -30, 2, 5 }, 64, 0.9, 11));
   sets.push_back(MakeShell({ 4, -3, 8 }, 52.0, 56.0, 0.05, 12));
@@ -250,8 +250,6 @@ TEST(GeodesicBFS, LargeLevelsEqualBruteForceOnOneAndTwoThreads)
   for (std::size_t k = 0; k < sets.size(); ++k)
   {
     const RandomSet& set = sets[k];
-    dig::VoxelIndex index;
-    index.Build(set.Keys);
     std::vector<std::int64_t> seeds;
     std::vector<Coord> seedCoords;
     for (std::size_t s = 0; s < 12; ++s)
@@ -275,6 +273,9 @@ TEST(GeodesicBFS, LargeLevelsEqualBruteForceOnOneAndTwoThreads)
       for (int threads : { 1, 2 })
       {
         vtkSMPTools::Initialize(threads);
+        // The index is built on as many threads (VoxelIndex::Build runs in fixed chunks).
+        dig::VoxelIndex index;
+        index.Build(set.Keys);
         dig::GeodesicBFS bfs;
         bfs.Connectivity = connectivity;
         dig::GeodesicBFSResult result;
