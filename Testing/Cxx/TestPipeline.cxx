@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A C++ VTK pipeline against the module: reader -> vtkNaiveVoxelize -> XML image writer, and the
-// written file read back.
+// written file read back; a voxel list with empty and repeated points read back by the rule.
 #include "digTestMeshes.h"
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
@@ -10,6 +10,8 @@
 #include <vtkCellData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSTLReader.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
@@ -17,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <random>
 
 TEST(Pipeline, ReaderVoxelizeWriterRoundTrip)
 {
@@ -81,4 +84,55 @@ TEST(Pipeline, ModifiedInputReexecutesWithTheNewExtent)
   voxelize->GetImageDataOutput()->GetExtent(after);
   EXPECT_EQ(before[1], 10 + 2 + 1);
   EXPECT_EQ(after[1], 20 + 2 + 1);
+}
+
+TEST(Pipeline, SortedVoxelListKeepsTheFirstNonEmptyPointOfEachKey)
+{
+  // A list in key order (the suite's own lists take the parallel path) of 200,000 points, three
+  // fixed chunks of 65536 and more: empty points, keys repeated up to four times with empty and
+  // non-empty labels, and one run of a repeated key across the first chunk boundary (65536). The
+  // rule, as the sequential reading applies it: a point is kept when its label is not empty and
+  // its key is not the last kept key.
+  dig::VoxelSet written;
+  std::mt19937 engine(7);
+  std::uniform_int_distribution<int> repeats(1, 4), label(0, 3);
+  std::int32_t x = 0;
+  while (written.Size() < 200000)
+  {
+    const bool acrossTheBoundary = written.Size() >= 65530 && written.Size() < 65536;
+    const int copies = acrossTheBoundary ? 12 : repeats(engine);
+    for (int k = 0; k < copies; ++k)
+    {
+      written.PushBack(dig::PackVoxel(x % 500, x / 500, 3), std::uint8_t(label(engine)),
+        std::int32_t(written.Size()), std::uint8_t(k % 3));
+    }
+    ++x;
+  }
+  dig::VoxelSet expected;
+  for (std::size_t i = 0; i < written.Size(); ++i)
+  {
+    if (written.Labels[i] != dig::EmptyLabel &&
+      (expected.Empty() || expected.Keys.back() != written.Keys[i]))
+    {
+      expected.PushBack(
+        written.Keys[i], written.Labels[i], written.TriangleIds[i], written.Axes[i]);
+    }
+  }
+  ASSERT_GT(expected.Size(), 1000u);
+  vtkNew<vtkPolyData> list;
+  dig::WriteVoxelArrays(written, list, 4.0);
+  const int threadsBefore = vtkSMPTools::GetEstimatedNumberOfThreads();
+  for (int threads : { 1, 2 })
+  {
+    vtkSMPTools::Initialize(threads);
+    dig::VoxelSet read;
+    double xi = 0;
+    std::string error;
+    ASSERT_TRUE(dig::ReadVoxelSet(list, read, xi, error)) << error;
+    EXPECT_EQ(read.Keys, expected.Keys) << threads << " threads";
+    EXPECT_EQ(read.Labels, expected.Labels) << threads << " threads";
+    EXPECT_EQ(read.TriangleIds, expected.TriangleIds) << threads << " threads";
+    EXPECT_EQ(read.Axes, expected.Axes) << threads << " threads";
+  }
+  vtkSMPTools::Initialize(threadsBefore);
 }
