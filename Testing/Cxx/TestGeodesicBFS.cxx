@@ -240,11 +240,19 @@ TEST(GeodesicBFS, EqualsBruteForceOnShellsAndLargeSetsWithAReusedResult)
 TEST(GeodesicBFS, LargeLevelsEqualBruteForceOnOneAndTwoThreads)
 {
   // Levels of thousands of voxels (frontier buffers that grow many times): a dense random block
-  // and a thick shell seeded at many points, each indexed and searched on 1 and on 2 threads.
+  // and a thick shell seeded at many points, and a set in a large box, each indexed and searched
+  // on 1 and on 2 threads.
   // The distances must be the reference's on both.
   std::vector<RandomSet> sets;
   sets.push_back(MakeRandomSet({ -30, 2, 5 }, 64, 0.9, 11));
   sets.push_back(MakeShell({ 4, -3, 8 }, 52.0, 56.0, 0.05, 12));
+  // A block and a shell far apart: a box of 20 M cells, whose ranks span several of
+  // VoxelIndex::Build's fixed chunks of 65536 words.
+  RandomSet apart = MakeRandomSet({ -30, 2, 5 }, 24, 0.9, 13);
+  const RandomSet shell = MakeShell({ 300, 250, 200 }, 20.0, 23.0, 0.05, 14);
+  apart.Domain.insert(shell.Domain.begin(), shell.Domain.end());
+  IndexDomain(apart);
+  sets.push_back(apart);
   const int threadsBefore = vtkSMPTools::GetEstimatedNumberOfThreads();
   std::size_t largestLevel = 0;
   for (std::size_t k = 0; k < sets.size(); ++k)
