@@ -2,11 +2,13 @@
 #include "digMeshTopology.h"
 
 #include "digDisjointSets.h"
+#include "digFixedChunks.h"
 #include "digTriangleSoup.h"
 #include "digVoxelTopology.h"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -28,55 +30,101 @@ std::uint64_t Bits(double c)
   return bits;
 }
 
-/// Welded id of every point that a triangle uses (Unset for the others): open addressing on
-/// the coordinates' bit patterns.
-std::vector<std::uint32_t> WeldPoints(const TriangleSoup& soup, std::uint32_t& count)
+/// Mesh-sized scratch (a million triangles take tens of MB): huge-page buffers (digMemory.h),
+/// which on virtual machines fault in many times faster than the default heap's pages.
+template <typename T>
+using MeshBuffer = std::vector<T, BufferAllocator<T>>;
+
+/// Points per chunk of the parallel passes over points and vertices.
+constexpr std::size_t PointChunk = 1 << 14;
+
+bool SameBits(const Point3& p, const std::array<std::uint64_t, 3>& key)
+{
+  return Bits(p[0]) == key[0] && Bits(p[1]) == key[1] && Bits(p[2]) == key[2];
+}
+
+/// Welded id of every point: points with bit-identical coordinates share one, and the ids are
+/// 0 .. count - 1. Points that no triangle uses get ids too (they have no faces, so they are
+/// not counted as vertices). In parallel: each point claims a slot of an open-addressing table
+/// on its coordinates' bit patterns with a compare-and-swap, or finds the equal point that
+/// claimed it; the claiming points (one per class) are then numbered in index order. Which
+/// point of a class claims its slot depends on the threads, and so does the numbering; no
+/// result of Compute depends on the numbering.
+MeshBuffer<std::uint32_t> WeldPoints(const TriangleSoup& soup, std::uint32_t& count)
 {
   const std::size_t n = soup.Points.size();
-  std::vector<std::uint8_t> used(n, 0);
-  for (const auto& t : soup.Triangles)
-  {
-    for (std::int64_t id : t)
-    {
-      used[std::size_t(id)] = 1;
-    }
-  }
   std::size_t capacity = 16;
   while (capacity < 2 * n)
   {
     capacity *= 2;
   }
-  std::vector<std::uint32_t> slots(capacity, Unset); // point index of the slot's first point
-  std::vector<std::uint32_t> welded(n, Unset);
-  count = 0;
-  for (std::size_t i = 0; i < n; ++i)
+  // 1 + the index of the slot's claiming point; 0 for a free slot (zero-initialised).
+  MeshBuffer<std::atomic<std::uint32_t>> slots(capacity);
+  MeshBuffer<std::uint32_t> claimer(n); // the point that claimed each point's slot
+  ForEachFixedChunk(n, PointChunk, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i)
+    {
+      const Point3& p = soup.Points[i];
+      const std::array<std::uint64_t, 3> key{ { Bits(p[0]), Bits(p[1]), Bits(p[2]) } };
+      std::uint64_t hash = key[0] * 0x9E3779B97F4A7C15ull;
+      hash = (hash ^ (hash >> 29) ^ key[1]) * 0xBF58476D1CE4E5B9ull;
+      hash = (hash ^ (hash >> 31) ^ key[2]) * 0x94D049BB133111EBull;
+      hash ^= hash >> 32;
+      for (std::size_t s = hash & (capacity - 1);; s = (s + 1) & (capacity - 1))
+      {
+        std::uint32_t claimed = slots[s].load(std::memory_order_acquire);
+        if (claimed == 0 &&
+          slots[s].compare_exchange_strong(
+            claimed, std::uint32_t(i + 1), std::memory_order_acq_rel))
+        {
+          claimer[i] = std::uint32_t(i);
+          break;
+        }
+        // The slot is taken (claimed now holds by whom): the same point, or probe on.
+        if (SameBits(soup.Points[claimed - 1], key))
+        {
+          claimer[i] = claimed - 1;
+          break;
+        }
+      }
+    }
+  });
+
+  // Claiming points numbered in index order: a count per chunk, then ids from the prefix.
+  std::vector<std::uint32_t> chunkStart(FixedChunkCount(n, PointChunk) + 1, 0);
+  ForEachFixedChunk(n, PointChunk, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    std::uint32_t claiming = 0;
+    for (std::size_t i = first; i < last; ++i)
+    {
+      claiming += claimer[i] == i ? 1 : 0;
+    }
+    chunkStart[chunk + 1] = claiming;
+  });
+  for (std::size_t c = 1; c < chunkStart.size(); ++c)
   {
-    if (!used[i])
-    {
-      continue;
-    }
-    const Point3& p = soup.Points[i];
-    const std::array<std::uint64_t, 3> key{ { Bits(p[0]), Bits(p[1]), Bits(p[2]) } };
-    std::uint64_t hash = key[0] * 0x9E3779B97F4A7C15ull;
-    hash = (hash ^ (hash >> 29) ^ key[1]) * 0xBF58476D1CE4E5B9ull;
-    hash = (hash ^ (hash >> 31) ^ key[2]) * 0x94D049BB133111EBull;
-    hash ^= hash >> 32;
-    for (std::size_t s = hash & (capacity - 1);; s = (s + 1) & (capacity - 1))
-    {
-      if (slots[s] == Unset)
-      {
-        slots[s] = std::uint32_t(i);
-        welded[i] = count++;
-        break;
-      }
-      const Point3& q = soup.Points[slots[s]];
-      if (Bits(q[0]) == key[0] && Bits(q[1]) == key[1] && Bits(q[2]) == key[2])
-      {
-        welded[i] = welded[slots[s]];
-        break;
-      }
-    }
+    chunkStart[c] += chunkStart[c - 1];
   }
+  count = chunkStart.back();
+  MeshBuffer<std::uint32_t> welded(n);
+  ForEachFixedChunk(n, PointChunk, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    std::uint32_t id = chunkStart[chunk];
+    for (std::size_t i = first; i < last; ++i)
+    {
+      if (claimer[i] == i)
+      {
+        welded[i] = id++;
+      }
+    }
+  });
+  ForEachFixedChunk(n, PointChunk, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i)
+    {
+      if (claimer[i] != i)
+      {
+        welded[i] = welded[claimer[i]]; // a claiming point's id, set by the pass before
+      }
+    }
+  });
   return welded;
 }
 
@@ -248,8 +296,67 @@ private:
     return root;
   }
 
-  std::vector<std::uint32_t> Parent;
-  std::vector<std::uint8_t> Parity;
+  MeshBuffer<std::uint32_t> Parent;
+  MeshBuffer<std::uint8_t> Parity;
+};
+
+/// Union-find that threads may unite in at the same time: larger roots link to smaller ones
+/// with a compare-and-swap, so, as in DisjointSets, a set's root is its lowest index, and the
+/// parent of an element is never above it (no cycle whatever the interleaving).
+class ConcurrentDisjointSets
+{
+public:
+  explicit ConcurrentDisjointSets(std::size_t n)
+    : Parents(n)
+  {
+    ForEachFixedChunk(n, PointChunk, [this](std::size_t, std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i)
+      {
+        this->Parents[i].store(std::uint32_t(i), std::memory_order_relaxed);
+      }
+    });
+  }
+  std::uint32_t Find(std::uint32_t x)
+  {
+    for (;;)
+    {
+      std::uint32_t parent = this->Parents[x].load(std::memory_order_relaxed);
+      if (parent == x)
+      {
+        return x;
+      }
+      const std::uint32_t grandparent = this->Parents[parent].load(std::memory_order_relaxed);
+      if (grandparent != parent) // path halving; another thread may have moved it on already
+      {
+        this->Parents[x].compare_exchange_weak(parent, grandparent, std::memory_order_relaxed);
+      }
+      x = grandparent;
+    }
+  }
+  void Unite(std::uint32_t a, std::uint32_t b)
+  {
+    for (;;)
+    {
+      a = this->Find(a);
+      b = this->Find(b);
+      if (a == b)
+      {
+        return;
+      }
+      if (a < b)
+      {
+        std::swap(a, b);
+      }
+      std::uint32_t root = a; // fails when a stopped being a root meanwhile: find again
+      if (this->Parents[a].compare_exchange_strong(root, b, std::memory_order_relaxed))
+      {
+        return;
+      }
+    }
+  }
+
+private:
+  MeshBuffer<std::atomic<std::uint32_t>> Parents;
 };
 
 } // namespace
@@ -268,15 +375,15 @@ MeshTopologyResult MeshTopology::Compute(
     return result;
   }
   std::uint32_t vertexCount = 0;
-  const std::vector<std::uint32_t> welded = WeldPoints(soup, vertexCount);
+  const MeshBuffer<std::uint32_t> welded = WeldPoints(soup, vertexCount);
 
   // Faces with three distinct welded vertices, and every vertex's star (its corners, grouped
-  // by a counting sort).
-  std::vector<std::array<std::uint32_t, 3>> faces;
-  std::vector<std::uint32_t> triangleOfFace;
+  // by a counting sort: sequential, and a few ms per million faces).
+  MeshBuffer<std::array<std::uint32_t, 3>> faces;
+  MeshBuffer<std::uint32_t> triangleOfFace;
   faces.reserve(soup.Triangles.size());
   triangleOfFace.reserve(soup.Triangles.size());
-  std::vector<std::uint32_t> starStart(std::size_t(vertexCount) + 1, 0);
+  MeshBuffer<std::uint32_t> starStart(std::size_t(vertexCount) + 1, 0);
   for (const auto& t : soup.Triangles)
   {
     const std::array<std::uint32_t, 3> f{ { welded[std::size_t(t[0])], welded[std::size_t(t[1])],
@@ -298,9 +405,9 @@ MeshTopologyResult MeshTopology::Compute(
     result.Vertices += starStart[v + 1] > 0 ? 1 : 0; // only vertices of non-degenerate faces
     starStart[v + 1] += starStart[v];
   }
-  std::vector<Corner> corners(starStart.back());
+  MeshBuffer<Corner> corners(starStart.back());
   {
-    std::vector<std::uint32_t> next(starStart.begin(), starStart.end() - 1);
+    MeshBuffer<std::uint32_t> next(starStart.begin(), starStart.end() - 1);
     for (std::uint32_t face = 0; face < faces.size(); ++face)
     {
       const auto& f = faces[face];
@@ -310,52 +417,74 @@ MeshTopologyResult MeshTopology::Compute(
     }
   }
 
-  // One pass over the stars: edges (counted at their lower vertex), fans, components (vertices
-  // joined through edges) and whether every two-face edge is traversed both ways.
-  DisjointSets vertexSets(vertexCount);
-  std::vector<std::uint32_t> higherEdges(vertexCount, 0); // edges counted at each vertex
-  StarScan star;
-  bool oriented = true;
-  for (std::uint32_t v = 0; v < vertexCount; ++v)
+  // One parallel pass over the stars: edges (counted at their lower vertex), fans, components
+  // (vertices joined through edges) and whether every two-face edge is traversed both ways.
+  // Each chunk of vertices counts apart; the counts are summed after.
+  struct StarCounts
   {
-    const std::uint32_t degree = starStart[v + 1] - starStart[v];
-    if (degree == 0)
-    {
-      continue;
-    }
-    const Corner* starCorners = corners.data() + starStart[v];
-    if (IsOrientedClosedFan(starCorners, degree))
-    {
-      for (std::uint32_t c = 0; c < degree; ++c)
+    long long Edges = 0;
+    long long BoundaryEdges = 0;
+    long long NonManifoldEdges = 0;
+    long long NonManifoldVertices = 0;
+    bool Oriented = true;
+  };
+  std::vector<StarCounts> chunkCounts(FixedChunkCount(vertexCount, PointChunk));
+  ConcurrentDisjointSets vertexSets(vertexCount);
+  MeshBuffer<std::uint32_t> higherEdges(vertexCount, 0); // edges counted at each vertex
+  ForEachFixedChunk(vertexCount, PointChunk,
+    [&](std::size_t chunk, std::size_t firstVertex, std::size_t lastVertex) {
+      StarCounts& counts = chunkCounts[chunk];
+      StarScan star;
+      for (std::uint32_t v = std::uint32_t(firstVertex); v < lastVertex; ++v)
       {
-        const std::uint32_t neighbor = starCorners[c].Next;
-        if (neighbor > v)
+        const std::uint32_t degree = starStart[v + 1] - starStart[v];
+        if (degree == 0)
         {
-          ++higherEdges[v];
-          vertexSets.Unite(v, neighbor);
+          continue;
         }
+        const Corner* starCorners = corners.data() + starStart[v];
+        if (IsOrientedClosedFan(starCorners, degree))
+        {
+          for (std::uint32_t c = 0; c < degree; ++c)
+          {
+            const std::uint32_t neighbor = starCorners[c].Next;
+            if (neighbor > v)
+            {
+              ++higherEdges[v];
+              vertexSets.Unite(v, neighbor);
+            }
+          }
+          counts.Edges += higherEdges[v];
+          continue;
+        }
+        star.Sort(starCorners, degree);
+        star.ForEachEdge([&](std::uint32_t neighbor, std::size_t first, std::size_t count) {
+          if (count == 2)
+          {
+            counts.Oriented = counts.Oriented &&
+              StarScan::RunsOut(star.Uses[first]) != StarScan::RunsOut(star.Uses[first + 1]);
+          }
+          if (neighbor < v)
+          {
+            return;
+          }
+          ++counts.Edges;
+          ++higherEdges[v];
+          counts.BoundaryEdges += count == 1 ? 1 : 0;
+          counts.NonManifoldEdges += count > 2 ? 1 : 0;
+          vertexSets.Unite(v, neighbor);
+        });
+        counts.NonManifoldVertices += star.CountFans(degree) > 1 ? 1 : 0;
       }
-      result.Edges += higherEdges[v];
-      continue;
-    }
-    star.Sort(starCorners, degree);
-    star.ForEachEdge([&](std::uint32_t neighbor, std::size_t first, std::size_t count) {
-      if (count == 2)
-      {
-        oriented = oriented &&
-          StarScan::RunsOut(star.Uses[first]) != StarScan::RunsOut(star.Uses[first + 1]);
-      }
-      if (neighbor < v)
-      {
-        return;
-      }
-      ++result.Edges;
-      ++higherEdges[v];
-      result.BoundaryEdges += count == 1 ? 1 : 0;
-      result.NonManifoldEdges += count > 2 ? 1 : 0;
-      vertexSets.Unite(v, neighbor);
     });
-    result.NonManifoldVertices += star.CountFans(degree) > 1 ? 1 : 0;
+  bool oriented = true;
+  for (const StarCounts& counts : chunkCounts)
+  {
+    result.Edges += counts.Edges;
+    result.BoundaryEdges += counts.BoundaryEdges;
+    result.NonManifoldEdges += counts.NonManifoldEdges;
+    result.NonManifoldVertices += counts.NonManifoldVertices;
+    oriented = oriented && counts.Oriented;
   }
   result.IsManifold = result.NonManifoldEdges == 0 && result.NonManifoldVertices == 0;
 
@@ -365,6 +494,7 @@ MeshTopologyResult MeshTopology::Compute(
   if (result.IsManifold && !oriented)
   {
     OrientationSets orientations(faces.size());
+    StarScan star;
     for (std::uint32_t v = 0; v < vertexCount && orientable; ++v)
     {
       const Corner* starCorners = corners.data() + starStart[v];
@@ -384,9 +514,9 @@ MeshTopologyResult MeshTopology::Compute(
   }
 
   // Components numbered in order of their first face; per component V - E + F for its genus.
-  std::vector<std::uint32_t> componentOfRoot(vertexCount, Unset);
+  MeshBuffer<std::uint32_t> componentOfRoot(vertexCount, Unset);
   std::vector<long long> componentChi;
-  std::vector<std::uint32_t> componentOfFace(faces.size());
+  MeshBuffer<std::uint32_t> componentOfFace(faces.size());
   for (std::uint32_t f = 0; f < faces.size(); ++f)
   {
     std::uint32_t& index = componentOfRoot[vertexSets.Find(faces[f][0])];

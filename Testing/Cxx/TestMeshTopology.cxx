@@ -13,6 +13,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 
 #include <gtest/gtest.h>
 
@@ -545,6 +546,100 @@ std::vector<Triangle> ClosedSurface(
   vertexCount = std::int64_t(n) * m;
   return faces;
 }
+/// A soup of 1-3 closed shells (spheres, tori, Klein bottles) whose grids have `minimumSize` to
+/// `minimumSize + sizeRange - 1` rows and columns, after 1-4 random changes when `damaged`
+/// (flipped, removed, repeated and random faces, vertices welded together); points one per vertex
+/// or, half of the time, three per triangle as in an STL file; shuffled faces and ids.
+struct DamagedSurface
+{
+  dig::TriangleSoup Soup;
+  long long ExpectedGenus = 0; ///< of the undamaged shells (-1 with a Klein bottle)
+  int Shells = 0;
+  int Damage = 0; ///< the number of changes
+};
+
+DamagedSurface MakeDamagedSurface(
+  std::mt19937& random, int minimumSize, int sizeRange, bool damaged)
+{
+  DamagedSurface surface;
+  std::vector<Triangle> faces;
+  std::int64_t vertexCount = 0;
+  long long& expectedGenus = surface.ExpectedGenus;
+  const int shells = surface.Shells = 1 + int(random() % 3);
+  for (int s = 0; s < shells; ++s)
+  {
+    const int kind = int(random() % 5); // 0, 1: sphere; 2, 3: torus; 4: Klein bottle
+    std::int64_t count = 0;
+    const auto shell = ClosedSurface(minimumSize + int(random() % unsigned(sizeRange)),
+      kind < 2 ? 0 : minimumSize + int(random() % unsigned(sizeRange)), kind == 4, vertexCount,
+      count);
+    faces.insert(faces.end(), shell.begin(), shell.end());
+    vertexCount += count;
+    expectedGenus = kind == 4 || expectedGenus < 0 ? -1 : expectedGenus + (kind < 2 ? 0 : 1);
+  }
+  const int damage = surface.Damage = damaged ? 1 + int(random() % 4) : 0;
+  std::vector<std::int64_t> weldTo{ std::vector<std::int64_t>(std::size_t(vertexCount)) };
+  std::iota(weldTo.begin(), weldTo.end(), 0);
+  for (int d = 0; d < damage; ++d)
+  {
+    const std::size_t f = random() % faces.size();
+    switch (random() % 6)
+    {
+      case 0:
+        std::swap(faces[f][0], faces[f][1]);
+        break;
+      case 1:
+        faces.erase(faces.begin() + std::ptrdiff_t(f));
+        break;
+      case 2:
+        faces.push_back(faces[f]);
+        break;
+      case 3:
+        faces.push_back({ { std::int64_t(random() % std::uint64_t(vertexCount)),
+          std::int64_t(random() % std::uint64_t(vertexCount)),
+          std::int64_t(random() % std::uint64_t(vertexCount)) } });
+        break;
+      default: // two vertices at one point
+        weldTo[random() % weldTo.size()] = std::int64_t(random() % weldTo.size());
+        break;
+    }
+  }
+  // Points: one per vertex at distinct coordinates (0.0 and -0.0 for vertex 0), or, half of
+  // the time, three per triangle as in an STL file; triangles in random order.
+  std::shuffle(faces.begin(), faces.end(), random);
+  std::vector<std::int64_t> label{ std::vector<std::int64_t>(std::size_t(vertexCount)) };
+  std::iota(label.begin(), label.end(), 0);
+  std::shuffle(label.begin(), label.end(), random);
+  auto coordinates = [&](std::int64_t v, bool negativeZero) -> dig::Point3 {
+    const double x = double(label[std::size_t(weldTo[std::size_t(v)])]);
+    return { { x == 0 && negativeZero ? -0.0 : x, 0.5 * x, -x } };
+  };
+  dig::TriangleSoup& soup = surface.Soup;
+  const bool unshared = random() % 2 == 0;
+  if (unshared)
+  {
+    for (const Triangle& f : faces)
+    {
+      Triangle t;
+      for (int k = 0; k < 3; ++k)
+      {
+        t[std::size_t(k)] = std::int64_t(soup.Points.size());
+        soup.Points.push_back(coordinates(f[std::size_t(k)], random() % 2 == 0));
+      }
+      soup.Triangles.push_back(t);
+    }
+  }
+  else
+  {
+    for (std::int64_t v = 0; v < vertexCount; ++v)
+    {
+      soup.Points.push_back(coordinates(v, v % 2 == 1));
+    }
+    soup.Points.push_back({ { 1e9, 1e9, 1e9 } }); // a point no triangle uses
+    soup.Triangles.assign(faces.begin(), faces.end());
+  }
+  return surface;
+}
 } // namespace
 
 // Hundreds of soups, closed surfaces of known genus and the same after random damage (flipped,
@@ -557,82 +652,12 @@ TEST(MeshTopology, AgreesWithBruteForceOnDamagedSurfaces)
   for (int trial = 0; trial < 600; ++trial)
   {
     SCOPED_TRACE("trial " + std::to_string(trial));
-    std::vector<Triangle> faces;
-    std::int64_t vertexCount = 0;
-    long long expectedGenus = 0;
-    const int shells = 1 + int(random() % 3);
-    for (int s = 0; s < shells; ++s)
-    {
-      const int kind = int(random() % 5); // 0, 1: sphere; 2, 3: torus; 4: Klein bottle
-      std::int64_t count = 0;
-      const auto shell = ClosedSurface(
-        3 + int(random() % 4), kind < 2 ? 0 : 3 + int(random() % 4), kind == 4, vertexCount, count);
-      faces.insert(faces.end(), shell.begin(), shell.end());
-      vertexCount += count;
-      expectedGenus = kind == 4 || expectedGenus < 0 ? -1 : expectedGenus + (kind < 2 ? 0 : 1);
-    }
-    const int damage = trial < 100 ? 0 : 1 + int(random() % 4);
-    std::vector<std::int64_t> weldTo{ std::vector<std::int64_t>(std::size_t(vertexCount)) };
-    std::iota(weldTo.begin(), weldTo.end(), 0);
-    for (int d = 0; d < damage; ++d)
-    {
-      const std::size_t f = random() % faces.size();
-      switch (random() % 6)
-      {
-        case 0:
-          std::swap(faces[f][0], faces[f][1]);
-          break;
-        case 1:
-          faces.erase(faces.begin() + std::ptrdiff_t(f));
-          break;
-        case 2:
-          faces.push_back(faces[f]);
-          break;
-        case 3:
-          faces.push_back({ { std::int64_t(random() % std::uint64_t(vertexCount)),
-            std::int64_t(random() % std::uint64_t(vertexCount)),
-            std::int64_t(random() % std::uint64_t(vertexCount)) } });
-          break;
-        default: // two vertices at one point
-          weldTo[random() % weldTo.size()] = std::int64_t(random() % weldTo.size());
-          break;
-      }
-    }
+    const DamagedSurface surface = MakeDamagedSurface(random, 3, 4, trial >= 100);
+    const int damage = surface.Damage;
+    const dig::TriangleSoup& soup = surface.Soup;
+    const long long expectedGenus = surface.ExpectedGenus;
+    const int shells = surface.Shells;
     damaged += damage > 0 ? 1 : 0;
-    // Points: one per vertex at distinct coordinates (0.0 and -0.0 for vertex 0), or, half of
-    // the time, three per triangle as in an STL file; triangles in random order.
-    std::shuffle(faces.begin(), faces.end(), random);
-    std::vector<std::int64_t> label{ std::vector<std::int64_t>(std::size_t(vertexCount)) };
-    std::iota(label.begin(), label.end(), 0);
-    std::shuffle(label.begin(), label.end(), random);
-    auto coordinates = [&](std::int64_t v, bool negativeZero) -> dig::Point3 {
-      const double x = double(label[std::size_t(weldTo[std::size_t(v)])]);
-      return { { x == 0 && negativeZero ? -0.0 : x, 0.5 * x, -x } };
-    };
-    dig::TriangleSoup soup;
-    const bool unshared = random() % 2 == 0;
-    if (unshared)
-    {
-      for (const Triangle& f : faces)
-      {
-        Triangle t;
-        for (int k = 0; k < 3; ++k)
-        {
-          t[std::size_t(k)] = std::int64_t(soup.Points.size());
-          soup.Points.push_back(coordinates(f[std::size_t(k)], random() % 2 == 0));
-        }
-        soup.Triangles.push_back(t);
-      }
-    }
-    else
-    {
-      for (std::int64_t v = 0; v < vertexCount; ++v)
-      {
-        soup.Points.push_back(coordinates(v, v % 2 == 1));
-      }
-      soup.Points.push_back({ { 1e9, 1e9, 1e9 } }); // a point no triangle uses
-      soup.Triangles.assign(faces.begin(), faces.end());
-    }
     std::vector<std::int32_t> components;
     const auto got = dig::MeshTopology::Compute(soup, &components);
     const auto want = BruteForce(soup);
@@ -661,4 +686,38 @@ TEST(MeshTopology, AgreesWithBruteForceOnDamagedSurfaces)
   {
     EXPECT_GE(count, 30);
   }
+}
+
+// Surfaces of tens of thousands of faces, so that the parallel passes (the weld's claims, the
+// stars, the concurrent unions) span many chunks: on 1 and 2 threads, every count, flag, genus
+// and component label against the brute-force oracle.
+TEST(MeshTopology, LargeSurfacesAgreeWithBruteForceOnOneAndTwoThreads)
+{
+  const int threadsBefore = vtkSMPTools::GetEstimatedNumberOfThreads();
+  std::mt19937 random(20261225u);
+  int withGenus = 0, withoutGenus = 0;
+  long long largestSoup = 0;
+  for (int trial = 0; trial < 12; ++trial)
+  {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const DamagedSurface surface = MakeDamagedSurface(random, 80, 180, trial % 3 != 0);
+    const auto want = BruteForce(surface.Soup);
+    for (int threads : { 1, 2 })
+    {
+      SCOPED_TRACE(std::to_string(threads) + " threads");
+      vtkSMPTools::Initialize(threads);
+      std::vector<std::int32_t> components;
+      const auto got = dig::MeshTopology::Compute(surface.Soup, &components);
+      ExpectSameTopology(got, want.Result);
+      EXPECT_EQ(components, want.ComponentOfTriangle);
+    }
+    (want.Result.Genus >= 0 ? withGenus : withoutGenus) += 1;
+    largestSoup = std::max(largestSoup, (long long)surface.Soup.Points.size());
+  }
+  vtkSMPTools::Initialize(threadsBefore);
+  std::printf("%d with a genus, %d without; largest soup %lld points\n", withGenus, withoutGenus,
+    largestSoup);
+  EXPECT_GE(withGenus, 3);
+  EXPECT_GE(withoutGenus, 3);
+  EXPECT_GE(largestSoup, 200000); // many 16384-point chunks
 }
