@@ -143,9 +143,9 @@ bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
 
 /// Where the voxel of each key sits in the arrays of `data`: its cell in an image, its point in
 /// a voxel list. -1 when absent.
-std::vector<std::int64_t> LocateVoxels(vtkDataSet* data, const std::vector<VoxelKey>& keys)
+VoxelTuples LocateVoxels(vtkDataSet* data, const std::vector<VoxelKey>& keys)
 {
-  std::vector<std::int64_t> where(keys.size(), -1);
+  VoxelTuples where(keys.size(), -1);
   if (auto* image = vtkImageData::SafeDownCast(data))
   {
     const CellLocator cellOf(image);
@@ -208,42 +208,61 @@ bool IsVoxelList(vtkDataObject* data)
   return vtkPolyData::SafeDownCast(data) != nullptr;
 }
 
+void ScatterVoxelValues(const VoxelTuples& tuples, const std::vector<std::int32_t>& values,
+  std::int32_t fill, vtkDataSet* output, vtkIntArray* array)
+{
+  const vtkIdType count =
+    IsVoxelList(output) ? output->GetNumberOfPoints() : output->GetNumberOfCells();
+  array->SetNumberOfComponents(1);
+  int* out = AllocateValues(array, count);
+  if (vtkIdType(tuples.size()) < count) // some tuples are no voxel (tuples are distinct)
+  {
+    vtkSMPTools::Fill(out, out + count, fill);
+  }
+  vtkSMPTools::For(0, vtkIdType(tuples.size()), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      if (tuples[std::size_t(i)] >= 0)
+      {
+        out[tuples[std::size_t(i)]] = values[std::size_t(i)];
+      }
+    }
+  });
+}
+
 void ScatterVoxelValues(const std::vector<VoxelKey>& keys, const std::vector<std::int32_t>& values,
   std::int32_t fill, vtkDataSet* output, vtkIntArray* array)
 {
-  const vtkIdType tuples =
-    IsVoxelList(output) ? output->GetNumberOfPoints() : output->GetNumberOfCells();
-  array->SetNumberOfComponents(1);
-  int* out = AllocateValues(array, tuples);
-  vtkSMPTools::Fill(out, out + tuples, fill);
-  const std::vector<std::int64_t> where = LocateVoxels(output, keys);
-  for (std::size_t i = 0; i < keys.size(); ++i)
+  VoxelTuples where = LocateVoxels(output, keys);
+  ScatterVoxelValues(where, values, fill, output, array);
+}
+
+bool GatherVoxelValues(
+  vtkDataSet* data, const char* name, const VoxelTuples& tuples, std::vector<std::int32_t>& values)
+{
+  vtkDataSetAttributes* attributes = VoxelAttributes(data);
+  auto* array = attributes ? vtkIntArray::SafeDownCast(attributes->GetArray(name)) : nullptr;
+  const vtkIdType count = IsVoxelList(data) ? data->GetNumberOfPoints() : data->GetNumberOfCells();
+  if (!array || array->GetNumberOfTuples() != count)
   {
-    if (where[i] >= 0)
-    {
-      out[where[i]] = values[i];
-    }
+    return false;
   }
+  const int* in = array->GetPointer(0);
+  values.resize(tuples.size());
+  vtkSMPTools::For(0, vtkIdType(tuples.size()), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const std::int64_t at = tuples[std::size_t(i)];
+      values[std::size_t(i)] = at >= 0 ? in[at] : -1;
+    }
+  });
+  return true;
 }
 
 bool GatherVoxelValues(vtkDataSet* data, const char* name, const std::vector<VoxelKey>& keys,
   std::vector<std::int32_t>& values)
 {
-  vtkDataSetAttributes* attributes = VoxelAttributes(data);
-  auto* array = attributes ? vtkIntArray::SafeDownCast(attributes->GetArray(name)) : nullptr;
-  const vtkIdType tuples = IsVoxelList(data) ? data->GetNumberOfPoints() : data->GetNumberOfCells();
-  if (!array || array->GetNumberOfTuples() != tuples)
-  {
-    return false;
-  }
-  const int* in = array->GetPointer(0);
-  const std::vector<std::int64_t> where = LocateVoxels(data, keys);
-  values.resize(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i)
-  {
-    values[i] = where[i] >= 0 ? in[where[i]] : -1;
-  }
-  return true;
+  return GatherVoxelValues(data, name, LocateVoxels(data, keys), values);
 }
 
 void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
@@ -384,8 +403,8 @@ bool FindVoxelArrays(
 
 /// ReadListVoxels for keys in order (the suite's own lists), in parallel: a point is kept when
 /// it is not empty and no earlier point of the same key was kept.
-void ReadSortedListVoxels(
-  const std::vector<VoxelKey>& keys, const VoxelArrayPointers& arrays, VoxelSet& voxels)
+void ReadSortedListVoxels(const std::vector<VoxelKey>& keys, const VoxelArrayPointers& arrays,
+  VoxelSet& voxels, VoxelTuples* tuples)
 {
   const std::int64_t n = std::int64_t(keys.size());
   auto kept = [&](std::int64_t at) {
@@ -423,12 +442,20 @@ void ReadSortedListVoxels(
   voxels.Labels.resize(size);
   voxels.TriangleIds.resize(size);
   voxels.Axes.resize(size);
+  if (tuples)
+  {
+    tuples->resize(size);
+  }
   ForEachFixedChunk(std::size_t(n), chunk, [&](std::size_t c, std::size_t first, std::size_t last) {
     std::size_t out = start[c];
     for (std::size_t at = first; at < last; ++at)
     {
       if (kept(std::int64_t(at)))
       {
+        if (tuples)
+        {
+          (*tuples)[out] = std::int64_t(at);
+        }
         arrays.Set(voxels, out++, keys[at], std::int64_t(at));
       }
     }
@@ -437,7 +464,7 @@ void ReadSortedListVoxels(
 
 /// The non-empty points of a voxel list in key order, the first of repeated keys kept.
 bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arrays,
-  VoxelSet& voxels, std::string& error)
+  VoxelSet& voxels, VoxelTuples* tuples, std::string& error)
 {
   std::vector<VoxelKey> keys;
   if (!ListKeys(list, xi, keys))
@@ -447,7 +474,7 @@ bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arra
   }
   if (std::is_sorted(keys.begin(), keys.end())) // the suite's own lists
   {
-    ReadSortedListVoxels(keys, arrays, voxels);
+    ReadSortedListVoxels(keys, arrays, voxels, tuples);
     return true;
   }
   voxels.Reserve(keys.size());
@@ -456,6 +483,10 @@ bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arra
     if (arrays.Label[at] != EmptyLabel && (voxels.Keys.empty() || voxels.Keys.back() != key))
     {
       arrays.Push(voxels, key, at);
+      if (tuples)
+      {
+        tuples->push_back(at);
+      }
     }
   };
   std::vector<std::int64_t> order(keys.size());
@@ -474,7 +505,8 @@ bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arra
 }
 
 /// The non-empty cells of a voxel image, in cell order (which is key order).
-void ReadImageVoxels(vtkImageData* image, const VoxelArrayPointers& arrays, VoxelSet& voxels)
+void ReadImageVoxels(
+  vtkImageData* image, const VoxelArrayPointers& arrays, VoxelSet& voxels, VoxelTuples* tuples)
 {
   int extent[6];
   image->GetExtent(extent);
@@ -503,6 +535,10 @@ void ReadImageVoxels(vtkImageData* image, const VoxelArrayPointers& arrays, Voxe
             PackVoxel(std::int32_t(extent[0] + i), std::int32_t(extent[2] + j),
               std::int32_t(extent[4] + k)),
             cell);
+          if (tuples)
+          {
+            tuples->push_back(cell);
+          }
         }
       }
     }
@@ -510,9 +546,14 @@ void ReadImageVoxels(vtkImageData* image, const VoxelArrayPointers& arrays, Voxe
 }
 } // namespace
 
-bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& error)
+bool ReadVoxelSet(
+  vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& error, VoxelTuples* tuples)
 {
   voxels.Clear();
+  if (tuples)
+  {
+    tuples->clear();
+  }
   xi = GetFieldValue(data, names::ScaleFactor, 0.0);
   if (!data)
   {
@@ -541,9 +582,9 @@ bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& e
   }
   if (list)
   {
-    return ReadListVoxels(list, xi, arrays, voxels, error);
+    return ReadListVoxels(list, xi, arrays, voxels, tuples, error);
   }
-  ReadImageVoxels(image, arrays, voxels);
+  ReadImageVoxels(image, arrays, voxels, tuples);
   return true;
 }
 

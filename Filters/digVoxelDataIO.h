@@ -13,6 +13,7 @@
 #define digVoxelDataIO_h
 
 #include "DIGFiltersModule.h"
+#include "digMemory.h"
 #include "digMeshTopology.h"
 #include "digVoxelSet.h"
 
@@ -85,20 +86,33 @@ DIGFILTERS_EXPORT bool IsVoxelList(vtkDataObject* data);
 /// voxel list, which is built here (with `xi`).
 DIGFILTERS_EXPORT void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi);
 
-/// Writes `values` (one per key) of the voxels into `array`, sized for `output` (`fill` on the
-/// empty cells of an image).
+/// The tuple (image cell or list point) that each voxel of a set was read from, in the set's
+/// order (ReadVoxelSet): where the stage after writes or reads its per-voxel values.
+using VoxelTuples = std::vector<std::int64_t, BufferAllocator<std::int64_t>>;
+
+/// Writes `values` (one per voxel, at `tuples`) into `array`, sized for `output` (`fill` on the
+/// tuples that are no voxel: the empty cells of an image, the empty or repeated points of a
+/// list).
+DIGFILTERS_EXPORT void ScatterVoxelValues(const VoxelTuples& tuples,
+  const std::vector<std::int32_t>& values, std::int32_t fill, vtkDataSet* output,
+  vtkIntArray* array);
+/// The same for voxels known by their keys, located in `output` first.
 DIGFILTERS_EXPORT void ScatterVoxelValues(const std::vector<VoxelKey>& keys,
   const std::vector<std::int32_t>& values, std::int32_t fill, vtkDataSet* output,
   vtkIntArray* array);
 
-/// The values of the int32 voxel array `name` at `keys`; false when there is no such array.
+/// The values of the int32 voxel array `name` at `tuples`; false when there is no such array.
+DIGFILTERS_EXPORT bool GatherVoxelValues(
+  vtkDataSet* data, const char* name, const VoxelTuples& tuples, std::vector<std::int32_t>& values);
+/// The same at the voxels of `keys` (-1 where `data` has no such voxel).
 DIGFILTERS_EXPORT bool GatherVoxelValues(vtkDataSet* data, const char* name,
   const std::vector<VoxelKey>& keys, std::vector<std::int32_t>& values);
 
 /// Reads the voxels (non-zero VoxelLabel) of an image or a voxel list of the suite. On failure
-/// returns false with the reason in `error`. `xi` receives the ScaleFactor field value.
-DIGFILTERS_EXPORT bool ReadVoxelSet(
-  vtkDataSet* data, VoxelSet& voxels, double& xi, std::string& error);
+/// returns false with the reason in `error`. `xi` receives the ScaleFactor field value;
+/// `tuples`, when given, the tuple each voxel was read from.
+DIGFILTERS_EXPORT bool ReadVoxelSet(vtkDataSet* data, VoxelSet& voxels, double& xi,
+  std::string& error, VoxelTuples* tuples = nullptr);
 
 /// Writes the mesh's topology as the field values of names::MeshEulerCharacteristic ..
 /// MeshTopologyNote.

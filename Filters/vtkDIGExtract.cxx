@@ -231,12 +231,13 @@ vtkTypeBool vtkDIGExtract::ProcessRequest(
 bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
 {
   std::string error;
-  if (!dig::ReadVoxelSet(data, input.All, input.ScaleFactor, error))
+  dig::VoxelTuples tuples;
+  if (!dig::ReadVoxelSet(data, input.All, input.ScaleFactor, error, &tuples))
   {
     vtkErrorMacro("DIGExtract: " << error << ".");
     return false;
   }
-  if (!dig::GatherVoxelValues(data, names::GeodesicDistance, input.All.Keys, input.AllDistances))
+  if (!dig::GatherVoxelValues(data, names::GeodesicDistance, tuples, input.AllDistances))
   {
     vtkErrorMacro("DIGExtract: the input has no int32 cell array 'GeodesicDistance': apply "
                   "GeodesicBFS first.");

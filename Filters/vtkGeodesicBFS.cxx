@@ -23,6 +23,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <utility>
 
 vtkStandardNewMacro(vtkGeodesicBFS);
@@ -97,15 +98,45 @@ void SeedUnseededComponents(
   }
 }
 
+/// The input's voxels of the domain (all, or only the naive ones) and the tuple each was read
+/// from; false, with the reason, when there are none.
+bool ReadDomain(vtkDataSet* image, bool naiveOnly, dig::VoxelSet& domain, dig::VoxelTuples& tuples,
+  double& xi, std::string& error)
+{
+  if (!dig::ReadVoxelSet(image, domain, xi, error, &tuples))
+  {
+    return false;
+  }
+  if (naiveOnly)
+  {
+    dig::VoxelTuples naiveTuples;
+    for (std::size_t i = 0; i < domain.Size(); ++i)
+    {
+      if (domain.Labels[i] == dig::NaiveLabel)
+      {
+        naiveTuples.push_back(tuples[i]);
+      }
+    }
+    domain = domain.NaiveVoxels();
+    tuples.swap(naiveTuples);
+  }
+  if (domain.Empty())
+  {
+    error = "the input has no voxels in the domain";
+    return false;
+  }
+  return true;
+}
+
 /// The input with the distances (active scalars) and the search's field values.
-void WriteDistances(vtkDataSet* image, const dig::VoxelSet& domain,
+void WriteDistances(vtkDataSet* image, const dig::VoxelSet& domain, const dig::VoxelTuples& tuples,
   const std::vector<std::int64_t>& seeds, std::size_t givenSeeds, int connectivity,
   const dig::GeodesicBFSResult& result, vtkDataSet* output)
 {
   output->ShallowCopy(image);
   vtkNew<vtkIntArray> distances;
   distances->SetName(dig::names::GeodesicDistance);
-  dig::ScatterVoxelValues(domain.Keys, result.Distances, -1, output, distances);
+  dig::ScatterVoxelValues(tuples, result.Distances, -1, output, distances);
   dig::VoxelAttributes(output)->AddArray(distances);
   dig::VoxelAttributes(output)->SetActiveScalars(dig::names::GeodesicDistance);
 
@@ -130,31 +161,6 @@ void WriteDistances(vtkDataSet* image, const dig::VoxelSet& domain,
 }
 } // namespace
 
-bool vtkGeodesicBFS::ReadDomain(vtkDataSet* image, dig::VoxelSet& domain, double& xi)
-{
-  if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
-  {
-    vtkErrorMacro(
-      "GeodesicBFS: Connectivity must be 6, 18 or 26 (got " << this->Connectivity << ").");
-    return false;
-  }
-  dig::VoxelSet all;
-  std::string error;
-  if (!dig::ReadVoxelSet(image, all, xi, error))
-  {
-    vtkErrorMacro("GeodesicBFS: " << error << ".");
-    return false;
-  }
-  // The whole set is moved, not copied: the domain is usually all of it.
-  domain = this->Domain == vtkVoxelTopology::NAIVE_ONLY ? all.NaiveVoxels() : std::move(all);
-  if (domain.Empty())
-  {
-    vtkErrorMacro("GeodesicBFS: the input has no voxels in the domain.");
-    return false;
-  }
-  return true;
-}
-
 int vtkGeodesicBFS::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -168,10 +174,19 @@ int vtkGeodesicBFS::RequestData(
   {
     return 1; // rank 0 holds the voxels of a distributed run (digParallel.h)
   }
-  dig::VoxelSet domain;
-  double xi = 0.0;
-  if (!this->ReadDomain(image, domain, xi))
+  if (this->Connectivity != 6 && this->Connectivity != 18 && this->Connectivity != 26)
   {
+    vtkErrorMacro(
+      "GeodesicBFS: Connectivity must be 6, 18 or 26 (got " << this->Connectivity << ").");
+    return 1;
+  }
+  dig::VoxelSet domain;
+  dig::VoxelTuples tuples;
+  double xi = 0.0;
+  std::string error;
+  if (!ReadDomain(image, this->Domain == vtkVoxelTopology::NAIVE_ONLY, domain, tuples, xi, error))
+  {
+    vtkErrorMacro("GeodesicBFS: " << error << ".");
     return 1;
   }
   dig::VoxelIndex index;
@@ -202,7 +217,7 @@ int vtkGeodesicBFS::RequestData(
     vtkWarningMacro("GeodesicBFS: aborted.");
     return 1;
   }
-  WriteDistances(image, domain, seeds, givenSeeds, this->Connectivity, result, output);
+  WriteDistances(image, domain, tuples, seeds, givenSeeds, this->Connectivity, result, output);
   this->UpdateProgress(1.0);
   return 1;
 }

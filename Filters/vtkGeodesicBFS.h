@@ -142,9 +142,6 @@ protected:
   vtkTypeBool SeedEveryComponent = 1;
 
 private:
-  /// The input's voxels of the Domain (false, with an error, when there are none or the
-  /// Connectivity is not 6, 18 or 26).
-  bool ReadDomain(vtkDataSet* image, dig::VoxelSet& domain, double& xi);
   /// The given seeds as positions in the domain list (false, with an error, when one is not
   /// on the domain).
   bool FindGivenSeeds(vtkPointSet* seedPoints, const dig::VoxelIndex& index,

@@ -9,7 +9,9 @@
 
 #include <vtkCellData.h>
 #include <vtkImageData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 #include <vtkSTLReader.h>
@@ -18,7 +20,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <numeric>
 #include <random>
 
 TEST(Pipeline, ReaderVoxelizeWriterRoundTrip)
@@ -86,7 +90,37 @@ TEST(Pipeline, ModifiedInputReexecutesWithTheNewExtent)
   EXPECT_EQ(after[1], 20 + 2 + 1);
 }
 
-TEST(Pipeline, SortedVoxelListKeepsTheFirstNonEmptyPointOfEachKey)
+namespace
+{
+/// Per-voxel values scattered at the tuples land on those points and nowhere else (-1 on the
+/// others), and gather back.
+void ExpectValuesGoToTheTuplesReadFrom(
+  vtkPolyData* list, const dig::VoxelSet& read, const dig::VoxelTuples& tuples)
+{
+  std::vector<std::int32_t> values(read.Size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    values[i] = std::int32_t(7 * i + 1);
+  }
+  vtkNew<vtkIntArray> scattered;
+  scattered->SetName("Scattered");
+  dig::ScatterVoxelValues(tuples, values, -1, list, scattered);
+  ASSERT_EQ(scattered->GetNumberOfTuples(), list->GetNumberOfPoints());
+  std::vector<std::int32_t> expected(std::size_t(list->GetNumberOfPoints()), -1);
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    expected[std::size_t(tuples[i])] = values[i];
+  }
+  EXPECT_TRUE(std::equal(expected.begin(), expected.end(), scattered->GetPointer(0)));
+  list->GetPointData()->AddArray(scattered);
+  std::vector<std::int32_t> gathered;
+  ASSERT_TRUE(dig::GatherVoxelValues(list, "Scattered", tuples, gathered));
+  EXPECT_EQ(gathered, values);
+  list->GetPointData()->RemoveArray("Scattered");
+}
+} // namespace
+
+TEST(Pipeline, VoxelListKeepsTheFirstNonEmptyPointOfEachKeyAndNamesIt)
 {
   // A list in key order (the suite's own lists take the parallel path) of 200,000 points, three
   // fixed chunks of 65536 and more: empty points, keys repeated up to four times with empty and
@@ -126,13 +160,48 @@ TEST(Pipeline, SortedVoxelListKeepsTheFirstNonEmptyPointOfEachKey)
   {
     vtkSMPTools::Initialize(threads);
     dig::VoxelSet read;
+    dig::VoxelTuples tuples;
     double xi = 0;
     std::string error;
-    ASSERT_TRUE(dig::ReadVoxelSet(list, read, xi, error)) << error;
+    ASSERT_TRUE(dig::ReadVoxelSet(list, read, xi, error, &tuples)) << error;
     EXPECT_EQ(read.Keys, expected.Keys) << threads << " threads";
     EXPECT_EQ(read.Labels, expected.Labels) << threads << " threads";
     EXPECT_EQ(read.TriangleIds, expected.TriangleIds) << threads << " threads";
     EXPECT_EQ(read.Axes, expected.Axes) << threads << " threads";
+    // Each voxel's tuple is the point it was read from (its TriangleId is the point's index).
+    ASSERT_EQ(tuples.size(), read.Size());
+    EXPECT_TRUE(std::equal(tuples.begin(), tuples.end(), expected.TriangleIds.begin()))
+      << threads << " threads";
+    ExpectValuesGoToTheTuplesReadFrom(list, read, tuples);
   }
   vtkSMPTools::Initialize(threadsBefore);
+
+  // The same points in random order: the list is read by sorting, and the tuples follow.
+  std::vector<std::size_t> order(written.Size());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), engine);
+  dig::VoxelSet shuffled;
+  for (std::size_t i : order)
+  {
+    shuffled.PushBack(written.Keys[i], written.Labels[i], written.TriangleIds[i], written.Axes[i]);
+  }
+  vtkNew<vtkPolyData> shuffledList;
+  dig::WriteVoxelArrays(shuffled, shuffledList, 4.0);
+  dig::VoxelSet read;
+  dig::VoxelTuples tuples;
+  double xi = 0;
+  std::string error;
+  ASSERT_TRUE(dig::ReadVoxelSet(shuffledList, read, xi, error, &tuples)) << error;
+  EXPECT_EQ(read.Keys, expected.Keys);
+  ASSERT_EQ(tuples.size(), read.Size());
+  for (std::size_t i = 0; i < read.Size(); ++i)
+  {
+    // The voxel came from a non-empty point of its key: the one its TriangleId names.
+    const std::size_t point = std::size_t(tuples[i]);
+    ASSERT_LT(point, shuffled.Size());
+    EXPECT_EQ(shuffled.Keys[point], read.Keys[i]);
+    EXPECT_NE(shuffled.Labels[point], dig::EmptyLabel);
+    EXPECT_EQ(shuffled.TriangleIds[point], read.TriangleIds[i]);
+  }
+  ExpectValuesGoToTheTuplesReadFrom(shuffledList, read, tuples);
 }
