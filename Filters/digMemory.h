@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <new>
 #include <string>
+#include <utility>
 
 namespace dig
 {
@@ -53,6 +54,33 @@ struct BufferAllocator
   bool operator!=(const BufferAllocator<U>&) const noexcept
   {
     return false;
+  }
+};
+
+/// BufferAllocator whose vectors leave new elements of trivial types uninitialized
+/// (`resize` does not zero them), for buffers that a parallel pass writes in full anyway.
+template <typename T>
+struct UninitializedBufferAllocator : BufferAllocator<T>
+{
+  template <typename U>
+  struct rebind
+  {
+    using other = UninitializedBufferAllocator<U>;
+  };
+  UninitializedBufferAllocator() = default;
+  template <typename U>
+  UninitializedBufferAllocator(const UninitializedBufferAllocator<U>&) noexcept
+  {
+  }
+  template <typename U>
+  void construct(U* p) noexcept
+  {
+    ::new (static_cast<void*>(p)) U; // default-initialized: no write for trivial types
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 };
 

@@ -126,9 +126,6 @@ void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
   const std::int64_t cells = this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2];
   // One spare word, so that Window3 may read past the last cell.
   const std::size_t words = std::size_t((cells + 63) / 64) + 1;
-  this->Bits.resize(words);
-  this->Ranks.resize(words);
-  vtkSMPTools::Fill(this->Bits.begin(), this->Bits.end(), std::uint64_t(0));
   this->Positions.resize(n);
   vtkSMPTools::For(0, vtkIdType(n), [&](vtkIdType first, vtkIdType last) {
     for (std::size_t i = std::size_t(first); i < std::size_t(last); ++i)
@@ -137,47 +134,25 @@ void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
       this->Positions[i] = this->Linear(c[0], c[1], c[2]);
     }
   });
-  // A chunk of keys sets the bits of the words its first key does not share with the key
-  // before it, so that no two chunks write one word.
-  auto sharesWordWithPrevious = [this](std::size_t i) {
-    return i > 0 && (this->Positions[i] >> 6) == (this->Positions[i - 1] >> 6);
-  };
-  ForEachFixedChunk(n, keyChunk, [&](std::size_t, std::size_t first, std::size_t last) {
-    while (first < n && sharesWordWithPrevious(first))
-    {
-      ++first;
-    }
-    while (last < n && sharesWordWithPrevious(last))
-    {
-      ++last;
-    }
-    for (std::size_t i = first; i < last; ++i)
-    {
-      const std::int64_t linear = this->Positions[i];
-      this->Bits[std::size_t(linear >> 6)] |= std::uint64_t(1) << (linear & 63);
-    }
-  });
-  // Ranks: an exclusive prefix sum of the words' popcounts, per chunk of words then across.
+  // Every word and its rank written once, by fixed chunks of words: the positions increase, so
+  // the members before a word are the first Ranks[w] positions, and those in it follow.
+  this->Bits.resize(words);
+  this->Ranks.resize(words);
   const std::size_t wordChunk = std::size_t(1) << 16;
-  std::vector<std::uint32_t> chunkStart(FixedChunkCount(words, wordChunk) + 1, 0);
-  ForEachFixedChunk(
-    words, wordChunk, [&](std::size_t c, std::size_t first, std::size_t last) DIG_POPCOUNT_CLONES {
-      std::uint32_t running = 0;
-      for (std::size_t w = first; w < last; ++w)
-      {
-        this->Ranks[w] = running;
-        running += std::uint32_t(__builtin_popcountll(this->Bits[w]));
-      }
-      chunkStart[c + 1] = running;
-    });
-  for (std::size_t c = 1; c < chunkStart.size(); ++c)
-  {
-    chunkStart[c] += chunkStart[c - 1];
-  }
-  ForEachFixedChunk(words, wordChunk, [&](std::size_t c, std::size_t first, std::size_t last) {
+  ForEachFixedChunk(words, wordChunk, [&](std::size_t, std::size_t first, std::size_t last) {
+    std::size_t k = std::size_t(
+      std::lower_bound(this->Positions.begin(), this->Positions.end(), std::int64_t(first) * 64) -
+      this->Positions.begin());
     for (std::size_t w = first; w < last; ++w)
     {
-      this->Ranks[w] += chunkStart[c];
+      this->Ranks[w] = std::uint32_t(k);
+      const std::int64_t end = std::int64_t(w + 1) * 64;
+      std::uint64_t word = 0;
+      for (; k < n && this->Positions[k] < end; ++k)
+      {
+        word |= std::uint64_t(1) << (this->Positions[k] & 63);
+      }
+      this->Bits[w] = word;
     }
   });
 }

@@ -185,8 +185,9 @@ public:
 
 private:
   // Box-sized: huge-page buffers (digMemory.h), which fault in many times faster.
-  std::vector<std::uint64_t, BufferAllocator<std::uint64_t>> Bits;
-  std::vector<std::uint32_t, BufferAllocator<std::uint32_t>> Ranks;
+  // Build writes every word once (no zeroing first).
+  std::vector<std::uint64_t, UninitializedBufferAllocator<std::uint64_t>> Bits;
+  std::vector<std::uint32_t, UninitializedBufferAllocator<std::uint32_t>> Ranks;
   std::vector<std::int64_t> Positions;
 };
 
