@@ -10,6 +10,7 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
+#include <memory>
 #include <sstream>
 #include <tuple>
 
@@ -65,28 +66,32 @@ std::vector<std::pair<int, int>> DIGExtractor::Levels(int largestDistance) const
 /// What the passes share.
 struct DIGExtractor::Context
 {
-  Context(const VoxelSet& voxels, const std::vector<std::int32_t>& distances,
-    DIGExtractResult& result, const ProgressHooks& hooks)
+  /// `index`: the caller's index of the voxels, or null to build one here.
+  Context(const VoxelSet& voxels, const VoxelIndex* index,
+    const std::vector<std::int32_t>& distances, DIGExtractResult& result,
+    const ProgressHooks& hooks)
     : Voxels(voxels)
     , Distances(distances)
     , Result(result)
     , Hooks(hooks)
-    , Index(MakeIndex(voxels.Keys))
+    , OwnIndex(index ? nullptr : MakeIndex(voxels.Keys))
+    , Index(index ? *index : *this->OwnIndex)
     , Linear(&this->Index.GetLinearPositions())
     , Hood(this->Index)
   {
   }
-  static VoxelIndex MakeIndex(const std::vector<VoxelKey>& keys)
+  static std::unique_ptr<const VoxelIndex> MakeIndex(const std::vector<VoxelKey>& keys)
   {
-    VoxelIndex index;
-    index.Build(keys);
+    auto index = std::make_unique<VoxelIndex>();
+    index->Build(keys);
     return index;
   }
   const VoxelSet& Voxels;
   const std::vector<std::int32_t>& Distances;
   DIGExtractResult& Result;
   const ProgressHooks& Hooks;
-  const VoxelIndex Index;
+  const std::unique_ptr<const VoxelIndex> OwnIndex;
+  const VoxelIndex& Index;
   const std::vector<std::int64_t>* Linear;
   const Neighborhood Hood;
   int LargestDistance = 0;
@@ -530,7 +535,7 @@ long long DIGExtractor::ReadGenus(
   }
   DIGExtractResult result;
   const ProgressHooks none;
-  Context context(voxels, distances, result, none);
+  Context context(voxels, nullptr, distances, result, none);
   this->AssignLayers(context);
   this->BuildLevelGraph(context);
   return result.LevelDistances.empty() ? -1 : result.Genus;
@@ -611,12 +616,26 @@ TopologyVerdict JudgeTopology(const TopologyEvidence& evidence)
 bool DIGExtractor::Execute(const VoxelSet& voxels, const std::vector<std::int32_t>& distances,
   DIGExtractResult& result, const ProgressHooks& hooks) const
 {
+  return this->Execute(voxels, nullptr, distances, result, hooks);
+}
+
+bool DIGExtractor::Execute(const VoxelSet& voxels, const VoxelIndex& index,
+  const std::vector<std::int32_t>& distances, DIGExtractResult& result,
+  const ProgressHooks& hooks) const
+{
+  return this->Execute(voxels, &index, distances, result, hooks);
+}
+
+bool DIGExtractor::Execute(const VoxelSet& voxels, const VoxelIndex* index,
+  const std::vector<std::int32_t>& distances, DIGExtractResult& result,
+  const ProgressHooks& hooks) const
+{
   result = DIGExtractResult();
   if (voxels.Empty() || distances.size() != voxels.Size())
   {
     return true;
   }
-  Context context(voxels, distances, result, hooks);
+  Context context(voxels, index, distances, result, hooks);
   this->AssignLayers(context);
   hooks.Progress(0.05);
   this->BuildLevelGraph(context);

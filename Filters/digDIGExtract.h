@@ -175,6 +175,11 @@ public:
   /// when aborted.
   bool Execute(const VoxelSet& voxels, const std::vector<std::int32_t>& distances,
     DIGExtractResult& result, const ProgressHooks& hooks = {}) const;
+  /// The same with the caller's VoxelIndex of `voxels` (margin 1, the default), which the
+  /// caller may use again (a box-sized index costs as much as a pass at high resolutions).
+  bool Execute(const VoxelSet& voxels, const VoxelIndex& index,
+    const std::vector<std::int32_t>& distances, DIGExtractResult& result,
+    const ProgressHooks& hooks = {}) const;
 
   /// The level graph's genus only (passes 1 and 2): -1 when the graph is not exact. For the
   /// genus from further seeds.
@@ -188,6 +193,9 @@ public:
 
 private:
   struct Context;
+  bool Execute(const VoxelSet& voxels, const VoxelIndex* index,
+    const std::vector<std::int32_t>& distances, DIGExtractResult& result,
+    const ProgressHooks& hooks) const;
   void AssignLayers(Context& context) const;
   void BuildLevelGraph(Context& context) const;
   void FindEvents(Context& context) const;

@@ -153,6 +153,9 @@ struct vtkDIGExtract::Input
   }
   dig::VoxelSet ReachedPart;
   std::vector<std::int32_t> PartDistances;
+  /// The index of the reached voxels, built once for every pass that needs one (box-sized:
+  /// 470 MiB for a torus at Resolution 2048).
+  dig::VoxelIndex ReachedIndex;
 };
 
 vtkDIGExtract::vtkDIGExtract()
@@ -256,6 +259,7 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
       "DIGExtract: no voxel has a geodesic distance (GeodesicDistance is -1 everywhere).");
     return false;
   }
+  input.ReachedIndex.Build(input.Reached().Keys);
   return true;
 }
 
@@ -529,7 +533,7 @@ dig::TopologyEvidence vtkDIGExtract::GatherEvidence(
   evidence.DIGs = &result;
   evidence.LargestDistance = *std::max_element(input.Distances().begin(), input.Distances().end());
   evidence.Tau = this->Tau;
-  evidence.Reached = dig::VoxelTopology().Compute(input.Reached());
+  evidence.Reached = dig::VoxelTopology().Compute(input.Reached().Keys, input.ReachedIndex);
   const bool everything = input.EveryVoxelReached;
   evidence.WholeSet = everything ? evidence.Reached : dig::VoxelTopology().Compute(input.All);
   evidence.AnalysedComponents =
@@ -552,8 +556,7 @@ std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const In
     return bySeed;
   }
   const std::vector<long long> componentGenera = result.Graph.ComponentGenera();
-  dig::VoxelIndex index;
-  index.Build(input.Reached().Keys);
+  const dig::VoxelIndex& index = input.ReachedIndex;
   dig::GeodesicBFS bfs;
   bfs.Connectivity = int(dig::GetFieldValue(data, names::GeodesicConnectivity, 26));
   const dig::DIGExtractor extractor = this->MakeExtractor();
@@ -685,7 +688,7 @@ int vtkDIGExtract::RequestData(
   const dig::DIGExtractor extractor = this->MakeExtractor();
   const dig::ProgressHooks hooks = dig::FilterProgress(this, 0.0, 0.8);
   dig::DIGExtractResult result;
-  if (!extractor.Execute(input.Reached(), input.Distances(), result, hooks))
+  if (!extractor.Execute(input.Reached(), input.ReachedIndex, input.Distances(), result, hooks))
   {
     vtkWarningMacro("DIGExtract: aborted.");
     return 1;

@@ -836,7 +836,8 @@ ExtractInput DistancesFrom(const dig::VoxelSet& all, const std::vector<std::arra
 TEST(DIGExtract, TheResultDoesNotDependOnTheThreadCount)
 {
   // Every field of the result (DIGs with their walks, replacements and simple voxels, events,
-  // handle pairs, handle loops) on 1 and on 2 threads, over shapes of genus 0 to 4, seeds
+  // handle pairs, handle loops) on 1 thread with the extractor's own index and on 2 threads
+  // with the caller's, over shapes of genus 0 to 4, seeds
   // (extreme, on a handle, random, several at once), Tau and explicit distances.
   vtkSMPTools::SetBackend("STDThread");
   std::vector<digtest::HandleShape> shapes = digtest::HandleTestShapes();
@@ -873,7 +874,16 @@ TEST(DIGExtract, TheResultDoesNotDependOnTheThreadCount)
             vtkSMPTools::Initialize(threads);
             ASSERT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), threads);
             dig::DIGExtractResult result;
-            ASSERT_TRUE(extractor.Execute(input.Voxels, input.Distances, result));
+            if (threads == 1)
+            {
+              ASSERT_TRUE(extractor.Execute(input.Voxels, input.Distances, result));
+            }
+            else // with the caller's index, as vtkDIGExtract runs it
+            {
+              dig::VoxelIndex index;
+              index.Build(input.Voxels.Keys);
+              ASSERT_TRUE(extractor.Execute(input.Voxels, index, input.Distances, result));
+            }
             described[threads - 1] = DescribeResult(result);
           }
           const std::string where = shape.Name + " res " + std::to_string(resolution) +
