@@ -3,6 +3,7 @@
 
 #include "digDIGCurves.h"
 #include "digDisjointSets.h"
+#include "digMemory.h"
 #include "digNeighborCells.h"
 #include "digVoxelTopology.h"
 
@@ -127,7 +128,7 @@ void DIGExtractor::AssignLayers(Context& context) const
     layerOfDistance[std::size_t(d)] =
       (i < K && context.Levels[std::size_t(i)].second == d) ? 2 * i + 1 : 2 * i;
   }
-  context.Layer.resize(context.Voxels.Size());
+  ResizeOnHugePages(context.Layer, context.Voxels.Size());
   for (std::size_t v = 0; v < context.Voxels.Size(); ++v)
   {
     context.Layer[v] = layerOfDistance[std::size_t(context.Distances[v])];

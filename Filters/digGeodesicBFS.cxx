@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digGeodesicBFS.h"
 
+#include "digMemory.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -171,6 +173,7 @@ bool GeodesicBFS::Execute(const VoxelIndex& index, std::size_t numberOfVoxels,
   }
   // Per list position, not per grid cell: visited bits take n / 8 bytes and stay in cache. Only
   // two levels are held, as linear positions: on a shell they are small and stay warm too.
+  ReserveOnHugePages(result.Distances, numberOfVoxels);
   result.Distances.assign(numberOfVoxels, -1);
   std::vector<std::uint64_t> visited(numberOfVoxels / 64 + 2, 0);
   const std::int64_t* linear = index.GetLinearPositions().data();

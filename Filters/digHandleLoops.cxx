@@ -3,6 +3,7 @@
 
 #include "digDisjointSets.h"
 #include "digGeodesicBFS.h"
+#include "digMemory.h"
 #include "digNeighborCells.h"
 #include "digVoxelTopology.h"
 
@@ -403,7 +404,7 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
       vtkSMPTools::For(vtkIdType(first), vtkIdType(last), 1, [&](vtkIdType begin, vtkIdType end) {
         SearchScratch& search = scratch.Local();
         search.Visited.resize(n / 64 + 2, 0);
-        search.Previous.resize(n);
+        ResizeOnHugePages(search.Previous, n);
         for (vtkIdType c = begin; c < end; ++c)
         {
           cycles[std::size_t(c) - first] = DrawCycle(

@@ -493,9 +493,9 @@ void LevelGraphPasses::SplitIntoSlabs()
 
 void LevelGraphPasses::ScanBlocks()
 {
-  this->Other.resize(this->Count);
-  this->Corners.resize(this->Count);
-  this->EulerShare.resize(this->Count);
+  ResizeOnHugePages(this->Other, this->Count);
+  ResizeOnHugePages(this->Corners, this->Count);
+  ResizeOnHugePages(this->EulerShare, this->Count);
   ForEachSlab(this->Slabs, [this](Slab& slab) { this->ScanSlab(slab); });
   for (const Slab& slab : this->Slabs)
   {
@@ -540,8 +540,8 @@ DIG_POPCOUNT_CLONES
 void LevelGraphPasses::NumberNodes()
 {
   LevelGraph& graph = this->Graph;
-  graph.NodeOfVoxel.resize(this->Count);
-  this->FirstVertex.resize(this->Count + 1);
+  ResizeOnHugePages(graph.NodeOfVoxel, this->Count);
+  ResizeOnHugePages(this->FirstVertex, this->Count + 1);
   std::vector<std::size_t> planePoints(this->PlaneStart.size(), 0); // per plane of points
   std::uint32_t vertices = 0;
   std::size_t plane = 0;
@@ -595,7 +595,7 @@ void LevelGraphPasses::NumberNodes()
 void LevelGraphPasses::RecordContacts()
 {
   const std::size_t vertices = this->FirstVertex[this->Count];
-  this->VertexCells.resize(vertices); // zeroed by each slab
+  ResizeOnHugePages(this->VertexCells, vertices); // zeroed by each slab
   this->Contact.Reset(vertices);
   ForEachSlab(this->Slabs, [this](Slab& slab) { this->RecordSlabContacts(slab); });
   for (const Slab& slab : this->Slabs)
@@ -712,7 +712,7 @@ void LevelGraphPasses::JoinContacts()
 {
   LevelGraph& graph = this->Graph;
   const std::size_t count = this->FirstVertex[this->Count];
-  this->EdgeOfVertex.resize(count);
+  ResizeOnHugePages(this->EdgeOfVertex, count);
   for (std::size_t i = 0; i < count; ++i)
   {
     const std::uint32_t root = this->Contact.Find(std::uint32_t(i));
@@ -768,7 +768,7 @@ void LevelGraphPasses::SortEdges()
 void LevelGraphPasses::SortContactPoints()
 {
   LevelGraph& graph = this->Graph;
-  graph.ContactPoints.resize(this->FirstVertex[this->Count]);
+  ResizeOnHugePages(graph.ContactPoints, this->FirstVertex[this->Count]);
   const std::size_t planes = this->PlaneFirstPoint.size() - 1;
   const std::size_t rows = std::size_t(this->Index.Dimensions[1]) + 1;
   vtkSMPTools::For(0, vtkIdType(planes), 8, [&](vtkIdType firstPlane, vtkIdType endPlane) {

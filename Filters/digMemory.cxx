@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digMemory.h"
 
+#include <cstdint>
 #include <cstdio>
 
 #if defined(__linux__)
@@ -35,6 +36,22 @@ void* AllocateBuffer(std::size_t bytes)
   madvise(p, rounded, MADV_HUGEPAGE); // a hint: without huge pages the memory still works
 #endif
   return p;
+}
+
+void AdviseHugePages(void* buffer, std::size_t bytes) noexcept
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
+  const std::uintptr_t begin = (std::uintptr_t(buffer) + hugePage - 1) & ~(hugePage - 1);
+  const std::uintptr_t end = (std::uintptr_t(buffer) + bytes) & ~(hugePage - 1);
+  if (bytes >= LargeBufferBytes && end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+#else
+  (void)buffer;
+  (void)bytes;
+#endif
 }
 
 std::string FormatBytes(double bytes)

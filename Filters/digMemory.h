@@ -84,6 +84,32 @@ struct UninitializedBufferAllocator : BufferAllocator<T>
   }
 };
 
+/// Marks the whole huge pages inside [buffer, buffer + bytes) MADV_HUGEPAGE (a hint, ignored
+/// where not supported). For big std::vector buffers, which the heap maps as regions of their
+/// own: called after `reserve` and before the elements are first written, it gives them the
+/// huge pages that AllocateBuffer's buffers get.
+DIGFILTERS_EXPORT void AdviseHugePages(void* buffer, std::size_t bytes) noexcept;
+
+/// Reserves room for `n` elements in `v`, on huge pages when big (AdviseHugePages).
+template <typename Vector>
+void ReserveOnHugePages(Vector& v, std::size_t n)
+{
+  const bool grows = n > v.capacity();
+  v.reserve(n);
+  if (grows)
+  {
+    AdviseHugePages(v.data(), n * sizeof(typename Vector::value_type));
+  }
+}
+
+/// Resizes `v` to `n` elements, on huge pages when big (ReserveOnHugePages first).
+template <typename Vector>
+void ResizeOnHugePages(Vector& v, std::size_t n)
+{
+  ReserveOnHugePages(v, n);
+  v.resize(n);
+}
+
 /// A byte count in human-readable form ("3.2 GiB"), for error messages.
 DIGFILTERS_EXPORT std::string FormatBytes(double bytes);
 

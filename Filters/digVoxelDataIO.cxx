@@ -109,7 +109,7 @@ typename ArrayType::ValueType* AllocateValues(ArrayType* array, vtkIdType values
 bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
 {
   const vtkIdType n = list->GetNumberOfPoints();
-  keys.resize(std::size_t(n));
+  ResizeOnHugePages(keys, std::size_t(n));
   if (n == 0)
   {
     return true;
@@ -248,7 +248,7 @@ bool GatherVoxelValues(
     return false;
   }
   const int* in = array->GetPointer(0);
-  values.resize(tuples.size());
+  ResizeOnHugePages(values, tuples.size());
   vtkSMPTools::For(0, vtkIdType(tuples.size()), [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType i = first; i < last; ++i)
     {
@@ -438,6 +438,7 @@ void ReadSortedListVoxels(const std::vector<VoxelKey>& keys, const VoxelArrayPoi
     start[c] += start[c - 1];
   }
   const std::size_t size = start.back();
+  voxels.Reserve(size);
   voxels.Keys.resize(size);
   voxels.Labels.resize(size);
   voxels.TriangleIds.resize(size);

@@ -20,10 +20,10 @@ void VoxelSet::Clear()
 
 void VoxelSet::Reserve(std::size_t n)
 {
-  this->Keys.reserve(n);
-  this->Labels.reserve(n);
-  this->TriangleIds.reserve(n);
-  this->Axes.reserve(n);
+  ReserveOnHugePages(this->Keys, n);
+  ReserveOnHugePages(this->Labels, n);
+  ReserveOnHugePages(this->TriangleIds, n);
+  ReserveOnHugePages(this->Axes, n);
 }
 
 void VoxelSet::PushBack(
@@ -126,7 +126,7 @@ void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
   const std::int64_t cells = this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2];
   // One spare word, so that Window3 may read past the last cell.
   const std::size_t words = std::size_t((cells + 63) / 64) + 1;
-  this->Positions.resize(n);
+  ResizeOnHugePages(this->Positions, n);
   vtkSMPTools::For(0, vtkIdType(n), [&](vtkIdType first, vtkIdType last) {
     for (std::size_t i = std::size_t(first); i < std::size_t(last); ++i)
     {
