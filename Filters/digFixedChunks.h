@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <vector>
 
 namespace dig
 {
@@ -38,6 +39,29 @@ void ForEachFixedChunk(std::size_t count, std::size_t size, const Body& body)
       body(c, c * size, std::min(count, (c + 1) * size));
     }
   });
+}
+
+/// Where each chunk's selected elements start in a compaction: entry c is the number of i in
+/// the chunks before c with `selected(i)`, the last entry the total. Counted in parallel per
+/// chunk, so the compacted order is the index order on any number of threads.
+template <typename Selected>
+std::vector<std::size_t> FixedChunkOffsets(
+  std::size_t count, std::size_t size, const Selected& selected)
+{
+  std::vector<std::size_t> start(FixedChunkCount(count, size) + 1, 0);
+  ForEachFixedChunk(count, size, [&](std::size_t c, std::size_t first, std::size_t last) {
+    std::size_t selectedCount = 0;
+    for (std::size_t i = first; i < last; ++i)
+    {
+      selectedCount += selected(i) ? 1 : 0;
+    }
+    start[c + 1] = selectedCount;
+  });
+  for (std::size_t c = 1; c < start.size(); ++c)
+  {
+    start[c] += start[c - 1];
+  }
+  return start;
 }
 
 } // namespace dig

@@ -90,24 +90,13 @@ MeshBuffer<std::uint32_t> WeldPoints(const TriangleSoup& soup, std::uint32_t& co
     }
   });
 
-  // Claiming points numbered in index order: a count per chunk, then ids from the prefix.
-  std::vector<std::uint32_t> chunkStart(FixedChunkCount(n, PointChunk) + 1, 0);
-  ForEachFixedChunk(n, PointChunk, [&](std::size_t chunk, std::size_t first, std::size_t last) {
-    std::uint32_t claiming = 0;
-    for (std::size_t i = first; i < last; ++i)
-    {
-      claiming += claimer[i] == i ? 1 : 0;
-    }
-    chunkStart[chunk + 1] = claiming;
-  });
-  for (std::size_t c = 1; c < chunkStart.size(); ++c)
-  {
-    chunkStart[c] += chunkStart[c - 1];
-  }
-  count = chunkStart.back();
+  // Claiming points numbered in index order.
+  const std::vector<std::size_t> chunkStart =
+    FixedChunkOffsets(n, PointChunk, [&](std::size_t i) { return claimer[i] == i; });
+  count = std::uint32_t(chunkStart.back());
   MeshBuffer<std::uint32_t> welded(n);
   ForEachFixedChunk(n, PointChunk, [&](std::size_t chunk, std::size_t first, std::size_t last) {
-    std::uint32_t id = chunkStart[chunk];
+    std::uint32_t id = std::uint32_t(chunkStart[chunk]);
     for (std::size_t i = first; i < last; ++i)
     {
       if (claimer[i] == i)

@@ -424,19 +424,8 @@ void ReadSortedListVoxels(const std::vector<VoxelKey>& keys, const VoxelArrayPoi
   };
   // Fixed chunks, so that the output positions do not depend on the thread count.
   const std::size_t chunk = std::size_t(1) << 16;
-  std::vector<std::size_t> start(FixedChunkCount(std::size_t(n), chunk) + 1, 0);
-  ForEachFixedChunk(std::size_t(n), chunk, [&](std::size_t c, std::size_t first, std::size_t last) {
-    std::size_t count = 0;
-    for (std::size_t at = first; at < last; ++at)
-    {
-      count += kept(std::int64_t(at)) ? 1 : 0;
-    }
-    start[c + 1] = count;
-  });
-  for (std::size_t c = 1; c < start.size(); ++c)
-  {
-    start[c] += start[c - 1];
-  }
+  const std::vector<std::size_t> start = FixedChunkOffsets(
+    std::size_t(n), chunk, [&](std::size_t at) { return kept(std::int64_t(at)); });
   const std::size_t size = start.back();
   voxels.Reserve(size);
   voxels.Keys.resize(size);

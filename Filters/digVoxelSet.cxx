@@ -75,7 +75,6 @@ VoxelSet VoxelSet::NaiveVoxels() const
   return result;
 }
 
-DIG_POPCOUNT_CLONES
 void VoxelIndex::Build(const std::vector<VoxelKey>& keys, int margin)
 {
   margin = std::max(margin, 1);
