@@ -200,6 +200,7 @@ void SortBucketsIntoVoxels(VoxelEntry* entries, const std::vector<std::size_t>& 
     firstOutput[b + 1] += firstOutput[b];
   }
   const std::size_t size = firstOutput[buckets];
+  output.Reserve(size); // huge pages
   output.Keys.resize(size);
   output.Labels.resize(size);
   output.TriangleIds.resize(size);

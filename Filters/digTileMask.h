@@ -12,6 +12,8 @@
 #ifndef digTileMask_h
 #define digTileMask_h
 
+#include "digMemory.h"
+
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -45,12 +47,30 @@ public:
     }
   }
 
+  /// Room for `tiles` tiles without growing: the per-tile vectors on huge pages (growing them
+  /// tile by tile copies them into fresh memory again and again).
+  void Reserve(std::size_t tiles)
+  {
+    ReserveOnHugePages(this->Keys, tiles);
+    ReserveOnHugePages(this->Coordinates, tiles);
+    ReserveOnHugePages(this->Bits, tiles);
+    std::size_t capacity = this->Slots.empty() ? 1024 : this->Slots.size();
+    while (capacity < 2 * (tiles + 1))
+    {
+      capacity *= 2;
+    }
+    if (capacity > this->Slots.size())
+    {
+      this->Rehash(capacity);
+    }
+  }
+
   /// Index of the tile t, created empty when absent.
   std::int32_t Insert(const std::array<std::int32_t, 3>& t)
   {
     if (2 * (this->Keys.size() + 1) > this->Slots.size())
     {
-      this->Grow();
+      this->Rehash(this->Slots.empty() ? 1024 : 2 * this->Slots.size());
     }
     const std::uint64_t key = PackTile(t);
     for (std::size_t s = Hash(key) & this->SlotMask;; s = (s + 1) & this->SlotMask)
@@ -115,7 +135,7 @@ public:
   /// until this is called again): Neighbor(tile, d) for d in {-1, 0, 1}^3.
   void CacheNeighbors()
   {
-    this->Neighbors.resize(this->Keys.size());
+    ResizeOnHugePages(this->Neighbors, this->Keys.size());
     for (std::size_t tile = 0; tile < this->Keys.size(); ++tile)
     {
       const auto& c = this->Coordinates[tile];
@@ -209,9 +229,8 @@ private:
     key ^= key >> 29;
     return std::size_t(key);
   }
-  void Grow()
+  void Rehash(std::size_t capacity)
   {
-    const std::size_t capacity = this->Slots.empty() ? 1024 : 2 * this->Slots.size();
     this->Slots.assign(capacity, Absent);
     this->SlotMask = capacity - 1;
     for (std::size_t index = 0; index < this->Keys.size(); ++index)

@@ -560,25 +560,40 @@ private:
   }
 
   /// The surface voxels into the mask, with a bit mask per class and the classes present
-  /// per tile.
+  /// per tile. The tiles come first, so that the per-tile vectors are sized once.
   void LoadSurface()
   {
+    // A surface fills a tile it crosses with some 64 voxels; fewer tiles than a fourth of the
+    // voxels is what a reservation can cover without growing in practice.
+    this->Occupied.Reserve(this->Surface.Size() / 4 + 1);
+    for (const VoxelKey key : this->Surface.Keys)
+    {
+      const auto c = UnpackVoxel(key);
+      this->Occupied.Set(c[0], c[1], c[2]);
+    }
+    ResizeOnHugePages(this->TileClasses, this->Occupied.NumberOfTiles());
+    ResizeOnHugePages(this->ClassBits, this->Occupied.NumberOfTiles());
+    std::array<std::int32_t, 3> lastTile{ { 0, 0, 0 } };
+    std::int32_t tile = TileMask::Absent;
     for (std::size_t i = 0; i < this->Surface.Size(); ++i)
     {
-      const auto c = UnpackVoxel(this->Surface.Keys[i]);
-      this->Occupied.Set(c[0], c[1], c[2]);
-      const std::int32_t tile = this->Occupied.Find(TileMask::TileOf(c[0], c[1], c[2]));
-      this->TileClasses.resize(this->Occupied.NumberOfTiles(), 0);
-      this->ClassBits.resize(this->Occupied.NumberOfTiles());
       const std::int32_t t = this->Surface.TriangleIds[i];
-      if (t >= 0 && std::size_t(t) < this->Classes.size() &&
-        this->Classes[std::size_t(t)] != NoClass)
+      if (t < 0 || std::size_t(t) >= this->Classes.size() ||
+        this->Classes[std::size_t(t)] == NoClass)
       {
-        const std::uint8_t k = this->Classes[std::size_t(t)];
-        this->TileClasses[std::size_t(tile)] |= std::uint8_t(1u << k);
-        this->ClassBits[std::size_t(tile)][k][std::size_t(c[2] & 7)] |= std::uint64_t(1)
-          << ((c[0] & 7) + 8 * (c[1] & 7));
+        continue;
       }
+      const auto c = UnpackVoxel(this->Surface.Keys[i]);
+      const auto tileCoordinates = TileMask::TileOf(c[0], c[1], c[2]);
+      if (tile == TileMask::Absent || tileCoordinates != lastTile)
+      {
+        tile = this->Occupied.Find(tileCoordinates); // a run of keys shares a tile's row
+        lastTile = tileCoordinates;
+      }
+      const std::uint8_t k = this->Classes[std::size_t(t)];
+      this->TileClasses[std::size_t(tile)] |= std::uint8_t(1u << k);
+      this->ClassBits[std::size_t(tile)][k][std::size_t(c[2] & 7)] |= std::uint64_t(1)
+        << ((c[0] & 7) + 8 * (c[1] & 7));
     }
   }
 
@@ -619,8 +634,9 @@ private:
       nearTiles.push_back(this->Occupied.Insert(t));
     }
     this->Occupied.CacheNeighbors();
-    this->ClassBits.resize(this->Occupied.NumberOfTiles());
+    // The tiles created just now hold no surface voxel: no class bits (ClassBits not grown).
     this->TileClasses.resize(this->Occupied.NumberOfTiles(), 0);
+    const std::size_t surfaceTiles = this->ClassBits.size();
 
     // Seam points: two classes within SeamReach. Then the zone: within ZoneMargin of one.
     std::vector<TileMask::Layers> seam(this->Occupied.NumberOfTiles(), TileMask::Layers{});
@@ -642,8 +658,12 @@ private:
           {
             continue;
           }
-          const TileMask::Layers reach = DilateAround(this->Occupied, tile, SeamReach,
-            [this, c](std::int32_t n) { return &this->ClassBits[std::size_t(n)][std::size_t(c)]; });
+          const TileMask::Layers reach =
+            DilateAround(this->Occupied, tile, SeamReach, [this, c, surfaceTiles](std::int32_t n) {
+              return std::size_t(n) < surfaceTiles
+                ? &this->ClassBits[std::size_t(n)][std::size_t(c)]
+                : nullptr;
+            });
           for (int z = 0; z < 8; ++z)
           {
             twice[std::size_t(z)] |= once[std::size_t(z)] & reach[std::size_t(z)];
