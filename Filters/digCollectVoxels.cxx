@@ -123,9 +123,13 @@ EntryBuffer DistributeIntoBuckets(std::vector<VoxelSink*>& sinks, const Bucketin
   std::size_t total, std::vector<std::size_t>& bucketStart)
 {
   const std::size_t buckets = bucketing.Buckets;
-  // Per sink and bucket: how many entries, then where they go.
-  std::vector<std::vector<std::size_t>> start(
-    sinks.size(), std::vector<std::size_t>(buckets + 1, 0));
+  // Per sink and bucket: how many entries, then where they go. The bucket-sized vectors (a row
+  // each: megabytes) on huge pages, as they are fresh memory on every call.
+  std::vector<std::vector<std::size_t>> start(sinks.size());
+  for (auto& sinkStart : start)
+  {
+    ResizeOnHugePages(sinkStart, buckets + 1);
+  }
   vtkSMPTools::For(0, vtkIdType(sinks.size()), 1, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType s = first; s < last; ++s)
     {
@@ -135,7 +139,8 @@ EntryBuffer DistributeIntoBuckets(std::vector<VoxelSink*>& sinks, const Bucketin
       }
     }
   });
-  bucketStart.assign(buckets + 1, 0);
+  bucketStart.clear();
+  ResizeOnHugePages(bucketStart, buckets + 1);
   std::size_t running = 0;
   for (std::size_t b = 0; b < buckets; ++b)
   {
@@ -173,7 +178,8 @@ void SortBucketsIntoVoxels(VoxelEntry* entries, const std::vector<std::size_t>& 
 {
   const std::size_t buckets = bucketing.Buckets;
   const vtkIdType grain = vtkIdType(std::max<std::size_t>(16, buckets / 1024));
-  std::vector<std::size_t> firstOutput(buckets + 1, 0);
+  std::vector<std::size_t> firstOutput;
+  ResizeOnHugePages(firstOutput, buckets + 1);
   vtkSMPTools::For(0, vtkIdType(buckets), grain, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType b = first; b < last; ++b)
     {
