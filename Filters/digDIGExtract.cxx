@@ -200,7 +200,7 @@ struct DIGMembers
     {
       this->Start[d] += this->Start[d - 1];
     }
-    this->Voxels.resize(this->Start.back());
+    ResizeOnHugePages(this->Voxels, this->Start.back());
     std::vector<std::size_t> fill(this->Start.begin(), this->Start.end() - 1);
     for (std::size_t v = 0; v < graph.NodeOfVoxel.size(); ++v)
     {
@@ -479,15 +479,14 @@ void DIGExtractor::ApplyPaperHandleRule(Context& context) const
   const std::size_t n = context.Voxels.Size();
   const int K = int(context.Levels.size());
   const int tau = std::max(1, this->Tau);
-  std::vector<int> digOf(n, -1);
+  std::vector<int> digOf;
+  ResizeOnHugePages(digOf, n);
   vtkSMPTools::For(0, vtkIdType(n), [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType v = first; v < last; ++v)
     {
-      if (context.Layer[std::size_t(v)] % 2 == 1)
-      {
-        digOf[std::size_t(v)] =
-          result.DIGOfNode[std::size_t(result.Graph.NodeOfVoxel[std::size_t(v)])];
-      }
+      digOf[std::size_t(v)] = context.Layer[std::size_t(v)] % 2 == 1
+        ? result.DIGOfNode[std::size_t(result.Graph.NodeOfVoxel[std::size_t(v)])]
+        : -1;
     }
   });
   const DistanceBuckets buckets(context.Distances, context.LargestDistance);

@@ -189,7 +189,9 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
   auto flag = [&visited](
                 std::int64_t v) { visited[std::size_t(v >> 6)] ^= std::uint64_t(1) << (v & 63); };
   BlockPositions block;
-  std::vector<std::int64_t> queue{ e.UpperVoxel };
+  std::vector<std::int64_t> queue;
+  ReserveOnHugePages(queue, keys.size()); // the corridor may be most of the voxels
+  queue.push_back(e.UpperVoxel);
   flag(e.UpperVoxel);
   bool found = e.UpperVoxel == e.LowerVoxel;
   for (std::size_t head = 0; head < queue.size() && !found; ++head)
