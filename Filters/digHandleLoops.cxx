@@ -172,7 +172,7 @@ private:
 DIG_POPCOUNT_CLONES
 std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
   const LevelGraph& graph, const SpanningForest& forest, int closing,
-  std::vector<std::uint64_t>& visited, std::vector<std::int32_t>& previous)
+  std::vector<std::uint64_t>& visited)
 {
   const LevelGraphEdge& e = graph.Edges[std::size_t(closing)];
   const Corridor corridor(graph, forest, closing);
@@ -180,25 +180,32 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
   {
     return {};
   }
-  // Breadth first from the upper voxel to the lower one, meeting neighbors in NeighborOffsets
-  // order. `visited` (one bit per list position, a spare word) is cleared on the visited voxels
-  // before returning; `previous` is read only where visited. Every visited voxel's node is on
-  // the path, as the first one's is.
+  // Breadth first from the upper voxel to the lower one, meeting neighbors in NeighborOrder.
+  // `visited` (one bit per list position, a spare word) is cleared on the visited voxels before
+  // returning. Every visited voxel's node is on the path, as the first one's is. A queue entry
+  // carries what its expansion reads (linear position, node) and its parent's entry, so that
+  // the search reads no per-voxel array but the index, the flags and the neighbors' nodes.
+  struct Step
+  {
+    std::int64_t Linear;
+    std::int64_t Voxel;
+    std::int32_t Node;
+    std::int32_t Parent; ///< queue entry of the voxel it was reached from
+  };
   const NeighborCells neighbors(index);
-  const std::vector<std::int64_t>& linear = index.GetLinearPositions();
   auto flag = [&visited](
                 std::int64_t v) { visited[std::size_t(v >> 6)] ^= std::uint64_t(1) << (v & 63); };
   BlockPositions block;
-  std::vector<std::int64_t> queue;
+  std::vector<Step> queue;
   ReserveOnHugePages(queue, keys.size()); // the corridor may be most of the voxels
-  queue.push_back(e.UpperVoxel);
+  queue.push_back({ index.GetLinearPositions()[std::size_t(e.UpperVoxel)], e.UpperVoxel,
+    graph.NodeOfVoxel[std::size_t(e.UpperVoxel)], -1 });
   flag(e.UpperVoxel);
-  bool found = e.UpperVoxel == e.LowerVoxel;
-  for (std::size_t head = 0; head < queue.size() && !found; ++head)
+  std::size_t found = e.UpperVoxel == e.LowerVoxel ? 0 : queue.max_size();
+  for (std::size_t head = 0; head < queue.size() && found == queue.max_size(); ++head)
   {
-    const std::int64_t x = queue[head];
-    const int nodeX = graph.NodeOfVoxel[std::size_t(x)];
-    neighbors.ReadUnflagged(linear[std::size_t(x)], visited.data(), block);
+    const Step x = queue[head];
+    neighbors.ReadUnflagged(x.Linear, visited.data(), block);
     for (std::uint8_t cell : NeighborCells::NeighborOrder)
     {
       const std::int64_t w = block[cell];
@@ -207,36 +214,31 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
         continue;
       }
       const int nodeW = graph.NodeOfVoxel[std::size_t(w)];
-      if (nodeW != nodeX && !corridor.MayCross(index, keys, x, w, nodeX, nodeW))
+      if (nodeW != x.Node && !corridor.MayCross(index, keys, x.Voxel, w, x.Node, nodeW))
       {
         continue;
       }
       flag(w);
-      previous[std::size_t(w)] = std::int32_t(x);
-      queue.push_back(w);
+      queue.push_back({ neighbors.CellLinear(x.Linear, cell), w, nodeW, std::int32_t(head) });
       if (w == e.LowerVoxel)
       {
-        found = true;
+        found = queue.size() - 1;
         break;
       }
     }
   }
   std::vector<std::int64_t> loop;
-  if (found)
+  if (found != queue.max_size())
   {
-    for (std::int64_t v = e.LowerVoxel;; v = previous[std::size_t(v)])
+    for (std::int64_t at = std::int64_t(found); at >= 0; at = queue[std::size_t(at)].Parent)
     {
-      loop.push_back(v);
-      if (v == e.UpperVoxel)
-      {
-        break;
-      }
+      loop.push_back(queue[std::size_t(at)].Voxel);
     }
     std::reverse(loop.begin(), loop.end());
   }
-  for (std::int64_t v : queue)
+  for (const Step& step : queue)
   {
-    flag(v);
+    flag(step.Voxel);
   }
   return loop;
 }
@@ -245,7 +247,6 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
 struct SearchScratch
 {
   std::vector<std::uint64_t> Visited;
-  std::vector<std::int32_t> Previous;
 };
 
 /// The level graph with every distance its own layer.
@@ -378,7 +379,7 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
   const long long components = graph.Exact && graph.NodeOfVoxel.size() == n
     ? graph.Components
     : CountComponentsLeft(index, keys, removed);
-  // Per thread: DrawCycle's visited flags (clear between calls) and breadth-first parents.
+  // Per thread: DrawCycle's visited flags (clear between calls).
   vtkSMPThreadLocal<SearchScratch> scratch;
   const long long threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   // Tries the cycles of `source` in edge order until there are `genus` loops. They are drawn in
@@ -406,11 +407,10 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
       vtkSMPTools::For(vtkIdType(first), vtkIdType(last), 1, [&](vtkIdType begin, vtkIdType end) {
         SearchScratch& search = scratch.Local();
         search.Visited.resize(n / 64 + 2, 0);
-        ResizeOnHugePages(search.Previous, n);
         for (vtkIdType c = begin; c < end; ++c)
         {
-          cycles[std::size_t(c) - first] = DrawCycle(
-            index, keys, source, forest, closing[std::size_t(c)], search.Visited, search.Previous);
+          cycles[std::size_t(c) - first] =
+            DrawCycle(index, keys, source, forest, closing[std::size_t(c)], search.Visited);
         }
       });
       for (std::vector<std::int64_t>& loop : cycles)

@@ -64,6 +64,12 @@ public:
     }
   }
 
+  /// The linear position of cell `cell` of the block around the voxel at `linear`.
+  std::int64_t CellLinear(std::int64_t linear, std::size_t cell) const
+  {
+    return linear + this->RowStart[cell / 3] + std::int64_t(cell % 3);
+  }
+
   /// As Read (all rows), with the cells whose list position p is flagged in `flags` (bit p % 64
   /// of word p / 64, with a spare word after the last one in use) read as absent.
   void ReadUnflagged(std::int64_t linear, const std::uint64_t* flags, BlockPositions& cells) const
