@@ -9,6 +9,7 @@
 #include "digNaiveVoxelize.h"
 #include "digTestMeshes.h"
 #include "digTestTopology.h"
+#include "digTileMask.h"
 #include "digTriangleSoup.h"
 #include "digVoxelSet.h"
 #include "digVoxelTopology.h"
@@ -17,9 +18,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -274,4 +278,96 @@ TEST(TopologyRepair, CADLikeBlockShapes)
   }
   const FamilyTally tally = CheckFamily("block shapes", cases);
   EXPECT_GE(tally.Resolved, 80);
+}
+
+TEST(TileMask, AgreesWithASetOfVoxelsWhateverItReserves)
+{
+  // The repair's sparse mask against a std::set: sheets of voxels (what a surface gives) and
+  // scattered ones over a wide range, negative coordinates included, with no reservation, one
+  // too small, one generous, and one made after half the voxels are in (the table rehashed).
+  std::mt19937 random(17);
+  using Voxel = std::array<std::int32_t, 3>;
+  for (int trial = 0; trial < 24; ++trial)
+  {
+    std::set<Voxel> oracle;
+    const int sheets = 1 + int(random() % 3);
+    for (int s = 0; s < sheets; ++s)
+    {
+      // A tilted plane patch: z = a x + b y + c, one voxel thick.
+      const double a = std::uniform_real_distribution<double>(-1, 1)(random);
+      const double b = std::uniform_real_distribution<double>(-1, 1)(random);
+      const int c = int(random() % 200) - 100, x0 = int(random() % 400) - 200,
+                y0 = int(random() % 400) - 200, size = 10 + int(random() % 60);
+      for (int x = x0; x < x0 + size; ++x)
+      {
+        for (int y = y0; y < y0 + size; ++y)
+        {
+          oracle.insert({ { x, y, int(std::floor(a * x + b * y)) + c } });
+        }
+      }
+    }
+    for (int k = 0; k < 300; ++k)
+    {
+      oracle.insert({ { int(random() % 4000) - 2000, int(random() % 4000) - 2000,
+        int(random() % 4000) - 2000 } });
+    }
+    const std::vector<Voxel> voxels(oracle.begin(), oracle.end());
+    const int mode = trial % 4;
+    dig::TileMask mask;
+    if (mode == 1)
+    {
+      mask.Reserve(3);
+    }
+    else if (mode == 2)
+    {
+      mask.Reserve(voxels.size());
+    }
+    for (std::size_t i = 0; i < voxels.size(); ++i)
+    {
+      if (mode == 3 && i == voxels.size() / 2)
+      {
+        mask.Reserve(voxels.size() / 4);
+      }
+      mask.Set(voxels[i][0], voxels[i][1], voxels[i][2]);
+    }
+    std::set<Voxel> tiles;
+    for (const Voxel& v : voxels)
+    {
+      tiles.insert(dig::TileMask::TileOf(v[0], v[1], v[2]));
+    }
+    ASSERT_EQ(mask.NumberOfTiles(), tiles.size()) << "trial " << trial;
+    for (const Voxel& t : tiles)
+    {
+      const std::int32_t index = mask.Find(t);
+      ASSERT_NE(index, dig::TileMask::Absent) << "trial " << trial;
+      EXPECT_EQ(mask.TileCoordinates(index), t);
+    }
+    mask.CacheNeighbors();
+    for (int probe = 0; probe < 2000; ++probe)
+    {
+      // Around a member (its neighborhood against the set) and anywhere.
+      const Voxel& near = voxels[random() % voxels.size()];
+      const Voxel p = probe % 2 == 0
+        ? near
+        : Voxel{ { int(random() % 4200) - 2100, int(random() % 4200) - 2100,
+            int(random() % 4200) - 2100 } };
+      EXPECT_EQ(mask.Contains(p[0], p[1], p[2]), oracle.count(p) == 1);
+      if (probe % 2 == 0)
+      {
+        std::uint32_t expected = 0;
+        for (int k = 0; k < 27; ++k)
+        {
+          const Voxel q{ { p[0] + k % 3 - 1, p[1] + (k / 3) % 3 - 1, p[2] + k / 9 - 1 } };
+          expected |= oracle.count(q) ? (1u << k) : 0u;
+        }
+        const std::int32_t tile = mask.Find(dig::TileMask::TileOf(p[0], p[1], p[2]));
+        EXPECT_EQ(mask.Neighborhood(tile, p[0], p[1], p[2]), expected) << "trial " << trial;
+      }
+    }
+    for (std::size_t i = 0; i < voxels.size(); i += 3)
+    {
+      mask.Clear(voxels[i][0], voxels[i][1], voxels[i][2]);
+      EXPECT_FALSE(mask.Contains(voxels[i][0], voxels[i][1], voxels[i][2]));
+    }
+  }
 }
