@@ -563,9 +563,10 @@ private:
   /// per tile. The tiles come first, so that the per-tile vectors are sized once.
   void LoadSurface()
   {
-    // A surface fills a tile it crosses with some 64 voxels; fewer tiles than a fourth of the
-    // voxels is what a reservation can cover without growing in practice.
-    this->Occupied.Reserve(this->Surface.Size() / 4 + 1);
+    // A surface puts some 40 voxels in a tile it crosses (41 for Data/torus.stl at 256 and
+    // 1024): room for a sixteenth of the voxels as tiles rarely grows, and keeps the hash table
+    // (written in full when sized) near the size it needs.
+    this->Occupied.Reserve(this->Surface.Size() / 16 + 1);
     for (const VoxelKey key : this->Surface.Keys)
     {
       const auto c = UnpackVoxel(key);
