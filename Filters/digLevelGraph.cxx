@@ -228,26 +228,7 @@ const BlockTables& Tables()
 /// A huge-page buffer whose resize leaves the values unwritten: the passes write every one, so
 /// that each page is first touched by the thread that fills it (Design.md section 9).
 template <typename T>
-struct UnwrittenAllocator : BufferAllocator<T>
-{
-  template <typename U>
-  struct rebind
-  {
-    using other = UnwrittenAllocator<U>;
-  };
-  template <typename U>
-  void construct(U* p) noexcept
-  {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <typename U, typename... Args>
-  void construct(U* p, Args&&... args)
-  {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-template <typename T>
-using Buffer = std::vector<T, UnwrittenAllocator<T>>;
+using Buffer = std::vector<T, UninitializedBufferAllocator<T>>;
 
 /// The block of a voxel read row by row from the index: which cells are present and where each
 /// present cell is in the list (a row's present cells have consecutive positions).
@@ -493,9 +474,9 @@ void LevelGraphPasses::SplitIntoSlabs()
 
 void LevelGraphPasses::ScanBlocks()
 {
-  ResizeOnHugePages(this->Other, this->Count);
-  ResizeOnHugePages(this->Corners, this->Count);
-  ResizeOnHugePages(this->EulerShare, this->Count);
+  this->Other.resize(this->Count);
+  this->Corners.resize(this->Count);
+  this->EulerShare.resize(this->Count);
   ForEachSlab(this->Slabs, [this](Slab& slab) { this->ScanSlab(slab); });
   for (const Slab& slab : this->Slabs)
   {
@@ -541,7 +522,7 @@ void LevelGraphPasses::NumberNodes()
 {
   LevelGraph& graph = this->Graph;
   ResizeOnHugePages(graph.NodeOfVoxel, this->Count);
-  ResizeOnHugePages(this->FirstVertex, this->Count + 1);
+  this->FirstVertex.resize(this->Count + 1);
   std::vector<std::size_t> planePoints(this->PlaneStart.size(), 0); // per plane of points
   std::uint32_t vertices = 0;
   std::size_t plane = 0;
@@ -595,7 +576,7 @@ void LevelGraphPasses::NumberNodes()
 void LevelGraphPasses::RecordContacts()
 {
   const std::size_t vertices = this->FirstVertex[this->Count];
-  ResizeOnHugePages(this->VertexCells, vertices); // zeroed by each slab
+  this->VertexCells.resize(vertices); // zeroed by each slab
   this->Contact.Reset(vertices);
   ForEachSlab(this->Slabs, [this](Slab& slab) { this->RecordSlabContacts(slab); });
   for (const Slab& slab : this->Slabs)
@@ -712,7 +693,7 @@ void LevelGraphPasses::JoinContacts()
 {
   LevelGraph& graph = this->Graph;
   const std::size_t count = this->FirstVertex[this->Count];
-  ResizeOnHugePages(this->EdgeOfVertex, count);
+  this->EdgeOfVertex.resize(count);
   for (std::size_t i = 0; i < count; ++i)
   {
     const std::uint32_t root = this->Contact.Find(std::uint32_t(i));
