@@ -27,6 +27,7 @@ public:
   static constexpr int Shift = 3;
   static constexpr int Size = 1 << Shift; // voxels per tile edge
   static constexpr std::int32_t Absent = -1;
+  static constexpr std::size_t InitialSlots = 1024; // hash slots of the first tile
   using Layers = std::array<std::uint64_t, Size>;
 
   /// Index of the tile with tile coordinates t, or Absent.
@@ -54,7 +55,7 @@ public:
     ReserveOnHugePages(this->Keys, tiles);
     ReserveOnHugePages(this->Coordinates, tiles);
     ReserveOnHugePages(this->Bits, tiles);
-    std::size_t capacity = this->Slots.empty() ? 1024 : this->Slots.size();
+    std::size_t capacity = this->Slots.empty() ? InitialSlots : this->Slots.size();
     while (capacity < 2 * (tiles + 1))
     {
       capacity *= 2;
@@ -70,7 +71,7 @@ public:
   {
     if (2 * (this->Keys.size() + 1) > this->Slots.size())
     {
-      this->Rehash(this->Slots.empty() ? 1024 : 2 * this->Slots.size());
+      this->Rehash(this->Slots.empty() ? InitialSlots : 2 * this->Slots.size());
     }
     const std::uint64_t key = PackTile(t);
     for (std::size_t s = Hash(key) & this->SlotMask;; s = (s + 1) & this->SlotMask)
