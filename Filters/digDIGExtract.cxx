@@ -11,7 +11,9 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <tuple>
 
@@ -97,7 +99,8 @@ struct DIGExtractor::Context
   const Neighborhood Hood;
   int LargestDistance = 0;
   std::vector<std::pair<int, int>> Levels;
-  std::vector<int> Layer; ///< per voxel
+  std::vector<int> LayerOfDistance; ///< per distance 0 .. LargestDistance
+  std::vector<int> Layer;           ///< per voxel
 
   std::int64_t Neighbor(std::int64_t v, std::int64_t offset) const
   {
@@ -117,7 +120,8 @@ void DIGExtractor::AssignLayers(Context& context) const
   }
   const int K = int(context.Levels.size());
   // Layer of every distance: 2i + 1 for L_(i+1), even layers for the bands around them.
-  std::vector<int> layerOfDistance(std::size_t(context.LargestDistance) + 1, 0);
+  std::vector<int>& layerOfDistance = context.LayerOfDistance;
+  layerOfDistance.assign(std::size_t(context.LargestDistance) + 1, 0);
   int i = 0;
   for (int d = 0; d <= context.LargestDistance; ++d)
   {
@@ -397,22 +401,9 @@ void SlabInListOrder(const DistanceBuckets& buckets, int low, int high, SlabScra
   }
 }
 
-/// The handle groups of the level at distance `low`, whose slab `slab` unites; `next` is the
-/// next level's distance when the slab holds it, else -1.
-std::vector<HandleGroup> FindHandleGroups(const DistanceBuckets& buckets,
-  const std::vector<int>& digOf, int low, int next, DisjointSets& slab)
+/// The handle groups of one level from its slab components' holdings (sorted, unique).
+std::vector<HandleGroup> GroupHoldings(const std::vector<SlabHolding>& holdings)
 {
-  std::vector<SlabHolding> holdings;
-  for (int d : { low, next })
-  {
-    for (std::size_t b = d < 0 ? 0 : buckets.Begin(d); d >= 0 && b < buckets.End(d); ++b)
-    {
-      const std::uint32_t v = buckets.Voxels[b];
-      holdings.push_back({ slab.Find(v), d == low ? 0u : 1u, digOf[v] });
-    }
-  }
-  std::sort(holdings.begin(), holdings.end());
-  holdings.erase(std::unique(holdings.begin(), holdings.end()), holdings.end());
   std::vector<HandleGroup> groups;
   for (std::size_t first = 0, last = 0; first < holdings.size(); first = last)
   {
@@ -440,6 +431,110 @@ std::vector<HandleGroup> FindHandleGroups(const DistanceBuckets& buckets,
   }
   return groups;
 }
+
+/// The handle groups of the level at distance `low`, whose slab `slab` unites; `next` is the
+/// next level's distance when the slab holds it, else -1.
+std::vector<HandleGroup> FindHandleGroups(const DistanceBuckets& buckets,
+  const std::vector<int>& digOf, int low, int next, DisjointSets& slab)
+{
+  std::vector<SlabHolding> holdings;
+  for (int d : { low, next })
+  {
+    for (std::size_t b = d < 0 ? 0 : buckets.Begin(d); d >= 0 && b < buckets.End(d); ++b)
+    {
+      const std::uint32_t v = buckets.Voxels[b];
+      holdings.push_back({ slab.Find(v), d == low ? 0u : 1u, digOf[v] });
+    }
+  }
+  std::sort(holdings.begin(), holdings.end());
+  holdings.erase(std::unique(holdings.begin(), holdings.end()), holdings.end());
+  return GroupHoldings(holdings);
+}
+
+/**
+ * The paper's rule read on an exact level graph instead of the voxels. A slab whose distances
+ * are whole layers is the union of those layers' nodes, and its 26-components are the
+ * components of the subgraph of those nodes: two 26-adjacent voxels of different nodes share a
+ * lattice point, which lies in a contact of the two (an edge; exactness means every contact
+ * point was recorded), and two nodes of one layer never touch. A component's lowest voxel (the
+ * root the voxel union-find gives) is the first voxel of its lowest node (the nodes are numbered
+ * in order of their first voxels), and every node of a level layer is one DIG, so the holdings
+ * are the same as on the voxels.
+ */
+class SlabGraph
+{
+public:
+  SlabGraph(const LevelGraph& graph, int layers)
+    : Graph(graph)
+    , Sets(graph.Nodes.size())
+  {
+    // Nodes by layer, and edges by their lower node's layer, each in index order.
+    auto group = [layers](std::size_t count, auto layerOf, std::vector<std::size_t>& start,
+                   std::vector<int>& items) {
+      start.assign(std::size_t(layers) + 1, 0);
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        ++start[std::size_t(layerOf(i)) + 1];
+      }
+      std::partial_sum(start.begin(), start.end(), start.begin());
+      items.resize(count);
+      std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        items[fill[std::size_t(layerOf(i))]++] = int(i);
+      }
+    };
+    group(
+      graph.Nodes.size(), [&graph](std::size_t i) { return graph.Nodes[i].Layer; }, this->NodeStart,
+      this->NodesByLayer);
+    group(
+      graph.Edges.size(),
+      [&graph](std::size_t e) { return graph.Nodes[std::size_t(graph.Edges[e].Lower)].Layer; },
+      this->EdgeStart, this->EdgesByLayer);
+  }
+
+  /// The groups of the level whose layer is `levelLayer` and whose slab is layers levelLayer ..
+  /// highLayer; `nextLayer` is the next level's layer when the slab holds it, else -1.
+  std::vector<HandleGroup> Groups(
+    const std::vector<int>& digOfNode, int levelLayer, int highLayer, int nextLayer)
+  {
+    const std::size_t firstNode = this->NodeStart[std::size_t(levelLayer)];
+    const std::size_t lastNode = this->NodeStart[std::size_t(highLayer) + 1];
+    for (std::size_t k = firstNode; k < lastNode; ++k)
+    {
+      this->Sets.Isolate(std::uint32_t(this->NodesByLayer[k]));
+    }
+    for (std::size_t k = this->EdgeStart[std::size_t(levelLayer)];
+         k < this->EdgeStart[std::size_t(highLayer)]; ++k)
+    {
+      const LevelGraphEdge& e = this->Graph.Edges[std::size_t(this->EdgesByLayer[k])];
+      if (this->Graph.Nodes[std::size_t(e.Upper)].Layer <= highLayer)
+      {
+        this->Sets.Unite(std::uint32_t(e.Lower), std::uint32_t(e.Upper));
+      }
+    }
+    std::vector<SlabHolding> holdings;
+    for (int layer : { levelLayer, nextLayer })
+    {
+      for (std::size_t k = layer < 0 ? 0 : this->NodeStart[std::size_t(layer)];
+           layer >= 0 && k < this->NodeStart[std::size_t(layer) + 1]; ++k)
+      {
+        const int node = this->NodesByLayer[k];
+        const std::uint32_t root = this->Sets.Find(std::uint32_t(node));
+        holdings.push_back({ std::uint32_t(this->Graph.Nodes[std::size_t(root)].FirstVoxel),
+          layer == levelLayer ? 0u : 1u, digOfNode[std::size_t(node)] });
+      }
+    }
+    std::sort(holdings.begin(), holdings.end());
+    return GroupHoldings(holdings);
+  }
+
+private:
+  const LevelGraph& Graph;
+  DisjointSets Sets; ///< of nodes: a set's root is its lowest node
+  std::vector<std::size_t> NodeStart, EdgeStart;
+  std::vector<int> NodesByLayer, EdgesByLayer;
+};
 } // namespace
 
 DIG_POPCOUNT_CLONES
@@ -473,44 +568,77 @@ void DIGExtractor::UniteSlab(const Context& context, const std::uint32_t* first,
 void DIGExtractor::ApplyPaperHandleRule(Context& context) const
 {
   // Pairs of DIGs of level L joined within L .. L + 2 tau, counted at the farthest level where
-  // the pair is still two DIGs. The levels' slabs are independent: one union-find per thread,
-  // each level's groups in its own slot, numbered afterwards in level order.
+  // the pair is still two DIGs. Each level's groups go to its own slot, numbered afterwards in
+  // level order. On an exact level graph, a slab of whole layers is read on the graph (a few
+  // nodes per level); the others on the voxels, the slabs in parallel, one union-find per
+  // thread.
   DIGExtractResult& result = context.Result;
   const std::size_t n = context.Voxels.Size();
   const int K = int(context.Levels.size());
   const int tau = std::max(1, this->Tau);
-  std::vector<int> digOf;
-  ResizeOnHugePages(digOf, n);
-  vtkSMPTools::For(0, vtkIdType(n), [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType v = first; v < last; ++v)
-    {
-      digOf[std::size_t(v)] = context.Layer[std::size_t(v)] % 2 == 1
-        ? result.DIGOfNode[std::size_t(result.Graph.NodeOfVoxel[std::size_t(v)])]
-        : -1;
-    }
-  });
-  const DistanceBuckets buckets(context.Distances, context.LargestDistance);
+  auto highOf = [&](int i) {
+    return std::min(context.LargestDistance, context.Levels[std::size_t(i)].second + 2 * tau);
+  };
+  auto nextOf = [&](int i) {
+    const int next = i + 1 < K ? context.Levels[std::size_t(i + 1)].second : -1;
+    return next <= highOf(i) ? next : -1;
+  };
   std::vector<std::vector<HandleGroup>> groups(static_cast<std::size_t>(K));
-  vtkSMPThreadLocal<SlabScratch> scratches;
-  vtkSMPTools::For(0, K, 1, [&](vtkIdType begin, vtkIdType end) {
-    SlabScratch& scratch = scratches.Local();
-    DisjointSets& slab = scratch.Sets;
-    if (slab.Size() != n)
+  std::vector<int> onVoxels;
+  const std::vector<int>& layerOf = context.LayerOfDistance;
+  std::unique_ptr<SlabGraph> slabGraph;
+  if (result.Graph.Exact && !this->PaperRuleOnVoxels)
+  {
+    slabGraph = std::make_unique<SlabGraph>(result.Graph, 2 * K + 1);
+  }
+  for (int i = 0; i < K; ++i)
+  {
+    const int high = highOf(i);
+    const bool wholeLayers = high == context.LargestDistance ||
+      layerOf[std::size_t(high) + 1] != layerOf[std::size_t(high)];
+    if (slabGraph && wholeLayers)
     {
-      slab.Reset(n);
+      const int next = nextOf(i);
+      groups[std::size_t(i)] = slabGraph->Groups(
+        result.DIGOfNode, 2 * i + 1, layerOf[std::size_t(high)], next < 0 ? -1 : 2 * i + 3);
     }
-    for (vtkIdType i = begin; i < end; ++i)
+    else
     {
-      const int low = context.Levels[std::size_t(i)].second;
-      const int high = std::min(context.LargestDistance, low + 2 * tau);
-      const int next = i + 1 < K ? context.Levels[std::size_t(i + 1)].second : -1;
-      SlabInListOrder(buckets, low, high, scratch);
-      UniteSlab(context, scratch.Voxels.data(), scratch.Voxels.data() + scratch.Voxels.size(), low,
-        high, slab);
-      groups[std::size_t(i)] =
-        FindHandleGroups(buckets, digOf, low, next <= high ? next : -1, slab);
+      onVoxels.push_back(i);
     }
-  });
+  }
+  if (!onVoxels.empty())
+  {
+    std::vector<int> digOf;
+    ResizeOnHugePages(digOf, n);
+    vtkSMPTools::For(0, vtkIdType(n), [&](vtkIdType first, vtkIdType last) {
+      for (vtkIdType v = first; v < last; ++v)
+      {
+        digOf[std::size_t(v)] = context.Layer[std::size_t(v)] % 2 == 1
+          ? result.DIGOfNode[std::size_t(result.Graph.NodeOfVoxel[std::size_t(v)])]
+          : -1;
+      }
+    });
+    const DistanceBuckets buckets(context.Distances, context.LargestDistance);
+    vtkSMPThreadLocal<SlabScratch> scratches;
+    vtkSMPTools::For(0, vtkIdType(onVoxels.size()), 1, [&](vtkIdType begin, vtkIdType end) {
+      SlabScratch& scratch = scratches.Local();
+      DisjointSets& slab = scratch.Sets;
+      if (slab.Size() != n)
+      {
+        slab.Reset(n);
+      }
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        const int i = onVoxels[std::size_t(k)];
+        const int low = context.Levels[std::size_t(i)].second;
+        SlabInListOrder(buckets, low, highOf(i), scratch);
+        UniteSlab(context, scratch.Voxels.data(), scratch.Voxels.data() + scratch.Voxels.size(),
+          low, highOf(i), slab);
+        groups[std::size_t(i)] = FindHandleGroups(buckets, digOf, low, nextOf(i), slab);
+      }
+    });
+  }
   for (int i = 0; i < K; ++i)
   {
     for (const HandleGroup& group : groups[std::size_t(i)])

@@ -41,10 +41,12 @@
  *    paired (equidistant from s); DIGs of level L whose voxels are connected within the voxels
  *    of geodesic distance L to L + 2 tau form a handle group, counted (number of DIGs - 1 minus
  *    what the next level still holds apart) at the farthest level where they are still apart.
- *    Each counted group gets a HandlePair id (in level order; the levels' slabs are united in
- *    parallel); PaperHandles sums them. It is a heuristic: it reads one handle where two
- *    handles' ends share a slab, and none where a handle is shorter than 2 tau; the level graph
- *    reading (Genus) does not depend on either.
+ *    Each counted group gets a HandlePair id (in level order); PaperHandles sums them. When the
+ *    level graph is exact and a slab's distances are whole layers (every Tau level, unless
+ *    LastLevel stops them before the largest distance), the slab's components are those of its
+ *    layers' nodes in the graph, read there; other slabs are united on the voxels, in parallel. It
+ * is a heuristic: it reads one handle where two handles' ends share a slab, and none where a handle
+ * is shorter than 2 tau; the level graph reading (Genus) does not depend on either.
  *
  * 6. Handle loops (digHandleLoops.h): one closed 26-path per unit of genus, from the level
  *    graph's cycles (and, where a handle hides inside a node, from further seeds' graphs).
@@ -170,6 +172,9 @@ public:
   std::vector<int> ExplicitDistances; ///< used instead of the Tau levels when not empty
   int EventPersistence = -1;          ///< distance units; negative: 2 * Tau
   bool ComputeHandleLoops = true;
+  /// Reads the paper's handle rule on the voxels of every slab, even where the exact level
+  /// graph gives it (the reference the tests compare the graph reading with).
+  bool PaperRuleOnVoxels = false;
 
   /// `voxels` are the reached voxels (sorted keys) with their distances (>= 0). Returns false
   /// when aborted.

@@ -76,7 +76,7 @@ struct LevelGraph
 {
   /// Per list position. (The voxel-sized arrays here are huge-page buffers, digMemory.h.)
   std::vector<int, BufferAllocator<int>> NodeOfVoxel;
-  std::vector<LevelGraphNode> Nodes;
+  std::vector<LevelGraphNode> Nodes; ///< in order of their first voxels
   std::vector<LevelGraphEdge> Edges; ///< sorted by (Lower, Upper), then by first lattice point
   /// The lattice points of the contacts (linear positions in the index box of the build, the
   /// point at the lower corner of voxel p having the voxel's own position) with their edge,

@@ -745,6 +745,129 @@ TEST(LevelGraph, BuildEqualsTheReferenceOnRandomSets)
 
 namespace
 {
+/// The paper's handle rule as the result holds it: the pairs' distances and each DIG's pair.
+std::string DescribePaperRule(const dig::DIGExtractResult& r)
+{
+  std::ostringstream text;
+  text << "paper handles " << r.PaperHandles << " at";
+  for (int d : r.HandlePairDistances)
+  {
+    text << ' ' << d;
+  }
+  text << "; pair of each DIG";
+  for (const dig::DIGCurve& c : r.DIGs)
+  {
+    text << ' ' << c.HandlePair;
+  }
+  return text.str();
+}
+
+/// DIGExtract with the paper's rule read on the level graph where it can be and on the voxels
+/// everywhere: the same handle groups. Counts the cases, those with an exact graph, and those
+/// with an exact graph and handles.
+void ExpectPaperRuleOnTheGraphEqualsTheVoxels(const dig::VoxelSet& set,
+  const std::vector<std::int32_t>& distances, dig::DIGExtractor extractor, const std::string& where,
+  int counts[3])
+{
+  extractor.ComputeHandleLoops = false;
+  dig::DIGExtractResult onGraph, onVoxels;
+  extractor.PaperRuleOnVoxels = false;
+  ASSERT_TRUE(extractor.Execute(set, distances, onGraph)) << where;
+  extractor.PaperRuleOnVoxels = true;
+  ASSERT_TRUE(extractor.Execute(set, distances, onVoxels)) << where;
+  EXPECT_EQ(DescribePaperRule(onVoxels), DescribePaperRule(onGraph)) << where;
+  ++counts[0];
+  counts[1] += onGraph.Graph.Exact ? 1 : 0;
+  counts[2] += onGraph.Graph.Exact && onGraph.PaperHandles > 0 ? 1 : 0;
+}
+} // namespace
+
+TEST(DIGExtract, PaperRuleOnTheLevelGraphEqualsTheRuleOnTheVoxels)
+{
+  // Random blobs (many pieces, cavities, tunnels) with 26-path distances (an exact graph) and
+  // 6-path ones (inexact: read on the voxels), and the shells of the test meshes turned at
+  // random, from random seeds, at every Tau from 1 to 8, with a last level and at explicit
+  // distances (slabs that cut a band: read on the voxels).
+  std::mt19937 random(20261225u);
+  int counts[3] = { 0, 0, 0 };
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const dig::VoxelSet set = RandomBlob(random);
+    if (set.Empty())
+    {
+      continue;
+    }
+    dig::VoxelIndex index;
+    index.Build(set.Keys, 1);
+    const int connectivity = trial % 5 == 4 ? 6 : 26;
+    const auto distances =
+      PathLengths(index, set.Keys, std::int64_t(random() % set.Size()), connectivity);
+    const std::string where =
+      "blob " + std::to_string(trial) + " connectivity " + std::to_string(connectivity);
+    for (int tau = 1 + trial % 2; tau <= 8; tau += 2)
+    {
+      dig::DIGExtractor extractor;
+      extractor.Tau = tau;
+      ExpectPaperRuleOnTheGraphEqualsTheVoxels(
+        set, distances, extractor, where + " tau " + std::to_string(tau), counts);
+    }
+    dig::DIGExtractor explicitLevels;
+    explicitLevels.ExplicitDistances = { 1, 3, 4, 9, int(random() % 20) };
+    ExpectPaperRuleOnTheGraphEqualsTheVoxels(
+      set, distances, explicitLevels, where + " explicit distances", counts);
+  }
+  auto meshes = digtest::KnownGenusMeshes();
+  meshes.push_back({ "mug", digtest::MakeMug(), 1 });
+  for (const digtest::HandleShape& shape : digtest::HandleTestShapes())
+  {
+    meshes.push_back({ shape.Name, shape.Mesh, shape.Genus });
+  }
+  for (const auto& known : meshes)
+  {
+    for (int resolution : { 24, 48 })
+    {
+      const unsigned turn = unsigned(random() % 1000);
+      const auto image = Repaired(digtest::Rotate(known.Mesh, turn), resolution);
+      const dig::VoxelSet set = digtest::ReadVoxels(image).Set;
+      dig::VoxelIndex index;
+      index.Build(set.Keys, 1);
+      const auto distances = PathLengths(index, set.Keys, std::int64_t(random() % set.Size()), 26);
+      const std::string where =
+        known.Name + " turn " + std::to_string(turn) + " resolution " + std::to_string(resolution);
+      for (int tau = 1; tau <= 8; ++tau)
+      {
+        dig::DIGExtractor extractor;
+        extractor.Tau = tau;
+        ExpectPaperRuleOnTheGraphEqualsTheVoxels(
+          set, distances, extractor, where + " tau " + std::to_string(tau), counts);
+        // Levels that stop early, or a few far apart: the band after a level runs past its
+        // slab, which is then read on the voxels.
+        extractor.LastLevel = 1 + int(random() % 4);
+        ExpectPaperRuleOnTheGraphEqualsTheVoxels(set, distances, extractor,
+          where + " tau " + std::to_string(tau) + " last level " +
+            std::to_string(extractor.LastLevel),
+          counts);
+        const int largest = *std::max_element(distances.begin(), distances.end());
+        dig::DIGExtractor sparse;
+        sparse.Tau = tau;
+        for (int level = 0; level < 3; ++level)
+        {
+          sparse.ExplicitDistances.push_back(1 + int(random() % unsigned(std::max(1, largest))));
+        }
+        ExpectPaperRuleOnTheGraphEqualsTheVoxels(
+          set, distances, sparse, where + " tau " + std::to_string(tau) + " sparse", counts);
+      }
+    }
+  }
+  std::printf("%d cases, %d with an exact level graph, %d of them with paper handles\n", counts[0],
+    counts[1], counts[2]);
+  EXPECT_GE(counts[1], 700);
+  EXPECT_GE(counts[2], 100);
+  EXPECT_GT(counts[0], counts[1]);
+}
+
+namespace
+{
 /// Every field of a DIGExtract result, one line per item, in the result's own order.
 std::vector<std::string> DescribeResult(const dig::DIGExtractResult& r)
 {
