@@ -116,6 +116,18 @@ struct Search
     constexpr std::array<unsigned, 9> cells = RowCells(Connectivity);
     for (const std::int64_t* voxel = first; voxel != last; ++voxel)
     {
+      // The frontier is in search order, not memory order (VoxelIndex::Prefetch).
+      if (std::size_t(last - voxel) > SearchPrefetchDistance)
+      {
+#pragma GCC unroll 9
+        for (std::size_t r = 0; r < 9; ++r)
+        {
+          if (cells[r] != 0)
+          {
+            this->Index.Prefetch(voxel[SearchPrefetchDistance] + rowOffset[r]);
+          }
+        }
+      }
 #pragma GCC unroll 9
       for (std::size_t r = 0; r < 9; ++r)
       {

@@ -205,6 +205,10 @@ std::vector<std::int64_t> DrawCycle(const VoxelIndex& index, const std::vector<V
   for (std::size_t head = 0; head < queue.size() && found == queue.max_size(); ++head)
   {
     const Step x = queue[head];
+    if (head + SearchPrefetchDistance < queue.size())
+    {
+      neighbors.Prefetch(queue[head + SearchPrefetchDistance].Linear);
+    }
     neighbors.ReadUnflagged(x.Linear, visited.data(), block);
     for (std::uint8_t cell : NeighborCells::NeighborOrder)
     {

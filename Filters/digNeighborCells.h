@@ -64,6 +64,15 @@ public:
     }
   }
 
+  /// Asks for the index words that reading the block around `linear` takes (VoxelIndex::Prefetch
+  /// per row), so that a search can ask for a voxel's block some voxels before it reads it.
+  void Prefetch(std::int64_t linear) const
+  {
+    for (int r = 0; r < 9; ++r)
+    {
+      this->Index.Prefetch(linear + this->RowStart[std::size_t(r)]);
+    }
+  }
   /// The linear position of cell `cell` of the block around the voxel at `linear`.
   std::int64_t CellLinear(std::int64_t linear, std::size_t cell) const
   {

@@ -170,6 +170,14 @@ public:
     return std::int64_t(this->Ranks[w]) +
       __builtin_popcountll(this->Bits[w] & ((std::uint64_t(1) << (linear & 63)) - 1));
   }
+  /// Asks the processor to bring the words that Window3 and Rank read at `linear` into cache.
+  /// A search whose queue is in search order, not memory order, calls it for the voxel
+  /// SearchPrefetchDistance places ahead of the one it expands.
+  void Prefetch(std::int64_t linear) const
+  {
+    __builtin_prefetch(this->Bits.data() + (linear >> 6));
+    __builtin_prefetch(this->Ranks.data() + (linear >> 6));
+  }
   /// Position of (x, y, z) in the list, or -1 when absent or outside the box.
   std::int64_t Find(std::int32_t x, std::int32_t y, std::int32_t z) const
   {
@@ -190,6 +198,11 @@ private:
   std::vector<std::uint32_t, UninitializedBufferAllocator<std::uint32_t>> Ranks;
   std::vector<std::int64_t> Positions;
 };
+
+/// How far ahead in its queue a search prefetches (VoxelIndex::Prefetch): 8 and 16 measured
+/// alike, and GeodesicBFS and DrawCycle (digHandleLoops.cxx) ran about a tenth faster with it at
+/// Resolution 1024, whose index does not fit in cache.
+constexpr std::size_t SearchPrefetchDistance = 8;
 
 /// The lattice offsets of the 6-, 18- or 26-neighborhood (faces first, then edges, then
 /// corners), or an empty list for any other connectivity.
