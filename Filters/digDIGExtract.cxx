@@ -11,10 +11,12 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <numeric>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
 namespace dig
@@ -22,6 +24,62 @@ namespace dig
 
 namespace
 {
+/**
+ * Work run on a std::thread of its own beside the vtkSMPTools loops of the caller's thread, or
+ * not at all (`start` false). The work must not call vtkSMPTools (its STDThread backend keeps
+ * one flag for "inside a parallel loop", which a second thread would confuse) nor report
+ * progress (ParaView takes it on the main thread only). Finish waits for it and rethrows what
+ * it threw; the destructor waits too, so that no return path leaves it running.
+ */
+class SideTask
+{
+public:
+  template <typename Work>
+  SideTask(bool start, Work&& work)
+  {
+    if (start)
+    {
+      this->Thread = std::thread([this, work]() {
+        try
+        {
+          work();
+        }
+        catch (...)
+        {
+          this->Error = std::current_exception();
+        }
+      });
+    }
+  }
+  SideTask(const SideTask&) = delete;
+  SideTask& operator=(const SideTask&) = delete;
+  ~SideTask()
+  {
+    if (this->Thread.joinable())
+    {
+      this->Thread.join();
+    }
+  }
+  /// Waits for the work; true when it ran (false when it was not started).
+  bool Finish()
+  {
+    if (!this->Thread.joinable())
+    {
+      return false;
+    }
+    this->Thread.join();
+    if (this->Error)
+    {
+      std::rethrow_exception(this->Error);
+    }
+    return true;
+  }
+
+private:
+  std::thread Thread;
+  std::exception_ptr Error;
+};
+
 /// The linear offsets of the 26 neighbors in the index box.
 struct Neighborhood
 {
@@ -769,6 +827,13 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const VoxelIndex* index,
   this->BuildLevelGraph(context);
   this->FindEvents(context);
   hooks.Progress(0.3);
+  // The first handle loop's search is serial and needs only the level graph: with two threads
+  // or more it runs on a thread of its own while the DIG curves take the others.
+  const bool loops = this->ComputeHandleLoops && result.Genus > 0;
+  std::vector<std::int64_t> firstCycle;
+  SideTask drawFirstCycle(loops && vtkSMPTools::GetEstimatedNumberOfThreads() > 1, [&]() {
+    firstCycle = HandleLoopFinder::DrawFirstCycle(context.Index, voxels.Keys, result.Graph);
+  });
   if (hooks.Aborted() || !this->ExtractDIGs(context))
   {
     return false;
@@ -776,11 +841,12 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const VoxelIndex* index,
   hooks.Progress(0.6);
   this->ApplyPaperHandleRule(context);
   hooks.Progress(0.7);
+  const bool drawn = drawFirstCycle.Finish();
   if (hooks.Aborted())
   {
     return false;
   }
-  if (this->ComputeHandleLoops && result.Genus > 0)
+  if (loops)
   {
     HandleLoopFinder finder;
     ProgressHooks loopHooks{ [&hooks](double p) { hooks.Progress(0.7 + 0.3 * p); }, hooks.Abort };
@@ -788,7 +854,7 @@ bool DIGExtractor::Execute(const VoxelSet& voxels, const VoxelIndex* index,
     const bool everyDistance = context.Levels.size() == std::size_t(context.LargestDistance) &&
       (context.Levels.empty() || context.Levels.front().second == 1);
     if (!finder.Find(context.Index, voxels.Keys, result.Graph, distances, result.Genus,
-          everyDistance, result.HandleLoops, loopHooks))
+          everyDistance, result.HandleLoops, loopHooks, drawn ? &firstCycle : nullptr))
     {
       return false;
     }

@@ -253,6 +253,20 @@ struct SearchScratch
   std::vector<std::uint64_t> Visited;
 };
 
+/// The edges a spanning forest leaves out, in edge order: each closes one independent cycle.
+std::vector<int> ClosingEdges(const SpanningForest& forest)
+{
+  std::vector<int> closing;
+  for (std::size_t e = 0; e < forest.InTree.size(); ++e)
+  {
+    if (!forest.InTree[e])
+    {
+      closing.push_back(int(e));
+    }
+  }
+  return closing;
+}
+
 /// The level graph with every distance its own layer.
 void BuildTauOneGraph(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
   const std::vector<std::int32_t>& distances, LevelGraph& graph)
@@ -367,9 +381,23 @@ long long HandleLoopFinder::CountComponentsLeft(const VoxelIndex& index,
   return components;
 }
 
+std::vector<std::int64_t> HandleLoopFinder::DrawFirstCycle(
+  const VoxelIndex& index, const std::vector<VoxelKey>& keys, const LevelGraph& graph)
+{
+  const SpanningForest forest = MakeSpanningForest(graph);
+  const std::vector<int> closing = ClosingEdges(forest);
+  if (closing.empty())
+  {
+    return {};
+  }
+  std::vector<std::uint64_t> visited(keys.size() / 64 + 2, 0);
+  return DrawCycle(index, keys, graph, forest, closing.front(), visited);
+}
+
 bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>& keys,
   const LevelGraph& graph, const std::vector<std::int32_t>& distances, long long genus,
-  bool everyDistanceALayer, std::vector<HandleLoop>& loops, const ProgressHooks& hooks) const
+  bool everyDistanceALayer, std::vector<HandleLoop>& loops, const ProgressHooks& hooks,
+  const std::vector<std::int64_t>* firstCycle) const
 {
   loops.clear();
   const std::size_t n = keys.size();
@@ -391,14 +419,7 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
   // edge order.
   auto take = [&](const LevelGraph& source, int sourceId) {
     const SpanningForest forest = MakeSpanningForest(source);
-    std::vector<int> closing;
-    for (std::size_t e = 0; e < source.Edges.size(); ++e)
-    {
-      if (!forest.InTree[e])
-      {
-        closing.push_back(int(e));
-      }
-    }
+    const std::vector<int> closing = ClosingEdges(forest);
     for (std::size_t first = 0; first < closing.size() && (long long)loops.size() < genus;)
     {
       if (hooks.Aborted())
@@ -408,15 +429,22 @@ bool HandleLoopFinder::Find(const VoxelIndex& index, const std::vector<VoxelKey>
       const std::size_t last = std::min(
         closing.size(), first + std::size_t(std::min(threads, genus - (long long)loops.size())));
       std::vector<std::vector<std::int64_t>> cycles(last - first);
-      vtkSMPTools::For(vtkIdType(first), vtkIdType(last), 1, [&](vtkIdType begin, vtkIdType end) {
-        SearchScratch& search = scratch.Local();
-        search.Visited.resize(n / 64 + 2, 0);
-        for (vtkIdType c = begin; c < end; ++c)
-        {
-          cycles[std::size_t(c) - first] =
-            DrawCycle(index, keys, source, forest, closing[std::size_t(c)], search.Visited);
-        }
-      });
+      // The DIG graph's first cycle may have been drawn by the caller already.
+      const bool given = sourceId == 0 && first == 0 && firstCycle;
+      if (given)
+      {
+        cycles[0] = *firstCycle;
+      }
+      vtkSMPTools::For(vtkIdType(first + (given ? 1 : 0)), vtkIdType(last), 1,
+        [&](vtkIdType begin, vtkIdType end) {
+          SearchScratch& search = scratch.Local();
+          search.Visited.resize(n / 64 + 2, 0);
+          for (vtkIdType c = begin; c < end; ++c)
+          {
+            cycles[std::size_t(c) - first] =
+              DrawCycle(index, keys, source, forest, closing[std::size_t(c)], search.Visited);
+          }
+        });
       for (std::vector<std::int64_t>& loop : cycles)
       {
         if (loop.size() < 3)

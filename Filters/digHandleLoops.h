@@ -60,9 +60,18 @@ public:
   /// from their seeds (distance 0) are `distances` and whose DIG level graph is `graph`;
   /// `everyDistanceALayer` when that graph has every distance as a layer already (Tau 1: no
   /// second pass on the same seeds). Returns false when aborted; `loops` may then hold fewer.
+  /// `firstCycle`, when given, is what DrawFirstCycle gives for `graph`: Find does not draw it
+  /// again.
   bool Find(const VoxelIndex& index, const std::vector<VoxelKey>& keys, const LevelGraph& graph,
     const std::vector<std::int32_t>& distances, long long genus, bool everyDistanceALayer,
-    std::vector<HandleLoop>& loops, const ProgressHooks& hooks = {}) const;
+    std::vector<HandleLoop>& loops, const ProgressHooks& hooks = {},
+    const std::vector<std::int64_t>* firstCycle = nullptr) const;
+
+  /// The first candidate Find draws from `graph` (the cycle of its first closing edge; empty
+  /// when the graph has no cycle). It reads only its arguments and calls no vtkSMPTools, so a
+  /// caller may draw it on a thread of its own while it does other work: the search is serial.
+  static std::vector<std::int64_t> DrawFirstCycle(
+    const VoxelIndex& index, const std::vector<VoxelKey>& keys, const LevelGraph& graph);
 
   /// The number of 26-components of the voxels `keys` (indexed by `index`) without those
   /// flagged in `removed` (per list position).
