@@ -531,39 +531,60 @@ DIGCurveBuilder::Drawing::Drawing(
   this->OnPath.assign(m, 0);
 }
 
-DIG_POPCOUNT_CLONES
 void DIGCurveBuilder::Drawing::BuildGraph()
 {
-  // The block rows of successive voxels (key order) start at increasing list positions: per
-  // row, a cursor into Global that only moves forward finds the local ids, linear in m.
+  // From the component's own keys, not the index: they are few and stay in cache, where the
+  // index's words of successive voxels lie far apart in memory. Row r of a voxel's block holds
+  // the keys (x - 1 .. x + 1, y + dy, z + dz); the rows of successive voxels (key order) start
+  // at increasing keys, so one cursor per row into the sorted keys only moves forward: linear
+  // in m.
   const std::size_t m = this->Global.size();
-  const NeighborCells neighbors(this->Builder.Index);
-  const std::vector<std::int64_t>& linear = this->Builder.Index.GetLinearPositions();
+  std::vector<VoxelKey> keys(m);
+  for (std::size_t v = 0; v < m; ++v)
+  {
+    keys[v] = this->Builder.Keys[std::size_t(this->Global[v])];
+  }
   this->Adjacency.Start.reserve(m + 1);
   this->Adjacency.Neighbors.reserve(8 * m);
   std::array<std::size_t, 9> cursor{};
-  BlockPositions block;
   std::array<int, 27> local;
+  auto inRange = [](std::int64_t c) { return c >= MinimumCoordinate && c <= MaximumCoordinate; };
   for (std::size_t v = 0; v < m; ++v)
   {
-    neighbors.Read(linear[std::size_t(this->Global[v])], block);
+    const std::array<std::int32_t, 3> p = UnpackVoxel(keys[v]);
     for (std::size_t r = 0; r < 9; ++r)
     {
-      const std::int64_t* row = block.data() + 3 * r;
-      const std::int64_t lowest = row[0] >= 0 ? row[0] : (row[1] >= 0 ? row[1] : row[2]);
+      const std::int64_t y = std::int64_t(p[1]) + std::int64_t(r % 3) - 1;
+      const std::int64_t z = std::int64_t(p[2]) + std::int64_t(r / 3) - 1;
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        local[3 * r + k] = -1;
+      }
+      if (!inRange(y) || !inRange(z))
+      {
+        continue;
+      }
       std::size_t& c = cursor[r];
-      while (lowest >= 0 && c < m && this->Global[c] < lowest)
+      const std::int64_t firstX = std::max<std::int64_t>(p[0] - 1, MinimumCoordinate);
+      const VoxelKey lowest = PackVoxel(std::int32_t(firstX), std::int32_t(y), std::int32_t(z));
+      while (c < m && keys[c] < lowest)
       {
         ++c;
       }
+      std::size_t j = c;
       for (std::size_t k = 0; k < 3; ++k)
       {
-        std::size_t j = c;
-        while (row[k] >= 0 && j < m && this->Global[j] < row[k])
+        const std::int64_t x = std::int64_t(p[0]) + std::int64_t(k) - 1;
+        if (!inRange(x))
+        {
+          continue;
+        }
+        const VoxelKey key = PackVoxel(std::int32_t(x), std::int32_t(y), std::int32_t(z));
+        while (j < m && keys[j] < key)
         {
           ++j;
         }
-        local[3 * r + k] = row[k] >= 0 && j < m && this->Global[j] == row[k] ? int(j) : -1;
+        local[3 * r + k] = j < m && keys[j] == key ? int(j) : -1;
       }
     }
     for (std::uint8_t cell : NeighborCells::NeighborOrder)
