@@ -315,7 +315,10 @@ void DrawDIG(const VoxelIndex& index, const DIGCurveBuilder& builder, const Leve
 bool DIGExtractor::ExtractDIGs(Context& context) const
 {
   // The DIGs are independent: drawn in parallel, each into its own slot, in batches of about
-  // a twentieth of the DIG voxels so that an abort is seen (on this thread) between batches.
+  // an eighth of the DIG voxels so that an abort is seen (on this thread) between batches.
+  // (Each batch ends when its slowest DIG does: with twentieths, and the first handle loop
+  // drawn beside them, dig on Data/torus.stl at 1024 took 0.134-0.149 s here, 0.117-0.134 s
+  // with eighths.)
   DIGExtractResult& result = context.Result;
   const LevelGraph& graph = result.Graph;
   for (std::size_t node = 0; node < graph.Nodes.size(); ++node)
@@ -334,7 +337,7 @@ bool DIGExtractor::ExtractDIGs(Context& context) const
   // Per thread: the DIG voxels of the one being drawn (adjacent levels' DIGs touch).
   const std::size_t n = context.Voxels.Size();
   vtkSMPThreadLocal<std::vector<std::uint8_t>> marks;
-  const std::size_t batch = std::max<std::size_t>(members.Voxels.size() / 20, 1);
+  const std::size_t batch = std::max<std::size_t>(members.Voxels.size() / 8, 1);
   for (std::size_t first = 0; first < result.DIGs.size();)
   {
     if (context.Hooks.Aborted())
