@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace dig
@@ -62,6 +63,61 @@ std::vector<std::size_t> FixedChunkOffsets(
     start[c] += start[c - 1];
   }
   return start;
+}
+
+/// FNV-1a over 64-bit words, with a shift to spread the high bits of each product.
+inline void MixHash(std::uint64_t& hash, std::uint64_t word)
+{
+  hash ^= word;
+  hash *= 0x100000001b3ull;
+  hash ^= hash >> 29;
+}
+
+/// The hash of words [first, last) of a stream read by `word(i)`, in four interleaved lanes
+/// (word i feeds lane i % 4), so that four multiplications are in flight instead of one.
+template <typename Word>
+std::uint64_t HashWords(std::size_t first, std::size_t last, const Word& word)
+{
+  std::uint64_t lanes[4] = { 0xcbf29ce484222325ull, 0x84222325cbf29ce4ull, 0x9e3779b97f4a7c15ull,
+    0xbf58476d1ce4e5b9ull };
+  std::size_t i = first;
+  for (; i + 4 <= last; i += 4)
+  {
+    for (int lane = 0; lane < 4; ++lane)
+    {
+      MixHash(lanes[lane], word(i + std::size_t(lane)));
+    }
+  }
+  for (; i < last; ++i)
+  {
+    MixHash(lanes[i % 4], word(i));
+  }
+  std::uint64_t hash = lanes[0];
+  for (int lane = 1; lane < 4; ++lane)
+  {
+    MixHash(hash, lanes[lane]);
+  }
+  return hash;
+}
+
+/// A 64-bit hash of a stream of `count` words read by `word(i)`, from the hashes of fixed
+/// chunks combined in order: the same value for any number of threads. For fingerprints of
+/// data (equal data, equal hash), not against adversaries.
+template <typename Word>
+std::uint64_t HashWordStream(std::size_t count, const Word& word)
+{
+  constexpr std::size_t chunk = std::size_t(1) << 16;
+  std::vector<std::uint64_t> chunkHash(FixedChunkCount(count, chunk));
+  ForEachFixedChunk(count, chunk, [&](std::size_t c, std::size_t first, std::size_t last) {
+    chunkHash[c] = HashWords(first, last, word);
+  });
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  MixHash(hash, count);
+  for (std::uint64_t h : chunkHash)
+  {
+    MixHash(hash, h);
+  }
+  return hash;
 }
 
 } // namespace dig

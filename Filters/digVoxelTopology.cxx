@@ -2,6 +2,7 @@
 #include "digVoxelTopology.h"
 
 #include "digDisjointSets.h"
+#include "digFixedChunks.h"
 
 #include <vtkSMPTools.h>
 
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -626,6 +628,57 @@ VoxelTopologyResult VoxelTopology::Compute(const std::vector<VoxelKey>& keys) co
 VoxelTopologyResult VoxelTopology::Compute(const VoxelSet& voxels) const
 {
   return this->Compute(voxels.Keys);
+}
+
+namespace
+{
+/// Remember's memo: the last RememberedResults results, oldest replaced first.
+struct RememberedTopology
+{
+  std::uint64_t Fingerprint = 0;
+  std::size_t Count = 0;
+  VoxelTopologyResult Result;
+  bool Used = false;
+};
+std::mutex RememberedLock;
+std::array<RememberedTopology, VoxelTopology::RememberedResults> Remembered;
+std::size_t NextRemembered = 0;
+
+std::uint64_t KeysFingerprint(const std::vector<VoxelKey>& keys)
+{
+  return HashWordStream(keys.size(), [&keys](std::size_t i) { return keys[i]; });
+}
+} // namespace
+
+void VoxelTopology::Remember(const std::vector<VoxelKey>& keys, const VoxelTopologyResult& result)
+{
+  const std::uint64_t fingerprint = KeysFingerprint(keys);
+  const std::lock_guard<std::mutex> lock(RememberedLock);
+  for (RememberedTopology& entry : Remembered)
+  {
+    if (entry.Used && entry.Fingerprint == fingerprint && entry.Count == keys.size())
+    {
+      entry.Result = result;
+      return;
+    }
+  }
+  Remembered[NextRemembered] = { fingerprint, keys.size(), result, true };
+  NextRemembered = (NextRemembered + 1) % Remembered.size();
+}
+
+bool VoxelTopology::Recall(const std::vector<VoxelKey>& keys, VoxelTopologyResult& result)
+{
+  const std::uint64_t fingerprint = KeysFingerprint(keys);
+  const std::lock_guard<std::mutex> lock(RememberedLock);
+  for (const RememberedTopology& entry : Remembered)
+  {
+    if (entry.Used && entry.Fingerprint == fingerprint && entry.Count == keys.size())
+    {
+      result = entry.Result;
+      return true;
+    }
+  }
+  return false;
 }
 
 } // namespace dig

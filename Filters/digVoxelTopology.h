@@ -84,6 +84,16 @@ public:
 
   /// Fills Genus and GenusNote of `result` from its B0, B1, B2.
   static void ClassifyGenus(VoxelTopologyResult& result);
+
+  /// Keeps `result`, the topology of the sorted, unique `keys`, in a small process-wide memo
+  /// (the last RememberedResults ones), under a 64-bit fingerprint of the keys and their
+  /// count: a filter downstream that reads the same voxels can Recall it instead of computing
+  /// it again (DIGExtract reads GracefulRepair's repaired set whenever every voxel is reached).
+  static void Remember(const std::vector<VoxelKey>& keys, const VoxelTopologyResult& result);
+  /// The remembered topology of exactly these keys (same count, same fingerprint); false when
+  /// none is remembered.
+  static bool Recall(const std::vector<VoxelKey>& keys, VoxelTopologyResult& result);
+  static constexpr std::size_t RememberedResults = 4;
 };
 
 } // namespace dig

@@ -533,9 +533,17 @@ dig::TopologyEvidence vtkDIGExtract::GatherEvidence(
   evidence.DIGs = &result;
   evidence.LargestDistance = *std::max_element(input.Distances().begin(), input.Distances().end());
   evidence.Tau = this->Tau;
-  evidence.Reached = dig::VoxelTopology().Compute(input.Reached().Keys, input.ReachedIndex);
+  // Usually GracefulRepair's repaired set, whose topology it computed and remembered.
+  if (!dig::VoxelTopology::Recall(input.Reached().Keys, evidence.Reached))
+  {
+    evidence.Reached = dig::VoxelTopology().Compute(input.Reached().Keys, input.ReachedIndex);
+  }
   const bool everything = input.EveryVoxelReached;
-  evidence.WholeSet = everything ? evidence.Reached : dig::VoxelTopology().Compute(input.All);
+  evidence.WholeSet = evidence.Reached;
+  if (!everything && !dig::VoxelTopology::Recall(input.All.Keys, evidence.WholeSet))
+  {
+    evidence.WholeSet = dig::VoxelTopology().Compute(input.All);
+  }
   evidence.AnalysedComponents =
     everything ? evidence.WholeSet.B0 : CountAnalysedComponents(input.All, input.AllDistances);
   evidence.HasMesh = dig::GetMeshTopologyFields(data, evidence.Mesh);

@@ -194,6 +194,7 @@ int vtkGracefulRepair::RequestData(
     dig::SetMeshTopologyFields(output, meshTopology);
   }
   const dig::VoxelTopologyResult voxelTopology = dig::VoxelTopology().Compute(repaired);
+  dig::VoxelTopology::Remember(repaired.Keys, voxelTopology); // for DIGExtract downstream
   const dig::TopologyComparison comparison =
     dig::MeshTopology::Compare(meshTopology, voxelTopology);
   dig::SetFieldCount(output, dig::names::TopologyPreserved, comparison.Preserved);

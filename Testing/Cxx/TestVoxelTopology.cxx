@@ -415,3 +415,59 @@ TEST(VoxelTopology, SphereShellPartsAgreeWithCompute)
   EXPECT_TRUE(HasBetti(r, 2, 1, 0, 1));
   EXPECT_EQ(r.Genus, 0);
 }
+
+TEST(VoxelTopology, RecallGivesBackOnlyTheSameVoxelsTopology)
+{
+  // Random sets remembered with their topology; each is recalled with the same result, and
+  // every set one voxel away from it (one removed, one added, one moved) is not recalled. A
+  // later run of RememberedResults other sets pushes the first out.
+  std::mt19937 random(20261225u);
+  auto equal = [](const dig::VoxelTopologyResult& a, const dig::VoxelTopologyResult& b) {
+    return a.NumberOfVoxels == b.NumberOfVoxels && a.EulerCharacteristic == b.EulerCharacteristic &&
+      a.B0 == b.B0 && a.B1 == b.B1 && a.B2 == b.B2 && a.Genus == b.Genus &&
+      a.GenusNote == b.GenusNote && a.IsSeparating == b.IsSeparating &&
+      a.ComplementComponents == b.ComplementComponents;
+  };
+  std::vector<dig::VoxelSet> sets;
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    std::bernoulli_distribution draw(0.2 + 0.6 * (trial % 5) / 4.0);
+    std::vector<Point> points;
+    for (const Point& p : Block({ -4, -3, -2 }, { 3, 4, 5 }))
+    {
+      if (draw(random))
+      {
+        points.push_back(p);
+      }
+    }
+    const dig::VoxelSet set = MakeSet(points);
+    if (set.Size() < 2)
+    {
+      continue;
+    }
+    const dig::VoxelTopologyResult computed = dig::VoxelTopology().Compute(set);
+    dig::VoxelTopology::Remember(set.Keys, computed);
+    dig::VoxelTopologyResult recalled;
+    ASSERT_TRUE(dig::VoxelTopology::Recall(set.Keys, recalled)) << "trial " << trial;
+    EXPECT_TRUE(equal(recalled, computed)) << "trial " << trial;
+    std::vector<dig::VoxelKey> removed = set.Keys;
+    removed.erase(removed.begin() + std::ptrdiff_t(random() % removed.size()));
+    std::vector<dig::VoxelKey> added = set.Keys;
+    added.push_back(dig::PackVoxel(10, 10, 10));
+    std::vector<dig::VoxelKey> moved = set.Keys;
+    moved.back() = dig::PackVoxel(11, 10, 10);
+    for (const auto* other : { &removed, &added, &moved })
+    {
+      EXPECT_FALSE(dig::VoxelTopology::Recall(*other, recalled)) << "trial " << trial;
+    }
+    sets.push_back(set);
+  }
+  ASSERT_GT(sets.size(), dig::VoxelTopology::RememberedResults);
+  // The last RememberedResults sets are remembered, the ones before are not.
+  for (std::size_t i = 0; i < sets.size(); ++i)
+  {
+    dig::VoxelTopologyResult recalled;
+    const bool kept = i + dig::VoxelTopology::RememberedResults >= sets.size();
+    EXPECT_EQ(dig::VoxelTopology::Recall(sets[i].Keys, recalled), kept) << "set " << i;
+  }
+}
