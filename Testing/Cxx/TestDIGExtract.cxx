@@ -645,6 +645,31 @@ dig::VoxelSet RandomBlob(std::mt19937& random)
   return set;
 }
 
+/// A voxel set with its index and the path lengths (PathLengths) from one of its voxels.
+struct SetWithDistances
+{
+  dig::VoxelSet Set;
+  dig::VoxelIndex Index;
+  std::vector<std::int32_t> Distances;
+
+  /// Indexes `set` and measures from a voxel drawn from `random`.
+  SetWithDistances(dig::VoxelSet set, std::mt19937& random, int connectivity)
+    : Set(std::move(set))
+  {
+    this->Index.Build(this->Set.Keys, 1);
+    const std::int64_t seed = std::int64_t(random() % this->Set.Size());
+    this->Distances = PathLengths(this->Index, this->Set.Keys, seed, connectivity);
+  }
+};
+
+/// The repaired voxel shell of `mesh` turned by `turn` at `resolution`, with 26-path lengths
+/// from a voxel drawn from `random`.
+SetWithDistances TurnedShell(vtkPolyData* mesh, unsigned turn, int resolution, std::mt19937& random)
+{
+  return SetWithDistances(
+    digtest::ReadVoxels(Repaired(digtest::Rotate(mesh, turn), resolution)).Set, random, 26);
+}
+
 /// LevelGraphBuilder::Build on 1 and 2 threads, and SimplifyEvents, against the references;
 /// counts the cases.
 void ExpectBuildEqualsReference(const dig::VoxelSet& set, const std::vector<int>& layer,
@@ -685,16 +710,16 @@ TEST(LevelGraph, BuildEqualsTheReferenceOnRandomSets)
   ExpectBuildEqualsReference(tiny, { 0 }, { 0 }, "one voxel", cases);
   for (int trial = 0; trial < 150; ++trial)
   {
-    const dig::VoxelSet set = RandomBlob(random);
-    if (set.Empty())
+    dig::VoxelSet blob = RandomBlob(random);
+    if (blob.Empty())
     {
       continue;
     }
-    dig::VoxelIndex index;
-    index.Build(set.Keys, 1);
-    const std::int64_t seed = std::int64_t(random() % set.Size());
     const int connectivity = trial % 4 == 3 ? 6 : 26;
-    const auto distances = PathLengths(index, set.Keys, seed, connectivity);
+    const SetWithDistances measured(std::move(blob), random, connectivity);
+    const dig::VoxelSet& set = measured.Set;
+    const dig::VoxelIndex& index = measured.Index;
+    const std::vector<std::int32_t>& distances = measured.Distances;
     const std::string where = "blob " + std::to_string(trial);
     for (int tau = 1 + trial % 3; tau <= 10; tau += 3)
     {
@@ -723,11 +748,9 @@ TEST(LevelGraph, BuildEqualsTheReferenceOnRandomSets)
     for (int resolution : { 12, 24, 40 })
     {
       const unsigned turn = unsigned(random() % 1000);
-      const auto image = Repaired(digtest::Rotate(known.Mesh, turn), resolution);
-      const dig::VoxelSet set = digtest::ReadVoxels(image).Set;
-      dig::VoxelIndex index;
-      index.Build(set.Keys, 1);
-      const auto distances = PathLengths(index, set.Keys, std::int64_t(random() % set.Size()), 26);
+      const SetWithDistances shell = TurnedShell(known.Mesh, turn, resolution, random);
+      const dig::VoxelSet& set = shell.Set;
+      const std::vector<std::int32_t>& distances = shell.Distances;
       for (int tau = 1; tau <= 10; ++tau)
       {
         ExpectBuildEqualsReference(set, TauLayers(distances, tau), distances,
@@ -792,16 +815,15 @@ TEST(DIGExtract, PaperRuleOnTheLevelGraphEqualsTheRuleOnTheVoxels)
   int counts[3] = { 0, 0, 0 };
   for (int trial = 0; trial < 200; ++trial)
   {
-    const dig::VoxelSet set = RandomBlob(random);
-    if (set.Empty())
+    dig::VoxelSet blob = RandomBlob(random);
+    if (blob.Empty())
     {
       continue;
     }
-    dig::VoxelIndex index;
-    index.Build(set.Keys, 1);
     const int connectivity = trial % 5 == 4 ? 6 : 26;
-    const auto distances =
-      PathLengths(index, set.Keys, std::int64_t(random() % set.Size()), connectivity);
+    const SetWithDistances measured(std::move(blob), random, connectivity);
+    const dig::VoxelSet& set = measured.Set;
+    const std::vector<std::int32_t>& distances = measured.Distances;
     const std::string where =
       "blob " + std::to_string(trial) + " connectivity " + std::to_string(connectivity);
     for (int tau = 1 + trial % 2; tau <= 8; tau += 2)
@@ -827,11 +849,9 @@ TEST(DIGExtract, PaperRuleOnTheLevelGraphEqualsTheRuleOnTheVoxels)
     for (int resolution : { 24, 48 })
     {
       const unsigned turn = unsigned(random() % 1000);
-      const auto image = Repaired(digtest::Rotate(known.Mesh, turn), resolution);
-      const dig::VoxelSet set = digtest::ReadVoxels(image).Set;
-      dig::VoxelIndex index;
-      index.Build(set.Keys, 1);
-      const auto distances = PathLengths(index, set.Keys, std::int64_t(random() % set.Size()), 26);
+      const SetWithDistances shell = TurnedShell(known.Mesh, turn, resolution, random);
+      const dig::VoxelSet& set = shell.Set;
+      const std::vector<std::int32_t>& distances = shell.Distances;
       const std::string where =
         known.Name + " turn " + std::to_string(turn) + " resolution " + std::to_string(resolution);
       for (int tau = 1; tau <= 8; ++tau)
