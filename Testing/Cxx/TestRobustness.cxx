@@ -7,6 +7,7 @@
 #include "digChain.h"
 #include "digNames.h"
 #include "digPipelineHelpers.h"
+#include "digTestChain.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
 #include "digVoxelDataIO.h"
@@ -494,6 +495,80 @@ struct AbortOnce
   }
 };
 } // namespace
+
+namespace
+{
+/// Aborts its filter at its `At`-th progress event with a value above 0 (as AbortOnce does);
+/// counts the events when `At` is 0.
+struct AbortAt
+{
+  int At = 0;
+  int Seen = 0;
+  bool Aborted = false;
+  static void OnProgress(vtkObject* caller, unsigned long, void* data, void* callData)
+  {
+    auto* self = static_cast<AbortAt*>(data);
+    if (*static_cast<double*>(callData) > 0.0 && ++self->Seen == self->At)
+    {
+      self->Aborted = true;
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecuteAndUpdateTime();
+    }
+  }
+};
+} // namespace
+
+TEST(Abort, DIGExtractAbortedAtAnyProgressReportRunsAgain)
+{
+  // On 2 threads DIGExtract draws the first handle loop on a thread of its own while the DIG
+  // curves run: an abort at any of its progress reports, that one included, must end the
+  // execution with empty outputs and let the next update run in full.
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(2);
+  digtest::ChainSettings settings;
+  settings.Last = digtest::ChainStage::GeodesicBFS;
+  settings.OutputType = vtkNaiveVoxelize::VOXEL_LIST;
+  settings.Resolution = 96;
+  const digtest::ChainRun chain = digtest::RunChain(digtest::MakeTorus(), settings);
+  auto digPoints = [](vtkDIGExtract* extract) {
+    return vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPoints();
+  };
+  auto run = [&chain](AbortAt& abort, vtkDIGExtract* extract) {
+    extract->SetInputData(chain.Distances);
+    vtkNew<vtkCallbackCommand> progress, warning;
+    progress->SetCallback(AbortAt::OnProgress);
+    progress->SetClientData(&abort);
+    warning->SetCallback(AbortOnce::OnWarning);
+    const unsigned long progressTag = extract->AddObserver(vtkCommand::ProgressEvent, progress);
+    const unsigned long warningTag = extract->AddObserver(vtkCommand::WarningEvent, warning);
+    extract->Update();
+    extract->RemoveObserver(progressTag);
+    extract->RemoveObserver(warningTag);
+  };
+  AbortAt count;
+  vtkNew<vtkDIGExtract> whole;
+  run(count, whole);
+  ASSERT_EQ(whole->GetGenus(), 1);
+  ASSERT_EQ(whole->GetNumberOfHandleLoops(), 1);
+  ASSERT_GT(count.Seen, 5);
+  std::printf("%d progress reports\n", count.Seen);
+  for (int at = 1; at <= count.Seen; ++at)
+  {
+    SCOPED_TRACE("aborted at progress report " + std::to_string(at));
+    vtkNew<vtkDIGExtract> extract;
+    AbortAt abort;
+    abort.At = at;
+    run(abort, extract);
+    ASSERT_TRUE(abort.Aborted);
+    // Aborted after the outputs were filled (the last reports) or before: never half of them.
+    const bool filled = extract->GetNumberOfHandleLoops() >= 0;
+    EXPECT_EQ(digPoints(extract) > 0, filled);
+    extract->Update(); // nothing changed: the aborted output must not count as up to date
+    EXPECT_EQ(extract->GetGenus(), 1);
+    EXPECT_EQ(extract->GetNumberOfHandleLoops(), 1);
+    EXPECT_EQ(digPoints(extract), digPoints(whole));
+  }
+  vtkSMPTools::Initialize(0);
+}
 
 TEST(Abort, TheNextUpdateExecutesAgain)
 {
