@@ -474,35 +474,13 @@ TEST(Chain, StopsAtTheFirstErrorWhichIsReportedOnce)
 
 namespace
 {
-/// Aborts its filter at the first progress event, as ParaView's abort button does
+/// Aborts its filter at its `At`-th progress event with a value above 0 (never when `At` is 0,
+/// which only counts them in Seen), as ParaView's abort button does
 /// (SetAbortExecuteAndUpdateTime), and clears the flag again when the filter reports the abort,
 /// still inside the execution (as ParaView does once the abort is handled).
-struct AbortOnce
-{
-  bool Aborted = false;
-  static void OnProgress(vtkObject* caller, unsigned long, void* data, void* callData)
-  {
-    auto* self = static_cast<AbortOnce*>(data);
-    if (!self->Aborted && *static_cast<double*>(callData) > 0.0)
-    {
-      self->Aborted = true;
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecuteAndUpdateTime();
-    }
-  }
-  static void OnWarning(vtkObject* caller, unsigned long, void*, void*)
-  {
-    static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(0);
-  }
-};
-} // namespace
-
-namespace
-{
-/// Aborts its filter at its `At`-th progress event with a value above 0 (as AbortOnce does);
-/// counts the events when `At` is 0.
 struct AbortAt
 {
-  int At = 0;
+  int At = 1;
   int Seen = 0;
   bool Aborted = false;
   static void OnProgress(vtkObject* caller, unsigned long, void* data, void* callData)
@@ -514,14 +492,32 @@ struct AbortAt
       static_cast<vtkAlgorithm*>(caller)->SetAbortExecuteAndUpdateTime();
     }
   }
+  static void OnWarning(vtkObject* caller, unsigned long, void*, void*)
+  {
+    static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(0);
+  }
+  /// Updates `filter` with this watch on its progress and warnings, and takes the watch off.
+  void Update(vtkAlgorithm* filter)
+  {
+    vtkNew<vtkCallbackCommand> progress, warning;
+    progress->SetCallback(AbortAt::OnProgress);
+    progress->SetClientData(this);
+    warning->SetCallback(AbortAt::OnWarning);
+    const unsigned long progressTag = filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    const unsigned long warningTag = filter->AddObserver(vtkCommand::WarningEvent, warning);
+    filter->Update();
+    filter->RemoveObserver(progressTag);
+    filter->RemoveObserver(warningTag);
+  }
 };
 } // namespace
 
 TEST(Abort, DIGExtractAbortedAtAnyProgressReportRunsAgain)
 {
   // On 2 threads DIGExtract draws the first handle loop on a thread of its own while the DIG
-  // curves run: an abort at any of its progress reports, that one included, must end the
-  // execution with empty outputs and let the next update run in full.
+  // curves run: an abort at any of its progress reports, those in between included, must end
+  // the execution with outputs empty (or complete, after the last ones) and let the next
+  // update run in full.
   vtkSMPTools::SetBackend("STDThread");
   vtkSMPTools::Initialize(2);
   digtest::ChainSettings settings;
@@ -532,21 +528,11 @@ TEST(Abort, DIGExtractAbortedAtAnyProgressReportRunsAgain)
   auto digPoints = [](vtkDIGExtract* extract) {
     return vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPoints();
   };
-  auto run = [&chain](AbortAt& abort, vtkDIGExtract* extract) {
-    extract->SetInputData(chain.Distances);
-    vtkNew<vtkCallbackCommand> progress, warning;
-    progress->SetCallback(AbortAt::OnProgress);
-    progress->SetClientData(&abort);
-    warning->SetCallback(AbortOnce::OnWarning);
-    const unsigned long progressTag = extract->AddObserver(vtkCommand::ProgressEvent, progress);
-    const unsigned long warningTag = extract->AddObserver(vtkCommand::WarningEvent, warning);
-    extract->Update();
-    extract->RemoveObserver(progressTag);
-    extract->RemoveObserver(warningTag);
-  };
   AbortAt count;
+  count.At = 0;
   vtkNew<vtkDIGExtract> whole;
-  run(count, whole);
+  whole->SetInputData(chain.Distances);
+  count.Update(whole);
   ASSERT_EQ(whole->GetGenus(), 1);
   ASSERT_EQ(whole->GetNumberOfHandleLoops(), 1);
   ASSERT_GT(count.Seen, 5);
@@ -555,9 +541,10 @@ TEST(Abort, DIGExtractAbortedAtAnyProgressReportRunsAgain)
   {
     SCOPED_TRACE("aborted at progress report " + std::to_string(at));
     vtkNew<vtkDIGExtract> extract;
+    extract->SetInputData(chain.Distances);
     AbortAt abort;
     abort.At = at;
-    run(abort, extract);
+    abort.Update(extract);
     ASSERT_TRUE(abort.Aborted);
     // Aborted after the outputs were filled (the last reports) or before: never half of them.
     const bool filled = extract->GetNumberOfHandleLoops() >= 0;
@@ -582,18 +569,10 @@ TEST(Abort, TheNextUpdateExecutesAgain)
     voxelize->SetInputData(sphere);
     voxelize->SetResolution(64);
     voxelize->SetOutputType(type);
-    AbortOnce abort;
-    vtkNew<vtkCallbackCommand> progress, warning;
-    progress->SetCallback(AbortOnce::OnProgress);
-    progress->SetClientData(&abort);
-    warning->SetCallback(AbortOnce::OnWarning);
-    const unsigned long progressTag = voxelize->AddObserver(vtkCommand::ProgressEvent, progress);
-    const unsigned long warningTag = voxelize->AddObserver(vtkCommand::WarningEvent, warning);
-    voxelize->Update();
+    AbortAt abort;
+    abort.Update(voxelize);
     ASSERT_TRUE(abort.Aborted);
     EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
-    voxelize->RemoveObserver(progressTag);
-    voxelize->RemoveObserver(warningTag);
     // Nothing changed since: the aborted output must not count as up to date.
     voxelize->Update();
     EXPECT_GT(voxelize->GetOutput()->GetNumberOfCells(), 0);
