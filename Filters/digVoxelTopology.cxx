@@ -648,19 +648,30 @@ std::uint64_t KeysFingerprint(const std::vector<VoxelKey>& keys)
 {
   return HashWordStream(keys.size(), [&keys](std::size_t i) { return keys[i]; });
 }
+
+/// The remembered entry of the keys with this fingerprint and count, or null; call it under
+/// RememberedLock.
+RememberedTopology* FindRemembered(std::uint64_t fingerprint, std::size_t count)
+{
+  for (RememberedTopology& entry : Remembered)
+  {
+    if (entry.Used && entry.Fingerprint == fingerprint && entry.Count == count)
+    {
+      return &entry;
+    }
+  }
+  return nullptr;
+}
 } // namespace
 
 void VoxelTopology::Remember(const std::vector<VoxelKey>& keys, const VoxelTopologyResult& result)
 {
   const std::uint64_t fingerprint = KeysFingerprint(keys);
   const std::lock_guard<std::mutex> lock(RememberedLock);
-  for (RememberedTopology& entry : Remembered)
+  if (RememberedTopology* entry = FindRemembered(fingerprint, keys.size()))
   {
-    if (entry.Used && entry.Fingerprint == fingerprint && entry.Count == keys.size())
-    {
-      entry.Result = result;
-      return;
-    }
+    entry->Result = result;
+    return;
   }
   Remembered[NextRemembered] = { fingerprint, keys.size(), result, true };
   NextRemembered = (NextRemembered + 1) % Remembered.size();
@@ -670,15 +681,12 @@ bool VoxelTopology::Recall(const std::vector<VoxelKey>& keys, VoxelTopologyResul
 {
   const std::uint64_t fingerprint = KeysFingerprint(keys);
   const std::lock_guard<std::mutex> lock(RememberedLock);
-  for (const RememberedTopology& entry : Remembered)
+  const RememberedTopology* entry = FindRemembered(fingerprint, keys.size());
+  if (entry)
   {
-    if (entry.Used && entry.Fingerprint == fingerprint && entry.Count == keys.size())
-    {
-      result = entry.Result;
-      return true;
-    }
+    result = entry->Result;
   }
-  return false;
+  return entry != nullptr;
 }
 
 } // namespace dig
