@@ -90,6 +90,9 @@ const char* const UsageText =
   "usage: dig <mesh> [--resolution N | --resolution auto [--maximum-resolution M] |\n"
   "           --scale-factor XI] [--padding P] [--tau T] [--seed x,y,z] [--memory-limit MIB]\n"
   "           [--voxel-list] [--timings] [--output DIR]\n"
+  "       dig <volume> [--threshold LO,HI | --label V] [--target-spacing H] [--array NAME]\n"
+  "           [--tau T] [--seed x,y,z] [--memory-limit MIB] [--voxel-list] [--timings]\n"
+  "           [--output DIR]\n"
   "Reads the mesh (.vtp .vtk .vtu .stl .obj .ply .off, in any case; a .vtu or a legacy .vtk\n"
   "unstructured grid gives its boundary surface), voxelizes it (naive model, default resolution\n"
   "128; auto: the smallest at which the repaired voxels keep the mesh's topology, searched up\n"
@@ -102,7 +105,8 @@ const char* const UsageText =
   "topology read from the DIGs beside the voxel set's Betti numbers. The outputs are written\n"
   "under temporary names and renamed only when all are complete, so DIR never mixes two runs.\n"
   "--memory-limit (MiB, default 4096) refuses, before it starts, a mesh whose voxels would need\n"
-  "more memory in the whole chain. Progress goes to stderr (one line rewritten in place on a\n"
+  "more memory in the whole chain, and a volume whose arrays would need more to be read. Progress "
+  "goes to stderr (one line rewritten in place on a\n"
   "terminal), with errors and warnings; the chain stops at the first error.\n"
   "Exit status: 0 topology verified; 1 error (unreadable or invalid mesh, a failed stage, a\n"
   "failed write); 2 usage error; 3 topology disagrees; 4 topology unknown (open or\n"
@@ -608,8 +612,10 @@ struct ChainInput
   vtkSmartPointer<vtkPolyData> Mesh;
 };
 
-/// Reads the input file (stage "read"); false, with the error said, when it cannot be read.
-bool ReadChainInput(const std::string& path, RunReport& report, ChainInput& input)
+/// Reads the input file (stage "read"); false, with the error said, when it cannot be read. A
+/// volume whose arrays would need more than `memoryLimitMiB` is refused before it is read.
+bool ReadChainInput(
+  const std::string& path, double memoryLimitMiB, RunReport& report, ChainInput& input)
 {
   report.Line.Begin("read");
   std::string readError;
@@ -619,12 +625,16 @@ bool ReadChainInput(const std::string& path, RunReport& report, ChainInput& inpu
   {
     input.VolumeReader = digvolume::MakeVolumeReader(path);
     report.Watch(input.VolumeReader);
-    input.VolumeReader->Update();
-    auto* image = vtkImageData::SafeDownCast(input.VolumeReader->GetOutputDataObject(0));
-    if (!image || image->GetNumberOfPoints() == 0)
+    readError = digvolume::CheckVolumeBeforeReading(path, input.VolumeReader, memoryLimitMiB);
+    if (readError.empty())
     {
-      readError = report.Messages->Errors.empty() ? std::string("no image in the file")
-                                                  : InDigTerms(report.Messages->Errors.front());
+      input.VolumeReader->Update();
+      auto* image = vtkImageData::SafeDownCast(input.VolumeReader->GetOutputDataObject(0));
+      if (!image || image->GetNumberOfPoints() == 0)
+      {
+        readError = report.Messages->Errors.empty() ? std::string("no image in the file")
+                                                    : InDigTerms(report.Messages->Errors.front());
+      }
     }
   }
   else
@@ -840,6 +850,7 @@ int main(int argc, char* argv[])
   if (options.Help)
   {
     std::fputs(UsageText, stdout);
+    std::fputs(digvolume::VolumeUsage(), stdout);
     return 0;
   }
   // ParaView's VTK starts on the sequential backend: dig runs its stages on all cores unless
@@ -857,7 +868,7 @@ int main(int argc, char* argv[])
 
   RunReport report;
   ChainInput input;
-  if (!ReadChainInput(options.Input, report, input))
+  if (!ReadChainInput(options.Input, options.Chain.MemoryLimit, report, input))
   {
     return 1;
   }

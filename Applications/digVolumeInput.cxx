@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "digVolumeInput.h"
 
+#include "digMemory.h"
+
 #include <vtkDataArray.h>
 #include <vtkDataObject.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
 #include <vtkMetaImageReader.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNrrdReader.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTable.h>
 #include <vtkXMLImageDataReader.h>
 
@@ -15,8 +20,13 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <system_error>
 #include <utility>
 
 namespace digvolume
@@ -195,6 +205,189 @@ const char* VolumeUsage()
          "the voxel set, and the table gives their topology beside the solid's (SolidB0, SolidB1\n"
          "tunnels, SolidB2 cavities). NIfTI thresholds and labels are in calibrated values\n"
          "(scl_slope, scl_inter).\n";
+}
+
+namespace
+{
+/// The first 64 KiB of the file: room for any header.
+std::string FileHead(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  file.read(&head[0], std::streamsize(head.size()));
+  head.resize(std::size_t(file.gcount()));
+  return head;
+}
+
+/// The value of the header line `field` (its name compared in lower case, up to the first of
+/// `separators`), in lower case; empty when there is none.
+std::string HeaderField(const std::string& head, const std::string& field, const char* separators)
+{
+  std::istringstream lines(head);
+  for (std::string line; std::getline(lines, line);)
+  {
+    const std::size_t separator = line.find_first_of(separators);
+    if (separator == std::string::npos)
+    {
+      continue;
+    }
+    std::string name = Lower(line.substr(0, separator));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    if (name == field)
+    {
+      std::string value = Lower(line.substr(separator + 1));
+      value.erase(0, value.find_first_not_of(" \t:="));
+      value.erase(value.find_last_not_of(" \t\r") + 1);
+      return value;
+    }
+  }
+  return std::string();
+}
+
+/// Where the voxels start in a file that holds them uncompressed after its header; -1 for
+/// other files (compressed, in another file, or a type not checked).
+double RawDataOffset(const std::string& path)
+{
+  const std::string name = Lower(path);
+  const std::string head = FileHead(path);
+  if (EndsWith(name, ".mha"))
+  {
+    // The data follows the line "ElementDataFile = LOCAL", the header's last.
+    if (HeaderField(head, "elementdatafile", "=") != "local" ||
+      HeaderField(head, "compresseddata", "=") == "true")
+    {
+      return -1.0;
+    }
+    const std::size_t line = Lower(head).find("elementdatafile");
+    const std::size_t end = head.find('\n', line);
+    return end == std::string::npos ? -1.0 : double(end + 1);
+  }
+  if (EndsWith(name, ".nrrd"))
+  {
+    // Inline data follows the first empty line, unless a "data file" field names another file.
+    if (HeaderField(head, "encoding", ":") != "raw" ||
+      !HeaderField(head, "data file", ":").empty() || !HeaderField(head, "datafile", ":").empty())
+    {
+      return -1.0;
+    }
+    const std::size_t blank = head.find("\n\n"), blankCR = head.find("\r\n\r\n");
+    if (blank != std::string::npos && (blankCR == std::string::npos || blank < blankCR))
+    {
+      return double(blank + 2);
+    }
+    return blankCR == std::string::npos ? -1.0 : double(blankCR + 4);
+  }
+  if (EndsWith(name, ".nii"))
+  {
+    // NIfTI-1: a 348-byte header, the data at vox_offset (a float at byte 108, at least 352);
+    // NIfTI-2: a 540-byte header (its vox_offset is not read here: 540 is the lower bound).
+    if (head.size() < 112)
+    {
+      return -1.0;
+    }
+    std::int32_t size;
+    std::memcpy(&size, head.data(), 4);
+    const bool swapped = size != 348 && size != 540;
+    auto swap4 = [](const char* bytes) {
+      char reversed[4] = { bytes[3], bytes[2], bytes[1], bytes[0] };
+      std::uint32_t v;
+      std::memcpy(&v, reversed, 4);
+      return v;
+    };
+    if (swapped)
+    {
+      const std::uint32_t v = swap4(head.data());
+      std::memcpy(&size, &v, 4);
+    }
+    if (size == 540)
+    {
+      return 540.0;
+    }
+    if (size != 348)
+    {
+      return -1.0;
+    }
+    float offset;
+    if (swapped)
+    {
+      const std::uint32_t v = swap4(head.data() + 108);
+      std::memcpy(&offset, &v, 4);
+    }
+    else
+    {
+      std::memcpy(&offset, head.data() + 108, 4);
+    }
+    return std::isfinite(offset) ? std::max(352.0, double(offset)) : 352.0;
+  }
+  return -1.0;
+}
+} // namespace
+
+std::string CheckVolumeBeforeReading(
+  const std::string& path, vtkAlgorithm* reader, double memoryLimitMiB)
+{
+  reader->UpdateInformation();
+  vtkInformation* info = reader->GetOutputInformation(0);
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return std::string(); // the reading reports what is wrong
+  }
+  int extent[6];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  double points = 1.0;
+  std::ostringstream grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double size = std::max(0.0, double(extent[2 * a + 1]) - double(extent[2 * a]) + 1.0);
+    points *= size;
+    grid << (a > 0 ? " x " : "") << size;
+  }
+  // Every point array the header declares, as the reader allocates them; the active scalars
+  // alone when the reader announces no arrays (one byte per point at the least).
+  double bytesPerPoint = 0.0;
+  std::string typeName;
+  if (vtkInformationVector* arrays = info->Get(vtkDataObject::POINT_DATA_VECTOR()))
+  {
+    for (int i = 0; i < arrays->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* array = arrays->GetInformationObject(i);
+      const int type = array->Has(vtkDataObject::FIELD_ARRAY_TYPE())
+        ? array->Get(vtkDataObject::FIELD_ARRAY_TYPE())
+        : VTK_UNSIGNED_CHAR;
+      const int components = array->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+        ? std::max(1, array->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()))
+        : 1;
+      bytesPerPoint += double(vtkDataArray::GetDataTypeSize(type)) * components;
+      typeName += (typeName.empty() ? "" : ", ") + std::to_string(components) + " x " +
+        vtkImageScalarTypeNameMacro(type);
+    }
+  }
+  if (bytesPerPoint == 0.0)
+  {
+    bytesPerPoint = 1.0;
+    typeName = "at least 1 byte";
+  }
+  const double bytes = points * bytesPerPoint;
+  if (bytes > memoryLimitMiB * 1024.0 * 1024.0)
+  {
+    std::ostringstream error;
+    error << "its header declares " << grid.str() << " points (" << typeName << " per point), "
+          << dig::FormatBytes(bytes) << " to read, more than --memory-limit ("
+          << dig::FormatBytes(memoryLimitMiB * 1024.0 * 1024.0) << ")";
+    return error.str();
+  }
+  std::error_code failed;
+  const double fileBytes = double(std::filesystem::file_size(path, failed));
+  const double offset = failed ? -1.0 : RawDataOffset(path);
+  if (offset >= 0.0 && fileBytes < offset + bytes)
+  {
+    std::ostringstream error;
+    error << "the file is truncated: its " << grid.str() << " points (" << typeName
+          << " per point) take " << std::uint64_t(bytes) << " bytes from byte "
+          << std::uint64_t(offset) << " on, and it ends at byte " << std::uint64_t(fileBytes);
+    return error.str();
+  }
+  return std::string();
 }
 
 vtkSmartPointer<vtkObjectSurface> MakeObjectSurface(

@@ -57,6 +57,18 @@ bool ParseVolumeOption(
 const char* VolumeUsage();
 
 /**
+ * What must hold before `reader` (MakeVolumeReader's, for `path`) reads the voxels, from its
+ * information pass and the file's size: an empty string, or why the file is refused. VTK's
+ * readers abort the process when the grid their header declares cannot be allocated, and read
+ * a truncated file without a word (the values past its end are whatever the memory held). So:
+ * - the point arrays the header declares must fit in `memoryLimitMiB`;
+ * - an uncompressed .mha, .nrrd or .nii that holds its own data must be at least as long as
+ *   that data (a lower bound: no header size is assumed for .mha and .nrrd).
+ */
+std::string CheckVolumeBeforeReading(
+  const std::string& path, vtkAlgorithm* reader, double memoryLimitMiB);
+
+/**
  * The ObjectSurface stage on `reader`'s output: the array, the selection (--label, else
  * --threshold, else the filter's default, the voxels >= 0.5), the target spacing and the output
  * type. For NIfTI files the selection is given in the file's calibrated values

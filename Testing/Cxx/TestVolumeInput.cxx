@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -268,3 +270,102 @@ TEST(VolumeInput, ArrayAndDefaults)
 }
 
 } // namespace
+
+/// The file's first `bytes` bytes, as `copy`.
+void CopyPrefix(const std::string& path, std::uintmax_t bytes, const std::string& copy)
+{
+  std::filesystem::copy_file(path, copy, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::resize_file(copy, bytes);
+}
+
+TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
+{
+  // VTK's readers read a truncated .mha, .nrrd or .nii without an error (the values past the
+  // end are whatever the memory held: a torus cut in half read as genus 0), and abort the
+  // process when the grid their header declares cannot be allocated.
+  const Folder folder;
+  const digtest::LabelVolume torus = digtest::SolidTorus(7.0, 3.0);
+  auto image = digtest::ToImage(torus, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } });
+  const double dataBytes = double(image->GetNumberOfPoints()); // unsigned char
+  {
+    vtkNew<vtkMetaImageWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(folder.File("torus.mha").c_str());
+    writer->SetCompression(false);
+    writer->Write();
+    vtkNew<vtkMetaImageWriter> compressed;
+    compressed->SetInputData(image);
+    compressed->SetFileName(folder.File("compressed.mha").c_str());
+    compressed->SetCompression(true);
+    compressed->Write();
+  }
+  {
+    vtkNew<vtkNIFTIImageWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(folder.File("torus.nii").c_str());
+    writer->Write();
+  }
+  WriteNrrd(image, folder.File("torus.nrrd"));
+  auto check = [](const std::string& path, double memoryLimitMiB = 4096.0) {
+    auto reader = digvolume::MakeVolumeReader(path);
+    return digvolume::CheckVolumeBeforeReading(path, reader, memoryLimitMiB);
+  };
+
+  for (const char* name : { "torus.mha", "torus.nrrd", "torus.nii" })
+  {
+    SCOPED_TRACE(name);
+    const std::string path = folder.File(name);
+    const std::uintmax_t size = std::filesystem::file_size(path);
+    ASSERT_GT(double(size), dataBytes);
+    EXPECT_EQ(check(path), "");
+    // One byte short is refused, and so is the header alone.
+    for (const std::uintmax_t kept : { size - 1, size / 2, std::uintmax_t(size - dataBytes) })
+    {
+      const std::string cut = folder.File("cut-" + std::string(name));
+      CopyPrefix(path, kept, cut);
+      const std::string error = check(cut);
+      EXPECT_NE(error.find("the file is truncated"), std::string::npos) << kept << ": " << error;
+      EXPECT_NE(error.find("ends at byte " + std::to_string(kept)), std::string::npos) << error;
+    }
+    // The memory limit holds the point arrays: refused below their size, read above it.
+    const double mebibytes = dataBytes / (1024.0 * 1024.0);
+    EXPECT_NE(check(path, 0.99 * mebibytes).find("more than --memory-limit"), std::string::npos);
+    EXPECT_EQ(check(path, 1.01 * mebibytes), "");
+  }
+  // A compressed file may be shorter than its voxels: not refused by its size.
+  EXPECT_LT(double(std::filesystem::file_size(folder.File("compressed.mha"))), dataBytes);
+  EXPECT_EQ(check(folder.File("compressed.mha")), "");
+
+  // Headers declaring a grid of 10^15 points (30000^3 for NIfTI's 16-bit sizes): refused with
+  // the size, never read.
+  {
+    std::ofstream(folder.File("huge.mha"))
+      << "ObjectType = Image\nNDims = 3\nDimSize = 100000 100000 100000\n"
+         "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
+    std::ofstream(folder.File("huge.nrrd"))
+      << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 100000 100000 100000\nencoding: raw\n\n";
+    std::ofstream(folder.File("huge.vti"))
+      << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" "
+         "byte_order=\"LittleEndian\"><ImageData WholeExtent=\"0 99999 0 99999 0 99999\" "
+         "Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 99999 0 99999 0 99999\"><PointData "
+         "Scalars=\"s\"><DataArray type=\"UInt8\" Name=\"s\" format=\"ascii\">0 1 "
+         "0</DataArray></PointData></Piece></ImageData></VTKFile>\n";
+    // The NIfTI-1 header of torus.nii with dim[1..3] (16-bit, at byte 42) set to 30000.
+    std::string header(352, '\0');
+    std::ifstream(folder.File("torus.nii"), std::ios::binary).read(&header[0], 352);
+    const std::int16_t side = 30000;
+    for (int a = 0; a < 3; ++a)
+    {
+      std::memcpy(&header[std::size_t(42 + 2 * a)], &side, 2);
+    }
+    std::ofstream(folder.File("huge.nii"), std::ios::binary) << header;
+  }
+  for (const char* name : { "huge.mha", "huge.nrrd", "huge.vti", "huge.nii" })
+  {
+    const std::string error = check(folder.File(name));
+    EXPECT_NE(error.find("points (1 x unsigned char per point)"), std::string::npos)
+      << name << ": " << error;
+    EXPECT_NE(error.find("TiB to read, more than --memory-limit (4.0 GiB)"), std::string::npos)
+      << name << ": " << error;
+  }
+}
