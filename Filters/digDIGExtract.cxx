@@ -735,7 +735,7 @@ TopologyVerdict JudgeTopology(const TopologyEvidence& evidence)
   TopologyVerdict verdict;
   std::ostringstream note;
   const DIGExtractResult& digs = *evidence.DIGs;
-  if (digs.Genus < 0)
+  if (!digs.Graph.Exact)
   {
     verdict.Note = "the distances are not 26-path lengths (26-adjacent voxels differ by more "
                    "than one, as with GeodesicBFS Connectivity 6 or 18): the level graph's "
@@ -769,6 +769,13 @@ TopologyVerdict JudgeTopology(const TopologyEvidence& evidence)
   {
     verdict.Note = "the voxel set is not a union of closed shells (" + evidence.Reached.GenusNote +
       "): the DIGs bound no closed surface, so they read no genus";
+    return verdict;
+  }
+  if (digs.Genus < 0) // not expected on closed shells with an exact graph: never shown as a genus
+  {
+    note << "the level graph gives components - chi / 2 = " << digs.Genus
+         << ", no genus, on a voxel set whose Betti numbers give genus " << evidence.Reached.Genus;
+    verdict.Note = note.str();
     return verdict;
   }
   verdict.Genus = digs.Genus;

@@ -619,9 +619,13 @@ void vtkDIGExtract::FillTopology(
     result.ArticulationDistances.begin(), result.ArticulationDistances.end());
   const std::vector<long long> pairDistances(
     result.HandlePairDistances.begin(), result.HandlePairDistances.end());
+  // The level graph's genus rule holds for closed orientable shells and an exact graph only:
+  // otherwise the per-node and per-component genera are unknown (-1), as the Genus column (the
+  // formula can give any number there: -3 for a set with eight cavities).
+  const bool shells = result.Graph.Exact && evidence.Reached.Genus >= 0;
   addCount(names::Genus, verdict.Genus);
   addCount(names::LevelGraphCycleRank, result.CycleRank);
-  addCount(names::NodeGenus, result.Genus >= 0 ? result.Genus - result.CycleRank : -1);
+  addCount(names::NodeGenus, shells && result.Genus >= 0 ? result.Genus - result.CycleRank : -1);
   addCount(names::PaperHandles, result.PaperHandles);
   addText(names::HandlePairDistances, Join(pairDistances));
   addCount(names::HandleLoops, (long long)result.HandleLoops.size());
@@ -637,7 +641,12 @@ void vtkDIGExtract::FillTopology(
   }
   addCount(names::Components, evidence.WholeSet.B0);
   addCount(names::AnalysedComponents, evidence.AnalysedComponents);
-  addText(names::GenusByComponent, Join(result.Graph.ComponentGenera()));
+  std::vector<long long> componentGenera = result.Graph.ComponentGenera();
+  for (long long& genus : componentGenera)
+  {
+    genus = shells && genus >= 0 ? genus : -1;
+  }
+  addText(names::GenusByComponent, Join(componentGenera));
   dig::AppendTopologyRow(table, evidence.Reached, names::VoxelGenus);
   addCount(names::WholeSetVoxels, (long long)evidence.WholeSet.NumberOfVoxels);
   addCount(names::WholeSetEulerCharacteristic, evidence.WholeSet.EulerCharacteristic);

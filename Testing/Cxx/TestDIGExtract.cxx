@@ -39,6 +39,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <iostream>
 #include <map>
 #include <random>
 #include <set>
@@ -494,10 +495,60 @@ TEST(DIGExtractUnknown, JudgeTopologyInOrderOfReasons)
   EXPECT_NE(dig::JudgeTopology(evidence).Note.find("3 boundary edges"), std::string::npos);
   digs.LevelDistances.clear();
   EXPECT_NE(dig::JudgeTopology(evidence).Note.find("no DIG level"), std::string::npos);
-  digs.Genus = -1;
+  digs.Graph.Exact = false;
   const dig::TopologyVerdict inexact = dig::JudgeTopology(evidence);
   EXPECT_EQ(inexact.Agrees, -1);
   EXPECT_NE(inexact.Note.find("26-path"), std::string::npos);
+  // An exact graph whose components - chi / 2 is negative (cavities): not blamed on the
+  // distances, and never a genus.
+  digs.Graph.Exact = true;
+  digs.Genus = -3;
+  digs.LevelDistances = { 2, 4 };
+  evidence.AnalysedComponents = 1;
+  evidence.HasMesh = false;
+  const dig::TopologyVerdict cavities = dig::JudgeTopology(evidence);
+  EXPECT_EQ(cavities.Genus, -1);
+  EXPECT_NE(cavities.Note.find("not a union of closed shells"), std::string::npos) << cavities.Note;
+  evidence.Reached.Genus = 1;
+  const dig::TopologyVerdict negative = dig::JudgeTopology(evidence);
+  EXPECT_EQ(negative.Genus, -1);
+  EXPECT_EQ(negative.Agrees, -1);
+  EXPECT_NE(negative.Note.find("components - chi / 2 = -3"), std::string::npos) << negative.Note;
+}
+
+TEST(DIGExtractUnknown, SetsThatAreNotClosedShellsGiveNoGenusForAnyComponent)
+{
+  // A thin torus (tube 0.12 of its radius) on coarse lattices, turned: where the repaired set
+  // is not a union of closed orientable shells (B2 != B0: cavities; B1 odd), components - chi / 2
+  // means nothing (it gave -3 for a set with eight cavities). The graph is exact: the note
+  // names the shells, not the distances, and neither a component nor the nodes show a genus.
+  const auto torus = digtest::MakeTorus(1.0, 0.12, 160, 24);
+  int notShells = 0, shells = 0;
+  for (unsigned turn = 0; turn < 6; ++turn)
+  {
+    for (const int resolution : { 20, 24, 28, 32, 36 })
+    {
+      SCOPED_TRACE("turn " + std::to_string(turn) + ", resolution " + std::to_string(resolution));
+      const auto voxels = Repaired(digtest::Rotate(torus, turn), resolution);
+      const ChainRun run = Extract(voxels, FirstVoxel(voxels), 5);
+      if (run.Value("VoxelGenus") >= 0)
+      {
+        ++shells;
+        continue;
+      }
+      ++notShells;
+      EXPECT_TRUE(run.Value("B2") != run.Value("B0") || run.Value("B1") % 2 == 1);
+      EXPECT_EQ(run.Value("Genus"), -1);
+      EXPECT_EQ(run.Value("Agrees"), -1);
+      EXPECT_EQ(run.Value("NodeGenus"), -1);
+      const std::string genera = run.Text("GenusByComponent");
+      EXPECT_EQ(genera, std::string(genera.size() > 2 ? "-1,-1" : "-1")) << genera;
+      EXPECT_NE(run.Text("TopologyNote").find("not a union of closed shells"), std::string::npos)
+        << run.Text("TopologyNote");
+    }
+  }
+  EXPECT_GT(notShells, 0); // the property was put to the test
+  std::cout << notShells << " of " << notShells + shells << " sets are not closed shells\n";
 }
 
 TEST(DIGExtract, GenusBySeedWhenSeveralSeedsAreGiven)
