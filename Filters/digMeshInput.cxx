@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -41,19 +42,39 @@ void WithCellStorage(vtkCellArray* cells, Use&& use)
 }
 } // namespace
 
-vtkIdType ComputePointBounds(vtkPoints* points, double bounds[6])
+vtkIdType ComputeMeshBounds(vtkPolyData* mesh, double bounds[6])
 {
   for (int a = 0; a < 3; ++a)
   {
     bounds[2 * a] = std::numeric_limits<double>::infinity();
     bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
   }
-  vtkIdType nonFinite = 0;
+  vtkPoints* points = mesh ? mesh->GetPoints() : nullptr;
   const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
   if (n == 0)
   {
     return 0;
   }
+  std::vector<std::uint8_t> used(std::size_t(n), 0);
+  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetStrips() })
+  {
+    if (!cells || cells->GetNumberOfConnectivityIds() == 0)
+    {
+      continue;
+    }
+    WithCellStorage(cells, [&](const auto* connectivity, const auto*) {
+      const vtkIdType ids = cells->GetNumberOfConnectivityIds();
+      for (vtkIdType k = 0; k < ids; ++k)
+      {
+        const vtkIdType id = vtkIdType(connectivity[k]);
+        if (id >= 0 && id < n)
+        {
+          used[std::size_t(id)] = 1;
+        }
+      }
+    });
+  }
+  vtkIdType nonFinite = 0;
   WithCoordinates(points, [&](const auto* xyz) {
     double lo[3] = { bounds[0], bounds[2], bounds[4] }, hi[3] = { bounds[1], bounds[3], bounds[5] };
     for (vtkIdType i = 0; i < n; ++i)
@@ -62,6 +83,10 @@ vtkIdType ComputePointBounds(vtkPoints* points, double bounds[6])
       if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
       {
         ++nonFinite;
+        continue;
+      }
+      if (!used[std::size_t(i)])
+      {
         continue;
       }
       for (int a = 0; a < 3; ++a)

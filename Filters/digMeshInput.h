@@ -34,11 +34,12 @@ struct SoupReport
   std::string BadCell;
 };
 
-/// Bounds {xmin, xmax, ymin, ymax, zmin, zmax} of the finite points (as vtkPoints::GetBounds,
-/// every point, used by a cell or not, in one pass without a virtual call per coordinate);
-/// returns the number of points with a NaN or infinite coordinate, left out. Without finite
-/// points the bounds are empty (min +inf, max -inf).
-DIGFILTERS_EXPORT vtkIdType ComputePointBounds(vtkPoints* points, double bounds[6]);
+/// Bounds {xmin, xmax, ymin, ymax, zmin, zmax} of the finite points that the mesh's polygons
+/// and strips use (what is voxelized: a point no polygon names, as OBJ files and clipped meshes
+/// leave, does not size the lattice; ids out of range are left to CheckCellPointIds); returns
+/// the number of points of the whole mesh with a NaN or infinite coordinate, left out. Without
+/// such points the bounds are empty (min +inf, max -inf).
+DIGFILTERS_EXPORT vtkIdType ComputeMeshBounds(vtkPolyData* mesh, double bounds[6]);
 
 /// Empty when `cells` (null counts as none) is consistent and names points 0 .. numberOfPoints
 /// - 1 only; otherwise the reason, naming the first bad cell as VTK numbers it (`firstCellId`

@@ -37,11 +37,17 @@ namespace dig
 
 std::array<std::int64_t, 6> LatticeBoundsOfMesh(const double worldBounds[6], double xi, int padding)
 {
+  // Clamped to +-2^62 before the conversion (a coordinate beyond int64 has no value), so that
+  // a huge mesh reads as far out of the lattice's range, with its sign.
+  static constexpr double limit = 4611686018427387904.0;
+  auto lattice = [xi](double world) {
+    return std::int64_t(std::clamp(std::floor(xi * world + 0.5), -limit, limit));
+  };
   std::array<std::int64_t, 6> cells;
   for (int a = 0; a < 3; ++a)
   {
-    cells[2 * a] = std::int64_t(std::floor(xi * worldBounds[2 * a] + 0.5)) - padding;
-    cells[2 * a + 1] = std::int64_t(std::floor(xi * worldBounds[2 * a + 1] + 0.5)) + padding;
+    cells[2 * a] = lattice(worldBounds[2 * a]) - padding;
+    cells[2 * a + 1] = lattice(worldBounds[2 * a + 1]) + padding;
   }
   return cells;
 }

@@ -89,7 +89,7 @@ bool vtkNaiveVoxelize::ComputeLattice(
     return false;
   }
   double bounds[6];
-  if (const vtkIdType nonFinite = dig::ComputePointBounds(mesh->GetPoints(), bounds))
+  if (const vtkIdType nonFinite = dig::ComputeMeshBounds(mesh, bounds))
   {
     message << nonFinite << " input points have NaN or infinite coordinates.";
     error = message.str();
@@ -149,11 +149,17 @@ bool vtkNaiveVoxelize::ComputeLattice(
   {
     if (c < dig::MinimumCoordinate || c > dig::MaximumCoordinate)
     {
+      // As doubles: beyond 2^62 the integers are clamped (LatticeBoundsOfMesh).
+      auto span = [&](int a) {
+        std::ostringstream text;
+        text << "[" << std::floor(xi * bounds[2 * a] + 0.5) - this->Padding << ", "
+             << std::floor(xi * bounds[2 * a + 1] + 0.5) + this->Padding << "]";
+        return text.str();
+      };
       message
-        << "at scale factor " << xi << " the mesh spans lattice coordinates [" << cells[0] << ", "
-        << cells[1] << "] x [" << cells[2] << ", " << cells[3] << "] x [" << cells[4] << ", "
-        << cells[5] << "], beyond the supported range [" << dig::MinimumCoordinate << ", "
-        << dig::MaximumCoordinate
+        << "at scale factor " << xi << " the mesh spans lattice coordinates " << span(0) << " x "
+        << span(1) << " x " << span(2) << ", beyond the supported range [" << dig::MinimumCoordinate
+        << ", " << dig::MaximumCoordinate
         << "] (huge coordinates or scale factor; the lattice is anchored at the world origin).";
       error = message.str();
       return false;

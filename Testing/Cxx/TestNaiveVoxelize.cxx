@@ -521,7 +521,18 @@ TEST(NaiveVoxelizeBadInput, HugeCoordinatesAreRefused)
     f->SetScaleFactor(4.0);
   });
   EXPECT_NE(run.Errors.find("beyond the supported range"), std::string::npos) << run.Errors;
+  EXPECT_NE(run.Errors.find("[4e+12, 4e+12] x [-2, 6] x [-2, 2]"), std::string::npos) << run.Errors;
   EXPECT_EQ(run.Cells, 0);
+  // Beyond int64 (1e17 x 128 = 1.28e19): the span is still said as it is, not wrapped around.
+  auto far = MakeTriangleMesh({ { 1e17, 0, 0 }, { 1e17, 1, 0 }, { 1e17, 0, 1 } }, { { 0, 1, 2 } });
+  const BadRun farRun = RunBad(far, [](vtkNaiveVoxelize* f) {
+    f->SetSizingModeToScaleFactor();
+    f->SetScaleFactor(128.0);
+  });
+  EXPECT_NE(
+    farRun.Errors.find("lattice coordinates [1.28e+19, 1.28e+19] x [-2, 130]"), std::string::npos)
+    << farRun.Errors;
+  EXPECT_EQ(farRun.Cells, 0);
 }
 
 TEST(NaiveVoxelizeBadInput, GridTooBigForTheMemoryLimitIsRefusedWithItsSize)
@@ -669,7 +680,7 @@ TEST(NaiveVoxelize, TriangleSoupIsTheSameForEveryStorage)
       EXPECT_TRUE(report.BadCell.empty()) << report.BadCell;
       ASSERT_EQ(soup.Size(), 12u); // two triangles per quad
       double bounds[6], vtkBounds[6];
-      EXPECT_EQ(dig::ComputePointBounds(mesh->GetPoints(), bounds), 0);
+      EXPECT_EQ(dig::ComputeMeshBounds(mesh, bounds), 0);
       mesh->GetPoints()->GetBounds(vtkBounds);
       for (int b = 0; b < 6; ++b)
       {
@@ -698,9 +709,49 @@ TEST(NaiveVoxelize, TriangleSoupIsTheSameForEveryStorage)
     report.BadCell, "cell 6 (polygon 6) names point 9, but the mesh has 8 points (ids 0 .. 7)");
   EXPECT_EQ(report.NonFinitePoints, 1);
   double bounds[6];
-  EXPECT_EQ(dig::ComputePointBounds(bad->GetPoints(), bounds), 1);
+  EXPECT_EQ(dig::ComputeMeshBounds(bad, bounds), 1);
   EXPECT_EQ(bounds[1], 4.0);
   EXPECT_EQ(bounds[5], 4.0); // points 4, 5 and 6 still have z = 4
+}
+
+// Points no polygon uses (OBJ files and clipped meshes leave them) do not size the lattice: a
+// cube with a stray point a million units away gives the cube's voxels at every Resolution,
+// as the cube alone. (They made the box a million units wide: at Resolution 64 the cube was a
+// fraction of a voxel, and the tool blamed a feature too narrow for the lattice.)
+TEST(NaiveVoxelize, PointsNoPolygonUsesDoNotSizeTheLattice)
+{
+  for (int type : { VTK_FLOAT, VTK_DOUBLE })
+  {
+    vtkSmartPointer<vtkPolyData> cube = QuadCube(type, false);
+    vtkNew<vtkPolyData> stray;
+    stray->DeepCopy(cube);
+    stray->GetPoints()->InsertNextPoint(1e6, -1e6, 1e6);
+    stray->GetPoints()->InsertNextPoint(std::nan(""), 0.0, 0.0);
+    double cubeBounds[6], strayBounds[6];
+    EXPECT_EQ(dig::ComputeMeshBounds(cube, cubeBounds), 0);
+    EXPECT_EQ(dig::ComputeMeshBounds(stray, strayBounds), 1); // the NaN point still counts
+    for (int b = 0; b < 6; ++b)
+    {
+      EXPECT_EQ(strayBounds[b], cubeBounds[b]);
+    }
+    stray->GetPoints()->SetPoint(9, 0.0, 0.0, 0.0); // no NaN left: the filter runs
+    for (int resolution : { 8, 64 })
+    {
+      auto voxelize = [resolution](vtkPolyData* mesh) {
+        vtkNew<vtkNaiveVoxelize> filter;
+        filter->SetInputData(mesh);
+        filter->SetResolution(resolution);
+        filter->SetOutputType(vtkNaiveVoxelize::VOXEL_LIST);
+        filter->Update();
+        return std::make_pair(filter->GetUsedScaleFactor(),
+          vtkSmartPointer<vtkDataSet>(filter->GetOutput())->GetNumberOfPoints());
+      };
+      const auto alone = voxelize(cube), withStray = voxelize(stray);
+      EXPECT_EQ(withStray.first, alone.first) << resolution;
+      EXPECT_EQ(withStray.second, alone.second) << resolution;
+      EXPECT_GT(alone.second, 0);
+    }
+  }
 }
 
 // MergeSinkEntries against std::sort and a first-of-each-key scan, on random entries spread

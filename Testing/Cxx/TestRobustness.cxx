@@ -396,7 +396,8 @@ TEST(FarPoints, OnePointFarAwayIsHandledOrRefusedWithTheReason)
       EXPECT_GT(dig::GetFieldValue(voxelize->GetOutput(), "NumberOfVoxels", 0), 0);
     }
   }
-  // Two triangles whose second and third corners coincide once scaled: no voxel.
+  // Two triangles whose second and third corners coincide once scaled, and a degenerate one
+  // that reaches the far point (a point no cell uses does not size the lattice): no voxel.
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->InsertNextPoint(0, 0, -1e300);
@@ -404,9 +405,10 @@ TEST(FarPoints, OnePointFarAwayIsHandledOrRefusedWithTheReason)
   points->InsertNextPoint(0, 1e-300, 0);
   points->InsertNextPoint(1e-300, 1e-300, 0);
   vtkNew<vtkCellArray> polys;
-  const vtkIdType a[3] = { 1, 2, 3 }, b[3] = { 2, 3, 1 };
+  const vtkIdType a[3] = { 1, 2, 3 }, b[3] = { 2, 3, 1 }, toFar[3] = { 0, 0, 1 };
   polys->InsertNextCell(3, a);
   polys->InsertNextCell(3, b);
+  polys->InsertNextCell(3, toFar);
   vtkNew<vtkPolyData> collapsed;
   collapsed->SetPoints(points);
   collapsed->SetPolys(polys);
@@ -416,7 +418,7 @@ TEST(FarPoints, OnePointFarAwayIsHandledOrRefusedWithTheReason)
   voxelize->SetInputData(collapsed);
   voxelize->SetResolution(16);
   voxelize->Update();
-  EXPECT_HAS(capture->Errors, "NaiveVoxelize: no voxel: all 2 triangles have zero area");
+  EXPECT_HAS(capture->Errors, "NaiveVoxelize: no voxel: all 3 triangles have zero area");
   EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
 }
 
