@@ -399,8 +399,12 @@ void ReadOFF(const std::string& text, MeshBuilder& mesh)
       const long long n = IntegerAt(tokens[0], reader.Line(), "a face's vertex count");
       if (n < 3)
       {
-        Fail(
-          "line ", reader.Line(), ": face ", f, " has ", n, " vertices (a face needs at least 3)");
+        // A vertex line read as a face ("0 0 1") when the header counts too few vertices.
+        Fail("line ", reader.Line(), ": face ", f, " has ", n,
+          " vertices (a face needs at least 3)",
+          f == 0 && tokens.size() == 3 ? "; it looks like a vertex: the header counts " +
+              std::to_string(vertices) + " vertices"
+                                       : std::string());
       }
       if (std::size_t(n) + 1 > tokens.size() || std::size_t(n) + 1 + 4 < tokens.size())
       {
@@ -1368,15 +1372,28 @@ vtkSmartPointer<vtkPolyData> SurfaceOf(vtkUnstructuredGrid* grid)
 
 /// Runs a VTK reader with its messages collected: the first error, or else the first warning,
 /// becomes the failure (VTK's legacy reader only warns when a section is shorter than it says).
+/// The executive's "returned failure for request" (a dump of the request's vtkInformation)
+/// comes only when nothing better was said: it is replaced by a sentence.
 void UpdateVTKReader(vtkAlgorithm* reader)
 {
   ScopedMessageCapture capture;
   reader->Update();
   const MessageCollector* messages = capture.Collector();
-  if (!messages->Errors.empty() || !messages->Warnings.empty())
+  auto said = [](const std::string& message) {
+    return message.find("returned failure for request") == std::string::npos;
+  };
+  for (const auto* list : { &messages->Errors, &messages->Warnings })
   {
-    throw ReadError{ messages->Errors.empty() ? messages->Warnings.front()
-                                              : messages->Errors.front() };
+    const auto first = std::find_if(list->begin(), list->end(), said);
+    if (first != list->end())
+    {
+      throw ReadError{ *first };
+    }
+  }
+  if (!messages->Errors.empty())
+  {
+    throw ReadError{ "VTK's reader failed on it without saying why (a count in the file may be "
+                     "larger than its data)" };
   }
 }
 
@@ -1787,6 +1804,13 @@ vtkSmartPointer<vtkPolyData> ReadMesh(
     if (!LoadFile(path, bytes, error))
     {
       return nullptr;
+    }
+    // A UTF-8 byte-order mark (Windows editors write one) is not part of the text formats. A
+    // binary STL's 80-byte header may hold any bytes: there the mark goes only before "solid".
+    if (bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 &&
+      (extension != ".stl" || EqualsIgnoringCase(std::string_view(bytes).substr(3, 5), "solid")))
+    {
+      bytes.erase(0, 3);
     }
     MeshBuilder mesh;
     if (extension == ".stl")

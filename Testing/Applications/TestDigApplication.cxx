@@ -434,12 +434,15 @@ TEST(DigReading, OffVtkAndVtuFilesAreRead)
 TEST(DigReading, FilesThatCrashOrHangVTKsReadersAreErrors)
 {
   // Found by TestFuzzMeshes (Testing/Data/Hostile, corrupted copies of Data/icosahedron.vtp):
-  // VTK 9.2's readers segfault on the first two and loop on the last two (pvpython as well).
+  // VTK 9.2's readers segfault on the first two and loop on the next two (pvpython as well).
   const std::pair<const char*, const char*> files[] = {
     { "huge-strip-count.vtp", "VTK's reader crashed on it" },
     { "bogus-version.vtk", "VTK's reader crashed on it" },
     { "endless-information.vtk", "VTK's reader did not finish within 1 s of processor time" },
     { "endless.vtu", "VTK's reader did not finish within 1 s of processor time" },
+    // 4e9 connectivity ids for one triangle: the reader fails without a message of its own
+    // (the executive's is a dump of its request, not shown).
+    { "huge-polygon-count.vtk", "VTK's reader failed on it without saying why" },
   };
   for (const auto& file : files)
   {

@@ -183,18 +183,22 @@ TEST(MeshReaders, HandMadeFilesGiveExactlyTheirCells)
   };
   const std::vector<std::vector<vtkIdType>> welded = { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 3, 1 },
     { 2, 1, 3 } }; // STL: points numbered as they first appear
-  for (const Case& c : cases)
+  // Each also after a UTF-8 byte-order mark, which some Windows editors write.
+  for (const std::string mark : { "", "\xEF\xBB\xBF" })
   {
-    SCOPED_TRACE(c.Name);
-    vtkSmartPointer<vtkPolyData> mesh = MustRead(Write(c.Name, c.Text));
-    const bool stl = std::string(c.Name).find(".stl") != std::string::npos;
-    EXPECT_EQ(mesh->GetNumberOfPoints(), 4);
-    EXPECT_EQ(Cells(mesh->GetPolys()), stl ? welded : tetrahedron);
-    double p[3];
-    mesh->GetPoint(stl ? 2 : 1, p);
-    EXPECT_EQ(p[0], 1.0);
-    EXPECT_EQ(p[1], 0.0);
-    EXPECT_EQ(p[2], 0.0);
+    for (const Case& c : cases)
+    {
+      SCOPED_TRACE(c.Name + std::string(mark.empty() ? "" : " after a byte-order mark"));
+      vtkSmartPointer<vtkPolyData> mesh = MustRead(Write(c.Name, mark + c.Text));
+      const bool stl = std::string(c.Name).find(".stl") != std::string::npos;
+      EXPECT_EQ(mesh->GetNumberOfPoints(), 4);
+      EXPECT_EQ(Cells(mesh->GetPolys()), stl ? welded : tetrahedron);
+      double p[3];
+      mesh->GetPoint(stl ? 2 : 1, p);
+      EXPECT_EQ(p[0], 1.0);
+      EXPECT_EQ(p[1], 0.0);
+      EXPECT_EQ(p[2], 0.0);
+    }
   }
   // Binary PLY in both byte orders, with a double coordinate and an int count list.
   for (const bool big : { false, true })
@@ -308,6 +312,9 @@ TEST(MeshReaders, BrokenTextFilesSayWhereAndWhat)
       "line 4: vertex 1 has 2 values; OFF expects 3" },
     { "face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
       "line 6: face 0 names vertex 3, but the file has 3 vertices (0 .. 2)" },
+    { "fewer.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n",
+      "line 6: face 0 has 0 vertices (a face needs at least 3); it looks like a vertex: the "
+      "header counts 3 vertices" },
     { "twogon.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
       "line 6: face 0 has 2 vertices (a face needs at least 3)" },
     { "missing.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
