@@ -464,18 +464,20 @@ TEST(DigReading, VolumesDeclaringTooBigAGridOrCutShortAreErrors)
   std::ofstream(cut) << "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\n"
                         "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
                      << std::string(63, '\1');
-  const DigRun refused = RunDig({ huge, "--output", Folder("volumes") });
-  EXPECT_EQ(refused.ExitCode, 1) << refused;
-  EXPECT_HAS(refused.Err,
-    "dig: error: cannot read " + huge +
-      ": its header declares 100000 x 100000 x 100000 points (1 x unsigned char per point), "
-      "909.5 TiB to read, more than --memory-limit (4.0 GiB)");
-  const DigRun truncated = RunDig({ cut, "--output", Folder("volumes") });
-  EXPECT_EQ(truncated.ExitCode, 1) << truncated;
-  EXPECT_HAS(truncated.Err,
-    "dig: error: cannot read " + cut +
-      ": the file is truncated: its 4 x 4 x 4 points (1 x unsigned char per point) take 64 "
-      "bytes from byte 93 on, and it ends at byte 156");
+  const std::pair<std::string, std::string> cases[] = {
+    { huge,
+      "its header declares 100000 x 100000 x 100000 points (1 x unsigned char per point), 909.5 "
+      "TiB to read, more than --memory-limit (4.0 GiB)" },
+    { cut,
+      "the file is truncated: its 4 x 4 x 4 points (1 x unsigned char per point) take 64 bytes "
+      "from byte 93 on, and it ends at byte 156" },
+  };
+  for (const auto& [path, reason] : cases)
+  {
+    const DigRun run = RunDig({ path, "--output", Folder("volumes") });
+    EXPECT_EQ(run.ExitCode, 1) << run;
+    EXPECT_HAS(run.Err, "dig: error: cannot read " + path + ": " + reason);
+  }
 }
 
 TEST(DigReading, MissingFileIsAnError)
