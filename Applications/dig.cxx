@@ -623,14 +623,32 @@ bool ReadChainInput(
   const bool volume = digvolume::IsVolumeFile(path);
   if (volume)
   {
+    // VTK's volume readers crash or loop on some corrupt headers (a NIfTI datatype they do not
+    // know, random bytes after "NRRD0004"): the header is read first in a guarded child.
+    readError = dig::RunGuardedInChild(
+      [&]() {
+        auto probe = digvolume::MakeVolumeReader(path);
+        return digvolume::CheckVolumeBeforeReading(path, probe, memoryLimitMiB);
+      },
+      5.0);
     input.VolumeReader = digvolume::MakeVolumeReader(path);
     report.Watch(input.VolumeReader);
-    readError = digvolume::CheckVolumeBeforeReading(path, input.VolumeReader, memoryLimitMiB);
     if (readError.empty())
     {
-      input.VolumeReader->Update();
+      readError = digvolume::CheckVolumeBeforeReading(path, input.VolumeReader, memoryLimitMiB);
+    }
+    if (readError.empty())
+    {
+      try
+      {
+        input.VolumeReader->Update();
+      }
+      catch (const std::exception& failure) // VTK's NRRD reader throws on negative sizes
+      {
+        readError = std::string("VTK's reader failed on it (") + failure.what() + ")";
+      }
       auto* image = vtkImageData::SafeDownCast(input.VolumeReader->GetOutputDataObject(0));
-      if (!image || image->GetNumberOfPoints() == 0)
+      if (readError.empty() && (!image || image->GetNumberOfPoints() == 0))
       {
         readError = report.Messages->Errors.empty() ? std::string("no image in the file")
                                                     : InDigTerms(report.Messages->Errors.front());

@@ -1627,15 +1627,15 @@ bool ReceiveMesh(
   return true;
 }
 
-vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
-  const std::string& path, const std::string& extension, std::size_t fileSize)
+/// Runs `send(fd)` in a child process and `receive(in)` in the parent, which reads what the
+/// child wrote to fd; receive returns false with the reason. The child has `cpuSeconds` of
+/// processor time (a reader that loops gets SIGXCPU), `memoryBytes` of address space, no core
+/// file and no output; the parent waits `seconds` at most. Throws ReadError when the child
+/// crashed, looped or hung, or receive failed.
+void RunReaderInChild(const std::function<void(int fd)>& send,
+  const std::function<bool(Receiver& in, std::string& error)>& receive, double cpuSeconds,
+  double seconds, rlim_t memoryBytes)
 {
-  // Processor time enough for a large file (VTK reads tens of MB/s), not for a reader that
-  // loops; the wall-clock deadline only catches a child that waits for something. Memory
-  // enough for any mesh the file can hold (compressed data expand), not for a corrupt count.
-  const double cpuSeconds = std::floor(1.0 + double(fileSize) / 2.0e6);
-  const double seconds = 5.0 + 10.0 * cpuSeconds;
-  const rlim_t memoryBytes = std::max<rlim_t>(rlim_t(4) << 30, rlim_t(fileSize) * 200);
   int channel[2];
   if (pipe(channel) != 0)
   {
@@ -1678,7 +1678,7 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
 #endif
     try
     {
-      SendMesh(channel[1], ReadVTKFile(path, extension));
+      send(channel[1]);
     }
     catch (const ReadError& failure)
     {
@@ -1689,13 +1689,16 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
       SendError(
         channel[1], "out of memory while reading it (a count in the file is larger than its data)");
     }
+    catch (const std::exception& failure)
+    {
+      SendError(channel[1], std::string("VTK's reader failed on it (") + failure.what() + ")");
+    }
     _exit(0);
   }
   close(channel[1]);
   Receiver in(channel[0], seconds);
-  vtkSmartPointer<vtkPolyData> mesh;
   std::string error;
-  const bool received = ReceiveMesh(in, std::uint64_t(memoryBytes / 8), mesh, error);
+  const bool received = receive(in, error);
   close(channel[0]);
   if (in.TimedOut)
   {
@@ -1721,8 +1724,25 @@ vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
   }
   if (!received)
   {
-    Fail(error.empty() ? std::string("the reader's child process sent an incomplete mesh") : error);
+    Fail(
+      error.empty() ? std::string("the reader's child process sent an incomplete result") : error);
   }
+}
+
+vtkSmartPointer<vtkPolyData> ReadVTKFileInChild(
+  const std::string& path, const std::string& extension, std::size_t fileSize)
+{
+  // Processor time enough for a large file (VTK reads tens of MB/s), not for a reader that
+  // loops; the wall-clock deadline only catches a child that waits for something. Memory
+  // enough for any mesh the file can hold (compressed data expand), not for a corrupt count.
+  const double cpuSeconds = std::floor(1.0 + double(fileSize) / 2.0e6);
+  const rlim_t memoryBytes = std::max<rlim_t>(rlim_t(4) << 30, rlim_t(fileSize) * 200);
+  vtkSmartPointer<vtkPolyData> mesh;
+  RunReaderInChild([&](int fd) { SendMesh(fd, ReadVTKFile(path, extension)); },
+    [&](Receiver& in, std::string& error) {
+      return ReceiveMesh(in, std::uint64_t(memoryBytes / 8), mesh, error);
+    },
+    cpuSeconds, 5.0 + 10.0 * cpuSeconds, memoryBytes);
   return CheckedPolyData(mesh);
 }
 
@@ -1772,6 +1792,31 @@ bool IsMeshExtension(const std::string& path)
   const std::string extension = LowerExtension(path);
   return std::find_if(std::begin(Extensions), std::end(Extensions),
            [&](const char* e) { return extension == e; }) != std::end(Extensions);
+}
+
+std::string RunGuardedInChild(const std::function<std::string()>& work, double cpuSeconds)
+{
+  try
+  {
+    std::string result;
+    RunReaderInChild([&](int fd) { SendError(fd, work()); },
+      [&](Receiver& in, std::string& error) {
+        std::uint64_t header[2];
+        if (!in.Read(header, sizeof(header)) || header[0] != ErrorMessage ||
+          header[1] >= (1u << 20))
+        {
+          return false;
+        }
+        result.resize(std::size_t(header[1]));
+        return result.empty() || in.Read(&result[0], result.size()) || (error.clear(), false);
+      },
+      cpuSeconds, 5.0 + 10.0 * cpuSeconds, rlim_t(4) << 30);
+    return result;
+  }
+  catch (const ReadError& failure)
+  {
+    return failure.Message;
+  }
 }
 
 vtkSmartPointer<vtkPolyData> ReadMesh(

@@ -22,6 +22,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,12 @@ bool IsMeshExtension(const std::string& path);
 /// (without the path). `warnings` receives what was read but not used (e.g. an OBJ's lines).
 vtkSmartPointer<vtkPolyData> ReadMesh(
   const std::string& path, std::string& error, std::vector<std::string>* warnings = nullptr);
+
+/// Runs `work` in a child process guarded as ReadMesh guards VTK's readers: it has `cpuSeconds`
+/// of processor time, 4 GiB of address space and no output. Returns what work returns (a
+/// reason to refuse the file, empty for none), or why the child did not finish: "VTK's reader
+/// crashed on it (Segmentation fault)...", "... did not finish within N s of processor time".
+std::string RunGuardedInChild(const std::function<std::string()>& work, double cpuSeconds);
 
 } // namespace dig
 

@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <system_error>
 #include <utility>
 
@@ -220,8 +221,9 @@ std::string FileHead(const std::string& path)
 }
 
 /// The value of the header line `field` (its name compared in lower case, up to the first of
-/// `separators`), in lower case; empty when there is none.
-std::string HeaderField(const std::string& head, const std::string& field, const char* separators)
+/// `separators`), in lower case unless `keepCase` (a file name); empty when there is none.
+std::string HeaderField(
+  const std::string& head, const std::string& field, const char* separators, bool keepCase = false)
 {
   std::istringstream lines(head);
   for (std::string line; std::getline(lines, line);)
@@ -235,7 +237,8 @@ std::string HeaderField(const std::string& head, const std::string& field, const
     name.erase(name.find_last_not_of(" \t") + 1);
     if (name == field)
     {
-      std::string value = Lower(line.substr(separator + 1));
+      std::string value = line.substr(separator + 1);
+      value = keepCase ? value : Lower(value);
       value.erase(0, value.find_first_not_of(" \t:="));
       value.erase(value.find_last_not_of(" \t\r") + 1);
       return value;
@@ -244,38 +247,82 @@ std::string HeaderField(const std::string& head, const std::string& field, const
   return std::string();
 }
 
-/// Where the voxels start in a file that holds them uncompressed after its header; -1 for
-/// other files (compressed, in another file, or a type not checked).
-double RawDataOffset(const std::string& path)
+/// Where a volume's voxels are, when they are stored uncompressed: the file and the byte they
+/// start at. Offset -1 when that is not judged here (compressed data, a list of files, a header
+/// that says the data end the file, a type not checked).
+struct RawData
+{
+  std::string File;
+  double Offset = -1.0;
+};
+
+/// A file named by a header, relative to the header's folder.
+std::string BesideHeader(const std::string& header, const std::string& name)
+{
+  const std::filesystem::path named(name);
+  return named.is_absolute() ? name
+                             : (std::filesystem::path(header).parent_path() / named).string();
+}
+
+RawData RawDataOf(const std::string& path)
 {
   const std::string name = Lower(path);
   const std::string head = FileHead(path);
-  if (EndsWith(name, ".mha"))
+  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
   {
-    // The data follows the line "ElementDataFile = LOCAL", the header's last.
-    if (HeaderField(head, "elementdatafile", "=") != "local" ||
-      HeaderField(head, "compresseddata", "=") == "true")
+    if (HeaderField(head, "compresseddata", "=") == "true")
     {
-      return -1.0;
+      return RawData();
     }
-    const std::size_t line = Lower(head).find("elementdatafile");
-    const std::size_t end = head.find('\n', line);
-    return end == std::string::npos ? -1.0 : double(end + 1);
+    const std::string dataFile = HeaderField(head, "elementdatafile", "=", true);
+    if (Lower(dataFile) == "local")
+    {
+      // The data follow the line "ElementDataFile = LOCAL", the header's last.
+      const std::size_t line = Lower(head).find("elementdatafile");
+      const std::size_t end = head.find('\n', line);
+      return end == std::string::npos ? RawData() : RawData{ path, double(end + 1) };
+    }
+    // One data file (not a LIST or a pattern), after HeaderSize bytes (-1: the data end it).
+    const std::string skip = HeaderField(head, "headersize", "=");
+    double offset = 0.0;
+    if (dataFile.empty() || Lower(dataFile).find("list") == 0 ||
+      dataFile.find('%') != std::string::npos || (!skip.empty() && !ReadNumber(skip, offset)) ||
+      offset < 0.0)
+    {
+      return RawData();
+    }
+    return RawData{ BesideHeader(path, dataFile), offset };
   }
-  if (EndsWith(name, ".nrrd"))
+  if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
   {
-    // Inline data follows the first empty line, unless a "data file" field names another file.
-    if (HeaderField(head, "encoding", ":") != "raw" ||
-      !HeaderField(head, "data file", ":").empty() || !HeaderField(head, "datafile", ":").empty())
+    if (HeaderField(head, "encoding", ":") != "raw")
     {
-      return -1.0;
+      return RawData();
     }
+    std::string dataFile = HeaderField(head, "data file", ":", true);
+    if (dataFile.empty())
+    {
+      dataFile = HeaderField(head, "datafile", ":", true);
+    }
+    if (!dataFile.empty())
+    {
+      // A detached file, after "byte skip" bytes (-1: the data end it; a LIST is not judged).
+      const std::string skip = HeaderField(head, "byte skip", ":");
+      double offset = 0.0;
+      if (Lower(dataFile).find("list") == 0 || dataFile.find('%') != std::string::npos ||
+        (!skip.empty() && !ReadNumber(skip, offset)) || offset < 0.0)
+      {
+        return RawData();
+      }
+      return RawData{ BesideHeader(path, dataFile), offset };
+    }
+    // Inline data follow the first empty line.
     const std::size_t blank = head.find("\n\n"), blankCR = head.find("\r\n\r\n");
     if (blank != std::string::npos && (blankCR == std::string::npos || blank < blankCR))
     {
-      return double(blank + 2);
+      return RawData{ path, double(blank + 2) };
     }
-    return blankCR == std::string::npos ? -1.0 : double(blankCR + 4);
+    return blankCR == std::string::npos ? RawData() : RawData{ path, double(blankCR + 4) };
   }
   if (EndsWith(name, ".nii"))
   {
@@ -283,7 +330,7 @@ double RawDataOffset(const std::string& path)
     // NIfTI-2: a 540-byte header (its vox_offset is not read here: 540 is the lower bound).
     if (head.size() < 112)
     {
-      return -1.0;
+      return RawData();
     }
     std::int32_t size;
     std::memcpy(&size, head.data(), 4);
@@ -301,11 +348,11 @@ double RawDataOffset(const std::string& path)
     }
     if (size == 540)
     {
-      return 540.0;
+      return RawData{ path, 540.0 };
     }
     if (size != 348)
     {
-      return -1.0;
+      return RawData();
     }
     float offset;
     if (swapped)
@@ -317,16 +364,24 @@ double RawDataOffset(const std::string& path)
     {
       std::memcpy(&offset, head.data() + 108, 4);
     }
-    return std::isfinite(offset) ? std::max(352.0, double(offset)) : 352.0;
+    return RawData{ path, std::isfinite(offset) ? std::max(352.0, double(offset)) : 352.0 };
   }
-  return -1.0;
+  return RawData();
 }
 } // namespace
 
 std::string CheckVolumeBeforeReading(
   const std::string& path, vtkAlgorithm* reader, double memoryLimitMiB)
 {
-  reader->UpdateInformation();
+  try
+  {
+    // VTK's NRRD reader throws std::length_error on negative sizes in its information pass.
+    reader->UpdateInformation();
+  }
+  catch (const std::exception& failure)
+  {
+    return std::string("VTK's reader failed on its header (") + failure.what() + ")";
+  }
   vtkInformation* info = reader->GetOutputInformation(0);
   if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
@@ -336,11 +391,37 @@ std::string CheckVolumeBeforeReading(
   info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   double points = 1.0;
   std::ostringstream grid;
+  bool empty = false;
   for (int a = 0; a < 3; ++a)
   {
-    const double size = std::max(0.0, double(extent[2 * a + 1]) - double(extent[2 * a]) + 1.0);
-    points *= size;
+    const double size = double(extent[2 * a + 1]) - double(extent[2 * a]) + 1.0;
+    empty = empty || size < 1.0;
+    points *= std::max(0.0, size);
     grid << (a > 0 ? " x " : "") << size;
+  }
+  if (empty) // VTK's readers abort on negative sizes (an allocation of a negative count)
+  {
+    return "its header declares a grid of " + grid.str() + " points, with no point on an axis";
+  }
+  if (TypeOf(path) == VolumeType::Nrrd)
+  {
+    // VTK 9.2's NRRD reader takes ASCII values for their characters' bytes ('0' is 48).
+    const std::string encoding = HeaderField(FileHead(path), "encoding", ":");
+    if (encoding != "raw" && encoding != "gzip" && encoding != "gz")
+    {
+      return "its encoding '" + encoding +
+        "' is not read correctly by VTK's NRRD reader (raw and gzip are): convert it";
+    }
+  }
+  if (auto* nifti = vtkNIFTIImageReader::SafeDownCast(reader))
+  {
+    if (!std::isfinite(nifti->GetRescaleSlope()) || !std::isfinite(nifti->GetRescaleIntercept()))
+    {
+      std::ostringstream error;
+      error << "its calibration (scl_slope " << nifti->GetRescaleSlope() << ", scl_inter "
+            << nifti->GetRescaleIntercept() << ") is not finite: no value can be selected";
+      return error.str();
+    }
   }
   // Every point array the header declares, as the reader allocates them; the active scalars
   // alone when the reader announces no arrays (one byte per point at the least).
@@ -355,8 +436,13 @@ std::string CheckVolumeBeforeReading(
         ? array->Get(vtkDataObject::FIELD_ARRAY_TYPE())
         : VTK_UNSIGNED_CHAR;
       const int components = array->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
-        ? std::max(1, array->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()))
+        ? array->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
         : 1;
+      if (components < 1) // VTK's NRRD reader takes a first size of 0 as 0 components
+      {
+        return "its header declares " + std::to_string(components) +
+          " values per point (a size of 0 or less)";
+      }
       bytesPerPoint += double(vtkDataArray::GetDataTypeSize(type)) * components;
       typeName += (typeName.empty() ? "" : ", ") + std::to_string(components) + " x " +
         vtkImageScalarTypeNameMacro(type);
@@ -376,16 +462,26 @@ std::string CheckVolumeBeforeReading(
           << dig::FormatBytes(memoryLimitMiB * 1024.0 * 1024.0) << ")";
     return error.str();
   }
-  std::error_code failed;
-  const double fileBytes = double(std::filesystem::file_size(path, failed));
-  const double offset = failed ? -1.0 : RawDataOffset(path);
-  if (offset >= 0.0 && fileBytes < offset + bytes)
+  const RawData data = RawDataOf(path);
+  if (data.Offset >= 0.0)
   {
+    std::error_code failed;
+    const double fileBytes = double(std::filesystem::file_size(data.File, failed));
+    const std::string which = data.File == path ? "the file" : "its data file " + data.File;
     std::ostringstream error;
-    error << "the file is truncated: its " << grid.str() << " points (" << typeName
-          << " per point) take " << std::uint64_t(bytes) << " bytes from byte "
-          << std::uint64_t(offset) << " on, and it ends at byte " << std::uint64_t(fileBytes);
-    return error.str();
+    if (failed)
+    {
+      error << which << " cannot be read (" << failed.message() << ")";
+      return error.str();
+    }
+    if (fileBytes < data.Offset + bytes)
+    {
+      error << which << " is truncated: the " << grid.str() << " points (" << typeName
+            << " per point) take " << std::uint64_t(bytes) << " bytes from byte "
+            << std::uint64_t(data.Offset) << " on, and it ends at byte "
+            << std::uint64_t(fileBytes);
+      return error.str();
+    }
   }
   return std::string();
 }

@@ -23,8 +23,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fcntl.h>
 #include <fstream>
 #include <regex>
@@ -443,6 +445,9 @@ TEST(DigReading, FilesThatCrashOrHangVTKsReadersAreErrors)
     // 4e9 connectivity ids for one triangle: the reader fails without a message of its own
     // (the executive's is a dump of its request, not shown).
     { "huge-polygon-count.vtk", "VTK's reader failed on it without saying why" },
+    // Random bytes after NRRD's magic line: VTK's NRRD reader loops on its header.
+    { "random-after-magic.nrrd",
+      "VTK's reader did not finish within 5 s of processor time (it loops on a corrupt file)" },
   };
   for (const auto& file : files)
   {
@@ -469,7 +474,7 @@ TEST(DigReading, VolumesDeclaringTooBigAGridOrCutShortAreErrors)
       "its header declares 100000 x 100000 x 100000 points (1 x unsigned char per point), 909.5 "
       "TiB to read, more than --memory-limit (4.0 GiB)" },
     { cut,
-      "the file is truncated: its 4 x 4 x 4 points (1 x unsigned char per point) take 64 bytes "
+      "the file is truncated: the 4 x 4 x 4 points (1 x unsigned char per point) take 64 bytes "
       "from byte 93 on, and it ends at byte 156" },
   };
   for (const auto& [path, reason] : cases)
@@ -477,6 +482,29 @@ TEST(DigReading, VolumesDeclaringTooBigAGridOrCutShortAreErrors)
     const DigRun run = RunDig({ path, "--output", Folder("volumes") });
     EXPECT_EQ(run.ExitCode, 1) << run;
     EXPECT_HAS(run.Err, "dig: error: cannot read " + path + ": " + reason);
+  }
+  // A NIfTI-1 header with a datatype VTK's reader does not know (1234): it segfaults in its
+  // information pass on most runs, and says so on the others. Either way an error, not a crash.
+  std::string header(352, '\0');
+  auto put = [&header](
+               std::size_t at, auto value) { std::memcpy(&header[at], &value, sizeof(value)); };
+  put(0, std::int32_t(348));
+  for (std::size_t axis = 0; axis < 4; ++axis)
+  {
+    put(40 + 2 * axis, std::int16_t(axis == 0 ? 3 : 4)); // dim
+    put(76 + 4 * axis, 1.0f);                            // pixdim
+  }
+  put(70, std::int16_t(1234)); // datatype
+  put(72, std::int16_t(8));    // bitpix
+  put(108, 352.0f);            // vox_offset
+  header.replace(344, 4, std::string("n+1\0", 4));
+  const std::string badType = WorkDir + "/unknown-datatype.nii";
+  std::ofstream(badType, std::ios::binary) << header << std::string(64, '\1');
+  for (int attempt = 0; attempt < 3; ++attempt)
+  {
+    const DigRun run = RunDig({ badType, "--output", Folder("volumes") });
+    EXPECT_EQ(run.ExitCode, 1) << run;
+    EXPECT_HAS(run.Err, "dig: error: cannot read " + badType + ": ");
   }
 }
 

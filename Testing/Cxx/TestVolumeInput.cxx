@@ -22,6 +22,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <unistd.h>
 
 namespace
@@ -368,4 +370,49 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
     EXPECT_NE(error.find("TiB to read, more than --memory-limit (4.0 GiB)"), std::string::npos)
       << name << ": " << error;
   }
+
+  // Headers VTK's readers misread: negative and zero sizes (they abort, or read 0 components),
+  // NRRD's ASCII encoding (read as the characters' bytes), a non-finite NIfTI calibration (every
+  // selection then picks the background), detached data files missing or short.
+  const std::string nrrd = "NRRD0004\ntype: uchar\ndimension: 3\nencoding: raw\n";
+  std::ofstream(folder.File("negative.mha"))
+    << "ObjectType = Image\nNDims = 3\nDimSize = -40 40 40\nElementType = MET_UCHAR\n"
+       "ElementDataFile = LOCAL\n";
+  std::ofstream(folder.File("zero.nrrd")) << nrrd << "sizes: 0 4 4\n\n" << std::string(16, '\1');
+  std::ofstream(folder.File("ascii.nrrd"))
+    << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: ascii\n\n0 1 0 1 0 1 0 1\n";
+  {
+    std::string nifti;
+    std::ifstream in(folder.File("torus.nii"), std::ios::binary);
+    nifti.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    const float infinite = std::numeric_limits<float>::infinity();
+    std::memcpy(&nifti[112], &infinite, 4); // scl_slope
+    std::ofstream(folder.File("infinite-slope.nii"), std::ios::binary) << nifti;
+  }
+  std::ofstream(folder.File("missing.mhd"))
+    << "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\n"
+       "ElementDataFile = missing.raw\n";
+  std::ofstream(folder.File("short.nhdr")) << nrrd << "sizes: 4 4 4\ndata file: short.raw\n\n";
+  std::ofstream(folder.File("short.raw")) << std::string(63, '\1');
+  const std::pair<const char*, std::string> misread[] = {
+    { "negative.mha",
+      "its header declares a grid of -40 x 40 x 40 points, with no point on an axis" },
+    { "zero.nrrd", "its header declares 0 values per point" },
+    { "ascii.nrrd", "its encoding 'ascii' is not read correctly by VTK's NRRD reader" },
+    { "infinite-slope.nii", "its calibration (scl_slope inf, scl_inter 0) is not finite" },
+    { "missing.mhd", "its data file " + folder.File("missing.raw") + " cannot be read" },
+    // (VTK reads a first NRRD size of 4 or less as components: the bytes are what counts.)
+    { "short.nhdr",
+      "its data file " + folder.File("short.raw") +
+        " is truncated: the 4 x 4 x 1 points (4 x unsigned char per point) take 64 bytes from "
+        "byte 0 on, and it ends at byte 63" },
+  };
+  for (const auto& [name, reason] : misread)
+  {
+    const std::string error = check(folder.File(name));
+    EXPECT_NE(error.find(reason), std::string::npos) << name << ": " << error;
+  }
+  // The same detached files whole are read.
+  std::ofstream(folder.File("short.raw")) << std::string(64, '\1');
+  EXPECT_EQ(check(folder.File("short.nhdr")), "");
 }
