@@ -66,7 +66,10 @@ const dig::ResolutionSearchResult& vtkNaiveVoxelize::SearchResolution(
 
 int vtkNaiveVoxelize::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  // Any data object: ComputeLattice refuses what is not a vtkPolyData with its class. With
+  // vtkPolyData here, a multiblock input made the composite executive run the filter per block,
+  // and ParaView crashed in its post filter (the output types did not match).
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
   return 1;
 }
 
@@ -75,6 +78,18 @@ bool vtkNaiveVoxelize::ComputeLattice(
 {
   std::ostringstream message;
   message << "NaiveVoxelize: ";
+  vtkDataObject* input =
+    this->GetNumberOfInputConnections(0) > 0 ? this->GetInputDataObject(0, 0) : nullptr;
+  if (!mesh && input && !vtkPolyData::SafeDownCast(input))
+  {
+    // The port takes any data object, so that a composite input reaches this message instead
+    // of the composite executive running the filter block by block.
+    message << "the input is a " << input->GetClassName()
+            << ", not a triangle mesh (vtkPolyData): merge its blocks or extract its surface first "
+               "(Merge Blocks, Extract Surface).";
+    error = message.str();
+    return false;
+  }
   if (!mesh || mesh->GetNumberOfPoints() == 0)
   {
     message << "the input mesh is empty (no points).";

@@ -24,12 +24,14 @@
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 #include <vtkTable.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <gtest/gtest.h>
 
@@ -420,6 +422,42 @@ TEST(FarPoints, OnePointFarAwayIsHandledOrRefusedWithTheReason)
   voxelize->Update();
   EXPECT_HAS(capture->Errors, "NaiveVoxelize: no voxel: all 3 triangles have zero area");
   EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
+}
+
+TEST(BadCells, InputsThatAreNotTriangleMeshesAreRefusedWithTheirClass)
+{
+  // A multiblock (what Group Datasets gives) reached the composite executive, which ran the
+  // filter block by block; in ParaView that crashed. An unstructured grid was refused by the
+  // executive without a word of NaiveVoxelize's.
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetNumberOfBlocks(1);
+  blocks->SetBlock(0, digtest::MakeTorus());
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(digtest::MakeTorus()->GetPoints());
+  for (vtkDataObject* input :
+    { static_cast<vtkDataObject*>(blocks), static_cast<vtkDataObject*>(grid) })
+  {
+    for (const int type : { vtkNaiveVoxelize::IMAGE, vtkNaiveVoxelize::VOXEL_LIST })
+    {
+      vtkNew<vtkNaiveVoxelize> voxelize;
+      vtkNew<digtest::MessageCapture> capture;
+      capture->Watch(voxelize);
+      voxelize->SetInputData(input);
+      voxelize->SetResolution(32);
+      voxelize->SetOutputType(type);
+      voxelize->Update();
+      EXPECT_HAS(capture->Errors,
+        std::string("NaiveVoxelize: the input is a ") + input->GetClassName() +
+          ", not a triangle mesh (vtkPolyData)");
+      auto* output = vtkDataSet::SafeDownCast(voxelize->GetOutputDataObject(0));
+      ASSERT_NE(output, nullptr);
+      EXPECT_EQ(output->GetNumberOfCells(), 0);
+      // The same filter on a mesh then works.
+      voxelize->SetInputData(digtest::MakeTorus());
+      voxelize->Update();
+      EXPECT_GT(vtkDataSet::SafeDownCast(voxelize->GetOutputDataObject(0))->GetNumberOfPoints(), 0);
+    }
+  }
 }
 
 TEST(Seeds, ANaNSeedHasItsOwnMessage)
