@@ -32,6 +32,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 vtkStandardNewMacro(vtkDIGExtract);
@@ -257,6 +258,17 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
   {
     vtkErrorMacro(
       "DIGExtract: no voxel has a geodesic distance (GeodesicDistance is -1 everywhere).");
+    return false;
+  }
+  // A path length is below the number of voxels: a larger value is not GeodesicBFS's (the
+  // levels, one per Tau up to the largest distance, would fill the memory).
+  const std::int32_t largest =
+    *std::max_element(input.Distances().begin(), input.Distances().end());
+  if (std::size_t(largest) >= input.Reached().Size())
+  {
+    vtkErrorMacro("DIGExtract: GeodesicDistance reaches "
+      << largest << ", but a path through the " << input.Reached().Size()
+      << " voxels with a distance is shorter: these are not GeodesicBFS's distances.");
     return false;
   }
   input.ReachedIndex.Build(input.Reached().Keys);
@@ -568,10 +580,19 @@ std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const In
   dig::GeodesicBFS bfs;
   bfs.Connectivity = int(dig::GetFieldValue(data, names::GeodesicConnectivity, 26));
   const dig::DIGExtractor extractor = this->MakeExtractor();
-  for (vtkIdType s = 0; s < std::min(givenSeeds, seeds->GetNumberOfTuples()); ++s)
+  // Each reading is a search and an extraction of its own: a seed voxel given twice is read
+  // once, and at most MaximumSeedsReadAlone are (22,512 seeds, a mesh's points, took minutes).
+  std::map<std::int64_t, long long> readFrom;
+  const vtkIdType seedCount = std::min(givenSeeds, seeds->GetNumberOfTuples());
+  for (vtkIdType s = 0; s < std::min<vtkIdType>(seedCount, MaximumSeedsReadAlone); ++s)
   {
     const std::int64_t seed = index.Find(std::int32_t(seeds->GetComponent(s, 0)),
       std::int32_t(seeds->GetComponent(s, 1)), std::int32_t(seeds->GetComponent(s, 2)));
+    if (const auto known = readFrom.find(seed); known != readFrom.end())
+    {
+      bySeed.push_back(known->second);
+      continue;
+    }
     dig::GeodesicBFSResult fromSeed;
     if (seed < 0 || !bfs.Execute(index, input.Reached().Size(), { seed }, fromSeed))
     {
@@ -582,6 +603,7 @@ std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const In
     std::vector<std::int32_t> distances;
     KeepReached(input.Reached(), fromSeed.Distances, part, distances);
     bySeed.push_back(extractor.ReadGenus(part, distances));
+    readFrom[seed] = bySeed.back();
     const int node = result.Graph.NodeOfVoxel[std::size_t(seed)];
     const long long expected =
       componentGenera[std::size_t(result.Graph.Nodes[std::size_t(node)].Component)];
@@ -637,7 +659,13 @@ void vtkDIGExtract::FillTopology(
   addCount(names::NumberOfDIGs, (long long)result.DIGs.size());
   if (!bySeed.empty())
   {
-    addText(names::GenusBySeed, Join(bySeed));
+    const long long given =
+      (long long)dig::GetFieldValue(data, names::NumberOfGivenSeeds, double(bySeed.size()));
+    addText(names::GenusBySeed,
+      Join(bySeed) +
+        (given > (long long)bySeed.size() ? ",... (the first " + std::to_string(bySeed.size()) +
+              " of " + std::to_string(given) + " seeds)"
+                                          : std::string()));
   }
   addCount(names::Components, evidence.WholeSet.B0);
   addCount(names::AnalysedComponents, evidence.AnalysedComponents);

@@ -28,8 +28,8 @@
  * `NodeGenus`; `PaperHandles` (the paper's rule) and `HandlePairDistances`; `HandleLoops` (how
  * many); `SplitEvents`, `MergeEvents`, `ArticulationDistances`, `EventPersistence`;
  * `NumberOfLevels`, `NumberOfDIGs`; `GenusBySeed` when more than one seed was given (the genus
- * read from each seed alone); `Components` (of the whole voxel set), `AnalysedComponents`
- * (reached in full), `GenusByComponent`; VoxelTopology's `NumberOfVoxels`,
+ * read from each of the first 32 seeds alone); `Components` (of the whole voxel set),
+ * `AnalysedComponents` (reached in full), `GenusByComponent`; VoxelTopology's `NumberOfVoxels`,
  * `EulerCharacteristic`, `B0`, `B1`, `B2`, `VoxelGenus`, ... of the reached voxels and
  * `WholeSet*` of all voxels; the mesh's own topology (`Mesh*`) and GracefulRepair's
  * `TopologyPreserved` when the input carries them; `Agrees` (1 verified, 0 disagrees, -1
@@ -174,10 +174,12 @@ private:
   /// What the genus is checked against: the voxels' topology, the mesh's, the repair's verdict.
   dig::TopologyEvidence GatherEvidence(
     vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result) const;
-  /// With more than one given seed, the genus each reads alone (-1 where it cannot); sets
-  /// `verdict` to disagree where one differs from its component's genus.
+  /// With more than one given seed, the genus each of the first MaximumSeedsReadAlone reads
+  /// alone (-1 where it cannot); sets `verdict` to disagree where one differs from its
+  /// component's genus.
   std::vector<long long> ReadGenusBySeed(vtkDataSet* data, const Input& input,
     const dig::DIGExtractResult& result, dig::TopologyVerdict& verdict) const;
+  static constexpr vtkIdType MaximumSeedsReadAlone = 32;
   void FillTopology(
     vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result, vtkTable* table);
 };

@@ -38,6 +38,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -278,6 +279,48 @@ TEST(DIGExtractBadInput, NeedsGeodesicDistances)
   EXPECT_NE(capture->Errors.find("GeodesicDistance"), std::string::npos) << capture->Errors;
   EXPECT_EQ(extract->GetDIGs()->GetNumberOfPoints(), 0);
   EXPECT_EQ(extract->GetTopology()->GetNumberOfRows(), 0);
+
+  // Distances no path through the voxels has (2^31 - 1 took DIGExtract beyond 120 s and 16 GiB
+  // building one level per Tau): refused; the largest possible one is read.
+  digtest::ChainSettings settings;
+  settings.Last = digtest::ChainStage::GeodesicBFS;
+  const ChainRun measured = digtest::RunAnalysis(voxels, settings);
+  for (const int largest : { 2147483647, -2 })
+  {
+    vtkNew<vtkImageData> tampered;
+    tampered->DeepCopy(measured.Distances);
+    auto* distances =
+      vtkIntArray::SafeDownCast(tampered->GetCellData()->GetArray(dig::names::GeodesicDistance));
+    ASSERT_NE(distances, nullptr);
+    vtkIdType reached = 0, first = -1;
+    for (vtkIdType c = 0; c < distances->GetNumberOfValues(); ++c)
+    {
+      if (distances->GetValue(c) >= 0)
+      {
+        first = first < 0 ? c : first;
+        ++reached;
+      }
+    }
+    distances->SetValue(first, largest < 0 ? std::int32_t(reached - 1) : largest);
+    vtkNew<vtkDIGExtract> tamperedExtract;
+    vtkNew<digtest::MessageCapture> tamperedCapture;
+    tamperedCapture->Watch(tamperedExtract);
+    tamperedExtract->SetInputData(tampered);
+    tamperedExtract->Update();
+    if (largest > 0)
+    {
+      EXPECT_NE(tamperedCapture->Errors.find(
+                  "DIGExtract: GeodesicDistance reaches 2147483647, but a path through the " +
+                  std::to_string(reached) + " voxels with a distance is shorter"),
+        std::string::npos)
+        << tamperedCapture->Errors;
+      EXPECT_EQ(tamperedExtract->GetTopology()->GetNumberOfRows(), 0);
+    }
+    else
+    {
+      EXPECT_TRUE(tamperedCapture->Errors.empty()) << tamperedCapture->Errors;
+    }
+  }
 }
 
 TEST(DIGExtract, VoxelListChainEqualsTheImageChain)
@@ -561,6 +604,25 @@ TEST(DIGExtract, GenusBySeedWhenSeveralSeedsAreGiven)
   EXPECT_EQ(run.Value("Agrees"), 1) << run.Text("TopologyNote");
   // One seed: no such column.
   EXPECT_FALSE(Extract(voxels, seeds.front(), 3).Has("GenusBySeed"));
+  // 40 seeds, the same four again and again (a mesh's 22,512 points as seeds took minutes: a
+  // reading per seed): the first 32 are read, each voxel once, and the text says so.
+  std::vector<std::array<int, 3>> many;
+  for (int i = 0; i < 40; ++i)
+  {
+    many.push_back(seeds[std::size_t(i) % seeds.size()]);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const ChainRun repeated = Extract(voxels, many, 3);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string expected;
+  for (int i = 0; i < 32; ++i)
+  {
+    expected += (i > 0 ? "," : "") + std::string("1");
+  }
+  EXPECT_EQ(repeated.Text("GenusBySeed"), expected + ",... (the first 32 of 40 seeds)");
+  EXPECT_EQ(repeated.Value("Agrees"), 1) << repeated.Text("TopologyNote");
+  std::cout << "40 seeds (4 distinct): " << seconds << " s\n";
 }
 
 TEST(DIGExtract, HandlePairsMarkThePaperRulesDIGs)
