@@ -31,6 +31,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 namespace dig
 {
@@ -111,8 +112,10 @@ typename ArrayType::ValueType* AllocateValues(ArrayType* array, vtkIdType values
   return buffer;
 }
 
-/// The lattice key of every point of a voxel list; false when a point is off the lattice range.
-bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
+/// The lattice key of every point of a voxel list; false when a point is off the lattice range
+/// or, with `onLattice`, farther than a quarter voxel from a lattice point (the suite's float
+/// centres are within a few hundredths; a shifted list would be snapped to other voxels).
+bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys, bool* onLattice = nullptr)
 {
   const vtkIdType n = list->GetNumberOfPoints();
   ResizeOnHugePages(keys, std::size_t(n));
@@ -120,18 +123,20 @@ bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
   {
     return true;
   }
-  std::atomic<bool> fits(true);
+  std::atomic<bool> fits(true), near(true);
   auto convert = [&](const auto* xyz) {
     vtkSMPTools::For(0, n, [&](vtkIdType first, vtkIdType last) {
-      bool allFit = true;
+      bool allFit = true, allNear = true;
       for (vtkIdType i = first; i < last; ++i)
       {
         std::int32_t c[3];
         for (int a = 0; a < 3; ++a)
         {
-          const double lattice = std::floor(double(xyz[3 * i + a]) * xi + 0.5);
+          const double scaled = double(xyz[3 * i + a]) * xi;
+          const double lattice = std::floor(scaled + 0.5);
           const bool fit = CoordinateFits(lattice);
           allFit = allFit && fit;
+          allNear = allNear && std::fabs(scaled - lattice) <= 0.25;
           c[a] = fit ? std::int32_t(lattice) : 0;
         }
         keys[std::size_t(i)] = PackVoxel(c[0], c[1], c[2]);
@@ -140,10 +145,18 @@ bool ListKeys(vtkPolyData* list, double xi, std::vector<VoxelKey>& keys)
       {
         fits = false;
       }
+      if (!allNear)
+      {
+        near = false;
+      }
     });
   };
   // The suite writes float points.
   WithCoordinates(list->GetPoints(), convert);
+  if (onLattice)
+  {
+    *onLattice = near;
+  }
   return fits;
 }
 
@@ -249,7 +262,7 @@ bool GatherVoxelValues(
   vtkDataSetAttributes* attributes = VoxelAttributes(data);
   auto* array = attributes ? vtkIntArray::SafeDownCast(attributes->GetArray(name)) : nullptr;
   const vtkIdType count = IsVoxelList(data) ? data->GetNumberOfPoints() : data->GetNumberOfCells();
-  if (!array || array->GetNumberOfTuples() != count)
+  if (!array || array->GetNumberOfTuples() != count || array->GetNumberOfComponents() != 1)
   {
     return false;
   }
@@ -391,7 +404,8 @@ bool FindVoxelArrays(
 {
   vtkDataSetAttributes* attributes = VoxelAttributes(data);
   auto* labels = vtkUnsignedCharArray::SafeDownCast(attributes->GetArray(names::VoxelLabel));
-  if (!labels || labels->GetNumberOfTuples() != tuples)
+  // One component: a 3-component array of as many tuples was read flat (B0 982 for a torus).
+  if (!labels || labels->GetNumberOfTuples() != tuples || labels->GetNumberOfComponents() != 1)
   {
     error = std::string(isList ? "the voxel list has no uint8 point array '"
                                : "the image has no uint8 cell array '") +
@@ -401,9 +415,11 @@ bool FindVoxelArrays(
   auto* triangles = vtkIntArray::SafeDownCast(attributes->GetArray(names::TriangleId));
   auto* axes = vtkSignedCharArray::SafeDownCast(attributes->GetArray(names::FunctionalAxis));
   arrays.Label = labels->GetPointer(0);
-  arrays.Triangle =
-    triangles && triangles->GetNumberOfTuples() == tuples ? triangles->GetPointer(0) : nullptr;
-  arrays.Axis = axes && axes->GetNumberOfTuples() == tuples ? axes->GetPointer(0) : nullptr;
+  auto single = [tuples](vtkDataArray* array) {
+    return array && array->GetNumberOfTuples() == tuples && array->GetNumberOfComponents() == 1;
+  };
+  arrays.Triangle = single(triangles) ? triangles->GetPointer(0) : nullptr;
+  arrays.Axis = single(axes) ? axes->GetPointer(0) : nullptr;
   return true;
 }
 
@@ -463,9 +479,16 @@ bool ReadListVoxels(vtkPolyData* list, double xi, const VoxelArrayPointers& arra
   VoxelSet& voxels, VoxelTuples* tuples, std::string& error)
 {
   std::vector<VoxelKey> keys;
-  if (!ListKeys(list, xi, keys))
+  bool onLattice = true;
+  if (!ListKeys(list, xi, keys, &onLattice))
   {
     error = "a point of the voxel list lies outside the supported lattice range";
+    return false;
+  }
+  if (!onLattice)
+  {
+    error = "a point of the voxel list lies more than a quarter voxel from the lattice of its "
+            "ScaleFactor: not a voxel list of the DIG suite (points at voxel centres i / xi)";
     return false;
   }
   if (std::is_sorted(keys.begin(), keys.end())) // the suite's own lists
@@ -579,6 +602,22 @@ bool ReadVoxelSet(
   if (list)
   {
     return ReadListVoxels(list, xi, arrays, voxels, tuples, error);
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  // Cells extent[2a] .. extent[2a + 1] - 1 are voxels: their coordinates must pack into keys.
+  for (int a = 0; a < 3; ++a)
+  {
+    if (extent[2 * a + 1] > extent[2 * a] &&
+      (!CoordinateFits(extent[2 * a]) || !CoordinateFits(double(extent[2 * a + 1]) - 1.0)))
+    {
+      std::ostringstream message;
+      message << "the image's cells span lattice coordinates " << extent[2 * a] << " .. "
+              << extent[2 * a + 1] - 1 << " on axis " << a << ", beyond the supported range ["
+              << MinimumCoordinate << ", " << MaximumCoordinate << "]";
+      error = message.str();
+      return false;
+    }
   }
   ReadImageVoxels(image, arrays, voxels, tuples);
   return true;

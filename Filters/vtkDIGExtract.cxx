@@ -243,7 +243,8 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
   }
   if (!dig::GatherVoxelValues(data, names::GeodesicDistance, tuples, input.AllDistances))
   {
-    vtkErrorMacro("DIGExtract: the input has no int32 cell array 'GeodesicDistance': apply "
+    vtkErrorMacro("DIGExtract: the input has no int32 array 'GeodesicDistance' with one value "
+                  "per voxel: apply "
                   "GeodesicBFS first.");
     return false;
   }

@@ -21,16 +21,19 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPointSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 #include <vtkTable.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <gtest/gtest.h>
@@ -458,6 +461,110 @@ TEST(BadCells, InputsThatAreNotTriangleMeshesAreRefusedWithTheirClass)
       EXPECT_GT(vtkDataSet::SafeDownCast(voxelize->GetOutputDataObject(0))->GetNumberOfPoints(), 0);
     }
   }
+}
+
+TEST(BadCells, VoxelArraysOfSeveralComponentsAreRefused)
+{
+  // A 3-component VoxelLabel with one tuple per cell was read flat: B0 982 for a torus.
+  for (const int type : { vtkNaiveVoxelize::IMAGE, vtkNaiveVoxelize::VOXEL_LIST })
+  {
+    vtkNew<vtkNaiveVoxelize> voxelize;
+    voxelize->SetInputData(digtest::MakeTorus());
+    voxelize->SetResolution(24);
+    voxelize->SetOutputType(type);
+    voxelize->Update();
+    vtkSmartPointer<vtkDataSet> voxels;
+    voxels.TakeReference(voxelize->GetOutput()->NewInstance());
+    voxels->DeepCopy(voxelize->GetOutput());
+    vtkDataSetAttributes* attributes = type == vtkNaiveVoxelize::IMAGE
+      ? static_cast<vtkDataSetAttributes*>(voxels->GetCellData())
+      : static_cast<vtkDataSetAttributes*>(voxels->GetPointData());
+    auto* labels = vtkUnsignedCharArray::SafeDownCast(attributes->GetArray(dig::names::VoxelLabel));
+    ASSERT_NE(labels, nullptr);
+    vtkNew<vtkUnsignedCharArray> wide;
+    wide->SetName(dig::names::VoxelLabel);
+    wide->SetNumberOfComponents(3);
+    wide->SetNumberOfTuples(labels->GetNumberOfTuples());
+    for (vtkIdType t = 0; t < labels->GetNumberOfTuples(); ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        wide->SetTypedComponent(t, c, labels->GetValue(t));
+      }
+    }
+    attributes->AddArray(wide); // replaces the one-component array of that name
+    vtkNew<vtkVoxelTopology> topology;
+    vtkNew<digtest::MessageCapture> capture;
+    capture->Watch(topology);
+    topology->SetInputData(voxels);
+    topology->Update();
+    EXPECT_HAS(capture->Errors, dig::names::VoxelLabel);
+    EXPECT_HAS(capture->Errors,
+      type == vtkNaiveVoxelize::IMAGE ? "with one value per cell" : "with one value per point");
+    EXPECT_EQ(topology->GetOutput()->GetNumberOfRows(), 0);
+  }
+}
+
+TEST(BadCells, VoxelSetsOffTheLatticeAreRefused)
+{
+  // A voxel list shifted by half a voxel was snapped to other voxels (B0 178 for a torus), and
+  // an image whose extent reaches past lattice coordinate 2^20 - 1 packed wrapped keys.
+  auto voxelize = [](int type) {
+    vtkNew<vtkNaiveVoxelize> filter;
+    filter->SetInputData(digtest::MakeTorus());
+    filter->SetResolution(24);
+    filter->SetOutputType(type);
+    filter->Update();
+    vtkSmartPointer<vtkDataSet> copy;
+    copy.TakeReference(filter->GetOutput()->NewInstance());
+    copy->DeepCopy(filter->GetOutput());
+    return copy;
+  };
+  auto topologyErrors = [](vtkDataSet* voxels, vtkIdType& rows) {
+    vtkNew<vtkVoxelTopology> topology;
+    vtkNew<digtest::MessageCapture> capture;
+    capture->Watch(topology);
+    topology->SetInputData(voxels);
+    topology->Update();
+    rows = topology->GetOutput()->GetNumberOfRows();
+    return capture->Errors;
+  };
+  const double xi = dig::GetFieldValue(voxelize(vtkNaiveVoxelize::VOXEL_LIST), "ScaleFactor", 0);
+  ASSERT_GT(xi, 0.0);
+  for (const double shift : { 0.1, 0.5 })
+  {
+    auto list = voxelize(vtkNaiveVoxelize::VOXEL_LIST);
+    vtkPoints* points = vtkPointSet::SafeDownCast(list)->GetPoints();
+    for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      points->GetPoint(p, x);
+      points->SetPoint(p, x[0] + shift / xi, x[1], x[2]);
+    }
+    vtkIdType rows = 0;
+    const std::string errors = topologyErrors(list, rows);
+    if (shift > 0.25)
+    {
+      EXPECT_HAS(errors, "more than a quarter voxel from the lattice");
+      EXPECT_EQ(rows, 0);
+    }
+    else
+    {
+      EXPECT_TRUE(errors.empty()) << errors; // within the float centres' tolerance: read
+      EXPECT_EQ(rows, 1);
+    }
+  }
+  const vtkSmartPointer<vtkDataSet> imageVoxels = voxelize(vtkNaiveVoxelize::IMAGE);
+  auto* image = vtkImageData::SafeDownCast(imageVoxels);
+  ASSERT_NE(image, nullptr);
+  int extent[6];
+  image->GetExtent(extent);
+  const int move = int(dig::MaximumCoordinate) - extent[0] - 5; // the far cells beyond 2^20 - 1
+  image->SetExtent(extent[0] + move, extent[1] + move, extent[2], extent[3], extent[4], extent[5]);
+  vtkIdType rows = 0;
+  const std::string errors = topologyErrors(image, rows);
+  EXPECT_HAS(errors, "beyond the supported range");
+  EXPECT_EQ(rows, 0);
 }
 
 TEST(Seeds, ANaNSeedHasItsOwnMessage)
