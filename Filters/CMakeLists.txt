@@ -48,6 +48,7 @@ set(headers
   digObjectSurface.h
   digProgressHooks.h
   digResolutionSearch.h
+  digSetMacros.h
   digTopologyRepair.h
   digTriangleRaster.h
   digTriangleSoup.h

@@ -38,6 +38,7 @@
 #define vtkGeodesicBFS_h
 
 #include "DIGFiltersModule.h"
+#include "digSetMacros.h"
 #include "vtkVoxelTopology.h" // for VoxelDomain
 
 #include <vtkDataSetAlgorithm.h>
@@ -88,7 +89,7 @@ public:
 
   ///@{
   /// Largest distance, in voxels, from a world seed to the voxel that stands for it. Default 2.
-  vtkSetClampMacro(SeedTolerance, double, 0.0, 1.0e6);
+  digSetClampNotNaNMacro(SeedTolerance, 0.0, 1.0e6);
   vtkGetMacro(SeedTolerance, double);
   ///@}
 

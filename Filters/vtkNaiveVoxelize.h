@@ -56,6 +56,7 @@
 #define vtkNaiveVoxelize_h
 
 #include "DIGFiltersModule.h"
+#include "digSetMacros.h"
 #include "digVoxelOutput.h"
 
 #include <vtkDataSetAlgorithm.h>
@@ -144,7 +145,7 @@ public:
   ///@{
   /// Largest memory, in MiB, the chain from this filter's output may need (see above),
   /// 1 .. 1e9. Default 4096 (4 GiB).
-  vtkSetClampMacro(MemoryLimit, double, 1.0, 1.0e9);
+  digSetClampNotNaNMacro(MemoryLimit, 1.0, 1.0e9);
   vtkGetMacro(MemoryLimit, double);
   ///@}
 

@@ -39,6 +39,7 @@
 #define vtkObjectSurface_h
 
 #include "DIGFiltersModule.h"
+#include "digSetMacros.h"
 #include "digVoxelOutput.h"
 
 #include <vtkAlgorithm.h>
@@ -113,7 +114,7 @@ public:
 
   ///@{
   /// Largest output, in MiB, the filter will allocate. Default 4096 (4 GiB).
-  vtkSetClampMacro(MemoryLimit, double, 1.0, 1.0e9);
+  digSetClampNotNaNMacro(MemoryLimit, 1.0, 1.0e9);
   vtkGetMacro(MemoryLimit, double);
   ///@}
 

@@ -8,8 +8,8 @@ cmake_minimum_required(VERSION 3.16)
 # The VTK side of Filters: the bridges to VTK's data objects and pipeline (digMeshInput,
 # digVoxelDataIO, digPipelineHelpers, digPointCoordinates) and to its MPI controller
 # (digParallel), and CollectVoxels (digCollectVoxels) and ForEachFixedChunk (digFixedChunks),
-# templates over vtkSMPTools that sources share. Only sources and other VTK-side headers include
-# them.
+# templates over vtkSMPTools that sources share, and digSetMacros (a setter macro for the
+# filters' headers). Only sources and other VTK-side headers include them.
 set(bridges
   digCollectVoxels.h
   digFixedChunks.h
@@ -17,6 +17,7 @@ set(bridges
   digParallel.h
   digPipelineHelpers.h
   digPointCoordinates.h
+  digSetMacros.h
   digVoxelDataIO.h)
 
 foreach (bridge IN LISTS bridges)

@@ -17,6 +17,7 @@
 #include "vtkGeodesicBFS.h"
 #include "vtkGracefulRepair.h"
 #include "vtkNaiveVoxelize.h"
+#include "vtkObjectSurface.h"
 #include "vtkVoxelTopology.h"
 
 #include <vtkCallbackCommand.h>
@@ -371,6 +372,40 @@ TEST(ScaleFactor, ValuesOutsideItsRangeAreRefusedNotClamped)
       EXPECT_TRUE(IsEmpty(voxelize->GetOutput()));
     }
   }
+}
+
+TEST(ScaleFactor, NaNLimitsAndTolerancesAreRefusedAndTheValueKept)
+{
+  // vtkSetClampMacro stored a NaN: a NaN MemoryLimit turned the memory guard off (1.36 M cells
+  // accepted where 1 MiB refuses), a NaN SeedTolerance failed every seed.
+  vtkNew<vtkNaiveVoxelize> voxelize;
+  vtkNew<vtkObjectSurface> surface;
+  vtkNew<vtkGeodesicBFS> bfs;
+  vtkNew<digtest::MessageCapture> capture;
+  for (vtkAlgorithm* filter : { static_cast<vtkAlgorithm*>(voxelize),
+         static_cast<vtkAlgorithm*>(surface), static_cast<vtkAlgorithm*>(bfs) })
+  {
+    capture->Watch(filter);
+  }
+  voxelize->SetMemoryLimit(1.0);
+  voxelize->SetMemoryLimit(std::nan(""));
+  surface->SetMemoryLimit(std::nan(""));
+  bfs->SetSeedTolerance(std::nan(""));
+  EXPECT_EQ(voxelize->GetMemoryLimit(), 1.0);
+  EXPECT_EQ(surface->GetMemoryLimit(), 4096.0);
+  EXPECT_EQ(bfs->GetSeedTolerance(), 2.0);
+  EXPECT_HAS(capture->Errors, "MemoryLimit cannot be NaN; it stays 1.");
+  EXPECT_HAS(capture->Errors, "MemoryLimit cannot be NaN; it stays 4096.");
+  EXPECT_HAS(capture->Errors, "SeedTolerance cannot be NaN; it stays 2.");
+  // Values out of range are still clamped, as vtkSetClampMacro does.
+  voxelize->SetMemoryLimit(-5.0);
+  EXPECT_EQ(voxelize->GetMemoryLimit(), 1.0);
+  EXPECT_EQ(voxelize->GetMemoryLimitMaxValue(), 1.0e9);
+  // The 1 MiB guard still holds: a sphere at Resolution 256 needs more.
+  voxelize->SetInputData(digtest::MakeSphere());
+  voxelize->SetResolution(256);
+  voxelize->Update();
+  EXPECT_HAS(capture->Errors, "more than MemoryLimit");
 }
 
 TEST(FarPoints, OnePointFarAwayIsHandledOrRefusedWithTheReason)
