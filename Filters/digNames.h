@@ -39,6 +39,8 @@ constexpr const char* FailedStage = "DIGFailedStage";
 
 /// Columns of a topology table (dig::AppendTopologyRow), from dig::VoxelTopologyResult.
 constexpr const char* NumberOfVoxels = "NumberOfVoxels";
+/// ObjectSurface's output: the voxels its selection holds (the solid, not only the surface).
+constexpr const char* NumberOfObjectVoxels = "NumberOfObjectVoxels";
 constexpr const char* EulerCharacteristic = "EulerCharacteristic";
 constexpr const char* B0 = "B0";
 constexpr const char* B1 = "B1";

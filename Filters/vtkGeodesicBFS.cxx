@@ -107,6 +107,7 @@ bool ReadDomain(vtkDataSet* image, bool naiveOnly, dig::VoxelSet& domain, dig::V
   {
     return false;
   }
+  const bool wasEmpty = domain.Empty();
   if (naiveOnly)
   {
     dig::VoxelTuples naiveTuples;
@@ -122,7 +123,15 @@ bool ReadDomain(vtkDataSet* image, bool naiveOnly, dig::VoxelSet& domain, dig::V
   }
   if (domain.Empty())
   {
-    error = "the input has no voxels in the domain";
+    // Say which: an empty voxel set (ObjectSurface's when its selection holds no voxel, with
+    // its table's GenusNote saying so), or a domain that leaves every voxel out.
+    const double objectVoxels = dig::GetFieldValue(image, dig::names::NumberOfObjectVoxels, -1.0);
+    error = naiveOnly && !wasEmpty ? "the input has no voxels in the domain (Domain NaiveOnly: "
+                                     "no voxel is labelled naive)"
+      : objectVoxels == 0.0
+      ? "the input has no voxels in the domain: ObjectSurface selected no voxel of its volume "
+        "(see its Threshold or LabelValue and the array's range)"
+      : "the input has no voxels in the domain (an empty voxel set)";
     return false;
   }
   return true;

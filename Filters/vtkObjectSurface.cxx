@@ -391,7 +391,7 @@ int vtkObjectSurface::RequestData(
   dig::WriteVoxelArrays(surface, output, xi);
   dig::SetFieldCount(output, dig::names::NumberOfVoxels, vtkIdType(surface.Size()));
   dig::SetFieldCount(
-    output, "NumberOfObjectVoxels", vtkIdType(result.SolidTopology.NumberOfVoxels));
+    output, dig::names::NumberOfObjectVoxels, vtkIdType(result.SolidTopology.NumberOfVoxels));
   vtkNew<vtkDoubleArray> translation;
   translation->SetName("LatticeTranslation");
   translation->SetNumberOfComponents(3);

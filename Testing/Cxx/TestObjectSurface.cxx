@@ -14,6 +14,7 @@
 #include "digVoxelDataIO.h"
 #include "digVoxelSet.h"
 #include "digVoxelTopology.h"
+#include "vtkGeodesicBFS.h"
 #include "vtkObjectSurface.h"
 #include "vtkVoxelTopology.h"
 
@@ -799,6 +800,15 @@ TEST(ObjectSurface, BadInputIsRefusedClearly)
     EXPECT_EQ(Value(run.Table(), "NumberOfVoxels"), 0);
     EXPECT_EQ(Value(run.Table(), "Genus"), -1);
     EXPECT_NE(Text(run.Table(), "GenusNote").find("empty"), std::string::npos);
+    // The next stage, which cannot go on, says why there is nothing to measure.
+    vtkNew<vtkGeodesicBFS> bfs;
+    run.Messages->Watch(bfs);
+    bfs->SetInputConnection(run.Filter->GetOutputPort(0));
+    bfs->Update();
+    EXPECT_NE(run.Messages->Errors.find(
+                "no voxels in the domain: ObjectSurface selected no voxel of its volume"),
+      std::string::npos)
+      << run.Messages->Errors;
   }
   {
     // NaN is background in threshold mode.
