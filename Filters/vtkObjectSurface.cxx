@@ -72,9 +72,14 @@ int vtkObjectSurface::FillOutputPortInformation(int port, vtkInformation* info)
 vtkTypeBool vtkObjectSurface::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  return dig::DispatchRequest(this, request, inputVector, outputVector,
-    { &vtkObjectSurface::RequestDataObject, &vtkObjectSurface::RequestInformation,
-      &vtkObjectSurface::RequestData });
+  // Guarded as every filter of the suite: a failure marks the outputs (the next stage then
+  // stays quiet), a failed input passes on, and an exception (std::bad_alloc) is an error.
+  return dig::GuardedProcessRequest(
+    this, "ObjectSurface", request, inputVector, outputVector, [&]() {
+      return dig::DispatchRequest(this, request, inputVector, outputVector,
+        { &vtkObjectSurface::RequestDataObject, &vtkObjectSurface::RequestInformation,
+          &vtkObjectSurface::RequestData });
+    });
 }
 
 int vtkObjectSurface::RequestDataObject(

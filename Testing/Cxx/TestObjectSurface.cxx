@@ -6,6 +6,7 @@
 // its refusal where it is not; the lattice rule, resampling, array selection, memory limit, bad
 // input, and GeodesicBFS / DIGExtract / VoxelTopology downstream.
 #include "digObjectSurface.h"
+#include "digPipelineHelpers.h"
 #include "digTestChain.h"
 #include "digTestErrors.h"
 #include "digTestMeshes.h"
@@ -788,6 +789,24 @@ TEST(ObjectSurface, BadInputIsRefusedClearly)
       image, [](vtkObjectSurface* f) { f->SetOutputType(vtkObjectSurface::VOXEL_LIST); });
     EXPECT_NE(run.Messages->Errors.find("beyond the supported range"), std::string::npos)
       << run.Messages->Errors;
+  }
+  for (const int type : { vtkObjectSurface::IMAGE, vtkObjectSurface::VOXEL_LIST })
+  {
+    // A failure is said once: the outputs are marked, and the next stage stays quiet (it added
+    // "not a voxel set of the DIG suite" before ObjectSurface was guarded as the other filters).
+    auto image = UnitImage(volume);
+    SurfaceRun run(image, [type](vtkObjectSurface* f) {
+      f->SetOutputType(type);
+      f->SetTargetSpacing(1e-6);
+    });
+    EXPECT_NE(run.Messages->Errors.find("beyond the supported range"), std::string::npos)
+      << run.Messages->Errors;
+    vtkNew<vtkGeodesicBFS> bfs;
+    run.Messages->Watch(bfs);
+    bfs->SetInputConnection(run.Filter->GetOutputPort(0));
+    bfs->Update();
+    EXPECT_EQ(run.Messages->Errors.find("GeodesicBFS"), std::string::npos) << run.Messages->Errors;
+    EXPECT_EQ(dig::FailedStageOf(bfs->GetOutputDataObject(0)), "ObjectSurface");
   }
   {
     // Nothing selected: an empty voxel set, and the table says so.
