@@ -105,9 +105,9 @@ const char* const UsageText =
   "topology read from the DIGs beside the voxel set's Betti numbers. The outputs are written\n"
   "under temporary names and renamed only when all are complete, so DIR never mixes two runs.\n"
   "--memory-limit (MiB, default 4096) refuses, before it starts, a mesh whose voxels would need\n"
-  "more memory in the whole chain, and a volume whose arrays would need more to be read. Progress "
-  "goes to stderr (one line rewritten in place on a\n"
-  "terminal), with errors and warnings; the chain stops at the first error.\n"
+  "more memory in the whole chain, and a volume whose arrays would need more to be read.\n"
+  "Progress goes to stderr (one line rewritten in place on a terminal), with errors and\n"
+  "warnings; the chain stops at the first error.\n"
   "Exit status: 0 topology verified; 1 error (unreadable or invalid mesh, a failed stage, a\n"
   "failed write); 2 usage error; 3 topology disagrees; 4 topology unknown (open or\n"
   "non-manifold mesh, no level at this tau). For 3 and 4 the reason is on stderr.\n";
@@ -624,7 +624,8 @@ bool ReadChainInput(
   if (volume)
   {
     // VTK's volume readers crash or loop on some corrupt headers (a NIfTI datatype they do not
-    // know, random bytes after "NRRD0004"): the header is read first in a guarded child.
+    // know, random bytes after "NRRD0004"): the header is read and checked first in a guarded
+    // child, and only a file that passes is read here.
     readError = dig::RunGuardedInChild(
       [&]() {
         auto probe = digvolume::MakeVolumeReader(path);
@@ -633,10 +634,6 @@ bool ReadChainInput(
       5.0);
     input.VolumeReader = digvolume::MakeVolumeReader(path);
     report.Watch(input.VolumeReader);
-    if (readError.empty())
-    {
-      readError = digvolume::CheckVolumeBeforeReading(path, input.VolumeReader, memoryLimitMiB);
-    }
     if (readError.empty())
     {
       try

@@ -1800,7 +1800,7 @@ std::string RunGuardedInChild(const std::function<std::string()>& work, double c
   {
     std::string result;
     RunReaderInChild([&](int fd) { SendError(fd, work()); },
-      [&](Receiver& in, std::string& error) {
+      [&](Receiver& in, std::string&) {
         std::uint64_t header[2];
         if (!in.Read(header, sizeof(header)) || header[0] != ErrorMessage ||
           header[1] >= (1u << 20))
@@ -1808,7 +1808,7 @@ std::string RunGuardedInChild(const std::function<std::string()>& work, double c
           return false;
         }
         result.resize(std::size_t(header[1]));
-        return result.empty() || in.Read(&result[0], result.size()) || (error.clear(), false);
+        return result.empty() || in.Read(&result[0], result.size());
       },
       cpuSeconds, 5.0 + 10.0 * cpuSeconds, rlim_t(4) << 30);
     return result;

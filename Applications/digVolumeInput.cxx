@@ -264,10 +264,9 @@ std::string BesideHeader(const std::string& header, const std::string& name)
                              : (std::filesystem::path(header).parent_path() / named).string();
 }
 
-RawData RawDataOf(const std::string& path)
+RawData RawDataOf(const std::string& path, const std::string& head)
 {
   const std::string name = Lower(path);
-  const std::string head = FileHead(path);
   if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
   {
     if (HeaderField(head, "compresseddata", "=") == "true")
@@ -403,10 +402,11 @@ std::string CheckVolumeBeforeReading(
   {
     return "its header declares a grid of " + grid.str() + " points, with no point on an axis";
   }
+  const std::string head = FileHead(path);
   if (TypeOf(path) == VolumeType::Nrrd)
   {
     // VTK 9.2's NRRD reader takes ASCII values for their characters' bytes ('0' is 48).
-    const std::string encoding = HeaderField(FileHead(path), "encoding", ":");
+    const std::string encoding = HeaderField(head, "encoding", ":");
     if (encoding != "raw" && encoding != "gzip" && encoding != "gz")
     {
       return "its encoding '" + encoding +
@@ -462,7 +462,7 @@ std::string CheckVolumeBeforeReading(
           << dig::FormatBytes(memoryLimitMiB * 1024.0 * 1024.0) << ")";
     return error.str();
   }
-  const RawData data = RawDataOf(path);
+  const RawData data = RawDataOf(path, head);
   if (data.Offset >= 0.0)
   {
     std::error_code failed;

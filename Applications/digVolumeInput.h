@@ -58,12 +58,16 @@ const char* VolumeUsage();
 
 /**
  * What must hold before `reader` (MakeVolumeReader's, for `path`) reads the voxels, from its
- * information pass and the file's size: an empty string, or why the file is refused. VTK's
- * readers abort the process when the grid their header declares cannot be allocated, and read
- * a truncated file without a word (the values past its end are whatever the memory held). So:
- * - the point arrays the header declares must fit in `memoryLimitMiB`;
- * - an uncompressed .mha, .nrrd or .nii that holds its own data must be at least as long as
- *   that data (a lower bound: no header size is assumed for .mha and .nrrd).
+ * information pass, the file's header and its size: an empty string, or why the file is
+ * refused. VTK's readers abort the process when the grid their header declares cannot be
+ * allocated, and read a truncated or misread file without a word. So:
+ * - every axis has at least one point and every array at least one component;
+ * - the point arrays the header declares fit in `memoryLimitMiB`;
+ * - a NRRD is raw or gzip (VTK 9.2 reads ASCII values as their characters' bytes);
+ * - a NIfTI calibration (scl_slope, scl_inter) is finite;
+ * - uncompressed data, inline (.mha, .nrrd, .nii) or in a detached file (.mhd, .nhdr), are all
+ *   in the file, from the offset its header gives.
+ * The reader's own exceptions in the information pass are returned as the reason.
  */
 std::string CheckVolumeBeforeReading(
   const std::string& path, vtkAlgorithm* reader, double memoryLimitMiB);
