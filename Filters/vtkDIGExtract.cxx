@@ -565,7 +565,7 @@ dig::TopologyEvidence vtkDIGExtract::GatherEvidence(
   return evidence;
 }
 
-std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const Input& input,
+std::string vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const Input& input,
   const dig::DIGExtractResult& result, dig::TopologyVerdict& verdict) const
 {
   std::vector<long long> bySeed;
@@ -574,7 +574,7 @@ std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const In
     data, names::NumberOfGivenSeeds, seeds ? double(seeds->GetNumberOfTuples()) : 0.0));
   if (!seeds || seeds->GetNumberOfComponents() != 3 || givenSeeds <= 1 || result.Genus < 0)
   {
-    return bySeed;
+    return std::string();
   }
   const std::vector<long long> componentGenera = result.Graph.ComponentGenera();
   const dig::VoxelIndex& index = input.ReachedIndex;
@@ -617,7 +617,11 @@ std::vector<long long> vtkDIGExtract::ReadGenusBySeed(vtkDataSet* data, const In
       verdict.Note = note.str();
     }
   }
-  return bySeed;
+  const bool more = seedCount > vtkIdType(bySeed.size());
+  return Join(bySeed) +
+    (more ? ",... (the first " + std::to_string(bySeed.size()) + " of " +
+          std::to_string(seedCount) + " seeds)"
+          : std::string());
 }
 
 void vtkDIGExtract::FillTopology(
@@ -626,7 +630,7 @@ void vtkDIGExtract::FillTopology(
   const dig::TopologyEvidence evidence = this->GatherEvidence(data, input, result);
   dig::TopologyVerdict verdict = dig::JudgeTopology(evidence);
   // The genus read from each given seed alone (its component), beside its component's genus.
-  const std::vector<long long> bySeed = this->ReadGenusBySeed(data, input, result, verdict);
+  const std::string bySeed = this->ReadGenusBySeed(data, input, result, verdict);
 
   auto addCount = [table](const char* name, long long value) {
     auto column = NamedArray<vtkIdTypeArray>(name);
@@ -660,13 +664,7 @@ void vtkDIGExtract::FillTopology(
   addCount(names::NumberOfDIGs, (long long)result.DIGs.size());
   if (!bySeed.empty())
   {
-    const long long given =
-      (long long)dig::GetFieldValue(data, names::NumberOfGivenSeeds, double(bySeed.size()));
-    addText(names::GenusBySeed,
-      Join(bySeed) +
-        (given > (long long)bySeed.size() ? ",... (the first " + std::to_string(bySeed.size()) +
-              " of " + std::to_string(given) + " seeds)"
-                                          : std::string()));
+    addText(names::GenusBySeed, bySeed);
   }
   addCount(names::Components, evidence.WholeSet.B0);
   addCount(names::AnalysedComponents, evidence.AnalysedComponents);

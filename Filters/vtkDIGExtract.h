@@ -175,9 +175,9 @@ private:
   dig::TopologyEvidence GatherEvidence(
     vtkDataSet* data, const Input& input, const dig::DIGExtractResult& result) const;
   /// With more than one given seed, the genus each of the first MaximumSeedsReadAlone reads
-  /// alone (-1 where it cannot); sets `verdict` to disagree where one differs from its
-  /// component's genus.
-  std::vector<long long> ReadGenusBySeed(vtkDataSet* data, const Input& input,
+  /// alone (-1 where it cannot), as GenusBySeed's text (empty: no such column); sets `verdict`
+  /// to disagree where one differs from its component's genus.
+  std::string ReadGenusBySeed(vtkDataSet* data, const Input& input,
     const dig::DIGExtractResult& result, dig::TopologyVerdict& verdict) const;
   static constexpr vtkIdType MaximumSeedsReadAlone = 32;
   void FillTopology(
