@@ -5,9 +5,11 @@
 add_library(DIGApplication STATIC digChain.cxx digMeshReader.cxx digMessages.cxx
   digVolumeInput.cxx)
 target_include_directories(DIGApplication PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# zlib (Debian's zlib1g-dev): compressed volumes are inflated to check their length.
+find_package(ZLIB REQUIRED)
 target_link_libraries(DIGApplication
   PUBLIC DIG::Filters VTK::CommonCore VTK::CommonDataModel
-  PRIVATE VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::FiltersGeometry)
+  PRIVATE VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::FiltersGeometry ZLIB::ZLIB)
 set_property(TARGET DIGApplication PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 # dig: the whole chain from the command line (the README's main job).

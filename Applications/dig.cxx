@@ -636,6 +636,10 @@ bool ReadChainInput(
     report.Watch(input.VolumeReader);
     if (readError.empty())
     {
+      readError = digvolume::CheckCompressedVolumeData(path, input.VolumeReader);
+    }
+    if (readError.empty())
+    {
       try
       {
         input.VolumeReader->Update();

@@ -10,11 +10,14 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMetaImageReader.h>
+#include <vtkNIFTIImageHeader.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNrrdReader.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTable.h>
 #include <vtkXMLImageDataReader.h>
+
+#include <zlib.h>
 
 #include <algorithm>
 #include <cctype>
@@ -29,6 +32,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 namespace digvolume
 {
@@ -247,13 +251,16 @@ std::string HeaderField(
   return std::string();
 }
 
-/// Where a volume's voxels are, when they are stored uncompressed: the file and the byte they
-/// start at. Offset -1 when that is not judged here (compressed data, a list of files, a header
-/// that says the data end the file, a type not checked).
-struct RawData
+/// Where a volume's voxels are stored: the file and the byte their data start at (-1 when
+/// that is not judged here: a list of files, a header that says the data end the file, a type
+/// not checked). Compressed data (zlib or gzip) start there too; inflated, they hold
+/// InflatedSkip bytes before the voxels (NIfTI's vox_offset, NRRD's byte skip).
+struct StoredData
 {
   std::string File;
   double Offset = -1.0;
+  bool Compressed = false;
+  double InflatedSkip = 0.0;
 };
 
 /// A file named by a header, relative to the header's folder.
@@ -264,22 +271,65 @@ std::string BesideHeader(const std::string& header, const std::string& name)
                              : (std::filesystem::path(header).parent_path() / named).string();
 }
 
-RawData RawDataOf(const std::string& path, const std::string& head)
+/// NIfTI-1: a 348-byte header, the data at vox_offset (a float at byte 108, at least 352);
+/// NIfTI-2: a 540-byte header (its vox_offset is not read here: 540 is the lower bound).
+double NIfTIDataOffset(const std::string& head)
+{
+  if (head.size() < 112)
+  {
+    return -1.0;
+  }
+  std::int32_t size;
+  std::memcpy(&size, head.data(), 4);
+  const bool swapped = size != 348 && size != 540;
+  auto swap4 = [](const char* bytes) {
+    char reversed[4] = { bytes[3], bytes[2], bytes[1], bytes[0] };
+    std::uint32_t v;
+    std::memcpy(&v, reversed, 4);
+    return v;
+  };
+  if (swapped)
+  {
+    const std::uint32_t v = swap4(head.data());
+    std::memcpy(&size, &v, 4);
+  }
+  if (size == 540)
+  {
+    return 540.0;
+  }
+  if (size != 348)
+  {
+    return -1.0;
+  }
+  float offset;
+  if (swapped)
+  {
+    const std::uint32_t v = swap4(head.data() + 108);
+    std::memcpy(&offset, &v, 4);
+  }
+  else
+  {
+    std::memcpy(&offset, head.data() + 108, 4);
+  }
+  return std::isfinite(offset) ? std::max(352.0, double(offset)) : 352.0;
+}
+
+/// The voxels of `path`, whose first bytes are `head`, read by `reader` (its information pass
+/// done).
+StoredData StoredDataOf(const std::string& path, const std::string& head, vtkAlgorithm* reader)
 {
   const std::string name = Lower(path);
   if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
   {
-    if (HeaderField(head, "compresseddata", "=") == "true")
-    {
-      return RawData();
-    }
+    const bool compressed = HeaderField(head, "compresseddata", "=") == "true";
     const std::string dataFile = HeaderField(head, "elementdatafile", "=", true);
     if (Lower(dataFile) == "local")
     {
       // The data follow the line "ElementDataFile = LOCAL", the header's last.
       const std::size_t line = Lower(head).find("elementdatafile");
       const std::size_t end = head.find('\n', line);
-      return end == std::string::npos ? RawData() : RawData{ path, double(end + 1) };
+      return end == std::string::npos ? StoredData()
+                                      : StoredData{ path, double(end + 1), compressed, 0.0 };
     }
     // One data file (not a LIST or a pattern), after HeaderSize bytes (-1: the data end it).
     const std::string skip = HeaderField(head, "headersize", "=");
@@ -288,15 +338,25 @@ RawData RawDataOf(const std::string& path, const std::string& head)
       dataFile.find('%') != std::string::npos || (!skip.empty() && !ReadNumber(skip, offset)) ||
       offset < 0.0)
     {
-      return RawData();
+      return StoredData();
     }
-    return RawData{ BesideHeader(path, dataFile), offset };
+    return StoredData{ BesideHeader(path, dataFile), offset, compressed, 0.0 };
   }
   if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
   {
-    if (HeaderField(head, "encoding", ":") != "raw")
+    const std::string encoding = HeaderField(head, "encoding", ":");
+    const bool compressed = encoding == "gzip" || encoding == "gz";
+    if (encoding != "raw" && !compressed)
     {
-      return RawData();
+      return StoredData();
+    }
+    // "byte skip" counts raw bytes in the file, compressed ones in the inflated data; -1 (the
+    // data end the file) is not judged.
+    const std::string skipField = HeaderField(head, "byte skip", ":");
+    double skip = 0.0;
+    if (!skipField.empty() && (!ReadNumber(skipField, skip) || skip < 0.0))
+    {
+      return StoredData();
     }
     std::string dataFile = HeaderField(head, "data file", ":", true);
     if (dataFile.empty())
@@ -305,67 +365,194 @@ RawData RawDataOf(const std::string& path, const std::string& head)
     }
     if (!dataFile.empty())
     {
-      // A detached file, after "byte skip" bytes (-1: the data end it; a LIST is not judged).
-      const std::string skip = HeaderField(head, "byte skip", ":");
-      double offset = 0.0;
-      if (Lower(dataFile).find("list") == 0 || dataFile.find('%') != std::string::npos ||
-        (!skip.empty() && !ReadNumber(skip, offset)) || offset < 0.0)
+      // A detached file (a LIST or a pattern is not judged).
+      if (Lower(dataFile).find("list") == 0 || dataFile.find('%') != std::string::npos)
       {
-        return RawData();
+        return StoredData();
       }
-      return RawData{ BesideHeader(path, dataFile), offset };
+      const std::string file = BesideHeader(path, dataFile);
+      return compressed ? StoredData{ file, 0.0, true, skip } : StoredData{ file, skip, false };
     }
     // Inline data follow the first empty line.
     const std::size_t blank = head.find("\n\n"), blankCR = head.find("\r\n\r\n");
+    double start = -1.0;
     if (blank != std::string::npos && (blankCR == std::string::npos || blank < blankCR))
     {
-      return RawData{ path, double(blank + 2) };
+      start = double(blank + 2);
     }
-    return blankCR == std::string::npos ? RawData() : RawData{ path, double(blankCR + 4) };
+    else if (blankCR != std::string::npos)
+    {
+      start = double(blankCR + 4);
+    }
+    return start < 0.0 ? StoredData() : StoredData{ path, start, compressed, 0.0 };
   }
   if (EndsWith(name, ".nii"))
   {
-    // NIfTI-1: a 348-byte header, the data at vox_offset (a float at byte 108, at least 352);
-    // NIfTI-2: a 540-byte header (its vox_offset is not read here: 540 is the lower bound).
-    if (head.size() < 112)
-    {
-      return RawData();
-    }
-    std::int32_t size;
-    std::memcpy(&size, head.data(), 4);
-    const bool swapped = size != 348 && size != 540;
-    auto swap4 = [](const char* bytes) {
-      char reversed[4] = { bytes[3], bytes[2], bytes[1], bytes[0] };
-      std::uint32_t v;
-      std::memcpy(&v, reversed, 4);
-      return v;
-    };
-    if (swapped)
-    {
-      const std::uint32_t v = swap4(head.data());
-      std::memcpy(&size, &v, 4);
-    }
-    if (size == 540)
-    {
-      return RawData{ path, 540.0 };
-    }
-    if (size != 348)
-    {
-      return RawData();
-    }
-    float offset;
-    if (swapped)
-    {
-      const std::uint32_t v = swap4(head.data() + 108);
-      std::memcpy(&offset, &v, 4);
-    }
-    else
-    {
-      std::memcpy(&offset, head.data() + 108, 4);
-    }
-    return RawData{ path, std::isfinite(offset) ? std::max(352.0, double(offset)) : 352.0 };
+    return StoredData{ path, NIfTIDataOffset(head), false, 0.0 };
   }
-  return RawData();
+  if (EndsWith(name, ".nii.gz"))
+  {
+    // The whole file is one gzip stream; its header is read through the reader.
+    auto* nifti = vtkNIFTIImageReader::SafeDownCast(reader);
+    vtkNIFTIImageHeader* header = nifti ? nifti->GetNIFTIHeader() : nullptr;
+    if (!header)
+    {
+      return StoredData();
+    }
+    const double minimum = std::string(header->GetMagic()).rfind("n+2", 0) == 0 ? 540.0 : 352.0;
+    return StoredData{ path, 0.0, true, std::max(minimum, double(header->GetVoxOffset())) };
+  }
+  return StoredData();
+}
+
+/// The bytes the zlib or gzip stream of `file` from byte `offset` on inflates to, counted up to
+/// `wanted` (no further). A gzip stream whose trailer gives `wanted` (its length modulo 2^32)
+/// as the inflated length and that ends the file is taken at its word. `error` is set when the
+/// data are not a stream at all or cannot be read.
+double InflatedBytes(const std::string& file, double offset, double wanted, std::string& error)
+{
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(std::streamoff(offset));
+  if (!in)
+  {
+    error = "cannot be read from byte " + std::to_string(std::uint64_t(offset));
+    return 0.0;
+  }
+  unsigned char magic[2] = { 0, 0 };
+  in.read(reinterpret_cast<char*>(magic), 2);
+  const bool gzip = in.gcount() == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+  if (gzip)
+  {
+    unsigned char trailer[4];
+    in.seekg(-4, std::ios::end);
+    if (in.read(reinterpret_cast<char*>(trailer), 4))
+    {
+      const std::uint32_t length = std::uint32_t(trailer[0]) | (std::uint32_t(trailer[1]) << 8) |
+        (std::uint32_t(trailer[2]) << 16) | (std::uint32_t(trailer[3]) << 24);
+      if (length == std::uint32_t(std::fmod(wanted, 4294967296.0)))
+      {
+        return wanted;
+      }
+    }
+  }
+  in.clear();
+  in.seekg(std::streamoff(offset));
+
+  z_stream stream{};
+  if (inflateInit2(&stream, 15 + 32) != Z_OK) // 32: a zlib or a gzip header
+  {
+    error = "cannot be inflated (zlib failed to start)";
+    return 0.0;
+  }
+  std::vector<unsigned char> input(1 << 18), output(1 << 18);
+  double inflated = 0.0;
+  int status = Z_OK;
+  while (inflated < wanted)
+  {
+    if (stream.avail_in == 0)
+    {
+      in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
+      stream.next_in = input.data();
+      stream.avail_in = uInt(in.gcount());
+      if (stream.avail_in == 0)
+      {
+        break; // the file ends before the stream
+      }
+    }
+    stream.next_out = output.data();
+    stream.avail_out = uInt(output.size());
+    status = inflate(&stream, Z_NO_FLUSH);
+    inflated += double(output.size() - stream.avail_out);
+    if (status == Z_STREAM_END)
+    {
+      // gzip files may hold several members, read one after the other.
+      const bool another =
+        stream.avail_in >= 2 && stream.next_in[0] == 0x1f && stream.next_in[1] == 0x8b;
+      if (!another || inflateReset(&stream) != Z_OK)
+      {
+        break;
+      }
+    }
+    else if (status != Z_OK && status != Z_BUF_ERROR)
+    {
+      error = std::string("holds no valid compressed stream (zlib: ") +
+        (stream.msg ? stream.msg : "error " + std::to_string(status)) + ")";
+      break;
+    }
+  }
+  inflateEnd(&stream);
+  return inflated;
+}
+
+/// The grid and the point arrays a reader's information pass declares.
+struct DeclaredVolume
+{
+  std::string Grid;     ///< "nx x ny x nz"
+  std::string TypeName; ///< the arrays' components and types, for messages
+  double Bytes = 0.0;   ///< the point arrays' bytes, as the reader allocates them
+  std::string Error;    ///< why the declaration cannot be read (then nothing else is set)
+  /// "the 4 x 4 x 4 points (1 x unsigned char per point)"
+  std::string Points() const
+  {
+    return "the " + this->Grid + " points (" + this->TypeName + " per point)";
+  }
+};
+
+/// What `info` (a reader's output information) declares; Error set for an axis without points
+/// or an array without components. Every point array counts; the active scalars alone, one byte
+/// per point at the least, when the reader announces no arrays.
+DeclaredVolume DeclaredVolumeOf(vtkInformation* info)
+{
+  DeclaredVolume declared;
+  int extent[6];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  double points = 1.0;
+  std::ostringstream grid;
+  bool empty = false;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double size = double(extent[2 * a + 1]) - double(extent[2 * a]) + 1.0;
+    empty = empty || size < 1.0;
+    points *= std::max(0.0, size);
+    grid << (a > 0 ? " x " : "") << size;
+  }
+  declared.Grid = grid.str();
+  if (empty) // VTK's readers abort on negative sizes (an allocation of a negative count)
+  {
+    declared.Error =
+      "its header declares a grid of " + declared.Grid + " points, with no point on an axis";
+    return declared;
+  }
+  double bytesPerPoint = 0.0;
+  if (vtkInformationVector* arrays = info->Get(vtkDataObject::POINT_DATA_VECTOR()))
+  {
+    for (int i = 0; i < arrays->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* array = arrays->GetInformationObject(i);
+      const int type = array->Has(vtkDataObject::FIELD_ARRAY_TYPE())
+        ? array->Get(vtkDataObject::FIELD_ARRAY_TYPE())
+        : VTK_UNSIGNED_CHAR;
+      const int components = array->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+        ? array->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
+        : 1;
+      if (components < 1) // VTK's NRRD reader takes a first size of 0 as 0 components
+      {
+        declared.Error = "its header declares " + std::to_string(components) +
+          " values per point (a size of 0 or less)";
+        return declared;
+      }
+      bytesPerPoint += double(vtkDataArray::GetDataTypeSize(type)) * components;
+      declared.TypeName += (declared.TypeName.empty() ? "" : ", ") + std::to_string(components) +
+        " x " + vtkImageScalarTypeNameMacro(type);
+    }
+  }
+  if (bytesPerPoint == 0.0)
+  {
+    bytesPerPoint = 1.0;
+    declared.TypeName = "at least 1 byte";
+  }
+  declared.Bytes = points * bytesPerPoint;
+  return declared;
 }
 } // namespace
 
@@ -386,21 +573,10 @@ std::string CheckVolumeBeforeReading(
   {
     return std::string(); // the reading reports what is wrong
   }
-  int extent[6];
-  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  double points = 1.0;
-  std::ostringstream grid;
-  bool empty = false;
-  for (int a = 0; a < 3; ++a)
+  const DeclaredVolume declared = DeclaredVolumeOf(info);
+  if (!declared.Error.empty())
   {
-    const double size = double(extent[2 * a + 1]) - double(extent[2 * a]) + 1.0;
-    empty = empty || size < 1.0;
-    points *= std::max(0.0, size);
-    grid << (a > 0 ? " x " : "") << size;
-  }
-  if (empty) // VTK's readers abort on negative sizes (an allocation of a negative count)
-  {
-    return "its header declares a grid of " + grid.str() + " points, with no point on an axis";
+    return declared.Error;
   }
   const std::string head = FileHead(path);
   if (TypeOf(path) == VolumeType::Nrrd)
@@ -423,46 +599,16 @@ std::string CheckVolumeBeforeReading(
       return error.str();
     }
   }
-  // Every point array the header declares, as the reader allocates them; the active scalars
-  // alone when the reader announces no arrays (one byte per point at the least).
-  double bytesPerPoint = 0.0;
-  std::string typeName;
-  if (vtkInformationVector* arrays = info->Get(vtkDataObject::POINT_DATA_VECTOR()))
-  {
-    for (int i = 0; i < arrays->GetNumberOfInformationObjects(); ++i)
-    {
-      vtkInformation* array = arrays->GetInformationObject(i);
-      const int type = array->Has(vtkDataObject::FIELD_ARRAY_TYPE())
-        ? array->Get(vtkDataObject::FIELD_ARRAY_TYPE())
-        : VTK_UNSIGNED_CHAR;
-      const int components = array->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
-        ? array->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS())
-        : 1;
-      if (components < 1) // VTK's NRRD reader takes a first size of 0 as 0 components
-      {
-        return "its header declares " + std::to_string(components) +
-          " values per point (a size of 0 or less)";
-      }
-      bytesPerPoint += double(vtkDataArray::GetDataTypeSize(type)) * components;
-      typeName += (typeName.empty() ? "" : ", ") + std::to_string(components) + " x " +
-        vtkImageScalarTypeNameMacro(type);
-    }
-  }
-  if (bytesPerPoint == 0.0)
-  {
-    bytesPerPoint = 1.0;
-    typeName = "at least 1 byte";
-  }
-  const double bytes = points * bytesPerPoint;
-  if (bytes > memoryLimitMiB * 1024.0 * 1024.0)
+  if (declared.Bytes > memoryLimitMiB * 1024.0 * 1024.0)
   {
     std::ostringstream error;
-    error << "its header declares " << grid.str() << " points (" << typeName << " per point), "
-          << dig::FormatBytes(bytes) << " to read, more than --memory-limit ("
+    error << "its header declares " << declared.Grid << " points (" << declared.TypeName
+          << " per point), " << dig::FormatBytes(declared.Bytes)
+          << " to read, more than --memory-limit ("
           << dig::FormatBytes(memoryLimitMiB * 1024.0 * 1024.0) << ")";
     return error.str();
   }
-  const RawData data = RawDataOf(path, head);
+  const StoredData data = StoredDataOf(path, head, reader);
   if (data.Offset >= 0.0)
   {
     std::error_code failed;
@@ -474,14 +620,54 @@ std::string CheckVolumeBeforeReading(
       error << which << " cannot be read (" << failed.message() << ")";
       return error.str();
     }
-    if (fileBytes < data.Offset + bytes)
+    // Compressed data may be shorter than the voxels: CheckCompressedVolumeData inflates them.
+    if (!data.Compressed && fileBytes < data.Offset + declared.Bytes)
     {
-      error << which << " is truncated: the " << grid.str() << " points (" << typeName
-            << " per point) take " << std::uint64_t(bytes) << " bytes from byte "
-            << std::uint64_t(data.Offset) << " on, and it ends at byte "
-            << std::uint64_t(fileBytes);
+      error << which << " is truncated: " << declared.Points() << " take "
+            << std::uint64_t(declared.Bytes) << " bytes from byte " << std::uint64_t(data.Offset)
+            << " on, and it ends at byte " << std::uint64_t(fileBytes);
       return error.str();
     }
+  }
+  return std::string();
+}
+
+std::string CheckCompressedVolumeData(const std::string& path, vtkAlgorithm* reader)
+{
+  reader->UpdateInformation();
+  vtkInformation* info = reader->GetOutputInformation(0);
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return std::string();
+  }
+  const DeclaredVolume declared = DeclaredVolumeOf(info);
+  const StoredData data = StoredDataOf(path, FileHead(path), reader);
+  if (!declared.Error.empty() || data.Offset < 0.0 || !data.Compressed)
+  {
+    return std::string();
+  }
+  const double wanted = data.InflatedSkip + declared.Bytes;
+  std::string failure;
+  const double inflated = InflatedBytes(data.File, data.Offset, wanted, failure);
+  const std::string which = data.File == path ? "the file" : "its data file " + data.File;
+  std::ostringstream error;
+  if (!failure.empty())
+  {
+    error << which << "'s compressed data, from byte " << std::uint64_t(data.Offset) << " on, "
+          << failure;
+    return error.str();
+  }
+  if (inflated < wanted)
+  {
+    error << which << " is truncated: " << declared.Points() << " take "
+          << std::uint64_t(declared.Bytes) << " bytes";
+    if (data.InflatedSkip > 0.0)
+    {
+      error << " after " << std::uint64_t(data.InflatedSkip) << " bytes of header";
+    }
+    error << ", and its compressed data hold "
+          << std::uint64_t(std::max(0.0, inflated - data.InflatedSkip)) << " of them";
+    return error.str();
   }
   return std::string();
 }

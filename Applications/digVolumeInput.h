@@ -67,10 +67,21 @@ const char* VolumeUsage();
  * - a NIfTI calibration (scl_slope, scl_inter) is finite;
  * - uncompressed data, inline (.mha, .nrrd, .nii) or in a detached file (.mhd, .nhdr), are all
  *   in the file, from the offset its header gives.
- * The reader's own exceptions in the information pass are returned as the reason.
+ * The reader's own exceptions in the information pass are returned as the reason. Compressed
+ * data are checked by CheckCompressedVolumeData.
  */
 std::string CheckVolumeBeforeReading(
   const std::string& path, vtkAlgorithm* reader, double memoryLimitMiB);
+
+/**
+ * For a file CheckVolumeBeforeReading passed: whether its compressed data (.nii.gz, a gzip
+ * NRRD, a MetaImage with CompressedData) inflate to all the voxels its header declares; an
+ * empty string, or why not. VTK's readers read a truncated stream without a word, the rest of
+ * the image being whatever the memory held. A gzip stream whose trailer gives the declared
+ * length is taken at its word; other streams are inflated, up to that length (as fast as zlib
+ * inflates: hundreds of MB per second). Uncompressed files pass.
+ */
+std::string CheckCompressedVolumeData(const std::string& path, vtkAlgorithm* reader);
 
 /**
  * The ObjectSurface stage on `reader`'s output: the array, the selection (--label, else

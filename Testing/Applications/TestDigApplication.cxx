@@ -4,6 +4,7 @@
 // runs the dig given as the first argument in a child process (with a time limit, and an
 // address-space limit where a defect would eat the machine's memory).
 #include "digTestMeshes.h"
+#include "digTestVolumes.h"
 
 #include <vtkAppendFilter.h>
 #include <vtkAppendPolyData.h>
@@ -469,6 +470,13 @@ TEST(DigReading, VolumesDeclaringTooBigAGridOrCutShortAreErrors)
   std::ofstream(cut) << "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\n"
                         "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
                      << std::string(63, '\1');
+  // A compressed one: its gzip stream cut after 40 of the 64 bytes (10 bytes of gzip header
+  // and 5 of stored-block header before them). (VTK's NRRD reader takes a short first axis,
+  // 8 here, for components: hence 16 x 2 x 2.)
+  const std::string cutGzip = WorkDir + "/cut-gzip.nrrd";
+  std::ofstream(cutGzip, std::ios::binary)
+    << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 16 2 2\nencoding: gzip\n\n"
+    << digtest::StoredGzip(std::string(64, '\1')).substr(0, 15 + 40);
   const std::pair<std::string, std::string> cases[] = {
     { huge,
       "its header declares 100000 x 100000 x 100000 points (1 x unsigned char per point), 909.5 "
@@ -476,6 +484,9 @@ TEST(DigReading, VolumesDeclaringTooBigAGridOrCutShortAreErrors)
     { cut,
       "the file is truncated: the 4 x 4 x 4 points (1 x unsigned char per point) take 64 bytes "
       "from byte 93 on, and it ends at byte 156" },
+    { cutGzip,
+      "the file is truncated: the 16 x 2 x 2 points (1 x unsigned char per point) take 64 bytes, "
+      "and its compressed data hold 40 of them" },
   };
   for (const auto& [path, reason] : cases)
   {

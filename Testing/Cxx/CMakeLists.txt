@@ -8,6 +8,8 @@ add_library(DIGTestSupport STATIC digTestMeshes.cxx digTestTopology.cxx digTestC
 target_include_directories(DIGTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(DIGTestSupport PUBLIC DIG::Filters GTest::gtest VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::ImagingCore VTK::CommonTransforms)
+find_package(ZLIB REQUIRED) # digtest::StoredGzip's checksum
+target_link_libraries(DIGTestSupport PRIVATE ZLIB::ZLIB)
 target_compile_definitions(DIGTestSupport PUBLIC "DIG_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
   "DIG_TESTING_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data\"")
 

@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <sstream>
 #include <unistd.h>
 
 namespace
@@ -415,4 +416,96 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
   // The same detached files whole are read.
   std::ofstream(folder.File("short.raw")) << std::string(64, '\1');
   EXPECT_EQ(check(folder.File("short.nhdr")), "");
+}
+
+TEST(VolumeInput, CompressedVolumesThatInflateShortAreRefused)
+{
+  // VTK's readers read a truncated .nii.gz, gzip NRRD or compressed MetaImage without an error:
+  // the voxels past the stream's end are whatever the memory held (a torus cut in half read as
+  // genus 1 with cavities, "verified"). The stream is inflated to check its length.
+  const Folder folder;
+  const digtest::LabelVolume torus = digtest::SolidTorus(7.0, 3.0);
+  auto image = digtest::ToImage(torus, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } });
+  const std::size_t voxels = std::size_t(image->GetNumberOfPoints()); // unsigned char
+  {
+    vtkNew<vtkMetaImageWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(folder.File("torus.mha").c_str());
+    writer->SetCompression(true);
+    writer->Write();
+    vtkNew<vtkNIFTIImageWriter> nifti;
+    nifti->SetInputData(image);
+    nifti->SetFileName(folder.File("torus.nii.gz").c_str());
+    nifti->Write();
+  }
+  const int* d = image->GetDimensions();
+  auto nrrdHeader = [&](const std::string& more) {
+    std::ostringstream header;
+    header << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: " << d[0] << " " << d[1] << " " << d[2]
+           << "\nencoding: gzip\n"
+           << more;
+    return header.str();
+  };
+  auto* values = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const std::string bytes(reinterpret_cast<const char*>(values->GetPointer(0)), voxels);
+  const std::string gzip = digtest::StoredGzip(bytes);
+  auto write = [&](const char* name, const std::string& content) {
+    std::ofstream(folder.File(name), std::ios::binary) << content;
+  };
+  write("torus.nrrd", nrrdHeader("\n") + gzip);
+  // Two gzip members (as `cat a.gz b.gz` makes): the last member's length is not the whole's.
+  write("members.nrrd",
+    nrrdHeader("\n") + digtest::StoredGzip(bytes.substr(0, 1000)) +
+      digtest::StoredGzip(bytes.substr(1000)));
+  // Detached data, whole and one byte short. (VTK's NRRD reader refuses "byte skip".)
+  write("torus.raw.gz", gzip);
+  write("short.raw.gz", digtest::StoredGzip(bytes.substr(1)));
+  write("torus.nhdr", nrrdHeader("data file: torus.raw.gz\n\n"));
+  write("short.nhdr", nrrdHeader("data file: short.raw.gz\n\n"));
+  write("not-gzip.nrrd", nrrdHeader("\n") + bytes);
+
+  auto check = [](const std::string& path) {
+    auto reader = digvolume::MakeVolumeReader(path);
+    std::string error = digvolume::CheckVolumeBeforeReading(path, reader, 4096.0);
+    return error.empty() ? digvolume::CheckCompressedVolumeData(path, reader) : error;
+  };
+  const std::string points = std::to_string(d[0]) + " x " + std::to_string(d[1]) + " x " +
+    std::to_string(d[2]) + " points (1 x unsigned char per point) take " + std::to_string(voxels) +
+    " bytes";
+  for (const char* name :
+    { "torus.nrrd", "members.nrrd", "torus.nhdr", "torus.mha", "torus.nii.gz" })
+  {
+    EXPECT_EQ(check(folder.File(name)), "") << name;
+  }
+  EXPECT_EQ(check(folder.File("short.nhdr")),
+    "its data file " + folder.File("short.raw.gz") + " is truncated: the " + points +
+      ", and its compressed data hold " + std::to_string(voxels - 1) + " of them");
+  // (zlib's reason depends on the bytes: here the torus's margin of zeros.)
+  EXPECT_EQ(check(folder.File("not-gzip.nrrd")),
+    "the file's compressed data, from byte " + std::to_string(nrrdHeader("\n").size()) +
+      " on, holds no valid compressed stream (zlib: unknown compression method)");
+
+  // Cut: the stored gzip NRRD by hand (the stream's data start 15 bytes after the header: 10 of
+  // gzip header, 5 of block header), the others at half their length and 20 bytes from the end.
+  const std::size_t header = nrrdHeader("\n").size();
+  for (const std::size_t kept : { std::size_t(100), voxels / 2, voxels - 1 })
+  {
+    write("cut.nrrd", (nrrdHeader("\n") + gzip).substr(0, header + 15 + kept));
+    EXPECT_EQ(check(folder.File("cut.nrrd")),
+      "the file is truncated: the " + points + ", and its compressed data hold " +
+        std::to_string(kept) + " of them");
+  }
+  for (const char* name : { "torus.mha", "torus.nii.gz" })
+  {
+    const std::string path = folder.File(name);
+    const std::uintmax_t size = std::filesystem::file_size(path);
+    for (const std::uintmax_t kept : { size / 2, size - 20 })
+    {
+      const std::string cut = folder.File(std::string("cut-") + name);
+      CopyPrefix(path, kept, cut);
+      const std::string error = check(cut);
+      EXPECT_NE(error.find("the file is truncated: the " + points), std::string::npos)
+        << name << " " << kept << ": " << error;
+    }
+  }
 }

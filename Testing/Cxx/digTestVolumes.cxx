@@ -6,8 +6,11 @@
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 namespace digtest
@@ -357,6 +360,33 @@ std::size_t BruteForceCriticalConfigurations(const std::vector<LatticePoint>& ob
     }
   }
   return critical;
+}
+
+std::string StoredGzip(const std::string& bytes)
+{
+  auto little = [](std::uint32_t value, int count) {
+    std::string out;
+    for (int i = 0; i < count; ++i)
+    {
+      out += char((value >> (8 * i)) & 0xFFu);
+    }
+    return out;
+  };
+  // ID1 ID2, deflate, no flags, no time, no extra flags, unknown OS.
+  std::string member("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\xff", 10);
+  std::size_t at = 0;
+  do
+  {
+    const std::size_t length = std::min<std::size_t>(65535, bytes.size() - at);
+    const bool last = at + length == bytes.size();
+    member += char(last ? 1 : 0); // BFINAL, BTYPE 00: stored
+    member += little(std::uint32_t(length), 2) + little(std::uint32_t(~length & 0xFFFFu), 2);
+    member.append(bytes, at, length);
+    at += length;
+  } while (at < bytes.size());
+  const auto crc =
+    std::uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size())));
+  return member + little(crc, 4) + little(std::uint32_t(bytes.size()), 4);
 }
 
 } // namespace digtest

@@ -76,6 +76,10 @@ std::size_t BruteForceThinVoxels(const std::vector<LatticePoint>& object);
 /// where the object's boundary is not a surface (it is well-composed when there are none).
 std::size_t BruteForceCriticalConfigurations(const std::vector<LatticePoint>& object);
 
+/// `bytes` as a gzip member whose deflate data are stored blocks (uncompressed, so that its
+/// length is known by hand: 18 bytes of header and trailer, 5 per block of up to 65535 bytes).
+std::string StoredGzip(const std::string& bytes);
+
 } // namespace digtest
 
 #endif
