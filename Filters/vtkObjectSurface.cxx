@@ -111,6 +111,18 @@ int vtkObjectSurface::RequestedAssociation()
 
 namespace
 {
+/// "'a', 'b'" (the names of the arrays of `data`), or "none".
+std::string ArrayNames(vtkFieldData* data)
+{
+  std::string names;
+  for (int i = 0; i < data->GetNumberOfArrays(); ++i)
+  {
+    const char* name = data->GetArrayName(i);
+    names += (names.empty() ? "'" : ", '") + std::string(name ? name : "(unnamed)") + "'";
+  }
+  return names.empty() ? "none" : names;
+}
+
 /// Samples per axis and the first sample's centre of a grid of `extent` read at its points or
 /// its cells (a flat axis, one point, has one cell whose centre is that point).
 void SampleGeometry(const int extent[6], const double origin[3], const double spacing[3],
@@ -269,9 +281,20 @@ int vtkObjectSurface::RequestData(
   vtkDataArray* array = this->GetInputArrayToProcess(0, image, association);
   if (!array)
   {
-    vtkErrorMacro(
-      "ObjectSurface: the input has no array to read: select a point or cell array "
-      "(SetInputArrayToProcess, ParaView's Scalars), or give the image active scalars.");
+    vtkInformation* selected = this->GetInputArrayInformation(0);
+    if (selected && selected->Has(vtkDataObject::FIELD_NAME()))
+    {
+      vtkErrorMacro("ObjectSurface: the input has no array '"
+        << selected->Get(vtkDataObject::FIELD_NAME())
+        << "' (point arrays: " << ArrayNames(image->GetPointData())
+        << "; cell arrays: " << ArrayNames(image->GetCellData()) << ").");
+    }
+    else
+    {
+      vtkErrorMacro(
+        "ObjectSurface: the input has no array to read: select a point or cell array "
+        "(SetInputArrayToProcess, ParaView's Scalars), or give the image active scalars.");
+    }
     return 1;
   }
   const char* name = array->GetName() ? array->GetName() : "(unnamed)";

@@ -764,6 +764,18 @@ TEST(ObjectSurface, BadInputIsRefusedClearly)
     EXPECT_EQ(run.Filter->GetOutput()->GetNumberOfPoints(), 0);
   }
   {
+    // An array asked for by a name the image does not have: the name, and what it has.
+    auto image = UnitImage(volume);
+    SurfaceRun run(image, [](vtkObjectSurface* f) {
+      f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Nope");
+    });
+    EXPECT_NE(run.Messages->Errors.find(
+                "the input has no array 'Nope' (point arrays: 'Labels'; cell arrays: none)"),
+      std::string::npos)
+      << run.Messages->Errors;
+    EXPECT_EQ(run.Filter->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  {
     auto image = UnitImage(volume);
     vtkNew<vtkDoubleArray> vectors;
     vectors->SetName("Vectors");
