@@ -6,6 +6,7 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -31,7 +32,7 @@ double ObjectGrid::NumberOfCells() const
   return double(this->Dimensions[0]) * double(this->Dimensions[1]) * double(this->Dimensions[2]);
 }
 
-std::string ObjectGrid::Describe(bool linear) const
+std::string ObjectGrid::Describe() const
 {
   std::ostringstream text;
   auto triple = [&text](const auto& v) { text << v[0] << " x " << v[1] << " x " << v[2]; };
@@ -43,8 +44,19 @@ std::string ObjectGrid::Describe(bool linear) const
     triple(this->InputSpacing);
     text << " to ";
     triple(this->Dimensions);
-    text << " of spacing " << this->Spacing
-         << (linear ? " (trilinear interpolation, then the threshold)" : " (nearest neighbor)");
+    text << " of spacing " << this->Spacing;
+    switch (this->Interpolation)
+    {
+      case TrilinearValues:
+        text << " (trilinear interpolation, then the threshold)";
+        break;
+      case TrilinearSelection:
+        text << " (trilinear interpolation of the selection, then >= 1/2: the volume has values "
+                "both below and above the threshold range, which blended would fall inside it)";
+        break;
+      default:
+        text << " (nearest neighbor)";
+    }
   }
   else
   {
@@ -490,13 +502,14 @@ struct AxisSampling
 /// selection accepts.
 template <typename T>
 void SampleLayer(const T* values, const std::array<std::int64_t, 3>& dims, const ObjectGrid& grid,
-  const LayerShape& shape, const std::array<AxisSampling, 3>& axes, bool linear,
+  const LayerShape& shape, const std::array<AxisSampling, 3>& axes,
   const ObjectSelection& selection, std::int64_t z, Word* layer, std::vector<double>& rowValues)
 {
   const std::int64_t nx = shape.Nx;
   const std::int64_t w = shape.WordsPerRow;
   const std::size_t zi = std::size_t(z);
-  const bool nearest = !linear || !grid.Resampled();
+  const bool nearest = grid.Interpolation == ObjectGrid::NearestNeighbor || !grid.Resampled();
+  const bool blendSelection = grid.Interpolation == ObjectGrid::TrilinearSelection;
   std::fill(layer, layer + shape.Words, Word(0));
   auto inputRow = [&](std::int64_t iy, std::int64_t iz) {
     return values + (iz * dims[1] + iy) * dims[0];
@@ -540,9 +553,12 @@ void SampleLayer(const T* values, const std::array<std::int64_t, 3>& dims, const
     const T* r01 = inputRow(axes[1].Lower[yi], axes[2].Upper[zi]);
     const T* r11 = inputRow(axes[1].Upper[yi], axes[2].Upper[zi]);
     const double w00 = (1 - wy) * (1 - wz), w10 = wy * (1 - wz), w01 = (1 - wy) * wz, w11 = wy * wz;
+    auto value = [&](const T* in, std::int64_t ix) {
+      return blendSelection ? (selection.Contains(double(in[ix])) ? 1.0 : 0.0) : double(in[ix]);
+    };
     auto blended = [&](std::int64_t ix) {
-      return w00 * double(r00[ix]) + w10 * double(r10[ix]) + w01 * double(r01[ix]) +
-        w11 * double(r11[ix]);
+      return w00 * value(r00, ix) + w10 * value(r10, ix) + w01 * value(r01, ix) +
+        w11 * value(r11, ix);
     };
     rowValues.resize(std::size_t(nx));
     for (std::int64_t x = 0; x < nx; ++x)
@@ -552,7 +568,14 @@ void SampleLayer(const T* values, const std::array<std::int64_t, 3>& dims, const
       const double lower = blended(axes[0].Lower[xi]);
       rowValues[xi] = wx == 0.0 ? lower : (1 - wx) * lower + wx * blended(axes[0].Upper[xi]);
     }
-    setBits([&](std::int64_t x) { return selection.Contains(rowValues[std::size_t(x)]); });
+    if (blendSelection)
+    {
+      setBits([&](std::int64_t x) { return rowValues[std::size_t(x)] >= 0.5; });
+    }
+    else
+    {
+      setBits([&](std::int64_t x) { return selection.Contains(rowValues[std::size_t(x)]); });
+    }
   }
 }
 
@@ -666,9 +689,9 @@ struct SlabOutput
 /// surface voxels of layers z0 .. z1 - 1.
 template <typename T>
 DIG_POPCOUNT_CLONES void ProcessSlab(const ScalarVolume& volume, const ObjectGrid& grid,
-  const std::array<AxisSampling, 3>& axes, bool linear, const ObjectSelection& selection,
-  std::int64_t z0, std::int64_t z1, std::vector<RunLayer>& objectRuns,
-  std::vector<RunLayer>& surfaceRuns, SlabOutput& out)
+  const std::array<AxisSampling, 3>& axes, const ObjectSelection& selection, std::int64_t z0,
+  std::int64_t z1, std::vector<RunLayer>& objectRuns, std::vector<RunLayer>& surfaceRuns,
+  SlabOutput& out)
 {
   const T* values = static_cast<const T*>(volume.Values);
   const std::int64_t nz = grid.Dimensions[2];
@@ -700,7 +723,7 @@ DIG_POPCOUNT_CLONES void ProcessSlab(const ScalarVolume& volume, const ObjectGri
   auto sample = [&](std::int64_t z) {
     if (z >= 0 && z < nz)
     {
-      SampleLayer(values, volume.Dimensions, grid, shape, axes, linear, selection, z,
+      SampleLayer(values, volume.Dimensions, grid, shape, axes, selection, z,
         object[std::size_t((z + 5) % 5)].data(), rowValues);
     }
   };
@@ -824,6 +847,44 @@ bool DispatchType(int type, Function&& function)
   }
 }
 
+/// True when some value of `volume` is below the selection's range and some above it (NaN is
+/// neither), so that blending two values outside the range can give one inside it.
+bool HasValuesOnBothSides(const ScalarVolume& volume, const ObjectSelection& selection)
+{
+  const std::int64_t count = volume.Dimensions[0] * volume.Dimensions[1] * volume.Dimensions[2];
+  std::atomic<bool> below{ false }, above{ false };
+  DispatchType(volume.Type, [&](auto zero) {
+    using T = decltype(zero);
+    const T* values = static_cast<const T*>(volume.Values);
+    if (selection.Lower <= double(std::numeric_limits<T>::lowest()) ||
+      selection.Upper >= double(std::numeric_limits<T>::max()))
+    {
+      return; // no value of the type lies beyond the range on that side (the default range)
+    }
+    vtkSMPTools::For(0, count, std::int64_t(1) << 20, [&](std::int64_t first, std::int64_t last) {
+      if (below.load(std::memory_order_relaxed) && above.load(std::memory_order_relaxed))
+      {
+        return; // known already
+      }
+      bool anyBelow = false, anyAbove = false;
+      for (std::int64_t i = first; i < last; ++i)
+      {
+        const double v = double(values[i]);
+        anyBelow = anyBelow || v < selection.Lower;
+        anyAbove = anyAbove || v > selection.Upper;
+      }
+      if (anyBelow)
+      {
+        below.store(true, std::memory_order_relaxed);
+      }
+      if (anyAbove)
+      {
+        above.store(true, std::memory_order_relaxed);
+      }
+    });
+  });
+  return below.load() && above.load();
+}
 } // namespace
 
 void ObjectSurfaceExtractor::ClassifyShell(ObjectSurfaceResult& result)
@@ -900,13 +961,17 @@ bool ObjectSurfaceExtractor::Execute(const ScalarVolume& volume, ObjectSurfaceRe
   {
     return false;
   }
-  const ObjectGrid& grid = result.Grid;
+  ObjectGrid& grid = result.Grid;
   if (double(grid.Dimensions[0]) * double(grid.Dimensions[1]) >= 4.0e9)
   {
     error = "a layer of the grid holds more than 4e9 voxels (its runs are counted in 32 bits)";
     return false;
   }
   const bool linear = this->Selection.Mode == ObjectSelection::Threshold;
+  grid.Interpolation = !linear ? ObjectGrid::NearestNeighbor
+    : grid.Resampled() && HasValuesOnBothSides(volume, this->Selection)
+    ? ObjectGrid::TrilinearSelection
+    : ObjectGrid::TrilinearValues;
   std::array<AxisSampling, 3> axes;
   for (int a = 0; a < 3; ++a)
   {
@@ -936,8 +1001,8 @@ bool ObjectSurfaceExtractor::Execute(const ScalarVolume& volume, ObjectSurfaceRe
         for (std::int64_t s = begin; s < end; ++s)
         {
           const std::int64_t z0 = s * slabLayers, z1 = std::min(z0 + slabLayers, nz);
-          ProcessSlab<T>(volume, grid, axes, linear, this->Selection, z0, z1, objectRuns,
-            surfaceRuns, outputs[std::size_t(s)]);
+          ProcessSlab<T>(volume, grid, axes, this->Selection, z0, z1, objectRuns, surfaceRuns,
+            outputs[std::size_t(s)]);
         }
       });
       hooks.Progress(0.8 * double(last) / double(slabs));

@@ -54,8 +54,12 @@
  * Resampling. Volumes whose spacing differs from the target spacing h on some axis (CT:
  * 0.62 x 0.62 x 1.33 mm) are resampled onto a grid of spacing h (TargetSpacing, or the smallest
  * spacing of the volume when 0) from the first voxel centre on: nearest neighbor for labels,
- * trilinear interpolation and then the threshold for a threshold range. The resampled grid is
- * never stored: each layer is sampled when it is needed.
+ * trilinear interpolation and then the threshold for a threshold range. When the volume has
+ * values both below and above the range (labels 0, 1, 3 and the range [0.5, 1.5]), blending two
+ * values outside the range can land inside it: label 1 would appear wherever 0 meets 3, a shell
+ * of false voxels around label 3. Then the selection itself (1 in the range, 0 outside) is
+ * interpolated and a voxel is the object's where it reaches 1/2. The resampled grid is never
+ * stored: each layer is sampled when it is needed.
  *
  * Cost. One pass over the grid's z-layers, in parallel over slabs of layers (vtkSMPTools), with
  * bit masks of a few layers per thread; the surface voxels, the runs of the object and of the
@@ -136,6 +140,14 @@ struct ObjectGrid
   std::array<std::int64_t, 3> Dimensions{ { 0, 0, 0 } };  ///< voxels per axis on the grid
   std::array<std::int32_t, 3> FirstVoxel{ { 0, 0, 0 } };  ///< lattice coordinates of grid voxel 0
   std::array<double, 3> Translation{ { 0.0, 0.0, 0.0 } }; ///< world shift onto the lattice
+  /// How a resampled voxel takes its value (set by ObjectSurfaceExtractor::Execute).
+  enum Interpolations
+  {
+    NearestNeighbor = 0,    ///< labels
+    TrilinearValues = 1,    ///< a threshold range: the values, then the range
+    TrilinearSelection = 2, ///< values on both sides of the range: the selection, then >= 1/2
+  };
+  int Interpolation = NearestNeighbor;
 
   bool Resampled() const
   {
@@ -145,7 +157,7 @@ struct ObjectGrid
   std::array<std::int64_t, 6> CellBounds() const;
   double NumberOfCells() const;
   /// What was done, for the user: the resampling (or none) and the translation.
-  std::string Describe(bool linear) const;
+  std::string Describe() const;
 };
 
 /**

@@ -393,8 +393,7 @@ int vtkObjectSurface::RequestData(
     }
     return 1;
   }
-  const bool linear = extractor.Selection.Mode == dig::ObjectSelection::Threshold;
-  const std::string done = grid.Describe(linear);
+  const std::string done = result.Grid.Describe();
   if (grid.Resampled())
   {
     vtkOutputWindowDisplayText(("ObjectSurface: " + done + ".\n").c_str());

@@ -29,7 +29,8 @@
  * Spacing and Resampling.
  *
  * Anisotropic volumes are resampled to `TargetSpacing` (0: the smallest input spacing), nearest
- * neighbor for labels, trilinear then the threshold for a threshold range, one layer at a time;
+ * neighbor for labels, trilinear then the threshold for a threshold range (the selection
+ * interpolated instead when values lie on both sides of the range), one layer at a time;
  * the filter prints what it did (vtkOutputWindow text). A dense image output whose cell arrays
  * would pass `MemoryLimit` is refused with the grid and the size; the voxel list's size follows
  * the surface.

@@ -122,7 +122,9 @@
         (i, j, k) h, h the spacing, the input translated by less than half a voxel onto it
         (field data LatticeTranslation). Anisotropic volumes are resampled to TargetSpacing (0:
         the smallest spacing), nearest neighbor for labels, trilinear then the threshold for a
-        range; what was done is printed and kept (Resampling). The Topology table (port 1)
+        range (the selection itself interpolated when values lie both below and above the
+        range, so that blending them never lands inside it); what was done is printed and kept
+        (Resampling). The Topology table (port 1)
         gives the surface voxel set's NumberOfVoxels, EulerCharacteristic, B0, B1, B2, Genus,
         GenusNote, IsSeparating and ComplementComponents beside the solid's own SolidVoxels,
         SolidEulerCharacteristic, SolidB0 (components), SolidB1 (tunnels) and SolidB2

@@ -664,6 +664,75 @@ TEST(ObjectSurface, ScalarsAreInterpolatedThenThresholded)
   EXPECT_NE(Text(run.Table(), "Resampling").find("trilinear"), std::string::npos);
 }
 
+TEST(ObjectSurface, AThresholdRangeInsideTheValuesIsNotBlendedAcross)
+{
+  // Labels 0, 1 and 3 and the range [0.5, 1.5]: blending 0 with 3 passes through 1, so the
+  // values' trilinear interpolation would put a shell of label 1 around label 3 (one ball read
+  // as 5 components of genus 2, and exit 0). The selection is interpolated instead, and so the
+  // object is voxel for voxel what the volume without label 3 gives with the default threshold
+  // (its values are the selection already). Random balls, spacings and target spacings.
+  std::mt19937 random(20261225u);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double steps[] = { 1.5, 2.0, 3.0, 5.0, 8.0 };
+  int nonEmpty = 0;
+  for (int c = 0; c < 40; ++c)
+  {
+    SCOPED_TRACE(c);
+    const std::array<double, 3> spacing = { { c % 3 == 0 ? 1.25 : 1.0, 1.0, steps[c % 5] } };
+    const int nz = int(40.0 / spacing[2]) + 3;
+    LabelVolume labels(34, 26, nz), selection(34, 26, nz);
+    const double ra = 3.0 + 6.0 * unit(random), rb = 3.0 + 6.0 * unit(random);
+    const double ax = 10.0 + 4.0 * unit(random), bx = ax + ra + rb + 4.0 * unit(random) - 2.0;
+    const double cz = 20.0 + 4.0 * unit(random);
+    for (int z = 0; z < nz; ++z)
+    {
+      for (int y = 0; y < 26; ++y)
+      {
+        for (int x = 0; x < 34; ++x)
+        {
+          const double px = x * spacing[0], pz = z * spacing[2];
+          const bool a = std::hypot(std::hypot(px - ax, y - 12.5), pz - cz) <= ra;
+          const bool b = std::hypot(std::hypot(px - bx, y - 12.5), pz - cz) <= rb;
+          labels.Set(x, y, z, b ? 3 : a ? 1 : 0);
+          selection.Set(x, y, z, !b && a ? 1 : 0);
+        }
+      }
+    }
+    const double target = c % 4 == 3 ? 0.5 : 0.0;
+    SurfaceRun band(digtest::ToImage(labels, spacing, { { 0, 0, 0 } }), [&](vtkObjectSurface* f) {
+      f->SetLowerThreshold(0.5);
+      f->SetUpperThreshold(1.5);
+      f->SetTargetSpacing(target);
+      f->SetOutputType(vtkObjectSurface::VOXEL_LIST);
+    });
+    SurfaceRun alone(
+      digtest::ToImage(selection, spacing, { { 0, 0, 0 } }), [&](vtkObjectSurface* f) {
+        f->SetTargetSpacing(target);
+        f->SetOutputType(vtkObjectSurface::VOXEL_LIST);
+      });
+    EXPECT_TRUE(band.Messages->Errors.empty()) << band.Messages->Errors;
+    EXPECT_EQ(PointsOf(band.Voxels), PointsOf(alone.Voxels));
+    for (const char* column : { "SolidB0", "SolidB1", "SolidB2", "Genus" })
+    {
+      EXPECT_EQ(Value(band.Table(), column), Value(alone.Table(), column)) << column;
+    }
+    EXPECT_NE(Text(band.Table(), "Resampling").find("trilinear interpolation of the selection"),
+      std::string::npos);
+    EXPECT_NE(
+      Text(alone.Table(), "Resampling").find("(trilinear interpolation, then the threshold)"),
+      std::string::npos);
+    // A ball less a ball that at most bites into it: one solid, no tunnel, no cavity.
+    if (!band.Voxels.Keys.empty())
+    {
+      ++nonEmpty;
+      EXPECT_EQ(Value(band.Table(), "SolidB0"), 1);
+      EXPECT_EQ(Value(band.Table(), "SolidB1"), 0);
+      EXPECT_EQ(Value(band.Table(), "SolidB2"), 0);
+    }
+  }
+  EXPECT_GE(nonEmpty, 36);
+}
+
 TEST(ObjectSurface, TargetSpacingAndNoResampling)
 {
   const LabelVolume volume = digtest::SolidTorus(5.0, 2.0);
