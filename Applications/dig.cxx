@@ -640,6 +640,7 @@ bool ReadChainInput(
     }
     if (readError.empty())
     {
+      const std::size_t errorsBefore = report.Messages->Errors.size();
       try
       {
         input.VolumeReader->Update();
@@ -648,11 +649,16 @@ bool ReadChainInput(
       {
         readError = std::string("VTK's reader failed on it (") + failure.what() + ")";
       }
+      // A reader that reports an error may still leave an image (the NIfTI reader, on a
+      // negative vox_offset, a grid of zeros): it is no image of the file.
       auto* image = vtkImageData::SafeDownCast(input.VolumeReader->GetOutputDataObject(0));
-      if (readError.empty() && (!image || image->GetNumberOfPoints() == 0))
+      if (readError.empty() && report.Messages->Errors.size() > errorsBefore)
       {
-        readError = report.Messages->Errors.empty() ? std::string("no image in the file")
-                                                    : InDigTerms(report.Messages->Errors.front());
+        readError = InDigTerms(report.Messages->Errors[errorsBefore]);
+      }
+      else if (readError.empty() && (!image || image->GetNumberOfPoints() == 0))
+      {
+        readError = "no image in the file";
       }
     }
   }

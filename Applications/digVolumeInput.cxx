@@ -554,6 +554,83 @@ DeclaredVolume DeclaredVolumeOf(vtkInformation* info)
   declared.Bytes = points * bytesPerPoint;
   return declared;
 }
+
+/// The header fields that give a MetaImage's or a NRRD's grid and type, which VTK's readers take
+/// as they come: a wrong NDims, DimSize or ElementType gives a 1 x 1 x 1 image of zeros, a NRRD
+/// with fewer sizes than dimensions reads its data as another grid, and a compressed MetaImage
+/// without CompressedDataSize inflates into an image of whatever the memory held. Empty when
+/// they are whole, else why not.
+std::string CheckGridFields(const std::string& path, const std::string& head)
+{
+  // Whitespace-separated whole numbers from 1 to 2^31 - 1 (VTK's extents are ints); false for
+  // anything else.
+  auto sizes = [](const std::string& text, std::size_t& count) {
+    std::istringstream tokens(text);
+    count = 0;
+    for (std::string token; tokens >> token; ++count)
+    {
+      double value;
+      if (!ReadNumber(token, value) || value < 1.0 || value > 2147483647.0 ||
+        value != std::floor(value))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::size_t one = 0, count = 0;
+  if (TypeOf(path) == VolumeType::MetaImage)
+  {
+    const std::string dims = HeaderField(head, "ndims", "=", true);
+    const std::string dimSize = HeaderField(head, "dimsize", "=", true);
+    const std::string type = HeaderField(head, "elementtype", "=", true);
+    if (dims.empty())
+    {
+      return "its header has no NDims line (is it a MetaImage?)";
+    }
+    if (!sizes(dims, one) || one != 1)
+    {
+      return "its NDims ('" + dims + "') is no number of dimensions";
+    }
+    if (!sizes(dimSize, count) || count != std::size_t(std::stod(dims)))
+    {
+      return "its DimSize ('" + dimSize + "') is not " + dims + " sizes from 1 to 2147483647";
+    }
+    static const char* const types[] = { "met_char", "met_uchar", "met_short", "met_ushort",
+      "met_int", "met_uint", "met_long", "met_ulong", "met_long_long", "met_ulong_long",
+      "met_float", "met_double" };
+    std::string base = Lower(type);
+    if (EndsWith(base, "_array"))
+    {
+      base.resize(base.size() - 6);
+    }
+    if (std::find(std::begin(types), std::end(types), base) == std::end(types))
+    {
+      return "its ElementType ('" + type + "') is not one VTK's MetaImage reader reads";
+    }
+    if (HeaderField(head, "compresseddata", "=") == "true" &&
+      Lower(HeaderField(head, "elementdatafile", "=")) == "local" &&
+      HeaderField(head, "compresseddatasize", "=").empty())
+    {
+      return "its data are compressed, and without CompressedDataSize in its header VTK's "
+             "MetaImage reader cannot inflate them";
+    }
+  }
+  else if (TypeOf(path) == VolumeType::Nrrd)
+  {
+    const std::string dimension = HeaderField(head, "dimension", ":", true);
+    const std::string declared = HeaderField(head, "sizes", ":", true);
+    if (!sizes(dimension, one) || one != 1)
+    {
+      return "its dimension ('" + dimension + "') is no number of dimensions";
+    }
+    if (!sizes(declared, count) || count != std::size_t(std::stod(dimension)))
+    {
+      return "its sizes ('" + declared + "') are not " + dimension + " sizes from 1 to 2147483647";
+    }
+  }
+  return std::string();
+}
 } // namespace
 
 std::string CheckVolumeBeforeReading(
@@ -568,6 +645,12 @@ std::string CheckVolumeBeforeReading(
   {
     return std::string("VTK's reader failed on its header (") + failure.what() + ")";
   }
+  const std::string head = FileHead(path);
+  const std::string fields = CheckGridFields(path, head);
+  if (!fields.empty())
+  {
+    return fields;
+  }
   vtkInformation* info = reader->GetOutputInformation(0);
   if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
@@ -578,7 +661,6 @@ std::string CheckVolumeBeforeReading(
   {
     return declared.Error;
   }
-  const std::string head = FileHead(path);
   if (TypeOf(path) == VolumeType::Nrrd)
   {
     // VTK 9.2's NRRD reader takes ASCII values for their characters' bytes ('0' is 48).

@@ -517,6 +517,17 @@ TEST(DigReading, VolumesDeclaringTooBigAGridOrCutShortAreErrors)
     EXPECT_EQ(run.ExitCode, 1) << run;
     EXPECT_HAS(run.Err, "dig: error: cannot read " + badType + ": ");
   }
+  // The same header with a known datatype (uint8) and a negative vox_offset: VTK's reader says
+  // it cannot read the file and still leaves an image of zeros, which dig read as an empty
+  // object ("ObjectSurface selected no voxel"). Its error is the reading's.
+  put(70, std::int16_t(2)); // datatype uint8
+  put(108, -100.0f);        // vox_offset
+  const std::string negativeOffset = WorkDir + "/negative-offset.nii";
+  std::ofstream(negativeOffset, std::ios::binary) << header << std::string(64, '\1');
+  const DigRun run = RunDig({ negativeOffset, "--output", Folder("volumes") });
+  EXPECT_EQ(run.ExitCode, 1) << run;
+  EXPECT_HAS(run.Err, "dig: error: cannot read " + negativeOffset + ": Error in NIFTI file");
+  EXPECT_EQ(run.Err.find("ObjectSurface"), std::string::npos) << run;
 }
 
 TEST(DigReading, MissingFileIsAnError)

@@ -373,13 +373,36 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
   }
 
   // Headers VTK's readers misread: negative and zero sizes (they abort, or read 0 components),
-  // NRRD's ASCII encoding (read as the characters' bytes), a non-finite NIfTI calibration (every
-  // selection then picks the background), detached data files missing or short.
+  // sizes that are no numbers or fewer than the dimensions (another grid), an NDims of 0 or an
+  // ElementType VTK does not know (a 1 x 1 x 1 image of zeros), compressed MetaImage data
+  // without their size (inflated into whatever the memory held), NRRD's ASCII encoding (read as
+  // the characters' bytes), a non-finite NIfTI calibration (every selection then picks the
+  // background), detached data files missing or short.
   const std::string nrrd = "NRRD0004\ntype: uchar\ndimension: 3\nencoding: raw\n";
   std::ofstream(folder.File("negative.mha"))
     << "ObjectType = Image\nNDims = 3\nDimSize = -40 40 40\nElementType = MET_UCHAR\n"
        "ElementDataFile = LOCAL\n";
   std::ofstream(folder.File("zero.nrrd")) << nrrd << "sizes: 0 4 4\n\n" << std::string(16, '\1');
+  std::ofstream(folder.File("letters.nrrd")) << nrrd << "sizes: abc 4 4\n\n";
+  std::ofstream(folder.File("two-sizes.nrrd")) << nrrd << "sizes: 16 4\n\n"
+                                               << std::string(64, '\1');
+  std::ofstream(folder.File("beyond-int.nrrd")) << nrrd << "sizes: 4294967296 1 1\n\n";
+  const std::string meta = "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\n";
+  std::ofstream(folder.File("no-dimensions.mha"))
+    << "ObjectType = Image\nNDims = 0\nDimSize = 4 4 4\nElementType = MET_UCHAR\n"
+       "ElementDataFile = LOCAL\n"
+    << std::string(64, '\1');
+  std::ofstream(folder.File("two-sizes.mha"))
+    << "ObjectType = Image\nNDims = 3\nDimSize = 8 8\nElementType = MET_UCHAR\n"
+       "ElementDataFile = LOCAL\n"
+    << std::string(64, '\1');
+  std::ofstream(folder.File("unknown-type.mha"))
+    << meta << "ElementType = MET_FOO\nElementDataFile = LOCAL\n"
+    << std::string(64, '\1');
+  std::ofstream(folder.File("no-compressed-size.mha"))
+    << meta << "ElementType = MET_UCHAR\nCompressedData = True\nElementDataFile = LOCAL\n"
+    << digtest::StoredGzip(std::string(64, '\1'));
+  std::ofstream(folder.File("empty.mha"));
   std::ofstream(folder.File("ascii.nrrd"))
     << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: ascii\n\n0 1 0 1 0 1 0 1\n";
   {
@@ -396,13 +419,22 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
   std::ofstream(folder.File("short.nhdr")) << nrrd << "sizes: 4 4 4\ndata file: short.raw\n\n";
   std::ofstream(folder.File("short.raw")) << std::string(63, '\1');
   const std::pair<const char*, std::string> misread[] = {
-    { "negative.mha",
-      "its header declares a grid of -40 x 40 x 40 points, with no point on an axis" },
-    { "zero.nrrd", "its header declares 0 values per point" },
+    { "negative.mha", "its DimSize ('-40 40 40') is not 3 sizes from 1 to 2147483647" },
+    { "zero.nrrd", "its sizes ('0 4 4') are not 3 sizes from 1 to 2147483647" },
+    { "letters.nrrd", "its sizes ('abc 4 4') are not 3 sizes from 1 to 2147483647" },
+    { "two-sizes.nrrd", "its sizes ('16 4') are not 3 sizes from 1 to 2147483647" },
+    { "beyond-int.nrrd", "its sizes ('4294967296 1 1') are not 3 sizes from 1 to 2147483647" },
+    { "no-dimensions.mha", "its NDims ('0') is no number of dimensions" },
+    { "two-sizes.mha", "its DimSize ('8 8') is not 3 sizes from 1 to 2147483647" },
+    { "unknown-type.mha", "its ElementType ('MET_FOO') is not one VTK's MetaImage reader reads" },
+    { "no-compressed-size.mha",
+      "its data are compressed, and without CompressedDataSize in its header VTK's MetaImage "
+      "reader cannot inflate them" },
+    { "empty.mha", "its header has no NDims line (is it a MetaImage?)" },
     { "ascii.nrrd", "its encoding 'ascii' is not read correctly by VTK's NRRD reader" },
     { "infinite-slope.nii", "its calibration (scl_slope inf, scl_inter 0) is not finite" },
     { "missing.mhd", "its data file " + folder.File("missing.raw") + " cannot be read" },
-    // (VTK reads a first NRRD size of 4 or less as components: the bytes are what counts.)
+    // (VTK reads a first NRRD size of 8 or less as components: the bytes are what counts.)
     { "short.nhdr",
       "its data file " + folder.File("short.raw") +
         " is truncated: the 4 x 4 x 1 points (4 x unsigned char per point) take 64 bytes from "
