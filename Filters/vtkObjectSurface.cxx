@@ -279,10 +279,25 @@ int vtkObjectSurface::RequestData(
   }
   int association = -1;
   vtkDataArray* array = this->GetInputArrayToProcess(0, image, association);
+  vtkInformation* selected = this->GetInputArrayInformation(0);
+  const bool named = selected && selected->Has(vtkDataObject::FIELD_NAME()) &&
+    selected->Get(vtkDataObject::FIELD_NAME())[0] != '\0';
+  if (!array && !named)
+  {
+    // No name (pvpython's ObjectSurface(Input=reader) before the reader has run leaves Scalars
+    // [None, '']): the active scalars, as by default.
+    if ((array = image->GetPointData()->GetScalars()))
+    {
+      association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    }
+    else if ((array = image->GetCellData()->GetScalars()))
+    {
+      association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+    }
+  }
   if (!array)
   {
-    vtkInformation* selected = this->GetInputArrayInformation(0);
-    if (selected && selected->Has(vtkDataObject::FIELD_NAME()))
+    if (named)
     {
       vtkErrorMacro("ObjectSurface: the input has no array '"
         << selected->Get(vtkDataObject::FIELD_NAME())

@@ -152,7 +152,9 @@
             <Property name="Input" function="Input" />
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The point or cell array the object is selected from.</Documentation>
+        <Documentation>The point or cell array the object is selected from; none (pvpython
+          before the input has run): the active point scalars, else the active cell scalars.
+        </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="OutputType" command="SetOutputType" number_of_elements="1"
         default_values="0">

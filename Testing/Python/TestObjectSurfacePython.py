@@ -60,3 +60,23 @@ surface.OutputType = "Image"
 image = support.fetch(surface)
 support.check(abs(support.field(image, "ScaleFactor") - 1 / 0.62) < 1e-9 and
               abs(image.GetSpacing()[2] - 0.62) < 1e-12, "the voxel image has spacing 0.62")
+
+# Scalars left as pvpython leaves it when the reader has not run yet ([None, '']): the active
+# scalars, as the filter's default (it used to fail: "no array to read").
+fresh = XMLImageDataReader(FileName=[support.data("labels.vti")])
+unnamed = ObjectSurface(Input=fresh, SelectionMode="Label", LabelValue=1, OutputType="Voxel list")
+print("Scalars of a filter on a reader that has not run:", unnamed.Scalars)
+active = table_values(unnamed, 1)
+support.check(active["Genus"] == "2" and active["SolidB0"] == "1",
+              "with no array named, the active scalars (Labels) are read: label 1, genus 2")
+
+# A threshold range inside the labels (0 .. 3): blending 0 with 2 or 3 passes through [0.5, 1.5],
+# so the selection is interpolated, not the values; label 1 alone, no false shells around 2, 3.
+band = ObjectSurface(Input=volume, Scalars=["POINTS", "Labels"], SelectionMode="Threshold",
+                     LowerThreshold=0.5, UpperThreshold=1.5, OutputType="Voxel list")
+ranged = table_values(band, 1)
+print("threshold [0.5, 1.5]:", ranged)
+support.check(ranged["SolidB0"] == "1" and ranged["SolidB1"] == "2" and ranged["SolidB2"] == "0"
+              and ranged["Genus"] == "2", "the range [0.5, 1.5] is label 1: one solid of genus 2")
+support.check("interpolation of the selection" in ranged["Resampling"],
+              "Resampling says the selection was interpolated")
