@@ -254,13 +254,15 @@ std::string HeaderField(
 /// Where a volume's voxels are stored: the file and the byte their data start at (-1 when
 /// that is not judged here: a list of files, a header that says the data end the file, a type
 /// not checked). Compressed data (zlib or gzip) start there too; inflated, they hold
-/// InflatedSkip bytes before the voxels (NIfTI's vox_offset, NRRD's byte skip).
+/// InflatedSkip bytes before the voxels (NIfTI's vox_offset), and CompressedBytes of them are
+/// read when that is >= 0 (MetaImage's CompressedDataSize).
 struct StoredData
 {
   std::string File;
   double Offset = -1.0;
   bool Compressed = false;
   double InflatedSkip = 0.0;
+  double CompressedBytes = -1.0;
 };
 
 /// A file named by a header, relative to the header's folder.
@@ -323,13 +325,19 @@ StoredData StoredDataOf(const std::string& path, const std::string& head, vtkAlg
   {
     const bool compressed = HeaderField(head, "compresseddata", "=") == "true";
     const std::string dataFile = HeaderField(head, "elementdatafile", "=", true);
+    double compressedBytes = -1.0; // CheckGridFields has checked it is a whole number
+    if (compressed && !ReadNumber(HeaderField(head, "compresseddatasize", "="), compressedBytes))
+    {
+      compressedBytes = -1.0;
+    }
     if (Lower(dataFile) == "local")
     {
       // The data follow the line "ElementDataFile = LOCAL", the header's last.
       const std::size_t line = Lower(head).find("elementdatafile");
       const std::size_t end = head.find('\n', line);
-      return end == std::string::npos ? StoredData()
-                                      : StoredData{ path, double(end + 1), compressed, 0.0 };
+      return end == std::string::npos
+        ? StoredData()
+        : StoredData{ path, double(end + 1), compressed, 0.0, compressedBytes };
     }
     // One data file (not a LIST or a pattern), after HeaderSize bytes (-1: the data end it).
     const std::string skip = HeaderField(head, "headersize", "=");
@@ -340,7 +348,7 @@ StoredData StoredDataOf(const std::string& path, const std::string& head, vtkAlg
     {
       return StoredData();
     }
-    return StoredData{ BesideHeader(path, dataFile), offset, compressed, 0.0 };
+    return StoredData{ BesideHeader(path, dataFile), offset, compressed, 0.0, compressedBytes };
   }
   if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
   {
@@ -405,83 +413,88 @@ StoredData StoredDataOf(const std::string& path, const std::string& head, vtkAlg
   return StoredData();
 }
 
-/// The bytes the zlib or gzip stream of `file` from byte `offset` on inflates to, counted up to
-/// `wanted` (no further). A gzip stream whose trailer gives `wanted` (its length modulo 2^32)
-/// as the inflated length and that ends the file is taken at its word. `error` is set when the
-/// data are not a stream at all or cannot be read.
-double InflatedBytes(const std::string& file, double offset, double wanted, std::string& error)
+/// What inflating a compressed stream gave.
+struct Inflated
 {
+  double Bytes = 0.0; ///< inflated bytes
+  bool Ended = false; ///< every member ended, its checksum and length checked by zlib
+  std::string Error;  ///< not a stream, or corrupt (zlib's reason)
+};
+
+/// Inflates the zlib or gzip stream of `file` from byte `offset` on (at most `limit` compressed
+/// bytes when >= 0: MetaImage's CompressedDataSize, which is what VTK's reader reads), to its end,
+/// every gzip member of it, so that zlib checks each member's checksum: a stream changed by a
+/// flipped byte can still inflate to the right length. Stops once it holds more than twice
+/// `wanted` (data far beyond the grid are not read by VTK's readers either).
+Inflated InflateStream(const std::string& file, double offset, double limit, double wanted)
+{
+  Inflated result;
   std::ifstream in(file, std::ios::binary);
   in.seekg(std::streamoff(offset));
   if (!in)
   {
-    error = "cannot be read from byte " + std::to_string(std::uint64_t(offset));
-    return 0.0;
+    result.Error = "cannot be read from byte " + std::to_string(std::uint64_t(offset));
+    return result;
   }
-  unsigned char magic[2] = { 0, 0 };
-  in.read(reinterpret_cast<char*>(magic), 2);
-  const bool gzip = in.gcount() == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
-  if (gzip)
-  {
-    unsigned char trailer[4];
-    in.seekg(-4, std::ios::end);
-    if (in.read(reinterpret_cast<char*>(trailer), 4))
-    {
-      const std::uint32_t length = std::uint32_t(trailer[0]) | (std::uint32_t(trailer[1]) << 8) |
-        (std::uint32_t(trailer[2]) << 16) | (std::uint32_t(trailer[3]) << 24);
-      if (length == std::uint32_t(std::fmod(wanted, 4294967296.0)))
-      {
-        return wanted;
-      }
-    }
-  }
-  in.clear();
-  in.seekg(std::streamoff(offset));
-
   z_stream stream{};
   if (inflateInit2(&stream, 15 + 32) != Z_OK) // 32: a zlib or a gzip header
   {
-    error = "cannot be inflated (zlib failed to start)";
-    return 0.0;
+    result.Error = "cannot be inflated (zlib failed to start)";
+    return result;
   }
   std::vector<unsigned char> input(1 << 18), output(1 << 18);
-  double inflated = 0.0;
-  int status = Z_OK;
-  while (inflated < wanted)
+  double remaining = limit >= 0.0 ? limit : std::numeric_limits<double>::infinity();
+  for (;;)
   {
     if (stream.avail_in == 0)
     {
-      in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
+      const std::streamsize chunk = std::streamsize(std::min(double(input.size()), remaining));
+      in.read(reinterpret_cast<char*>(input.data()), chunk);
       stream.next_in = input.data();
       stream.avail_in = uInt(in.gcount());
+      remaining -= double(in.gcount());
       if (stream.avail_in == 0)
       {
-        break; // the file ends before the stream
+        break; // the data end before the stream does
       }
     }
     stream.next_out = output.data();
     stream.avail_out = uInt(output.size());
-    status = inflate(&stream, Z_NO_FLUSH);
-    inflated += double(output.size() - stream.avail_out);
+    const int status = inflate(&stream, Z_NO_FLUSH);
+    result.Bytes += double(output.size() - stream.avail_out);
     if (status == Z_STREAM_END)
     {
       // gzip files may hold several members, read one after the other.
+      if (stream.avail_in == 0 && remaining > 0.0)
+      {
+        stream.next_in = input.data();
+        in.read(reinterpret_cast<char*>(input.data()),
+          std::streamsize(std::min(double(input.size()), remaining)));
+        stream.avail_in = uInt(in.gcount());
+        remaining -= double(in.gcount());
+      }
       const bool another =
         stream.avail_in >= 2 && stream.next_in[0] == 0x1f && stream.next_in[1] == 0x8b;
       if (!another || inflateReset(&stream) != Z_OK)
       {
+        result.Ended = true;
         break;
       }
     }
     else if (status != Z_OK && status != Z_BUF_ERROR)
     {
-      error = std::string("holds no valid compressed stream (zlib: ") +
+      result.Error = std::string("holds no valid compressed stream (zlib: ") +
         (stream.msg ? stream.msg : "error " + std::to_string(status)) + ")";
+      break;
+    }
+    if (result.Bytes > 2.0 * wanted + double(output.size()))
+    {
+      result.Ended = true; // far beyond the grid: not read
       break;
     }
   }
   inflateEnd(&stream);
-  return inflated;
+  return result;
 }
 
 /// The grid and the point arrays a reader's information pass declares.
@@ -562,16 +575,16 @@ DeclaredVolume DeclaredVolumeOf(vtkInformation* info)
 /// they are whole, else why not.
 std::string CheckGridFields(const std::string& path, const std::string& head)
 {
-  // Whitespace-separated whole numbers from 1 to 2^31 - 1 (VTK's extents are ints); false for
-  // anything else.
-  auto sizes = [](const std::string& text, std::size_t& count) {
+  // Whitespace-separated whole numbers from 1 to 2^31 - 1 (VTK's extents are ints), in
+  // digits ("1e1" is read as 1 by VTK's MetaImage reader); false for anything else.
+  auto sizes = [](const std::string& text, std::size_t& count, double largest = 2147483647.0) {
     std::istringstream tokens(text);
     count = 0;
     for (std::string token; tokens >> token; ++count)
     {
       double value;
-      if (!ReadNumber(token, value) || value < 1.0 || value > 2147483647.0 ||
-        value != std::floor(value))
+      if (token.find_first_not_of("0123456789") != std::string::npos || token.size() > 19 ||
+        !ReadNumber(token, value) || value < 1.0 || value > largest)
       {
         return false;
       }
@@ -588,9 +601,12 @@ std::string CheckGridFields(const std::string& path, const std::string& head)
     {
       return "its header has no NDims line (is it a MetaImage?)";
     }
-    if (!sizes(dims, one) || one != 1)
+    if (!sizes(dims, one) || one != 1 || std::stod(dims) > 3.0)
     {
-      return "its NDims ('" + dims + "') is no number of dimensions";
+      // (VTK 9.2's MetaImage reader frees invalid pointers on 5 dimensions or more.)
+      return "its NDims ('" + dims +
+        "') is not 1, 2 or 3, the dimensions VTK's MetaImage "
+        "reader reads";
     }
     if (!sizes(dimSize, count) || count != std::size_t(std::stod(dims)))
     {
@@ -608,12 +624,18 @@ std::string CheckGridFields(const std::string& path, const std::string& head)
     {
       return "its ElementType ('" + type + "') is not one VTK's MetaImage reader reads";
     }
-    if (HeaderField(head, "compresseddata", "=") == "true" &&
-      Lower(HeaderField(head, "elementdatafile", "=")) == "local" &&
-      HeaderField(head, "compresseddatasize", "=").empty())
+    const std::string compressedSize = HeaderField(head, "compresseddatasize", "=", true);
+    if (HeaderField(head, "compresseddata", "=") == "true")
     {
-      return "its data are compressed, and without CompressedDataSize in its header VTK's "
-             "MetaImage reader cannot inflate them";
+      if (compressedSize.empty() && Lower(HeaderField(head, "elementdatafile", "=")) == "local")
+      {
+        return "its data are compressed, and without CompressedDataSize in its header VTK's "
+               "MetaImage reader cannot inflate them";
+      }
+      if (!compressedSize.empty() && (!sizes(compressedSize, one, 9.0e18) || one != 1))
+      {
+        return "its CompressedDataSize ('" + compressedSize + "') is no number of bytes";
+      }
     }
   }
   else if (TypeOf(path) == VolumeType::Nrrd)
@@ -729,17 +751,29 @@ std::string CheckCompressedVolumeData(const std::string& path, vtkAlgorithm* rea
     return std::string();
   }
   const double wanted = data.InflatedSkip + declared.Bytes;
-  std::string failure;
-  const double inflated = InflatedBytes(data.File, data.Offset, wanted, failure);
   const std::string which = data.File == path ? "the file" : "its data file " + data.File;
   std::ostringstream error;
-  if (!failure.empty())
+  if (data.CompressedBytes >= 0.0)
+  {
+    std::error_code failed;
+    const double fileBytes = double(std::filesystem::file_size(data.File, failed));
+    if (!failed && data.Offset + data.CompressedBytes > fileBytes)
+    {
+      error << which << " is truncated: its CompressedDataSize, "
+            << std::uint64_t(data.CompressedBytes) << " bytes from byte "
+            << std::uint64_t(data.Offset) << " on, passes its end at byte "
+            << std::uint64_t(fileBytes);
+      return error.str();
+    }
+  }
+  const Inflated inflated = InflateStream(data.File, data.Offset, data.CompressedBytes, wanted);
+  if (!inflated.Error.empty())
   {
     error << which << "'s compressed data, from byte " << std::uint64_t(data.Offset) << " on, "
-          << failure;
+          << inflated.Error;
     return error.str();
   }
-  if (inflated < wanted)
+  if (inflated.Bytes < wanted)
   {
     error << which << " is truncated: " << declared.Points() << " take "
           << std::uint64_t(declared.Bytes) << " bytes";
@@ -747,8 +781,18 @@ std::string CheckCompressedVolumeData(const std::string& path, vtkAlgorithm* rea
     {
       error << " after " << std::uint64_t(data.InflatedSkip) << " bytes of header";
     }
-    error << ", and its compressed data hold "
-          << std::uint64_t(std::max(0.0, inflated - data.InflatedSkip)) << " of them";
+    error << ", and its compressed data";
+    if (data.CompressedBytes >= 0.0)
+    {
+      error << " (the " << std::uint64_t(data.CompressedBytes) << " bytes of CompressedDataSize)";
+    }
+    error << " hold " << std::uint64_t(std::max(0.0, inflated.Bytes - data.InflatedSkip))
+          << " of them";
+    return error.str();
+  }
+  if (!inflated.Ended)
+  {
+    error << which << " is truncated: its compressed data end before their stream's checksum";
     return error.str();
   }
   return std::string();

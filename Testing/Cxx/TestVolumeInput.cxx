@@ -392,6 +392,18 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
     << "ObjectType = Image\nNDims = 0\nDimSize = 4 4 4\nElementType = MET_UCHAR\n"
        "ElementDataFile = LOCAL\n"
     << std::string(64, '\1');
+  std::ofstream(folder.File("five-dimensions.mha")) // VTK's reader aborts dig on it
+    << "ObjectType = Image\nNDims = 5\nDimSize = 2 2 2 2 2\nElementType = MET_UCHAR\n"
+       "ElementDataFile = LOCAL\n"
+    << std::string(32, '\1');
+  std::ofstream(folder.File("exponent.mha")) // VTK's reader takes 1e1 for 1
+    << "ObjectType = Image\nNDims = 3\nDimSize = 4 1e1 4\nElementType = MET_UCHAR\n"
+       "ElementDataFile = LOCAL\n"
+    << std::string(160, '\1');
+  std::ofstream(folder.File("bad-compressed-size.mha"))
+    << meta << "ElementType = MET_UCHAR\nCompressedData = True\nCompressedDataSize = -5\n"
+    << "ElementDataFile = LOCAL\n"
+    << digtest::StoredGzip(std::string(64, '\1'));
   std::ofstream(folder.File("two-sizes.mha"))
     << "ObjectType = Image\nNDims = 3\nDimSize = 8 8\nElementType = MET_UCHAR\n"
        "ElementDataFile = LOCAL\n"
@@ -424,7 +436,12 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
     { "letters.nrrd", "its sizes ('abc 4 4') are not 3 sizes from 1 to 2147483647" },
     { "two-sizes.nrrd", "its sizes ('16 4') are not 3 sizes from 1 to 2147483647" },
     { "beyond-int.nrrd", "its sizes ('4294967296 1 1') are not 3 sizes from 1 to 2147483647" },
-    { "no-dimensions.mha", "its NDims ('0') is no number of dimensions" },
+    { "no-dimensions.mha",
+      "its NDims ('0') is not 1, 2 or 3, the dimensions VTK's MetaImage reader reads" },
+    { "five-dimensions.mha",
+      "its NDims ('5') is not 1, 2 or 3, the dimensions VTK's MetaImage reader reads" },
+    { "exponent.mha", "its DimSize ('4 1e1 4') is not 3 sizes from 1 to 2147483647" },
+    { "bad-compressed-size.mha", "its CompressedDataSize ('-5') is no number of bytes" },
     { "two-sizes.mha", "its DimSize ('8 8') is not 3 sizes from 1 to 2147483647" },
     { "unknown-type.mha", "its ElementType ('MET_FOO') is not one VTK's MetaImage reader reads" },
     { "no-compressed-size.mha",
@@ -495,6 +512,27 @@ TEST(VolumeInput, CompressedVolumesThatInflateShortAreRefused)
   write("torus.nhdr", nrrdHeader("data file: torus.raw.gz\n\n"));
   write("short.nhdr", nrrdHeader("data file: short.raw.gz\n\n"));
   write("not-gzip.nrrd", nrrdHeader("\n") + bytes);
+  // One byte of the voxels changed in a stored block: the stream inflates to the right length,
+  // and only the gzip checksum tells (a flipped byte made a cavity vanish, exit 0). And the
+  // stream without its checksum and length (the last 8 bytes).
+  std::string flipped = gzip;
+  flipped[15 + voxels / 2] ^= 0x40;
+  write("flipped.nrrd", nrrdHeader("\n") + flipped);
+  write("no-trailer.nrrd", nrrdHeader("\n") + gzip.substr(0, gzip.size() - 8));
+  // A MetaImage whose CompressedDataSize is less than its stream: VTK's reader inflates that
+  // many bytes only (two balls read as one, exit 0).
+  {
+    std::string file;
+    std::ifstream in(folder.File("torus.mha"), std::ios::binary);
+    file.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    const std::size_t field = file.find("CompressedDataSize = ");
+    ASSERT_NE(field, std::string::npos);
+    const std::size_t end = file.find('\n', field);
+    const std::size_t size = std::stoul(file.substr(field + 21, end - field - 21));
+    write("small-size.mha",
+      file.substr(0, field) + "CompressedDataSize = " + std::to_string(size / 2) +
+        file.substr(end));
+  }
 
   auto check = [](const std::string& path) {
     auto reader = digvolume::MakeVolumeReader(path);
@@ -512,6 +550,16 @@ TEST(VolumeInput, CompressedVolumesThatInflateShortAreRefused)
   EXPECT_EQ(check(folder.File("short.nhdr")),
     "its data file " + folder.File("short.raw.gz") + " is truncated: the " + points +
       ", and its compressed data hold " + std::to_string(voxels - 1) + " of them");
+  EXPECT_EQ(check(folder.File("flipped.nrrd")),
+    "the file's compressed data, from byte " + std::to_string(nrrdHeader("\n").size()) +
+      " on, holds no valid compressed stream (zlib: incorrect data check)");
+  EXPECT_EQ(check(folder.File("no-trailer.nrrd")),
+    "the file is truncated: its compressed data end before their stream's checksum");
+  const std::string small = check(folder.File("small-size.mha"));
+  EXPECT_NE(small.find("the file is truncated: the " + points + ", and its compressed data (the "),
+    std::string::npos)
+    << small;
+  EXPECT_NE(small.find(" bytes of CompressedDataSize) hold "), std::string::npos) << small;
   // (zlib's reason depends on the bytes: here the torus's margin of zeros.)
   EXPECT_EQ(check(folder.File("not-gzip.nrrd")),
     "the file's compressed data, from byte " + std::to_string(nrrdHeader("\n").size()) +
@@ -536,7 +584,10 @@ TEST(VolumeInput, CompressedVolumesThatInflateShortAreRefused)
       const std::string cut = folder.File(std::string("cut-") + name);
       CopyPrefix(path, kept, cut);
       const std::string error = check(cut);
-      EXPECT_NE(error.find("the file is truncated: the " + points), std::string::npos)
+      // (A cut MetaImage is shorter than its CompressedDataSize, and that is said first.)
+      EXPECT_NE(error.find(std::string("the file is truncated: ") +
+                  (name == std::string("torus.mha") ? "its CompressedDataSize" : "the " + points)),
+        std::string::npos)
         << name << " " << kept << ": " << error;
     }
   }
