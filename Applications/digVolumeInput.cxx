@@ -636,6 +636,11 @@ std::string CheckGridFields(const std::string& path, const std::string& head)
       {
         return "its CompressedDataSize ('" + compressedSize + "') is no number of bytes";
       }
+      if (HeaderField(head, "headersize", "=") == "-1")
+      {
+        // (VTK's reader then inflates from the wrong byte: an image of whatever it gives.)
+        return "its HeaderSize -1 (the data end the file) cannot place compressed data";
+      }
     }
   }
   else if (TypeOf(path) == VolumeType::Nrrd)

@@ -404,6 +404,10 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
     << meta << "ElementType = MET_UCHAR\nCompressedData = True\nCompressedDataSize = -5\n"
     << "ElementDataFile = LOCAL\n"
     << digtest::StoredGzip(std::string(64, '\1'));
+  std::ofstream(folder.File("compressed-at-end.mhd"))
+    << meta << "ElementType = MET_UCHAR\nCompressedData = True\nCompressedDataSize = 82\n"
+    << "HeaderSize = -1\nElementDataFile = compressed.raw\n";
+  std::ofstream(folder.File("compressed.raw")) << digtest::StoredGzip(std::string(64, '\1'));
   std::ofstream(folder.File("two-sizes.mha"))
     << "ObjectType = Image\nNDims = 3\nDimSize = 8 8\nElementType = MET_UCHAR\n"
        "ElementDataFile = LOCAL\n"
@@ -442,6 +446,8 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
       "its NDims ('5') is not 1, 2 or 3, the dimensions VTK's MetaImage reader reads" },
     { "exponent.mha", "its DimSize ('4 1e1 4') is not 3 sizes from 1 to 2147483647" },
     { "bad-compressed-size.mha", "its CompressedDataSize ('-5') is no number of bytes" },
+    { "compressed-at-end.mhd",
+      "its HeaderSize -1 (the data end the file) cannot place compressed data" },
     { "two-sizes.mha", "its DimSize ('8 8') is not 3 sizes from 1 to 2147483647" },
     { "unknown-type.mha", "its ElementType ('MET_FOO') is not one VTK's MetaImage reader reads" },
     { "no-compressed-size.mha",
@@ -532,6 +538,9 @@ TEST(VolumeInput, CompressedVolumesThatInflateShortAreRefused)
     write("small-size.mha",
       file.substr(0, field) + "CompressedDataSize = " + std::to_string(size / 2) +
         file.substr(end));
+    // VTK's reader: std::bad_alloc.
+    write("huge-size.mha",
+      file.substr(0, field) + "CompressedDataSize = 1000000000000" + file.substr(end));
   }
 
   auto check = [](const std::string& path) {
@@ -560,6 +569,11 @@ TEST(VolumeInput, CompressedVolumesThatInflateShortAreRefused)
     std::string::npos)
     << small;
   EXPECT_NE(small.find(" bytes of CompressedDataSize) hold "), std::string::npos) << small;
+  const std::string huge = check(folder.File("huge-size.mha"));
+  EXPECT_NE(
+    huge.find("the file is truncated: its CompressedDataSize, 1000000000000 bytes from byte "),
+    std::string::npos)
+    << huge;
   // (zlib's reason depends on the bytes: here the torus's margin of zeros.)
   EXPECT_EQ(check(folder.File("not-gzip.nrrd")),
     "the file's compressed data, from byte " + std::to_string(nrrdHeader("\n").size()) +
