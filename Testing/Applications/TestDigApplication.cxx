@@ -477,7 +477,14 @@ TEST(DigReading, VolumesDeclaringTooBigAGridOrCutShortAreErrors)
   std::ofstream(cutGzip, std::ios::binary)
     << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 16 2 2\nencoding: gzip\n\n"
     << digtest::StoredGzip(std::string(64, '\1')).substr(0, 15 + 40);
+  // Five dimensions: VTK's MetaImage reader aborts dig reading it ("free(): invalid pointer").
+  const std::string fiveDimensions = WorkDir + "/five-dimensions.mha";
+  std::ofstream(fiveDimensions) << "ObjectType = Image\nNDims = 5\nDimSize = 2 2 2 2 2\n"
+                                   "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
+                                << std::string(32, '\1');
   const std::pair<std::string, std::string> cases[] = {
+    { fiveDimensions,
+      "its NDims ('5') is not 1, 2 or 3, the dimensions VTK's MetaImage reader reads" },
     { huge,
       "its header declares 100000 x 100000 x 100000 points (1 x unsigned char per point), 909.5 "
       "TiB to read, more than --memory-limit (4.0 GiB)" },
