@@ -444,19 +444,23 @@ Inflated InflateStream(const std::string& file, double offset, double limit, dou
   }
   std::vector<unsigned char> input(1 << 18), output(1 << 18);
   double remaining = limit >= 0.0 ? limit : std::numeric_limits<double>::infinity();
-  for (;;)
-  {
-    if (stream.avail_in == 0)
+  // The next compressed bytes, within the limit, when zlib has used all it was given.
+  auto refill = [&]() {
+    if (stream.avail_in == 0 && remaining > 0.0)
     {
-      const std::streamsize chunk = std::streamsize(std::min(double(input.size()), remaining));
-      in.read(reinterpret_cast<char*>(input.data()), chunk);
+      in.read(reinterpret_cast<char*>(input.data()),
+        std::streamsize(std::min(double(input.size()), remaining)));
       stream.next_in = input.data();
       stream.avail_in = uInt(in.gcount());
       remaining -= double(in.gcount());
-      if (stream.avail_in == 0)
-      {
-        break; // the data end before the stream does
-      }
+    }
+  };
+  for (;;)
+  {
+    refill();
+    if (stream.avail_in == 0)
+    {
+      break; // the data end before the stream does
     }
     stream.next_out = output.data();
     stream.avail_out = uInt(output.size());
@@ -465,14 +469,7 @@ Inflated InflateStream(const std::string& file, double offset, double limit, dou
     if (status == Z_STREAM_END)
     {
       // gzip files may hold several members, read one after the other.
-      if (stream.avail_in == 0 && remaining > 0.0)
-      {
-        stream.next_in = input.data();
-        in.read(reinterpret_cast<char*>(input.data()),
-          std::streamsize(std::min(double(input.size()), remaining)));
-        stream.avail_in = uInt(in.gcount());
-        remaining -= double(in.gcount());
-      }
+      refill();
       const bool another =
         stream.avail_in >= 2 && stream.next_in[0] == 0x1f && stream.next_in[1] == 0x8b;
       if (!another || inflateReset(&stream) != Z_OK)
@@ -729,6 +726,14 @@ std::string CheckVolumeBeforeReading(
       error << which << " cannot be read (" << failed.message() << ")";
       return error.str();
     }
+    if (data.CompressedBytes >= 0.0 && data.Offset + data.CompressedBytes > fileBytes)
+    {
+      error << which << " is truncated: its CompressedDataSize, "
+            << std::uint64_t(data.CompressedBytes) << " bytes from byte "
+            << std::uint64_t(data.Offset) << " on, passes its end at byte "
+            << std::uint64_t(fileBytes);
+      return error.str();
+    }
     // Compressed data may be shorter than the voxels: CheckCompressedVolumeData inflates them.
     if (!data.Compressed && fileBytes < data.Offset + declared.Bytes)
     {
@@ -758,19 +763,6 @@ std::string CheckCompressedVolumeData(const std::string& path, vtkAlgorithm* rea
   const double wanted = data.InflatedSkip + declared.Bytes;
   const std::string which = data.File == path ? "the file" : "its data file " + data.File;
   std::ostringstream error;
-  if (data.CompressedBytes >= 0.0)
-  {
-    std::error_code failed;
-    const double fileBytes = double(std::filesystem::file_size(data.File, failed));
-    if (!failed && data.Offset + data.CompressedBytes > fileBytes)
-    {
-      error << which << " is truncated: its CompressedDataSize, "
-            << std::uint64_t(data.CompressedBytes) << " bytes from byte "
-            << std::uint64_t(data.Offset) << " on, passes its end at byte "
-            << std::uint64_t(fileBytes);
-      return error.str();
-    }
-  }
   const Inflated inflated = InflateStream(data.File, data.Offset, data.CompressedBytes, wanted);
   if (!inflated.Error.empty())
   {

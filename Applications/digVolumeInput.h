@@ -64,7 +64,7 @@ const char* VolumeUsage();
  * - a MetaImage's NDims is 1 to 3 (VTK's reader aborts on 5 or more), its DimSize and a NRRD's
  *   sizes are as many whole numbers from 1 to 2^31 - 1, in digits, as the dimensions; the
  *   ElementType is one VTK reads; compressed MetaImage data have a CompressedDataSize (LOCAL)
- *   and no HeaderSize -1;
+ *   that ends within the file, and no HeaderSize -1;
  * - every axis has at least one point and every array at least one component;
  * - the point arrays the header declares fit in `memoryLimitMiB`;
  * - a NRRD is raw or gzip (VTK 9.2 reads ASCII values as their characters' bytes);

@@ -244,8 +244,7 @@ bool vtkDIGExtract::ReadInput(vtkDataSet* data, Input& input)
   if (!dig::GatherVoxelValues(data, names::GeodesicDistance, tuples, input.AllDistances))
   {
     vtkErrorMacro("DIGExtract: the input has no int32 array 'GeodesicDistance' with one value "
-                  "per voxel: apply "
-                  "GeodesicBFS first.");
+                  "per voxel: apply GeodesicBFS first.");
     return false;
   }
   // The DIGs live on the reached voxels: usually all of them.
