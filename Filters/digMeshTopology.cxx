@@ -117,12 +117,13 @@ MeshBuffer<std::uint32_t> WeldPoints(const TriangleSoup& soup, std::uint32_t& co
   return welded;
 }
 
-/// A face at a vertex v: its other two vertices in the face's order (v, Next, Previous).
+/// A face at a vertex v: its other two vertices in the face's order (v, Next, Previous). The
+/// face itself is not kept (a third less memory to fill): only the orientation search needs
+/// it, and it lists the corners' faces apart, in the same order (faceOfCorner in Compute).
 struct Corner
 {
   std::uint32_t Next;
   std::uint32_t Previous;
-  std::uint32_t Face;
 };
 
 /// True when the star is one closed fan of consistently oriented faces: walking from a face to
@@ -366,12 +367,12 @@ MeshTopologyResult MeshTopology::Compute(
   std::uint32_t vertexCount = 0;
   const MeshBuffer<std::uint32_t> welded = WeldPoints(soup, vertexCount);
 
-  // Faces with three distinct welded vertices, and every vertex's star (its corners, grouped
-  // by a counting sort: sequential, and a few ms per million faces).
+  // Every triangle's welded vertices, indexed like the soup; a degenerate one (a repeated
+  // welded vertex) is marked and takes no part in the rest. Every vertex's star (its corners)
+  // is grouped by a counting sort: sequential, and a few ms per million faces.
+  const std::size_t triangleCount = soup.Triangles.size();
   MeshBuffer<std::array<std::uint32_t, 3>> faces;
-  MeshBuffer<std::uint32_t> triangleOfFace;
-  faces.reserve(soup.Triangles.size());
-  triangleOfFace.reserve(soup.Triangles.size());
+  faces.reserve(triangleCount);
   MeshBuffer<std::uint32_t> starStart(std::size_t(vertexCount) + 1, 0);
   for (const auto& t : soup.Triangles)
   {
@@ -380,31 +381,42 @@ MeshTopologyResult MeshTopology::Compute(
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
     {
       ++result.DegenerateFaces;
+      faces.push_back({ { Unset, Unset, Unset } });
       continue;
     }
-    triangleOfFace.push_back(std::uint32_t(&t - soup.Triangles.data()));
     faces.push_back(f);
     ++starStart[f[0] + 1];
     ++starStart[f[1] + 1];
     ++starStart[f[2] + 1];
   }
-  result.Faces = (long long)faces.size();
+  auto isFace = [&faces](std::size_t t) { return faces[t][0] != Unset; };
+  result.Faces = (long long)triangleCount - result.DegenerateFaces;
   for (std::size_t v = 0; v < vertexCount; ++v)
   {
     result.Vertices += starStart[v + 1] > 0 ? 1 : 0; // only vertices of non-degenerate faces
     starStart[v + 1] += starStart[v];
   }
-  MeshBuffer<Corner> corners(starStart.back());
-  {
+  // Calls corner(slot, next, previous, face) for every corner, slot being its place in its
+  // vertex's star; the same order on every call.
+  auto forEachCornerSlot = [&](auto&& corner) {
     MeshBuffer<std::uint32_t> next(starStart.begin(), starStart.end() - 1);
-    for (std::uint32_t face = 0; face < faces.size(); ++face)
+    for (std::uint32_t face = 0; face < triangleCount; ++face)
     {
+      if (!isFace(face))
+      {
+        continue;
+      }
       const auto& f = faces[face];
-      corners[next[f[0]]++] = Corner{ f[1], f[2], face };
-      corners[next[f[1]]++] = Corner{ f[2], f[0], face };
-      corners[next[f[2]]++] = Corner{ f[0], f[1], face };
+      corner(next[f[0]]++, f[1], f[2], face);
+      corner(next[f[1]]++, f[2], f[0], face);
+      corner(next[f[2]]++, f[0], f[1], face);
     }
-  }
+  };
+  MeshBuffer<Corner> corners(starStart.back());
+  forEachCornerSlot(
+    [&corners](std::uint32_t slot, std::uint32_t next, std::uint32_t previous, std::uint32_t) {
+      corners[slot] = Corner{ next, previous };
+    });
 
   // One parallel pass over the stars: edges (counted at their lower vertex), fans, components
   // (vertices joined through edges) and whether every two-face edge is traversed both ways.
@@ -482,11 +494,15 @@ MeshTopologyResult MeshTopology::Compute(
   bool orientable = true;
   if (result.IsManifold && !oriented)
   {
-    OrientationSets orientations(faces.size());
+    MeshBuffer<std::uint32_t> faceOfCorner(corners.size());
+    forEachCornerSlot([&faceOfCorner](std::uint32_t slot, std::uint32_t, std::uint32_t,
+                        std::uint32_t face) { faceOfCorner[slot] = face; });
+    OrientationSets orientations(triangleCount);
     StarScan star;
     for (std::uint32_t v = 0; v < vertexCount && orientable; ++v)
     {
       const Corner* starCorners = corners.data() + starStart[v];
+      const std::uint32_t* starFaces = faceOfCorner.data() + starStart[v];
       star.Sort(starCorners, starStart[v + 1] - starStart[v]);
       star.ForEachEdge([&](std::uint32_t neighbor, std::size_t first, std::size_t count) {
         if (count != 2 || neighbor < v)
@@ -495,46 +511,48 @@ MeshTopologyResult MeshTopology::Compute(
         }
         const std::uint64_t a = star.Uses[first], b = star.Uses[first + 1];
         const std::uint8_t flip = StarScan::RunsOut(a) == StarScan::RunsOut(b) ? 1 : 0;
-        orientable = orientations.Relate(starCorners[StarScan::CornerOf(a)].Face,
-                       starCorners[StarScan::CornerOf(b)].Face, flip) &&
+        orientable = orientations.Relate(
+                       starFaces[StarScan::CornerOf(a)], starFaces[StarScan::CornerOf(b)], flip) &&
           orientable;
       });
     }
   }
 
-  // Components numbered in order of their first face; per component V - E + F for its genus.
+  // Components, numbered in order of their first face when the caller asks for each face's
+  // (then a pass over the faces), else in order of their first vertex. Per component
+  // V - E + F for its genus, summed over its vertices as 3 chi: each vertex brings 3, less 3
+  // per edge counted at it, plus its degree (every face is in three stars).
   MeshBuffer<std::uint32_t> componentOfRoot(vertexCount, Unset);
-  std::vector<long long> componentChi;
-  MeshBuffer<std::uint32_t> componentOfFace(faces.size());
-  for (std::uint32_t f = 0; f < faces.size(); ++f)
-  {
-    std::uint32_t& index = componentOfRoot[vertexSets.Find(faces[f][0])];
+  std::vector<long long> componentTripleChi;
+  auto componentOf = [&](std::uint32_t v) {
+    std::uint32_t& index = componentOfRoot[vertexSets.Find(v)];
     if (index == Unset)
     {
-      index = std::uint32_t(componentChi.size());
-      componentChi.push_back(0);
+      index = std::uint32_t(componentTripleChi.size());
+      componentTripleChi.push_back(0);
     }
-    componentOfFace[f] = index;
-    componentChi[index] += 1;
-  }
-  result.Components = (long long)componentChi.size();
-  for (std::uint32_t v = 0; v < vertexCount; ++v)
-  {
-    if (starStart[v + 1] == starStart[v])
-    {
-      continue;
-    }
-    // The vertex, less the edges counted at it.
-    componentChi[componentOfFace[corners[starStart[v]].Face]] += 1 - (long long)higherEdges[v];
-  }
+    return index;
+  };
   if (componentOfTriangle)
   {
-    componentOfTriangle->assign(soup.Triangles.size(), -1);
-    for (std::uint32_t f = 0; f < faces.size(); ++f)
+    componentOfTriangle->assign(triangleCount, -1);
+    for (std::size_t t = 0; t < triangleCount; ++t)
     {
-      (*componentOfTriangle)[triangleOfFace[f]] = std::int32_t(componentOfFace[f]);
+      if (isFace(t))
+      {
+        (*componentOfTriangle)[t] = std::int32_t(componentOf(faces[t][0]));
+      }
     }
   }
+  for (std::uint32_t v = 0; v < vertexCount; ++v)
+  {
+    const std::uint32_t degree = starStart[v + 1] - starStart[v];
+    if (degree > 0)
+    {
+      componentTripleChi[componentOf(v)] += 3 - 3 * (long long)higherEdges[v] + degree;
+    }
+  }
+  result.Components = (long long)componentTripleChi.size();
 
   result.EulerCharacteristic = result.Vertices - result.Edges + result.Faces;
   result.IsClosed = result.Faces > 0 && result.BoundaryEdges == 0;
@@ -564,8 +582,9 @@ MeshTopologyResult MeshTopology::Compute(
   {
     long long genus = 0;
     bool even = true;
-    for (long long chi : componentChi)
+    for (long long tripleChi : componentTripleChi)
     {
+      const long long chi = tripleChi / 3; // whole: a component's degrees sum to 3 F
       even = even && (2 - chi) % 2 == 0 && chi <= 2;
       genus += (2 - chi) / 2;
     }

@@ -664,6 +664,8 @@ TEST(MeshTopology, AgreesWithBruteForceOnDamagedSurfaces)
     const auto& w = want.Result;
     ExpectSameTopology(got, w);
     EXPECT_EQ(components, want.ComponentOfTriangle);
+    // Without the labels, components are numbered by vertex instead: the same counts.
+    ExpectSameTopology(dig::MeshTopology::Compute(soup), w);
     if (damage == 0)
     {
       // Undamaged: the generator's own answer, so the oracle is checked too.
@@ -710,6 +712,7 @@ TEST(MeshTopology, LargeSurfacesAgreeWithBruteForceOnOneAndTwoThreads)
       const auto got = dig::MeshTopology::Compute(surface.Soup, &components);
       ExpectSameTopology(got, want.Result);
       EXPECT_EQ(components, want.ComponentOfTriangle);
+      ExpectSameTopology(dig::MeshTopology::Compute(surface.Soup), want.Result);
     }
     (want.Result.Genus >= 0 ? withGenus : withoutGenus) += 1;
     largestSoup = std::max(largestSoup, (long long)surface.Soup.Points.size());
