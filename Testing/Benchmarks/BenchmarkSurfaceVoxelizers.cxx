@@ -24,6 +24,8 @@
 // multiples of 1/xi (the suite's lattice, anchored at the world origin), for every method.
 // Each configuration runs in a forked child (digBenchmarkSupport.h): one cold run, then the
 // warm runs; the table shows warm medians, the ratios are of warm medians in this one run.
+// The conservative rule's own two-thread ratio is what the machine gives a loop of the same
+// kind (independent triangles into shared memory, nothing to merge): the yardstick for DIG's.
 #include "digBenchmarkSupport.h"
 #include "digMeshInput.h"
 #include "digNaiveVoxelize.h"
@@ -464,13 +466,14 @@ int main(int argc, char* argv[])
      << " thr | DIG filter " << t1 << " thr | conservative " << t1
      << " thr | conservative / DIG plain | "
      << "conservative / DIG filter | DIG plain " << t2 << "/" << t1 << " thr | DIG filter " << t2
-     << "/" << t1 << " thr | conservative " << t2 << " thr / DIG plain " << t2 << " thr";
+     << "/" << t1 << " thr | conservative " << t2 << "/" << t1 << " thr | conservative " << t2
+     << " thr / DIG plain " << t2 << " thr";
   if (options.OpenVDB)
   {
     md << " | OpenVDB " << t1 << " thr | OpenVDB / DIG plain";
   }
   md << " |\n|";
-  for (int c = 0; c < (options.OpenVDB ? 14 : 12); ++c) // one per column of the header
+  for (int c = 0; c < (options.OpenVDB ? 15 : 13); ++c) // one per column of the header
   {
     md << "---|";
   }
@@ -491,8 +494,8 @@ int main(int argc, char* argv[])
     md << "| " << row.Mesh << " | " << row.Resolution << " | " << plain1.Voxels << " | "
        << cons1.Voxels << " | " << Time(plain1) << " | " << Time(filter1) << " | " << Time(cons1)
        << " | " << Ratio(cons1, plain1) << " | " << Ratio(cons1, filter1) << " | "
-       << Ratio(plain1, plain2) << " | " << Ratio(filter1, filter2) << " | "
-       << Ratio(cons2, plain2);
+       << Ratio(plain1, plain2) << " | " << Ratio(filter1, filter2) << " | " << Ratio(cons1, cons2)
+       << " | " << Ratio(cons2, plain2);
     if (options.OpenVDB)
     {
       const Measurement vdb = at("OpenVDB", t1);
