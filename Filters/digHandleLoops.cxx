@@ -325,14 +325,16 @@ std::size_t UniteWithEarlierNeighbors(const VoxelIndex& index,
       continue;
     }
     neighbors.Read(linear[v], block, 5);
-    for (std::size_t cell = 0; cell < 13; ++cell)
+    unsigned present = 0;
+    for (unsigned cell = 0; cell < 13; ++cell)
     {
       const std::int64_t u = block[cell];
-      if (u >= std::int64_t(lowest) && !removed[std::size_t(u)] &&
-        sets.Unite(std::uint32_t(u), std::uint32_t(v)))
-      {
-        ++unions;
-      }
+      present |= unsigned(u >= std::int64_t(lowest) && !removed[std::size_t(u)]) << cell;
+    }
+    for (unsigned join = EarlierRepresentatives(present); join != 0; join &= join - 1)
+    {
+      const std::int64_t u = block[std::size_t(__builtin_ctz(join))];
+      unions += sets.Unite(std::uint32_t(u), std::uint32_t(v)) ? 1 : 0;
     }
   }
   return unions;

@@ -3,6 +3,7 @@
 
 #include "digDisjointSets.h"
 #include "digMemory.h"
+#include "digNeighborCells.h"
 
 #include <vtkSMPTools.h>
 
@@ -60,11 +61,6 @@ struct BlockTables
   /// By the earlier cells of the voxel's own node: the voxel's share of its node's Euler
   /// characteristic (each element counted by the node's first voxel that holds it).
   std::array<std::int8_t, EarlierMasks> Euler;
-  /// By the earlier cells of the voxel's own layer: one cell of each group of them that are
-  /// 26-adjacent to one another. Cells of a group are joined already (the later one of two
-  /// adjacent cells was joined with the earlier when it was visited), so uniting the voxel
-  /// with one cell per group joins it with all.
-  std::array<std::uint16_t, EarlierMasks> Representatives;
   /// By the earlier present cells: the elements that none of them holds, which the voxel is
   /// the first to hold.
   std::array<std::uint32_t, EarlierMasks> FirstHeld;
@@ -148,26 +144,6 @@ BlockTables::BlockTables()
     }
     this->Euler[earlier] = std::int8_t(euler);
     this->FirstHeld[earlier] = first;
-    // Groups: cells within one step of each other on every axis, joined transitively.
-    DisjointSets groups(BlockCentre);
-    for (int a = 0; a < BlockCentre; ++a)
-    {
-      for (int b = a + 1; b < BlockCentre; ++b)
-      {
-        const bool near = std::abs(a % 3 - b % 3) <= 1 && std::abs(a / 3 % 3 - b / 3 % 3) <= 1 &&
-          std::abs(a / 9 - b / 9) <= 1;
-        if (near && ((earlier >> a) & 1u) && ((earlier >> b) & 1u))
-        {
-          groups.Unite(std::uint32_t(a), std::uint32_t(b));
-        }
-      }
-    }
-    std::uint16_t representatives = 0;
-    for (int a = 0; a < BlockCentre; ++a)
-    {
-      representatives |= ((earlier >> a) & 1u) && groups.IsRoot(std::uint32_t(a)) ? (1u << a) : 0u;
-    }
-    this->Representatives[earlier] = representatives;
   }
 
   for (int r = 0; r < 9; ++r)
@@ -495,7 +471,8 @@ void LevelGraphPasses::ScanSlab(Slab& slab)
   {
     const Block block = this->ReadBlock(v);
     const std::uint32_t same = this->SameLayer(v, block);
-    for (std::uint32_t cells = tables.Representatives[same & EarlierCells]; cells != 0;
+    // One union per group of 26-adjacent earlier cells of the voxel's layer.
+    for (std::uint32_t cells = EarlierRepresentatives(same & EarlierCells); cells != 0;
          cells &= cells - 1)
     {
       const std::uint32_t u = std::uint32_t(block.Position(__builtin_ctz(cells)));

@@ -29,6 +29,69 @@ namespace dig
 /// The list positions of the 27 cells of a voxel's block (-1 where absent).
 using BlockPositions = std::array<std::int64_t, 27>;
 
+namespace detail
+{
+constexpr int Distance1D(int a, int b)
+{
+  return a > b ? a - b : b - a;
+}
+/// EarlierRepresentatives for every set of earlier cells, computed at compile time.
+constexpr std::array<std::uint16_t, 8192> MakeEarlierRepresentativeTable()
+{
+  std::array<std::uint16_t, 13> adjacent{};
+  for (int a = 0; a < 13; ++a)
+  {
+    for (int b = 0; b < 13; ++b)
+    {
+      if (a != b && Distance1D(a % 3, b % 3) <= 1 && Distance1D(a / 3 % 3, b / 3 % 3) <= 1 &&
+        Distance1D(a / 9, b / 9) <= 1)
+      {
+        adjacent[std::size_t(a)] = std::uint16_t(adjacent[std::size_t(a)] | (1u << b));
+      }
+    }
+  }
+  std::array<std::uint16_t, 8192> table{};
+  for (unsigned cells = 0; cells < 8192; ++cells)
+  {
+    unsigned representatives = 0, unvisited = cells;
+    while (unvisited != 0)
+    {
+      // The lowest unvisited cell stands for its group, flooded through adjacent cells.
+      const unsigned seed = unvisited & (~unvisited + 1u);
+      unsigned group = seed, frontier = seed;
+      while (frontier != 0)
+      {
+        int k = 0;
+        while (((frontier >> k) & 1u) == 0)
+        {
+          ++k;
+        }
+        frontier &= frontier - 1u;
+        const unsigned added = adjacent[std::size_t(k)] & cells & ~group;
+        group |= added;
+        frontier |= added;
+      }
+      representatives |= seed;
+      unvisited &= ~group;
+    }
+    table[cells] = std::uint16_t(representatives);
+  }
+  return table;
+}
+inline constexpr std::array<std::uint16_t, 8192> EarlierRepresentativeTable =
+  MakeEarlierRepresentativeTable();
+} // namespace detail
+
+/// A scan of the list that joins every voxel to its earlier neighbors (block cells 0 .. 12,
+/// bit c of `cells` for cell c) needs one union per group of them that are 26-adjacent to one
+/// another: two adjacent ones were joined already, when the later of them was scanned. The
+/// lowest cell of each group. Cell 4, right below the voxel, touches all the others, so a voxel
+/// of a surface takes one or two unions instead of one per neighbor.
+inline unsigned EarlierRepresentatives(unsigned cells)
+{
+  return detail::EarlierRepresentativeTable[cells & 8191u];
+}
+
 class NeighborCells
 {
 public:

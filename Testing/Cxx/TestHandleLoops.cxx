@@ -5,6 +5,7 @@
 #include "digHandleLoops.h"
 #include "digHandleShapes.h"
 #include "digNames.h"
+#include "digNeighborCells.h"
 #include "digTestChain.h"
 #include "digTestMeshes.h"
 #include "digVoxelDataIO.h"
@@ -23,6 +24,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <set>
 
@@ -284,6 +286,50 @@ TEST(HandleLoops, TheOracleSeesASeparatingLoop)
   std::vector<std::uint8_t> removed(set.Set.Size(), 0);
   dig::HandleLoopFinder::MarkTube(index, positions, removed);
   EXPECT_EQ(dig::HandleLoopFinder::CountComponentsLeft(index, set.Set.Keys, removed), 2);
+}
+
+// The scans that join each voxel to its earlier neighbors (CountComponentsLeft, the level
+// graph) unite it with EarlierRepresentatives only: for every set of earlier cells, exactly the
+// lowest cell of each group of them joined through 26-adjacency, by a flood over coordinates.
+TEST(HandleLoops, EarlierRepresentativesAreTheLowestCellOfEachAdjacentGroup)
+{
+  auto adjacent = [](int a, int b) {
+    // Cell c = (dx + 1) + 3 (dy + 1) + 9 (dz + 1).
+    return std::abs(a % 3 - b % 3) <= 1 && std::abs(a / 3 % 3 - b / 3 % 3) <= 1 &&
+      std::abs(a / 9 - b / 9) <= 1;
+  };
+  for (unsigned cells = 0; cells < 8192; ++cells)
+  {
+    unsigned expected = 0, seen = 0;
+    for (int seed = 0; seed < 13; ++seed)
+    {
+      if (!((cells >> seed) & 1u) || ((seen >> seed) & 1u))
+      {
+        continue;
+      }
+      expected |= 1u << seed; // the lowest cell of a group not met yet
+      std::vector<int> stack{ seed };
+      seen |= 1u << seed;
+      while (!stack.empty())
+      {
+        const int a = stack.back();
+        stack.pop_back();
+        for (int b = 0; b < 13; ++b)
+        {
+          if (((cells >> b) & 1u) && !((seen >> b) & 1u) && adjacent(a, b))
+          {
+            seen |= 1u << b;
+            stack.push_back(b);
+          }
+        }
+      }
+    }
+    ASSERT_EQ(dig::EarlierRepresentatives(cells), expected) << "cells " << cells;
+    if ((cells >> 4) & 1u) // cell 4, right below the voxel, touches all others: one union
+    {
+      EXPECT_EQ(__builtin_popcount(expected), 1) << "cells " << cells;
+    }
+  }
 }
 
 TEST(HandleLoops, ComponentsLeftAgreeWithVoxelTopologyOnAnyThreadCount)
