@@ -100,6 +100,17 @@ struct CellLocator
   }
 };
 
+/// Sets values [0, count) to `value`, in parallel. Not vtkSMPTools::Fill: this VTK's copies
+/// element by element, through the value's reference, and took 14 ms for 40 M bytes where
+/// std::fill (a memset for bytes) takes 1.2 ms (1 thread, warm memory); a dense image has three
+/// byte arrays of a byte per cell.
+template <typename Value>
+void FillValues(Value* values, vtkIdType count, Value value)
+{
+  vtkSMPTools::For(0, count,
+    [&](vtkIdType first, vtkIdType last) { std::fill(values + first, values + last, value); });
+}
+
 /// Gives `array` `values` uninitialized values in an AllocateBuffer buffer (huge pages when big:
 /// these arrays are sized by the grid or the voxels) that the array owns and frees.
 template <typename ArrayType>
@@ -236,7 +247,7 @@ void ScatterVoxelValues(const VoxelTuples& tuples, const std::vector<std::int32_
   int* out = AllocateValues(array, count);
   if (vtkIdType(tuples.size()) < count) // some tuples are no voxel (tuples are distinct)
   {
-    vtkSMPTools::Fill(out, out + count, fill);
+    FillValues(out, count, fill);
   }
   vtkSMPTools::For(0, vtkIdType(tuples.size()), [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType i = first; i < last; ++i)
@@ -344,19 +355,22 @@ void WriteVoxelArrays(const VoxelSet& voxels, vtkDataSet* output, double xi)
     vtkNew<vtkUnsignedCharArray> ghosts;
     ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
     std::uint8_t* ghost = AllocateValues(ghosts.Get(), tuples);
-    vtkSMPTools::Fill(label, label + tuples, std::uint8_t(EmptyLabel));
-    vtkSMPTools::Fill(triangle, triangle + tuples, -1);
-    vtkSMPTools::Fill(axis, axis + tuples, static_cast<signed char>(-1));
-    vtkSMPTools::Fill(ghost, ghost + tuples, std::uint8_t(vtkDataSetAttributes::HIDDENCELL));
+    FillValues(label, tuples, std::uint8_t(EmptyLabel));
+    FillValues(triangle, tuples, -1);
+    FillValues(axis, tuples, static_cast<signed char>(-1));
+    FillValues(ghost, tuples, std::uint8_t(vtkDataSetAttributes::HIDDENCELL));
     const CellLocator cellOf(image);
-    for (std::size_t i = 0; i < voxels.Size(); ++i)
-    {
-      const std::int64_t cell = cellOf(voxels.Keys[i]);
-      label[cell] = voxels.Labels[i];
-      triangle[cell] = voxels.TriangleIds[i];
-      axis[cell] = static_cast<signed char>(voxels.Axes[i]);
-      ghost[cell] = 0;
-    }
+    // The keys are distinct, so every cell is written by one voxel at most.
+    vtkSMPTools::For(0, vtkIdType(voxels.Size()), [&](vtkIdType first, vtkIdType last) {
+      for (std::size_t i = std::size_t(first); i < std::size_t(last); ++i)
+      {
+        const std::int64_t cell = cellOf(voxels.Keys[i]);
+        label[cell] = voxels.Labels[i];
+        triangle[cell] = voxels.TriangleIds[i];
+        axis[cell] = static_cast<signed char>(voxels.Axes[i]);
+        ghost[cell] = 0;
+      }
+    });
     image->GetCellData()->AddArray(ghosts);
   }
   vtkDataSetAttributes* attributes = VoxelAttributes(output);
