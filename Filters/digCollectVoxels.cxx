@@ -206,11 +206,7 @@ void SortBucketsIntoVoxels(VoxelEntry* entries, const std::vector<std::size_t>& 
     firstOutput[b + 1] += firstOutput[b];
   }
   const std::size_t size = firstOutput[buckets];
-  output.Reserve(size); // huge pages
-  output.Keys.resize(size);
-  output.Labels.resize(size);
-  output.TriangleIds.resize(size);
-  output.Axes.resize(size);
+  output.Resize(size); // on huge pages
   vtkSMPTools::For(0, vtkIdType(buckets), grain, [&](vtkIdType first, vtkIdType last) {
     std::size_t out = firstOutput[std::size_t(first)];
     for (std::size_t i = bucketStart[std::size_t(first)]; i < bucketStart[std::size_t(last)]; ++i)

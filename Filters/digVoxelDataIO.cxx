@@ -463,11 +463,7 @@ void ReadSortedListVoxels(const std::vector<VoxelKey>& keys, const VoxelArrayPoi
   const std::vector<std::size_t> start = FixedChunkOffsets(
     std::size_t(n), chunk, [&](std::size_t at) { return kept(std::int64_t(at)); });
   const std::size_t size = start.back();
-  voxels.Reserve(size);
-  voxels.Keys.resize(size);
-  voxels.Labels.resize(size);
-  voxels.TriangleIds.resize(size);
-  voxels.Axes.resize(size);
+  voxels.Resize(size);
   if (tuples)
   {
     tuples->resize(size);

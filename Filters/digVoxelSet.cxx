@@ -26,13 +26,13 @@ void VoxelSet::Reserve(std::size_t n)
   ReserveOnHugePages(this->Axes, n);
 }
 
-void VoxelSet::PushBack(
-  VoxelKey key, std::uint8_t label, std::int32_t triangleId, std::uint8_t axis)
+void VoxelSet::Resize(std::size_t n)
 {
-  this->Keys.push_back(key);
-  this->Labels.push_back(label);
-  this->TriangleIds.push_back(triangleId);
-  this->Axes.push_back(axis);
+  this->Reserve(n);
+  this->Keys.resize(n);
+  this->Labels.resize(n);
+  this->TriangleIds.resize(n);
+  this->Axes.resize(n);
 }
 
 bool VoxelSet::GetBounds(std::array<std::int32_t, 6>& bounds) const

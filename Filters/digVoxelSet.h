@@ -107,7 +107,15 @@ public:
   bool Empty() const { return this->Keys.empty(); }
   void Clear();
   void Reserve(std::size_t n);
-  void PushBack(VoxelKey key, std::uint8_t label, std::int32_t triangleId, std::uint8_t axis);
+  void PushBack(VoxelKey key, std::uint8_t label, std::int32_t triangleId, std::uint8_t axis)
+  {
+    this->Keys.push_back(key);
+    this->Labels.push_back(label);
+    this->TriangleIds.push_back(triangleId);
+    this->Axes.push_back(axis);
+  }
+  /// n entries (zeros) on huge pages, for a pass that writes them all.
+  void Resize(std::size_t n);
 
   /// Inclusive bounding box of the voxel coordinates: {xmin, xmax, ymin, ymax, zmin, zmax}.
   /// Returns false for an empty set.
