@@ -221,6 +221,18 @@ TEST(GracefulRepair, EveryPathGivesTheSameSetAndTheJumpRuleHolds)
         EXPECT_EQ(actual->TriangleIds, direct.TriangleIds);
         EXPECT_EQ(actual->Axes, direct.Axes);
       }
+
+      // The repaired set given as the naive one: its Steiner voxels are dropped (also where a
+      // jump falls on one) and made again, so the repair gives the same set.
+      dig::VoxelSet again;
+      dig::GracefulRepairStatistics againStatistics;
+      ASSERT_TRUE(dig::GracefulRepairer().Repair(soup, direct, again, againStatistics));
+      EXPECT_EQ(againStatistics.NaiveVoxels, naive);
+      EXPECT_EQ(againStatistics.JumpSteinerVoxels, statistics.JumpSteinerVoxels);
+      EXPECT_EQ(again.Keys, direct.Keys);
+      EXPECT_EQ(again.Labels, direct.Labels);
+      EXPECT_EQ(again.TriangleIds, direct.TriangleIds);
+      EXPECT_EQ(again.Axes, direct.Axes);
     }
   }
 }
