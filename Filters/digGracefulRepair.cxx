@@ -2,11 +2,7 @@
 #include "digGracefulRepair.h"
 
 #include "digCollectVoxels.h"
-#include "digFixedChunks.h"
 #include "digNaiveVoxelize.h"
-
-#include <algorithm>
-#include <vector>
 
 namespace dig
 {
@@ -25,69 +21,20 @@ bool GracefulRepairer::Execute(const TriangleSoup& soup, VoxelSet& output,
 
 namespace
 {
-/// Merges the sorted voxel lists `a` and `b` into `output` (which must differ from both), in
-/// parallel: fixed chunks of a's entries, each with the entries of b whose keys fall among
-/// theirs, so that equal keys meet in one chunk. `takeA(i)` says whether a's entry i is kept;
-/// b's entry is dropped when its key is that of a kept entry of a. A first pass counts each
-/// chunk's entries, a second writes them at their place: the output does not depend on the
-/// number of threads.
-template <typename TakeA>
-void MergeSorted(const VoxelSet& a, const VoxelSet& b, VoxelSet& output, const TakeA& takeA)
+/// Merges two sorted voxel lists with distinct keys into `output` (which must differ from
+/// both).
+void MergeDisjoint(const VoxelSet& a, const VoxelSet& b, VoxelSet& output)
 {
-  // Small enough that the tests' sets (a few thousand voxels) span several chunks.
-  constexpr std::size_t chunk = std::size_t(1) << 12;
-  const std::size_t chunks = std::max<std::size_t>(1, FixedChunkCount(a.Size(), chunk));
-  std::vector<std::size_t> aStart(chunks + 1), bStart(chunks + 1);
-  for (std::size_t c = 0; c < chunks; ++c)
-  {
-    aStart[c] = std::min(c * chunk, a.Size());
-    bStart[c] = c == 0
-      ? 0
-      : std::size_t(
-          std::lower_bound(b.Keys.begin(), b.Keys.end(), a.Keys[aStart[c]]) - b.Keys.begin());
-  }
-  aStart[chunks] = a.Size();
-  bStart[chunks] = b.Size();
-  // One chunk's merge; with `out` null it only counts.
-  auto mergeChunk = [&](std::size_t c, VoxelSet* out, std::size_t at) {
-    std::size_t i = aStart[c], j = bStart[c], written = 0;
-    auto put = [&](const VoxelSet& from, std::size_t k) {
-      if (out)
-      {
-        out->Keys[at + written] = from.Keys[k];
-        out->Labels[at + written] = from.Labels[k];
-        out->TriangleIds[at + written] = from.TriangleIds[k];
-        out->Axes[at + written] = from.Axes[k];
-      }
-      ++written;
-    };
-    while (i < aStart[c + 1] || j < bStart[c + 1])
-    {
-      if (j == bStart[c + 1] || (i < aStart[c + 1] && a.Keys[i] <= b.Keys[j]))
-      {
-        if (takeA(i))
-        {
-          j += j < bStart[c + 1] && a.Keys[i] == b.Keys[j] ? 1 : 0;
-          put(a, i);
-        }
-        ++i;
-        continue;
-      }
-      put(b, j++);
-    }
-    return written;
-  };
-  std::vector<std::size_t> start(chunks + 1, 0);
-  ForEachFixedChunk(chunks, 1,
-    [&](std::size_t c, std::size_t, std::size_t) { start[c + 1] = mergeChunk(c, nullptr, 0); });
-  for (std::size_t c = 0; c < chunks; ++c)
-  {
-    start[c + 1] += start[c];
-  }
   output.Clear();
-  output.Resize(start.back());
-  ForEachFixedChunk(
-    chunks, 1, [&](std::size_t c, std::size_t, std::size_t) { mergeChunk(c, &output, start[c]); });
+  output.Reserve(a.Size() + b.Size());
+  std::size_t i = 0, j = 0;
+  while (i < a.Size() || j < b.Size())
+  {
+    const bool fromA = j == b.Size() || (i < a.Size() && a.Keys[i] < b.Keys[j]);
+    const VoxelSet& from = fromA ? a : b;
+    const std::size_t k = fromA ? i++ : j++;
+    output.PushBack(from.Keys[k], from.Labels[k], from.TriangleIds[k], from.Axes[k]);
+  }
 }
 } // namespace
 
@@ -119,13 +66,32 @@ bool GracefulRepairer::Repair(const TriangleSoup& soup, const VoxelSet& naive, V
     }
   }
 
-  // N(S) and the jump voxels: the surface the topology repair never removes from. A jump voxel
-  // on a naive voxel is that naive voxel; a repaired input's Steiner voxels are recomputed.
+  // N(S) and the jump voxels: the surface the topology repair never removes from.
   VoxelSet surface;
-  MergeSorted(
-    naive, jumps, surface, [&naive](std::size_t i) { return naive.Labels[i] == NaiveLabel; });
-  statistics.NaiveVoxels = naive.CountLabel(NaiveLabel);
-  statistics.JumpSteinerVoxels = surface.Size() - statistics.NaiveVoxels;
+  surface.Reserve(naive.Size() + jumps.Size());
+  std::size_t i = 0, j = 0;
+  while (i < naive.Size() || j < jumps.Size())
+  {
+    if (i < naive.Size() && naive.Labels[i] != NaiveLabel)
+    {
+      ++i; // a repaired input's Steiner voxels are recomputed
+      continue;
+    }
+    if (j == jumps.Size() || (i < naive.Size() && naive.Keys[i] <= jumps.Keys[j]))
+    {
+      if (j < jumps.Size() && naive.Keys[i] == jumps.Keys[j])
+      {
+        ++j; // a jump voxel on a naive voxel is that naive voxel
+      }
+      surface.PushBack(naive.Keys[i], NaiveLabel, naive.TriangleIds[i], naive.Axes[i]);
+      ++statistics.NaiveVoxels;
+      ++i;
+      continue;
+    }
+    surface.PushBack(jumps.Keys[j], SteinerLabel, jumps.TriangleIds[j], jumps.Axes[j]);
+    ++statistics.JumpSteinerVoxels;
+    ++j;
+  }
   statistics.Jumps = jumpCount;
   jumps = VoxelSet();
 
@@ -142,7 +108,7 @@ bool GracefulRepairer::Repair(const TriangleSoup& soup, const VoxelSet& naive, V
   {
     return false;
   }
-  MergeSorted(surface, added, output, [](std::size_t) { return true; }); // disjoint keys
+  MergeDisjoint(surface, added, output);
   hooks.Progress(1.0);
   return true;
 }
