@@ -614,19 +614,14 @@ void DIGExtractor::UniteSlab(const Context& context, const std::uint32_t* first,
   {
     const std::uint32_t v = *b;
     neighbors.Read(linear[v], block, 5);
-    unsigned inSlab = 0;
-    for (unsigned cell = 0; cell < 13; ++cell)
-    {
-      const std::int64_t u = block[cell];
-      inSlab |= unsigned(u >= 0 && context.Distances[std::size_t(u)] >= low &&
-                  context.Distances[std::size_t(u)] <= high)
-        << cell;
-    }
     // The slab's voxels come in list order, so one union per group of adjacent cells.
-    for (unsigned cells = EarlierRepresentatives(inSlab); cells != 0; cells &= cells - 1)
-    {
-      slab.Unite(std::uint32_t(block[std::size_t(__builtin_ctz(cells))]), v);
-    }
+    JoinEarlierNeighbors(
+      block,
+      [&](std::int64_t u) {
+        return u >= 0 && context.Distances[std::size_t(u)] >= low &&
+          context.Distances[std::size_t(u)] <= high;
+      },
+      [&](std::int64_t u) { slab.Unite(std::uint32_t(u), v); });
   }
 }
 

@@ -325,17 +325,9 @@ std::size_t UniteWithEarlierNeighbors(const VoxelIndex& index,
       continue;
     }
     neighbors.Read(linear[v], block, 5);
-    unsigned present = 0;
-    for (unsigned cell = 0; cell < 13; ++cell)
-    {
-      const std::int64_t u = block[cell];
-      present |= unsigned(u >= std::int64_t(lowest) && !removed[std::size_t(u)]) << cell;
-    }
-    for (unsigned join = EarlierRepresentatives(present); join != 0; join &= join - 1)
-    {
-      const std::int64_t u = block[std::size_t(__builtin_ctz(join))];
-      unions += sets.Unite(std::uint32_t(u), std::uint32_t(v)) ? 1 : 0;
-    }
+    JoinEarlierNeighbors(
+      block, [&](std::int64_t u) { return u >= std::int64_t(lowest) && !removed[std::size_t(u)]; },
+      [&](std::int64_t u) { unions += sets.Unite(std::uint32_t(u), std::uint32_t(v)) ? 1 : 0; });
   }
   return unions;
 }

@@ -92,6 +92,24 @@ inline unsigned EarlierRepresentatives(unsigned cells)
   return detail::EarlierRepresentativeTable[cells & 8191u];
 }
 
+/// Calls join(u) with the list position u of one cell per such group among the earlier cells
+/// of `block` (cells 0 .. 12, as NeighborCells::Read sets them with 5 rows) that accepts(u)
+/// takes: the unions a scan in list order makes for one voxel. accepts sees every cell, -1 for
+/// an absent one, and must refuse that.
+template <typename Accepts, typename Join>
+void JoinEarlierNeighbors(const BlockPositions& block, const Accepts& accepts, const Join& join)
+{
+  unsigned cells = 0;
+  for (unsigned cell = 0; cell < 13; ++cell)
+  {
+    cells |= unsigned(accepts(block[cell])) << cell;
+  }
+  for (unsigned c = EarlierRepresentatives(cells); c != 0; c &= c - 1)
+  {
+    join(block[std::size_t(__builtin_ctz(c))]);
+  }
+}
+
 class NeighborCells
 {
 public:
