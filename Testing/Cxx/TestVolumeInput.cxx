@@ -88,6 +88,16 @@ struct Folder
   std::string File(const std::string& name) const { return (this->Path / name).string(); }
 };
 
+/// A MetaImage file (.mha, or .mhd with its .raw) of the image, zlib-compressed or not.
+void WriteMetaImage(vtkImageData* image, const std::string& path, bool compressed = true)
+{
+  vtkNew<vtkMetaImageWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->SetCompression(compressed);
+  writer->Write();
+}
+
 /// A NRRD file (raw encoding, one file) of the image's uint8 point scalars.
 void WriteNrrd(vtkImageData* image, const std::string& path)
 {
@@ -141,10 +151,7 @@ TEST(VolumeInput, EveryFormatGivesTheSameObject)
   }
   for (const char* name : { "torus.mhd", "torus.mha" })
   {
-    vtkNew<vtkMetaImageWriter> writer;
-    writer->SetInputData(image);
-    writer->SetFileName(folder.File(name).c_str());
-    writer->Write();
+    WriteMetaImage(image, folder.File(name));
   }
   for (const char* name : { "torus.nii", "torus.nii.gz" })
   {
@@ -291,16 +298,8 @@ TEST(VolumeInput, TruncatedOrOversizedVolumesAreRefusedBeforeReading)
   auto image = digtest::ToImage(torus, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } });
   const double dataBytes = double(image->GetNumberOfPoints()); // unsigned char
   {
-    vtkNew<vtkMetaImageWriter> writer;
-    writer->SetInputData(image);
-    writer->SetFileName(folder.File("torus.mha").c_str());
-    writer->SetCompression(false);
-    writer->Write();
-    vtkNew<vtkMetaImageWriter> compressed;
-    compressed->SetInputData(image);
-    compressed->SetFileName(folder.File("compressed.mha").c_str());
-    compressed->SetCompression(true);
-    compressed->Write();
+    WriteMetaImage(image, folder.File("torus.mha"), false);
+    WriteMetaImage(image, folder.File("compressed.mha"));
   }
   {
     vtkNew<vtkNIFTIImageWriter> writer;
@@ -483,11 +482,7 @@ TEST(VolumeInput, CompressedVolumesThatInflateShortAreRefused)
   auto image = digtest::ToImage(torus, { { 1.0, 1.0, 1.0 } }, { { 0.0, 0.0, 0.0 } });
   const std::size_t voxels = std::size_t(image->GetNumberOfPoints()); // unsigned char
   {
-    vtkNew<vtkMetaImageWriter> writer;
-    writer->SetInputData(image);
-    writer->SetFileName(folder.File("torus.mha").c_str());
-    writer->SetCompression(true);
-    writer->Write();
+    WriteMetaImage(image, folder.File("torus.mha"));
     vtkNew<vtkNIFTIImageWriter> nifti;
     nifti->SetInputData(image);
     nifti->SetFileName(folder.File("torus.nii.gz").c_str());
